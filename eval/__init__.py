@@ -1,0 +1,1 @@
+"""Top library layer: scenario matrices, runners, metrics and reports; drives pml_sumo."""

@@ -1,0 +1,1 @@
+"""Agents sharing one interface, registered by name."""

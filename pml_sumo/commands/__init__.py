@@ -1,0 +1,1 @@
+"""Subcommands of the pml-sumo command line."""

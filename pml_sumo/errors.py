@@ -1,0 +1,41 @@
+"""Exception hierarchy: every error raised on purpose by pml_sumo derives from PmlSumoError."""
+from __future__ import annotations
+
+
+class PmlSumoError(Exception):
+    """Root of all pml_sumo errors."""
+
+
+class ConfigError(PmlSumoError, ValueError):
+    """A configuration value is out of range or an unknown key was given."""
+
+
+class UnknownTownError(PmlSumoError, KeyError):
+    """A town name that is neither built in nor imported."""
+
+    def __str__(self) -> str:  # KeyError would otherwise quote the message
+        return str(self.args[0]) if self.args else ""
+
+
+class NetworkBuildError(PmlSumoError, RuntimeError):
+    """netconvert failed; the message carries netconvert's own output."""
+
+
+class NetworkFileError(PmlSumoError, ValueError):
+    """A .net.xml file is missing or malformed."""
+
+
+class TrackFileError(PmlSumoError, ValueError):
+    """A tracks file is malformed or names edges/lanes that do not fit the network."""
+
+
+class SimulationError(PmlSumoError, RuntimeError):
+    """SUMO could not be started or stepped."""
+
+
+class CheckpointError(PmlSumoError, ValueError):
+    """A model checkpoint is missing, corrupted or does not match the model it should build."""
+
+
+class ImageError(PmlSumoError, ValueError):
+    """An image has the wrong shape, dtype or cannot be read."""

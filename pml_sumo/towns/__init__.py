@@ -1,0 +1,1 @@
+"""Towns: networks, lane geometry and test tracks."""
