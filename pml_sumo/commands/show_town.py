@@ -1,0 +1,26 @@
+"""`pml-sumo show-town`: draw a town's map, river, bridges and tracks to a PNG."""
+from __future__ import annotations
+
+import argparse
+
+NAME = "show-town"
+HELP = "Draw a town (map, river and bridges, tracks with their ids) to a PNG file."
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("town", help="town name (see `pml-sumo show-town --list`) or path to a .net.xml")
+    parser.add_argument("-o", "--output", default=None, help="PNG file to write (default: TOWN.png)")
+    parser.add_argument("--tracks", nargs="*", default=None, help="track ids to draw (default: all)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pml_sumo.town_plot import save_town_png
+    from pml_sumo.towns.town import load_town
+
+    town = load_town(args.town)
+    out = save_town_png(town, args.output or f"{town.name}.png", args.tracks)
+    lanes = sum(len(e.getLanes()) for e in town.net.getEdges(withInternal=False))
+    km = sum(e.getLength() for e in town.net.getEdges(withInternal=False)) / 1000.0
+    print(f"{town.name}: {km:.2f} km of edges, {lanes} lanes, {len(town.net.getNodes())} junctions, "
+          f"{len(town.tracks)} tracks -> {out}")
+    return 0

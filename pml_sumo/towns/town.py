@@ -1,0 +1,120 @@
+"""Towns: a SUMO network with its tracks and display polygons, found by name or path."""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import NetworkFileError, UnknownTownError
+from pml_sumo.towns.tracks import Track, TrackVariant, load_tracks
+
+BUILTIN_TOWNS = ("highway", "mountain", "bridges", "village")
+
+
+def builtin_networks_dir() -> Path:
+    """Folder of the built-in towns (installed with the package)."""
+    import pml_sumo.networks
+
+    return Path(pml_sumo.networks.__file__).resolve().parent
+
+
+def user_towns_dir() -> Path:
+    """Folder of imported towns: $PML_SUMO_TOWNS, else ~/.local/share/pml_sumo/towns."""
+    env = os.environ.get("PML_SUMO_TOWNS")
+    return Path(env) if env else Path.home() / ".local" / "share" / "pml_sumo" / "towns"
+
+
+def known_towns() -> list[str]:
+    """Names of the built-in towns followed by imported ones."""
+    names = [t for t in BUILTIN_TOWNS if (builtin_networks_dir() / t / f"{t}.net.xml").exists()]
+    udir = user_towns_dir()
+    if udir.is_dir():
+        names += sorted(p.name for p in udir.iterdir()
+                        if (p / f"{p.name}.net.xml").exists() and p.name not in names)
+    return names
+
+
+@dataclass
+class Town:
+    """A drivable town: net file, lazily parsed network, tracks and display polygons."""
+
+    name: str
+    net_path: Path
+    tracks_path: Path | None = None
+    poly_path: Path | None = None
+    _tracks: dict[str, Track] | None = field(default=None, repr=False)
+
+    @cached_property
+    def net(self) -> Any:
+        """The sumolib network, internal junction lanes included."""
+        import sumolib
+
+        try:
+            return sumolib.net.readNet(str(self.net_path), withInternal=True)
+        except Exception as exc:  # sumolib raises plain SAX/Value errors on bad XML
+            raise NetworkFileError(f"cannot read SUMO network {self.net_path}: {exc}") from exc
+
+    @property
+    def tracks(self) -> dict[str, Track]:
+        """Tracks by id (validated on first access); empty if the town has no tracks file."""
+        if self._tracks is None:
+            self._tracks = (load_tracks(self.net, self.tracks_path)
+                            if self.tracks_path and self.tracks_path.exists() else {})
+        return self._tracks
+
+    def track(self, track_id: str) -> Track:
+        try:
+            return self.tracks[track_id]
+        except KeyError:
+            raise UnknownTownError(f"town {self.name!r} has no track {track_id!r} "
+                                   f"(known: {sorted(self.tracks)})") from None
+
+    def variant(self, track_id: str, lane: int) -> TrackVariant:
+        track = self.track(track_id)
+        if not 0 <= lane < len(track.variants):
+            raise UnknownTownError(f"track {track_id!r} of town {self.name!r} has no lane variant {lane} "
+                                   f"(valid: 0..{len(track.variants) - 1})")
+        return track.variants[lane]
+
+    @cached_property
+    def polygons(self) -> list[tuple[str, str, np.ndarray]]:
+        """Display polygons (id, type, (N, 2) shape) from the town's additional file, e.g. rivers."""
+        if not self.poly_path or not self.poly_path.exists():
+            return []
+        import xml.etree.ElementTree as ET
+
+        out = []
+        for poly in ET.parse(self.poly_path).getroot().iter("poly"):
+            pts = np.array([[float(v) for v in p.split(",")[:2]] for p in poly.get("shape", "").split()])
+            out.append((poly.get("id", ""), poly.get("type", ""), pts))
+        return out
+
+    def bounds_xy(self) -> tuple[float, float, float, float]:
+        xmin, ymin, xmax, ymax = self.net.getBoundary()
+        return float(xmin), float(ymin), float(xmax), float(ymax)
+
+
+def _town_in(folder: Path, name: str) -> Town:
+    return Town(name, folder / f"{name}.net.xml", folder / f"{name}.tracks.yaml", folder / f"{name}.poly.xml")
+
+
+def load_town(name_or_path: str | os.PathLike) -> Town:
+    """A town by name (built-in or imported) or from any `.net.xml` path (tracks file beside it)."""
+    text = str(name_or_path)
+    if text.endswith(".net.xml") or os.sep in text or Path(text).suffix == ".xml":
+        path = Path(text)
+        if not path.exists():
+            raise NetworkFileError(f"network file {path} does not exist")
+        stem = path.name[:-len(".net.xml")] if path.name.endswith(".net.xml") else path.stem
+        return _town_in(path.parent, stem) if (path.parent / f"{stem}.net.xml") == path else Town(stem, path)
+    if text in BUILTIN_TOWNS and (builtin_networks_dir() / text / f"{text}.net.xml").exists():
+        return _town_in(builtin_networks_dir() / text, text)
+    user = user_towns_dir() / text
+    if (user / f"{text}.net.xml").exists():
+        return _town_in(user, text)
+    raise UnknownTownError(f"unknown town {text!r}; known towns: {', '.join(known_towns())} "
+                           "(or give a path to a .net.xml file)")

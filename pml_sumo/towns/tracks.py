@@ -1,0 +1,275 @@
+"""Test tracks: lane sequences through a network, validated, with their reference centreline.
+
+A tracks file (YAML, next to the town's net) lists tracks by id; each has a `kind` and lane
+`variants`. A variant names its normal edges in driving order, the lane index on the first edge
+(optionally one index per edge), and world start/end points that are projected onto the lane
+sequence. Loading validates edges, connections and the measured heading changes of the kind.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import TrackFileError
+from pml_sumo.geometry import (
+    cumulative_length_m, dedupe_polyline, polyline_headings_rad, project_to_polyline, resample_polyline,
+    unwrapped_headings_rad,
+)
+
+TRACK_KINDS = ("straight", "one_turn", "two_turns", "junction")
+KIND_TURNS = {"straight": 0, "one_turn": 1, "two_turns": 2}
+TURN_MIN_DEG = 60.0
+STRAIGHT_MAX_TOTAL_DEG = 15.0
+MIN_STRAIGHT_LENGTH_M = 150.0
+CENTRELINE_STEP_M = 0.5
+COMMAND_OF_DIRECTION = {"s": "straight", "l": "left", "L": "left", "r": "right", "R": "right", "t": "left"}
+VARIANT_KEYS = {"edges", "lane", "lanes", "start", "end"}
+TRACK_KEYS = {"kind", "description", "variants"}
+
+
+@dataclass(frozen=True)
+class JunctionCommand:
+    """A route command at a junction where the lane has other exits: where it applies and which way."""
+
+    junction_id: str
+    s_m: float            # arc length along the centreline where the junction lane begins
+    command: str          # 'left' | 'right' | 'straight'
+
+
+@dataclass(frozen=True)
+class TrackVariant:
+    """One lane variant of a track, with its reference centreline (world frame, metres)."""
+
+    track_id: str
+    index: int
+    edges: tuple[str, ...]
+    lane_ids: tuple[str, ...]            # SUMO lane ids in order, internal junction lanes included
+    centreline_xyz: np.ndarray = field(repr=False)   # (N, 3), every 0.5 m
+    s_m: np.ndarray = field(repr=False)              # (N,) arc length
+    heading_rad: np.ndarray = field(repr=False)      # (N,)
+    turns_deg: tuple[float, ...] = ()                # signed heading change of each turn (+ = left)
+    junction_commands: tuple[JunctionCommand, ...] = ()
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s_m[-1])
+
+    @property
+    def start_xy_yaw(self) -> tuple[float, float, float]:
+        return float(self.centreline_xyz[0, 0]), float(self.centreline_xyz[0, 1]), float(self.heading_rad[0])
+
+    @property
+    def route_command(self) -> str | None:
+        """The first turning command at a junction with other exits, if any."""
+        for c in self.junction_commands:
+            if c.command != "straight":
+                return c.command
+        return None
+
+    @property
+    def name(self) -> str:
+        return f"{self.track_id}{self.index}"
+
+
+@dataclass(frozen=True)
+class Track:
+    """A test track: kind and its lane variants."""
+
+    id: str
+    kind: str
+    description: str
+    variants: tuple[TrackVariant, ...]
+
+    @property
+    def needs_route_command(self) -> bool:
+        return self.kind == "junction"
+
+
+def measure_turns_deg(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.0 / 800.0,
+                      merge_gap_m: float = 10.0, smooth_m: float = 4.0) -> tuple[list[float], float]:
+    """Signed heading changes (degrees, + = left) of the turns along a centreline, and the total.
+
+    A turn is a run of curvature of one sign above `curvature_min_per_m` (runs closer than
+    `merge_gap_m` are merged); the total is the absolute heading change end to start.
+    """
+    pts = resample_polyline(np.asarray(centreline_xy)[:, :2], 1.0)
+    if len(pts) < 3:
+        return [], 0.0
+    h = unwrapped_headings_rad(pts)
+    k = max(int(smooth_m), 1)
+    h_s = np.convolve(np.pad(h, (k, k), mode="edge"), np.ones(2 * k + 1) / (2 * k + 1), mode="valid")
+    curv = np.gradient(h_s)  # per metre (1 m resampling)
+    sign = np.where(curv > curvature_min_per_m, 1, np.where(curv < -curvature_min_per_m, -1, 0))
+    runs: list[list[int]] = []  # [sign, start, end]
+    for i, sg in enumerate(sign):
+        if sg == 0:
+            continue
+        if runs and runs[-1][0] == sg and i - runs[-1][2] <= merge_gap_m:
+            runs[-1][2] = i
+        else:
+            runs.append([int(sg), i, i])
+    turns = [float(np.degrees(h_s[min(e + 1, len(h_s) - 1)] - h_s[max(s - 1, 0)])) for _, s, e in runs]
+    total = float(abs(np.degrees(h[-1] - h[0])))
+    return turns, total
+
+
+def _lane_sequence(net: Any, edges: list[str], lanes: list[int] | None, first_lane: int,
+                   where: str) -> tuple[list[str], list[tuple[str, Any]]]:
+    """Lane ids (with internal lanes) along `edges`; also the connections taken at each junction."""
+    for eid in edges:
+        if not net.hasEdge(eid):
+            raise TrackFileError(f"{where}: edge {eid!r} does not exist in the network")
+    edge0 = net.getEdge(edges[0])
+    lane_idx = lanes[0] if lanes else first_lane
+    if not 0 <= lane_idx < edge0.getLaneNumber():
+        raise TrackFileError(f"{where}: lane {lane_idx} does not exist on edge {edges[0]!r} "
+                             f"(valid: 0..{edge0.getLaneNumber() - 1})")
+    lane = edge0.getLane(lane_idx)
+    ids = [lane.getID()]
+    taken = []
+    for k, eid in enumerate(edges[1:], start=1):
+        conns = [c for c in lane.getOutgoing() if c.getToLane().getEdge().getID() == eid]
+        if not conns:
+            raise TrackFileError(f"{where}: lane sequence disconnected: no connection from lane "
+                                 f"{lane.getID()!r} to edge {eid!r}")
+        wanted = lanes[k] if lanes and k < len(lanes) else lane.getIndex()
+        chosen = [c for c in conns if c.getToLane().getIndex() == wanted]
+        if lanes and not chosen:
+            raise TrackFileError(f"{where}: no connection from lane {lane.getID()!r} to lane {wanted} "
+                                 f"of edge {eid!r}")
+        conn = chosen[0] if chosen else conns[0]
+        via = conn.getViaLaneID()
+        while via:  # a turn may pass several internal lanes (internal junctions)
+            ids.append(via)
+            onward = [c for c in net.getLane(via).getOutgoing() if c.getToLane().getEdge().getID() == eid]
+            via = onward[0].getViaLaneID() if onward else ""
+        taken.append((lane.getEdge().getToNode().getID(), conn))
+        lane = conn.getToLane()
+        ids.append(lane.getID())
+    return ids, taken
+
+
+def _junction_commands(net: Any, taken: list[tuple[str, Any]], lane_ids: list[str],
+                       s_of_lane_start: dict[str, float]) -> list[JunctionCommand]:
+    """Commands at junctions where the incoming lane's edge offers other exits."""
+    out = []
+    for node_id, conn in taken:
+        from_lane = conn.getFromLane()
+        exits = {e.getID() for e in from_lane.getEdge().getOutgoing()}
+        if len(exits) <= 1:
+            continue
+        via = conn.getViaLaneID() or conn.getToLane().getID()
+        out.append(JunctionCommand(node_id, float(s_of_lane_start.get(via, 0.0)),
+                                   COMMAND_OF_DIRECTION.get(conn.getDirection(), "straight")))
+    return out
+
+
+def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -> TrackVariant:
+    """Validate one variant spec against the network and compute its centreline."""
+    unknown = set(spec) - VARIANT_KEYS
+    if unknown:
+        raise TrackFileError(f"{where}: unknown keys {sorted(unknown)} (valid: {sorted(VARIANT_KEYS)})")
+    for key in ("edges", "start", "end"):
+        if key not in spec:
+            raise TrackFileError(f"{where}: missing key {key!r}")
+    edges = [str(e) for e in spec["edges"]]
+    if not edges:
+        raise TrackFileError(f"{where}: 'edges' is empty")
+    lanes = [int(v) for v in spec["lanes"]] if "lanes" in spec else None
+    lane_ids, taken = _lane_sequence(net, edges, lanes, int(spec.get("lane", 0)), where)
+    pieces, starts, s_acc = [], {}, 0.0
+    for lid in lane_ids:
+        shape = np.asarray(net.getLane(lid).getShape3D(), dtype=float)
+        if pieces and np.linalg.norm(shape[0, :2] - pieces[-1][-1, :2]) > 0.5:
+            raise TrackFileError(f"{where}: lane {lid!r} does not start where the previous lane ends")
+        starts[lid] = s_acc
+        s_acc += float(cumulative_length_m(shape)[-1])
+        pieces.append(shape)
+    full = dedupe_polyline(np.vstack(pieces))
+    s_full = cumulative_length_m(full)
+    try:
+        start_xy = np.asarray(spec["start"], dtype=float).reshape(2)
+        end_xy = np.asarray(spec["end"], dtype=float).reshape(2)
+    except (TypeError, ValueError) as exc:
+        raise TrackFileError(f"{where}: 'start' and 'end' must be [x, y] in metres") from exc
+    d0, s0, _ = project_to_polyline(start_xy[None], full[:, :2], s_full)
+    d1, s1, _ = project_to_polyline(end_xy[None], full[:, :2], s_full)
+    for label, d in (("start", d0[0]), ("end", d1[0])):
+        if d > 10.0:
+            raise TrackFileError(f"{where}: {label} point lies {d:.1f} m from the lane sequence (max 10 m)")
+    if s1[0] <= s0[0] + 1.0:
+        raise TrackFileError(f"{where}: end lies before start along the lanes ({s0[0]:.1f} m, {s1[0]:.1f} m)")
+    inner = full[(s_full > s0[0]) & (s_full < s1[0])]
+    p0 = np.array([np.interp(s0[0], s_full, full[:, d]) for d in range(3)])
+    p1 = np.array([np.interp(s1[0], s_full, full[:, d]) for d in range(3)])
+    centre = resample_polyline(np.vstack([p0, inner, p1]), CENTRELINE_STEP_M)
+    s = cumulative_length_m(centre)
+    commands = [JunctionCommand(c.junction_id, c.s_m - s0[0], c.command)
+                for c in _junction_commands(net, taken, lane_ids, starts) if s0[0] <= c.s_m <= s1[0]]
+    turns, _ = measure_turns_deg(centre)
+    return TrackVariant(track_id, index, tuple(edges), tuple(lane_ids), centre, s,
+                        polyline_headings_rad(centre), tuple(t for t in turns), tuple(commands))
+
+
+def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> None:
+    """Raise TrackFileError unless the measured geometry matches the track's kind."""
+    turns, total = measure_turns_deg(variant.centreline_xyz)
+    big = [t for t in turns if abs(t) >= TURN_MIN_DEG]
+    if kind == "straight":
+        if big or total > STRAIGHT_MAX_TOTAL_DEG:
+            raise TrackFileError(f"{where}: kind 'straight' but heading changes by {total:.0f} deg")
+        if variant.length_m < MIN_STRAIGHT_LENGTH_M:
+            raise TrackFileError(f"{where}: straight track is {variant.length_m:.0f} m long "
+                                 f"(at least {MIN_STRAIGHT_LENGTH_M:.0f} m)")
+    elif kind in KIND_TURNS:
+        if len(big) != KIND_TURNS[kind]:
+            raise TrackFileError(f"{where}: kind {kind!r} needs {KIND_TURNS[kind]} turns of >= "
+                                 f"{TURN_MIN_DEG:.0f} deg, measured {[round(t) for t in turns]}")
+        if any(c.command != "straight" for c in variant.junction_commands):
+            raise TrackFileError(f"{where}: kind {kind!r} must not turn at a junction with other exits; "
+                                 "use kind 'junction'")
+    elif kind == "junction":
+        if variant.route_command is None:
+            raise TrackFileError(f"{where}: kind 'junction' needs a turn at a junction with other exits")
+
+
+def load_tracks(net: Any, path: Path) -> dict[str, Track]:
+    """Parse and validate a tracks file against a sumolib net (loaded with internal lanes)."""
+    import yaml
+
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError as exc:
+        raise TrackFileError(f"tracks file {path} not found") from exc
+    except yaml.YAMLError as exc:
+        raise TrackFileError(f"tracks file {path} is not valid YAML: {exc}") from exc
+    if not isinstance(data, dict) or not isinstance(data.get("tracks"), dict):
+        raise TrackFileError(f"tracks file {path} must hold a mapping 'tracks: {{ID: {{...}}}}'")
+    tracks = {}
+    for track_id, tspec in data["tracks"].items():
+        track_id = str(track_id)
+        where = f"{path.name}: track {track_id}"
+        if not isinstance(tspec, dict):
+            raise TrackFileError(f"{where}: must be a mapping with keys {sorted(TRACK_KEYS)}")
+        unknown = set(tspec) - TRACK_KEYS
+        if unknown:
+            raise TrackFileError(f"{where}: unknown keys {sorted(unknown)} (valid: {sorted(TRACK_KEYS)})")
+        kind = tspec.get("kind")
+        if kind not in TRACK_KINDS:
+            raise TrackFileError(f"{where}: kind {kind!r} is not one of {list(TRACK_KINDS)}")
+        variants = []
+        for i, vspec in enumerate(tspec.get("variants") or []):
+            vwhere = f"{where}, variant {i}"
+            if not isinstance(vspec, dict):
+                raise TrackFileError(f"{vwhere}: must be a mapping with keys {sorted(VARIANT_KEYS)}")
+            variant = build_variant(net, track_id, i, vspec, vwhere)
+            check_kind(track_id, kind, variant, vwhere)
+            variants.append(variant)
+        if not variants:
+            raise TrackFileError(f"{where}: has no variants")
+        tracks[track_id] = Track(track_id, kind, str(tspec.get("description", "")), tuple(variants))
+    return tracks
