@@ -1,0 +1,1 @@
+"""Datasets: exploration pairs and demonstrations, written as shards with a pandas manifest."""

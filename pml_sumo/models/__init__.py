@@ -1,0 +1,1 @@
+"""Neural models (PyTorch): the forward transition model and the behavioural-cloning network."""

@@ -1,0 +1,119 @@
+"""Checkpoints: weights as safetensors plus a JSON card (config, data, metrics, command, revision).
+
+Loading rebuilds the model from the card's config, then checks the card against the weights
+(sha256, tensor names and shapes) and refuses any mismatch; nothing is ever unpickled.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any, Callable
+
+import torch
+from torch import nn
+
+from pml_sumo.errors import CheckpointError
+
+WEIGHTS_FILE = "model.safetensors"
+CARD_FILE = "card.json"
+
+
+def code_revision() -> str:
+    """The git commit of the running code, or 'unknown' outside a checkout."""
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                             cwd=Path(__file__).resolve().parent, timeout=5)
+        return out.stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def file_sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, config: dict[str, Any],
+                    card: dict[str, Any]) -> Path:
+    """Write `model.safetensors` and `card.json` into `out_dir` (atomically, file by file)."""
+    from safetensors.torch import save_file
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    state = {k: v.detach().cpu().contiguous() for k, v in model.state_dict().items()}
+    tmp = out / (WEIGHTS_FILE + ".tmp")
+    save_file(state, str(tmp), metadata={"model_type": model_type})
+    os.replace(tmp, out / WEIGHTS_FILE)
+    full = {
+        "model_type": model_type,
+        "config": config,
+        "tensors": {k: list(v.shape) for k, v in state.items()},
+        "weights_sha256": file_sha256(out / WEIGHTS_FILE),
+        "code_revision": code_revision(),
+        "command": card.pop("command", " ".join(sys.argv)),
+        **card,
+    }
+    tmp_card = out / (CARD_FILE + ".tmp")
+    tmp_card.write_text(json.dumps(full, indent=2, sort_keys=False, default=_json_default))
+    os.replace(tmp_card, out / CARD_FILE)
+    return out
+
+
+def _json_default(value: Any) -> Any:
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    if isinstance(value, Path):
+        return str(value)
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def read_card(ckpt_dir: str | Path) -> dict[str, Any]:
+    path = Path(ckpt_dir) / CARD_FILE
+    if not path.exists():
+        raise CheckpointError(f"no model card {path}; a checkpoint is a folder with {WEIGHTS_FILE} and {CARD_FILE}")
+    try:
+        return json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise CheckpointError(f"model card {path} is not valid JSON: {exc}") from exc
+
+
+def load_checkpoint(ckpt_dir: str | Path, model_type: str,
+                    build: Callable[[dict[str, Any]], nn.Module]) -> tuple[nn.Module, dict[str, Any]]:
+    """Rebuild a model from its card and load its weights; refuse a mismatched or corrupted checkpoint."""
+    from safetensors import SafetensorError
+    from safetensors.torch import load_file
+
+    ckpt = Path(ckpt_dir)
+    card = read_card(ckpt)
+    if card.get("model_type") != model_type:
+        raise CheckpointError(f"checkpoint {ckpt} holds a {card.get('model_type')!r} model, expected {model_type!r}")
+    weights = ckpt / WEIGHTS_FILE
+    if not weights.exists():
+        raise CheckpointError(f"checkpoint {ckpt} has no {WEIGHTS_FILE}")
+    digest = file_sha256(weights)
+    if card.get("weights_sha256") and digest != card["weights_sha256"]:
+        raise CheckpointError(f"{weights} is corrupted or was replaced: sha256 {digest[:12]}... does not match "
+                              f"the card's {str(card['weights_sha256'])[:12]}...")
+    try:
+        state = load_file(str(weights))
+    except (SafetensorError, OSError, ValueError) as exc:
+        raise CheckpointError(f"cannot read {weights}: {exc}") from exc
+    model = build(card["config"])
+    expected = {k: list(v.shape) for k, v in model.state_dict().items()}
+    got = {k: list(v.shape) for k, v in state.items()}
+    if expected != got:
+        missing = sorted(set(expected) - set(got))[:3]
+        extra = sorted(set(got) - set(expected))[:3]
+        wrong = [k for k in expected if k in got and expected[k] != got[k]][:3]
+        raise CheckpointError(f"checkpoint {ckpt} does not fit the model its card describes: missing {missing}, "
+                              f"unexpected {extra}, wrong shapes {[(k, got[k], expected[k]) for k in wrong]}")
+    model.load_state_dict(state)
+    model.eval()
+    return model, card

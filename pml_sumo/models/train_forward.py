@@ -1,0 +1,195 @@
+"""Training of the forward model: Adam, validation each epoch, resumable, seeded, a card per checkpoint."""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.models.checkpoint import load_checkpoint, save_checkpoint
+from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
+from pml_sumo.models.metrics import forward_metrics
+from pml_sumo.ssim import ssim_batch
+
+LOSSES = ("bce", "mse", "bce+ssim")
+MODEL_TYPE = "pml_forward"
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Optimiser and schedule; defaults are the paper's (Adam, lr 1e-4, batch 128)."""
+
+    epochs: int = 10
+    batch_size: int = 128
+    lr: float = 1e-4
+    loss: str = "bce"
+    ssim_weight: float = 0.5
+    seed: int = 0
+    holdout_fraction: float = 0.15
+    val_pairs_max: int = 1500
+    threads: int = 0  # 0: all cores
+
+    def __post_init__(self) -> None:
+        if self.loss not in LOSSES:
+            raise ConfigError(f"loss {self.loss!r} is not one of {list(LOSSES)}")
+        if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
+            raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) must be positive")
+
+
+def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    if cfg.loss == "mse":
+        return F.mse_loss(pred, target)
+    bce = F.binary_cross_entropy(pred.clamp(1e-6, 1 - 1e-6), target)
+    if cfg.loss == "bce":
+        return bce
+    return bce + cfg.ssim_weight * (1.0 - ssim_batch(pred[:, 0], target[:, 0]).mean())
+
+
+def build_forward_model(config: dict[str, Any]) -> ForwardModel:
+    return ForwardModel(ForwardModelConfig.from_dict(config))
+
+
+def load_forward_model(ckpt_dir: str | Path) -> tuple[ForwardModel, dict[str, Any]]:
+    """Load a forward-model checkpoint folder (safetensors + card), checked against its card."""
+    model, card = load_checkpoint(ckpt_dir, MODEL_TYPE, build_forward_model)
+    return model, card  # type: ignore[return-value]
+
+
+def _save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
+    from safetensors.torch import save_file
+
+    tensors, steps = {}, {}
+    for i, st in opt.state_dict()["state"].items():
+        for k, v in st.items():
+            if torch.is_tensor(v) and v.ndim > 0:
+                tensors[f"{i}.{k}"] = v.contiguous()
+            else:
+                steps[f"{i}.{k}"] = float(v)
+    save_file(tensors, str(path), metadata={"scalars": json.dumps(steps)})
+
+
+def _load_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
+    from safetensors import safe_open
+
+    with safe_open(str(path), framework="pt") as f:
+        scalars = json.loads(f.metadata()["scalars"])
+        tensors = {k: f.get_tensor(k) for k in f.keys()}
+    state: dict[int, dict[str, Any]] = {}
+    for k, v in tensors.items():
+        i, name = k.split(".", 1)
+        state.setdefault(int(i), {})[name] = v
+    for k, v in scalars.items():
+        i, name = k.split(".", 1)
+        state.setdefault(int(i), {})[name] = torch.tensor(v)
+    sd = opt.state_dict()
+    sd["state"] = state
+    opt.load_state_dict(sd)
+
+
+def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
+                  command: str = "", progress: bool = True) -> dict[str, Any]:
+    """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve."""
+    from tqdm import tqdm
+
+    from pml_sumo.data.pairs import load_pair_splits
+    from pml_sumo.data.shards import dataset_fingerprint
+
+    out_dir = Path(out_dir)
+    if cfg.threads:
+        torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    train, val, info = load_pair_splits(data_dir, cfg.holdout_fraction, cfg.seed, flip=True)
+    size = info["meta"].get("image_size_px")
+    if size != model_cfg.image_size_px:
+        raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
+                          f"pass --image-size {size}")
+    model = ForwardModel(model_cfg)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+    history: list[dict[str, Any]] = []
+    start_epoch = 0
+    last = out_dir / "last"
+    if (last / "card.json").exists():
+        model, card = load_forward_model(last)
+        if card["config"] != model_cfg.to_dict():
+            raise ConfigError(f"{last} was trained with config {card['config']}, not {model_cfg.to_dict()}; "
+                              "use another --out to start afresh")
+        opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+        if (last / "optimizer.safetensors").exists():
+            _load_optimizer(opt, last / "optimizer.safetensors")
+        history = card.get("history", [])
+        start_epoch = len(history)
+    rng = np.random.default_rng(cfg.seed)
+    for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
+        rng.permutation(len(train))
+    n_val = min(len(val), cfg.val_pairs_max)
+    val_idx = np.random.default_rng(cfg.seed + 1).permutation(len(val))[:n_val]
+    vo, va, vf = val.batch(val_idx)
+    fingerprint = dataset_fingerprint(data_dir)
+    best = min((h["val_loss"] for h in history), default=np.inf)
+    for epoch in range(start_epoch, cfg.epochs):
+        model.train()
+        order = rng.permutation(len(train))
+        t0, losses = time.time(), []
+        bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}",
+                   disable=not progress, unit="batch")
+        for i in bar:
+            o, a, f = train.batch(order[i:i + cfg.batch_size])
+            loss = loss_fn(model(o, a), f, cfg)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            losses.append(float(loss))
+            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
+        model.eval()
+        with torch.no_grad():
+            val_loss = float(np.mean([float(loss_fn(model(vo[j:j + 256], va[j:j + 256]), vf[j:j + 256], cfg))
+                                      for j in range(0, n_val, 256)]))
+        metrics = forward_metrics(model, vo, va, vf)
+        entry = {"epoch": epoch + 1, "train_loss": float(np.mean(losses)), "val_loss": val_loss,
+                 "epoch_time_s": time.time() - t0, **metrics}
+        history.append(entry)
+        if progress:
+            print(json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in entry.items()}), flush=True)
+        card = {"command": command, "train": asdict(cfg), "history": history,
+                "data": {"dir": str(data_dir), "fingerprint": fingerprint, "n_train": info["n_train"],
+                         "n_val": info["n_val"], "held_out_sections": info["held_out_sections"],
+                         "horizon_steps": info["meta"].get("horizon_steps"),
+                         "control_period_s": info["meta"].get("control_period_s"),
+                         "camera": info["meta"].get("camera")},
+                 "image_size_px": model_cfg.image_size_px, "metrics": metrics}
+        save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
+        _save_optimizer(opt, last / "optimizer.safetensors")
+        if val_loss <= best:
+            best = val_loss
+            save_checkpoint(model, out_dir / "best", MODEL_TYPE, model_cfg.to_dict(), dict(card))
+    plot_history(history, out_dir / "training_curve.png")
+    return {"history": history, "out_dir": str(out_dir)}
+
+
+def plot_history(history: list[dict[str, Any]], path: Path) -> None:
+    """Training curve PNG: losses and validation SSIM / identifiability per epoch."""
+    if not history:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ep = [h["epoch"] for h in history]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
+    a1.plot(ep, [h["train_loss"] for h in history], label="train")
+    a1.plot(ep, [h["val_loss"] for h in history], label="validation (held-out places)")
+    a1.set_xlabel("epoch"); a1.set_ylabel("loss"); a1.legend()
+    a2.plot(ep, [h["pred_ssim"] for h in history], label="prediction SSIM")
+    a2.plot(ep, [h["copy_ssim"] for h in history], "--", label="copy-current-frame SSIM")
+    a2.plot(ep, [h["identifiability"] for h in history], label="action identifiability")
+    a2.set_xlabel("epoch"); a2.set_ylim(0, 1); a2.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
