@@ -1,0 +1,380 @@
+"""A libsumo session for one network: the only module that imports libsumo.
+
+Egos are remote-controlled: every step their poses go to SUMO with
+`moveToXY(id, "", -1, x, y, angle, keepRoute=2)`, which places the front bumper exactly, also off
+the route. SUMO drives optional background traffic (flows between chosen edges) that reacts to the
+egos as to any vehicle. Collisions involving egos are detected (`--collision.action warn`,
+`--collision.check-junctions`) but nobody is removed for them.
+
+libsumo runs one simulation per process; a second open session in the same process is refused.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import TracebackType
+from typing import Any, Sequence
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from pml_sumo.dynamics import YAW
+from pml_sumo.errors import ConfigError, SimulationError
+from pml_sumo.geometry import project_to_polyline
+from pml_sumo.sim.pose import (VehicleBody, offset_along_heading, rear_axle_to_front_bumper,
+                               sumo_angle_deg_to_yaw, yaw_to_sumo_angle_deg)
+
+EGO_TYPE_ID = "pml_ego"
+BACKGROUND_TYPE_ID = "pml_background"
+COLLISION_ACTIONS = ("warn", "none", "teleport", "remove")
+_MAX_START_OFFSET_M = 3.0  # an ego's front bumper must start this close to its start lane
+
+_open_session: "SumoSession | None" = None
+
+
+@dataclass(frozen=True)
+class FlowSpec:
+    """Background traffic driven by SUMO: vehicles from `from_edge` to `to_edge` (routed by SUMO)."""
+
+    from_edge: str
+    to_edge: str
+    vehicles_per_hour: float
+    begin_s: float = 0.0
+    end_s: float = 3600.0
+    via_edges: tuple[str, ...] = ()
+    depart_lane: str = "best"
+    depart_speed: str = "max"
+
+    def __post_init__(self) -> None:
+        if not self.from_edge or not self.to_edge:
+            raise ConfigError(f"a flow needs from_edge and to_edge, got {self.from_edge!r} -> "
+                              f"{self.to_edge!r}")
+        if not (math.isfinite(self.vehicles_per_hour) and 0.0 < self.vehicles_per_hour <= 20000):
+            raise ConfigError(f"vehicles_per_hour must be in (0, 20000], got {self.vehicles_per_hour!r}")
+        if not (0.0 <= self.begin_s < self.end_s):
+            raise ConfigError(f"a flow needs 0 <= begin_s < end_s, got {self.begin_s}, {self.end_s}")
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    """How SUMO is started.
+
+    time_to_teleport_s: SUMO's jam teleport; None disables it (egos are never teleported away).
+    quiet: suppress SUMO's warnings and step log. extra_sumo_args: appended verbatim.
+    """
+
+    step_length_s: float = 0.1
+    seed: int = 0
+    flows: tuple[FlowSpec, ...] = ()
+    body: VehicleBody = field(default_factory=VehicleBody)
+    collision_action: str = "warn"
+    check_junction_collisions: bool = True
+    time_to_teleport_s: float | None = None
+    quiet: bool = True
+    extra_sumo_args: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.step_length_s) and 0.001 <= self.step_length_s <= 1.0):
+            raise ConfigError(f"step_length_s must be in [0.001, 1] s, got {self.step_length_s!r}")
+        if not (isinstance(self.seed, int) and 0 <= self.seed < 2**31):
+            raise ConfigError(f"seed must be an int in [0, 2**31), got {self.seed!r}")
+        if self.collision_action not in COLLISION_ACTIONS:
+            raise ConfigError(f"collision_action must be one of {COLLISION_ACTIONS}, "
+                              f"got {self.collision_action!r}")
+        ttt = self.time_to_teleport_s
+        if ttt is not None and not (math.isfinite(ttt) and ttt > 0.0):
+            raise ConfigError(f"time_to_teleport_s must be positive or None, got {ttt!r}")
+        if not isinstance(self.flows, tuple) or not isinstance(self.extra_sumo_args, tuple):
+            raise ConfigError("flows and extra_sumo_args must be tuples")
+
+    def sumo_args(self, net_path: Path, route_path: Path) -> list[str]:
+        """The SUMO command line (the binary name is ignored by libsumo)."""
+        args = ["sumo", "--net-file", str(net_path), "--route-files", str(route_path),
+                "--step-length", f"{self.step_length_s:.6g}", "--seed", str(self.seed),
+                "--collision.action", self.collision_action,
+                "--collision.check-junctions", str(self.check_junction_collisions).lower(),
+                "--collision.mingap-factor", "0",
+                "--time-to-teleport", "-1" if self.time_to_teleport_s is None
+                else f"{self.time_to_teleport_s:g}",
+                "--no-step-log", "true", "--duration-log.disable", "true"]
+        if self.quiet:
+            args += ["--no-warnings", "true"]
+        return args + list(self.extra_sumo_args)
+
+
+@dataclass(frozen=True)
+class EgoStart:
+    """Where an ego enters: its vehicle centre pose, its route and its start lane."""
+
+    ego_id: str
+    route_edges: tuple[str, ...]
+    lane_id: str
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    speed_m_s: float
+
+    def __post_init__(self) -> None:
+        if not self.ego_id:
+            raise ConfigError("ego_id must be non-empty")
+        if not self.route_edges:
+            raise ConfigError(f"ego {self.ego_id!r} needs at least one route edge")
+        if not all(math.isfinite(v) for v in (self.x_m, self.y_m, self.yaw_rad, self.speed_m_s)):
+            raise ConfigError(f"ego {self.ego_id!r} has a non-finite start pose or speed")
+
+
+@dataclass(frozen=True, eq=False)
+class Readback:
+    """What SUMO reports for a batch of egos after a step; rows follow the requested ids.
+
+    present: `(B,)` SUMO still has the vehicle. xyz_m: `(B, 3)` front bumper (NaN if absent).
+    yaw_rad: `(B,)` from SUMO's angle. lane_ids: SUMO lane ("" if off every lane or absent).
+    lane_offset_m: `(B,)` lateral position in that lane, positive left (NaN if none).
+    collided: `(B,)` involved in a collision this step.
+    """
+
+    present: np.ndarray
+    xyz_m: np.ndarray
+    yaw_rad: np.ndarray
+    lane_ids: list[str]
+    lane_offset_m: np.ndarray
+    collided: np.ndarray
+
+
+class SumoSession:
+    """Context manager owning the process's libsumo simulation of `net_path`."""
+
+    def __init__(self, net_path: str | os.PathLike[str], config: SessionConfig | None = None) -> None:
+        self.net_path = Path(net_path)
+        self.config = config or SessionConfig()
+        self._ls: Any = None
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
+        self._egos: set[str] = set()
+        self._collisions: set[str] = set()
+        self._route_count = 0
+
+    # -- lifecycle -------------------------------------------------------------------------------
+    def __enter__(self) -> "SumoSession":
+        self.start()
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    @property
+    def is_open(self) -> bool:
+        return self._ls is not None
+
+    def start(self) -> None:
+        """Start SUMO; SimulationError if another session is open or SUMO refuses to start."""
+        global _open_session
+        if self._ls is not None:
+            raise SimulationError("this session is already started")
+        if _open_session is not None:
+            raise SimulationError(
+                f"a SUMO session for {_open_session.net_path} is already open in this process; "
+                "libsumo runs one simulation per process (close it or use worker processes)")
+        if not self.net_path.is_file():
+            raise SimulationError(f"network file {self.net_path} does not exist")
+        import libsumo
+
+        self._tmp = tempfile.TemporaryDirectory(prefix="pml_sumo_")
+        route_path = Path(self._tmp.name) / "session.rou.xml"
+        route_path.write_text(self._routes_xml(), encoding="utf-8")
+        try:
+            libsumo.start(self.config.sumo_args(self.net_path, route_path))
+        except libsumo.TraCIException as exc:
+            self._tmp.cleanup()
+            self._tmp = None
+            raise SimulationError(f"SUMO failed to start on {self.net_path}: {exc}") from exc
+        self._ls = libsumo
+        _open_session = self
+        self._edges = set(libsumo.edge.getIDList())
+        self._check_flow_edges()
+
+    def close(self) -> None:
+        """Close SUMO (idempotent)."""
+        global _open_session
+        if self._ls is not None:
+            try:
+                self._ls.close()
+            finally:
+                self._ls = None
+                _open_session = None
+                self._egos.clear()
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
+
+    def _require_open(self) -> Any:
+        if self._ls is None:
+            raise SimulationError("the SUMO session is not started (use it as a context manager)")
+        return self._ls
+
+    def _routes_xml(self) -> str:
+        b = self.config.body
+        lines = ['<routes>',
+                 f'  <vType id="{EGO_TYPE_ID}" vClass="passenger" length="{b.length_m:g}" '
+                 f'width="{b.width_m:g}" minGap="2.5" color="1,0,0"/>',
+                 f'  <vType id="{BACKGROUND_TYPE_ID}" vClass="passenger" length="4.6" width="1.8" '
+                 'sigma="0.5" speedDev="0.1" color="0.6,0.6,0.8"/>']
+        for k, f in enumerate(self.config.flows):
+            via = f' via={quoteattr(" ".join(f.via_edges))}' if f.via_edges else ""
+            lines.append(
+                f'  <flow id="bg{k}" type="{BACKGROUND_TYPE_ID}" begin="{f.begin_s:g}" '
+                f'end="{f.end_s:g}" vehsPerHour="{f.vehicles_per_hour:g}" '
+                f'from={quoteattr(f.from_edge)} to={quoteattr(f.to_edge)}{via} '
+                f'departLane={quoteattr(f.depart_lane)} departSpeed={quoteattr(f.depart_speed)}/>')
+        lines.append('</routes>')
+        return "\n".join(lines) + "\n"
+
+    def _check_flow_edges(self) -> None:
+        for f in self.config.flows:
+            for e in (f.from_edge, f.to_edge, *f.via_edges):
+                if e not in self._edges:
+                    self.close()
+                    raise ConfigError(f"flow edge {e!r} is not in {self.net_path.name}")
+
+    # -- time ------------------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        return float(self._require_open().simulation.getTime())
+
+    @property
+    def step_length_s(self) -> float:
+        return self.config.step_length_s
+
+    def step(self) -> None:
+        """Advance SUMO by one step and note which vehicles collided in it."""
+        ls = self._require_open()
+        try:
+            ls.simulationStep()
+        except ls.TraCIException as exc:
+            raise SimulationError(f"SUMO step failed at t={self.time_s:.2f} s: {exc}") from exc
+        cols = ls.simulation.getCollisions()
+        self._collisions = {c.collider for c in cols} | {c.victim for c in cols} if cols else set()
+
+    def vehicle_ids(self) -> tuple[str, ...]:
+        """All vehicles SUMO currently simulates (egos and background)."""
+        return tuple(self._require_open().vehicle.getIDList())
+
+    # -- egos ------------------------------------------------------------------------------------
+    def add_egos(self, starts: Sequence[EgoStart]) -> None:
+        """Insert egos at their start poses (one SUMO step); SimulationError if any is refused."""
+        ls = self._require_open()
+        from libsumo import constants as tc
+
+        body = self.config.body
+        for st in starts:
+            if st.ego_id in self._egos or st.ego_id in ls.vehicle.getIDList():
+                raise ConfigError(f"vehicle id {st.ego_id!r} is already in use")
+            for e in st.route_edges:
+                if e not in self._edges:
+                    raise ConfigError(f"ego {st.ego_id!r}: route edge {e!r} is not in the network")
+            try:
+                lane_edge = ls.lane.getEdgeID(st.lane_id)
+            except ls.TraCIException:
+                raise ConfigError(f"ego {st.ego_id!r}: start lane {st.lane_id!r} is not in the "
+                                  "network") from None
+            if lane_edge != st.route_edges[0]:
+                raise ConfigError(f"ego {st.ego_id!r}: start lane {st.lane_id!r} is not on the "
+                                  f"first route edge {st.route_edges[0]!r}")
+            front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
+                                         body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
+            shape = np.asarray(ls.lane.getShape(st.lane_id), dtype=float)[:, :2]
+            dist, s, _ = project_to_polyline(front[None, :], shape)
+            if dist[0] > _MAX_START_OFFSET_M:
+                raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist[0]:.2f} m from "
+                                  f"lane {st.lane_id!r} (at most {_MAX_START_OFFSET_M} m)")
+            lane_len = float(ls.lane.getLength(st.lane_id))
+            route_id = f"pml_route_{self._route_count}"
+            self._route_count += 1
+            ls.route.add(route_id, list(st.route_edges))
+            ls.vehicle.add(st.ego_id, route_id, typeID=EGO_TYPE_ID, depart="now",
+                           departLane=st.lane_id.rsplit("_", 1)[1],
+                           departPos=f"{min(max(s[0], 0.0), lane_len):.3f}", departSpeed="0")
+        self.step()
+        present = set(ls.vehicle.getIDList())
+        missing = [st.ego_id for st in starts if st.ego_id not in present]
+        if missing:
+            for st in starts:
+                if st.ego_id in present:
+                    ls.vehicle.remove(st.ego_id)
+            raise SimulationError(
+                f"SUMO did not insert ego(s) {missing}: their start is blocked (another vehicle "
+                "there, or two egos on the same lane within a car length)")
+        for st in starts:
+            ls.vehicle.setSpeedMode(st.ego_id, 0)
+            ls.vehicle.setLaneChangeMode(st.ego_id, 0)
+            ls.vehicle.subscribe(st.ego_id, [tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_LANE_ID,
+                                             tc.VAR_LANEPOSITION_LAT])
+            self._egos.add(st.ego_id)
+
+    def move_egos(self, ego_ids: Sequence[str], states: np.ndarray) -> np.ndarray:
+        """Send bicycle states `(B, 4)` (rear axle) with moveToXY; applied at the next `step`.
+
+        Returns `(B,)` bool: False where SUMO refused the move (the ego is then removed).
+        """
+        ls = self._require_open()
+        states = np.asarray(states, dtype=float)
+        if states.shape != (len(ego_ids), 4):
+            raise ConfigError(f"states must have shape ({len(ego_ids)}, 4), got {states.shape}")
+        front = rear_axle_to_front_bumper(states[:, :2], states[:, YAW], self.config.body)
+        angle = yaw_to_sumo_angle_deg(states[:, YAW])
+        ok = np.ones(len(ego_ids), dtype=bool)
+        move = ls.vehicle.moveToXY
+        for i, (ego, x, y, a) in enumerate(zip(ego_ids, front[:, 0].tolist(),
+                                                front[:, 1].tolist(), angle.tolist())):
+            try:
+                move(ego, "", -1, x, y, a, 2)
+            except ls.TraCIException:
+                ok[i] = False
+                self.remove_ego(ego)
+        return ok
+
+    def read_egos(self, ego_ids: Sequence[str]) -> Readback:
+        """SUMO's view of the egos after the last step."""
+        ls = self._require_open()
+        from libsumo import constants as tc
+
+        results = ls.vehicle.getAllSubscriptionResults()
+        n = len(ego_ids)
+        present = np.zeros(n, dtype=bool)
+        xyz = np.full((n, 3), np.nan)
+        angle = np.full(n, np.nan)
+        lat = np.full(n, np.nan)
+        lanes = [""] * n
+        for i, ego in enumerate(ego_ids):
+            r = results.get(ego)
+            if r is None:
+                continue
+            present[i] = True
+            xyz[i] = r[tc.VAR_POSITION3D]
+            angle[i] = r[tc.VAR_ANGLE]
+            lanes[i] = r[tc.VAR_LANE_ID]
+            lat[i] = r[tc.VAR_LANEPOSITION_LAT]
+        lat[lat <= tc.INVALID_DOUBLE_VALUE] = np.nan
+        collided = np.fromiter((e in self._collisions for e in ego_ids), dtype=bool, count=n)
+        for ego in ego_ids:
+            if ego in self._egos and ego not in results:
+                self._egos.discard(ego)  # SUMO dropped it (arrived, teleported away)
+        return Readback(present=present, xyz_m=xyz, yaw_rad=sumo_angle_deg_to_yaw(angle),
+                        lane_ids=lanes, lane_offset_m=lat, collided=collided)
+
+    def remove_ego(self, ego_id: str) -> None:
+        """Take an ego out of the simulation (no-op if SUMO already dropped it)."""
+        ls = self._require_open()
+        if ego_id in self._egos:
+            self._egos.discard(ego_id)
+            if ego_id in ls.vehicle.getIDList():
+                ls.vehicle.unsubscribe(ego_id)
+                ls.vehicle.remove(ego_id)
+
+    @property
+    def ego_ids(self) -> tuple[str, ...]:
+        """Egos this session still simulates."""
+        return tuple(sorted(self._egos))
