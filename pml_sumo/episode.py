@@ -72,7 +72,7 @@ def judge_outcomes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_
                    deviation_m: np.ndarray, collided: np.ndarray, dropped: np.ndarray,
                    elapsed_s: np.ndarray, rules: OutcomeRules) -> np.ndarray:
     """Outcome of each ego `(B,)` (object array of `Outcome`; ONGOING where none applies)."""
-    out = np.full(np.shape(progress_m), Outcome.ONGOING, dtype=object)
+    out = _outcome_array(np.shape(progress_m))
     at_goal = ((np.asarray(dist_to_end_m) <= rules.goal_radius_m)
                & (np.asarray(progress_m) >= np.asarray(length_m) - rules.goal_radius_m
                   - rules.max_deviation_m))
@@ -234,7 +234,7 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
     agent.reset(n)
 
     active = np.ones(n, dtype=bool)
-    outcome = np.full(n, Outcome.ONGOING, dtype=object)
+    outcome = _outcome_array((n,))
     reasons = [""] * n
     end_step = np.zeros(n, dtype=np.int64)
     progress = np.zeros(n)
@@ -260,9 +260,10 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
             dist_to_end_m=np.hypot(*(centre - end_xy[rows]).T), progress_m=proj.s_m,
             length_m=lengths[rows], deviation_m=proj.deviation_m, collided=collided[rows],
             dropped=dropped[rows], elapsed_s=np.full(len(rows), elapsed), rules=rules)
+        ending = np.fromiter((o is not Outcome.ONGOING for o in judged), bool, len(judged))
         if max_steps is not None and step_i >= max_steps:
-            judged[judged == Outcome.ONGOING] = Outcome.TIMEOUT
-        ending = judged != Outcome.ONGOING  # (K,)
+            judged[~ending] = Outcome.TIMEOUT
+            ending[:] = True  # (K,)
         steering_rows = np.full(len(rows), np.nan)
         if not np.all(ending):
             cont = rows[~ending]
@@ -372,6 +373,12 @@ def run_episodes(town, variants: Sequence, agent: Agent, *, speed_kmh: float = 3
         records = pd.concat([r.records for r in runs], ignore_index=True)
     return RunResult(results=[x for r in runs for x in r.results], records=records,
                      timings=timings)
+
+
+def _outcome_array(shape: tuple[int, ...]) -> np.ndarray:
+    out = np.empty(shape, dtype=object)
+    out.fill(Outcome.ONGOING)  # np.full would split the str-enum into characters
+    return out
 
 
 def _scatter(n: int, rows: np.ndarray, values: np.ndarray) -> np.ndarray:

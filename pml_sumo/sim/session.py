@@ -194,7 +194,6 @@ class SumoSession:
         self._ls = libsumo
         _open_session = self
         self._edges = set(libsumo.edge.getIDList())
-        self._check_flow_edges()
 
     def close(self) -> None:
         """Close SUMO (idempotent)."""
@@ -231,13 +230,6 @@ class SumoSession:
                 f'departLane={quoteattr(f.depart_lane)} departSpeed={quoteattr(f.depart_speed)}/>')
         lines.append('</routes>')
         return "\n".join(lines) + "\n"
-
-    def _check_flow_edges(self) -> None:
-        for f in self.config.flows:
-            for e in (f.from_edge, f.to_edge, *f.via_edges):
-                if e not in self._edges:
-                    self.close()
-                    raise ConfigError(f"flow edge {e!r} is not in {self.net_path.name}")
 
     # -- time ------------------------------------------------------------------------------------
     @property
@@ -348,22 +340,31 @@ class SumoSession:
         angle = np.full(n, np.nan)
         lat = np.full(n, np.nan)
         lanes = [""] * n
+        invalid = tc.INVALID_DOUBLE_VALUE
         for i, ego in enumerate(ego_ids):
             r = results.get(ego)
-            if r is None:
+            # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
+            if r is None or r[tc.VAR_ANGLE] <= invalid:
+                if ego in self._egos:
+                    self._forget(ego)
                 continue
             present[i] = True
             xyz[i] = r[tc.VAR_POSITION3D]
             angle[i] = r[tc.VAR_ANGLE]
             lanes[i] = r[tc.VAR_LANE_ID]
             lat[i] = r[tc.VAR_LANEPOSITION_LAT]
-        lat[lat <= tc.INVALID_DOUBLE_VALUE] = np.nan
+        lat[lat <= invalid] = np.nan
         collided = np.fromiter((e in self._collisions for e in ego_ids), dtype=bool, count=n)
-        for ego in ego_ids:
-            if ego in self._egos and ego not in results:
-                self._egos.discard(ego)  # SUMO dropped it (arrived, teleported away)
         return Readback(present=present, xyz_m=xyz, yaw_rad=sumo_angle_deg_to_yaw(angle),
                         lane_ids=lanes, lane_offset_m=lat, collided=collided)
+
+    def _forget(self, ego_id: str) -> None:
+        """Stop tracking an ego SUMO has dropped."""
+        self._egos.discard(ego_id)
+        try:
+            self._ls.vehicle.unsubscribe(ego_id)
+        except self._ls.TraCIException:
+            pass  # already unknown to SUMO: nothing left to unsubscribe
 
     def remove_ego(self, ego_id: str) -> None:
         """Take an ego out of the simulation (no-op if SUMO already dropped it)."""

@@ -1,0 +1,221 @@
+"""Episode outcome rules, pure and in SUMO with deliberately bad controllers."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pml_sumo.agents.base import Observation, make_agent
+from pml_sumo.episode import (EgoTask, Outcome, OutcomeRules, judge_outcomes, run_egos,
+                              run_episodes)
+from pml_sumo.errors import ConfigError
+from pml_sumo.reference import ReferencePath
+from pml_sumo.sim.records import COLUMNS
+from pml_sumo.sim.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
+
+RULES = OutcomeRules()
+
+
+def _judge(**over):
+    base = dict(dist_to_end_m=100.0, progress_m=50.0, length_m=150.0, deviation_m=0.1,
+                collided=False, dropped=False, elapsed_s=10.0)
+    base.update(over)
+    return judge_outcomes(**{k: np.atleast_1d(v) for k, v in base.items()}, rules=RULES)[0]
+
+
+def test_rules_each_and_precedence():
+    assert _judge() is Outcome.ONGOING
+    assert _judge(dist_to_end_m=4.9, progress_m=146.0) is Outcome.SUCCESS
+    assert _judge(dist_to_end_m=5.1, progress_m=146.0) is Outcome.ONGOING
+    # near the end point but early on the track (a loop): not a success
+    assert _judge(dist_to_end_m=3.0, progress_m=20.0) is Outcome.ONGOING
+    assert _judge(deviation_m=2.01) is Outcome.OFF_TRACK
+    assert _judge(deviation_m=2.0) is Outcome.ONGOING
+    assert _judge(collided=True) is Outcome.COLLISION
+    assert _judge(dropped=True) is Outcome.DROPPED
+    budget = 150.0 / (10 / 3.6) + 10.0
+    assert RULES.time_budget_s(150.0) == pytest.approx(budget)
+    assert _judge(elapsed_s=budget + 0.01) is Outcome.TIMEOUT
+    assert _judge(elapsed_s=budget - 0.01) is Outcome.ONGOING
+    # precedence: collision > off_track > success > dropped > timeout
+    assert _judge(collided=True, deviation_m=3.0) is Outcome.COLLISION
+    assert _judge(deviation_m=3.0, dist_to_end_m=1.0, progress_m=149.0) is Outcome.OFF_TRACK
+    assert _judge(dropped=True, dist_to_end_m=1.0, progress_m=149.0) is Outcome.SUCCESS
+    assert _judge(dropped=True, elapsed_s=1e4) is Outcome.DROPPED
+    with pytest.raises(ConfigError, match="max_deviation_m"):
+        OutcomeRules(max_deviation_m=0.0)
+
+
+@pytest.fixture(scope="module")
+def net_path(tmp_path_factory):
+    return build_test_net(tmp_path_factory.mktemp("testnet"))
+
+
+def _task(net_path, ego_id, lane=0, edges=TEST_ROUTE, start_m=0.0, length_m=None, speed=8.0,
+          extend_m=0.0):
+    centreline, lanes = lane_route_centreline(net_path, edges, lane)
+    path = ReferencePath.from_polyline(centreline)
+    xyz = path.xyz_m
+    keep = (path.s_m >= start_m) & (path.s_m <= (length_m + start_m if length_m else np.inf))
+    pts = xyz[keep]
+    if extend_m:
+        d = pts[-1] - pts[-2]
+        d /= np.linalg.norm(d)
+        pts = np.concatenate([pts, pts[-1] + np.arange(1, int(extend_m) + 1)[:, None] * d])
+    return EgoTask(ego_id, ReferencePath.from_polyline(pts), tuple(edges), lanes[0],
+                   speed_m_s=speed, lane_ids=tuple(lanes))
+
+
+class ConstantAgent:
+    needs_masks = False
+
+    def __init__(self, value: float) -> None:
+        self.value = value
+
+    def reset(self, n_egos: int) -> None:
+        pass
+
+    def act(self, observation: Observation) -> np.ndarray:
+        return np.full(observation.n_egos, self.value)
+
+
+class FirstRowHardRight:
+    """Row 0 steers hard right; the others follow mp."""
+
+    needs_masks = False
+
+    def __init__(self) -> None:
+        self.mp = make_agent("mp")
+
+    def reset(self, n_egos: int) -> None:
+        self.mp.reset(n_egos)
+
+    def act(self, observation: Observation) -> np.ndarray:
+        out = self.mp.act(observation)
+        out[0] = 1.0
+        return out
+
+
+def test_hard_steering_goes_off_track_others_succeed(net_path):
+    tasks = [_task(net_path, "bad", 0, start_m=10.0, length_m=120.0),
+             _task(net_path, "good", 1, start_m=10.0, length_m=120.0)]
+    run = run_egos(net_path, tasks, FirstRowHardRight())
+    bad, good = run.results
+    assert bad.outcome == "off_track" and not bad.success
+    assert "deviation" in bad.reason and bad.max_deviation_m > RULES.max_deviation_m
+    assert good.outcome == "success" and good.mean_deviation_m < 0.05
+    assert good.duration_s > bad.duration_s + 5.0  # the good one kept going
+    rec = run.records
+    assert list(rec.columns) == list(COLUMNS)
+    last_bad = rec[rec.ego_id == "bad"].iloc[-1]
+    assert last_bad.deviation_m > 2.0 and np.isnan(last_bad.steering)
+    g = rec[rec.ego_id == "good"]
+    assert (np.diff(g.time_s) > 0).all() and (np.diff(g.progress_m) > 0).all()
+    assert g.lane_id.iloc[0] == "ab_1" and (g.speed_m_s == 8.0).all()
+    assert g.progress_m.iloc[-1] > 120.0 - RULES.goal_radius_m - 0.5
+
+
+def test_slow_ego_times_out(net_path):
+    task = _task(net_path, "slow", 0, start_m=5.0, length_m=40.0, speed=1.0)
+    (res,) = run_egos(net_path, [task], make_agent("mp"), record=False).results
+    assert res.outcome == "timeout" and "budget" in res.reason
+    assert res.duration_s == pytest.approx(RULES.time_budget_s(task.path.length_m), abs=0.11)
+    assert res.progress_m < 40.0
+
+
+def test_rear_end_collision_is_detected(net_path):
+    front = _task(net_path, "front", 0, start_m=30.0, length_m=150.0, speed=2.0)
+    rear = _task(net_path, "rear", 0, start_m=5.0, length_m=150.0, speed=12.0)
+    run = run_egos(net_path, [front, rear], make_agent("mp"), record=False)
+    outcomes = {r.ego_id: r.outcome for r in run.results}
+    assert outcomes == {"front": "collision", "rear": "collision"}
+    # 25 m gap (centre to centre) minus one car length closes at 10 m/s in about 2 s
+    assert all(1.5 < r.duration_s < 2.5 for r in run.results)
+
+
+def test_past_a_dead_end_the_ego_stays_off_lane(net_path):
+    """moveToXY every step keeps an ego beyond the road's end; records show no lane there."""
+    task = _task(net_path, "past", 0, edges=("fg",), start_m=150.0, extend_m=40.0)
+    run = run_egos(net_path, [task], make_agent("mp"))
+    (res,) = run.results
+    assert res.outcome == "success" and res.max_deviation_m < 0.05
+    rec = run.records
+    beyond = rec[rec.x_m > 400.0 + 1.0]  # vehicle centre past the dead end at x = 400
+    assert len(beyond) > 10
+    assert (beyond.lane_id == "").all() and beyond.lane_offset_m.isna().all()
+
+
+def test_ego_dropped_by_sumo_fails_others_continue(net_path):
+    class RemovesFirstEgo:
+        """At step 5 takes ego 'gone' out of SUMO behind the session's back, as SUMO may."""
+
+        needs_masks = False
+
+        def __init__(self) -> None:
+            self.mp, self.calls = make_agent("mp"), 0
+
+        def reset(self, n_egos: int) -> None:
+            self.mp.reset(n_egos)
+
+        def act(self, observation: Observation) -> np.ndarray:
+            self.calls += 1
+            if self.calls == 5:
+                import libsumo
+
+                libsumo.vehicle.unsubscribe("gone")
+                libsumo.vehicle.remove("gone")
+            return self.mp.act(observation)
+
+    tasks = [_task(net_path, "gone", 0, start_m=5.0, length_m=60.0),
+             _task(net_path, "stays", 1, start_m=5.0, length_m=60.0)]
+    gone, stays = run_egos(net_path, tasks, RemovesFirstEgo(), record=False).results
+    assert gone.outcome == "dropped" and "dropped" in gone.reason
+    assert gone.duration_s == pytest.approx(0.5)
+    assert stays.outcome == "success"
+
+
+def test_max_steps_caps_the_episode_and_inputs_are_checked(net_path):
+    task = _task(net_path, "capped", 0, start_m=5.0, length_m=100.0)
+    (res,) = run_egos(net_path, [task], make_agent("mp"), max_steps=10).results
+    assert res.outcome == "timeout" and res.n_steps == 11
+    with pytest.raises(ConfigError, match="unique"):
+        run_egos(net_path, [task, task], make_agent("mp"))
+    with pytest.raises(ConfigError, match="outside"):
+        run_egos(net_path, [task], ConstantAgent(2.0))
+
+    class NeedsMasks(ConstantAgent):
+        needs_masks = True
+
+    with pytest.raises(ConfigError, match="renderer"):
+        run_egos(net_path, [task], NeedsMasks(0.0))
+
+
+def test_renderer_masks_reach_the_agent(net_path):
+    seen = []
+
+    class MaskAgent(ConstantAgent):
+        needs_masks = True
+
+        def act(self, observation):
+            seen.append((observation.masks.copy(), observation.active.copy()))
+            return np.zeros(observation.n_egos)
+
+    def renderer(xyz, yaw):
+        assert xyz.shape == (len(yaw), 3)
+        return np.full((len(yaw), 8, 6), 200, dtype=np.uint8)
+
+    task = _task(net_path, "m", 0, start_m=5.0, length_m=30.0)
+    run_egos(net_path, [task], MaskAgent(0.0), renderer=renderer, max_steps=3)
+    assert len(seen) == 3 and seen[0][0].shape == (1, 8, 6) and (seen[0][0] == 200).all()
+
+
+def test_run_episodes_on_a_town():
+    town_mod = pytest.importorskip("pml_sumo.towns.town")
+    if "village" not in town_mod.known_towns():
+        pytest.skip("village town not built")
+    town = town_mod.load_town("village")
+    variant = town.variant("A", 0)
+    run = run_episodes(town, [variant], make_agent("mp"), speed_kmh=36.0)
+    (res,) = run.results
+    assert res.success and res.mean_deviation_m < 0.15
+    assert res.speed_m_s == pytest.approx(10.0)
+    assert set(run.records.lane_id) - {""} <= set(variant.lane_ids)
