@@ -12,6 +12,7 @@ from importlib import import_module
 COMMAND_MODULES = [
     "pml_sumo.commands.build_networks",
     "pml_sumo.commands.show_town",
+    "pml_sumo.commands.drive",
     "pml_sumo.commands.demo",
 ]
 

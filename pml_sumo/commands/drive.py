@@ -1,0 +1,66 @@
+"""`pml-sumo drive`: one agent drives one track variant of a town in SUMO."""
+from __future__ import annotations
+
+import argparse
+
+NAME = "drive"
+HELP = "Drive one track variant of a town with an agent; print the outcome and deviation."
+
+
+def _option(text: str) -> tuple[str, object]:
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    for cast in (int, float):
+        try:
+            return key, cast(value)
+        except ValueError:
+            pass
+    return key, value
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--town", required=True, help="town name or path to a .net.xml")
+    parser.add_argument("--track", required=True, help="track id, e.g. A")
+    parser.add_argument("--lane", type=int, default=0, help="lane variant of the track (default 0)")
+    parser.add_argument("--agent", default="mp", help="registered agent name (default mp)")
+    parser.add_argument("--agent-option", action="append", type=_option, default=[],
+                        metavar="KEY=VALUE", help="keyword argument for the agent (repeatable)")
+    parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed (30)")
+    parser.add_argument("--step-length", type=float, default=0.1, help="SUMO step in s (0.1)")
+    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (0)")
+    parser.add_argument("--plot", default=None, metavar="PNG",
+                        help="save the trajectory over the map to this PNG file")
+    parser.add_argument("--records", default=None, metavar="CSV",
+                        help="save the per-step records to this CSV file")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pml_sumo.agents.base import make_agent
+    from pml_sumo.episode import run_episodes
+    from pml_sumo.sim.session import SessionConfig
+    from pml_sumo.towns.town import load_town
+
+    town = load_town(args.town)
+    variant = town.variant(args.track, args.lane)
+    agent = make_agent(args.agent, **dict(args.agent_option))
+    run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh,
+                        session_config=SessionConfig(step_length_s=args.step_length,
+                                                     seed=args.seed))
+    (res,) = run_.results
+    kind = town.track(args.track).kind
+    print(f"{town.name} {variant.name} ({kind}, {res.length_m:.1f} m) agent {args.agent} at "
+          f"{args.speed_kmh:g} km/h: {res.outcome} - {res.reason}")
+    print(f"  mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m, "
+          f"progress {res.progress_m:.1f} / {res.length_m:.1f} m, {res.n_steps} steps")
+    if args.records:
+        run_.records.to_csv(args.records, index=False)
+        print(f"  records -> {args.records}")
+    if args.plot:
+        from pml_sumo.trajectory_plot import save_trajectory_png
+
+        title = (f"{town.name} {variant.name}, agent {args.agent}: {res.outcome}, mean deviation "
+                 f"{res.mean_deviation_m:.3f} m")
+        out = save_trajectory_png(town, variant.centreline_xyz, run_.records, title, args.plot)
+        print(f"  plot -> {out}")
+    return 0 if res.success else 1
