@@ -14,6 +14,9 @@ COMMAND_MODULES = [
     "pml_sumo.commands.show_town",
     "pml_sumo.commands.drive",
     "pml_sumo.commands.demo",
+    "pml_sumo.commands.collect",
+    "pml_sumo.commands.dataset_stats",
+    "pml_sumo.commands.train_forward",
 ]
 
 

@@ -34,8 +34,11 @@ class TrainConfig:
     holdout_fraction: float = 0.15
     val_pairs_max: int = 1500
     threads: int = 0  # 0: all cores
+    precision: str = "bf16"  # bf16 autocast (fast on CPUs with AMX / AVX-512 BF16) or fp32
 
     def __post_init__(self) -> None:
+        if self.precision not in ("bf16", "fp32"):
+            raise ConfigError(f"precision {self.precision!r} is not one of ['bf16', 'fp32']")
         if self.loss not in LOSSES:
             raise ConfigError(f"loss {self.loss!r} is not one of {list(LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
@@ -109,13 +112,14 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
     if size != model_cfg.image_size_px:
         raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
                           f"pass --image-size {size}")
-    model = ForwardModel(model_cfg)
+    model = ForwardModel(model_cfg).to(memory_format=torch.channels_last)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     history: list[dict[str, Any]] = []
     start_epoch = 0
     last = out_dir / "last"
     if (last / "card.json").exists():
         model, card = load_forward_model(last)
+        model = model.to(memory_format=torch.channels_last)
         if card["config"] != model_cfg.to_dict():
             raise ConfigError(f"{last} was trained with config {card['config']}, not {model_cfg.to_dict()}; "
                               "use another --out to start afresh")
@@ -140,7 +144,10 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
                    disable=not progress, unit="batch")
         for i in bar:
             o, a, f = train.batch(order[i:i + cfg.batch_size])
-            loss = loss_fn(model(o, a), f, cfg)
+            o = o.contiguous(memory_format=torch.channels_last)
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
+                pred = model(o, a)
+            loss = loss_fn(pred.float(), f, cfg)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

@@ -1,0 +1,210 @@
+"""`pml` and `oracle-pml`: covert-action selection against preference images.
+
+Per decision and ego: imagine the mask H control steps ahead for each of K covert steering values,
+score each by 1 - SSIM (scikit-image's definition, optionally on the bottom rows only) against
+the ego's preference, and apply the argmin. `pml` imagines with the learned forward model (its
+encoder runs once per ego, its decoder once per candidate, all egos batched); `oracle-pml`
+imagines with the exact simulator (bicycle model + renderer), the ceiling that separates planner
+limits from model limits. The last decision's scores and imagined masks are kept for inspection.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from pml_sumo.agents.base import Observation, register_agent
+from pml_sumo.errors import ConfigError, ImageError
+
+SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 21), 2))
+COMMAND_LEAD_M = 12.0   # switch to the turn preference this far before a commanded junction
+COMMAND_HOLD_M = 25.0   # and keep it this far past the junction's start
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Covert actions and scoring; `crop_top_frac` keeps the bottom rows (authors: 82/160)."""
+
+    candidates: tuple[float, ...] = SYMMETRIC_CANDIDATES
+    crop_top_frac: float = 0.0
+    use_route_commands: bool = True
+
+    def __post_init__(self) -> None:
+        c = np.asarray(self.candidates, dtype=float)
+        if c.ndim != 1 or len(c) < 2 or np.any(np.abs(c) > 1.0) or not np.all(np.isfinite(c)):
+            raise ConfigError(f"candidates must be >= 2 finite values in [-1, 1], got {self.candidates}")
+        if not 0.0 <= self.crop_top_frac < 0.9:
+            raise ConfigError(f"crop_top_frac={self.crop_top_frac} must lie in [0, 0.9)")
+
+
+@dataclass
+class Decision:
+    """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM), imagined `(B, K, H, W)` uint8."""
+
+    candidates: np.ndarray
+    scores: np.ndarray
+    imagined: np.ndarray
+    chosen: np.ndarray
+    preferences: np.ndarray
+
+
+Imaginer = Callable[[Observation, np.ndarray], np.ndarray]  # (obs, candidates (K,)) -> (B, K, H, W) float [0,1]
+
+
+class CovertActionPlanner:
+    """The PML decision rule over any imaginer; preferences chosen per ego by lane and command."""
+
+    needs_masks = True
+
+    def __init__(self, imaginer: Imaginer, lane_prefs: dict[int, np.ndarray],
+                 command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None) -> None:
+        if not lane_prefs:
+            raise ImageError("the planner needs at least one preference image")
+        shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
+        if len(shapes) != 1:
+            raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
+        self.imaginer = imaginer
+        self.lane_prefs = {int(k): _as_float(v) for k, v in lane_prefs.items()}
+        self.command_prefs = {k: _as_float(v) for k, v in (command_prefs or {}).items()}
+        self.config = config or PlannerConfig()
+        self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
+        self.last: Decision | None = None
+        self._lane_of_ego: list[int] = []
+
+    def reset(self, n_egos: int) -> None:
+        self.last = None
+
+    def preference_for(self, obs: Observation) -> np.ndarray:
+        """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view."""
+        from pml_sumo.preferences import lane_index_of
+
+        prefs = []
+        default = self.lane_prefs[min(self.lane_prefs)]
+        for b, info in enumerate(obs.tracks):
+            lane = lane_index_of(info.lane_ids[0]) if info.lane_ids else min(self.lane_prefs)
+            pref = self.lane_prefs.get(lane, default)
+            if self.config.use_route_commands and self.command_prefs and getattr(info, "commands", None):
+                s = float(obs.progress_m[b])
+                for c_s, command in info.commands:
+                    if c_s - COMMAND_LEAD_M <= s <= c_s + COMMAND_HOLD_M and command in self.command_prefs:
+                        pref = self.command_prefs[command]
+                        break
+            prefs.append(pref)
+        return np.stack(prefs)
+
+    def act(self, obs: Observation) -> np.ndarray:
+        import torch
+
+        from pml_sumo.ssim import ssim_batch
+
+        if obs.masks is None:
+            raise ConfigError("the PML planner needs ego-view masks in the observation")
+        imagined = self.imaginer(obs, self.candidates)                     # (B, K, H, W) float
+        prefs = self.preference_for(obs)                                   # (B, H, W)
+        top = int(round(self.config.crop_top_frac * imagined.shape[-2]))
+        sim = ssim_batch(torch.as_tensor(imagined[..., top:, :]),
+                         torch.as_tensor(prefs[:, None, top:, :])).numpy()  # (B, K)
+        scores = 1.0 - sim
+        best = scores.argmin(axis=1)
+        chosen = self.candidates[best].astype(float)
+        self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
+                             chosen, (prefs * 255).astype(np.uint8))
+        return chosen
+
+
+def _as_float(mask: np.ndarray) -> np.ndarray:
+    m = np.asarray(mask)
+    if m.ndim != 2:
+        raise ImageError(f"a preference is a (H, W) mask, got shape {m.shape}")
+    return (m.astype(np.float32) / 255.0) if m.dtype == np.uint8 else m.astype(np.float32)
+
+
+class LearnedImaginer:
+    """Futures from the forward model: encoder once per ego, decoder per candidate."""
+
+    def __init__(self, model: Any) -> None:
+        self.model = model.eval()
+
+    def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
+        import torch
+
+        with torch.inference_mode():
+            x = torch.from_numpy(obs.masks).float().div_(255.0)[:, None]     # (B, 1, H, W)
+            out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
+        return out.numpy()
+
+
+class ExactImaginer:
+    """Futures from the exact simulator: hold each candidate H steps with the bicycle, render."""
+
+    def __init__(self, view: Any, horizon_steps: int, control_period_s: float) -> None:
+        self.view = view
+        self.horizon_steps = horizon_steps
+        self.control_period_s = control_period_s
+
+    def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
+        from pml_sumo.dynamics import step
+
+        B, K = obs.n_egos, len(candidates)
+        state = np.repeat(obs.states, K, axis=0)                              # (B*K, 4)
+        steer = np.tile(candidates.astype(float), B)
+        for _ in range(self.horizon_steps):
+            state, _ = step(state, steer, obs.bicycle, self.control_period_s)
+        masks = self.view.render(state)                                       # (B*K, H, W)
+        return masks.reshape(B, K, *masks.shape[1:]).astype(np.float32) / 255.0
+
+
+# -- factories ----------------------------------------------------------------------------------
+def default_model_dir() -> Path:
+    """The shipped forward model inside the package."""
+    return Path(__file__).resolve().parent.parent / "models" / "shipped" / "forward"
+
+
+def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray]]:
+    from pml_sumo.preferences import command_preferences, lane_preferences
+
+    return lane_preferences(town, view), command_preferences(town, view)
+
+
+def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any = None,
+             markings: bool = False, **planner_kwargs: Any) -> CovertActionPlanner:
+    """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
+    from pml_sumo.ego_view import EgoView
+    from pml_sumo.models.train_forward import load_forward_model
+    from pml_sumo.towns.town import Town, load_town
+
+    if town is None:
+        raise ConfigError("agent 'pml' needs town=... (preferences are generated from the town)")
+    town = town if isinstance(town, Town) else load_town(town)
+    if model is None:
+        model, _card = load_forward_model(model_dir or default_model_dir())
+    view = EgoView(town, image_size_px=model.config.image_size_px, markings=markings)
+    lane_prefs, cmd_prefs = _town_prefs(town, view)
+    from pml_sumo.agents.base import config_from_kwargs
+
+    return CovertActionPlanner(LearnedImaginer(model), lane_prefs, cmd_prefs,
+                               config_from_kwargs(PlannerConfig, planner_kwargs))
+
+
+def make_oracle(town: Any = None, image_size_px: int = 64, horizon_steps: int = 4, control_period_s: float = 0.1,
+                markings: bool = False, **planner_kwargs: Any) -> CovertActionPlanner:
+    """The oracle planner: the same decision rule, imagining with the exact simulator."""
+    from pml_sumo.agents.base import config_from_kwargs
+    from pml_sumo.ego_view import EgoView
+    from pml_sumo.towns.town import Town, load_town
+
+    if town is None:
+        raise ConfigError("agent 'oracle-pml' needs town=... (it imagines with the town's renderer)")
+    town = town if isinstance(town, Town) else load_town(town)
+    view = EgoView(town, image_size_px=image_size_px, markings=markings)
+    lane_prefs, cmd_prefs = _town_prefs(town, view)
+    return CovertActionPlanner(ExactImaginer(view, horizon_steps, control_period_s), lane_prefs, cmd_prefs,
+                               config_from_kwargs(PlannerConfig, planner_kwargs))
+
+
+register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
+               contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
+               contract_kwargs=lambda: {"town": "village"})

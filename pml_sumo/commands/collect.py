@@ -1,0 +1,40 @@
+"""`pml-sumo collect`: task-agnostic zigzag exploration pairs from a town (resumable shards)."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+NAME = "collect"
+HELP = "Collect exploration pairs (o_t, a, o_{t+H}) with a zigzag policy; resumes an interrupted run."
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--town", default="highway", help="town to explore (default: highway, the training town)")
+    parser.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
+    parser.add_argument("--preset", choices=["cpu", "paper", "tiny"], default="cpu",
+                        help="size preset: cpu (24,000 pairs, 64 px), paper (36,000 pairs, 160 px), tiny")
+    parser.add_argument("--pairs", type=int, default=None, help="number of pairs (overrides the preset)")
+    parser.add_argument("--horizon", type=int, default=4, help="control steps the steering is held (H)")
+    parser.add_argument("--control-period", type=float, default=0.1, help="control period in seconds")
+    parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed in km/h")
+    parser.add_argument("--image-size", type=int, default=None, help="mask size in pixels (overrides the preset)")
+    parser.add_argument("--egos", type=int, default=None, help="egos simulated together per worker")
+    parser.add_argument("--shard-size", type=int, default=None, help="pairs per shard")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=0, help="worker processes (default: every core)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
+
+    options = dict(COLLECT_PRESETS[args.preset])
+    for key, value in (("pairs", args.pairs), ("image_size_px", args.image_size), ("egos", args.egos),
+                       ("shard_size", args.shard_size)):
+        if value is not None:
+            options[key] = value
+    cfg = CollectConfig(town=args.town, horizon_steps=args.horizon, control_period_s=args.control_period,
+                        speed_kmh=args.speed_kmh, seed=args.seed, preset=args.preset, **options)
+    result = collect(cfg, args.out, workers=args.workers)
+    print(f"{args.out}: {result['pairs']} pairs in {result['shards']} shards; "
+          f"{result['new_pairs']} new in {result['seconds']:.1f} s ({result['pairs_per_s']:.0f} pairs/s)")
+    return 0

@@ -1,0 +1,32 @@
+"""`pml-sumo dataset-stats`: size, steering histogram and deviation spread of a dataset."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+NAME = "dataset-stats"
+HELP = "Print a dataset's size, steering histogram (0.1 bins) and deviation spread; save the histogram PNG."
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("data", type=Path, help="dataset folder")
+    parser.add_argument("-o", "--output", type=Path, default=None,
+                        help="histogram PNG (default: DATA/steering_histogram.png)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pml_sumo.data.stats import dataset_stats, save_histogram_png
+
+    stats = dataset_stats(args.data)
+    print(f"{args.data}: {stats['pairs']} pairs ({stats['pairs'] * 2} with flips), {stats['shards']} shards, "
+          f"{stats['image_size_px']} px, H={stats['horizon_steps']} x {stats['control_period_s']} s")
+    print("steering bin      share")
+    for lo, share in zip(stats["bin_edges"][:-1], stats["bin_shares"]):
+        print(f"  [{lo:+.1f}, {lo + 0.1:+.1f})  {100 * share:5.2f} %")
+    print(f"smallest bin share: {100 * min(stats['bin_shares']):.2f} % (target >= 3 %)")
+    d = stats["deviation_m"]
+    print(f"deviation at o_t [m]: mean {d['mean']:.3f}, p50 {d['p50']:.3f}, p90 {d['p90']:.3f}, max {d['max']:.3f}")
+    print(f"sections (places): {stats['sections']}, lanes: {stats['lanes']}")
+    out = save_histogram_png(stats, args.output or args.data / "steering_histogram.png")
+    print(f"histogram -> {out}")
+    return 0

@@ -1,0 +1,47 @@
+"""`pml-sumo train-forward`: train the forward model f_s on an exploration dataset (resumable)."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+NAME = "train-forward"
+HELP = "Train the forward transition model on a dataset; resumes from OUT/last; writes OUT/best and a curve."
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--data", type=Path, required=True, help="dataset folder from `pml-sumo collect`")
+    parser.add_argument("--out", type=Path, required=True, help="run folder (checkpoints last/, best/)")
+    parser.add_argument("--preset", choices=["cpu", "paper"], default="cpu",
+                        help="architecture preset: cpu (64 px, width 0.5) or paper (160 px, width 1)")
+    parser.add_argument("--image-size", type=int, default=None, help="input size in pixels (overrides preset)")
+    parser.add_argument("--width", type=float, default=None, help="filter width multiplier (overrides preset)")
+    parser.add_argument("--epochs", type=int, default=10)
+    parser.add_argument("--batch-size", type=int, default=128)
+    parser.add_argument("--lr", type=float, default=1e-4)
+    parser.add_argument("--loss", choices=["bce", "mse", "bce+ssim"], default="bce")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--precision", choices=["bf16", "fp32"], default="bf16",
+                        help="training arithmetic: bf16 autocast (default; fast on AMX/AVX-512 CPUs) or fp32")
+    parser.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from pml_sumo.models.forward import PRESETS
+    from pml_sumo.models.train_forward import TrainConfig, train_forward
+
+    model_cfg = PRESETS[args.preset]
+    if args.image_size is not None:
+        model_cfg = replace(model_cfg, image_size_px=args.image_size)
+    if args.width is not None:
+        model_cfg = replace(model_cfg, width=args.width)
+    cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, loss=args.loss,
+                      seed=args.seed, threads=args.threads,
+                      precision=args.precision)
+    result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]))
+    last = result["history"][-1]
+    print(f"done: {len(result['history'])} epochs; val identifiability {last['identifiability']:.3f}, "
+          f"pred SSIM {last['pred_ssim']:.3f} vs copy {last['copy_ssim']:.3f} -> {args.out}")
+    return 0

@@ -1,0 +1,277 @@
+"""Task-agnostic zigzag exploration in a town: pairs (o_t, a, o_{t+H}) with a held steering value.
+
+Each ego drives a random lane route. It alternates *exploration* (a steering value drawn uniformly
+from [-1, 1] and held for exactly H control steps; the masks before and after form a pair) with
+*recovery* (pure pursuit back towards the lane centre, with steering noise so recoveries zigzag),
+and respawns elsewhere when its route ends or it strays more than `respawn_deviation_m`.
+The ego is simulated with the same kinematic bicycle model and renderer the agents use; no
+background traffic takes part, so SUMO is not needed in this loop and a recorded pair re-simulates
+exactly. Shard k draws everything from `seed` and k alone, so a resumed run yields the same data.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from pml_sumo.dynamics import BicycleConfig, make_state, step
+from pml_sumo.errors import ConfigError
+from pml_sumo.reference import ProgressTracker, ReferencePath
+from pml_sumo.towns.lane_graph import LaneGraph, LaneRoute
+
+SECTION_LENGTH_M = 150.0
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """How exploration data is collected; `preset` names the size it was derived from."""
+
+    town: str = "highway"
+    pairs: int = 24_000
+    horizon_steps: int = 4
+    control_period_s: float = 0.1
+    speed_kmh: float = 30.0
+    image_size_px: int = 64
+    egos: int = 128
+    shard_size: int = 2_000
+    seed: int = 0
+    recovery_steps: tuple[int, int] = (2, 8)
+    recovery_noise: float = 0.15
+    explore_max_deviation_m: float = 1.2
+    respawn_deviation_m: float = 3.0
+    route_length_m: float = 600.0
+    preset: str = "cpu"
+
+    def __post_init__(self) -> None:
+        if self.pairs < 1:
+            raise ConfigError(f"pairs={self.pairs} must be at least 1")
+        if not 1 <= self.horizon_steps <= 50:
+            raise ConfigError(f"horizon_steps={self.horizon_steps} must be in 1..50")
+        if not 0.01 <= self.control_period_s <= 1.0:
+            raise ConfigError(f"control_period_s={self.control_period_s} must be in 0.01..1 s")
+        if not 5.0 <= self.speed_kmh <= 130.0:
+            raise ConfigError(f"speed_kmh={self.speed_kmh} must be in 5..130 km/h")
+        if self.egos < 1 or self.shard_size < 1:
+            raise ConfigError(f"egos ({self.egos}) and shard_size ({self.shard_size}) must be positive")
+        lo, hi = self.recovery_steps
+        if not 0 <= lo <= hi:
+            raise ConfigError(f"recovery_steps={self.recovery_steps} must be (min, max) with 0 <= min <= max")
+
+    @property
+    def n_shards(self) -> int:
+        return int(math.ceil(self.pairs / self.shard_size))
+
+    def shard_pairs(self, index: int) -> int:
+        return min(self.shard_size, self.pairs - index * self.shard_size)
+
+
+COLLECT_PRESETS: dict[str, dict[str, Any]] = {
+    "cpu": dict(pairs=24_000, image_size_px=64),
+    "paper": dict(pairs=36_000, image_size_px=160),   # flipped to 72,000 pairs when training
+    "tiny": dict(pairs=400, image_size_px=64, shard_size=200, egos=32),
+}
+
+
+@dataclass
+class _Egos:
+    """Mutable per-ego bookkeeping of one shard's collection."""
+
+    routes: list[LaneRoute]
+    paths: list[ReferencePath]
+    state: np.ndarray                      # (B, 4)
+    progress_m: np.ndarray                 # (B,)
+    phase_left: np.ndarray                 # (B,) steps left in the current phase
+    exploring: np.ndarray                  # (B,) bool
+    held: np.ndarray                       # (B,) steering held while exploring
+    start_obs: list[np.ndarray | None] = field(default_factory=list)
+    start_meta: list[dict | None] = field(default_factory=list)
+
+
+class ExplorationCollector:
+    """Runs the exploration policy for one town and writes shards."""
+
+    def __init__(self, config: CollectConfig, ego_view: Any | None = None) -> None:
+        from pml_sumo.ego_view import EgoView
+        from pml_sumo.towns.town import load_town
+
+        self.config = config
+        self.town = load_town(config.town)
+        self.graph = LaneGraph(self.town.net)
+        self.bicycle = BicycleConfig()
+        self.ego_view = ego_view or EgoView(self.town, image_size_px=config.image_size_px)
+        self.speed_m_s = config.speed_kmh / 3.6
+
+    # -- spawning -----------------------------------------------------------------------------
+    def _spawn(self, rng: np.random.Generator) -> tuple[LaneRoute, ReferencePath, np.ndarray, float]:
+        cfg = self.config
+        for _ in range(50):
+            route = self.graph.random_route(rng, cfg.route_length_m)
+            path = ReferencePath.from_polyline(route.centreline_xyz)
+            if path.length_m >= 60.0:
+                break
+        s0 = float(rng.uniform(0.0, max(path.length_m - 50.0, 1.0)))
+        i = int(round(s0 / path.spacing_m))
+        x, y = path.xyz_m[i, :2]
+        yaw = path.heading_rad[i] + rng.normal(0.0, math.radians(3.0))
+        off = rng.normal(0.0, 0.3)
+        x, y = x - off * math.sin(yaw), y + off * math.cos(yaw)
+        return route, path, make_state(x, y, yaw, self.speed_m_s)[0], s0
+
+    def collect_shard(self, index: int) -> tuple[dict[str, np.ndarray], pd.DataFrame]:
+        """Collect shard `index`: `(arrays, manifest)` with exactly `shard_pairs(index)` pairs."""
+        from pml_sumo.agents.mp import PurePursuitAgent
+
+        cfg = self.config
+        rng = np.random.default_rng([cfg.seed, index])
+        n_target = cfg.shard_pairs(index)
+        B = min(cfg.egos, n_target)
+        spawned = [self._spawn(rng) for _ in range(B)]
+        egos = _Egos(routes=[s[0] for s in spawned], paths=[s[1] for s in spawned],
+                     state=np.stack([s[2] for s in spawned]), progress_m=np.array([s[3] for s in spawned]),
+                     phase_left=rng.integers(cfg.recovery_steps[0], cfg.recovery_steps[1] + 1, size=B),
+                     exploring=np.zeros(B, bool), held=np.zeros(B))
+        egos.start_obs = [None] * B
+        egos.start_meta = [None] * B
+        tracker = ProgressTracker(egos.paths, window_m=15.0)
+        expert = PurePursuitAgent()
+        obs_out, fut_out, steer_out, rows = [], [], [], []
+        dt, H = cfg.control_period_s, cfg.horizon_steps
+        step_i = 0
+        while len(steer_out) < n_target:
+            proj = tracker.project(egos.state[:, :2], egos.progress_m)
+            egos.progress_m = proj.s_m
+            # respawn egos at the end of their route or far off it (not mid-exploration)
+            done = (~egos.exploring) & ((proj.s_m > np.array([p.length_m for p in egos.paths]) - 25.0)
+                                        | (proj.deviation_m > cfg.respawn_deviation_m))
+            if done.any():
+                for b in np.flatnonzero(done):
+                    route, path, st, s0 = self._spawn(rng)
+                    egos.routes[b], egos.paths[b], egos.state[b], egos.progress_m[b] = route, path, st, s0
+                    egos.phase_left[b] = cfg.recovery_steps[1]
+                tracker = ProgressTracker(egos.paths, window_m=15.0)
+                proj = tracker.project(egos.state[:, :2], egos.progress_m)
+                egos.progress_m = proj.s_m
+            # egos whose recovery ended and that are close enough to the lane start exploring
+            start = (~egos.exploring) & (egos.phase_left <= 0) & (proj.deviation_m < cfg.explore_max_deviation_m)
+            if start.any():
+                idx = np.flatnonzero(start)
+                masks = self.ego_view.render(egos.state[idx])
+                for j, b in enumerate(idx):
+                    egos.start_obs[b] = masks[j]
+                    lane_i, pos = egos.routes[b].lane_at(np.array([proj.s_m[b]]))
+                    lane_id = egos.routes[b].lane_ids[int(lane_i[0])]
+                    edge = lane_id.rsplit("_", 1)[0]
+                    heading_err = math.remainder(egos.state[b, 2] - egos.paths[b].heading_rad[
+                        min(int(proj.s_m[b] / egos.paths[b].spacing_m), len(egos.paths[b].s_m) - 1)], math.tau)
+                    egos.start_meta[b] = dict(
+                        town=cfg.town, lane=lane_id, lane_pos_m=float(pos[0]), x=egos.state[b, 0],
+                        y=egos.state[b, 1], yaw=egos.state[b, 2], speed=egos.state[b, 3],
+                        deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
+                        heading_error_rad=heading_err, step=step_i,
+                        section=f"{edge}@{int(pos[0] // SECTION_LENGTH_M)}" if not edge.startswith(":")
+                        else f"junction{edge.split('_')[0]}")
+                egos.exploring[idx] = True
+                egos.held[idx] = rng.uniform(-1.0, 1.0, size=len(idx))
+                egos.phase_left[idx] = H
+            # steering: held value while exploring, noisy pure pursuit while recovering
+            from pml_sumo.agents.base import Observation, TrackInfo
+
+            obs = Observation(time_s=step_i * dt, dt_s=dt, states=egos.state, z_m=np.zeros(B),
+                              progress_m=egos.progress_m, deviation_m=proj.deviation_m,
+                              active=np.ones(B, bool), tracks=tuple(TrackInfo(p) for p in egos.paths),
+                              bicycle=self.bicycle)
+            recover = np.clip(expert.act(obs) + rng.normal(0.0, cfg.recovery_noise, size=B), -1.0, 1.0)
+            steering = np.where(egos.exploring, egos.held, recover)
+            egos.state, _ = step(egos.state, steering, self.bicycle, dt)
+            egos.phase_left -= 1
+            step_i += 1
+            # egos that held their steering for H steps close a pair
+            end = egos.exploring & (egos.phase_left <= 0)
+            if end.any():
+                idx = np.flatnonzero(end)
+                masks = self.ego_view.render(egos.state[idx])
+                for j, b in enumerate(idx):
+                    if len(steer_out) < n_target:
+                        obs_out.append(egos.start_obs[b])
+                        fut_out.append(masks[j])
+                        steer_out.append(egos.held[b])
+                        rows.append({**egos.start_meta[b], "steering": float(egos.held[b])})
+                    egos.start_obs[b] = None
+                egos.exploring[idx] = False
+                egos.phase_left[idx] = rng.integers(cfg.recovery_steps[0], cfg.recovery_steps[1] + 1, size=len(idx))
+        manifest = pd.DataFrame(rows)
+        manifest.insert(0, "row", np.arange(len(manifest)))
+        manifest.insert(0, "shard", index)
+        arrays = {"obs": np.stack(obs_out).astype(np.uint8), "future": np.stack(fut_out).astype(np.uint8),
+                  "steering": np.asarray(steer_out, dtype=np.float32)}
+        return arrays, manifest
+
+    def meta(self) -> dict[str, Any]:
+        cfg = self.config
+        return {"kind": "exploration_pairs", "config": {k: list(v) if isinstance(v, tuple) else v
+                                                         for k, v in asdict(cfg).items()},
+                "image_size_px": cfg.image_size_px, "horizon_steps": cfg.horizon_steps,
+                "control_period_s": cfg.control_period_s, "speed_kmh": cfg.speed_kmh,
+                "camera": self.ego_view.describe(), "bicycle": asdict(self.bicycle)}
+
+
+def _collect_worker(args: tuple[dict[str, Any], list[int], str]) -> list[int]:
+    from pml_sumo.data.shards import write_shard
+
+    cfg_dict, indices, out_dir = args
+    cfg = CollectConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in cfg_dict.items()})
+    collector = ExplorationCollector(cfg)
+    for i in indices:
+        arrays, manifest = collector.collect_shard(i)
+        write_shard(Path(out_dir), i, arrays, manifest)
+    return indices
+
+
+def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bool = True) -> dict[str, Any]:
+    """Collect (or resume) a dataset into `out_dir` using `workers` processes (0: every core)."""
+    import multiprocessing as mp
+    import os
+
+    from tqdm import tqdm
+
+    from pml_sumo.data.shards import finished_shards, read_meta, write_meta
+
+    out_dir = Path(out_dir)
+    collector = ExplorationCollector(config)
+    meta = collector.meta()
+    if (out_dir / "dataset.json").exists():
+        old = read_meta(out_dir)
+        if old.get("config") != meta["config"]:
+            diff = {k: (old.get("config", {}).get(k), v) for k, v in meta["config"].items()
+                    if old.get("config", {}).get(k) != v}
+            raise ConfigError(f"{out_dir} holds a dataset collected with other options {diff}; "
+                              "resume with the same options or choose another --out")
+    write_meta(out_dir, meta)
+    todo = [i for i in range(config.n_shards) if i not in set(finished_shards(out_dir))]
+    workers = workers or (os.cpu_count() or 1)
+    t0 = time.time()
+    bar = tqdm(total=config.pairs, initial=config.pairs - sum(config.shard_pairs(i) for i in todo),
+               unit="pair", desc=f"collect {config.town}", disable=not progress)
+    cfg_dict = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(config).items()}
+    if workers <= 1 or len(todo) <= 1:
+        from pml_sumo.data.shards import write_shard
+
+        for i in todo:
+            arrays, manifest = collector.collect_shard(i)
+            write_shard(out_dir, i, arrays, manifest)
+            bar.update(config.shard_pairs(i))
+    else:
+        ctx = mp.get_context("spawn")
+        with ctx.Pool(min(workers, len(todo))) as pool:
+            for done in pool.imap_unordered(_collect_worker, [(cfg_dict, [i], str(out_dir)) for i in todo]):
+                bar.update(sum(config.shard_pairs(i) for i in done))
+    bar.close()
+    elapsed = time.time() - t0
+    n_new = sum(config.shard_pairs(i) for i in todo)
+    return {"pairs": config.pairs, "new_pairs": n_new, "seconds": elapsed,
+            "pairs_per_s": n_new / elapsed if elapsed > 0 else float("nan"), "shards": config.n_shards}

@@ -1,0 +1,77 @@
+"""Ego views of a town: the renderer built once per town, fed with bicycle states.
+
+The camera sits `mount_forward_m` ahead of the rear axle (the bicycle state's reference point),
+at the camera config's height and pitch, looking along the heading. The 2-D map is the ground
+plane in the car's frame, so grades and bridge decks look like flat road (the camera follows the
+road's slope).
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, replace
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import ConfigError
+
+DEFAULT_MOUNT_FORWARD_M = 1.4   # rear axle to windscreen camera of a mid-size sedan
+
+
+class EgoView:
+    """Batched ego-view masks `(B, H, W)` uint8 of a town for bicycle states `(B, 4)`."""
+
+    def __init__(self, town: Any, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
+                 vehicles: bool = False, mount_forward_m: float = DEFAULT_MOUNT_FORWARD_M) -> None:
+        from pml_sumo.renderers.camera import CameraConfig
+        from pml_sumo.road_scene import road_scene_from_net
+
+        if not 8 <= image_size_px <= 1024:
+            raise ConfigError(f"image_size_px={image_size_px} must be in 8..1024")
+        cfg = camera or CameraConfig(width_px=image_size_px, height_px=image_size_px)
+        self.camera_config = replace(cfg, forward_offset_m=mount_forward_m)
+        self.town = town
+        self.markings = markings
+        self.scene = _scene_cache(town, road_scene_from_net)
+        self.renderer = _make_renderer(self.scene, self.camera_config, markings)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.camera_config.height_px, self.camera_config.width_px
+
+    def render(self, states: np.ndarray, vehicles: Any = None) -> np.ndarray:
+        states = np.atleast_2d(np.asarray(states, dtype=float))
+        return self.renderer.render(states[:, :3], vehicles=vehicles) if vehicles is not None \
+            else self.renderer.render(states[:, :3])
+
+    def describe(self) -> dict[str, Any]:
+        return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}
+
+
+_SCENES: dict[str, Any] = {}
+
+
+def _scene_cache(town: Any, build: Any) -> Any:
+    key = str(town.net_path)
+    if key not in _SCENES:
+        _SCENES[key] = build(town.net)
+    return _SCENES[key]
+
+
+def _make_renderer(scene: Any, camera_config: Any, markings: bool) -> Any:
+    from pml_sumo.renderers import mask_renderer
+
+    classes = ("road", "markings") if markings else ("road",)
+    return mask_renderer.MaskRenderer(scene, camera_config, classes=classes)
+
+
+def episode_renderer(view: EgoView, body: Any | None = None) -> Any:
+    """Adapter for the episode driver, which passes vehicle-centre `xyz (B, 3)` and `yaw (B,)`."""
+    from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
+
+    body = body or VehicleBody()
+
+    def render(xyz_m: np.ndarray, yaw_rad: np.ndarray) -> np.ndarray:
+        rear = centre_to_rear_axle(np.asarray(xyz_m)[:, :2], yaw_rad, body)
+        return view.render(np.column_stack([rear, yaw_rad]))
+
+    return render

@@ -1,0 +1,75 @@
+"""Preference images: the ego view from a lane centre heading along a straight stretch.
+
+Generated from the town itself: for every lane position found on the town's straight track `A`,
+the view from that lane's centre; paper-style, two-lane towns get one preference and multi-lane
+roads one per lane position. Route commands (left / right / straight) get the view a short way
+into a junction lane of the town's `J` track turning that way. Preferences load from and save to
+PNG files too.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import ImageError
+
+PREFERENCE_S_M = 20.0
+
+
+def lane_index_of(lane_id: str) -> int:
+    """SUMO lane index from a lane id ('edge_2' -> 2)."""
+    return int(lane_id.rsplit("_", 1)[1])
+
+
+def lane_preferences(town: Any, view: Any, track_id: str = "A") -> dict[int, np.ndarray]:
+    """Preference mask `(H, W)` uint8 per lane index, from the variants of a straight track."""
+    out: dict[int, np.ndarray] = {}
+    for v in town.track(track_id).variants:
+        k = lane_index_of(v.lane_ids[0])
+        if k in out:
+            continue
+        i = min(int(PREFERENCE_S_M / 0.5), len(v.s_m) - 1)
+        state = np.array([[v.centreline_xyz[i, 0], v.centreline_xyz[i, 1], v.heading_rad[i], 0.0]])
+        # place the rear axle so that the camera looks along the lane from its centre
+        out[k] = view.render(state)[0]
+    return out
+
+
+def command_preferences(town: Any, view: Any, into_m: float = 6.0) -> dict[str, np.ndarray]:
+    """Preference per route command from the town's junction tracks: the view `into_m` into the turn."""
+    out: dict[str, np.ndarray] = {}
+    for track in town.tracks.values():
+        if track.kind != "junction":
+            continue
+        for v in track.variants:
+            for c in v.junction_commands:
+                if c.command in out:
+                    continue
+                i = min(int((c.s_m + into_m) / 0.5), len(v.s_m) - 1)
+                state = np.array([[v.centreline_xyz[i, 0], v.centreline_xyz[i, 1], v.heading_rad[i], 0.0]])
+                out[c.command] = view.render(state)[0]
+    return out
+
+
+def load_preference_png(path: str | Path, shape: tuple[int, int] | None = None) -> np.ndarray:
+    """A preference mask from a grey PNG; resized (nearest) to `shape` if given."""
+    import cv2
+
+    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    if img is None:
+        raise ImageError(f"cannot read preference image {path} (expected a grey PNG)")
+    if shape is not None and img.shape != tuple(shape):
+        img = cv2.resize(img, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
+    return img.astype(np.uint8)
+
+
+def save_preference_png(mask: np.ndarray, path: str | Path) -> Path:
+    import cv2
+
+    mask = np.asarray(mask)
+    if mask.ndim != 2 or mask.dtype != np.uint8:
+        raise ImageError(f"a preference is a (H, W) uint8 mask, got {mask.dtype} {mask.shape}")
+    cv2.imwrite(str(path), mask)
+    return Path(path)

@@ -1,0 +1,126 @@
+"""Forward model: shapes, range, gradients, determinism, overfitting, checkpoints, SSIM."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from pml_sumo.errors import CheckpointError, ConfigError
+from pml_sumo.models.forward import PRESETS, ForwardModel, ForwardModelConfig
+from pml_sumo.models.train_forward import MODEL_TYPE, build_forward_model, load_forward_model
+from pml_sumo.models.checkpoint import save_checkpoint
+from pml_sumo.ssim import ssim_batch
+
+TINY = ForwardModelConfig(image_size_px=32, width=0.25)
+
+
+def test_output_shape_range_and_backward():
+    torch.manual_seed(0)
+    model = ForwardModel(TINY)
+    x = torch.rand(3, 1, 32, 32)
+    a = torch.tensor([-1.0, 0.0, 0.7])
+    y = model(x, a)
+    assert y.shape == (3, 1, 32, 32) and torch.isfinite(y).all() and (y >= 0).all() and (y <= 1).all()
+    y.mean().backward()
+    assert all(p.grad is not None and torch.isfinite(p.grad).all() for p in model.parameters() if p.requires_grad)
+
+
+def test_imagine_equals_per_candidate_forward():
+    torch.manual_seed(0)
+    model = ForwardModel(TINY).eval()
+    x = torch.rand(2, 1, 32, 32)
+    c = torch.tensor([-0.5, 0.0, 0.5])
+    with torch.no_grad():
+        batched = model.imagine(x, c)
+        loop = torch.stack([torch.stack([model(x[b:b + 1], c[k:k + 1])[0, 0] for k in range(3)]) for b in range(2)])
+    assert batched.shape == (2, 3, 32, 32)
+    assert torch.allclose(batched, loop, atol=1e-5)
+
+
+def test_paper_preset_size():
+    model = ForwardModel(PRESETS["paper"])
+    n = sum(p.numel() for p in model.parameters())
+    assert 1.5e6 < n < 3e6  # the paper-size Xception U-Net has about 2 M parameters
+
+
+def test_bad_config_rejected():
+    with pytest.raises(ConfigError, match="multiple of 16"):
+        ForwardModelConfig(image_size_px=40)
+    with pytest.raises(ConfigError, match="unknown"):
+        ForwardModelConfig.from_dict({"image_size_px": 32, "colour": 1})
+
+
+def test_determinism_under_seed():
+    outs = []
+    for _ in range(2):
+        torch.manual_seed(123)
+        model = ForwardModel(TINY)
+        outs.append(model(torch.ones(1, 1, 32, 32), torch.tensor([0.3])).detach())
+    assert torch.equal(outs[0], outs[1])
+
+
+def test_tiny_overfit_learns_action_dependence():
+    """A handful of pairs whose future is the input shifted left or right by the action sign."""
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    base = np.zeros((8, 32, 32), np.float32)
+    for i in range(8):
+        c = rng.integers(10, 22)
+        base[i, 8:, c - 4:c + 4] = 1.0
+    a = np.array([-1.0, 1.0] * 4, np.float32)
+    fut = np.stack([np.roll(base[i], int(4 * a[i]), axis=1) for i in range(8)])
+    x, f, at = torch.from_numpy(base)[:, None], torch.from_numpy(fut)[:, None], torch.from_numpy(a)
+    model = ForwardModel(TINY)
+    opt = torch.optim.Adam(model.parameters(), lr=3e-3)
+    for _ in range(150):
+        loss = torch.nn.functional.binary_cross_entropy(model(x, at), f)
+        opt.zero_grad(); loss.backward(); opt.step()
+    model.eval()
+    with torch.no_grad():
+        right = ssim_batch(model(x, at)[:, 0], f[:, 0]).mean()
+        wrong = ssim_batch(model(x, -at)[:, 0], f[:, 0]).mean()
+    assert float(loss) < 0.1
+    assert right > wrong + 0.1
+
+
+def test_checkpoint_round_trip_and_rejections(tmp_path):
+    torch.manual_seed(0)
+    model = ForwardModel(TINY).eval()
+    save_checkpoint(model, tmp_path / "ck", MODEL_TYPE, TINY.to_dict(), {"command": "test", "metrics": {}})
+    loaded, card = load_forward_model(tmp_path / "ck")
+    x, a = torch.rand(1, 1, 32, 32), torch.tensor([0.2])
+    with torch.no_grad():
+        assert torch.equal(model(x, a), loaded(x, a))
+    assert card["config"] == TINY.to_dict() and card["command"] == "test"
+    # corrupted weights
+    w = tmp_path / "ck" / "model.safetensors"
+    data = bytearray(w.read_bytes()); data[-10] ^= 0xFF; w.write_bytes(bytes(data))
+    with pytest.raises(CheckpointError, match="corrupted"):
+        load_forward_model(tmp_path / "ck")
+    # a card describing another architecture than the weights
+    save_checkpoint(model, tmp_path / "ck2", MODEL_TYPE, TINY.to_dict(), {})
+    card_path = tmp_path / "ck2" / "card.json"
+    card = json.loads(card_path.read_text()); card["config"]["width"] = 0.5
+    card_path.write_text(json.dumps(card))
+    with pytest.raises(CheckpointError, match="does not fit"):
+        load_forward_model(tmp_path / "ck2")
+    # wrong model type
+    save_checkpoint(model, tmp_path / "ck3", "bc", TINY.to_dict(), {})
+    with pytest.raises(CheckpointError, match="expected 'pml_forward'"):
+        load_forward_model(tmp_path / "ck3")
+    with pytest.raises(CheckpointError, match="no model card"):
+        load_forward_model(tmp_path / "nothing")
+
+
+def test_ssim_matches_scikit_image():
+    from skimage.metrics import structural_similarity
+
+    rng = np.random.default_rng(1)
+    a = (rng.random((5, 40, 48)) > 0.5).astype(np.float32)
+    b = np.clip(a + 0.4 * rng.standard_normal(a.shape), 0, 1).astype(np.float32)
+    ours = ssim_batch(torch.from_numpy(a), torch.from_numpy(b)).numpy()
+    ref = np.array([structural_similarity(a[i], b[i], data_range=1.0) for i in range(5)])
+    assert np.allclose(ours, ref, atol=1e-5)
+    assert np.allclose(ssim_batch(torch.from_numpy(a), torch.from_numpy(a)).numpy(), 1.0)
