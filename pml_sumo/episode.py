@@ -136,10 +136,15 @@ class EpisodeResult:
 
 @dataclass
 class LoopTimings:
-    """Wall-clock split of a run: SUMO steps, agent, renderer, and the bridge itself (the rest)."""
+    """Wall-clock split of a run: SUMO steps, agent, renderer, and the bridge itself (the rest).
+
+    override_s: the part of the bridge spent in moveToXY calls (mostly SUMO mapping the poses
+    onto lanes; its cost grows with the lane-shape points near the egos).
+    """
 
     total_s: float = 0.0
     sumo_step_s: float = 0.0
+    override_s: float = 0.0
     agent_s: float = 0.0
     render_s: float = 0.0
     n_steps: int = 0
@@ -303,8 +308,10 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
         memory.angle_rad[cont] = new_memory.angle_rad
         memory.pending[cont] = new_memory.pending
         cont_ids = ids_arr[cont].tolist()
+        t_o = time.perf_counter()
         moved = session.move_egos(cont_ids, states[cont])
         t_s = time.perf_counter()
+        timings.override_s += t_s - t_o
         session.step()
         timings.sumo_step_s += time.perf_counter() - t_s
         rb = session.read_egos(cont_ids)
@@ -364,7 +371,8 @@ def run_episodes(town, variants: Sequence, agent: Agent, *, speed_kmh: float = 3
     runs = [run_egos(town.net_path, [t], agent, **kwargs) for t in tasks]
     timings = LoopTimings()
     for r in runs:
-        for name in ("total_s", "sumo_step_s", "agent_s", "render_s", "n_steps", "n_ego_steps"):
+        for name in ("total_s", "sumo_step_s", "override_s", "agent_s", "render_s", "n_steps",
+                     "n_ego_steps"):
             setattr(timings, name, getattr(timings, name) + getattr(r.timings, name))
     records = None
     if record:

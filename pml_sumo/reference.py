@@ -90,11 +90,22 @@ class ProgressTracker:
         distinct = list({id(p): p for p in self.paths}.values())
         self._row_path = np.array([unique[id(p)] for p in self.paths], dtype=np.intp)  # (B,)
         n_max = max((len(p.s_m) for p in distinct), default=2)
-        pts = np.empty((len(distinct), n_max, 2))
+        pts = np.empty((len(distinct), n_max + 1, 2))
         for k, p in enumerate(distinct):  # pad by repeating the last vertex
             pts[k, :len(p.s_m)] = p.xyz_m[:, :2]
             pts[k, len(p.s_m):] = p.xyz_m[-1, :2]
-        self._pts = pts  # (P, N_max, 2)
+        # per segment, flattened over paths: start point, direction, 1 / squared length
+        ab = np.diff(pts, axis=1, append=pts[:, -1:])  # (P, N_max + 1, 2), last one zero
+        self._stride = n_max + 1
+        self._ax, self._ay = pts[..., 0].ravel(), pts[..., 1].ravel()
+        self._abx, self._aby = ab[..., 0].ravel(), ab[..., 1].ravel()
+        self._inv_len2 = 1.0 / np.maximum(self._abx ** 2 + self._aby ** 2, 1e-12)
+        s_pad = np.zeros((len(distinct), n_max + 1))
+        for k, p in enumerate(distinct):
+            s_pad[k, :len(p.s_m)] = p.s_m
+            s_pad[k, len(p.s_m):] = p.s_m[-1]
+        self._s = s_pad.ravel()
+        self._seg_len = np.diff(s_pad, axis=1, append=s_pad[:, -1:]).ravel()
         self._spacing = np.array([p.spacing_m for p in self.paths])  # (B,)
         self._n_seg = np.array([len(p.s_m) - 1 for p in self.paths], dtype=np.intp)  # (B,)
         self._length = np.array([p.length_m for p in self.paths])  # (B,)
@@ -120,20 +131,19 @@ class ProgressTracker:
         spacing, n_seg = self._spacing[rows], self._n_seg[rows]
         centre = np.floor(np.asarray(hint_s_m, dtype=float) / spacing).astype(np.intp)
         seg = np.clip(centre[:, None] + self._offsets[None, :], 0, (n_seg - 1)[:, None])  # (B, W)
-        p_idx = self._row_path[rows][:, None]  # (B, 1)
-        a = self._pts[p_idx, seg]  # (B, W, 2)
-        ab = self._pts[p_idx, seg + 1] - a
-        ap = xy_m[:, None, :] - a
-        len2 = np.maximum(np.einsum("bwi,bwi->bw", ab, ab), 1e-12)
-        t = np.clip(np.einsum("bwi,bwi->bw", ap, ab) / len2, 0.0, 1.0)  # (B, W)
-        diff = ap - t[..., None] * ab
-        dist2 = np.einsum("bwi,bwi->bw", diff, diff)
+        flat = seg + (self._row_path[rows] * self._stride)[:, None]  # (B, W) into the flat arrays
+        abx, aby = self._abx[flat], self._aby[flat]
+        apx = xy_m[:, :1] - self._ax[flat]
+        apy = xy_m[:, 1:] - self._ay[flat]
+        t = np.clip((apx * abx + apy * aby) * self._inv_len2[flat], 0.0, 1.0)  # (B, W)
+        dx, dy = apx - t * abx, apy - t * aby
+        dist2 = dx * dx + dy * dy
         j = np.argmin(dist2, axis=1)  # (B,)
         r = np.arange(len(rows))
-        best_seg, best_t = seg[r, j], t[r, j]
-        cross = ab[r, j, 0] * ap[r, j, 1] - ab[r, j, 1] * ap[r, j, 0]
+        best = flat[r, j]
+        cross = abx[r, j] * apy[r, j] - aby[r, j] * apx[r, j]
         dev = np.sqrt(dist2[r, j])
-        return Projection(deviation_m=dev, s_m=(best_seg + best_t) * spacing,
+        return Projection(deviation_m=dev, s_m=self._s[best] + t[r, j] * self._seg_len[best],
                           offset_m=np.where(cross >= 0.0, dev, -dev))
 
     def point_at(self, s_m: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
@@ -142,6 +152,8 @@ class ProgressTracker:
         spacing, n_seg = self._spacing[rows], self._n_seg[rows]
         u = np.clip(np.asarray(s_m, dtype=float) / spacing, 0.0, n_seg.astype(float))
         i = np.minimum(np.floor(u).astype(np.intp), n_seg - 1)
-        f = (u - i)[:, None]
-        p_idx = self._row_path[rows]
-        return (1.0 - f) * self._pts[p_idx, i] + f * self._pts[p_idx, i + 1]
+        f = u - i
+        flat = i + self._row_path[rows] * self._stride
+        x = (1.0 - f) * self._ax[flat] + f * self._ax[flat + 1]
+        y = (1.0 - f) * self._ay[flat] + f * self._ay[flat + 1]
+        return np.stack([x, y], axis=1)

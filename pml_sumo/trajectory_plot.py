@@ -24,7 +24,7 @@ def save_trajectory_png(town: Any, centreline_xyz: np.ndarray, records: Any, tit
     fig, (ax_map, ax_dev) = plt.subplots(1, 2, figsize=(12, 5.5),
                                          gridspec_kw={"width_ratios": [1.3, 1.0]})
     draw_town(ax_map, town, tracks=())
-    ax_map.plot(ref[:, 0], ref[:, 1], "--", color="white", lw=1.0, zorder=6, label="reference")
+    ax_map.plot(ref[:, 0], ref[:, 1], "--", color="tab:orange", lw=0.8, zorder=8, label="reference")
     sc = ax_map.scatter(x, y, c=dev, cmap="viridis", s=4, zorder=7,
                         vmin=0.0, vmax=max(float(np.nanmax(dev)) if len(dev) else 0.1, 0.1))
     ax_map.plot(x[:1], y[:1], "o", color="tab:green", zorder=8, label="start")

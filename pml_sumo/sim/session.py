@@ -62,6 +62,8 @@ class FlowSpec:
 class SessionConfig:
     """How SUMO is started.
 
+    match_threshold_m: how far from an ego SUMO's moveToXY looks for lanes to map it onto (SUMO's
+    default is 100 m); farther egos are placed off-road. Small values make moveToXY cheaper.
     time_to_teleport_s: SUMO's jam teleport; None disables it (egos are never teleported away).
     quiet: suppress SUMO's warnings and step log. extra_sumo_args: appended verbatim.
     """
@@ -72,6 +74,7 @@ class SessionConfig:
     body: VehicleBody = field(default_factory=VehicleBody)
     collision_action: str = "warn"
     check_junction_collisions: bool = True
+    match_threshold_m: float = 5.0
     time_to_teleport_s: float | None = None
     quiet: bool = True
     extra_sumo_args: tuple[str, ...] = ()
@@ -84,6 +87,8 @@ class SessionConfig:
         if self.collision_action not in COLLISION_ACTIONS:
             raise ConfigError(f"collision_action must be one of {COLLISION_ACTIONS}, "
                               f"got {self.collision_action!r}")
+        if not (math.isfinite(self.match_threshold_m) and self.match_threshold_m > 0.0):
+            raise ConfigError(f"match_threshold_m must be positive, got {self.match_threshold_m!r}")
         ttt = self.time_to_teleport_s
         if ttt is not None and not (math.isfinite(ttt) and ttt > 0.0):
             raise ConfigError(f"time_to_teleport_s must be positive or None, got {ttt!r}")
@@ -318,11 +323,11 @@ class SumoSession:
         front = rear_axle_to_front_bumper(states[:, :2], states[:, YAW], self.config.body)
         angle = yaw_to_sumo_angle_deg(states[:, YAW])
         ok = np.ones(len(ego_ids), dtype=bool)
-        move = ls.vehicle.moveToXY
+        move, thr = ls.vehicle.moveToXY, self.config.match_threshold_m
         for i, (ego, x, y, a) in enumerate(zip(ego_ids, front[:, 0].tolist(),
                                                 front[:, 1].tolist(), angle.tolist())):
             try:
-                move(ego, "", -1, x, y, a, 2)
+                move(ego, "", -1, x, y, a, 2, thr)
             except ls.TraCIException:
                 ok[i] = False
                 self.remove_ego(ego)
@@ -335,26 +340,32 @@ class SumoSession:
 
         results = ls.vehicle.getAllSubscriptionResults()
         n = len(ego_ids)
-        present = np.zeros(n, dtype=bool)
+        invalid = tc.INVALID_DOUBLE_VALUE
+        angle_key, pos_key, lane_key, lat_key = (tc.VAR_ANGLE, tc.VAR_POSITION3D, tc.VAR_LANE_ID,
+                                                 tc.VAR_LANEPOSITION_LAT)
+        rows = [results.get(e) for e in ego_ids]
+        # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
+        present = np.fromiter((r is not None and r[angle_key] > invalid for r in rows), bool, n)
         xyz = np.full((n, 3), np.nan)
         angle = np.full(n, np.nan)
         lat = np.full(n, np.nan)
         lanes = [""] * n
-        invalid = tc.INVALID_DOUBLE_VALUE
-        for i, ego in enumerate(ego_ids):
-            r = results.get(ego)
-            # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
-            if r is None or r[tc.VAR_ANGLE] <= invalid:
-                if ego in self._egos:
-                    self._forget(ego)
-                continue
-            present[i] = True
-            xyz[i] = r[tc.VAR_POSITION3D]
-            angle[i] = r[tc.VAR_ANGLE]
-            lanes[i] = r[tc.VAR_LANE_ID]
-            lat[i] = r[tc.VAR_LANEPOSITION_LAT]
+        if present.all():
+            if n:
+                xyz[:] = [r[pos_key] for r in rows]
+                angle[:] = [r[angle_key] for r in rows]
+                lat[:] = [r[lat_key] for r in rows]
+                lanes = [r[lane_key] for r in rows]
+        else:
+            for i in np.flatnonzero(present):
+                r = rows[i]
+                xyz[i], angle[i], lat[i], lanes[i] = r[pos_key], r[angle_key], r[lat_key], r[lane_key]
+            for i in np.flatnonzero(~present):
+                if ego_ids[i] in self._egos:
+                    self._forget(ego_ids[i])
         lat[lat <= invalid] = np.nan
-        collided = np.fromiter((e in self._collisions for e in ego_ids), dtype=bool, count=n)
+        collided = (np.fromiter((e in self._collisions for e in ego_ids), bool, n)
+                    if self._collisions else np.zeros(n, dtype=bool))
         return Readback(present=present, xyz_m=xyz, yaw_rad=sumo_angle_deg_to_yaw(angle),
                         lane_ids=lanes, lane_offset_m=lat, collided=collided)
 

@@ -8,7 +8,6 @@ as a bridge over an unconnected road at ground level (`fg`, at y = 400). Lanes a
 from __future__ import annotations
 
 import math
-import shutil
 import subprocess
 from pathlib import Path
 
@@ -18,22 +17,6 @@ from pml_sumo.errors import NetworkBuildError
 
 TEST_ROUTE = ("ab", "bc", "cd", "de")
 LANE_WIDTH_M = 3.5
-
-
-def netconvert_binary() -> str:
-    """Path of the netconvert shipped with eclipse-sumo (or found on PATH)."""
-    try:
-        import sumo  # eclipse-sumo wheel
-
-        candidate = Path(sumo.SUMO_HOME) / "bin" / "netconvert"
-        if candidate.is_file():
-            return str(candidate)
-    except ImportError:
-        pass
-    found = shutil.which("netconvert")
-    if found is None:
-        raise NetworkBuildError("netconvert not found: install eclipse-sumo")
-    return found
 
 
 def _arc_shape(cx: float, cy: float, r: float, a0_deg: float, a1_deg: float, n: int) -> str:
@@ -70,7 +53,9 @@ def build_test_net(directory: str | Path) -> Path:
   <edge id="fg" from="f" to="g" numLanes="1" speed="13.9" width="{LANE_WIDTH_M}"/>
 </edges>
 """)
-    cmd = [netconvert_binary(), "--node-files", str(d / "test.nod.xml"),
+    from pml_sumo.towns.build import find_sumo_binary
+
+    cmd = [find_sumo_binary("netconvert"), "--node-files", str(d / "test.nod.xml"),
            "--edge-files", str(d / "test.edg.xml"), "--output-file", str(net),
            "--no-turnarounds", "true", "--offset.disable-normalization", "true"]
     proc = subprocess.run(cmd, capture_output=True, text=True, check=False)

@@ -1,0 +1,231 @@
+"""Cost of the SUMO bridge per ego-step, beside plain SUMO steps/s.
+
+Places N egos (default 64) on the four lanes of one single-edge track (highway C), staggered
+along it, and drives them with `mp` for a fixed number of steps. Reports:
+- the bridge's own cost per ego-step (bicycle model, moveToXY override, readback, reference
+  projection, outcome rules, records), i.e. loop time minus SUMO's step and the agent;
+- a breakdown of those parts, timed in isolation on the same egos;
+- SUMO steps/s inside the loop, and plain SUMO steps/s with the same number of SUMO-driven cars.
+
+moveToXY's cost is mostly SUMO mapping each pose onto a lane: it scans the whole shape of every
+lane whose bounding box lies near the ego, so long, finely curved edges make it expensive.
+`--split-edges-m 100` reruns on a copy of the town whose edges are split into pieces of at most
+that length (same geometry), to show the cost on a network built that way.
+
+Run: /work/venv/bin/python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
+     [--steps 300] [--split-edges-m 100]
+"""
+from __future__ import annotations
+
+import argparse
+import shutil
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from pml_sumo.agents.base import make_agent
+from pml_sumo.dynamics import ActuatorState, BicycleConfig, make_state, step
+from pml_sumo.episode import EgoTask, run_egos
+from pml_sumo.reference import ProgressTracker, ReferencePath
+from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
+from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
+from pml_sumo.towns.town import load_town
+
+
+def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[EgoTask]:
+    """Egos spread over the track's lane variants, each starting `spacing_m` after the previous."""
+    variants = town.track(track_id).variants
+    if any(len(v.edges) != 1 for v in variants):
+        raise SystemExit(f"track {track_id} must lie on one edge per lane for staggered starts")
+    tasks = []
+    for k in range(n_egos):
+        v = variants[k % len(variants)]
+        s0 = 10.0 + spacing_m * (k // len(variants))
+        keep = v.s_m >= s0
+        if keep.sum() < 200:
+            raise SystemExit(f"track {track_id} is too short for {n_egos} egos")
+        tasks.append(EgoTask(f"ego{k}", ReferencePath.from_polyline(v.centreline_xyz[keep]),
+                             tuple(v.edges), v.lane_ids[0], track_id=track_id,
+                             variant_index=v.index, lane_ids=tuple(v.lane_ids)))
+    return tasks
+
+
+def split_town_network(town, max_edge_m: float, out_dir: Path) -> tuple[Path, dict[str, list[str]]]:
+    """Rebuild the town from its plain-XML sources with long edges split; edge id -> pieces."""
+    from pml_sumo.geometry import cumulative_length_m
+    from pml_sumo.towns.build import build_from_sources
+
+    src = town.net_path.parent
+    for ext in (".nod.xml", ".con.xml"):
+        if (src / f"{town.name}{ext}").exists():
+            shutil.copy(src / f"{town.name}{ext}", out_dir)
+    tree = ET.parse(src / f"{town.name}.edg.xml")
+    for edge in tree.getroot().iter("edge"):
+        shape = edge.get("shape")
+        if not shape:
+            continue
+        pts = np.array([[float(v) for v in p.split(",")[:2]] for p in shape.split()])
+        length = cumulative_length_m(pts)[-1]
+        for pos in np.arange(max_edge_m, length - 0.5 * max_edge_m, max_edge_m):
+            ET.SubElement(edge, "split", pos=f"{pos:.0f}")
+    tree.write(out_dir / f"{town.name}.edg.xml")
+    net_path = build_from_sources(out_dir, town.name, out_dir)
+    import sumolib
+
+    ids = [e.getID() for e in sumolib.net.readNet(str(net_path)).getEdges()]
+    pieces: dict[str, list[str]] = {}
+    for e in ids:
+        base, _, pos = e.partition(".")
+        pieces.setdefault(base, []).append(e)
+    for base, lst in pieces.items():
+        lst.sort(key=lambda e: float(e.partition(".")[2] or 0.0))
+    return net_path, pieces
+
+
+def retarget_tasks(tasks: list[EgoTask], net_path: Path,
+                   pieces: dict[str, list[str]]) -> list[EgoTask]:
+    """The same egos on the split network: routes over the pieces, start lane nearest the ego."""
+    import sumolib
+
+    from pml_sumo.geometry import project_to_polyline
+
+    net = sumolib.net.readNet(str(net_path))
+    out = []
+    for t in tasks:
+        route = [p for e in t.route_edges for p in pieces[e]]
+        index = int(t.start_lane_id.rsplit("_", 1)[1])
+        yaw = t.path.heading_rad[0]
+        front = t.path.xyz_m[0, :2] + 2.3 * np.array([np.cos(yaw), np.sin(yaw)])
+
+        def dist(k: int) -> float:
+            shape = np.asarray(net.getEdge(route[k]).getLane(index).getShape())
+            return float(project_to_polyline(front[None, :], shape)[0][0])
+
+        k = min(range(len(route)), key=dist)
+        out.append(replace(t, route_edges=tuple(route[k:]), start_lane_id=f"{route[k]}_{index}"))
+    return out
+
+
+def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]:
+    """Microseconds per ego-step of the bridge's parts, each timed alone."""
+    n = len(tasks)
+    body, cfg = VehicleBody(), BicycleConfig()
+    yaw = np.array([t.path.heading_rad[0] for t in tasks])
+    centre = np.stack([t.path.xyz_m[0, :2] for t in tasks])
+    rear = centre_to_rear_axle(centre, yaw, body)
+    states = make_state(rear[:, 0], rear[:, 1], yaw, 30 / 3.6)
+    memory = ActuatorState.initial(n, cfg, 0.1)
+    steer = np.zeros(n)
+    tracker = ProgressTracker([t.path for t in tasks])
+    hint = np.zeros(n)
+    out: dict[str, float] = {}
+
+    t0 = time.perf_counter()
+    for _ in range(repeats):
+        step(states, steer, cfg, 0.1, memory)
+    out["bicycle model"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    for _ in range(repeats):
+        tracker.project(centre, hint)
+    out["reference projection"] = time.perf_counter() - t0
+    ids = [t.ego_id for t in tasks]
+    with SumoSession(net_path) as sess:
+        sess.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]),
+                                float(c[1]), float(y), t.speed_m_s)
+                       for t, c, y in zip(tasks, centre, yaw)])
+        t_move = t_read = 0.0
+        for _ in range(repeats):
+            states, memory = step(states, steer, cfg, 0.1, memory)
+            t0 = time.perf_counter()
+            sess.move_egos(ids, states)
+            t_move += time.perf_counter() - t0
+            sess.step()
+            t0 = time.perf_counter()
+            sess.read_egos(ids)
+            t_read += time.perf_counter() - t0
+    out["moveToXY override"] = t_move
+    out["SUMO readback"] = t_read
+    return {k: 1e6 * v / (repeats * n) for k, v in out.items()}
+
+
+def plain_sumo_steps_per_s(net_path, tasks: list[EgoTask], steps: int) -> float:
+    """Steps/s of SUMO alone with the same number of vehicles, driven by SUMO itself."""
+    import libsumo
+
+    from pml_sumo.geometry import project_to_polyline
+
+    with SumoSession(net_path) as sess:
+        for k, t in enumerate(tasks):
+            libsumo.route.add(f"plain{k}", list(t.route_edges))
+            lane = t.start_lane_id
+            shape = np.asarray(libsumo.lane.getShape(lane))[:, :2]
+            front = t.path.xyz_m[:1, :2] + 2.3 * np.array([[np.cos(t.path.heading_rad[0]),
+                                                            np.sin(t.path.heading_rad[0])]])
+            pos = float(project_to_polyline(front, shape)[1][0])
+            libsumo.vehicle.add(f"plain{k}", f"plain{k}", departLane=lane.rsplit("_", 1)[1],
+                                departPos=f"{pos:.2f}", departSpeed="0")
+        sess.step()
+        n = len(sess.vehicle_ids())
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            sess.step()
+        rate = steps / (time.perf_counter() - t0)
+    print(f"  (plain SUMO run had {n} vehicles)")
+    return rate
+
+
+def bench(net_path, tasks: list[EgoTask], steps: int) -> None:
+    run = run_egos(net_path, tasks, make_agent("mp"), session_config=SessionConfig(),
+                   max_steps=steps)
+    tm = run.timings
+    outcomes = {o: sum(r.outcome == o for r in run.results) for o in {r.outcome for r in run.results}}
+    mean_dev = float(np.mean([r.mean_deviation_m for r in run.results]))
+    per = 1e6 / tm.n_ego_steps
+    print(f"  outcomes after the cap: {outcomes}; mean deviation {mean_dev:.4f} m; "
+          f"{len(run.records)} records")
+    print(f"  loop total {tm.total_s:.2f} s = SUMO step {tm.sumo_step_s:.2f} s + agent "
+          f"{tm.agent_s:.2f} s + bridge {tm.bridge_s:.2f} s")
+    print(f"  bridge cost: {tm.bridge_us_per_ego_step:.1f} us per ego-step (target <= 20), of which "
+          f"moveToXY calls {per * tm.override_s:.1f} us and the rest (model, readback, "
+          f"projection, rules, records) {per * (tm.bridge_s - tm.override_s):.1f} us")
+    print(f"  agent (mp): {per * tm.agent_s:.1f} us per ego-step")
+    print(f"  SUMO steps inside the loop: {tm.n_steps / tm.sumo_step_s:.0f} steps/s "
+          f"({per * tm.sumo_step_s:.1f} us per ego-step)")
+    print("  parts, timed alone (us per ego-step):")
+    for name, us in time_parts(net_path, tasks, 100).items():
+        print(f"    {name:22s} {us:7.2f}")
+    rate = plain_sumo_steps_per_s(net_path, tasks, steps)
+    print(f"  plain SUMO, {len(tasks)} SUMO-driven cars: {rate:.0f} steps/s "
+          f"({1e6 / rate / len(tasks):.1f} us per vehicle-step)")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--town", default="highway")
+    parser.add_argument("--track", default="C")
+    parser.add_argument("--egos", type=int, default=64)
+    parser.add_argument("--steps", type=int, default=300)
+    parser.add_argument("--spacing-m", type=float, default=30.0)
+    parser.add_argument("--split-edges-m", type=float, default=None,
+                        help="also run on a copy of the town with edges split to this length")
+    args = parser.parse_args()
+
+    town = load_town(args.town)
+    tasks = staggered_tasks(town, args.track, args.egos, args.spacing_m)
+    print(f"{args.egos} egos on {args.town} track {args.track}, {args.steps} steps of 0.1 s, mp")
+    bench(town.net_path, tasks, args.steps)
+    if args.split_edges_m:
+        with tempfile.TemporaryDirectory() as tmp:
+            net_path, pieces = split_town_network(town, args.split_edges_m, Path(tmp))
+            n_edges = sum(len(v) for v in pieces.values())
+            print(f"same egos, {args.town} rebuilt with edges split to <= {args.split_edges_m:g} m "
+                  f"({len(pieces)} -> {n_edges} edges)")
+            bench(net_path, retarget_tasks(tasks, net_path, pieces), args.steps)
+
+
+if __name__ == "__main__":
+    main()

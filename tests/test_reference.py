@@ -1,0 +1,82 @@
+"""Reference paths and the batched, windowed progress tracker."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.geometry import project_to_polyline
+from pml_sumo.reference import ProgressTracker, ReferencePath
+
+
+def _figure_eight(radius_m: float = 30.0) -> np.ndarray:
+    """A closed figure eight crossing itself at the origin, (N, 2)."""
+    t = np.linspace(0.0, 2.0 * math.pi, 800)
+    return np.stack([radius_m * np.sin(t), radius_m * np.sin(t) * np.cos(t)], axis=1)
+
+
+def test_reference_path_is_uniform_and_keeps_geometry():
+    pts = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 7.3]])
+    path = ReferencePath.from_polyline(pts, max_spacing_m=0.5)
+    seg = np.linalg.norm(np.diff(path.xyz_m[:, :2], axis=0), axis=1)
+    assert seg.max() <= 0.5 + 1e-9 and np.sum(seg < seg.max() - 1e-6) == 1  # chord at the corner
+    assert path.length_m == pytest.approx(17.3, abs=0.15)  # the chord cuts the 90 deg corner
+    assert path.heading_rad[0] == pytest.approx(0.0) and path.heading_rad[-1] == pytest.approx(math.pi / 2)
+    assert path.xyz_m.shape[1] == 3 and (path.xyz_m[:, 2] == 0).all()
+    np.testing.assert_allclose(path.end_xy_m, [10.0, 7.3])
+    already = ReferencePath.from_polyline(path.xyz_m)  # uniform input is used as is
+    np.testing.assert_array_equal(already.xyz_m, path.xyz_m)
+    with pytest.raises(ConfigError, match="shape"):
+        ReferencePath.from_polyline(np.zeros((1, 2)))
+    with pytest.raises(ConfigError, match="positive length"):
+        ReferencePath.from_polyline(np.zeros((3, 2)))
+
+
+def test_projection_matches_brute_force_search():
+    rng = np.random.default_rng(7)
+    paths = [ReferencePath.from_polyline(np.stack([np.linspace(0, 80, 50),
+                                                   5 * np.sin(np.linspace(0, 80, 50) / 9)], 1)),
+             ReferencePath.from_polyline(np.array([[0.0, 0.0], [0.0, 60.0], [-40.0, 60.0]]))]
+    tracker = ProgressTracker([paths[0], paths[1], paths[0]], window_m=200.0)
+    xy = np.stack([rng.uniform(5, 75, 3), rng.uniform(-3, 3, 3)], 1)
+    xy[1] = (1.2, 30.0)
+    proj = tracker.project(xy, np.array([40.0, 30.0, 40.0]))
+    for i, p in enumerate([paths[0], paths[1], paths[0]]):
+        d, s, off = project_to_polyline(xy[i:i + 1], p.xyz_m[:, :2], p.s_m)
+        assert proj.deviation_m[i] == pytest.approx(d[0], abs=1e-9)
+        assert proj.s_m[i] == pytest.approx(s[0], abs=1e-9)
+        assert proj.offset_m[i] == pytest.approx(off[0], abs=1e-9)
+    assert proj.offset_m[1] < 0  # x = 1.2 is right of a path heading north
+
+
+def test_window_keeps_the_right_pass_at_a_crossing():
+    path = ReferencePath.from_polyline(_figure_eight())
+    tracker = ProgressTracker([path, path], window_m=10.0)
+    # both passes go through the origin; near it, progress must continue from its own hint
+    first, second = 0.0, 0.5 * path.length_m
+    near = np.array([[0.3, 0.2], [0.3, 0.2]])
+    proj = tracker.project(near, np.array([first, second]))
+    assert abs(proj.s_m[0] - first) < 2.0
+    assert abs(proj.s_m[1] - second) < 2.0
+    assert (proj.deviation_m < 0.5).all()
+    # an unwindowed search would take one of the passes for both
+    full = ProgressTracker([path, path], window_m=10 * path.length_m).project(
+        near, np.array([first, second]))
+    assert full.s_m[0] == pytest.approx(full.s_m[1])
+
+
+def test_rows_subset_and_point_at():
+    a = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
+    b = ReferencePath.from_polyline(np.array([[0.0, 0.0], [0.0, 50.0]]))
+    tracker = ProgressTracker([a, b])
+    proj = tracker.project(np.array([[3.0, 20.0]]), np.array([20.0]), rows=np.array([1]))
+    assert proj.s_m[0] == pytest.approx(20.0) and proj.deviation_m[0] == pytest.approx(3.0)
+    pts = tracker.point_at(np.array([12.25, 70.0]))
+    np.testing.assert_allclose(pts, [[12.25, 0.0], [0.0, 50.0]])  # clamped at b's end
+    np.testing.assert_allclose(tracker.lengths_m, [100.0, 50.0])
+    with pytest.raises(ConfigError, match="window_m"):
+        ProgressTracker([a], window_m=0.0)
+    with pytest.raises(ConfigError, match="xy_m"):
+        tracker.project(np.zeros((3, 2)), np.zeros(3))
