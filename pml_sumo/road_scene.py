@@ -2,9 +2,10 @@
 
 Road surface: every lane that allows `vclass` (normal and internal junction lanes), buffered by half
 its width with flat ends, plus the junction shapes. Markings (normal edges only, none inside
-junctions): dashed between neighbouring lanes of one edge; solid at the right road edge; solid on
-the left of the leftmost lane, which is the centre line when an opposite-direction edge runs
-alongside (drawn once for the pair) and the road edge otherwise. Road-edge lines are drawn
+junctions): dashed between neighbouring lanes of one edge; solid at the outer road edge (the right
+in right-hand traffic); solid on the inner side of the innermost lane, which is the centre line
+when an opposite-direction edge runs alongside (drawn once for the pair) and the road edge
+otherwise. Left-hand networks (`netconvert --lefthand`) are recognised from their geometry. Road-edge lines are drawn
 `edge_line_inset_m` inside the edge so the paint lies on the road.
 
 Elevation is dropped: the scene is the 2-D map (see `pml_sumo.renderers.camera`).
@@ -61,6 +62,41 @@ def _mean_distance_m(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.mean(shapely.distance(pts, lb)))
 
 
+def _side_of(points: np.ndarray, other: np.ndarray) -> float:
+    """Votes (+1 left, -1 right, at three probes) for the side of polyline `other` seen from `points`."""
+    import shapely
+
+    line, target = shapely.LineString(points), shapely.LineString(other)
+    frac = np.array([0.25, 0.5, 0.75])
+    probe = shapely.get_coordinates(shapely.line_interpolate_point(line, frac, normalized=True))
+    ahead = shapely.get_coordinates(shapely.line_interpolate_point(line, frac + 0.01, normalized=True))
+    near = shapely.get_coordinates(shapely.line_interpolate_point(
+        target, shapely.line_locate_point(target, shapely.points(probe))))
+    d, v = ahead - probe, near - probe
+    return float(np.sign(d[:, 0] * v[:, 1] - d[:, 1] * v[:, 0]).sum())
+
+
+def _inner_side(net, car_lanes: dict[str, list]) -> float:
+    """+1 where lane indices grow to the left (right-hand traffic), -1 in a left-hand network.
+
+    Decided from the geometry (sumolib does not expose netconvert's `lefthand` flag): on multi-lane
+    edges lane 1 lies on the inner side of lane 0, and an opposite-direction edge lies inside too.
+    """
+    votes = 0.0
+    for eid, lanes in car_lanes.items():
+        e = net.getEdge(eid)
+        shape0 = np.asarray(lanes[0].getShape(), dtype=float)[:, :2]
+        if len(lanes) >= 2:
+            votes += _side_of(shape0, np.asarray(lanes[1].getShape(), dtype=float)[:, :2])
+        else:
+            for o in e.getToNode().getOutgoing():
+                if o.getToNode() == e.getFromNode() and o.getID() in car_lanes:
+                    votes += _side_of(shape0, np.asarray(car_lanes[o.getID()][0].getShape(), dtype=float)[:, :2])
+        if abs(votes) >= 9:
+            break
+    return -1.0 if votes < 0 else 1.0
+
+
 def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings: bool = True,
                         marking_width_m: float = 0.15, edge_line_inset_m: float = 0.1,
                         dash_length_m: float = 3.0, dash_gap_m: float = 6.0, name: str = "") -> RoadScene:
@@ -100,6 +136,7 @@ def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings
     lines: list[MarkingLine] = []
     if markings:
         inset = marking_width_m / 2.0 + edge_line_inset_m
+        inner = _inner_side(net, car_lanes)     # offsets below: positive = towards the road's inside
         by_nodes: dict[tuple[str, str], list[str]] = {}
         for eid in car_lanes:
             e = net.getEdge(eid)
@@ -108,14 +145,14 @@ def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings
             e = net.getEdge(eid)
             shapes = [np.asarray(ln.getShape(), dtype=float)[:, :2] for ln in lanes]
             widths = [ln.getWidth() for ln in lanes]
-            right = _offset(shapes[0], -(widths[0] / 2.0 - inset))
+            right = _offset(shapes[0], -inner * (widths[0] / 2.0 - inset))
             if right is not None:
                 lines.append(MarkingLine(right, "solid"))
             for i in range(len(lanes) - 1):
-                border = _offset(shapes[i], widths[i] / 2.0)
+                border = _offset(shapes[i], inner * widths[i] / 2.0)
                 if border is not None:
                     lines.append(MarkingLine(border, "dashed"))
-            left_border = _offset(shapes[-1], widths[-1] / 2.0)
+            left_border = _offset(shapes[-1], inner * widths[-1] / 2.0)
             if left_border is None:
                 continue
             # An opposite edge whose leftmost border runs along ours: a shared centre line.
@@ -123,7 +160,7 @@ def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings
             for oid in by_nodes.get((e.getToNode().getID(), e.getFromNode().getID()), []):
                 olanes = car_lanes[oid]
                 oborder = _offset(np.asarray(olanes[-1].getShape(), dtype=float)[:, :2],
-                                  olanes[-1].getWidth() / 2.0)
+                                  inner * olanes[-1].getWidth() / 2.0)
                 if oborder is not None and _mean_distance_m(left_border, oborder) < 0.5:
                     centre = True
                     if oid < eid:          # the pair's centre line comes from the smaller id
@@ -131,7 +168,7 @@ def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings
                     break
             if left_border is None:
                 continue
-            line = left_border if centre else _offset(shapes[-1], widths[-1] / 2.0 - inset)
+            line = left_border if centre else _offset(shapes[-1], inner * (widths[-1] / 2.0 - inset))
             if line is not None:
                 lines.append(MarkingLine(line, "solid"))
     return RoadScene(tuple(polygons), tuple(lines), marking_width_m=marking_width_m,

@@ -8,8 +8,8 @@ marks every pixel within half a pixel of a polygon, which grows the road by half
 side and turns far, sub-pixel road slivers near the horizon into whole pixels.
 
 Vehicles (both paths use this module) are boxes `length x width x vehicle_height_m` standing on the
-ground; in the perspective camera their clipped faces are projected and filled with `cv2.fillPoly`,
-so they occlude the road behind them; in BEV their footprint is drawn.
+ground; in the perspective camera their faces, clipped to the view frustum, are projected and
+filled, so they occlude the road behind them; in BEV their footprint is drawn.
 """
 from __future__ import annotations
 
@@ -23,9 +23,6 @@ from pml_sumo.errors import ConfigError
 from .camera import Camera
 from .scene import RoadScene
 from .world_raster import road_union
-
-_SHIFT = 8  # fixed-point bits for cv2 drawing
-
 
 def world_to_ego_matrix(pose: np.ndarray) -> np.ndarray:
     """3x3 homogeneous transform world `(x, y, 1)` -> ego frame for pose `(x, y, yaw)`."""
@@ -240,8 +237,6 @@ def _frustum_planes(camera: Camera, margin_px: float = 2.0) -> np.ndarray:
 def draw_vehicles(image: np.ndarray, pose: np.ndarray, vehicles: np.ndarray, camera: Camera,
                   level: int, height_m: float) -> None:
     """Draw vehicle boxes `(V, 5)` into `image` `(H, W)` uint8 in place, for ego pose `(x, y, yaw)`."""
-    import cv2
-
     if len(vehicles) == 0:
         return
     t = world_to_ego_matrix(pose)
@@ -269,6 +264,9 @@ def draw_vehicles(image: np.ndarray, pose: np.ndarray, vehicles: np.ndarray, cam
             f = _clip_planes(cam[list(face)], planes)
             if len(f) >= 3:
                 polys.append(f[:, :2] / f[:, 2:3] * camera.focal_px + np.array([w, h]) / 2.0)
-    for p in polys:   # faces overlap, and fillPoly is even-odd across a list: fill each on its own
-        cv2.fillPoly(image, [np.round((p - 0.5) * (1 << _SHIFT)).astype(np.int32)], int(level),
-                     lineType=cv2.LINE_8, shift=_SHIFT)
+    if polys:
+        # faces overlap and the fill is even-odd across rings: fill each face on its own
+        covered = np.zeros((h, w), bool)
+        for p in polys:
+            covered |= fill_even_odd([p], (h, w))
+        image[covered] = level

@@ -51,7 +51,12 @@ def road_union(scene: RoadScene):
 
     polys = shapely.make_valid(np.array([shapely.Polygon(p) for p in scene.road_polygons], dtype=object))
     union = shapely.union_all(polys)
-    return shapely.orient_polygons(union)
+    if hasattr(shapely, "orient_polygons"):          # shapely >= 2.1
+        return shapely.orient_polygons(union)
+    from shapely.geometry.polygon import orient
+
+    parts = [orient(p, 1.0) for p in shapely.get_parts(union) if p.geom_type == "Polygon"]
+    return shapely.multipolygons(parts) if parts else union
 
 
 def union_rings(union) -> list[np.ndarray]:
