@@ -9,7 +9,7 @@ import pytest
 from pml_sumo.agents.base import (Agent, Observation, TrackInfo, agent_entry, check_steering,
                                   known_agents, make_agent, register_agent)
 from pml_sumo.dynamics import BicycleConfig, make_state, step
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import CheckpointError, ConfigError
 from pml_sumo.reference import ReferencePath
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 
@@ -44,7 +44,10 @@ def agent_name(request):
 
 def _build(name: str) -> Agent:
     entry = agent_entry(name)
-    return make_agent(name, **(entry.contract_kwargs() if entry.contract_kwargs else {}))
+    try:
+        return make_agent(name, **(entry.contract_kwargs() if entry.contract_kwargs else {}))
+    except CheckpointError as exc:  # e.g. the shipped model is not built yet
+        pytest.skip(f"agent {name!r} has no model to load: {exc}")
 
 
 def test_contract_every_registered_agent(agent_name):
