@@ -183,7 +183,7 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
     `net_path` with `session_config` and closed at the end. max_steps: a hard cap (the egos still
     running are then judged `timeout`).
     """
-    from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
+    from pml_sumo.sim.session import SessionConfig, SumoSession
 
     bicycle = bicycle or BicycleConfig()
     rules = rules or OutcomeRules()
@@ -266,14 +266,16 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
             length_m=lengths[rows], deviation_m=proj.deviation_m, collided=collided[rows],
             dropped=dropped[rows], elapsed_s=np.full(len(rows), elapsed), rules=rules)
         ending = np.fromiter((o is not Outcome.ONGOING for o in judged), bool, len(judged))
-        if max_steps is not None and step_i >= max_steps:
+        capped = max_steps is not None and step_i >= max_steps
+        if capped:
             judged[~ending] = Outcome.TIMEOUT
             ending[:] = True  # (K,)
         steering_rows = np.full(len(rows), np.nan)
         if not np.all(ending):
             cont = rows[~ending]
             obs = Observation(
-                time_s=elapsed, dt_s=dt, states=states, z_m=z, progress_m=progress,
+                time_s=elapsed, dt_s=dt, states=states.copy(), z_m=z.copy(),
+                progress_m=progress.copy(),
                 deviation_m=_scatter(n, rows, proj.deviation_m), active=_mask(n, cont),
                 tracks=infos, bicycle=bicycle, masks=None)
             if agent.needs_masks:
@@ -294,7 +296,10 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
         for k in np.flatnonzero(ending):
             i = rows[k]
             outcome[i] = judged[k]
-            reasons[i] = _reason(judged[k], proj.deviation_m[k], elapsed, lengths[i], rules)
+            reasons[i] = (f"step cap max_steps={max_steps} reached at t={elapsed:.1f} s"
+                          if capped and judged[k] is Outcome.TIMEOUT and
+                          elapsed <= rules.time_budget_s(lengths[i])
+                          else _reason(judged[k], proj.deviation_m[k], elapsed, lengths[i], rules))
             end_step[i] = step_i
             active[i] = False
             session.remove_ego(ids[i])

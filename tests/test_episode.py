@@ -176,7 +176,7 @@ def test_ego_dropped_by_sumo_fails_others_continue(net_path):
 def test_max_steps_caps_the_episode_and_inputs_are_checked(net_path):
     task = _task(net_path, "capped", 0, start_m=5.0, length_m=100.0)
     (res,) = run_egos(net_path, [task], make_agent("mp"), max_steps=10).results
-    assert res.outcome == "timeout" and res.n_steps == 11
+    assert res.outcome == "timeout" and res.n_steps == 11 and "max_steps=10" in res.reason
     with pytest.raises(ConfigError, match="unique"):
         run_egos(net_path, [task, task], make_agent("mp"))
     with pytest.raises(ConfigError, match="outside"):

@@ -45,6 +45,7 @@ class PurePursuitAgent:
         self.config = config or PurePursuitConfig()
         self._tracker: ProgressTracker | None = None
         self._tracks_key: tuple[int, ...] = ()
+        self._end_dir = np.zeros((0, 2))  # (B, 2) unit direction at each track's end
 
     def reset(self, n_egos: int) -> None:
         self._tracker = None
@@ -56,6 +57,8 @@ class PurePursuitAgent:
             self._tracker = ProgressTracker([t.path for t in observation.tracks],
                                             window_m=self.config.search_window_m)
             self._tracks_key = key
+            end_heading = np.array([t.path.heading_rad[-1] for t in observation.tracks])
+            self._end_dir = np.stack([np.cos(end_heading), np.sin(end_heading)], axis=1)
         return self._tracker
 
     def act(self, observation: Observation) -> np.ndarray:
@@ -70,8 +73,7 @@ class PurePursuitAgent:
         target = tracker.point_at(s_target)  # (B, 2)
         # beyond the end, continue straight along the final heading
         beyond = np.maximum(s_target - tracker.lengths_m, 0.0)
-        end_heading = np.array([t.path.heading_rad[-1] for t in observation.tracks])
-        target = target + beyond[:, None] * np.stack([np.cos(end_heading), np.sin(end_heading)], 1)
+        target = target + beyond[:, None] * self._end_dir
         vec = target - rear_xy
         dist = np.maximum(np.hypot(vec[:, 0], vec[:, 1]), 1e-6)
         alpha = np.arctan2(vec[:, 1], vec[:, 0]) - yaw

@@ -3,8 +3,8 @@
 One row per ego and step: `ego_id, step, time_s, x_m, y_m, z_m, yaw_rad, steering, speed_m_s,
 lane_id, lane_offset_m, deviation_m, progress_m`. `x_m, y_m` are the vehicle centre; `z_m` is
 SUMO's elevation of the vehicle; `steering` is the command applied from this step to the next
-(NaN on an episode's last row); `lane_id` / `lane_offset_m` are SUMO's lane and lateral position
-in it ("" / NaN when off every lane); `deviation_m` and `progress_m` refer to the ego's track.
+(NaN on an episode's last row); `lane_id` / `lane_offset_m` are SUMO's lane and the lateral position
+in it of SUMO's reference point, the front bumper, positive left ("" / NaN when off every lane); `deviation_m` and `progress_m` refer to the ego's track.
 """
 from __future__ import annotations
 
