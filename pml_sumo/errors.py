@@ -39,3 +39,7 @@ class CheckpointError(PmlSumoError, ValueError):
 
 class ImageError(PmlSumoError, ValueError):
     """An image has the wrong shape, dtype or cannot be read."""
+
+
+class OsmImportError(PmlSumoError, ValueError):
+    """An OpenStreetMap file cannot become a town: unreadable, no drivable road, or a name clash."""

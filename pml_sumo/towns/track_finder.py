@@ -1,0 +1,575 @@
+"""Find test tracks in any SUMO network from the heading changes along connected lane sequences.
+
+Walks follow lanes through junctions as a tracks file would (the connection to the same lane
+index, else the first one). A walk is *strict* while it only turns where the road itself does:
+inside an edge, or at a junction whose incoming edge has a single exit, or straight on at a
+junction with several exits. Strict walks give the tracks the paper uses:
+
+- `A` straight: at least 150 m (200 m wanted), heading change small;
+- `B` one turn: one heading change of >= 60 deg, with straight lead-in and lead-out;
+- `C` two turns: two separate heading changes of >= 60 deg.
+
+Walks that turn off at a junction with other exits (a choice, which needs a route command) give
+kind `junction` tracks: `JB` with one such turn, `JC` with two turns of which at least one is a
+choice. Each track gets up to four variants on distinct lane sequences, spread over the town.
+Every variant is checked with the same validation `load_tracks` applies, so the written file loads.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
+from pml_sumo.geometry import cumulative_length_m, dedupe_polyline, resample_polyline, unwrapped_headings_rad
+from pml_sumo.towns.tracks import (
+    MIN_STRAIGHT_LENGTH_M, TURN_MIN_DEG, Track, TrackVariant, build_variant, check_kind, load_tracks,
+    measure_turns_deg,
+)
+
+TRACK_IDS = ("A", "B", "C", "JB", "JC")
+KIND_OF_TRACK = {"A": "straight", "B": "one_turn", "C": "two_turns", "JB": "junction", "JC": "junction"}
+TURNS_OF_TRACK = {"A": 0, "B": 1, "C": 2, "JB": 1, "JC": 2}
+STRAIGHT_COMMAND_DIRECTIONS = ("s",)
+
+
+@dataclass(frozen=True)
+class FinderConfig:
+    """Lengths in metres, angles in degrees; `max_start_lanes` bounds the work on large networks."""
+
+    vclass: str = "passenger"
+    max_variants: int = 4
+    straight_length_m: float = 200.0
+    lead_m: float = 60.0
+    min_lead_m: float = 25.0
+    max_lead_m: float = 150.0
+    max_gap_m: float = 400.0
+    min_gap_m: float = 15.0
+    other_turn_max_deg: float = 40.0    # no other heading change this big inside a track
+    straight_max_turn_deg: float = 20.0  # straight tracks: no single bend this big ...
+    straight_max_total_deg: float = 10.0  # ... and this little change end to start
+    max_start_lanes: int = 400
+    max_walks_per_lane: int = 40
+    enough_candidates: int = 40          # per track id: stop looking once every id has this many
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.max_variants <= 16:
+            raise ConfigError(f"max_variants must be in 1..16, got {self.max_variants!r}")
+        if self.straight_length_m < MIN_STRAIGHT_LENGTH_M:
+            raise ConfigError(f"straight_length_m must be >= {MIN_STRAIGHT_LENGTH_M:g} m, "
+                              f"got {self.straight_length_m!r}")
+        for name in ("lead_m", "min_lead_m", "max_lead_m", "max_gap_m", "min_gap_m"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise ConfigError(f"{name} must be positive and finite, got {value!r}")
+        if not self.min_lead_m <= self.lead_m <= self.max_lead_m:
+            raise ConfigError(f"need min_lead_m <= lead_m <= max_lead_m, got {self.min_lead_m}, "
+                              f"{self.lead_m}, {self.max_lead_m}")
+        for name in ("max_start_lanes", "max_walks_per_lane", "enough_candidates"):
+            if getattr(self, name) < 1:
+                raise ConfigError(f"{name} must be >= 1, got {getattr(self, name)!r}")
+
+
+@dataclass(frozen=True)
+class TurnRun:
+    """A heading change along a centreline: where it starts and ends (arc length) and its size."""
+
+    s_start_m: float
+    s_end_m: float
+    angle_deg: float  # + = left
+
+
+def turn_runs(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.0 / 800.0,
+              merge_gap_m: float = 10.0, smooth_m: float = 4.0) -> list[TurnRun]:
+    """Turns along a centreline with their positions; the detector of `measure_turns_deg`."""
+    pts = resample_polyline(np.asarray(centreline_xy, dtype=float)[:, :2], 1.0)
+    if len(pts) < 3:
+        return []
+    s = cumulative_length_m(pts)
+    h = unwrapped_headings_rad(pts)
+    k = max(int(smooth_m), 1)
+    h_s = np.convolve(np.pad(h, (k, k), mode="edge"), np.ones(2 * k + 1) / (2 * k + 1), mode="valid")
+    curv = np.gradient(h_s)
+    sign = np.where(curv > curvature_min_per_m, 1, np.where(curv < -curvature_min_per_m, -1, 0))
+    runs: list[list[int]] = []
+    for i, sg in enumerate(sign):
+        if sg == 0:
+            continue
+        if runs and runs[-1][0] == sg and i - runs[-1][2] <= merge_gap_m:
+            runs[-1][2] = i
+        else:
+            runs.append([int(sg), i, i])
+    last = len(h_s) - 1
+    return [TurnRun(float(s[a]), float(s[b]),
+                    float(np.degrees(h_s[min(b + 1, last)] - h_s[max(a - 1, 0)]))) for _, a, b in runs]
+
+
+@dataclass(frozen=True)
+class _Step:
+    """Entering normal lane `lane_id` through internal lanes `via` from the previous lane."""
+
+    via: tuple[str, ...]
+    lane_id: str
+    choice_turn: str | None   # the command where the turn is a choice at a junction, else None
+    at_choice_junction: bool  # the junction offers other exits (also when going straight)
+
+
+@dataclass
+class _Walk:
+    lane_ids: list[str]
+    lane_start_s: np.ndarray
+    normal_index: list[int]             # positions in lane_ids of the normal lanes
+    centre: np.ndarray                  # (N, 3)
+    s: np.ndarray                       # (N,)
+    choice_turns_s: list[tuple[float, str]]   # arc length where the junction lane starts, command
+    choice_junctions_s: list[float]     # every junction with other exits passed
+
+
+@dataclass(frozen=True)
+class _Candidate:
+    track_id: str
+    score: float
+    edges: tuple[str, ...]
+    lane_index: int
+    start_xy: tuple[float, float]
+    end_xy: tuple[float, float]
+    length_m: float
+    normal_lanes: frozenset[str]
+    normal_edges: frozenset[str]
+    description: str
+
+
+@dataclass
+class TrackSearch:
+    """What the finder found: YAML-ready specs and validated tracks by id, and what is missing."""
+
+    specs: dict[str, dict[str, Any]] = field(default_factory=dict)
+    tracks: dict[str, Track] = field(default_factory=dict)
+    missing: dict[str, str] = field(default_factory=dict)   # track id -> why none was found
+    n_walks: int = 0
+    n_start_lanes: int = 0
+
+    def summary_lines(self) -> list[str]:
+        lines = []
+        for tid in TRACK_IDS:
+            if tid in self.tracks:
+                t = self.tracks[tid]
+                lengths = ", ".join(f"{v.length_m:.0f}" for v in t.variants)
+                turns = "; ".join(",".join(f"{x:+.0f}" for x in v.turns_deg if abs(x) >= TURN_MIN_DEG) or "-"
+                                  for v in t.variants)
+                lines.append(f"{tid} ({t.kind}): {len(t.variants)} variants, lengths {lengths} m, "
+                             f"turns [{turns}] deg")
+            else:
+                lines.append(f"{tid} ({KIND_OF_TRACK[tid]}): none - {self.missing.get(tid, 'not found')}")
+        return lines
+
+
+class _Graph:
+    """Successor steps of normal lanes, following the lane rule of tracks files."""
+
+    def __init__(self, net: Any, vclass: str) -> None:
+        self.net = net
+        self.vclass = vclass
+        self._steps: dict[str, list[_Step]] = {}
+        self._shape: dict[str, np.ndarray] = {}
+
+    def lanes(self) -> list[Any]:
+        return [lane for e in self.net.getEdges(withInternal=False) for lane in e.getLanes()
+                if lane.allows(self.vclass)]
+
+    def shape(self, lane_id: str) -> np.ndarray:
+        if lane_id not in self._shape:
+            self._shape[lane_id] = np.asarray(self.lane(lane_id).getShape3D(), dtype=float)
+        return self._shape[lane_id]
+
+    def lane(self, lane_id: str) -> Any:
+        try:
+            return self.net.getLane(lane_id)
+        except KeyError:
+            raise NetworkFileError(f"lane {lane_id!r} is missing: read the network with internal "
+                                   "lanes (sumolib.net.readNet(..., withInternal=True))") from None
+
+    def steps(self, lane_id: str) -> list[_Step]:
+        if lane_id in self._steps:
+            return self._steps[lane_id]
+        lane = self.net.getLane(lane_id)
+        edge = lane.getEdge()
+        exits = {e.getID() for e in edge.getOutgoing()}
+        by_edge: dict[str, list[Any]] = {}
+        for conn in lane.getOutgoing():
+            target = conn.getToLane().getEdge()
+            if target.getFunction() == "internal":
+                continue
+            by_edge.setdefault(target.getID(), []).append(conn)
+        out = []
+        for eid, conns in by_edge.items():
+            same = [c for c in conns if c.getToLane().getIndex() == lane.getIndex()]
+            conn = same[0] if same else conns[0]
+            direction = conn.getDirection()
+            to_lane = conn.getToLane()
+            if direction == "t" or not to_lane.allows(self.vclass):
+                continue
+            via, v = [], conn.getViaLaneID()
+            while v:
+                via.append(v)
+                onward = [c for c in self.net.getLane(v).getOutgoing() if c.getToLane().getEdge().getID() == eid]
+                v = onward[0].getViaLaneID() if onward else ""
+            choice = len(exits) > 1
+            turn = None
+            if choice and direction not in STRAIGHT_COMMAND_DIRECTIONS:
+                turn = "left" if direction in ("l", "L") else "right"
+            out.append(_Step(tuple(via), to_lane.getID(), turn, choice))
+        self._steps[lane_id] = out
+        return out
+
+
+def _walks_from(graph: _Graph, start_lane: str, cfg: FinderConfig) -> list[list[_Step]]:
+    """Lane walks from a start lane: strict ones and ones with up to two choice turns.
+
+    A first choice turn must lie within `max_lead_m` of the start lane's end, a second within
+    `max_gap_m` of the first; walks end at `start lane + 2 * lead + 2 turns + max_gap` metres.
+    """
+    len0 = graph.net.getLane(start_lane).getLength()
+    budget_m = len0 + 2 * cfg.max_lead_m + cfg.max_gap_m + 200.0
+    out: list[list[_Step]] = []
+    stack: list[tuple[list[_Step], float, set[str], list[float]]] = [([], len0, {start_lane}, [])]
+    while stack and len(out) < cfg.max_walks_per_lane:
+        steps, length, seen, choice_at = stack.pop()
+        lane_id = steps[-1].lane_id if steps else start_lane
+        nexts = []
+        if length < budget_m:
+            for st in graph.steps(lane_id):
+                if st.lane_id in seen:
+                    continue
+                if st.choice_turn is not None:
+                    if len(choice_at) >= 2:
+                        continue
+                    if not choice_at and length > len0 + cfg.max_lead_m:
+                        continue
+                    if choice_at and length - choice_at[-1] > cfg.max_gap_m + 60.0:
+                        continue
+                nexts.append(st)
+        if not nexts:
+            out.append(steps)
+            continue
+        for st in sorted(nexts, key=lambda x: x.choice_turn is not None, reverse=True):
+            add = sum(graph.net.getLane(v).getLength() for v in st.via) + graph.net.getLane(st.lane_id).getLength()
+            stack.append((steps + [st], length + add, seen | {st.lane_id},
+                          choice_at + [length] if st.choice_turn else choice_at))
+    return out
+
+
+def _build_walk(graph: _Graph, start_lane: str, steps: list[_Step]) -> _Walk:
+    lane_ids, normal_index = [start_lane], [0]
+    choice_lanes: list[tuple[str, str]] = []
+    choice_junction_lanes: list[str] = []
+    for st in steps:
+        first = st.via[0] if st.via else st.lane_id
+        if st.choice_turn:
+            choice_lanes.append((first, st.choice_turn))
+        if st.at_choice_junction:
+            choice_junction_lanes.append(first)
+        lane_ids.extend(st.via)
+        normal_index.append(len(lane_ids))
+        lane_ids.append(st.lane_id)
+    pieces, starts, acc = [], [], 0.0
+    for lid in lane_ids:
+        shape = graph.shape(lid)
+        starts.append(acc)
+        acc += float(cumulative_length_m(shape)[-1])
+        pieces.append(shape)
+    centre = dedupe_polyline(np.vstack(pieces))
+    start_of = dict(zip(lane_ids, starts))
+    return _Walk(lane_ids, np.array(starts), normal_index, centre, cumulative_length_m(centre),
+                 [(start_of[lid], cmd) for lid, cmd in choice_lanes],
+                 [start_of[lid] for lid in choice_junction_lanes])
+
+
+def _point_at(walk: _Walk, s_m: float) -> np.ndarray:
+    return np.array([np.interp(s_m, walk.s, walk.centre[:, d]) for d in range(2)])
+
+
+def _cut(walk: _Walk, s0: float, s1: float) -> np.ndarray:
+    inner = walk.centre[(walk.s > s0) & (walk.s < s1), :2]
+    return np.vstack([_point_at(walk, s0), inner, _point_at(walk, s1)])
+
+
+def _edges_until(graph: _Graph, walk: _Walk, s1: float) -> tuple[str, ...]:
+    """Normal edges of the walk from its start up to the lane holding arc length `s1`."""
+    edges = []
+    for pos in walk.normal_index:
+        if walk.lane_start_s[pos] > s1 and edges:
+            break
+        edges.append(graph.net.getLane(walk.lane_ids[pos]).getEdge().getID())
+    return tuple(edges)
+
+
+def _street_names(graph: _Graph, edges: tuple[str, ...]) -> list[str]:
+    names: list[str] = []
+    for eid in edges:
+        name = graph.net.getEdge(eid).getName() or ""
+        if name and (not names or names[-1] != name):
+            names.append(name)
+    return names
+
+
+def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig) -> list[_Candidate]:
+    """Candidate tracks on one walk, each starting on the walk's first lane."""
+    end_s = float(walk.s[-1]) - 1.0
+    len0 = float(walk.lane_start_s[1]) if len(walk.lane_ids) > 1 else float(walk.s[-1])
+    lo0, hi0 = min(2.0, 0.25 * len0), max(len0 - 1.0, min(2.0, 0.25 * len0))
+    all_runs = turn_runs(walk.centre)
+    runs = [r for r in all_runs if abs(r.angle_deg) >= cfg.other_turn_max_deg]
+    out: list[_Candidate] = []
+
+    def add(track_id: str, s0: float, s1: float, score: float, what: str) -> None:
+        if s1 > end_s or s0 < 0.0 or s1 - s0 < 20.0:
+            return
+        line = _cut(walk, s0, s1)
+        turns, total = measure_turns_deg(line)
+        big_runs = [r for r in turn_runs(line) if abs(r.angle_deg) >= TURN_MIN_DEG]
+        big = [r.angle_deg for r in big_runs]
+        other = [t for t in turns if cfg.other_turn_max_deg <= abs(t) < TURN_MIN_DEG]
+        choices = [(s, c) for s, c in walk.choice_turns_s if s0 <= s <= s1]
+        junctions = sum(1 for s in walk.choice_junctions_s if s0 <= s <= s1)
+        if track_id == "A":
+            if choices or max((abs(t) for t in turns), default=0.0) >= cfg.straight_max_turn_deg \
+                    or total > cfg.straight_max_total_deg:
+                return
+            score += total / 5.0
+        else:
+            if len(big) != TURNS_OF_TRACK[track_id] or other:
+                return
+            if (track_id in ("B", "C")) != (not choices):
+                return
+            near = 15.0  # a choice turn must be one of the big heading changes
+            if any(not any(r.s_start_m - near <= s - s0 <= r.s_end_m + near for r in big_runs)
+                   for s, _ in choices):
+                return
+        edges = _edges_until(graph, walk, s1)
+        lane0 = graph.net.getLane(walk.lane_ids[0])
+        names = _street_names(graph, edges)
+        where = " -> ".join(names) if names else f"edges {edges[0]} .. {edges[-1]}"
+        turn_text = ", ".join(f"{'left' if t > 0 else 'right'} {abs(t):.0f} deg" for t in big)
+        cmd_text = ", ".join(c for _, c in choices)
+        desc = f"{where}: {what}" + (f" ({turn_text})" if turn_text else "") + \
+            (f", route command {cmd_text}" if cmd_text else "")
+        p0, p1 = _point_at(walk, s0), _point_at(walk, s1)
+        out.append(_Candidate(track_id, score + 0.3 * junctions, edges, lane0.getIndex(),
+                              (round(float(p0[0]), 2), round(float(p0[1]), 2)),
+                              (round(float(p1[0]), 2), round(float(p1[1]), 2)), s1 - s0,
+                              frozenset(walk.lane_ids[p] for p in walk.normal_index
+                                        if walk.lane_start_s[p] <= s1), frozenset(edges), desc))
+
+    # A: straight windows starting on the first lane, at its start or just after a bend on it
+    bends = [r for r in all_runs if abs(r.angle_deg) >= 3.0]
+    starts = [lo0] + [r.s_end_m + 3.0 for r in bends if lo0 < r.s_end_m + 3.0 <= hi0]
+    target = cfg.straight_length_m
+    for s0 in starts:
+        ahead = [r.s_start_m - 3.0 for r in bends if r.s_start_m - 3.0 > s0]
+        for s1 in (s0 + target, min(ahead, default=end_s)):
+            s1 = min(s1, end_s)
+            if s1 - s0 >= MIN_STRAIGHT_LENGTH_M + 5.0:
+                add("A", float(s0), float(s1), abs(target - (s1 - s0)) / 50.0, f"{s1 - s0:.0f} m straight")
+
+    def s_start_for(i: int) -> tuple[float, float] | None:
+        r = runs[i]
+        floor = runs[i - 1].s_end_m + 10.0 if i > 0 else lo0
+        s0 = max(lo0, floor, r.s_start_m - cfg.lead_m)
+        if s0 > hi0:
+            s0 = hi0
+        lead = r.s_start_m - s0
+        if s0 < floor or not cfg.min_lead_m <= lead <= cfg.max_lead_m:
+            return None
+        return s0, abs(lead - cfg.lead_m) / cfg.lead_m
+
+    def s_end_for(j: int) -> tuple[float, float] | None:
+        r = runs[j]
+        ceiling = runs[j + 1].s_start_m - 10.0 if j + 1 < len(runs) else end_s
+        s1 = min(r.s_end_m + cfg.lead_m, ceiling, end_s)
+        lead = s1 - r.s_end_m
+        if lead < cfg.min_lead_m:
+            return None
+        return s1, abs(lead - cfg.lead_m) / cfg.lead_m
+
+    for i, r in enumerate(runs):
+        if abs(r.angle_deg) < TURN_MIN_DEG:
+            continue
+        a, b = s_start_for(i), s_end_for(i)
+        if a and b:
+            score = abs(abs(r.angle_deg) - 90.0) / 30.0 + a[1] + b[1]
+            add("B", a[0], b[0], score, "one turn")
+            add("JB", a[0], b[0], score, "one turn at a junction")
+        if i + 1 < len(runs) and abs(runs[i + 1].angle_deg) >= TURN_MIN_DEG:
+            gap = runs[i + 1].s_start_m - r.s_end_m
+            c = s_end_for(i + 1)
+            if a and c and cfg.min_gap_m <= gap <= cfg.max_gap_m:
+                score = (abs(abs(r.angle_deg) - 90.0) + abs(abs(runs[i + 1].angle_deg) - 90.0)) / 30.0 \
+                    + a[1] + c[1] + gap / cfg.max_gap_m
+                add("C", a[0], c[0], score, "two turns")
+                add("JC", a[0], c[0], score, "two turns, at least one at a junction")
+    return out
+
+
+def _validated(net: Any, cand: _Candidate, index: int) -> TrackVariant | None:
+    spec = _variant_spec(cand)
+    try:
+        variant = build_variant(net, cand.track_id, index, spec, f"candidate {cand.track_id}{index}")
+        check_kind(cand.track_id, KIND_OF_TRACK[cand.track_id], variant, "candidate")
+    except TrackFileError:
+        return None
+    if abs(variant.length_m - cand.length_m) > 2.0:  # the start or end snapped elsewhere
+        return None
+    return variant
+
+
+def _variant_spec(cand: _Candidate) -> dict[str, Any]:
+    return {"edges": list(cand.edges), "lane": cand.lane_index, "start": list(cand.start_xy),
+            "end": list(cand.end_xy)}
+
+
+def _select(net: Any, cands: list[_Candidate], cfg: FinderConfig) -> list[tuple[_Candidate, TrackVariant]]:
+    """Best-scoring candidates on distinct lane sequences, spread out (little lane overlap first)."""
+    chosen: list[tuple[_Candidate, TrackVariant]] = []
+    rejected: set[int] = set()
+    def overlap(a: frozenset[str], b: frozenset[str]) -> float:
+        return len(a & b) / len(a | b)
+
+    # first other streets, then other lanes of the same streets, then anything on other lanes
+    for by_edges, max_overlap in ((True, 0.34), (False, 0.34), (False, 0.67), (False, 0.999)):
+        for k, cand in enumerate(cands):
+            if len(chosen) >= cfg.max_variants:
+                return chosen
+            if k in rejected:
+                continue
+            if any(cand.normal_lanes == c.normal_lanes
+                   or (overlap(cand.normal_edges, c.normal_edges) if by_edges
+                       else overlap(cand.normal_lanes, c.normal_lanes)) > max_overlap
+                   for c, _ in chosen):
+                continue
+            variant = _validated(net, cand, len(chosen))
+            if variant is None:
+                rejected.add(k)
+                continue
+            if any(v.lane_ids == variant.lane_ids for _, v in chosen):
+                rejected.add(k)
+                continue
+            chosen.append((cand, variant))
+    return chosen
+
+
+def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
+    """Search a sumolib network (read with internal lanes) for A/B/C and junction tracks."""
+    cfg = config or FinderConfig()
+    graph = _Graph(net, cfg.vclass)
+    lanes = graph.lanes()
+    search = TrackSearch()
+    if not lanes:
+        search.missing = {tid: f"the network has no lane allowing {cfg.vclass!r}" for tid in TRACK_IDS}
+        return search
+    rng = np.random.default_rng(cfg.seed)
+    order = rng.permutation(len(lanes))[:cfg.max_start_lanes]
+    by_id: dict[str, dict[tuple, _Candidate]] = {tid: {} for tid in TRACK_IDS}
+    for idx in order:
+        start = lanes[int(idx)].getID()
+        search.n_start_lanes += 1
+        for steps in _walks_from(graph, start, cfg):
+            walk = _build_walk(graph, start, steps)
+            search.n_walks += 1
+            for cand in _windows(graph, walk, cfg):
+                key = (cand.edges, cand.lane_index, cand.start_xy, cand.end_xy)
+                best = by_id[cand.track_id].get(key)
+                if best is None or cand.score < best.score:
+                    by_id[cand.track_id][key] = cand
+        if all(len(by_id[t]) >= cfg.enough_candidates for t in TRACK_IDS):
+            break
+    for tid in TRACK_IDS:
+        cands = sorted(by_id[tid].values(), key=lambda c: (c.score, c.edges, c.start_xy))
+        chosen = _select(net, cands, cfg)
+        if not chosen:
+            search.missing[tid] = ("no lane sequence with this geometry" if not cands
+                                   else f"{len(cands)} candidates, none passed validation")
+            continue
+        variants = tuple(v for _, v in chosen)
+        description = chosen[0][0].description if len(chosen) == 1 else _track_description(tid)
+        search.specs[tid] = {"kind": KIND_OF_TRACK[tid], "description": description,
+                             "variants": [_variant_spec(c) for c, _ in chosen],
+                             "_notes": [c.description for c, _ in chosen]}
+        search.tracks[tid] = Track(tid, KIND_OF_TRACK[tid], description, variants)
+    return search
+
+
+def _track_description(tid: str) -> str:
+    return {"A": "straight, found automatically",
+            "B": "one turn the road makes, found automatically",
+            "C": "two separate turns the road makes, found automatically",
+            "JB": "one turn at a junction with other exits (needs a route command)",
+            "JC": "two turns, at least one at a junction with other exits (needs route commands)"}[tid]
+
+
+def tracks_yaml(search: TrackSearch, town_name: str, header: list[str] | None = None) -> str:
+    """The tracks file text: one flow-style line per variant, with a comment naming its streets."""
+    lines = [f"# {h}" for h in (header or [])]
+    lines += ["# Tracks found automatically by pml_sumo.towns.track_finder; edit freely (the file is",
+              "# validated on load). Kinds: A straight, B one turn, C two turns (turns the road makes);",
+              "# JB / JC turn at junctions with other exits (kind 'junction', needs route commands).",
+              f"town: {json.dumps(town_name, ensure_ascii=False)}"]
+    if not search.specs:
+        lines.append("tracks: {}")
+        return "\n".join(lines) + "\n"
+    lines.append("tracks:")
+    for tid in TRACK_IDS:
+        if tid not in search.specs:
+            continue
+        spec = search.specs[tid]
+        lines += [f"  {tid}:", f"    kind: {spec['kind']}",
+                  f"    description: {json.dumps(spec['description'], ensure_ascii=False)}", "    variants:"]
+        for v, note in zip(spec["variants"], spec["_notes"]):
+            edges = ", ".join(json.dumps(e, ensure_ascii=False) for e in v["edges"])
+            lines.append(f"      # {note}")
+            lines.append(f"      - {{edges: [{edges}], lane: {v['lane']}, "
+                         f"start: [{v['start'][0]:.2f}, {v['start'][1]:.2f}], "
+                         f"end: [{v['end'][0]:.2f}, {v['end'][1]:.2f}]}}")
+    return "\n".join(lines) + "\n"
+
+
+def write_tracks_file(net: Any, search: TrackSearch, path: Path, town_name: str,
+                      header: list[str] | None = None) -> Path:
+    """Write the tracks file atomically after checking that it loads with `load_tracks`."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+    tmp = Path(tmp_name)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(tracks_yaml(search, town_name, header))
+        loaded = load_tracks(net, tmp)
+        if set(loaded) != set(search.tracks):
+            raise PmlSumoError(f"internal error: written tracks {sorted(loaded)} differ from found "
+                               f"{sorted(search.tracks)}")
+        tmp.chmod(0o644)
+        tmp.replace(path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def read_net(net_path: Path) -> Any:
+    """A sumolib network with internal lanes, or NetworkFileError naming the file."""
+    import sumolib
+
+    net_path = Path(net_path)
+    if not net_path.is_file():
+        raise NetworkFileError(f"network file {net_path} does not exist")
+    try:
+        return sumolib.net.readNet(str(net_path), withInternal=True)
+    except Exception as exc:  # sumolib raises plain SAX / value errors
+        raise NetworkFileError(f"cannot read SUMO network {net_path}: {exc}") from exc
