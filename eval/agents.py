@@ -1,0 +1,122 @@
+"""Agents for the evaluation: which are available, and how one is built for a town with its
+mask renderer (for agents that need masks).
+
+The renderer is an `EgoView` of the town at the agent's mask size, adapted to the episode
+driver's callback with `pml_sumo.ego_view.episode_renderer`; the oracle's own view is reused.
+"""
+from __future__ import annotations
+
+import inspect
+import warnings
+from importlib import import_module
+from typing import Any, Callable, Sequence
+
+from pml_sumo.errors import ConfigError
+
+# Agent modules not (yet) in pml_sumo.agents.base.BUILTIN_AGENT_MODULES; imported if present.
+OPTIONAL_AGENT_MODULES = ("pml_sumo.agents.pml", "pml_sumo.agents.bc")
+
+_BUILT: dict[tuple[Any, ...], tuple[Any, Callable | None]] = {}
+
+
+def import_agent_modules(extra: Sequence[str] = ()) -> None:
+    """Import the optional built-in agent modules that exist, and every module in `extra`."""
+    for name in OPTIONAL_AGENT_MODULES:
+        try:
+            import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:
+                raise
+    for name in extra:
+        try:
+            import_module(name)
+        except ImportError as exc:
+            raise ConfigError(f"cannot import agent module {name!r}: {exc}") from exc
+
+
+def available_agents(requested: Sequence[str], town: Any, explicit: bool,
+                     options: dict[str, dict[str, Any]] | None = None) -> list[str]:
+    """The requested agents that are registered and can be built for `town`.
+
+    explicit: the user named these agents, so an unknown or unbuildable one is a ConfigError;
+    otherwise (the default set) it is skipped with a warning.
+    """
+    from pml_sumo.agents.base import known_agents
+
+    known = known_agents()
+    out = []
+    for name in requested:
+        if name not in known:
+            if explicit:
+                raise ConfigError(f"unknown agent {name!r}; registered agents: {', '.join(known)}")
+            warnings.warn(f"agent {name!r} is not registered yet; skipping it "
+                          f"(registered: {', '.join(known)})", stacklevel=2)
+            continue
+        try:
+            build_agent(name, town, (options or {}).get(name, {}))
+        except Exception as exc:  # any failure to build means the agent cannot run here
+            if explicit:
+                raise ConfigError(f"agent {name!r} cannot be built for town {town.name!r}: "
+                                  f"{type(exc).__name__}: {exc}") from exc
+            warnings.warn(f"agent {name!r} cannot be built ({type(exc).__name__}: {exc}); "
+                          "skipping it", stacklevel=2)
+            continue
+        out.append(name)
+    return out
+
+
+def build_agent(name: str, town: Any, options: dict[str, Any] | None = None
+                ) -> tuple[Any, Callable | None]:
+    """`(agent, renderer)` for `town`, cached per process; renderer is None without masks."""
+    options = dict(options or {})
+    key = (name, str(town.net_path), tuple(sorted(options.items())))
+    if key not in _BUILT:
+        from pml_sumo.agents.base import agent_entry, make_agent
+
+        factory = agent_entry(name).factory
+        kwargs = dict(options)
+        if _accepts(factory, "town") and "town" not in kwargs:
+            kwargs["town"] = town
+        agent = make_agent(name, **kwargs)
+        _BUILT[key] = (agent, mask_renderer_for(agent, town) if agent.needs_masks else None)
+    return _BUILT[key]
+
+
+def mask_renderer_for(agent: Any, town: Any) -> Callable:
+    """The episode-driver renderer an agent's masks come from (its own view if it has one)."""
+    from pml_sumo.ego_view import EgoView, episode_renderer
+
+    view = getattr(getattr(agent, "imaginer", None), "view", None)
+    if not isinstance(view, EgoView) or view.town is not town:
+        size = _mask_size(agent)
+        view = EgoView(town, image_size_px=size, markings=bool(getattr(agent, "markings", False)))
+    return episode_renderer(view)
+
+
+def _mask_size(agent: Any) -> int:
+    prefs = getattr(agent, "lane_prefs", None)
+    if prefs:
+        h, w = next(iter(prefs.values())).shape
+        if h != w:
+            raise ConfigError(f"agent {type(agent).__name__} expects {h}x{w} masks; the ego view "
+                              "renders square masks only")
+        return int(h)
+    for holder in (agent, getattr(agent, "config", None), getattr(agent, "model", None)):
+        size = getattr(holder, "image_size_px", None)
+        if isinstance(size, int):
+            return size
+        cfg = getattr(holder, "config", None)
+        if isinstance(getattr(cfg, "image_size_px", None), int):
+            return int(cfg.image_size_px)
+    return 64
+
+
+def _accepts(factory: Callable, param: str) -> bool:
+    try:
+        return param in inspect.signature(factory).parameters
+    except (TypeError, ValueError):
+        return False
+
+
+def clear_cache() -> None:
+    _BUILT.clear()

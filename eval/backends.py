@@ -1,0 +1,190 @@
+"""Where batches run: a local pool of worker processes, or a Ray cluster (`eval.ray_backend`).
+
+A backend takes batches (`submit`) while it has free slots and reports finished ones (`wait`) as
+`Completion`s holding either the episode outputs or the error that ended the batch. A worker that
+dies (killed, or SUMO crashed the process) fails only the batch it was running; the local pool
+starts a replacement and goes on.
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import signal
+import traceback
+from dataclasses import dataclass, field
+from multiprocessing.connection import wait as wait_ready
+from typing import Any, Protocol
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.eval.worker import Batch, EpisodeOutput
+
+BACKENDS = ("local", "ray")
+
+
+@dataclass
+class Completion:
+    """A finished batch: `outputs` (one per scenario) or `error` (text), and who ran it."""
+
+    batch: Batch
+    outputs: list[EpisodeOutput] | None = None
+    error: str | None = None
+    worker: str = ""
+    worker_died: bool = False
+
+
+class Backend(Protocol):
+    slots: int
+
+    @property
+    def in_flight(self) -> int: ...
+
+    def submit(self, batch: Batch) -> None: ...
+
+    def wait(self, timeout_s: float) -> list[Completion]: ...
+
+    def close(self) -> None: ...
+
+
+def make_backend(name: str, workers: int | None = None, address: str | None = None) -> Backend:
+    """`local` (a process per core by default) or `ray` (on `address`, or a local instance)."""
+    if name == "local":
+        if address:
+            raise ConfigError("--address applies to the ray backend only")
+        return LocalBackend(workers)
+    if name == "ray":
+        from pml_sumo.eval.ray_backend import RayBackend
+
+        return RayBackend(address=address, workers=workers)
+    raise ConfigError(f"unknown backend {name!r}; valid: {', '.join(BACKENDS)}")
+
+
+def default_workers() -> int:
+    """Every core this process may use."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except AttributeError:  # not on Linux
+        return max(os.cpu_count() or 1, 1)
+
+
+# -- local pool ------------------------------------------------------------------------------------
+def _worker_main(conn: Any) -> None:
+    """Loop of a local worker: receive a batch, run it, send ("ok"|"error", batch_id, payload)."""
+    from pml_sumo.eval.worker import run_batch, worker_name
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)   # the driver decides when workers stop
+    while True:
+        try:
+            batch = conn.recv()
+        except (EOFError, OSError):
+            return
+        if batch is None:
+            return
+        try:
+            outputs = run_batch(batch)
+        except BaseException:  # report every failure of the batch to the driver
+            conn.send(("error", batch.batch_id, worker_name(), traceback.format_exc()))
+        else:
+            conn.send(("ok", batch.batch_id, worker_name(), outputs))
+
+
+@dataclass
+class _Worker:
+    process: Any
+    conn: Any
+    batch: Batch | None = None
+    name: str = field(default="")
+
+
+class LocalBackend:
+    """A pool of `workers` spawned processes (default: every core), one libsumo each."""
+
+    def __init__(self, workers: int | None = None) -> None:
+        n = default_workers() if workers is None else workers
+        if not (isinstance(n, int) and 1 <= n <= 512):
+            raise ConfigError(f"workers must be an int in 1..512, got {workers!r}")
+        self.slots = n
+        self._ctx = mp.get_context("spawn")
+        self._workers = [self._spawn() for _ in range(n)]
+        self.replaced = 0
+
+    def _spawn(self) -> _Worker:
+        parent, child = self._ctx.Pipe(duplex=True)
+        proc = self._ctx.Process(target=_worker_main, args=(child,), daemon=True,
+                                 name="pml-sumo-eval-worker")
+        proc.start()
+        child.close()
+        return _Worker(proc, parent, name=f"local:{proc.pid}")
+
+    @property
+    def in_flight(self) -> int:
+        return sum(w.batch is not None for w in self._workers)
+
+    @property
+    def worker_pids(self) -> list[int]:
+        return [w.process.pid for w in self._workers]
+
+    def busy_pids(self) -> dict[int, Batch]:
+        """Pid of each busy worker and the batch it runs."""
+        return {w.process.pid: w.batch for w in self._workers if w.batch is not None}
+
+    def submit(self, batch: Batch) -> None:
+        for w in self._workers:
+            if w.batch is None:
+                w.conn.send(batch)
+                w.batch = batch
+                return
+        raise RuntimeError("LocalBackend.submit: no free worker (check in_flight < slots)")
+
+    def wait(self, timeout_s: float) -> list[Completion]:
+        busy = [w for w in self._workers if w.batch is not None]
+        if not busy:
+            return []
+        ready = set(wait_ready([w.conn for w in busy] + [w.process.sentinel for w in busy],
+                               timeout=timeout_s))
+        done: list[Completion] = []
+        for w in busy:
+            if w.conn not in ready and w.process.sentinel not in ready:
+                continue
+            batch = w.batch
+            assert batch is not None
+            msg = None
+            if w.conn in ready:
+                try:
+                    msg = w.conn.recv()
+                except (EOFError, OSError):
+                    msg = None
+            if msg is not None:
+                status, _bid, name, payload = msg
+                w.batch = None
+                done.append(Completion(batch, outputs=payload, worker=name) if status == "ok"
+                            else Completion(batch, error=payload, worker=name))
+                continue
+            # no message: the process is gone (killed, or SUMO crashed it)
+            w.process.join(timeout=5.0)
+            code = w.process.exitcode
+            how = (f"killed by signal {-code}" if code is not None and code < 0
+                   else f"exit code {code}")
+            done.append(Completion(batch, error=f"worker {w.name} died ({how}) while running "
+                                   f"{len(batch.scenarios)} episode(s)", worker=w.name,
+                                   worker_died=True))
+            w.conn.close()
+            self._workers[self._workers.index(w)] = self._spawn()
+            self.replaced += 1
+        return done
+
+    def close(self) -> None:
+        for w in self._workers:
+            try:
+                if w.batch is None:
+                    w.conn.send(None)
+                else:
+                    w.process.terminate()
+            except (OSError, BrokenPipeError):
+                pass
+        for w in self._workers:
+            w.process.join(timeout=5.0)
+            if w.process.is_alive():
+                w.process.kill()
+                w.process.join(timeout=5.0)
+            w.conn.close()
+        self._workers = []

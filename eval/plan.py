@@ -1,0 +1,67 @@
+"""Packing episodes into batches: one SUMO session each, many egos where the scenario allows.
+
+Episodes share a session when their `session_key` matches (same town, agent, rules, delay, and
+no traffic) and their start points lie at least `MIN_START_GAP_M` apart (SUMO cannot insert two
+vehicles on one spot). Batches are ordered longest first so the slowest finish early.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Sequence
+
+import numpy as np
+
+from pml_sumo.eval.scenario import Scenario
+from pml_sumo.eval.worker import Batch, session_key
+
+MIN_START_GAP_M = 12.0
+
+
+def start_xy(sc: Scenario) -> np.ndarray:
+    """Where a scenario's ego starts (the original town's geometry)."""
+    from pml_sumo.eval.towns import get_town
+
+    v = get_town(sc.town).variant(sc.track, sc.lane)
+    i0 = int(np.searchsorted(v.s_m, sc.start_offset_m)) if sc.start_offset_m else 0
+    return np.asarray(v.centreline_xyz[min(i0, len(v.s_m) - 1), :2], dtype=float)
+
+
+def expected_sim_s(sc: Scenario) -> float:
+    from pml_sumo.eval.towns import get_town
+
+    v = get_town(sc.town).variant(sc.track, sc.lane)
+    return max(v.length_m - sc.start_offset_m, 1.0) / (sc.perturbation.speed_kmh / 3.6)
+
+
+def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int, n_workers: int = 1,
+                 agent_modules: Sequence[str] = (), prefix: str = "b") -> list[Batch]:
+    """Batches for `(scenario, attempt)` pairs, at most `max_egos` egos each.
+
+    The batch size shrinks so that there are at least two batches per worker when possible.
+    """
+    if not work:
+        return []
+    target = max(1, min(max_egos, math.ceil(len(work) / max(2 * n_workers, 1))))
+    groups: dict[tuple[Any, ...], list[tuple[Scenario, int]]] = {}
+    for item in work:
+        groups.setdefault(session_key(item[0]), []).append(item)
+    batches: list[tuple[float, list[tuple[Scenario, int]]]] = []
+    for key, items in groups.items():
+        alone = items[0][0].perturbation.traffic_veh_h > 0
+        cap = 1 if alone else target
+        items = sorted(items, key=lambda it: (-expected_sim_s(it[0]), it[0].episode_id))
+        open_: list[tuple[list[tuple[Scenario, int]], list[np.ndarray]]] = []
+        for it in items:
+            xy = start_xy(it[0])
+            for members, starts in open_:
+                if len(members) < cap and all(np.hypot(*(xy - p)) >= MIN_START_GAP_M for p in starts):
+                    members.append(it)
+                    starts.append(xy)
+                    break
+            else:
+                open_.append(([it], [xy]))
+        for members, _ in open_:
+            batches.append((max(expected_sim_s(s) for s, _a in members), members))
+    batches.sort(key=lambda b: (-b[0], b[1][0][0].episode_id))
+    return [Batch(f"{prefix}{i}", tuple(s for s, _ in members), tuple(a for _, a in members),
+                  tuple(agent_modules)) for i, (_, members) in enumerate(batches)]

@@ -1,0 +1,194 @@
+"""The results table: one CSV row per finished episode attempt, appended as it finishes.
+
+Layout of a results folder:
+    results.csv                 one row per episode attempt (columns: `COLUMNS`)
+    traces/<episode_id>.csv.gz  per-step trace of each finished episode
+    errors/<episode_id>-<attempt>.txt  the full error of a failed attempt
+    matrix.yaml                 the matrix of the latest run (provenance)
+
+Rows are written whole and flushed one by one by a single writer (the driver process); a partial
+last line left by a hard kill is cut off when the file is next opened. An episode counts as
+finished once it has a row whose outcome is not `error`; reruns skip finished episodes.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import os
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any, Iterable
+
+from pml_sumo.errors import ConfigError
+
+ERROR = "error"
+SCENARIO_COLUMNS = (
+    "episode_id", "suite", "town", "track", "track_kind", "lane", "agent", "seed", "perturbation",
+    "speed_kmh", "steer_noise_std", "delay_s", "mask_flip_prob", "mask_blur_sigma_px",
+    "mask_drop_rows_prob", "traffic_veh_h", "lane_width_m", "start_offset_m", "step_length_s",
+)
+OUTCOME_COLUMNS = (
+    "outcome", "reason", "success", "mean_deviation_m", "max_deviation_m", "lane_departure_s",
+    "steering_change_mean", "steering_change_max", "steps", "duration_s", "progress_m",
+    "length_m", "time_budget_s",
+)
+RUN_COLUMNS = ("wall_s", "session_egos", "attempt", "worker", "trace", "finished_at")
+COLUMNS = SCENARIO_COLUMNS + OUTCOME_COLUMNS + RUN_COLUMNS
+_DTYPES = {"episode_id": str, "suite": str, "town": str, "track": str, "track_kind": str,
+           "agent": str, "perturbation": str, "outcome": str, "reason": str, "worker": str,
+           "trace": str, "finished_at": str}
+
+
+class ResultsStore:
+    """Append-only results of one folder."""
+
+    def __init__(self, folder: str | os.PathLike[str]) -> None:
+        self.folder = Path(folder)
+        self.csv_path = self.folder / "results.csv"
+        self.traces_dir = self.folder / "traces"
+        self.errors_dir = self.folder / "errors"
+        self._fh: io.TextIOWrapper | None = None
+        self._writer: Any = None
+
+    # -- reading ---------------------------------------------------------------------------------
+    def load(self):  # -> pandas.DataFrame
+        """Every complete row in file order (empty table with `COLUMNS` if none)."""
+        return read_results(self.csv_path)
+
+    def finished_ids(self) -> set[str]:
+        df = self.load()
+        return set(df.loc[df["outcome"] != ERROR, "episode_id"])
+
+    def attempts(self) -> dict[str, int]:
+        """Attempts recorded so far per episode id."""
+        df = self.load()
+        return df.groupby("episode_id")["attempt"].max().astype(int).to_dict() if len(df) else {}
+
+    # -- writing ---------------------------------------------------------------------------------
+    def open(self) -> "ResultsStore":
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.traces_dir.mkdir(exist_ok=True)
+        self.errors_dir.mkdir(exist_ok=True)
+        _cut_partial_last_line(self.csv_path)
+        new = not self.csv_path.exists() or self.csv_path.stat().st_size == 0
+        if not new:
+            with open(self.csv_path, newline="", encoding="utf-8") as fh:
+                header = next(csv.reader(fh), [])
+            if tuple(header) != COLUMNS:
+                raise ConfigError(f"{self.csv_path} has columns {header[:6]}...; expected the "
+                                  f"results schema {list(COLUMNS[:6])}... (use another folder)")
+        self._fh = open(self.csv_path, "a", newline="", encoding="utf-8")
+        self._writer = csv.DictWriter(self._fh, fieldnames=COLUMNS, lineterminator="\n",
+                                      extrasaction="raise")
+        if new:
+            self._writer.writeheader()
+            self._fh.flush()
+        return self
+
+    def close(self) -> None:
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+    def __enter__(self) -> "ResultsStore":
+        return self.open()
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def write_trace(self, episode_id: str, trace_csv_gz: bytes) -> str:
+        """Store an episode's gzipped trace atomically; returns its path relative to the folder."""
+        path = self.traces_dir / f"{episode_id}.csv.gz"
+        tmp = path.with_suffix(".tmp")
+        tmp.write_bytes(trace_csv_gz)
+        os.replace(tmp, path)
+        return str(path.relative_to(self.folder))
+
+    def write_error(self, episode_id: str, attempt: int, text: str) -> None:
+        (self.errors_dir / f"{episode_id}-{attempt}.txt").write_text(text, encoding="utf-8")
+
+    def append(self, row: dict[str, Any]) -> None:
+        """Append one row (all of `COLUMNS`) and flush it to disk."""
+        if self._writer is None or self._fh is None:
+            raise RuntimeError("ResultsStore.append needs open()")
+        missing = [c for c in COLUMNS if c not in row]
+        if missing:
+            raise ValueError(f"results row lacks columns {missing}")
+        clean = {k: _one_line(v) for k, v in row.items()}
+        clean.setdefault("finished_at", datetime.now(timezone.utc).isoformat(timespec="seconds"))
+        if not clean["finished_at"]:
+            clean["finished_at"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
+        self._writer.writerow(clean)
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+
+
+def read_results(path: str | os.PathLike[str]):  # -> pandas.DataFrame
+    """Complete rows of a results CSV (a partial last line is ignored)."""
+    import pandas as pd
+
+    path = Path(path)
+    if not path.exists() or path.stat().st_size == 0:
+        return pd.DataFrame({c: pd.Series(dtype=object) for c in COLUMNS})
+    raw = path.read_bytes()
+    if not raw.endswith(b"\n"):
+        raw = raw[: raw.rfind(b"\n") + 1]
+    df = pd.read_csv(io.BytesIO(raw), dtype=_DTYPES, keep_default_na=False,
+                     na_values={c: ["", "nan"] for c in COLUMNS if c not in _DTYPES})
+    missing = [c for c in COLUMNS if c not in df.columns]
+    if missing:
+        raise ConfigError(f"{path} is not a results table: it lacks columns {missing}")
+    df["success"] = df["success"].astype(str).str.lower().isin(("true", "1"))
+    return df
+
+
+def final_rows(df):  # (pandas.DataFrame) -> pandas.DataFrame
+    """One row per episode: its last non-error row, else its last error row."""
+    if not len(df):
+        return df.copy()
+    order = df.assign(_ok=(df["outcome"] != ERROR).astype(int), _pos=range(len(df)))
+    order = order.sort_values(["episode_id", "_ok", "_pos"])
+    return order.drop_duplicates("episode_id", keep="last").drop(columns=["_ok", "_pos"]) \
+        .sort_values("episode_id").reset_index(drop=True)
+
+
+def _cut_partial_last_line(path: Path) -> None:
+    if not path.exists():
+        return
+    size = path.stat().st_size
+    if size == 0:
+        return
+    with open(path, "rb+") as fh:
+        fh.seek(-1, os.SEEK_END)
+        if fh.read(1) == b"\n":
+            return
+        fh.seek(0)
+        data = fh.read()
+        fh.truncate(data.rfind(b"\n") + 1)
+
+
+def _one_line(value: Any) -> Any:
+    if isinstance(value, str):
+        return value.replace("\r", " ").replace("\n", " | ")
+    return value
+
+
+def rows_from(records: Iterable[dict[str, Any]]):  # -> pandas.DataFrame
+    """A results table from hand-made row dicts (missing columns empty); for tests and tools."""
+    import pandas as pd
+
+    rows = [{c: r.get(c, "") for c in COLUMNS} for r in records]
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n")
+    w.writeheader()
+    w.writerows(rows)
+    return read_results_text(buf.getvalue())
+
+
+def read_results_text(text: str):  # -> pandas.DataFrame
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        p = Path(tmp) / "results.csv"
+        p.write_text(text, encoding="utf-8")
+        return read_results(p)

@@ -1,0 +1,137 @@
+"""Run a scenario matrix into a results folder: skip finished episodes, batch the rest, dispatch
+them to a backend, append one row per episode as it finishes, retry failures once.
+
+A batch that fails (its worker died, SUMO crashed, or the batch raised) costs only its own
+episodes: each gets an `error` row (full text under `errors/`) and is retried once, alone in its
+own session. Whatever finished before stays recorded, so an interrupted run resumes where it
+stopped.
+"""
+from __future__ import annotations
+
+import os
+import warnings
+from collections import deque
+from pathlib import Path
+from typing import Any, Callable
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
+
+RowHook = Callable[[dict[str, Any]], None]
+
+
+def resolve_agents(matrix: Matrix) -> list[str]:
+    """The matrix's agents; the default set drops (with a warning) those not available yet."""
+    from pml_sumo.eval.agents import available_agents, import_agent_modules
+    from pml_sumo.eval.towns import get_town
+
+    import_agent_modules(matrix.agent_modules)
+    explicit = bool(matrix.agents)
+    requested = matrix.agents or DEFAULT_AGENTS
+    town = get_town((matrix.towns if matrix.lane_suite else matrix.corl_towns)[0])
+    agents = available_agents(requested, town, explicit,
+                              {a: dict(o) for a, o in matrix.agent_options})
+    if not agents:
+        raise ConfigError(f"none of the agents {list(requested)} can run")
+    return agents
+
+
+def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str = "local",
+               workers: int | None = None, address: str | None = None, progress: bool = True,
+               on_row: RowHook | None = None, agents: list[str] | None = None):
+    """Run every unfinished episode of `matrix` into `out_dir`; returns the final rows
+    (one per episode of the matrix, a `pandas.DataFrame`).
+
+    on_row: called with each row right after it is written (progress hooks, tests).
+    agents: the resolved agent list (default: `resolve_agents(matrix)`).
+    """
+    from tqdm.auto import tqdm
+
+    from pml_sumo.eval.backends import make_backend
+    from pml_sumo.eval.plan import plan_batches
+    from pml_sumo.eval.results import ResultsStore, final_rows
+    from pml_sumo.eval.worker import Batch, error_row
+
+    agents = agents if agents is not None else resolve_agents(matrix)
+    scenarios = matrix.scenarios(agents)
+    out = Path(out_dir)
+    store = ResultsStore(out).open()
+    try:
+        _write_matrix(out, matrix, agents)
+        finished = store.finished_ids()
+        attempts = store.attempts()
+        todo = [(sc, attempts.get(sc.episode_id, 0) + 1) for sc in scenarios
+                if sc.episode_id not in finished]
+        retry_from = {sc.episode_id: a for sc, a in todo}   # first attempt of this run
+        bar = tqdm(total=len(scenarios), initial=len(scenarios) - len(todo), unit="ep",
+                   desc="evaluate", disable=not progress, dynamic_ncols=True)
+        n_ok = n_err = 0
+        if not todo:
+            bar.close()
+            return _final(final_rows, store, scenarios)
+        be = make_backend(backend, workers, address)
+        try:
+            queue = deque(plan_batches(todo, matrix.max_egos_per_session, be.slots,
+                                       matrix.agent_modules))
+            n_retry = 0
+            while queue or be.in_flight:
+                while queue and be.in_flight < be.slots:
+                    be.submit(queue.popleft())
+                for done in be.wait(timeout_s=1.0):
+                    if done.error is None:
+                        assert done.outputs is not None
+                        for output in done.outputs:
+                            row = dict(output.row)
+                            row["trace"] = store.write_trace(row["episode_id"], output.trace_csv_gz)
+                            store.append(row)
+                            n_ok += 1
+                            bar.update(1)
+                            if on_row:
+                                on_row(row)
+                        continue
+                    summary = _summary(done.error)
+                    size = len(done.batch.scenarios)
+                    for sc, attempt in zip(done.batch.scenarios, done.batch.attempts):
+                        reason = summary if size == 1 else f"{summary} (session of {size} egos)"
+                        store.write_error(sc.episode_id, attempt, done.error)
+                        row = error_row(sc, attempt, reason, done.worker)
+                        store.append(row)
+                        if on_row:
+                            on_row(row)
+                        if attempt == retry_from[sc.episode_id]:
+                            n_retry += 1
+                            queue.append(Batch(f"retry{n_retry}", (sc,), (attempt + 1,),
+                                               tuple(matrix.agent_modules)))
+                        else:
+                            n_err += 1
+                            bar.update(1)
+                bar.set_postfix(ok=n_ok, errors=n_err, running=be.in_flight, refresh=False)
+        finally:
+            be.close()
+            bar.close()
+        if n_err:
+            warnings.warn(f"{n_err} episode(s) failed twice; see {out / 'errors'}", stacklevel=2)
+        return _final(final_rows, store, scenarios)
+    finally:
+        store.close()
+
+
+def _final(final_rows: Callable, store: Any, scenarios: list[Scenario]):
+    df = final_rows(store.load())
+    ids = {s.episode_id for s in scenarios}
+    return df[df["episode_id"].isin(ids)].reset_index(drop=True)
+
+
+def _summary(error: str) -> str:
+    lines = [ln.strip() for ln in error.strip().splitlines() if ln.strip()]
+    return lines[-1][:300] if lines else "unknown error"
+
+
+def _write_matrix(out: Path, matrix: Matrix, agents: list[str]) -> None:
+    import yaml
+
+    data = matrix.to_dict()
+    data["agents"] = list(agents)
+    tmp = out / "matrix.yaml.tmp"
+    tmp.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
+    os.replace(tmp, out / "matrix.yaml")

@@ -1,0 +1,384 @@
+"""The scenario matrix: towns x tracks x lane variants x agents x seeds x perturbations.
+
+A `Scenario` is one episode; its `episode_id` is stable (readable prefix + hash of every field),
+so a rerun recognises finished episodes. A `Matrix` expands to scenarios; it is built from
+keyword arguments, the command line, or a small YAML file whose unknown keys are errors.
+
+Suites: `lane` is the paper's lane-keeping table (goal within 5 m); `corl2017` is the CoRL2017
+style benchmark (25 straight and 25 one-turn episodes per small town, success within 2 m of the
+goal, time budget = length at 10 km/h + 10 s), its episodes cycling over lane variants, start
+offsets along the track and seeds.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import re
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+from pml_sumo.errors import ConfigError
+
+SUITES = ("lane", "corl2017")
+DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
+DEFAULT_TRACKS = ("A", "B", "C")
+DEFAULT_AGENTS = ("mp", "pml", "oracle-pml", "bc")
+CORL_TOWNS = ("village", "bridges")          # the small towns (CARLA Town01 / Town02 analogues)
+CORL_TASKS = ("straight", "one_turn")        # track kinds of the CoRL2017 tasks we reproduce
+CORL_EPISODES = 25
+CORL_OFFSET_STEP_M = 5.0
+CORL_GOAL_RADIUS_M = 2.0
+_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
+
+
+def _check_range(obj: Any, name: str, lo: float, hi: float) -> None:
+    v = getattr(obj, name)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and lo <= v <= hi):
+        raise ConfigError(f"{type(obj).__name__} {getattr(obj, 'name', '')!r}: {name} must be in "
+                          f"[{lo:g}, {hi:g}], got {v!r}")
+    object.__setattr__(obj, name, float(v))
+
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """A named robustness condition; the defaults are the unperturbed baseline.
+
+    speed_kmh: constant speed. steer_noise_std: Gaussian noise added to the steering command
+    (units of the [-1, 1] command), clipped. delay_s: actuation delay (a multiple of the step).
+    mask_flip_prob: per-pixel probability of inverting the road mask. mask_blur_sigma_px:
+    Gaussian blur of the mask. mask_drop_rows_prob: per-row probability of blanking a mask row.
+    traffic_veh_h: SUMO background traffic along the ego's route (vehicles per hour).
+    lane_width_m: drive a copy of the town rebuilt with this lane width (None: as built).
+    """
+
+    name: str = "none"
+    speed_kmh: float = 30.0
+    steer_noise_std: float = 0.0
+    delay_s: float = 0.0
+    mask_flip_prob: float = 0.0
+    mask_blur_sigma_px: float = 0.0
+    mask_drop_rows_prob: float = 0.0
+    traffic_veh_h: float = 0.0
+    lane_width_m: float | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not _NAME_RE.match(self.name):
+            raise ConfigError(f"perturbation name {self.name!r} must be letters, digits, '_', "
+                              "'-', '.', '+' (starting with a letter or digit)")
+        _check_range(self, "speed_kmh", 1.0, 130.0)
+        _check_range(self, "steer_noise_std", 0.0, 2.0)
+        _check_range(self, "delay_s", 0.0, 2.0)
+        _check_range(self, "mask_flip_prob", 0.0, 1.0)
+        _check_range(self, "mask_blur_sigma_px", 0.0, 20.0)
+        _check_range(self, "mask_drop_rows_prob", 0.0, 1.0)
+        _check_range(self, "traffic_veh_h", 0.0, 5000.0)
+        if self.lane_width_m is not None:
+            _check_range(self, "lane_width_m", 2.0, 6.0)
+
+    @property
+    def has_mask_noise(self) -> bool:
+        return bool(self.mask_flip_prob or self.mask_blur_sigma_px or self.mask_drop_rows_prob)
+
+    def params(self) -> dict[str, Any]:
+        """Every field but the name."""
+        d = asdict(self)
+        d.pop("name")
+        return d
+
+    def describe(self) -> str:
+        """The fields that differ from the baseline, e.g. `speed_kmh=60`."""
+        base = Perturbation()
+        diff = [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                for k, v in self.params().items() if v != getattr(base, k)]
+        return ", ".join(diff) or "baseline"
+
+
+PRESET_PERTURBATIONS: dict[str, Perturbation] = {p.name: p for p in (
+    Perturbation("none"),
+    Perturbation("mask-flip", mask_flip_prob=0.05),
+    Perturbation("mask-blur", mask_blur_sigma_px=2.0),
+    Perturbation("mask-drop", mask_drop_rows_prob=0.1),
+    Perturbation("steer-noise", steer_noise_std=0.1),
+    Perturbation("delay", delay_s=0.2),
+    Perturbation("speed-20", speed_kmh=20.0),
+    Perturbation("speed-45", speed_kmh=45.0),
+    Perturbation("speed-60", speed_kmh=60.0),
+    Perturbation("traffic", traffic_veh_h=600.0),
+    Perturbation("lanes-3.0m", lane_width_m=3.0),
+    Perturbation("lanes-4.5m", lane_width_m=4.5),
+)}
+ROBUSTNESS_SET = tuple(PRESET_PERTURBATIONS)
+
+
+def perturbation_from(spec: "str | Mapping[str, Any] | Perturbation") -> Perturbation:
+    """A perturbation from a preset name, `NAME:key=value,key=value`, or a mapping of fields."""
+    if isinstance(spec, Perturbation):
+        return spec
+    if isinstance(spec, Mapping):
+        return _dataclass_from(Perturbation, dict(spec), "perturbation")
+    if not isinstance(spec, str) or not spec:
+        raise ConfigError(f"a perturbation is a preset name, NAME:key=value,... or a mapping; "
+                          f"got {spec!r}")
+    name, sep, rest = spec.partition(":")
+    if not sep:
+        if name not in PRESET_PERTURBATIONS:
+            raise ConfigError(f"unknown perturbation preset {name!r}; presets: "
+                              f"{', '.join(PRESET_PERTURBATIONS)} (or NAME:key=value,...)")
+        return PRESET_PERTURBATIONS[name]
+    values: dict[str, Any] = {"name": name}
+    for item in filter(None, rest.split(",")):
+        key, eq, value = item.partition("=")
+        if not eq:
+            raise ConfigError(f"perturbation {spec!r}: {item!r} is not key=value")
+        values[key.strip()] = _parse_scalar(value.strip())
+    return _dataclass_from(Perturbation, values, "perturbation")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One episode of the matrix."""
+
+    town: str
+    track: str
+    lane: int
+    agent: str
+    seed: int = 0
+    perturbation: Perturbation = field(default_factory=Perturbation)
+    suite: str = "lane"
+    start_offset_m: float = 0.0
+    agent_options: tuple[tuple[str, Any], ...] = ()
+    step_length_s: float = 0.1
+
+    def __post_init__(self) -> None:
+        if self.suite not in SUITES:
+            raise ConfigError(f"suite {self.suite!r} is not one of {SUITES}")
+        if not (isinstance(self.lane, int) and self.lane >= 0):
+            raise ConfigError(f"lane must be an int >= 0, got {self.lane!r}")
+        if not (isinstance(self.seed, int) and 0 <= self.seed < 2**31):
+            raise ConfigError(f"seed must be an int in [0, 2**31), got {self.seed!r}")
+        if not (math.isfinite(self.start_offset_m) and 0.0 <= self.start_offset_m <= 200.0):
+            raise ConfigError(f"start_offset_m must be in [0, 200] m, got {self.start_offset_m!r}")
+        if not (math.isfinite(self.step_length_s) and 0.01 <= self.step_length_s <= 1.0):
+            raise ConfigError(f"step_length_s must be in [0.01, 1] s, got {self.step_length_s!r}")
+
+    def key(self) -> dict[str, Any]:
+        """Every field as plain JSON-able values (the perturbation flattened)."""
+        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        d["perturbation"] = asdict(self.perturbation)
+        d["agent_options"] = [list(kv) for kv in self.agent_options]
+        return d
+
+    @property
+    def episode_id(self) -> str:
+        """Stable, file-name safe id: readable prefix and a hash of every field."""
+        digest = hashlib.sha1(json.dumps(self.key(), sort_keys=True, default=str).encode()
+                              ).hexdigest()[:10]
+        offset = f"-o{self.start_offset_m:g}" if self.start_offset_m else ""
+        prefix = (f"{self.suite}-{self.town}-{self.track}{self.lane}-{self.agent}-s{self.seed}-"
+                  f"{self.perturbation.name}{offset}")
+        return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix) + "-" + digest
+
+    @property
+    def town_key(self) -> str:
+        """The town actually driven (a lane-width copy is a different network)."""
+        w = self.perturbation.lane_width_m
+        return self.town if w is None else f"{self.town}@{w:g}m"
+
+
+@dataclass(frozen=True)
+class Matrix:
+    """What to evaluate; `scenarios()` expands it. Empty `agents` means the default set."""
+
+    towns: tuple[str, ...] = DEFAULT_TOWNS
+    tracks: tuple[str, ...] = DEFAULT_TRACKS
+    lanes: tuple[int, ...] | None = None          # None: every lane variant of each track
+    agents: tuple[str, ...] = ()
+    seeds: tuple[int, ...] = (0,)
+    perturbations: tuple[Perturbation, ...] = (Perturbation(),)
+    lane_suite: bool = True
+    corl2017: bool = False
+    corl_towns: tuple[str, ...] = CORL_TOWNS
+    corl_episodes: int = CORL_EPISODES
+    agent_options: tuple[tuple[str, tuple[tuple[str, Any], ...]], ...] = ()
+    agent_modules: tuple[str, ...] = ()
+    step_length_s: float = 0.1
+    max_egos_per_session: int = 16
+
+    def __post_init__(self) -> None:
+        for name in ("towns", "tracks", "seeds", "perturbations", "agents", "corl_towns",
+                     "agent_modules"):
+            if not isinstance(getattr(self, name), tuple):
+                raise ConfigError(f"Matrix.{name} must be a tuple, got {getattr(self, name)!r}")
+        if self.lane_suite and not (self.towns and self.tracks):
+            raise ConfigError("the lane suite needs at least one town and one track")
+        if not self.seeds:
+            raise ConfigError("the matrix needs at least one seed")
+        if not self.perturbations:
+            raise ConfigError("the matrix needs at least one perturbation (e.g. 'none')")
+        names = [p.name for p in self.perturbations]
+        if len(set(names)) != len(names):
+            raise ConfigError(f"perturbation names must be unique, got {names}")
+        if not (1 <= self.corl_episodes <= 1000):
+            raise ConfigError(f"corl_episodes must be in 1..1000, got {self.corl_episodes}")
+        if not (1 <= self.max_egos_per_session <= 1024):
+            raise ConfigError(f"max_egos_per_session must be in 1..1024, "
+                              f"got {self.max_egos_per_session}")
+        if not (self.lane_suite or self.corl2017):
+            raise ConfigError("nothing to run: enable the lane suite or corl2017")
+
+    def options_for(self, agent: str) -> tuple[tuple[str, Any], ...]:
+        return dict(self.agent_options).get(agent, ())
+
+    def scenarios(self, agents: Sequence[str] | None = None) -> list[Scenario]:
+        """Every episode, in a stable order; `agents` overrides the matrix's agent list."""
+        from pml_sumo.towns.town import load_town
+
+        agents = tuple(agents if agents is not None else (self.agents or DEFAULT_AGENTS))
+        out: list[Scenario] = []
+        towns = {t: load_town(t) for t in dict.fromkeys(
+            (self.towns if self.lane_suite else ()) + (self.corl_towns if self.corl2017 else ()))}
+        if self.lane_suite:
+            for town_name in self.towns:
+                town = towns[town_name]
+                for track_id in self.tracks:
+                    n = len(town.track(track_id).variants)
+                    lanes = range(n) if self.lanes is None else self.lanes
+                    for lane in lanes:
+                        town.variant(track_id, lane)   # validates the lane index
+                        for agent in agents:
+                            for seed in self.seeds:
+                                for pert in self.perturbations:
+                                    out.append(Scenario(
+                                        town_name, track_id, lane, agent, seed, pert, "lane",
+                                        agent_options=self.options_for(agent),
+                                        step_length_s=self.step_length_s))
+        if self.corl2017:
+            for town_name in self.corl_towns:
+                town = towns[town_name]
+                for kind in CORL_TASKS:
+                    track_id = _track_of_kind(town, kind)
+                    n = len(town.track(track_id).variants)
+                    for i in range(self.corl_episodes):
+                        for agent in agents:
+                            out.append(Scenario(
+                                town_name, track_id, i % n, agent, seed=i,
+                                suite="corl2017", start_offset_m=(i // n) * CORL_OFFSET_STEP_M,
+                                agent_options=self.options_for(agent),
+                                step_length_s=self.step_length_s))
+        ids = [s.episode_id for s in out]
+        if len(set(ids)) != len(ids):
+            raise ConfigError("the matrix repeats an episode (duplicate towns, tracks, lanes, "
+                              "agents or seeds?)")
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """The matrix as the YAML config schema (for provenance files)."""
+        return {
+            "towns": list(self.towns), "tracks": list(self.tracks),
+            "lanes": None if self.lanes is None else list(self.lanes),
+            "agents": list(self.agents), "seeds": list(self.seeds),
+            "perturbations": [asdict(p) for p in self.perturbations],
+            "lane_suite": self.lane_suite, "corl2017": self.corl2017,
+            "corl_towns": list(self.corl_towns), "corl_episodes": self.corl_episodes,
+            "agent_options": {a: dict(o) for a, o in self.agent_options},
+            "agent_modules": list(self.agent_modules), "step_length_s": self.step_length_s,
+            "max_egos_per_session": self.max_egos_per_session,
+        }
+
+
+MATRIX_KEYS = {f.name for f in fields(Matrix)}
+
+
+def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> Matrix:
+    """A `Matrix` from the YAML schema (lists for tuples); unknown keys are a ConfigError."""
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{source}: expected a mapping at the top level, got {type(data).__name__}")
+    unknown = sorted(set(data) - MATRIX_KEYS)
+    if unknown:
+        raise ConfigError(f"{source}: unknown key(s) {unknown}; valid keys: {sorted(MATRIX_KEYS)}")
+    kw: dict[str, Any] = {}
+    for key, value in data.items():
+        if key in ("towns", "tracks", "agents", "corl_towns", "agent_modules"):
+            kw[key] = tuple(str(v) for v in _as_list(value, key, source))
+        elif key == "seeds":
+            kw[key] = tuple(_as_int(v, key, source) for v in _as_list(value, key, source))
+        elif key == "lanes":
+            kw[key] = (None if value in (None, "all")
+                       else tuple(_as_int(v, key, source) for v in _as_list(value, key, source)))
+        elif key == "perturbations":
+            kw[key] = tuple(perturbation_from(v) for v in _as_list(value, key, source))
+        elif key == "agent_options":
+            if not isinstance(value, Mapping) or not all(isinstance(v, Mapping) for v in value.values()):
+                raise ConfigError(f"{source}: agent_options maps agent names to option mappings, "
+                                  f"got {value!r}")
+            kw[key] = tuple((str(a), tuple(sorted(o.items()))) for a, o in value.items())
+        elif key in ("lane_suite", "corl2017"):
+            if not isinstance(value, bool):
+                raise ConfigError(f"{source}: {key} must be true or false, got {value!r}")
+            kw[key] = value
+        elif key in ("corl_episodes", "max_egos_per_session"):
+            kw[key] = _as_int(value, key, source)
+        elif key == "step_length_s":
+            kw[key] = float(value)
+    return Matrix(**kw)
+
+
+def load_matrix_config(path: str | Path) -> Matrix:
+    """Read a YAML matrix config (see `matrix_from_dict`)."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"matrix config {path} does not exist")
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"matrix config {path} is not valid YAML: {exc}") from exc
+    return matrix_from_dict(data, str(path))
+
+
+def _track_of_kind(town: Any, kind: str) -> str:
+    for track_id, track in town.tracks.items():
+        if track.kind == kind:
+            return track_id
+    raise ConfigError(f"town {town.name!r} has no {kind} track (kinds: "
+                      f"{sorted({t.kind for t in town.tracks.values()})})")
+
+
+def _dataclass_from(cls: type, values: dict[str, Any], what: str) -> Any:
+    valid = {f.name for f in fields(cls)}
+    unknown = sorted(set(values) - valid)
+    if unknown:
+        raise ConfigError(f"unknown {what} key(s) {unknown}; valid: {sorted(valid)}")
+    return cls(**values)
+
+
+def _parse_scalar(text: str) -> Any:
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return None if text.lower() in ("none", "null") else text
+
+
+def _as_list(value: Any, key: str, source: str) -> list[Any]:
+    if isinstance(value, (str, int, float, Mapping)):
+        return [value]
+    if not isinstance(value, Iterable):
+        raise ConfigError(f"{source}: {key} must be a list, got {value!r}")
+    return list(value)
+
+
+def _as_int(value: Any, key: str, source: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ConfigError(f"{source}: {key} entries must be integers, got {value!r}")
+    return value
+
+
+def with_agents(matrix: Matrix, agents: Sequence[str]) -> Matrix:
+    """The same matrix with an explicit agent list."""
+    return replace(matrix, agents=tuple(agents))

@@ -1,0 +1,249 @@
+"""What a worker process does: drive one batch of episodes in one SUMO session.
+
+A batch shares a town, an agent, a suite (outcome rules), an actuation delay and (with traffic)
+a session seed; its egos differ in track, lane, start offset, speed, seed and noise. Egos of one
+session never see each other: collisions between two egos are not reported (`EvalSession`), mask
+and steering noise are drawn per ego, so each episode's result is independent of its batch mates.
+Scenarios with background traffic run alone (the traffic would couple them).
+
+Towns and agents are built once per process and reused across batches.
+"""
+from __future__ import annotations
+
+import gzip
+import io
+import os
+import socket
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.eval.scenario import CORL_GOAL_RADIUS_M, Scenario
+
+TRAFFIC_BEGIN_S = 3.0   # background flows start after the egos are inserted
+TRACE_FLOAT_FORMAT = "%.7g"
+
+
+@dataclass(frozen=True)
+class Batch:
+    """Episodes for one SUMO session; `attempts[i]` is the attempt number of `scenarios[i]`."""
+
+    batch_id: str
+    scenarios: tuple[Scenario, ...]
+    attempts: tuple[int, ...]
+    agent_modules: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        if not self.scenarios or len(self.scenarios) != len(self.attempts):
+            raise ConfigError(f"batch {self.batch_id}: needs scenarios with one attempt number each")
+        if len(session_keys := {session_key(s) for s in self.scenarios}) != 1:
+            raise ConfigError(f"batch {self.batch_id}: scenarios need one session, got {session_keys}")
+
+
+@dataclass
+class EpisodeOutput:
+    """A finished episode: its results row (without the trace path) and its gzipped trace CSV."""
+
+    row: dict[str, Any]
+    trace_csv_gz: bytes = field(repr=False)
+
+
+def session_key(sc: Scenario) -> tuple[Any, ...]:
+    """Scenarios with equal keys may share a SUMO session."""
+    p = sc.perturbation
+    traffic_seed = sc.seed if p.traffic_veh_h > 0 else 0
+    return (sc.town_key, sc.agent, sc.agent_options, sc.suite, sc.step_length_s, p.delay_s,
+            p.traffic_veh_h, traffic_seed)
+
+
+def rules_for(suite: str) -> Any:
+    from pml_sumo.episode import OutcomeRules
+
+    return OutcomeRules(goal_radius_m=CORL_GOAL_RADIUS_M) if suite == "corl2017" else OutcomeRules()
+
+
+def worker_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def make_task(town: Any, sc: Scenario, ego_id: str) -> Any:
+    """The `EgoTask` of a scenario: its variant, start offset along the track, and speed."""
+    from dataclasses import replace
+
+    from pml_sumo.episode import tasks_from_variants
+    from pml_sumo.reference import ReferencePath
+
+    variant = town.variant(sc.track, sc.lane)
+    (task,) = tasks_from_variants([variant], sc.perturbation.speed_kmh / 3.6)
+    task = replace(task, ego_id=ego_id)
+    if sc.start_offset_m > 0.0:
+        i0 = int(np.searchsorted(variant.s_m, sc.start_offset_m))
+        if i0 >= len(variant.s_m) - 10:
+            raise ConfigError(f"start_offset_m={sc.start_offset_m} is beyond track "
+                              f"{variant.name} of {town.name} ({variant.length_m:.0f} m)")
+        check_start_on_first_lane(town, variant, i0, sc.start_offset_m)
+        task = replace(task, path=ReferencePath.from_polyline(variant.centreline_xyz[i0:]),
+                       start_yaw_rad=float(variant.heading_rad[i0]))
+    return task
+
+
+def check_start_on_first_lane(town: Any, variant: Any, i0: int, offset_m: float) -> None:
+    from pml_sumo.geometry import project_to_polyline
+
+    lane = town.net.getLane(variant.lane_ids[0])
+    shape = np.asarray(lane.getShape(), dtype=float)
+    dist, s, _ = project_to_polyline(variant.centreline_xyz[i0:i0 + 1, :2], shape)
+    if dist[0] > 1.0 or s[0] > lane.getLength() - 10.0:
+        raise ConfigError(f"start_offset_m={offset_m} moves the start of {variant.name} in "
+                          f"{town.name} off its first lane {lane.getID()!r} (keep it within "
+                          f"{max(lane.getLength() - 10.0 - (s[0] - offset_m), 0):.0f} m)")
+
+
+def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
+    from pml_sumo.sim.session import FlowSpec
+
+    if vehicles_per_hour <= 0:
+        return ()
+    edges = tuple(variant.edges)
+    return (FlowSpec(from_edge=edges[0], to_edge=edges[-1], vehicles_per_hour=vehicles_per_hour,
+                     begin_s=TRAFFIC_BEGIN_S, via_edges=edges[1:-1]),)
+
+
+def eval_session_class() -> type:
+    """A `SumoSession` that does not report collisions between two egos."""
+    from pml_sumo.sim.session import SumoSession
+
+    class EvalSession(SumoSession):
+        def step(self) -> None:
+            super().step()
+            if getattr(self, "_collisions", None):
+                egos = set(self.ego_ids)
+                kept: set[str] = set()
+                for c in self._ls.simulation.getCollisions():
+                    if not (c.collider in egos and c.victim in egos):
+                        kept |= {c.collider, c.victim}
+                self._collisions = kept
+
+    return EvalSession
+
+
+def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict[str, Any]:
+    p = sc.perturbation
+    return {
+        "episode_id": sc.episode_id, "suite": sc.suite, "town": sc.town, "track": sc.track,
+        "track_kind": track_kind, "lane": sc.lane, "agent": sc.agent, "seed": sc.seed,
+        "perturbation": p.name, "speed_kmh": p.speed_kmh, "steer_noise_std": p.steer_noise_std,
+        "delay_s": p.delay_s, "mask_flip_prob": p.mask_flip_prob,
+        "mask_blur_sigma_px": p.mask_blur_sigma_px, "mask_drop_rows_prob": p.mask_drop_rows_prob,
+        "traffic_veh_h": p.traffic_veh_h, "lane_width_m": lane_width_m,
+        "start_offset_m": sc.start_offset_m, "step_length_s": sc.step_length_s,
+    }
+
+
+def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict[str, Any]:
+    """The results row of a failed attempt."""
+    from pml_sumo.eval.towns import get_town
+
+    try:
+        kind = get_town(sc.town).track(sc.track).kind
+    except Exception:  # the town itself may be what failed
+        kind = ""
+    width = sc.perturbation.lane_width_m
+    row = scenario_columns(sc, kind, float("nan") if width is None else width)
+    nan = float("nan")
+    row.update(outcome="error", reason=reason, success=False, mean_deviation_m=nan,
+               max_deviation_m=nan, lane_departure_s=nan, steering_change_mean=nan,
+               steering_change_max=nan, steps=0, duration_s=nan, progress_m=nan, length_m=nan,
+               time_budget_s=nan, wall_s=nan, session_egos=0, attempt=attempt, worker=worker,
+               trace="", finished_at="")
+    return row
+
+
+def run_batch(batch: Batch) -> list[EpisodeOutput]:
+    """Drive every episode of `batch` in one SUMO session; one output per scenario, in order."""
+    from pml_sumo.dynamics import BicycleConfig
+    from pml_sumo.episode import run_egos
+    from pml_sumo.eval.agents import build_agent, import_agent_modules
+    from pml_sumo.eval.metrics import trace_metrics
+    from pml_sumo.eval.perturb import PerturbedAgent
+    from pml_sumo.eval.towns import get_town, lane_width_of
+    from pml_sumo.sim.session import SessionConfig
+
+    _limit_threads()
+    import_agent_modules(batch.agent_modules)
+    t0 = time.perf_counter()
+    first = batch.scenarios[0]
+    pert = first.perturbation
+    town = get_town(first.town, pert.lane_width_m)
+    agent, renderer = build_agent(first.agent, town, dict(first.agent_options))
+    ids = [f"ego{k}" for k in range(len(batch.scenarios))]
+    tasks = [make_task(town, sc, ego) for sc, ego in zip(batch.scenarios, ids)]
+    wrapped = PerturbedAgent(agent, [s.perturbation for s in batch.scenarios],
+                             [s.seed for s in batch.scenarios],
+                             [s.episode_id for s in batch.scenarios])
+    rules = rules_for(first.suite)
+    flows = ()
+    if pert.traffic_veh_h > 0:
+        if len(batch.scenarios) != 1:
+            raise ConfigError(f"batch {batch.batch_id}: scenarios with traffic run one per session")
+        flows = traffic_flows(town.variant(first.track, first.lane), pert.traffic_veh_h)
+    config = SessionConfig(step_length_s=first.step_length_s,
+                           seed=first.seed if flows else 0, flows=flows)
+    session = eval_session_class()(town.net_path, config)
+    session.start()
+    try:
+        run = run_egos(town.net_path, tasks, agent if wrapped.is_identity else wrapped,
+                       bicycle=BicycleConfig(delay_s=pert.delay_s), rules=rules,
+                       renderer=renderer, record=True, session=session)
+    finally:
+        session.close()
+    wall_s = time.perf_counter() - t0
+    total_steps = max(sum(r.n_steps for r in run.results), 1)
+    records = run.records
+    by_ego = {e: g for e, g in records.groupby("ego_id", sort=False)}
+    width_body_m = config.body.width_m
+    me = worker_name()
+    outputs = []
+    for k, (sc, res) in enumerate(zip(batch.scenarios, run.results)):
+        variant = town.variant(sc.track, sc.lane)
+        trace = by_ego[ids[k]].drop(columns=["ego_id"]).reset_index(drop=True)
+        width = lane_width_of(town, variant)
+        row = scenario_columns(sc, town.track(sc.track).kind, width)
+        row.update(outcome=res.outcome, reason=res.reason, success=res.success,
+                   mean_deviation_m=res.mean_deviation_m, max_deviation_m=res.max_deviation_m,
+                   **trace_metrics(trace, width, width_body_m, first.step_length_s),
+                   steps=res.n_steps, duration_s=res.duration_s, progress_m=res.progress_m,
+                   length_m=res.length_m,
+                   time_budget_s=float(rules.time_budget_s(res.length_m)),
+                   wall_s=wall_s * res.n_steps / total_steps, session_egos=len(batch.scenarios),
+                   attempt=batch.attempts[k], worker=me, trace="", finished_at="")
+        outputs.append(EpisodeOutput(row, _gz_csv(trace)))
+    return outputs
+
+
+def _gz_csv(frame: Any) -> bytes:
+    buf = io.StringIO()
+    frame.to_csv(buf, index=False, float_format=TRACE_FLOAT_FORMAT)
+    return gzip.compress(buf.getvalue().encode("utf-8"), compresslevel=5)
+
+
+_threads_limited = False
+
+
+def _limit_threads() -> None:
+    """One intra-op thread per worker process unless the user asked for more (OMP_NUM_THREADS)."""
+    global _threads_limited
+    if _threads_limited:
+        return
+    _threads_limited = True
+    n = int(os.environ.get("PML_SUMO_WORKER_THREADS", os.environ.get("OMP_NUM_THREADS", "1")))
+    try:
+        import torch
+
+        torch.set_num_threads(max(n, 1))
+    except ImportError:
+        pass
+
