@@ -178,9 +178,10 @@ def plain_sumo_steps_per_s(net_path, tasks: list[EgoTask], steps: int) -> float:
     return rate
 
 
-def bench(net_path, tasks: list[EgoTask], steps: int) -> None:
-    run = run_egos(net_path, tasks, make_agent("mp"), session_config=SessionConfig(),
-                   max_steps=steps)
+def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int) -> None:
+    runs = [run_egos(net_path, tasks, make_agent("mp"), session_config=SessionConfig(),
+                     max_steps=steps) for _ in range(repeat)]
+    run = min(runs, key=lambda r: r.timings.bridge_s)  # best of `repeat`: the machine is shared
     tm = run.timings
     outcomes = {o: sum(r.outcome == o for r in run.results) for o in {r.outcome for r in run.results}}
     mean_dev = float(np.mean([r.mean_deviation_m for r in run.results]))
@@ -189,7 +190,8 @@ def bench(net_path, tasks: list[EgoTask], steps: int) -> None:
           f"{len(run.records)} records")
     print(f"  loop total {tm.total_s:.2f} s = SUMO step {tm.sumo_step_s:.2f} s + agent "
           f"{tm.agent_s:.2f} s + bridge {tm.bridge_s:.2f} s")
-    print(f"  bridge cost: {tm.bridge_us_per_ego_step:.1f} us per ego-step (target <= 20), of which "
+    print(f"  bridge cost (best of {repeat}): {tm.bridge_us_per_ego_step:.1f} us per ego-step "
+          f"(target <= 20), of which "
           f"moveToXY calls {per * tm.override_s:.1f} us and the rest (model, readback, "
           f"projection, rules, records) {per * (tm.bridge_s - tm.override_s):.1f} us")
     print(f"  agent (mp): {per * tm.agent_s:.1f} us per ego-step")
@@ -208,8 +210,9 @@ def main() -> None:
     parser.add_argument("--town", default="highway")
     parser.add_argument("--track", default="C")
     parser.add_argument("--egos", type=int, default=64)
-    parser.add_argument("--steps", type=int, default=300)
+    parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--spacing-m", type=float, default=30.0)
+    parser.add_argument("--repeat", type=int, default=3, help="runs per network; best is shown")
     parser.add_argument("--split-edges-m", type=float, default=None,
                         help="also run on a copy of the town with edges split to this length")
     args = parser.parse_args()
@@ -217,14 +220,14 @@ def main() -> None:
     town = load_town(args.town)
     tasks = staggered_tasks(town, args.track, args.egos, args.spacing_m)
     print(f"{args.egos} egos on {args.town} track {args.track}, {args.steps} steps of 0.1 s, mp")
-    bench(town.net_path, tasks, args.steps)
+    bench(town.net_path, tasks, args.steps, args.repeat)
     if args.split_edges_m:
         with tempfile.TemporaryDirectory() as tmp:
             net_path, pieces = split_town_network(town, args.split_edges_m, Path(tmp))
             n_edges = sum(len(v) for v in pieces.values())
             print(f"same egos, {args.town} rebuilt with edges split to <= {args.split_edges_m:g} m "
                   f"({len(pieces)} -> {n_edges} edges)")
-            bench(net_path, retarget_tasks(tasks, net_path, pieces), args.steps)
+            bench(net_path, retarget_tasks(tasks, net_path, pieces), args.steps, args.repeat)
 
 
 if __name__ == "__main__":

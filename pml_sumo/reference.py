@@ -85,7 +85,7 @@ class ProgressTracker:
     projected with a handful of vectorised operations.
     """
 
-    def __init__(self, paths: Sequence[ReferencePath], window_m: float = 10.0) -> None:
+    def __init__(self, paths: Sequence[ReferencePath], window_m: float = 6.0) -> None:
         if not (math.isfinite(window_m) and window_m > 0.0):
             raise ConfigError(f"window_m must be positive and finite, got {window_m!r}")
         if not paths:

@@ -24,7 +24,7 @@ class PurePursuitConfig:
     lookahead_time_s: float = 0.45
     min_lookahead_m: float = 2.5
     max_lookahead_m: float = 20.0
-    search_window_m: float = 10.0
+    search_window_m: float = 6.0
 
     def __post_init__(self) -> None:
         for name in ("lookahead_time_s", "min_lookahead_m", "max_lookahead_m", "search_window_m"):
