@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers import Camera, CameraConfig, GreyLevels, MarkingLine, MaskRenderer, RoadScene
@@ -230,6 +231,30 @@ def test_steady_grade_renders_like_flat_road(nets):
     assert (a[0] > 0).mean() > 0.2
 
 
+def test_road_scene_from_net_lanes_junctions_and_markings(nets, tmp_path):
+    from pml_sumo.errors import NetworkFileError
+    from pml_sumo.road_scene import road_scene_from_net
+
+    flat = road_scene_from_net(nets["flat"])
+    kinds = sorted(m.kind for m in flat.markings)
+    assert kinds == ["solid", "solid", "solid"]           # two edge lines, one shared centre line
+    mean_y = sorted(float(m.points_m[:, 1].mean()) for m in flat.markings)
+    inset = flat.marking_width_m / 2.0 + 0.1
+    np.testing.assert_allclose(mean_y, [-3.5 + inset, 0.0, 3.5 - inset], atol=1e-6)
+    union = road_union(flat)
+    xmin, ymin, xmax, ymax = union.bounds
+    assert (ymin, ymax) == pytest.approx((-3.5, 3.5), abs=1e-6) and xmax - xmin > 590.0
+    tee = road_scene_from_net(nets["tee"])
+    dashed = [m for m in tee.markings if m.kind == "dashed"]
+    assert len(dashed) == 2                                  # between the two lanes of ab and of ba
+    for m in dashed:
+        assert abs(abs(m.points_m[:, 1].mean()) - 3.5) < 0.01  # the border between 3.5 m lanes
+    # junction area and internal lanes fill the T: the junction centre is road
+    assert road_union(tee).contains(shapely.Point(0.0, 0.0))
+    with pytest.raises(NetworkFileError, match="does not exist"):
+        road_scene_from_net(tmp_path / "missing.net.xml")
+
+
 # ------------------------------------------------------------------------------------------------
 # the two paths agree
 def _agreement(scene: RoadScene, poses: np.ndarray, size: int, classes: tuple[str, ...]) -> tuple[float, float, float]:
@@ -280,8 +305,6 @@ def test_fast_and_exact_paths_agree_on_tiny_network_and_grid_city(nets):
 
 
 def test_world_raster_road_test_matches_polygons():
-    import shapely
-
     scene = grid_city_scene(500.0, block_m=70.0)
     raster = WorldRaster(scene)
     union = road_union(scene)
