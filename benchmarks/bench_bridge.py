@@ -12,8 +12,10 @@ lane whose bounding box lies near the ego, so long, finely curved edges make it 
 `--split-edges-m 100` reruns on a copy of the town whose edges are split into pieces of at most
 that length (same geometry), to show the cost on a network built that way.
 
+`--town testnet` uses the tiny test network instead (lanes with few shape points).
+
 Run: /work/venv/bin/python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
-     [--steps 300] [--split-edges-m 100]
+     [--steps 200] [--repeat 3] [--split-edges-m 100]
 """
 from __future__ import annotations
 
@@ -52,6 +54,24 @@ def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[
                              tuple(v.edges), v.lane_ids[0], track_id=track_id,
                              variant_index=v.index, lane_ids=tuple(v.lane_ids)))
     return tasks
+
+
+def testnet_tasks(directory: Path, n_egos: int, spacing_m: float) -> tuple[Path, list[EgoTask]]:
+    """Egos on the tiny test network (lanes with few shape points: cheap moveToXY mapping)."""
+    from pml_sumo.sim.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
+
+    net = build_test_net(directory)
+    groups = [(TEST_ROUTE[e:], lane) for e in range(len(TEST_ROUTE)) for lane in (0, 1)]
+    per_group = -(-n_egos // len(groups))
+    tasks = []
+    for k in range(n_egos):
+        route, lane = groups[k // per_group]
+        centreline, lane_ids = lane_route_centreline(net, route, lane)
+        path = ReferencePath.from_polyline(centreline)
+        keep = path.s_m >= 5.0 + spacing_m * (k % per_group)
+        tasks.append(EgoTask(f"ego{k}", ReferencePath.from_polyline(path.xyz_m[keep]),
+                             tuple(route), lane_ids[0], lane_ids=tuple(lane_ids)))
+    return net, tasks
 
 
 def split_town_network(town, max_edge_m: float, out_dir: Path) -> tuple[Path, dict[str, list[str]]]:
@@ -217,6 +237,12 @@ def main() -> None:
                         help="also run on a copy of the town with edges split to this length")
     args = parser.parse_args()
 
+    if args.town == "testnet":
+        with tempfile.TemporaryDirectory() as tmp:
+            net_path, tasks = testnet_tasks(Path(tmp), args.egos, min(args.spacing_m, 15.0))
+            print(f"{args.egos} egos on the tiny test network, {args.steps} steps of 0.1 s, mp")
+            bench(net_path, tasks, args.steps, args.repeat)
+        return
     town = load_town(args.town)
     tasks = staggered_tasks(town, args.track, args.egos, args.spacing_m)
     print(f"{args.egos} egos on {args.town} track {args.track}, {args.steps} steps of 0.1 s, mp")
