@@ -1,0 +1,75 @@
+"""`pml_sumo.evaluate(...)`: run a scenario matrix and get one row per episode as a DataFrame."""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from pml_sumo.eval.scenario import Matrix, load_matrix_config, matrix_from_dict, perturbation_from
+
+
+def build_matrix(config: "str | os.PathLike[str] | Mapping[str, Any] | Matrix | None" = None,
+                 **overrides: Any) -> Matrix:
+    """A matrix from a YAML path, a mapping or a Matrix, with non-None keyword overrides
+    (same names as the YAML keys; lists for tuples, perturbations as presets/specs/mappings)."""
+    if config is None:
+        matrix = Matrix()
+    elif isinstance(config, Matrix):
+        matrix = config
+    elif isinstance(config, Mapping):
+        matrix = matrix_from_dict(config, "config mapping")
+    else:
+        matrix = load_matrix_config(config)
+    given = {k: v for k, v in overrides.items() if v is not None}
+    if not given:
+        return matrix
+    data = matrix.to_dict()
+    data.update({k: (list(v) if isinstance(v, (tuple, list)) else v) for k, v in given.items()})
+    if "perturbations" in given:
+        data["perturbations"] = [perturbation_from(p) for p in _listify(given["perturbations"])]
+    return matrix_from_dict(data, "evaluate() arguments")
+
+
+def _listify(v: Any) -> list[Any]:
+    return [v] if isinstance(v, (str, Mapping)) else list(v)
+
+
+def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = None,
+             lanes: Sequence[int] | None = None, agents: Sequence[str] | None = None,
+             seeds: Sequence[int] | None = None, perturbations: Sequence[Any] | None = None, *,
+             config: "str | os.PathLike[str] | Mapping[str, Any] | Matrix | None" = None,
+             corl2017: bool | None = None, lane_suite: bool | None = None,
+             agent_options: Mapping[str, Mapping[str, Any]] | None = None,
+             agent_modules: Sequence[str] | None = None,
+             max_egos_per_session: int | None = None,
+             out_dir: str | os.PathLike[str] | None = None,
+             report_dir: str | os.PathLike[str] | None = None, backend: str = "local",
+             workers: int | None = None, address: str | None = None, progress: bool = True):
+    """Run the matrix and return its episodes' final rows (`pandas.DataFrame`, columns
+    `pml_sumo.eval.results.COLUMNS`).
+
+    Results go to `out_dir` (default: a new temporary folder, kept; its path is in
+    `df.attrs["results_dir"]`); a rerun into the same folder skips finished episodes.
+    report_dir: also write the report there. backend: `local` (process pool, `workers`
+    processes, default every core) or `ray` (`address` of a cluster, default a local instance).
+    """
+    from pml_sumo.eval.runner import run_matrix
+
+    matrix = build_matrix(config, towns=towns, tracks=tracks, lanes=lanes, agents=agents,
+                          seeds=seeds, perturbations=perturbations, corl2017=corl2017,
+                          lane_suite=lane_suite, agent_options=agent_options,
+                          agent_modules=agent_modules,
+                          max_egos_per_session=max_egos_per_session)
+    out = Path(out_dir) if out_dir is not None else Path(tempfile.mkdtemp(prefix="pml_sumo_eval_"))
+    df = run_matrix(matrix, out, backend=backend, workers=workers, address=address,
+                    progress=progress)
+    if report_dir is not None:
+        from pml_sumo.eval.report import write_report
+
+        write_report(out, report_dir, progress=progress)
+    df.attrs["results_dir"] = str(out)
+    return df
+
+
+__all__ = ["evaluate", "build_matrix"]

@@ -1,0 +1,107 @@
+"""Report figures from the results rows and their per-step traces.
+
+- `trajectory_figure`: one agent on one track: the town map around the track, each lane
+  variant's reference (dashed) and driven trajectory (coloured by deviation), failures marked.
+- `deviation_figure`: deviation along the track, one panel per lane variant, one line per agent.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "bc": "tab:red"}
+
+
+def _plt() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
+    import pandas as pd
+
+    rel = getattr(row, "trace", "") or ""
+    path = Path(results_dir) / rel
+    if not rel or not path.is_file():
+        return None
+    return pd.read_csv(path)
+
+
+def trajectory_figure(town: Any, track_id: str, agent: str, rows: Any, results_dir: Path,
+                      path: Path, dpi: int = 90) -> Path:
+    """Trajectories of `agent` over every lane variant in `rows` (one town and track)."""
+    from pml_sumo.town_plot import draw_town
+
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    draw_town(ax, town, tracks=())
+    pts = []
+    sc = None
+    vmax = max(float(rows["max_deviation_m"].max()) if len(rows) else 0.1, 0.1)
+    for row in rows.sort_values("lane").itertuples():
+        v = town.variant(track_id, int(row.lane))
+        ref = v.centreline_xyz
+        ax.plot(ref[:, 0], ref[:, 1], "--", color="tab:orange", lw=0.7, zorder=8)
+        pts.append(ref[:, :2])
+        trace = load_trace(results_dir, row)
+        if trace is None or not len(trace):
+            continue
+        x, y, dev = (trace[c].to_numpy() for c in ("x_m", "y_m", "deviation_m"))
+        sc = ax.scatter(x, y, c=dev, cmap="viridis", s=3, zorder=9, vmin=0.0, vmax=vmax)
+        ax.plot(x[:1], y[:1], "o", color="tab:green", ms=4, zorder=10)
+        if not row.success:
+            ax.plot(x[-1:], y[-1:], "x", color="red", ms=9, mew=2, zorder=11)
+            ax.annotate(str(row.outcome), (x[-1], y[-1]), fontsize=7, color="red", zorder=11,
+                        xytext=(4, 4), textcoords="offset points")
+        pts.append(np.stack([x, y], axis=1))
+    if pts:
+        allp = np.concatenate(pts)
+        lo, hi = np.nanmin(allp, axis=0), np.nanmax(allp, axis=0)
+        pad = 0.08 * float(np.max(hi - lo)) + 15.0
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    if sc is not None:
+        fig.colorbar(sc, ax=ax, label="deviation [m]", shrink=0.8)
+    n_ok = int(rows["success"].sum())
+    ax.set_title(f"{town.name} track {track_id}, agent {agent}: {n_ok}/{len(rows)} success, "
+                 f"mean deviation {rows['mean_deviation_m'].mean():.3f} m", fontsize=9)
+    return _save(fig, path, dpi)
+
+
+def deviation_figure(town_name: str, track_id: str, rows: Any, results_dir: Path, path: Path,
+                     max_deviation_m: float = 2.0, dpi: int = 90) -> Path:
+    """Deviation over progress, one panel per lane variant, one line per agent."""
+    plt = _plt()
+    lanes = sorted(int(v) for v in rows["lane"].unique())
+    fig, axes = plt.subplots(len(lanes), 1, figsize=(8.0, 1.9 * len(lanes) + 0.6), sharex=True,
+                             squeeze=False)
+    for ax, lane in zip(axes[:, 0], lanes):
+        for row in rows[rows["lane"] == lane].sort_values("agent").itertuples():
+            trace = load_trace(results_dir, row)
+            if trace is None or not len(trace):
+                continue
+            ax.plot(trace["progress_m"] + float(row.start_offset_m), trace["deviation_m"],
+                    lw=0.9, color=AGENT_COLOURS.get(row.agent), label=f"{row.agent} ({row.outcome})")
+        ax.axhline(max_deviation_m, color="red", lw=0.6, ls=":")
+        ax.set_ylabel(f"lane {lane}\ndev. [m]", fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="upper right")
+    axes[-1, 0].set_xlabel("progress along the track [m]")
+    fig.suptitle(f"{town_name} track {track_id}: deviation from the lane centre", fontsize=10)
+    return _save(fig, path, dpi)
+
+
+def _save(fig: Any, path: Path, dpi: int) -> Path:
+    plt = _plt()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path

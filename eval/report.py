@@ -1,0 +1,129 @@
+"""Write a report folder from a results folder: tables (Markdown and CSV), figures, an index.
+
+    index.md                the entry point, linking everything below
+    paper_table.md / .csv   the paper's Table 1 (lane suite, baseline)
+    corl2017.md / .csv      CoRL2017-style success rates (if the results hold that suite)
+    robustness.md / .csv    per perturbation and agent (if there is more than the baseline)
+    lane_width.md / .csv    per lane width and agent (if there are several widths)
+    plots/trajectory_<town>_<track>_<agent>.png, plots/deviation_<town>_<track>.png
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+from pml_sumo.eval.results import ERROR, final_rows, read_results
+from pml_sumo.eval.tables import (BASELINE, PAPER_FLOATS, PCT_FLOATS, corl_pivot, corl_table,
+                                  lane_width_table, markdown, paper_table, robustness_table)
+
+PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
+              "the reference lane centre (m). Success: goal reached within 5 m before the "
+              "deviation exceeded 2.0 m or the time budget ran out. Overall = mean of the task "
+              "rows, as in the paper. Error episodes are left out and counted.")
+CORL_NOTE = ("CoRL2017-style: 25 episodes per task and town (lane variants x start offsets, "
+             "seeds), success = within 2 m of the goal within the time budget (length at 10 km/h "
+             "+ 10 s). Values are success rates in %.")
+
+
+def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathLike[str], *,
+                 plots: bool = True, progress: bool = True, dpi: int = 90) -> Path:
+    """Write the report of `results_dir` into `report_dir`; returns the index path."""
+    from tqdm.auto import tqdm
+
+    results_dir, report_dir = Path(results_dir), Path(report_dir)
+    rows = read_results(results_dir / "results.csv")
+    final = final_rows(rows)
+    report_dir.mkdir(parents=True, exist_ok=True)
+    sections: list[str] = [f"# Evaluation report\n\nResults: `{results_dir}` — {len(final)} "
+                           f"episodes ({int((final['outcome'] == ERROR).sum())} errors), "
+                           f"agents: {', '.join(sorted(set(final['agent'])))}.\n"]
+
+    paper = paper_table(rows)
+    if len(paper):
+        _write(report_dir, "paper_table", paper, PAPER_FLOATS)
+        sections.append(f"## Lane keeping (paper Table 1)\n\n{PAPER_NOTE}\n\n"
+                        f"{markdown(paper, PAPER_FLOATS)}\n"
+                        "[Markdown](paper_table.md) · [CSV](paper_table.csv)\n")
+    corl = corl_table(rows)
+    if len(corl):
+        _write(report_dir, "corl2017", corl, PCT_FLOATS)
+        pivot = corl_pivot(corl)
+        sections.append(f"## CoRL2017-style benchmark\n\n{CORL_NOTE}\n\n"
+                        f"{markdown(pivot, default_float='{:.0f}')}\n"
+                        "[Markdown](corl2017.md) · [CSV](corl2017.csv)\n")
+    robust = robustness_table(rows)
+    if len(robust) and robust["perturbation"].nunique() > 1:
+        _write(report_dir, "robustness", robust, PCT_FLOATS)
+        desc = _perturbation_descriptions(results_dir)
+        legend = "".join(f"- `{k}`: {v}\n" for k, v in desc.items()
+                         if k in set(robust["perturbation"]))
+        sections.append(f"## Robustness per perturbation\n\nChanges are against `{BASELINE}`."
+                        f"\n\n{legend}\n{markdown(robust, PCT_FLOATS)}\n"
+                        "[Markdown](robustness.md) · [CSV](robustness.csv)\n")
+    widths = lane_width_table(rows)
+    if len(widths) and widths["lane_width_m"].nunique() > 1:
+        _write(report_dir, "lane_width", widths, PCT_FLOATS)
+        sections.append(f"## Lane width\n\n{markdown(widths, PCT_FLOATS)}\n"
+                        "[Markdown](lane_width.md) · [CSV](lane_width.csv)\n")
+    if plots:
+        sections.append(_figures(final, results_dir, report_dir, progress, dpi))
+    index = report_dir / "index.md"
+    index.write_text("\n".join(sections), encoding="utf-8")
+    return index
+
+
+def _write(report_dir: Path, name: str, table: Any, floats: dict[str, str]) -> None:
+    table.to_csv(report_dir / f"{name}.csv", index=False)
+    (report_dir / f"{name}.md").write_text(markdown(table, floats), encoding="utf-8")
+
+
+def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
+    path = results_dir / "matrix.yaml"
+    if not path.is_file():
+        return {}
+    import yaml
+
+    from pml_sumo.eval.scenario import perturbation_from
+
+    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    out = {}
+    for p in data.get("perturbations", []):
+        try:
+            pert = perturbation_from(p)
+        except Exception:  # a hand-edited provenance file: skip what does not parse
+            continue
+        out[pert.name] = pert.describe()
+    return out
+
+
+def _figures(final: Any, results_dir: Path, report_dir: Path, progress: bool, dpi: int) -> str:
+    from tqdm.auto import tqdm
+
+    from pml_sumo.eval.plots import deviation_figure, trajectory_figure
+    from pml_sumo.eval.towns import get_town
+
+    base = final[(final["suite"] == "lane") & (final["perturbation"] == BASELINE)
+                 & (final["outcome"] != ERROR)]
+    groups = list(base.groupby(["town", "track"], sort=True))
+    jobs = sum(g["agent"].nunique() + 1 for _, g in groups)
+    lines = ["## Figures\n"]
+    with tqdm(total=jobs, desc="figures", unit="fig", disable=not progress) as bar:
+        for (town_name, track), g in groups:
+            town = get_town(town_name)
+            kind = town.track(track).kind
+            lines.append(f"### {town_name} track {track} ({kind})\n")
+            dev_png = deviation_figure(town_name, track, g, results_dir,
+                                       report_dir / "plots" / f"deviation_{town_name}_{track}.png",
+                                       dpi=dpi)
+            bar.update(1)
+            lines.append(f"- [deviation along the track]({dev_png.relative_to(report_dir)})")
+            for agent, ga in g.groupby("agent", sort=True):
+                png = trajectory_figure(town, track, agent, ga, results_dir,
+                                        report_dir / "plots" /
+                                        f"trajectory_{town_name}_{track}_{agent}.png", dpi=dpi)
+                bar.update(1)
+                lines.append(f"- [trajectories of {agent}]({png.relative_to(report_dir)}): "
+                             f"{int(ga['success'].sum())}/{len(ga)} success")
+            lines.append("")
+    return "\n".join(lines)

@@ -1,0 +1,107 @@
+"""`pml-sumo evaluate`: run a scenario matrix in parallel, resumable; optionally write the report."""
+from __future__ import annotations
+
+import argparse
+
+NAME = "evaluate"
+HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
+        "perturbations, one row per episode, resumable; --report writes tables and figures.")
+
+
+def _option(text: str) -> tuple[str, str, object]:
+    agent, sep, rest = text.partition(":")
+    key, eq, value = rest.partition("=")
+    if not sep or not eq or not agent or not key:
+        raise argparse.ArgumentTypeError(f"agent options are AGENT:KEY=VALUE, got {text!r}")
+    for cast in (int, float):
+        try:
+            return agent, key, cast(value)
+        except ValueError:
+            pass
+    return agent, key, value
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+
+    m = parser.add_argument_group("matrix (overrides --config)")
+    m.add_argument("--config", metavar="YAML", help="matrix config file (unknown keys are errors)")
+    m.add_argument("--town", action="append", dest="towns", metavar="NAME",
+                   help="town (repeatable; default: highway mountain bridges village)")
+    m.add_argument("--track", action="append", dest="tracks", metavar="ID",
+                   help="track id (repeatable; default A B C)")
+    m.add_argument("--lane", action="append", dest="lanes", type=int, metavar="N",
+                   help="lane variant (repeatable; default: all)")
+    m.add_argument("--agent", action="append", dest="agents", metavar="NAME",
+                   help="agent (repeatable; default mp pml oracle-pml bc, skipping unavailable)")
+    m.add_argument("--agent-option", action="append", type=_option, default=[],
+                   metavar="AGENT:KEY=VALUE", help="keyword argument for one agent (repeatable)")
+    m.add_argument("--agent-module", action="append", dest="agent_modules", metavar="MODULE",
+                   help="import this module in every worker (it registers extra agents)")
+    m.add_argument("--seed", action="append", dest="seeds", type=int, metavar="N",
+                   help="seed (repeatable; default 0)")
+    m.add_argument("--perturbation", action="append", dest="perturbations", metavar="SPEC",
+                   help=f"preset ({', '.join(PRESET_PERTURBATIONS)}) or NAME:key=value,... "
+                        "(repeatable; default none)")
+    m.add_argument("--robustness", action="store_true",
+                   help="add every preset perturbation to the matrix")
+    m.add_argument("--corl", action="store_true",
+                   help="add the CoRL2017-style suite (25 straight + 25 one-turn per small town)")
+    m.add_argument("--no-lane-suite", action="store_true",
+                   help="skip the lane suite (e.g. with --corl alone)")
+    m.add_argument("--max-egos", type=int, default=None, metavar="N",
+                   help="most egos per SUMO session (default 16)")
+    r = parser.add_argument_group("running")
+    r.add_argument("--out", required=True, metavar="DIR", help="results folder (reruns resume)")
+    r.add_argument("--backend", choices=("local", "ray"), default="local",
+                   help="local process pool (default) or a Ray cluster")
+    r.add_argument("--workers", type=int, default=None,
+                   help="worker processes / Ray CPUs (default: every core)")
+    r.add_argument("--address", default=None, help="Ray cluster address (default: start one)")
+    r.add_argument("--report", default=None, metavar="DIR", help="write the report here")
+    r.add_argument("--report-only", action="store_true",
+                   help="only (re)write the report from the results in --out")
+    r.add_argument("--no-plots", action="store_true", help="report tables without figures")
+    r.add_argument("--no-progress", action="store_true", help="no progress bars")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pml_sumo.errors import ConfigError
+    from pml_sumo.eval.api import build_matrix
+    from pml_sumo.eval.report import write_report
+    from pml_sumo.eval.runner import run_matrix
+    from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+
+    progress = not args.no_progress
+    if args.report_only:
+        if not args.report:
+            raise ConfigError("--report-only needs --report DIR")
+        index = write_report(args.out, args.report, plots=not args.no_plots, progress=progress)
+        print(f"report -> {index}")
+        return 0
+    perts = list(args.perturbations or [])
+    if args.robustness:
+        perts = list(dict.fromkeys(["none", *perts, *PRESET_PERTURBATIONS]))
+    options: dict[str, dict[str, object]] = {}
+    for agent, key, value in args.agent_option:
+        options.setdefault(agent, {})[key] = value
+    matrix = build_matrix(args.config, towns=args.towns, tracks=args.tracks, lanes=args.lanes,
+                          agents=args.agents, seeds=args.seeds, perturbations=perts or None,
+                          corl2017=True if args.corl else None,
+                          lane_suite=False if args.no_lane_suite else None,
+                          agent_options=options or None, agent_modules=args.agent_modules,
+                          max_egos_per_session=args.max_egos)
+    df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
+                    address=args.address, progress=progress)
+    n_err = int((df["outcome"] == "error").sum())
+    ok = df[df["outcome"] != "error"]
+    print(f"{len(df)} episodes in {args.out}/results.csv: {int(ok['success'].sum())} success, "
+          f"{len(ok) - int(ok['success'].sum())} failed, {n_err} errors; mean deviation "
+          f"{ok['mean_deviation_m'].mean():.3f} m")
+    for agent, g in ok.groupby("agent", sort=True):
+        print(f"  {agent:>12}: {100 * g['success'].mean():5.1f} % success, mean deviation "
+              f"{g['mean_deviation_m'].mean():.3f} m over {len(g)} episodes")
+    if args.report:
+        index = write_report(args.out, args.report, plots=not args.no_plots, progress=progress)
+        print(f"report -> {index}")
+    return 0 if n_err == 0 else 1
