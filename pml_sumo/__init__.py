@@ -22,6 +22,7 @@ _LAZY = {
     "Town": "pml_sumo.towns.town",
     "known_towns": "pml_sumo.towns.town",
     "Track": "pml_sumo.towns.tracks",
+    "evaluate": "pml_sumo.eval.api",
 }
 
 __all__ = sorted(_LAZY) + ["__version__"]

@@ -20,6 +20,7 @@ COMMAND_MODULES = [
     "pml_sumo.commands.render",
     "pml_sumo.commands.import_osm",
     "pml_sumo.commands.find_tracks",
+    "pml_sumo.commands.evaluate",
 ]
 
 
