@@ -14,7 +14,6 @@ filled, so they occlude the road behind them; in BEV their footprint is drawn.
 from __future__ import annotations
 
 import math
-from typing import Sequence
 
 import numpy as np
 
