@@ -219,3 +219,29 @@ def test_run_episodes_on_a_town():
     assert res.success and res.mean_deviation_m < 0.15
     assert res.speed_m_s == pytest.approx(10.0)
     assert set(run.records.lane_id) - {""} <= set(variant.lane_ids)
+
+
+def test_drive_command_prints_outcome_and_saves_plot(tmp_path, capsys):
+    town_mod = pytest.importorskip("pml_sumo.towns.town")
+    if "village" not in town_mod.known_towns():
+        pytest.skip("village town not built")
+    import argparse
+
+    from pml_sumo.commands import drive
+
+    parser = argparse.ArgumentParser()
+    drive.add_arguments(parser)
+    png, csv = tmp_path / "drive.png", tmp_path / "drive.csv"
+    args = parser.parse_args(["--town", "village", "--track", "J", "--lane", "1", "--agent", "mp",
+                              "--agent-option", "lookahead_time_s=0.5", "--plot", str(png),
+                              "--records", str(csv)])
+    assert drive.run(args) == 0
+    out = capsys.readouterr().out
+    assert "village J1" in out and "success" in out and "mean deviation" in out
+    assert png.stat().st_size > 10_000 and png.read_bytes()[:4] == b"\x89PNG"
+    import pandas as pd
+
+    assert list(pd.read_csv(csv).columns) == list(COLUMNS)
+    bad = parser.parse_args(["--town", "village", "--track", "J", "--agent", "nope"])
+    with pytest.raises(ConfigError, match="known agents"):
+        drive.run(bad)
