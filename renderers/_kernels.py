@@ -166,24 +166,24 @@ def render(poses, gx, gy, pix, x0, y0, inv_res, res_m, shift, mask, road_dir, ro
             v = oy + sr * gx[k] + cr * gy[k]
             if u < 0 or v < 0:
                 continue
-            iu = np.int32(u)
-            iv = np.int32(v)
-            tx = iu >> shift
-            ty = iv >> shift
+            iu = np.uint32(u)          # unsigned indices: no negative-index wraparound code
+            iv = np.uint32(v)
+            tx = iu >> np.uint32(shift)
+            ty = iv >> np.uint32(shift)
             if tx >= tx_n or ty >= ty_n:
                 continue
             code = road_dir[ty, tx]
             if code == _OFF:
                 continue
-            lu = iu & mask
-            lv = iv & mask
+            lu = iu & np.uint32(mask)
+            lv = iv & np.uint32(mask)
             if code >= 0:
                 fu = u - np.float32(iu)
                 fv = v - np.float32(iv)
-                t00 = np.float32(road_tiles[code, lv, lu])
-                t01 = np.float32(road_tiles[code, lv, lu + 1])
-                t10 = np.float32(road_tiles[code, lv + 1, lu])
-                t11 = np.float32(road_tiles[code, lv + 1, lu + 1])
+                t00 = np.float32(road_tiles[np.uint32(code), lv, lu])
+                t01 = np.float32(road_tiles[np.uint32(code), lv, lu + np.uint32(1)])
+                t10 = np.float32(road_tiles[np.uint32(code), lv + np.uint32(1), lu])
+                t11 = np.float32(road_tiles[np.uint32(code), lv + np.uint32(1), lu + np.uint32(1)])
                 a0 = t00 + fu * (t01 - t00)
                 a1 = t10 + fu * (t11 - t10)
                 if a0 + fv * (a1 - a0) <= 0:
