@@ -10,7 +10,10 @@ HELP = ("Build a town from an OpenStreetMap (.osm) file with netconvert, find it
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm, or gzipped)")
+    parser.add_argument("osm", type=Path, nargs="?", default=None,
+                        help="OpenStreetMap XML file (.osm, or gzipped)")
+    parser.add_argument("--example", action="store_true",
+                        help="import the made-up example town shipped with pml_sumo instead of a file")
     parser.add_argument("--name", required=True, help="town name to store it under")
     parser.add_argument("--lefthand", action="store_true", help="left-hand traffic")
     parser.add_argument("--force", action="store_true", help="replace an imported town of that name")
@@ -20,10 +23,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.towns.osm_import import import_osm
+    from pml_sumo.errors import ConfigError
+    from pml_sumo.towns.osm_import import example_osm_path, import_osm
     from pml_sumo.towns.track_finder import FinderConfig
 
-    result = import_osm(args.osm, args.name, lefthand=args.lefthand, force=args.force,
+    if args.osm is not None and args.example:
+        raise ConfigError(f"give an OSM file or --example, not both (got {args.osm} and --example)")
+    if args.osm is None and not args.example:
+        raise ConfigError("give an OSM file to import, or --example for the shipped example town")
+    osm = example_osm_path() if args.example else args.osm
+    result = import_osm(osm, args.name, lefthand=args.lefthand, force=args.force,
                         type_files=args.type_files,
                         finder_config=FinderConfig(max_variants=args.max_variants))
     print("\n".join(result.report_lines()))

@@ -85,6 +85,16 @@ class ImportResult:
                 *[f"    {line}" for line in self.track_lines]]
 
 
+EXAMPLE_OSM = "altmarkt.osm.xml"
+
+
+def example_osm_path() -> Path:
+    """The made-up example town shipped with the package (`networks/osm_examples/`)."""
+    from pml_sumo.towns.town import builtin_networks_dir
+
+    return builtin_networks_dir() / "osm_examples" / EXAMPLE_OSM
+
+
 def check_town_name(name: str, force: bool = False, towns_dir: Path | None = None) -> Path:
     """The folder the town will occupy; OsmImportError for a bad or taken name."""
     if not TOWN_NAME_RE.match(name or ""):
@@ -233,7 +243,8 @@ def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force
             raise OsmImportError(f"netconvert could not build a car network from {osm_path}: {exc}") from exc
         net = read_net(net_path)
         if not any(lane.allows("passenger") for e in net.getEdges(withInternal=False) for lane in e.getLanes()):
-            raise OsmImportError(f"{osm_path} gave no road cars may use after netconvert's filtering "
+            raise OsmImportError(f"{osm_path} gave no road cars may use after netconvert kept only "
+                                 "connected, non-isolated edges open to passenger cars "
                                  f"({contents.n_car_ways} car ways in the file)")
         summary = summarize_network(net)
         search = find_tracks(net, finder_config)

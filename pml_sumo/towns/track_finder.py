@@ -27,10 +27,9 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
-from pml_sumo.geometry import cumulative_length_m, dedupe_polyline, resample_polyline, unwrapped_headings_rad
+from pml_sumo.geometry import cumulative_length_m, unwrapped_headings_rad
 from pml_sumo.towns.tracks import (
     MIN_STRAIGHT_LENGTH_M, TURN_MIN_DEG, Track, TrackVariant, build_variant, check_kind, load_tracks,
-    measure_turns_deg,
 )
 
 TRACK_IDS = ("A", "B", "C", "JB", "JC")
@@ -89,26 +88,44 @@ class TurnRun:
 def turn_runs(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.0 / 800.0,
               merge_gap_m: float = 10.0, smooth_m: float = 4.0) -> list[TurnRun]:
     """Turns along a centreline with their positions; the detector of `measure_turns_deg`."""
-    pts = resample_polyline(np.asarray(centreline_xy, dtype=float)[:, :2], 1.0)
-    if len(pts) < 3:
-        return []
+    return _heading_profile(centreline_xy, curvature_min_per_m, merge_gap_m, smooth_m)[2]
+
+
+def _resample_1m(xy: np.ndarray) -> np.ndarray:
+    """`resample_polyline(xy, 1.0)` without its per-vertex loop (duplicates dropped at once)."""
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(xy, axis=0), axis=1) > 1e-3])
+    xy = xy[keep]
+    s = cumulative_length_m(xy)
+    if len(xy) < 2 or s[-1] <= 0.0:
+        return xy.copy()
+    s_new = np.linspace(0.0, s[-1], max(int(np.ceil(s[-1])), 1) + 1)
+    return np.stack([np.interp(s_new, s, xy[:, 0]), np.interp(s_new, s, xy[:, 1])], axis=1)
+
+
+def _heading_profile(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.0 / 800.0,
+                     merge_gap_m: float = 10.0, smooth_m: float = 4.0
+                     ) -> tuple[np.ndarray, np.ndarray, list[TurnRun]]:
+    """Arc length `(M,)` every metre, smoothed unwrapped heading `(M,)` in radians, and the turns."""
+    pts = _resample_1m(np.asarray(centreline_xy, dtype=float)[:, :2])
     s = cumulative_length_m(pts)
+    if len(pts) < 3:
+        return s, np.zeros(len(pts)), []
     h = unwrapped_headings_rad(pts)
     k = max(int(smooth_m), 1)
     h_s = np.convolve(np.pad(h, (k, k), mode="edge"), np.ones(2 * k + 1) / (2 * k + 1), mode="valid")
     curv = np.gradient(h_s)
     sign = np.where(curv > curvature_min_per_m, 1, np.where(curv < -curvature_min_per_m, -1, 0))
     runs: list[list[int]] = []
-    for i, sg in enumerate(sign):
-        if sg == 0:
-            continue
+    for i in np.flatnonzero(sign):
+        sg = sign[i]
         if runs and runs[-1][0] == sg and i - runs[-1][2] <= merge_gap_m:
-            runs[-1][2] = i
+            runs[-1][2] = int(i)
         else:
-            runs.append([int(sg), i, i])
+            runs.append([int(sg), int(i), int(i)])
     last = len(h_s) - 1
-    return [TurnRun(float(s[a]), float(s[b]),
-                    float(np.degrees(h_s[min(b + 1, last)] - h_s[max(a - 1, 0)]))) for _, a, b in runs]
+    return s, h_s, [TurnRun(float(s[a]), float(s[b]),
+                            float(np.degrees(h_s[min(b + 1, last)] - h_s[max(a - 1, 0)])))
+                    for _, a, b in runs]
 
 
 @dataclass(frozen=True)
@@ -179,6 +196,7 @@ class _Graph:
         self.vclass = vclass
         self._steps: dict[str, list[_Step]] = {}
         self._shape: dict[str, np.ndarray] = {}
+        self._length: dict[str, float] = {}
 
     def lanes(self) -> list[Any]:
         return [lane for e in self.net.getEdges(withInternal=False) for lane in e.getLanes()
@@ -188,6 +206,12 @@ class _Graph:
         if lane_id not in self._shape:
             self._shape[lane_id] = np.asarray(self.lane(lane_id).getShape3D(), dtype=float)
         return self._shape[lane_id]
+
+    def shape_length_m(self, lane_id: str) -> float:
+        """Length of the lane's shape in the plane (what tracks files measure)."""
+        if lane_id not in self._length:
+            self._length[lane_id] = float(cumulative_length_m(self.shape(lane_id))[-1])
+        return self._length[lane_id]
 
     def lane(self, lane_id: str) -> Any:
         try:
@@ -236,7 +260,7 @@ def _walks_from(graph: _Graph, start_lane: str, cfg: FinderConfig) -> list[list[
     A first choice turn must lie within `max_lead_m` of the start lane's end, a second within
     `max_gap_m` of the first; walks end at `start lane + 2 * lead + 2 turns + max_gap` metres.
     """
-    len0 = graph.net.getLane(start_lane).getLength()
+    len0 = graph.shape_length_m(start_lane)
     budget_m = len0 + 2 * cfg.max_lead_m + cfg.max_gap_m + 200.0
     out: list[list[_Step]] = []
     stack: list[tuple[list[_Step], float, set[str], list[float]]] = [([], len0, {start_lane}, [])]
@@ -260,7 +284,7 @@ def _walks_from(graph: _Graph, start_lane: str, cfg: FinderConfig) -> list[list[
             out.append(steps)
             continue
         for st in sorted(nexts, key=lambda x: x.choice_turn is not None, reverse=True):
-            add = sum(graph.net.getLane(v).getLength() for v in st.via) + graph.net.getLane(st.lane_id).getLength()
+            add = sum(graph.shape_length_m(v) for v in st.via) + graph.shape_length_m(st.lane_id)
             stack.append((steps + [st], length + add, seen | {st.lane_id},
                           choice_at + [length] if st.choice_turn else choice_at))
     return out
@@ -281,11 +305,12 @@ def _build_walk(graph: _Graph, start_lane: str, steps: list[_Step]) -> _Walk:
         lane_ids.append(st.lane_id)
     pieces, starts, acc = [], [], 0.0
     for lid in lane_ids:
-        shape = graph.shape(lid)
         starts.append(acc)
-        acc += float(cumulative_length_m(shape)[-1])
-        pieces.append(shape)
-    centre = dedupe_polyline(np.vstack(pieces))
+        acc += graph.shape_length_m(lid)
+        pieces.append(graph.shape(lid))
+    centre = np.vstack(pieces)
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(centre[:, :2], axis=0), axis=1) > 1e-3])
+    centre = centre[keep]
     start_of = dict(zip(lane_ids, starts))
     return _Walk(lane_ids, np.array(starts), normal_index, centre, cumulative_length_m(centre),
                  [(start_of[lid], cmd) for lid, cmd in choice_lanes],
@@ -294,11 +319,6 @@ def _build_walk(graph: _Graph, start_lane: str, steps: list[_Step]) -> _Walk:
 
 def _point_at(walk: _Walk, s_m: float) -> np.ndarray:
     return np.array([np.interp(s_m, walk.s, walk.centre[:, d]) for d in range(2)])
-
-
-def _cut(walk: _Walk, s0: float, s1: float) -> np.ndarray:
-    inner = walk.centre[(walk.s > s0) & (walk.s < s1), :2]
-    return np.vstack([_point_at(walk, s0), inner, _point_at(walk, s1)])
 
 
 def _edges_until(graph: _Graph, walk: _Walk, s1: float) -> tuple[str, ...]:
@@ -320,44 +340,55 @@ def _street_names(graph: _Graph, edges: tuple[str, ...]) -> list[str]:
     return names
 
 
-def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig) -> list[_Candidate]:
-    """Candidate tracks on one walk, each starting on the walk's first lane."""
+def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig, seen: set[tuple]) -> list[_Candidate]:
+    """Candidate tracks on one walk, each starting on the walk's first lane.
+
+    Windows are judged on the walk's own heading profile (cheap); the chosen ones are validated
+    exactly later. `seen` holds the windows judged already (walks share their beginnings).
+    """
     end_s = float(walk.s[-1]) - 1.0
     len0 = float(walk.lane_start_s[1]) if len(walk.lane_ids) > 1 else float(walk.s[-1])
     lo0, hi0 = min(2.0, 0.25 * len0), max(len0 - 1.0, min(2.0, 0.25 * len0))
-    all_runs = turn_runs(walk.centre)
+    prof_s, prof_h, all_runs = _heading_profile(walk.centre)
     runs = [r for r in all_runs if abs(r.angle_deg) >= cfg.other_turn_max_deg]
     out: list[_Candidate] = []
 
     def add(track_id: str, s0: float, s1: float, score: float, what: str) -> None:
         if s1 > end_s or s0 < 0.0 or s1 - s0 < 20.0:
             return
-        line = _cut(walk, s0, s1)
-        turns, total = measure_turns_deg(line)
-        big_runs = [r for r in turn_runs(line) if abs(r.angle_deg) >= TURN_MIN_DEG]
-        big = [r.angle_deg for r in big_runs]
-        other = [t for t in turns if cfg.other_turn_max_deg <= abs(t) < TURN_MIN_DEG]
         choices = [(s, c) for s, c in walk.choice_turns_s if s0 <= s <= s1]
-        junctions = sum(1 for s in walk.choice_junctions_s if s0 <= s <= s1)
+        if (track_id in ("A", "B", "C")) == bool(choices):
+            return
+        n_lanes = int(np.searchsorted(walk.lane_start_s, s1, side="right"))
+        key = (track_id, tuple(walk.lane_ids[:n_lanes]), round(s0, 1), round(s1, 1))
+        if key in seen:
+            return
+        seen.add(key)
+        inside = [r for r in all_runs if r.s_end_m > s0 and r.s_start_m < s1]
+        big = [r for r in inside if abs(r.angle_deg) >= TURN_MIN_DEG]
         if track_id == "A":
-            if choices or max((abs(t) for t in turns), default=0.0) >= cfg.straight_max_turn_deg \
+            total = abs(math.degrees(float(np.interp(s1, prof_s, prof_h) - np.interp(s0, prof_s, prof_h))))
+            if max((abs(r.angle_deg) for r in inside), default=0.0) >= cfg.straight_max_turn_deg \
                     or total > cfg.straight_max_total_deg:
                 return
             score += total / 5.0
         else:
-            if len(big) != TURNS_OF_TRACK[track_id] or other:
+            if any(abs(r.angle_deg) >= cfg.other_turn_max_deg and (r.s_start_m < s0 or r.s_end_m > s1)
+                   for r in inside):
                 return
-            if (track_id in ("B", "C")) != (not choices):
+            if len(big) != TURNS_OF_TRACK[track_id] or any(
+                    cfg.other_turn_max_deg <= abs(r.angle_deg) < TURN_MIN_DEG for r in inside):
                 return
             near = 15.0  # a choice turn must be one of the big heading changes
-            if any(not any(r.s_start_m - near <= s - s0 <= r.s_end_m + near for r in big_runs)
-                   for s, _ in choices):
+            if any(not any(r.s_start_m - near <= s <= r.s_end_m + near for r in big) for s, _ in choices):
                 return
+        junctions = sum(1 for s in walk.choice_junctions_s if s0 <= s <= s1)
         edges = _edges_until(graph, walk, s1)
         lane0 = graph.net.getLane(walk.lane_ids[0])
         names = _street_names(graph, edges)
         where = " -> ".join(names) if names else f"edges {edges[0]} .. {edges[-1]}"
-        turn_text = ", ".join(f"{'left' if t > 0 else 'right'} {abs(t):.0f} deg" for t in big)
+        turn_text = ", ".join(f"{'left' if r.angle_deg > 0 else 'right'} {abs(r.angle_deg):.0f} deg"
+                              for r in big)
         cmd_text = ", ".join(c for _, c in choices)
         desc = f"{where}: {what}" + (f" ({turn_text})" if turn_text else "") + \
             (f", route command {cmd_text}" if cmd_text else "")
@@ -477,13 +508,14 @@ def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
     rng = np.random.default_rng(cfg.seed)
     order = rng.permutation(len(lanes))[:cfg.max_start_lanes]
     by_id: dict[str, dict[tuple, _Candidate]] = {tid: {} for tid in TRACK_IDS}
+    seen: set[tuple] = set()
     for idx in order:
         start = lanes[int(idx)].getID()
         search.n_start_lanes += 1
         for steps in _walks_from(graph, start, cfg):
             walk = _build_walk(graph, start, steps)
             search.n_walks += 1
-            for cand in _windows(graph, walk, cfg):
+            for cand in _windows(graph, walk, cfg, seen):
                 key = (cand.edges, cand.lane_index, cand.start_xy, cand.end_xy)
                 best = by_id[cand.track_id].get(key)
                 if best is None or cand.score < best.score:
