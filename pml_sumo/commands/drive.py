@@ -36,15 +36,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.agents.base import make_agent
     from pml_sumo.episode import run_episodes
+    from pml_sumo.eval.agents import build_agent
     from pml_sumo.sim.session import SessionConfig
     from pml_sumo.towns.town import load_town
 
     town = load_town(args.town)
     variant = town.variant(args.track, args.lane)
-    agent = make_agent(args.agent, **dict(args.agent_option))
-    run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh,
+    # agents that need masks (pml, oracle-pml) get the town's ego-view renderer with them
+    agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
+    run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh, renderer=renderer,
                         session_config=SessionConfig(step_length_s=args.step_length,
                                                      seed=args.seed))
     (res,) = run_.results
