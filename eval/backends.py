@@ -10,6 +10,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import signal
+import socket
 import traceback
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait as wait_ready
@@ -113,7 +114,7 @@ class LocalBackend:
                                  name="pml-sumo-eval-worker")
         proc.start()
         child.close()
-        return _Worker(proc, parent, name=f"local:{proc.pid}")
+        return _Worker(proc, parent, name=f"{socket.gethostname()}:{proc.pid}")
 
     @property
     def in_flight(self) -> int:

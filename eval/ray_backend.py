@@ -68,12 +68,12 @@ class RayBackend:
             try:
                 name, outputs = ray.get(ref)
             except ray.exceptions.RayTaskError as exc:
-                done.append(Completion(batch, error=str(exc), worker="ray"))
+                done.append(Completion(batch, error=str(exc), worker="?"))
             except ray.exceptions.RayError as exc:  # worker or node died, object lost, ...
                 done.append(Completion(batch, error=f"ray worker failed: {type(exc).__name__}: "
-                                       f"{exc}", worker="ray", worker_died=True))
+                                       f"{exc}", worker="?", worker_died=True))
             else:
-                done.append(Completion(batch, outputs=outputs, worker=f"ray:{name}"))
+                done.append(Completion(batch, outputs=outputs, worker=name))
         return done
 
     def close(self) -> None:

@@ -82,6 +82,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                         assert done.outputs is not None
                         for output in done.outputs:
                             row = dict(output.row)
+                            row["worker"] = f"{backend}:{row['worker']}"
                             row["trace"] = store.write_trace(row["episode_id"], output.trace_csv_gz)
                             store.append(row)
                             n_ok += 1
@@ -94,7 +95,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                     for sc, attempt in zip(done.batch.scenarios, done.batch.attempts):
                         reason = summary if size == 1 else f"{summary} (session of {size} egos)"
                         store.write_error(sc.episode_id, attempt, done.error)
-                        row = error_row(sc, attempt, reason, done.worker)
+                        row = error_row(sc, attempt, reason, f"{backend}:{done.worker}")
                         store.append(row)
                         if on_row:
                             on_row(row)
