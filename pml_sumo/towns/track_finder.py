@@ -243,7 +243,7 @@ class _Graph:
             via, v = [], conn.getViaLaneID()
             while v:
                 via.append(v)
-                onward = [c for c in self.net.getLane(v).getOutgoing() if c.getToLane().getEdge().getID() == eid]
+                onward = [c for c in self.lane(v).getOutgoing() if c.getToLane().getEdge().getID() == eid]
                 v = onward[0].getViaLaneID() if onward else ""
             choice = len(exits) > 1
             turn = None
@@ -258,7 +258,8 @@ def _walks_from(graph: _Graph, start_lane: str, cfg: FinderConfig) -> list[list[
     """Lane walks from a start lane: strict ones and ones with up to two choice turns.
 
     A first choice turn must lie within `max_lead_m` of the start lane's end, a second within
-    `max_gap_m` of the first; walks end at `start lane + 2 * lead + 2 turns + max_gap` metres.
+    `max_gap_m` (+ 60 m) of the first; a walk stops once longer than the start lane +
+    2 `max_lead_m` + `max_gap_m` + 200 m, at a dead end, or before revisiting a lane.
     """
     len0 = graph.shape_length_m(start_lane)
     budget_m = len0 + 2 * cfg.max_lead_m + cfg.max_gap_m + 200.0
