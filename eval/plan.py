@@ -14,7 +14,7 @@ import numpy as np
 from pml_sumo.eval.scenario import Scenario
 from pml_sumo.eval.worker import Batch, session_key
 
-MIN_START_GAP_M = 12.0
+MIN_START_GAP_M = 8.0   # > car length 4.6 m + SUMO's minGap 2.5 m
 
 
 def start_xy(sc: Scenario) -> np.ndarray:

@@ -38,12 +38,16 @@ def resolve_agents(matrix: Matrix) -> list[str]:
 
 def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str = "local",
                workers: int | None = None, address: str | None = None, progress: bool = True,
-               on_row: RowHook | None = None, agents: list[str] | None = None):
+               on_row: RowHook | None = None, agents: list[str] | None = None,
+               scenarios: list[Scenario] | None = None, balance: bool = True):
     """Run every unfinished episode of `matrix` into `out_dir`; returns the final rows
     (one per episode of the matrix, a `pandas.DataFrame`).
 
     on_row: called with each row right after it is written (progress hooks, tests).
     agents: the resolved agent list (default: `resolve_agents(matrix)`).
+    scenarios: run these instead of the matrix's own (the matrix still gives the batch size and
+    agent modules). balance: shrink batches to give every worker at least two; False keeps
+    `matrix.max_egos_per_session` egos per session wherever the scenarios allow.
     """
     from tqdm.auto import tqdm
 
@@ -52,8 +56,11 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     from pml_sumo.eval.results import ResultsStore, final_rows
     from pml_sumo.eval.worker import Batch, error_row
 
-    agents = agents if agents is not None else resolve_agents(matrix)
-    scenarios = matrix.scenarios(agents)
+    if scenarios is None:
+        agents = agents if agents is not None else resolve_agents(matrix)
+        scenarios = matrix.scenarios(agents)
+    else:
+        agents = sorted({s.agent for s in scenarios})
     out = Path(out_dir)
     store = ResultsStore(out).open()
     try:
@@ -71,8 +78,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
             return _final(final_rows, store, scenarios)
         be = make_backend(backend, workers, address)
         try:
-            queue = deque(plan_batches(todo, matrix.max_egos_per_session, be.slots,
-                                       matrix.agent_modules))
+            queue = deque(plan_batches(todo, matrix.max_egos_per_session,
+                                       be.slots if balance else 1, matrix.agent_modules))
             n_retry = 0
             while queue or be.in_flight:
                 while queue and be.in_flight < be.slots:

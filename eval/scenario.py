@@ -159,8 +159,8 @@ class Scenario:
             raise ConfigError(f"lane must be an int >= 0, got {self.lane!r}")
         if not (isinstance(self.seed, int) and 0 <= self.seed < 2**31):
             raise ConfigError(f"seed must be an int in [0, 2**31), got {self.seed!r}")
-        if not (math.isfinite(self.start_offset_m) and 0.0 <= self.start_offset_m <= 200.0):
-            raise ConfigError(f"start_offset_m must be in [0, 200] m, got {self.start_offset_m!r}")
+        if not (math.isfinite(self.start_offset_m) and 0.0 <= self.start_offset_m <= 5000.0):
+            raise ConfigError(f"start_offset_m must be in [0, 5000] m, got {self.start_offset_m!r}")
         if not (math.isfinite(self.step_length_s) and 0.01 <= self.step_length_s <= 1.0):
             raise ConfigError(f"step_length_s must be in [0.01, 1] s, got {self.step_length_s!r}")
 
