@@ -245,3 +245,29 @@ def test_drive_command_prints_outcome_and_saves_plot(tmp_path, capsys):
     bad = parser.parse_args(["--town", "village", "--track", "J", "--agent", "nope"])
     with pytest.raises(ConfigError, match="known agents"):
         drive.run(bad)
+
+
+def test_step_recorder_rows_sorted_by_ego_then_step():
+    from pml_sumo.sim.records import StepRecorder
+
+    rec = StepRecorder(["a", "b", "c"])
+    assert list(rec.to_frame().columns) == list(COLUMNS) and len(rec.to_frame()) == 0
+    for step in range(3):
+        rows = np.array([0, 2]) if step < 2 else np.array([2])
+        k = len(rows)
+        rec.append(step, rows, time_s=0.1 * step, x_m=rows * 10.0 + step, y_m=np.zeros(k),
+                   z_m=np.zeros(k), yaw_rad=np.zeros(k), steering=np.full(k, 0.5),
+                   speed_m_s=np.full(k, 8.0), lane_id=[f"l{r}" for r in rows],
+                   lane_offset_m=np.full(k, np.nan), deviation_m=np.zeros(k),
+                   progress_m=np.full(k, float(step)))
+    frame = rec.to_frame()
+    assert len(rec) == 5
+    assert list(frame.ego_id) == ["a", "a", "c", "c", "c"]
+    assert list(frame.step) == [0, 1, 0, 1, 2]
+    assert list(frame.x_m) == [0.0, 1.0, 20.0, 21.0, 22.0]
+    assert list(frame.lane_id) == ["l0", "l0", "l2", "l2", "l2"]
+    with pytest.raises(ValueError, match="entries"):
+        rec.append(3, np.array([1]), time_s=0.3, x_m=np.zeros(2), y_m=np.zeros(1), z_m=np.zeros(1),
+                   yaw_rad=np.zeros(1), steering=np.zeros(1), speed_m_s=np.zeros(1),
+                   lane_id=["x"], lane_offset_m=np.zeros(1), deviation_m=np.zeros(1),
+                   progress_m=np.zeros(1))

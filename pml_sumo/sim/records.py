@@ -25,7 +25,7 @@ class StepRecorder:
         self._rows: list[np.ndarray] = []
         self._steps: list[np.ndarray] = []
         self._lanes: list[list[str]] = []
-        self._floats: dict[str, list[np.ndarray]] = {c: [] for c in _FLOAT_COLUMNS}
+        self._floats: list[np.ndarray] = []  # per call (len(_FLOAT_COLUMNS), K)
 
     def append(self, step: int, rows: np.ndarray, *, time_s: np.ndarray | float,
                x_m: np.ndarray, y_m: np.ndarray, z_m: np.ndarray, yaw_rad: np.ndarray,
@@ -37,14 +37,15 @@ class StepRecorder:
         k = len(rows)
         if k == 0:
             return
-        values = dict(time_s=time_s, x_m=x_m, y_m=y_m, z_m=z_m, yaw_rad=yaw_rad, steering=steering,
-                      speed_m_s=speed_m_s, lane_offset_m=lane_offset_m, deviation_m=deviation_m,
-                      progress_m=progress_m)
-        for name, v in values.items():
-            arr = np.broadcast_to(np.asarray(v, dtype=float), (k,))
-            self._floats[name].append(np.array(arr))
         if len(lane_id) != k:
             raise ValueError(f"lane_id has {len(lane_id)} entries for {k} rows")
+        time_col = np.full(k, time_s, dtype=float) if np.ndim(time_s) == 0 else time_s
+        # order of _FLOAT_COLUMNS
+        block = np.array([time_col, x_m, y_m, z_m, yaw_rad, steering, speed_m_s, lane_offset_m,
+                          deviation_m, progress_m], dtype=float)
+        if block.shape != (len(_FLOAT_COLUMNS), k):
+            raise ValueError(f"record values must each have {k} entries, got {block.shape}")
+        self._floats.append(block)
         self._rows.append(rows.copy())
         self._steps.append(np.full(k, step, dtype=np.int64))
         self._lanes.append(list(lane_id))
@@ -62,8 +63,9 @@ class StepRecorder:
                                  for c in COLUMNS})
         rows = np.concatenate(self._rows)
         data = {"ego_id": self.ego_ids[rows], "step": np.concatenate(self._steps)}
-        for c in _FLOAT_COLUMNS:
-            data[c] = np.concatenate(self._floats[c])
+        floats = np.concatenate(self._floats, axis=1)
+        for i, c in enumerate(_FLOAT_COLUMNS):
+            data[c] = floats[i]
         data["lane_id"] = np.array([s for lanes in self._lanes for s in lanes], dtype=object)
         frame = pd.DataFrame(data)[list(COLUMNS)]
         order = np.lexsort((frame["step"].to_numpy(), rows))
