@@ -41,8 +41,11 @@ class StepRecorder:
             raise ValueError(f"lane_id has {len(lane_id)} entries for {k} rows")
         time_col = np.full(k, time_s, dtype=float) if np.ndim(time_s) == 0 else time_s
         # order of _FLOAT_COLUMNS
-        block = np.array([time_col, x_m, y_m, z_m, yaw_rad, steering, speed_m_s, lane_offset_m,
-                          deviation_m, progress_m], dtype=float)
+        try:
+            block = np.array([time_col, x_m, y_m, z_m, yaw_rad, steering, speed_m_s,
+                              lane_offset_m, deviation_m, progress_m], dtype=float)
+        except ValueError as exc:  # ragged lengths
+            raise ValueError(f"record values must each have {k} entries: {exc}") from None
         if block.shape != (len(_FLOAT_COLUMNS), k):
             raise ValueError(f"record values must each have {k} entries, got {block.shape}")
         self._floats.append(block)
