@@ -6,6 +6,8 @@ along it, and drives them with `mp` for a fixed number of steps. Reports:
   projection, outcome rules, records), i.e. loop time minus SUMO's step and the agent;
 - a breakdown of those parts, timed in isolation on the same egos;
 - SUMO steps/s inside the loop, and plain SUMO steps/s with the same number of SUMO-driven cars.
+Times are this process's CPU time (`time.process_time`), so other jobs on a shared machine
+inflate them less; the best of `--repeat` runs is shown.
 
 moveToXY's cost is mostly SUMO mapping each pose onto a lane: it scans the whole shape of every
 lane whose bounding box lies near the ego, so long, finely curved edges make it expensive.
@@ -144,14 +146,14 @@ def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]
     hint = np.zeros(n)
     out: dict[str, float] = {}
 
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(repeats):
         step(states, steer, cfg, 0.1, memory)
-    out["bicycle model"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    out["bicycle model"] = time.process_time() - t0
+    t0 = time.process_time()
     for _ in range(repeats):
         tracker.project(centre, hint)
-    out["reference projection"] = time.perf_counter() - t0
+    out["reference projection"] = time.process_time() - t0
     ids = [t.ego_id for t in tasks]
     with SumoSession(net_path) as sess:
         sess.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]),
@@ -160,13 +162,13 @@ def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]
         t_move = t_read = 0.0
         for _ in range(repeats):
             states, memory = step(states, steer, cfg, 0.1, memory)
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             sess.move_egos(ids, states)
-            t_move += time.perf_counter() - t0
+            t_move += time.process_time() - t0
             sess.step()
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             sess.read_egos(ids)
-            t_read += time.perf_counter() - t0
+            t_read += time.process_time() - t0
     out["moveToXY override"] = t_move
     out["SUMO readback"] = t_read
     return {k: 1e6 * v / (repeats * n) for k, v in out.items()}
@@ -190,17 +192,17 @@ def plain_sumo_steps_per_s(net_path, tasks: list[EgoTask], steps: int) -> float:
                                 departPos=f"{pos:.2f}", departSpeed="0")
         sess.step()
         n = len(sess.vehicle_ids())
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(steps):
             sess.step()
-        rate = steps / (time.perf_counter() - t0)
+        rate = steps / (time.process_time() - t0)
     print(f"  (plain SUMO run had {n} vehicles)")
     return rate
 
 
 def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int) -> None:
     runs = [run_egos(net_path, tasks, make_agent("mp"), session_config=SessionConfig(),
-                     max_steps=steps) for _ in range(repeat)]
+                     max_steps=steps, clock=time.process_time) for _ in range(repeat)]
     run = min(runs, key=lambda r: r.timings.bridge_s)  # best of `repeat`: the machine is shared
     tm = run.timings
     outcomes = {o: sum(r.outcome == o for r in run.results) for o in {r.outcome for r in run.results}}
@@ -208,7 +210,7 @@ def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int) -> None:
     per = 1e6 / tm.n_ego_steps
     print(f"  outcomes after the cap: {outcomes}; mean deviation {mean_dev:.4f} m; "
           f"{len(run.records)} records")
-    print(f"  loop total {tm.total_s:.2f} s = SUMO step {tm.sumo_step_s:.2f} s + agent "
+    print(f"  loop CPU time {tm.total_s:.2f} s = SUMO step {tm.sumo_step_s:.2f} s + agent "
           f"{tm.agent_s:.2f} s + bridge {tm.bridge_s:.2f} s")
     print(f"  bridge cost (best of {repeat}): {tm.bridge_us_per_ego_step:.1f} us per ego-step "
           f"(target <= 20), of which "

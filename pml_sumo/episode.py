@@ -176,12 +176,14 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
              bicycle: BicycleConfig | None = None, session_config: "SessionConfig | None" = None,
              rules: OutcomeRules | None = None, renderer: MaskRenderer | None = None,
              record: bool = True, max_steps: int | None = None,
-             session: "SumoSession | None" = None) -> RunResult:
+             session: "SumoSession | None" = None,
+             clock: Callable[[], float] = time.perf_counter) -> RunResult:
     """Run one episode per task, all egos at once in one SUMO session, until every one has ended.
 
     session: an already open session to use (its config wins); otherwise one is opened for
     `net_path` with `session_config` and closed at the end. max_steps: a hard cap (the egos still
-    running are then judged `timeout`).
+    running are then judged `timeout`). clock: for `timings` (e.g. `time.process_time` to count
+    only this process's CPU time on a shared machine).
     """
     from pml_sumo.sim.session import SessionConfig, SumoSession
 
@@ -200,7 +202,8 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
         session.start()
     assert session is not None
     try:
-        return _drive(session, list(tasks), agent, bicycle, rules, renderer, record, max_steps)
+        return _drive(session, list(tasks), agent, bicycle, rules, renderer, record, max_steps,
+                      clock)
     finally:
         if own_session:
             session.close()
@@ -208,10 +211,10 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
 
 def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: BicycleConfig,
            rules: OutcomeRules, renderer: MaskRenderer | None, record: bool,
-           max_steps: int | None) -> RunResult:
+           max_steps: int | None, clock: Callable[[], float]) -> RunResult:
     from pml_sumo.sim.session import EgoStart
 
-    t_start = time.perf_counter()
+    t_start = clock()
     timings = LoopTimings()
     body: VehicleBody = session.config.body
     body.check_wheelbase(bicycle.wheelbase_m)
@@ -232,10 +235,10 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
     states = make_state(rear0[:, 0], rear0[:, 1], yaw0, [t.speed_m_s for t in tasks])  # (B, 4)
     memory = ActuatorState.initial(n, bicycle, dt)
 
-    t_sumo = time.perf_counter()
+    t_sumo = clock()
     session.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]), float(c[1]),
                                float(y), t.speed_m_s) for t, c, y in zip(tasks, centre0, yaw0)])
-    timings.sumo_step_s += time.perf_counter() - t_sumo
+    timings.sumo_step_s += clock() - t_sumo
     agent.reset(n)
 
     active = np.ones(n, dtype=bool)
@@ -279,12 +282,12 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
                 deviation_m=_scatter(n, rows, proj.deviation_m), active=_mask(n, cont),
                 tracks=infos, bicycle=bicycle, masks=None)
             if agent.needs_masks:
-                t_r = time.perf_counter()
+                t_r = clock()
                 obs = _with_masks(obs, renderer, cont, body)
-                timings.render_s += time.perf_counter() - t_r
-            t_a = time.perf_counter()
+                timings.render_s += clock() - t_r
+            t_a = clock()
             steering = agent.act(obs)
-            timings.agent_s += time.perf_counter() - t_a
+            timings.agent_s += clock() - t_a
             steering = check_steering(steering, n, type(agent).__name__)
             steering_rows[~ending] = steering[cont]
         if recorder is not None:
@@ -313,12 +316,12 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
         memory.angle_rad[cont] = new_memory.angle_rad
         memory.pending[cont] = new_memory.pending
         cont_ids = ids_arr[cont].tolist()
-        t_o = time.perf_counter()
+        t_o = clock()
         moved = session.move_egos(cont_ids, states[cont])
-        t_s = time.perf_counter()
+        t_s = clock()
         timings.override_s += t_s - t_o
         session.step()
-        timings.sumo_step_s += time.perf_counter() - t_s
+        timings.sumo_step_s += clock() - t_s
         rb = session.read_egos(cont_ids)
         z[cont] = rb.xyz_m[:, 2]
         lane_off[cont] = rb.lane_offset_m
@@ -330,7 +333,7 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
         timings.n_steps += 1
         step_i += 1
 
-    timings.total_s = time.perf_counter() - t_start
+    timings.total_s = clock() - t_start
     results = [EpisodeResult(
         ego_id=ids[i], track_id=tasks[i].track_id, variant_index=tasks[i].variant_index,
         outcome=outcome[i].value, reason=reasons[i], duration_s=float(end_step[i] * dt),
