@@ -6,6 +6,13 @@ Layout of a results folder:
     errors/<episode_id>-<attempt>.txt  the full error of a failed attempt
     matrix.yaml                 the matrix of the latest run (provenance)
 
+Columns: the scenario (`episode_id` .. `step_length_s`; `lane_width_m` is measured on the net
+driven), the outcome (`outcome`, `reason`, `success`, mean / max deviation from the reference in
+metres, `lane_departure_s` and `steering_change_*` from `eval.metrics`, `steps`, `duration_s`,
+`progress_m`, `length_m`, `time_budget_s`) and the run (`wall_s`: the episode's share of its
+session's wall time, by steps; `session_egos`: egos in that session; `attempt`; `worker`
+(backend:host:pid); `trace`: path of the trace file; `finished_at`, UTC).
+
 Rows are written whole and flushed one by one by a single writer (the driver process); a partial
 last line left by a hard kill is cut off when the file is next opened. An episode counts as
 finished once it has a row whose outcome is not `error`; reruns skip finished episodes.

@@ -124,3 +124,28 @@ def test_batches_respect_start_gap_traffic_and_session_keys():
                 assert np.hypot(*(pts[i] - pts[j])) >= MIN_START_GAP_M
     # B0 and C0 start at the same point: never in one session
     assert any(len(b.scenarios) > 1 for b in batches)
+
+
+def test_default_agents_skip_the_unavailable_explicit_ones_fail():
+    from pml_sumo.eval.agents import available_agents
+    from pml_sumo.eval.towns import get_town
+
+    town = get_town("village")
+    with pytest.warns(UserWarning, match="'no-such-agent' is not registered"):
+        assert available_agents(["mp", "no-such-agent"], town, explicit=False) == ["mp"]
+    with pytest.raises(ConfigError, match="unknown agent 'no-such-agent'; registered agents: .*mp"):
+        available_agents(["mp", "no-such-agent"], town, explicit=True)
+    with pytest.warns(UserWarning, match="'mp' cannot be built"):
+        assert available_agents(["mp"], town, explicit=False, options={"mp": {"bogus": 1}}) == []
+
+
+def test_cli_reports_a_bad_config_and_a_bad_perturbation(tmp_path, capsys):
+    from pml_sumo.cli import main
+
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text("towns: [village]\nspeeds: [30]\n")
+    assert main(["evaluate", "--config", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    assert "unknown key(s) ['speeds']" in capsys.readouterr().err
+    assert main(["evaluate", "--town", "village", "--perturbation", "fast:speed_kmh=900",
+                 "--out", str(tmp_path / "o")]) == 2
+    assert "speed_kmh must be in [1, 130], got 900" in capsys.readouterr().err

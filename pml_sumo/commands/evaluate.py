@@ -65,7 +65,21 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
 
 
+def _print_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    import sys
+
+    print(f"pml-sumo evaluate: warning: {message}", file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.showwarning = _print_warning
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     from pml_sumo.errors import ConfigError
     from pml_sumo.eval.api import build_matrix
     from pml_sumo.eval.report import write_report
