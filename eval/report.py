@@ -79,7 +79,7 @@ def _write(report_dir: Path, name: str, table: Any, floats: dict[str, str]) -> N
 
 
 def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
-    path = results_dir / "matrix.yaml"
+    path = results_dir / "perturbations.yaml"
     if not path.is_file():
         return {}
     import yaml
@@ -88,12 +88,11 @@ def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
 
     data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     out = {}
-    for p in data.get("perturbations", []):
+    for name, params in data.items():
         try:
-            pert = perturbation_from(p)
+            out[name] = perturbation_from({"name": name, **params}).describe()
         except Exception:  # a hand-edited provenance file: skip what does not parse
             continue
-        out[pert.name] = pert.describe()
     return out
 
 

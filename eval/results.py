@@ -5,6 +5,7 @@ Layout of a results folder:
     traces/<episode_id>.csv.gz  per-step trace of each finished episode
     errors/<episode_id>-<attempt>.txt  the full error of a failed attempt
     matrix.yaml                 the matrix of the latest run (provenance)
+    perturbations.yaml          every perturbation run into the folder, by name
 
 Columns: the scenario (`episode_id` .. `step_length_s`; `lane_width_m` is measured on the net
 driven), the outcome (`outcome`, `reason`, `success`, mean / max deviation from the reference in

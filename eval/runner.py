@@ -143,3 +143,11 @@ def _write_matrix(out: Path, matrix: Matrix, agents: list[str]) -> None:
     tmp = out / "matrix.yaml.tmp"
     tmp.write_text(yaml.safe_dump(data, sort_keys=False), encoding="utf-8")
     os.replace(tmp, out / "matrix.yaml")
+    # every perturbation ever run into this folder, by name (the report's legend)
+    known_path = out / "perturbations.yaml"
+    known = (yaml.safe_load(known_path.read_text(encoding="utf-8")) or {}) if known_path.is_file() else {}
+    for p in data["perturbations"]:
+        known[p["name"]] = {k: v for k, v in p.items() if k != "name"}
+    tmp = out / "perturbations.yaml.tmp"
+    tmp.write_text(yaml.safe_dump(known, sort_keys=True), encoding="utf-8")
+    os.replace(tmp, known_path)
