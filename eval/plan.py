@@ -2,7 +2,8 @@
 
 Episodes share a session when their `session_key` matches (same town, agent, rules, delay, and
 no traffic) and their start points lie at least `MIN_START_GAP_M` apart (SUMO cannot insert two
-vehicles on one spot). Batches are ordered longest first so the slowest finish early.
+vehicles on one spot). Batches are ordered by their summed simulated ego time, longest first,
+so the slowest finish early.
 """
 from __future__ import annotations
 
@@ -33,15 +34,22 @@ def expected_sim_s(sc: Scenario) -> float:
     return max(v.length_m - sc.start_offset_m, 1.0) / (sc.perturbation.speed_kmh / 3.6)
 
 
-def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int, n_workers: int = 1,
-                 agent_modules: Sequence[str] = (), prefix: str = "b") -> list[Batch]:
+def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int,
+                 n_workers: int | None = 1, agent_modules: Sequence[str] = (),
+                 prefix: str = "b") -> list[Batch]:
     """Batches for `(scenario, attempt)` pairs, at most `max_egos` egos each.
 
-    The batch size shrinks so that there are at least two batches per worker when possible.
+    n_workers: balance the load over this many workers: at least two batches per worker where
+    possible, and no batch longer (in summed simulated ego time, which is what a batched agent's
+    cost follows) than a `2 * n_workers`-th of the total. None: fill sessions up to `max_egos`.
     """
     if not work:
         return []
-    target = max(1, min(max_egos, math.ceil(len(work) / max(2 * n_workers, 1))))
+    if n_workers is None:
+        target, budget_s = max_egos, math.inf
+    else:
+        target = max(1, min(max_egos, math.ceil(len(work) / max(2 * n_workers, 1))))
+        budget_s = sum(expected_sim_s(s) for s, _ in work) / max(2 * n_workers, 1)
     groups: dict[tuple[Any, ...], list[tuple[Scenario, int]]] = {}
     for item in work:
         groups.setdefault(session_key(item[0]), []).append(item)
@@ -50,18 +58,20 @@ def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int, n_workers:
         alone = items[0][0].perturbation.traffic_veh_h > 0
         cap = 1 if alone else target
         items = sorted(items, key=lambda it: (-expected_sim_s(it[0]), it[0].episode_id))
-        open_: list[tuple[list[tuple[Scenario, int]], list[np.ndarray]]] = []
+        open_: list[tuple[list[tuple[Scenario, int]], list[np.ndarray], list[float]]] = []
         for it in items:
-            xy = start_xy(it[0])
-            for members, starts in open_:
-                if len(members) < cap and all(np.hypot(*(xy - p)) >= MIN_START_GAP_M for p in starts):
+            xy, cost = start_xy(it[0]), expected_sim_s(it[0])
+            for members, starts, spent in open_:
+                if (len(members) < cap and spent[0] + cost <= budget_s
+                        and all(np.hypot(*(xy - p)) >= MIN_START_GAP_M for p in starts)):
                     members.append(it)
                     starts.append(xy)
+                    spent[0] += cost
                     break
             else:
-                open_.append(([it], [xy]))
-        for members, _ in open_:
-            batches.append((max(expected_sim_s(s) for s, _a in members), members))
+                open_.append(([it], [xy], [cost]))
+        for members, _, _ in open_:
+            batches.append((sum(expected_sim_s(s) for s, _a in members), members))
     batches.sort(key=lambda b: (-b[0], b[1][0][0].episode_id))
     return [Batch(f"{prefix}{i}", tuple(s for s, _ in members), tuple(a for _, a in members),
                   tuple(agent_modules)) for i, (_, members) in enumerate(batches)]

@@ -79,7 +79,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         be = make_backend(backend, workers, address)
         try:
             queue = deque(plan_batches(todo, matrix.max_egos_per_session,
-                                       be.slots if balance else 1, matrix.agent_modules))
+                                       be.slots if balance else None, matrix.agent_modules))
             n_retry = 0
             while queue or be.in_flight:
                 while queue and be.in_flight < be.slots:
