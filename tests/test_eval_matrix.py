@@ -149,3 +149,11 @@ def test_cli_reports_a_bad_config_and_a_bad_perturbation(tmp_path, capsys):
     assert main(["evaluate", "--town", "village", "--perturbation", "fast:speed_kmh=900",
                  "--out", str(tmp_path / "o")]) == 2
     assert "speed_kmh must be in [1, 130], got 900" in capsys.readouterr().err
+
+
+def test_the_example_config_parses():
+    from pathlib import Path
+
+    m = load_matrix_config(Path(__file__).resolve().parents[1] / "eval" / "matrix_example.yaml")
+    assert m.corl2017 and m.lanes is None and len(m.perturbations) == 6
+    assert dict(m.options_for("oracle-pml")) == {"horizon_steps": 4}
