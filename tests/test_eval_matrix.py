@@ -157,3 +157,19 @@ def test_the_example_config_parses():
     m = load_matrix_config(Path(__file__).resolve().parents[1] / "eval" / "matrix_example.yaml")
     assert m.corl2017 and m.lanes is None and len(m.perturbations) == 6
     assert dict(m.options_for("oracle-pml")) == {"horizon_steps": 4}
+
+
+def test_lane_width_copy_is_a_town_with_narrower_lanes(tmp_path):
+    from pml_sumo.eval.towns import build_lane_width_copy, lane_width_of
+    from pml_sumo.towns.town import load_town
+
+    village = load_town("village")
+    net = build_lane_width_copy(village, 3.0, folder=tmp_path)
+    narrow = load_town(net)
+    assert narrow.name == "village_w3"
+    for track in ("A", "B"):
+        v = narrow.variant(track, 1)
+        assert lane_width_of(narrow, v) == pytest.approx(3.0)
+        assert lane_width_of(village, village.variant(track, 1)) == pytest.approx(3.5)
+        assert v.length_m == pytest.approx(village.variant(track, 1).length_m, rel=0.05)
+    assert build_lane_width_copy(village, 3.0, folder=tmp_path) == net     # built once
