@@ -15,6 +15,7 @@ import numpy as np
 from pml_sumo.errors import ConfigError
 
 DEFAULT_MOUNT_FORWARD_M = 1.4   # rear axle to windscreen camera of a mid-size sedan
+DEFAULT_MAX_RANGE_M = 150.0     # ground further ahead renders as off-road (the shipped model's camera)
 
 
 class EgoView:
@@ -27,7 +28,8 @@ class EgoView:
 
         if not 8 <= image_size_px <= 1024:
             raise ConfigError(f"image_size_px={image_size_px} must be in 8..1024")
-        cfg = camera or CameraConfig(width_px=image_size_px, height_px=image_size_px)
+        cfg = camera or CameraConfig(width_px=image_size_px, height_px=image_size_px,
+                                     max_range_m=DEFAULT_MAX_RANGE_M)
         self.camera_config = replace(cfg, forward_offset_m=mount_forward_m)
         self.town = town
         self.markings = markings
@@ -45,6 +47,18 @@ class EgoView:
 
     def describe(self) -> dict[str, Any]:
         return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}
+
+
+def ego_view_from_description(town: Any, description: dict[str, Any]) -> EgoView:
+    """The ego view a dataset or model card describes (`EgoView.describe()` output)."""
+    from pml_sumo.renderers.camera import CameraConfig
+
+    d = dict(description)
+    markings = bool(d.pop("markings", False))
+    d.pop("town", None)
+    mount = float(d.pop("forward_offset_m", DEFAULT_MOUNT_FORWARD_M))
+    camera = CameraConfig.from_mapping(d)
+    return EgoView(town, image_size_px=camera.width_px, camera=camera, markings=markings, mount_forward_m=mount)
 
 
 _SCENES: dict[str, Any] = {}

@@ -59,7 +59,9 @@ class CovertActionPlanner:
     needs_masks = True
 
     def __init__(self, imaginer: Imaginer, lane_prefs: dict[int, np.ndarray],
-                 command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None) -> None:
+                 command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None,
+                 track_commands: dict[tuple[str, int], list[tuple[float, str]]] | None = None,
+                 ego_view: Any | None = None) -> None:
         if not lane_prefs:
             raise ImageError("the planner needs at least one preference image")
         shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
@@ -71,7 +73,8 @@ class CovertActionPlanner:
         self.config = config or PlannerConfig()
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
-        self._lane_of_ego: list[int] = []
+        self.track_commands = track_commands or {}
+        self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
 
     def reset(self, n_egos: int) -> None:
         self.last = None
@@ -85,9 +88,10 @@ class CovertActionPlanner:
         for b, info in enumerate(obs.tracks):
             lane = lane_index_of(info.lane_ids[0]) if info.lane_ids else min(self.lane_prefs)
             pref = self.lane_prefs.get(lane, default)
-            if self.config.use_route_commands and self.command_prefs and getattr(info, "commands", None):
+            commands = self.track_commands.get((info.track_id, info.variant_index), [])
+            if self.config.use_route_commands and self.command_prefs and commands:
                 s = float(obs.progress_m[b])
-                for c_s, command in info.commands:
+                for c_s, command in commands:
                     if c_s - COMMAND_LEAD_M <= s <= c_s + COMMAND_HOLD_M and command in self.command_prefs:
                         pref = self.command_prefs[command]
                         break
@@ -168,40 +172,63 @@ def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, 
     return lane_preferences(town, view), command_preferences(town, view)
 
 
+def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]]]:
+    """Turning route commands (arc length, command) of every track variant of a town."""
+    return {(v.track_id, v.index): [(c.s_m, c.command) for c in v.junction_commands if c.command != "straight"]
+            for t in town.tracks.values() for v in t.variants}
+
+
 def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any = None,
              markings: bool = False, **planner_kwargs: Any) -> CovertActionPlanner:
     """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
-    from pml_sumo.ego_view import EgoView
+    from pml_sumo.ego_view import EgoView, ego_view_from_description
     from pml_sumo.models.train_forward import load_forward_model
     from pml_sumo.towns.town import Town, load_town
 
     if town is None:
         raise ConfigError("agent 'pml' needs town=... (preferences are generated from the town)")
     town = town if isinstance(town, Town) else load_town(town)
+    card: dict[str, Any] = {}
     if model is None:
-        model, _card = load_forward_model(model_dir or default_model_dir())
-    view = EgoView(town, image_size_px=model.config.image_size_px, markings=markings)
+        model, card = load_forward_model(model_dir or default_model_dir())
+    camera = (card.get("data") or {}).get("camera")
+    view = (ego_view_from_description(town, camera) if camera
+            else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
     lane_prefs, cmd_prefs = _town_prefs(town, view)
     from pml_sumo.agents.base import config_from_kwargs
 
     return CovertActionPlanner(LearnedImaginer(model), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs))
+                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view)
 
 
-def make_oracle(town: Any = None, image_size_px: int = 64, horizon_steps: int = 4, control_period_s: float = 0.1,
-                markings: bool = False, **planner_kwargs: Any) -> CovertActionPlanner:
-    """The oracle planner: the same decision rule, imagining with the exact simulator."""
+def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_steps: int | None = None,
+                control_period_s: float | None = None, markings: bool = False,
+                **planner_kwargs: Any) -> CovertActionPlanner:
+    """The oracle planner: the same decision rule, imagining with the exact simulator.
+
+    Camera, horizon and control period default to those of the shipped model's training data, so
+    the oracle is the ceiling of exactly the problem `pml` solves.
+    """
     from pml_sumo.agents.base import config_from_kwargs
-    from pml_sumo.ego_view import EgoView
+    from pml_sumo.ego_view import EgoView, ego_view_from_description
+    from pml_sumo.models.checkpoint import read_card
     from pml_sumo.towns.town import Town, load_town
 
     if town is None:
         raise ConfigError("agent 'oracle-pml' needs town=... (it imagines with the town's renderer)")
     town = town if isinstance(town, Town) else load_town(town)
-    view = EgoView(town, image_size_px=image_size_px, markings=markings)
+    data: dict[str, Any] = {}
+    if (default_model_dir() / "card.json").exists():
+        data = read_card(default_model_dir()).get("data") or {}
+    horizon_steps = horizon_steps or int(data.get("horizon_steps") or 4)
+    control_period_s = control_period_s or float(data.get("control_period_s") or 0.1)
+    if data.get("camera") and image_size_px is None and not markings:
+        view = ego_view_from_description(town, data["camera"])
+    else:
+        view = EgoView(town, image_size_px=image_size_px or 64, markings=markings)
     lane_prefs, cmd_prefs = _town_prefs(town, view)
     return CovertActionPlanner(ExactImaginer(view, horizon_steps, control_period_s), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs))
+                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view)
 
 
 register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",

@@ -32,7 +32,7 @@ class TrainConfig:
     ssim_weight: float = 0.5
     seed: int = 0
     holdout_fraction: float = 0.15
-    val_pairs_max: int = 1500
+    val_pairs_max: int = 600
     threads: int = 0  # 0: all cores
     precision: str = "bf16"  # bf16 autocast (fast on CPUs with AMX / AVX-512 BF16) or fp32
 
