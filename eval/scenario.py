@@ -314,7 +314,8 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
             if not isinstance(value, Mapping) or not all(isinstance(v, Mapping) for v in value.values()):
                 raise ConfigError(f"{source}: agent_options maps agent names to option mappings, "
                                   f"got {value!r}")
-            kw[key] = tuple((str(a), tuple(sorted(o.items()))) for a, o in value.items())
+            kw[key] = tuple((str(a), tuple(sorted((str(k), _freeze(v)) for k, v in o.items())))
+                            for a, o in value.items())
         elif key in ("lane_suite", "corl2017"):
             if not isinstance(value, bool):
                 raise ConfigError(f"{source}: {key} must be true or false, got {value!r}")
@@ -354,6 +355,15 @@ def _dataclass_from(cls: type, values: dict[str, Any], what: str) -> Any:
     if unknown:
         raise ConfigError(f"unknown {what} key(s) {unknown}; valid: {sorted(valid)}")
     return cls(**values)
+
+
+def _freeze(value: Any) -> Any:
+    """Lists as tuples (hashable option values)."""
+    if isinstance(value, (list, tuple)):
+        return tuple(_freeze(v) for v in value)
+    if isinstance(value, Mapping):
+        raise ConfigError(f"agent option values must be scalars or lists, got {value!r}")
+    return value
 
 
 def _parse_scalar(text: str) -> Any:

@@ -25,6 +25,11 @@ def test_config_file_expands_and_rejects_unknown_keys(tmp_path):
     cfg.write_text("towns: [village]\ntrack: [A]\n")
     with pytest.raises(ConfigError, match=r"unknown key\(s\) \['track'\].*valid keys"):
         load_matrix_config(cfg)
+    m = matrix_from_dict({"towns": ["village"], "tracks": ["A"], "agents": ["oracle-pml"],
+                          "agent_options": {"oracle-pml": {"candidates": [-0.5, 0.0, 0.5]}}})
+    (first, *_rest) = m.scenarios()
+    assert dict(first.agent_options) == {"candidates": (-0.5, 0.0, 0.5)}
+    hash(first)      # option values are hashable, so scenarios can be grouped into sessions
     with pytest.raises(ConfigError, match="unknown perturbation key"):
         matrix_from_dict({"perturbations": [{"name": "x", "speed": 3}]})
     with pytest.raises(PmlSumoError, match="no lane variant 7"):
