@@ -23,6 +23,7 @@ from pml_sumo.reference import ReferencePath
 BUILTIN_AGENT_MODULES = [
     "pml_sumo.agents.mp",
     "pml_sumo.agents.pml",
+    "pml_sumo.agents.bc",
 ]
 
 

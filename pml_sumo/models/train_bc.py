@@ -1,0 +1,273 @@
+"""Training of the BC network: flip augmentation, steering-bin balancing, Adam, resumable, a card.
+
+Data preparation follows the paper: road sections are held out for validation (places, not random
+frames); the training part gets an explicit mirrored copy of every sample (mask mirrored
+left-right, steering negated); then every steering bin is brought to the same count. The count
+per bin defaults to the share the paper kept (47,313 of 61,000 + 32,000 samples) of the
+un-mirrored training samples, spread over the non-empty bins: bins above it are drawn down
+without replacement, bins below it are filled up by drawing with replacement. The balanced set
+is drawn once (seeded) and kept for all epochs. Validation is on the held-out places with their
+natural steering distribution, not mirrored.
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.models.bc import BCConfig, BCNet, build_bc_model
+from pml_sumo.models.checkpoint import load_checkpoint, save_checkpoint
+
+MODEL_TYPE = "pml_bc"
+PAPER_KEEP_FRACTION = 47_313 / (61_000 + 32_000)   # share of the samples left after the paper's balancing
+
+
+@dataclass(frozen=True)
+class BCTrainConfig:
+    """Optimiser, schedule and data preparation; defaults are the paper's (lr 1e-3, batch 64)."""
+
+    epochs: int = 25
+    batch_size: int = 64
+    lr: float = 1e-3
+    seed: int = 0
+    holdout_fraction: float = 0.1
+    flip: bool = True
+    n_bins: int = 21
+    per_bin: int | None = None
+    keep_fraction: float = PAPER_KEEP_FRACTION
+    val_max: int = 4_000
+    threads: int = 0          # 0: leave torch's default
+    precision: str = "bf16"   # bf16 autocast (fast on AMX / AVX-512 BF16 CPUs) or fp32
+
+    def __post_init__(self) -> None:
+        if self.precision not in ("bf16", "fp32"):
+            raise ConfigError(f"precision {self.precision!r} is not one of ['bf16', 'fp32']")
+        if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
+            raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) "
+                              "must be positive")
+        if not 0.0 < self.keep_fraction <= 10.0:
+            raise ConfigError(f"keep_fraction={self.keep_fraction} must lie in (0, 10]")
+        if self.per_bin is not None and self.per_bin < 1:
+            raise ConfigError(f"per_bin={self.per_bin} must be at least 1 (or None)")
+        if self.n_bins < 2:
+            raise ConfigError(f"n_bins={self.n_bins} must be at least 2")
+
+
+@dataclass
+class BCData:
+    """Masks `(N, H, W)` uint8 with steering `(N,)`; `mirrored (N,)` flips a row at batch time."""
+
+    obs: np.ndarray
+    steering: np.ndarray
+    rows: np.ndarray
+    mirrored: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def targets(self) -> np.ndarray:
+        """Steering of every item `(len,)` (negated where mirrored)."""
+        a = self.steering[self.rows]
+        return np.where(self.mirrored, -a, a).astype(np.float32)
+
+    def batch(self, idx: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
+        """Masks `(B, 1, H, W)` float in [0, 1] and steering `(B,)` for items `idx`."""
+        rows, m = self.rows[idx], self.mirrored[idx]
+        o = self.obs[rows].copy()                                   # (B, H, W)
+        o[m] = o[m][:, :, ::-1]
+        a = self.steering[rows].copy()
+        a[m] = -a[m]
+        return torch.from_numpy(o).float().div_(255.0)[:, None], torch.from_numpy(a.astype(np.float32))
+
+    def subset(self, idx: np.ndarray) -> "BCData":
+        return BCData(self.obs, self.steering, self.rows[idx], self.mirrored[idx])
+
+
+def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, dict[str, Any]]:
+    """Place split, mirrored copies and bin balancing of a demonstration dataset."""
+    from pml_sumo.data.demos import balance_indices, steering_bins
+    from pml_sumo.data.shards import load_arrays, place_split, read_manifest, read_meta
+
+    meta = read_meta(data_dir)
+    if meta.get("kind") != "bc_demonstrations":
+        raise ConfigError(f"{data_dir} holds {meta.get('kind')!r} data, not demonstrations; "
+                          "collect them with `pml-sumo collect-demos`")
+    arrays = load_arrays(data_dir, ("obs", "steering"))
+    manifest = read_manifest(data_dir)
+    if len(manifest) != len(arrays["steering"]):
+        raise ConfigError(f"{data_dir}: manifest has {len(manifest)} rows but the arrays {len(arrays['steering'])}")
+    held = place_split(manifest["section"].to_numpy(), cfg.holdout_fraction, cfg.seed)
+    if held.all():
+        raise ConfigError(f"holdout_fraction={cfg.holdout_fraction} leaves no training sample")
+    train_rows = np.flatnonzero(~held)
+    rows = np.concatenate([train_rows, train_rows]) if cfg.flip else train_rows
+    mirrored = np.concatenate([np.zeros(len(train_rows), bool), np.ones(len(train_rows), bool)]) if cfg.flip \
+        else np.zeros(len(train_rows), bool)
+    full = BCData(arrays["obs"], arrays["steering"], rows, mirrored)
+    a = full.targets()
+    before = np.bincount(steering_bins(a, cfg.n_bins), minlength=cfg.n_bins)
+    per_bin = cfg.per_bin or max(1, int(round(cfg.keep_fraction * len(train_rows) / int((before > 0).sum()))))
+    rng = np.random.default_rng([cfg.seed, 7])
+    keep = balance_indices(a, cfg.n_bins, rng, per_bin=per_bin)
+    train = full.subset(keep)
+    after = np.bincount(steering_bins(train.targets(), cfg.n_bins), minlength=cfg.n_bins)
+    val_rows = np.flatnonzero(held)
+    val_rows = np.sort(np.random.default_rng([cfg.seed, 8]).permutation(val_rows)[:cfg.val_max])
+    val = BCData(arrays["obs"], arrays["steering"], val_rows, np.zeros(len(val_rows), bool))
+    kinds = manifest["kind"].astype(str).to_numpy()
+    info = {"meta": meta, "n_samples": int(len(manifest)),
+            "by_kind": {k: int(v) for k, v in manifest["kind"].value_counts().items()},
+            "n_train_raw": int(len(train_rows)), "n_train_mirrored": int(len(full)),
+            "n_train_balanced": int(len(train)), "per_bin": per_bin,
+            "unique_train_items": int(len(np.unique(keep))),
+            "bin_counts_before": before.tolist(), "bin_counts_after": after.tolist(),
+            "n_val": int(len(val)), "val_kinds": kinds[val_rows],
+            "held_out_sections": sorted(set(manifest["section"].astype(str)[held]))}
+    return train, val, info
+
+
+def load_bc_model(ckpt_dir: str | Path) -> tuple[BCNet, dict[str, Any]]:
+    """Load a BC checkpoint folder (safetensors + card), checked against its card."""
+    model, card = load_checkpoint(ckpt_dir, MODEL_TYPE, build_bc_model)
+    return model, card  # type: ignore[return-value]
+
+
+def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, batch: int = 512) -> dict[str, float]:
+    """MSE, MAE and mean signed error of the steering on `data` (and MAE per sample kind)."""
+    model.eval()
+    preds = []
+    with torch.no_grad():
+        for i in range(0, len(data), batch):
+            x, _ = data.batch(np.arange(i, min(i + batch, len(data))))
+            preds.append(model(x.contiguous(memory_format=torch.channels_last)).float().numpy())
+    p = np.clip(np.concatenate(preds), -1.0, 1.0) if preds else np.zeros(0)
+    y = data.targets()
+    err = p - y
+    out = {"val_mse": float(np.mean(err ** 2)), "val_mae": float(np.mean(np.abs(err))),
+           "val_bias": float(np.mean(err)),
+           "val_mae_steer_gt_0.2": float(np.mean(np.abs(err[np.abs(y) > 0.2]))) if np.any(np.abs(y) > 0.2)
+           else float("nan")}
+    if kinds is not None:
+        for k in sorted(set(kinds.tolist())):
+            out[f"val_mae_{k}"] = float(np.mean(np.abs(err[kinds == k])))
+    return out
+
+
+def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainConfig, command: str = "",
+             progress: bool = True) -> dict[str, Any]:
+    """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`."""
+    from tqdm import tqdm
+
+    from pml_sumo.data.shards import dataset_fingerprint
+    from pml_sumo.models.train_forward import _load_optimizer, _save_optimizer
+
+    out_dir = Path(out_dir)
+    if cfg.threads:
+        torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    t_start = time.time()
+    train, val, info = prepare_data(Path(data_dir), cfg)
+    size = info["meta"].get("image_size_px")
+    if size != model_cfg.image_size_px:
+        raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
+                          f"pass --image-size {size}")
+    if progress:
+        print(f"data: {info['n_samples']} samples {info['by_kind']}; train {info['n_train_raw']} "
+              f"-> mirrored {info['n_train_mirrored']} -> balanced {info['n_train_balanced']} "
+              f"({info['per_bin']} per bin, {info['unique_train_items']} distinct); "
+              f"validation {info['n_val']} from {len(info['held_out_sections'])} held-out sections", flush=True)
+    model = BCNet(model_cfg).to(memory_format=torch.channels_last)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+    history: list[dict[str, Any]] = []
+    last = out_dir / "last"
+    if (last / "card.json").exists():
+        model, card = load_bc_model(last)
+        model = model.to(memory_format=torch.channels_last)
+        if card["config"] != model_cfg.to_dict():
+            raise ConfigError(f"{last} was trained with config {card['config']}, not {model_cfg.to_dict()}; "
+                              "use another --out to start afresh")
+        opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+        if (last / "optimizer.safetensors").exists():
+            _load_optimizer(opt, last / "optimizer.safetensors")
+        history = card.get("history", [])
+    start_epoch = len(history)
+    rng = np.random.default_rng(cfg.seed)
+    for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
+        rng.permutation(len(train))
+    fingerprint = dataset_fingerprint(Path(data_dir))
+    best = min((h["val_mse"] for h in history), default=np.inf)
+    data_card = {"dir": str(data_dir), "fingerprint": fingerprint, "town": info["meta"]["config"].get("town"),
+                 "n_samples": info["n_samples"], "by_kind": info["by_kind"], "n_train_raw": info["n_train_raw"],
+                 "n_train_mirrored": info["n_train_mirrored"], "n_train_balanced": info["n_train_balanced"],
+                 "per_bin": info["per_bin"], "unique_train_items": info["unique_train_items"],
+                 "bin_centres": np.linspace(-1, 1, cfg.n_bins).round(3).tolist(),
+                 "bin_counts_before": info["bin_counts_before"], "bin_counts_after": info["bin_counts_after"],
+                 "n_val": info["n_val"], "held_out_sections": info["held_out_sections"],
+                 "control_period_s": info["meta"].get("control_period_s"),
+                 "speed_kmh": info["meta"].get("speed_kmh"), "camera": info["meta"].get("camera")}
+    for epoch in range(start_epoch, cfg.epochs):
+        model.train()
+        order = rng.permutation(len(train))
+        t0, losses = time.time(), []
+        bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}",
+                   disable=not progress, unit="batch")
+        for i in bar:
+            x, y = train.batch(order[i:i + cfg.batch_size])
+            x = x.contiguous(memory_format=torch.channels_last)
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
+                pred = model(x)
+            loss = torch.mean((pred.float() - y) ** 2)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            losses.append(loss.item())
+            if len(losses) % 20 == 0:
+                bar.set_postfix(mse=f"{np.mean(losses[-20:]):.4f}")
+        metrics = evaluate_bc(model, val, info["val_kinds"])
+        entry = {"epoch": epoch + 1, "train_mse": float(np.mean(losses)), **metrics,
+                 "epoch_time_s": time.time() - t0}
+        history.append(entry)
+        if progress:
+            print(json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in entry.items()}), flush=True)
+        card = {"command": command, "train": asdict(cfg), "history": history, "data": data_card,
+                "image_size_px": model_cfg.image_size_px, "metrics": metrics,
+                "train_time_s": sum(h["epoch_time_s"] for h in history)}
+        save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
+        _save_optimizer(opt, last / "optimizer.safetensors")
+        if metrics["val_mse"] <= best:
+            best = metrics["val_mse"]
+            save_checkpoint(model, out_dir / "best", MODEL_TYPE, model_cfg.to_dict(),
+                            {**card, "selected": f"epoch {epoch + 1} of {cfg.epochs} (lowest validation MSE)"})
+    plot_bc_history(history, out_dir / "training_curve.png")
+    return {"history": history, "out_dir": str(out_dir), "info": {k: v for k, v in info.items() if k != "val_kinds"},
+            "seconds": time.time() - t_start, "best_val_mse": float(best)}
+
+
+def plot_bc_history(history: list[dict[str, Any]], path: Path) -> None:
+    """Training curve PNG: train / validation MSE and validation MAE per epoch."""
+    if not history:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ep = [h["epoch"] for h in history]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
+    a1.plot(ep, [h["train_mse"] for h in history], label="train (balanced, mirrored)")
+    a1.plot(ep, [h["val_mse"] for h in history], label="validation (held-out places)")
+    a1.set_xlabel("epoch"); a1.set_ylabel("steering MSE"); a1.set_yscale("log"); a1.legend(fontsize=7)
+    a2.plot(ep, [h["val_mae"] for h in history], label="validation MAE")
+    for key, label in (("val_mae_demo", "MAE on demonstrations"), ("val_mae_recovery", "MAE on recoveries")):
+        if key in history[0]:
+            a2.plot(ep, [h[key] for h in history], "--", label=label)
+    a2.set_xlabel("epoch"); a2.set_ylabel("steering MAE"); a2.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
