@@ -83,13 +83,18 @@ def build_agent(name: str, town: Any, options: dict[str, Any] | None = None
 
 
 def mask_renderer_for(agent: Any, town: Any) -> Callable:
-    """The episode-driver renderer an agent's masks come from (its own view if it has one)."""
+    """The episode-driver renderer an agent's masks come from: the agent's own `EgoView` of
+    this town if it keeps one (`ego_view`, `view` or `imaginer.view`: its training camera),
+    else a default ego view at the agent's mask size."""
     from pml_sumo.ego_view import EgoView, episode_renderer
 
-    view = getattr(getattr(agent, "imaginer", None), "view", None)
-    if not isinstance(view, EgoView) or view.town is not town:
-        size = _mask_size(agent)
-        view = EgoView(town, image_size_px=size, markings=bool(getattr(agent, "markings", False)))
+    candidates = (getattr(agent, "ego_view", None), getattr(agent, "view", None),
+                  getattr(getattr(agent, "imaginer", None), "view", None))
+    view = next((v for v in candidates
+                 if isinstance(v, EgoView) and str(v.town.net_path) == str(town.net_path)), None)
+    if view is None:
+        view = EgoView(town, image_size_px=_mask_size(agent),
+                       markings=bool(getattr(agent, "markings", False)))
     return episode_renderer(view)
 
 
