@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "pml_sumo.commands.train_forward",
     "pml_sumo.commands.collect_demos",
     "pml_sumo.commands.train_bc",
+    "pml_sumo.commands.eval_forward",
     "pml_sumo.commands.render",
     "pml_sumo.commands.import_osm",
     "pml_sumo.commands.find_tracks",

@@ -33,6 +33,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="save the trajectory over the map to this PNG file")
     parser.add_argument("--records", default=None, metavar="CSV",
                         help="save the per-step records to this CSV file")
+    parser.add_argument("--video", default=None, metavar="MP4",
+                        help="for planner agents (pml, oracle-pml): a video of ego view, preference, "
+                             "chosen imagined mask and the candidates' scores (.mp4 or .gif)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -45,6 +48,10 @@ def run(args: argparse.Namespace) -> int:
     variant = town.variant(args.track, args.lane)
     # agents that need masks (pml, oracle-pml) get the town's ego-view renderer with them
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
+    if args.video:
+        from pml_sumo.decision_video import DecisionRecorder
+
+        agent = DecisionRecorder(agent)
     run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh, renderer=renderer,
                         session_config=SessionConfig(step_length_s=args.step_length,
                                                      seed=args.seed))
@@ -52,8 +59,15 @@ def run(args: argparse.Namespace) -> int:
     kind = town.track(args.track).kind
     print(f"{town.name} {variant.name} ({kind}, {res.length_m:.1f} m) agent {args.agent} at "
           f"{args.speed_kmh:g} km/h: {res.outcome} - {res.reason}")
+    steer = run_.records["steering"].dropna().to_numpy()
+    smooth = float(abs(steer[1:] - steer[:-1]).mean()) if len(steer) > 1 else 0.0
     print(f"  mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m, "
-          f"progress {res.progress_m:.1f} / {res.length_m:.1f} m, {res.n_steps} steps")
+          f"progress {res.progress_m:.1f} / {res.length_m:.1f} m, {res.n_steps} steps, "
+          f"steering smoothness (mean |a_t - a_t-1|) {smooth:.3f}")
+    if args.video:
+        from pml_sumo.decision_video import write_decision_video
+
+        print(f"  video -> {write_decision_video(agent.frames, args.video)}")
     if args.records:
         run_.records.to_csv(args.records, index=False)
         print(f"  records -> {args.records}")

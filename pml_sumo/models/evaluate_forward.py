@@ -1,0 +1,105 @@
+"""Evaluation of a forward model on datasets: prediction SSIM, copy baseline, identifiability, and the
+same identifiability with the exact simulator (bicycle model + renderer) as the ceiling."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+
+from pml_sumo.models.metrics import DEFAULT_CANDIDATES, forward_metrics
+
+
+def exact_identifiability(data_dir: Path, manifest: pd.DataFrame, future: np.ndarray,
+                          candidates: np.ndarray = DEFAULT_CANDIDATES) -> float:
+    """Identifiability with the exact simulator: re-simulate every candidate from the recorded pose."""
+    from pml_sumo.data.shards import read_meta
+    from pml_sumo.dynamics import BicycleConfig, step
+    from pml_sumo.ego_view import ego_view_from_description
+    from pml_sumo.ssim import ssim_batch
+    from pml_sumo.towns.town import load_town
+
+    meta = read_meta(data_dir)
+    town = load_town(meta["config"]["town"])
+    view = ego_view_from_description(town, meta["camera"])
+    bicycle = BicycleConfig(**meta["bicycle"])
+    H, dt = int(meta["horizon_steps"]), float(meta["control_period_s"])
+    K = len(candidates)
+    hits = []
+    step_size = float(np.min(np.diff(np.sort(candidates)))) + 1e-6
+    for i in range(0, len(manifest), 64):
+        rows = manifest.iloc[i:i + 64]
+        st = rows[["x", "y", "yaw", "speed"]].to_numpy(float)
+        s = np.repeat(st, K, axis=0)
+        a = np.tile(candidates, len(rows))
+        for _ in range(H):
+            s, _m = step(s, a, bicycle, dt)
+        masks = view.render(s).reshape(len(rows), K, *future.shape[1:]).astype(np.float32) / 255.0
+        f = torch.from_numpy(future[i:i + 64].astype(np.float32) / 255.0)[:, None]
+        sim = ssim_batch(torch.from_numpy(masks), f).numpy()              # (B, K)
+        best = candidates[sim.argmax(axis=1)]
+        hits.append(np.abs(best - rows["steering"].to_numpy()) <= step_size)
+    return float(np.concatenate(hits).mean())
+
+
+def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: list[Path],
+                     max_pairs: int = 1000, seed: int = 0, ceiling: bool = True) -> pd.DataFrame:
+    """One row per dataset: the training town is scored on its held-out places only."""
+    from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
+
+    rows = []
+    held = set((card.get("data") or {}).get("held_out_sections") or [])
+    for d in data_dirs:
+        d = Path(d)
+        meta = read_meta(d)
+        arrays = load_arrays(d, ("obs", "future", "steering"))
+        manifest = read_manifest(d)
+        same_data = str(Path((card.get("data") or {}).get("dir", ""))) == str(d)
+        mask = manifest["section"].astype(str).isin(held).to_numpy() if same_data else np.ones(len(manifest), bool)
+        idx = np.flatnonzero(mask)
+        idx = np.random.default_rng(seed).permutation(idx)[:max_pairs]
+        idx.sort()
+        to = lambda x: torch.from_numpy(x[idx].astype(np.float32) / 255.0)[:, None]  # noqa: E731
+        m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"][idx]),
+                            to(arrays["future"]))
+        row = {"dataset": d.name, "town": meta["config"]["town"],
+               "split": "held-out places" if same_data else "all (unseen town)" if meta["config"]["town"] !=
+               (card.get("data") or {}).get("town", "highway") else "all", **m}
+        if ceiling:
+            row["identifiability_exact_sim"] = exact_identifiability(d, manifest.iloc[idx], arrays["future"][idx])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_rows: int = 4,
+                         steerings: tuple[float, ...] = (-0.5, -0.2, 0.0, 0.2, 0.5), seed: int = 0) -> Path:
+    """PNG grid: current mask, true future (with its steering), predictions for several steering values."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from pml_sumo.data.shards import load_arrays
+
+    arrays = load_arrays(data_dir, ("obs", "future", "steering"))
+    idx = np.random.default_rng(seed).choice(len(arrays["steering"]), size=n_rows, replace=False)
+    cols = 2 + len(steerings)
+    fig, axes = plt.subplots(n_rows, cols, figsize=(1.6 * cols, 1.7 * n_rows))
+    with torch.no_grad():
+        for r, i in enumerate(idx):
+            o = torch.from_numpy(arrays["obs"][i:i + 1].astype(np.float32) / 255.0)[:, None]
+            pred = model.imagine(o, torch.tensor(steerings, dtype=torch.float32))[0].numpy()
+            panels = [(arrays["obs"][i], "o_t"), (arrays["future"][i], f"true a={arrays['steering'][i]:+.2f}")]
+            panels += [(pred[k], f"pred a={a:+.1f}") for k, a in enumerate(steerings)]
+            for c, (img, title) in enumerate(panels):
+                ax = axes[r, c]
+                ax.imshow(img, cmap="gray", vmin=0, vmax=255 if img.dtype == np.uint8 else 1)
+                ax.set_xticks([]); ax.set_yticks([])
+                if r == 0 or c == 1:
+                    ax.set_title(title, fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)
