@@ -56,7 +56,8 @@ def test_contract_every_registered_agent(agent_name):
     assert isinstance(agent.needs_masks, bool)
     paths = [_arc_path(40.0, 1.0), _arc_path(25.0, -1.2), _arc_path(60.0, 0.5)]
     states = make_state([0.0, 1.0, 2.0], [0.3, -0.2, 0.0], [0.0, 0.05, -0.05], [8.3, 8.3, 5.0])
-    mask_shape = (160, 160) if agent.needs_masks else None
+    view = getattr(agent, "ego_view", None)
+    mask_shape = (tuple(view.shape) if view is not None else (160, 160)) if agent.needs_masks else None
     for n in (3, 1):
         agent.reset(n)
         obs = _observation(states[:n], paths[:n], mask_shape)

@@ -126,18 +126,31 @@ def _as_float(mask: np.ndarray) -> np.ndarray:
 
 
 class LearnedImaginer:
-    """Futures from the forward model: encoder once per ego, decoder per candidate."""
+    """Futures from the forward model: encoder once per ego, decoder per candidate (all egos batched).
 
-    def __init__(self, model: Any) -> None:
+    precision 'bf16' runs the model under bfloat16 autocast in channels-last layout (about 6x faster
+    than plain fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32' plainly.
+    """
+
+    def __init__(self, model: Any, precision: str = "bf16") -> None:
+        import torch
+
+        if precision not in ("bf16", "fp32"):
+            raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
+        self.precision = precision
         self.model = model.eval()
+        if precision == "bf16":
+            self.model = self.model.to(memory_format=torch.channels_last)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
         import torch
 
-        with torch.inference_mode():
+        with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.precision == "bf16"):
             x = torch.from_numpy(obs.masks).float().div_(255.0)[:, None]     # (B, 1, H, W)
+            if self.precision == "bf16":
+                x = x.contiguous(memory_format=torch.channels_last)
             out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
-        return out.numpy()
+        return out.float().numpy()
 
 
 class ExactImaginer:
@@ -179,7 +192,7 @@ def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]
 
 
 def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any = None,
-             markings: bool = False, **planner_kwargs: Any) -> CovertActionPlanner:
+             markings: bool = False, precision: str = "bf16", **planner_kwargs: Any) -> CovertActionPlanner:
     """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
     from pml_sumo.ego_view import EgoView, ego_view_from_description
     from pml_sumo.models.train_forward import load_forward_model
@@ -197,7 +210,7 @@ def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any =
     lane_prefs, cmd_prefs = _town_prefs(town, view)
     from pml_sumo.agents.base import config_from_kwargs
 
-    return CovertActionPlanner(LearnedImaginer(model), lane_prefs, cmd_prefs,
+    return CovertActionPlanner(LearnedImaginer(model, precision), lane_prefs, cmd_prefs,
                                config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view)
 
 

@@ -1,0 +1,75 @@
+"""Planner decision time: one ego, all K candidates, CPU default and paper-size forward models.
+
+Prints, side by side in one run: the naive one-candidate-at-a-time loop, the batched decision
+(encoder once, decoder per candidate) in fp32, and the batched decision in bf16 + channels-last,
+each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Untrained
+weights: speed does not depend on them.
+
+    python benchmarks/bench_planner.py [--threads N] [--repeats R]
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+import torch
+
+from pml_sumo.models.forward import PRESETS, ForwardModel
+from pml_sumo.ssim import ssim_batch
+
+
+def median_ms(fn, repeats: int) -> float:
+    fn()
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return float(np.median(times) * 1000)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
+    ap.add_argument("--repeats", type=int, default=20)
+    args = ap.parse_args()
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    cands = torch.linspace(-1, 1, 21)
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego")
+    print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'batched bf16':>13s}   ratios vs naive")
+    for name, cfg in PRESETS.items():
+        torch.manual_seed(0)
+        model = ForwardModel(cfg).eval()
+        n = cfg.image_size_px
+        x = torch.rand(1, 1, n, n)
+        pref = (torch.rand(n, n) > 0.5).float()
+
+        def naive() -> None:
+            with torch.inference_mode():
+                futures = torch.cat([model(x, cands[k:k + 1]) for k in range(len(cands))])
+                ssim_batch(futures[:, 0], pref)
+
+        def batched() -> None:
+            with torch.inference_mode():
+                ssim_batch(model.imagine(x, cands)[0], pref)
+
+        model_cl = ForwardModel(cfg).eval().to(memory_format=torch.channels_last)
+        x_cl = x.contiguous(memory_format=torch.channels_last)
+
+        def batched_bf16() -> None:
+            with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16):
+                out = model_cl.imagine(x_cl, cands)
+            ssim_batch(out.float()[0], pref)
+
+        r = max(3, args.repeats // (4 if n > 100 else 1))
+        t_naive = median_ms(naive, max(2, r // 4))
+        t_fp32 = median_ms(batched, r)
+        t_bf16 = median_ms(batched_bf16, r)
+        print(f"{name + ' ' + str(n):8s} {t_naive:9.1f}ms {t_fp32:11.1f}ms {t_bf16:11.1f}ms   "
+              f"fp32 x{t_naive / t_fp32:.1f}, bf16 x{t_naive / t_bf16:.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,92 @@
+"""PML planner: decision rule, preferences, oracle and the shipped model driving unseen towns."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pml_sumo.agents.base import Observation, TrackInfo
+from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, default_model_dir, make_oracle, make_pml
+from pml_sumo.dynamics import BicycleConfig, make_state
+from pml_sumo.ego_view import EgoView, episode_renderer
+from pml_sumo.episode import run_episodes
+from pml_sumo.preferences import lane_preferences
+from pml_sumo.reference import ReferencePath
+from pml_sumo.towns.town import load_town
+
+HAVE_MODEL = (default_model_dir() / "card.json").exists()
+
+
+def _obs(n: int, shape=(16, 16)) -> Observation:
+    path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
+    return Observation(0.0, 0.1, make_state(np.zeros(n), np.zeros(n), np.zeros(n), 8.0), np.zeros(n),
+                       np.zeros(n), np.zeros(n), np.ones(n, bool),
+                       tuple(TrackInfo(path, "A", 0, None, ("e_0",)) for _ in range(n)), BicycleConfig(),
+                       masks=np.zeros((n,) + shape, np.uint8))
+
+
+def test_planner_picks_the_candidate_whose_future_matches_the_preference():
+    rng = np.random.default_rng(0)
+    pref = (rng.random((16, 16)) > 0.5).astype(np.uint8) * 255
+    cands = np.round(np.linspace(-1, 1, 21), 2)
+    target = {0: 3, 1: 17}  # ego -> index of the candidate that reproduces the preference
+
+    def imaginer(obs, candidates):
+        out = rng.random((obs.n_egos, len(candidates), 16, 16)).astype(np.float32)
+        for b, k in target.items():
+            out[b, k] = pref / 255.0
+            out[b, k - 1] = np.clip(pref / 255.0 + 0.3 * rng.standard_normal((16, 16)), 0, 1)  # a near miss
+        return out
+
+    planner = CovertActionPlanner(imaginer, {0: pref}, config=PlannerConfig(candidates=tuple(cands)))
+    steering = planner.act(_obs(2))
+    np.testing.assert_allclose(steering, [cands[3], cands[17]])
+    assert planner.last.scores.shape == (2, 21) and planner.last.imagined.shape == (2, 21, 16, 16)
+    assert np.allclose(planner.last.scores[[0, 1], [3, 17]], 0.0, atol=1e-6)
+
+
+def test_planner_rejects_bad_config_and_preferences():
+    from pml_sumo.errors import ConfigError, ImageError
+
+    with pytest.raises(ConfigError):
+        PlannerConfig(candidates=(0.0, 2.0))
+    with pytest.raises(ImageError, match="differ in shape"):
+        CovertActionPlanner(lambda o, c: None, {0: np.zeros((8, 8), np.uint8), 1: np.zeros((9, 9), np.uint8)})
+
+
+def test_preference_of_a_centred_straight_is_symmetric(tmp_path):
+    """On a one-lane one-way straight road the lane-centre view is left-right symmetric."""
+    from pml_sumo.towns.build import run_netconvert
+
+    (tmp_path / "s.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="400" y="0"/></nodes>')
+    (tmp_path / "s.edg.xml").write_text('<edges><edge id="e" from="a" to="b" numLanes="1" width="4"/></edges>')
+    run_netconvert(["--node-files", str(tmp_path / "s.nod.xml"), "--edge-files", str(tmp_path / "s.edg.xml")],
+                   tmp_path / "s.net.xml")
+    (tmp_path / "s.tracks.yaml").write_text(
+        "tracks:\n  A:\n    kind: straight\n    variants:\n      - {edges: [e], start: [10, -2], end: [390, -2]}\n")
+    town = load_town(str(tmp_path / "s.net.xml"))
+    view = EgoView(town, image_size_px=64)
+    pref = lane_preferences(town, view)[0]
+    assert pref.max() == 255 and pref.min() == 0
+    assert np.array_equal(pref, pref[:, ::-1])
+
+
+def test_oracle_keeps_every_lane_of_the_straight_tracks():
+    for name in ("village", "bridges", "mountain", "highway"):
+        town = load_town(name)
+        agent = make_oracle(town)
+        run = run_episodes(town, list(town.track("A").variants), agent, concurrent=True,
+                           renderer=episode_renderer(agent.ego_view), record=False)
+        assert all(r.success for r in run.results), [(r.track_id, r.variant_index, r.reason) for r in run.results]
+        assert max(r.mean_deviation_m for r in run.results) < 0.1
+
+
+@pytest.mark.skipif(not HAVE_MODEL, reason="no shipped forward model yet")
+def test_shipped_pml_completes_every_track_kind_in_an_unseen_town():
+    town = load_town("village")
+    agent = make_pml(town)
+    for track_id in ("A", "B", "C"):
+        run = run_episodes(town, [town.variant(track_id, 0)], agent, renderer=episode_renderer(agent.ego_view),
+                           record=False)
+        (res,) = run.results
+        assert res.success, (track_id, res.reason)
+        assert res.mean_deviation_m < 0.3, (track_id, res.mean_deviation_m)
