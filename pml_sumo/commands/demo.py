@@ -1,26 +1,54 @@
-"""`pml-sumo demo`: the main job on the shipped default: draw the towns and drive their tracks."""
+"""`pml-sumo demo`: the main job on the shipped default.
+
+Draws the four towns, then drives the shipped PML agent (forward model trained only in `highway`)
+over tracks A, B and C of the unseen town `village`, beside the privileged `mp` controller, and
+writes a decision video and trajectory plots.
+"""
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
 NAME = "demo"
-HELP = "Run the main job on the shipped default: draw every town and drive its tracks (outputs in --out)."
+HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent on an unseen "
+        "town's tracks beside mp, write a decision video and trajectory plots (to --out).")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out/)")
-    parser.add_argument("--towns", nargs="*", default=None, help="towns (default: all built-in towns)")
+    parser.add_argument("--town", default="village", help="town to drive in (default: village, unseen in training)")
+    parser.add_argument("--tracks", nargs="*", default=["A", "B", "C"], help="tracks to drive (default: A B C)")
+    parser.add_argument("--lane", type=int, default=0, help="lane variant (default 0)")
 
 
 def run(args: argparse.Namespace) -> int:
+    from pml_sumo.decision_video import DecisionRecorder, write_decision_video
+    from pml_sumo.episode import run_episodes
+    from pml_sumo.eval.agents import build_agent
     from pml_sumo.town_plot import save_town_png
     from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
+    from pml_sumo.trajectory_plot import save_trajectory_png
 
     args.out.mkdir(parents=True, exist_ok=True)
-    for name in args.towns or BUILTIN_TOWNS:
-        town = load_town(name)
-        path = save_town_png(town, args.out / f"{name}.png")
-        kinds = ", ".join(f"{t.id}: {t.kind} x{len(t.variants)}" for t in town.tracks.values())
-        print(f"{name}: {kinds} -> {path}")
-    return 0
+    for name in BUILTIN_TOWNS:
+        print(f"map of {name} -> {save_town_png(load_town(name), args.out / f'town_{name}.png')}")
+    town = load_town(args.town)
+    failures = 0
+    for agent_name in ("mp", "pml"):
+        agent, renderer = build_agent(agent_name, town, {})
+        for track_id in args.tracks:
+            variant = town.variant(track_id, args.lane)
+            driver = DecisionRecorder(agent) if agent_name == "pml" else agent
+            run_ = run_episodes(town, [variant], driver, renderer=renderer)
+            (res,) = run_.results
+            failures += not res.success
+            print(f"{agent_name:4s} {town.name} {variant.name} ({town.track(track_id).kind}): {res.outcome}, "
+                  f"mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m")
+            title = f"{town.name} {variant.name}, {agent_name}: {res.outcome}, mean dev {res.mean_deviation_m:.3f} m"
+            save_trajectory_png(town, variant.centreline_xyz, run_.records, title,
+                                args.out / f"{agent_name}_{town.name}_{variant.name}.png")
+            if agent_name == "pml":
+                video = write_decision_video(driver.frames, args.out / f"pml_{town.name}_{variant.name}.mp4")
+                print(f"     decision video -> {video}")
+    print(f"outputs in {args.out}/")
+    return 1 if failures else 0

@@ -46,6 +46,7 @@ class CollectConfig:
     respawn_deviation_m: float = 3.0
     route_length_m: float = 600.0
     preset: str = "cpu"
+    steering_sampler: str = "stratified"   # or "uniform" (i.i.d. draws; the shipped model's data)
 
     def __post_init__(self) -> None:
         if self.pairs < 1:
@@ -58,6 +59,8 @@ class CollectConfig:
             raise ConfigError(f"speed_kmh={self.speed_kmh} must be in 5..130 km/h")
         if self.egos < 1 or self.shard_size < 1:
             raise ConfigError(f"egos ({self.egos}) and shard_size ({self.shard_size}) must be positive")
+        if self.steering_sampler not in ("stratified", "uniform"):
+            raise ConfigError(f"steering_sampler={self.steering_sampler!r} is not one of ['stratified', 'uniform']")
         lo, hi = self.recovery_steps
         if not 0 <= lo <= hi:
             raise ConfigError(f"recovery_steps={self.recovery_steps} must be (min, max) with 0 <= min <= max")
@@ -75,6 +78,24 @@ COLLECT_PRESETS: dict[str, dict[str, Any]] = {
     "paper": dict(pairs=36_000, image_size_px=160),   # flipped to 72,000 pairs when training
     "tiny": dict(pairs=400, image_size_px=64, shard_size=200, egos=32),
 }
+
+
+class StratifiedSteering:
+    """Steering values covering [-1, 1] evenly: each block of 20 draws holds one uniform draw from
+    every 0.1-wide bin, in random order, so every bin's share stays within 1/20 +- 1 draw per shard."""
+
+    BINS = 20
+
+    def __init__(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.pending: list[float] = []
+
+    def take(self, n: int) -> np.ndarray:
+        while len(self.pending) < n:
+            lo = -1.0 + 2.0 * self.rng.permutation(self.BINS) / self.BINS
+            self.pending.extend((lo + self.rng.uniform(0.0, 2.0 / self.BINS, self.BINS)).tolist())
+        out, self.pending = self.pending[:n], self.pending[n:]
+        return np.asarray(out)
 
 
 @dataclass
@@ -139,6 +160,7 @@ class ExplorationCollector:
         egos.start_meta = [None] * B
         tracker = ProgressTracker(egos.paths, window_m=15.0)
         expert = PurePursuitAgent()
+        steering_draws = StratifiedSteering(rng)
         obs_out, fut_out, steer_out, rows = [], [], [], []
         dt, H = cfg.control_period_s, cfg.horizon_steps
         step_i = 0
@@ -176,7 +198,8 @@ class ExplorationCollector:
                         section=f"{edge}@{int(pos[0] // SECTION_LENGTH_M)}" if not edge.startswith(":")
                         else f"junction{edge.split('_')[0]}")
                 egos.exploring[idx] = True
-                egos.held[idx] = rng.uniform(-1.0, 1.0, size=len(idx))
+                egos.held[idx] = (steering_draws.take(len(idx)) if cfg.steering_sampler == "stratified"
+                                  else rng.uniform(-1.0, 1.0, size=len(idx)))
                 egos.phase_left[idx] = H
             # steering: held value while exploring, noisy pure pursuit while recovering
             from pml_sumo.agents.base import Observation, TrackInfo
@@ -217,7 +240,14 @@ class ExplorationCollector:
                                                          for k, v in asdict(cfg).items()},
                 "image_size_px": cfg.image_size_px, "horizon_steps": cfg.horizon_steps,
                 "control_period_s": cfg.control_period_s, "speed_kmh": cfg.speed_kmh,
-                "camera": self.ego_view.describe(), "bicycle": asdict(self.bicycle)}
+                "camera": self.ego_view.describe(), "bicycle": asdict(self.bicycle),
+                "code_revision": _code_revision()}
+
+
+def _code_revision() -> str:
+    from pml_sumo.models.checkpoint import code_revision
+
+    return code_revision()
 
 
 def _collect_worker(args: tuple[dict[str, Any], list[int], str]) -> list[int]:
@@ -246,9 +276,9 @@ def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bo
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
         old = read_meta(out_dir)
-        if old.get("config") != meta["config"]:
-            diff = {k: (old.get("config", {}).get(k), v) for k, v in meta["config"].items()
-                    if old.get("config", {}).get(k) != v}
+        old_cfg = {"steering_sampler": "uniform", **old.get("config", {})}  # datasets from before the option
+        if old_cfg != meta["config"]:
+            diff = {k: (old_cfg.get(k), v) for k, v in meta["config"].items() if old_cfg.get(k) != v}
             raise ConfigError(f"{out_dir} holds a dataset collected with other options {diff}; "
                               "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
