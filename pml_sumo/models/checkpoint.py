@@ -117,3 +117,61 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
     model.load_state_dict(state)
     model.eval()
     return model, card
+
+
+def save_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
+    """Optimizer moments as safetensors (tensors) plus JSON metadata (scalars such as step counts)."""
+    from safetensors.torch import save_file
+
+    tensors, steps = {}, {}
+    for i, st in opt.state_dict()["state"].items():
+        for k, v in st.items():
+            if torch.is_tensor(v) and v.ndim > 0:
+                tensors[f"{i}.{k}"] = v.contiguous()
+            else:
+                steps[f"{i}.{k}"] = float(v)
+    save_file(tensors, str(path), metadata={"scalars": json.dumps(steps)})
+
+
+def load_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
+    """Restore what `save_optimizer_state` wrote into an optimizer over the same parameters."""
+    from safetensors import safe_open
+
+    with safe_open(str(path), framework="pt") as f:
+        scalars = json.loads(f.metadata()["scalars"])
+        tensors = {k: f.get_tensor(k) for k in f.keys()}
+    state: dict[int, dict[str, Any]] = {}
+    for k, v in tensors.items():
+        i, name = k.split(".", 1)
+        state.setdefault(int(i), {})[name] = v
+    for k, v in scalars.items():
+        i, name = k.split(".", 1)
+        state.setdefault(int(i), {})[name] = torch.tensor(v)
+    sd = opt.state_dict()
+    sd["state"] = state
+    opt.load_state_dict(sd)
+
+def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
+                    load: Callable[[Path], tuple[nn.Module, dict[str, Any]]], config: dict[str, Any],
+                    lr: float) -> tuple[nn.Module, torch.optim.Optimizer, list[dict[str, Any]]]:
+    """`(model, Adam, history)`: resumed from `last_dir` if it holds a checkpoint of this config, else fresh.
+
+    Models are put in channels-last layout (faster convolutions on CPU). A checkpoint of another
+    config is refused rather than overwritten.
+    """
+    from pml_sumo.errors import ConfigError
+
+    history: list[dict[str, Any]] = []
+    if (Path(last_dir) / CARD_FILE).exists():
+        model, card = load(Path(last_dir))
+        if card["config"] != config:
+            raise ConfigError(f"{last_dir} was trained with config {card['config']}, not {config}; "
+                              "use another --out to start afresh")
+        history = card.get("history", [])
+    else:
+        model = build()
+    model = model.to(memory_format=torch.channels_last)
+    opt = torch.optim.Adam(model.parameters(), lr=lr)
+    if history and (Path(last_dir) / "optimizer.safetensors").exists():
+        load_optimizer_state(opt, Path(last_dir) / "optimizer.safetensors")
+    return model, opt, history

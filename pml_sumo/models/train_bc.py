@@ -165,7 +165,7 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
     from tqdm import tqdm
 
     from pml_sumo.data.shards import dataset_fingerprint
-    from pml_sumo.models.train_forward import _load_optimizer, _save_optimizer
+    from pml_sumo.models.checkpoint import resume_or_start, save_optimizer_state
 
     out_dir = Path(out_dir)
     if cfg.threads:
@@ -182,20 +182,8 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
               f"-> mirrored {info['n_train_mirrored']} -> balanced {info['n_train_balanced']} "
               f"({info['per_bin']} per bin, {info['unique_train_items']} distinct); "
               f"validation {info['n_val']} from {len(info['held_out_sections'])} held-out sections", flush=True)
-    model = BCNet(model_cfg).to(memory_format=torch.channels_last)
-    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-    history: list[dict[str, Any]] = []
     last = out_dir / "last"
-    if (last / "card.json").exists():
-        model, card = load_bc_model(last)
-        model = model.to(memory_format=torch.channels_last)
-        if card["config"] != model_cfg.to_dict():
-            raise ConfigError(f"{last} was trained with config {card['config']}, not {model_cfg.to_dict()}; "
-                              "use another --out to start afresh")
-        opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-        if (last / "optimizer.safetensors").exists():
-            _load_optimizer(opt, last / "optimizer.safetensors")
-        history = card.get("history", [])
+    model, opt, history = resume_or_start(last, lambda: BCNet(model_cfg), load_bc_model, model_cfg.to_dict(), cfg.lr)
     start_epoch = len(history)
     rng = np.random.default_rng(cfg.seed)
     for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
@@ -239,7 +227,7 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
                 "image_size_px": model_cfg.image_size_px, "metrics": metrics,
                 "train_time_s": sum(h["epoch_time_s"] for h in history)}
         save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
-        _save_optimizer(opt, last / "optimizer.safetensors")
+        save_optimizer_state(opt, last / "optimizer.safetensors")
         if metrics["val_mse"] <= best:
             best = metrics["val_mse"]
             save_checkpoint(model, out_dir / "best", MODEL_TYPE, model_cfg.to_dict(),

@@ -12,7 +12,7 @@ import torch
 import torch.nn.functional as F
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.models.checkpoint import load_checkpoint, save_checkpoint
+from pml_sumo.models.checkpoint import load_checkpoint, resume_or_start, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.metrics import forward_metrics
 from pml_sumo.ssim import ssim_batch
@@ -64,37 +64,6 @@ def load_forward_model(ckpt_dir: str | Path) -> tuple[ForwardModel, dict[str, An
     return model, card  # type: ignore[return-value]
 
 
-def _save_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
-    from safetensors.torch import save_file
-
-    tensors, steps = {}, {}
-    for i, st in opt.state_dict()["state"].items():
-        for k, v in st.items():
-            if torch.is_tensor(v) and v.ndim > 0:
-                tensors[f"{i}.{k}"] = v.contiguous()
-            else:
-                steps[f"{i}.{k}"] = float(v)
-    save_file(tensors, str(path), metadata={"scalars": json.dumps(steps)})
-
-
-def _load_optimizer(opt: torch.optim.Optimizer, path: Path) -> None:
-    from safetensors import safe_open
-
-    with safe_open(str(path), framework="pt") as f:
-        scalars = json.loads(f.metadata()["scalars"])
-        tensors = {k: f.get_tensor(k) for k in f.keys()}
-    state: dict[int, dict[str, Any]] = {}
-    for k, v in tensors.items():
-        i, name = k.split(".", 1)
-        state.setdefault(int(i), {})[name] = v
-    for k, v in scalars.items():
-        i, name = k.split(".", 1)
-        state.setdefault(int(i), {})[name] = torch.tensor(v)
-    sd = opt.state_dict()
-    sd["state"] = state
-    opt.load_state_dict(sd)
-
-
 def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
                   command: str = "", progress: bool = True) -> dict[str, Any]:
     """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve."""
@@ -112,22 +81,10 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
     if size != model_cfg.image_size_px:
         raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
                           f"pass --image-size {size}")
-    model = ForwardModel(model_cfg).to(memory_format=torch.channels_last)
-    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-    history: list[dict[str, Any]] = []
-    start_epoch = 0
     last = out_dir / "last"
-    if (last / "card.json").exists():
-        model, card = load_forward_model(last)
-        model = model.to(memory_format=torch.channels_last)
-        if card["config"] != model_cfg.to_dict():
-            raise ConfigError(f"{last} was trained with config {card['config']}, not {model_cfg.to_dict()}; "
-                              "use another --out to start afresh")
-        opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
-        if (last / "optimizer.safetensors").exists():
-            _load_optimizer(opt, last / "optimizer.safetensors")
-        history = card.get("history", [])
-        start_epoch = len(history)
+    model, opt, history = resume_or_start(last, lambda: ForwardModel(model_cfg), load_forward_model,
+                                          model_cfg.to_dict(), cfg.lr)
+    start_epoch = len(history)
     rng = np.random.default_rng(cfg.seed)
     for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
         rng.permutation(len(train))
@@ -171,7 +128,7 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
                          "camera": info["meta"].get("camera")},
                  "image_size_px": model_cfg.image_size_px, "metrics": metrics}
         save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
-        _save_optimizer(opt, last / "optimizer.safetensors")
+        save_optimizer_state(opt, last / "optimizer.safetensors")
         if val_loss <= best:
             best = val_loss
             save_checkpoint(model, out_dir / "best", MODEL_TYPE, model_cfg.to_dict(), dict(card))
