@@ -30,6 +30,7 @@ class PlannerConfig:
     candidates: tuple[float, ...] = SYMMETRIC_CANDIDATES
     crop_top_frac: float = 0.0
     use_route_commands: bool = True
+    preference_lane: int = -1  # >= 0: every ego uses that lane position's preference (one for all lanes)
 
     def __post_init__(self) -> None:
         c = np.asarray(self.candidates, dtype=float)
@@ -87,6 +88,8 @@ class CovertActionPlanner:
         default = self.lane_prefs[min(self.lane_prefs)]
         for b, info in enumerate(obs.tracks):
             lane = lane_index_of(info.lane_ids[0]) if info.lane_ids else min(self.lane_prefs)
+            if self.config.preference_lane >= 0:
+                lane = self.config.preference_lane
             pref = self.lane_prefs.get(lane, default)
             commands = self.track_commands.get((info.track_id, info.variant_index), [])
             if self.config.use_route_commands and self.command_prefs and commands:

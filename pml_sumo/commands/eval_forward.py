@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 NAME = "eval-forward"
@@ -16,6 +17,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-ceiling", action="store_true", help="skip the exact-simulator ceiling")
     parser.add_argument("--grid", type=Path, default=None, help="PNG grid file (default: MODEL/predictions.png)")
     parser.add_argument("--csv", type=Path, default=None, help="also write the table as CSV")
+    parser.add_argument("--write-card", action="store_true",
+                        help="record the table and the forward-pass time per candidate in the model's card")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -31,6 +34,15 @@ def run(args: argparse.Namespace) -> int:
     print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if args.csv:
         table.to_csv(args.csv, index=False)
+    if args.write_card:
+        from pml_sumo.models.checkpoint import update_card
+        from pml_sumo.models.evaluate_forward import time_per_candidate_ms
+
+        timing = time_per_candidate_ms(model)
+        update_card(model_dir, {"evaluation": {"command": "pml-sumo " + " ".join(sys.argv[1:]),
+                                               "table": table.to_dict(orient="records")},
+                                "timing": timing})
+        print(f"forward pass per candidate: {timing}")
     grid = save_prediction_grid(model, args.data[0], args.grid or Path(model_dir) / "predictions.png")
     print(f"prediction grid -> {grid}")
     return 0

@@ -84,6 +84,19 @@ def read_card(ckpt_dir: str | Path) -> dict[str, Any]:
         raise CheckpointError(f"model card {path} is not valid JSON: {exc}") from exc
 
 
+def update_card(ckpt_dir: str | Path, fields: dict[str, Any]) -> None:
+    """Add or replace top-level fields of a card (weights untouched; their sha256 still checks)."""
+    card = read_card(ckpt_dir)
+    for protected in ("model_type", "config", "tensors", "weights_sha256"):
+        if protected in fields:
+            raise CheckpointError(f"card field {protected!r} describes the weights and cannot be updated")
+    card.update(fields)
+    path = Path(ckpt_dir) / CARD_FILE
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(card, indent=2, default=_json_default))
+    os.replace(tmp, path)
+
+
 def load_checkpoint(ckpt_dir: str | Path, model_type: str,
                     build: Callable[[dict[str, Any]], nn.Module]) -> tuple[nn.Module, dict[str, Any]]:
     """Rebuild a model from its card and load its weights; refuse a mismatched or corrupted checkpoint."""

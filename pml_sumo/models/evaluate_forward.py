@@ -73,6 +73,29 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
     return pd.DataFrame(rows)
 
 
+def time_per_candidate_ms(model: torch.nn.Module, candidates: int = 21, repeats: int = 20) -> dict[str, Any]:
+    """Median time of one decision's imagination (one ego, all candidates) per candidate, fp32 and bf16."""
+    import time
+
+    n = model.config.image_size_px
+    x = torch.rand(1, 1, n, n)
+    c = torch.linspace(-1, 1, candidates)
+    out: dict[str, Any] = {"threads": torch.get_num_threads(), "candidates": candidates}
+    for name, enabled in (("fp32", False), ("bf16_channels_last", True)):
+        m = model.to(memory_format=torch.channels_last) if enabled else model
+        xi = x.contiguous(memory_format=torch.channels_last) if enabled else x
+        times = []
+        with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=enabled):
+            m.imagine(xi, c)
+            for _ in range(repeats):
+                t = time.perf_counter()
+                m.imagine(xi, c)
+                times.append(time.perf_counter() - t)
+        out[f"{name}_ms_per_candidate"] = float(np.median(times) * 1000 / candidates)
+    model.to(memory_format=torch.contiguous_format)
+    return out
+
+
 def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_rows: int = 4,
                          steerings: tuple[float, ...] = (-0.5, -0.2, 0.0, 0.2, 0.5), seed: int = 0) -> Path:
     """PNG grid: current mask, true future (with its steering), predictions for several steering values."""
