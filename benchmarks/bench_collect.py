@@ -18,11 +18,11 @@ from pml_sumo.data.collect import CollectConfig, collect
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--pairs", type=int, default=12_000)
+    ap.add_argument("--pairs", type=int, default=24_000)
     ap.add_argument("--workers", type=int, default=0, help="processes (default: every core)")
     ap.add_argument("--image-size", type=int, default=64)
     args = ap.parse_args()
-    cfg = CollectConfig(pairs=args.pairs, image_size_px=args.image_size, shard_size=max(args.pairs // 8, 1))
+    cfg = CollectConfig(pairs=args.pairs, image_size_px=args.image_size, shard_size=2_000)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         result = collect(cfg, Path(tmp) / "data", workers=args.workers, progress=False)

@@ -23,14 +23,28 @@ def cumulative_length_m(points: np.ndarray) -> np.ndarray:
 
 
 def dedupe_polyline(points: np.ndarray, min_step_m: float = 1e-3) -> np.ndarray:
-    """Drop vertices closer than `min_step_m` (in x, y) to their predecessor."""
+    """Drop vertices closer than `min_step_m` (in x, y) to the last vertex kept before them."""
     points = np.asarray(points, dtype=float)
-    if len(points) < 2:
+    n = len(points)
+    if n < 2:
         return points
-    keep = [0]
-    for i in range(1, len(points)):
-        if np.linalg.norm(points[i, :2] - points[keep[-1], :2]) >= min_step_m:
-            keep.append(i)
+    step = np.linalg.norm(np.diff(points[:, :2], axis=0), axis=1)  # step[i - 1] = |p_i - p_(i-1)|
+    keep = np.ones(n, dtype=bool)
+    resume_at = 0
+    # only runs that start with a short step need the sequential rule; elsewhere every vertex stays
+    for first in np.flatnonzero(step < min_step_m) + 1:
+        if first < resume_at:
+            continue
+        last, j = first - 1, first
+        while j < n:
+            if np.linalg.norm(points[j, :2] - points[last, :2]) >= min_step_m:
+                last = j
+                if j + 1 >= n or step[j] >= min_step_m:
+                    break
+            else:
+                keep[j] = False
+            j += 1
+        resume_at = j + 1
     return points[keep]
 
 

@@ -51,6 +51,13 @@ class PurePursuitAgent:
         self._tracker = None
         self._tracks_key = ()
 
+    def share_tracker(self, tracker: ProgressTracker) -> None:
+        """Use a caller's tracker over the same paths as the coming observations (saves a rebuild)."""
+        self._tracker = tracker
+        self._tracks_key = tuple(id(p) for p in tracker.paths)
+        end_heading = np.array([p.heading_rad[-1] for p in tracker.paths])
+        self._end_dir = np.stack([np.cos(end_heading), np.sin(end_heading)], axis=1)
+
     def _tracker_for(self, observation: Observation) -> ProgressTracker:
         key = tuple(id(t.path) for t in observation.tracks)
         if self._tracker is None or key != self._tracks_key:

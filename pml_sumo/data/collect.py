@@ -158,8 +158,10 @@ class ExplorationCollector:
                      exploring=np.zeros(B, bool), held=np.zeros(B))
         egos.start_obs = [None] * B
         egos.start_meta = [None] * B
-        tracker = ProgressTracker(egos.paths, window_m=15.0)
         expert = PurePursuitAgent()
+        window_m = expert.config.search_window_m
+        tracker = ProgressTracker(egos.paths, window_m=window_m)
+        expert.share_tracker(tracker)
         steering_draws = StratifiedSteering(rng)
         obs_out, fut_out, steer_out, rows = [], [], [], []
         dt, H = cfg.control_period_s, cfg.horizon_steps
@@ -175,7 +177,8 @@ class ExplorationCollector:
                     route, path, st, s0 = self._spawn(rng)
                     egos.routes[b], egos.paths[b], egos.state[b], egos.progress_m[b] = route, path, st, s0
                     egos.phase_left[b] = cfg.recovery_steps[1]
-                tracker = ProgressTracker(egos.paths, window_m=15.0)
+                tracker = ProgressTracker(egos.paths, window_m=window_m)
+                expert.share_tracker(tracker)
                 proj = tracker.project(egos.state[:, :2], egos.progress_m)
                 egos.progress_m = proj.s_m
             # egos whose recovery ended and that are close enough to the lane start exploring
@@ -250,12 +253,17 @@ def _code_revision() -> str:
     return code_revision()
 
 
+_WORKER_COLLECTOR: dict[str, Any] = {}
+
+
 def _collect_worker(args: tuple[dict[str, Any], list[int], str]) -> list[int]:
     from pml_sumo.data.shards import write_shard
 
     cfg_dict, indices, out_dir = args
     cfg = CollectConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in cfg_dict.items()})
-    collector = ExplorationCollector(cfg)
+    if _WORKER_COLLECTOR.get("config") != cfg:  # build the town's raster once per worker process
+        _WORKER_COLLECTOR.update(config=cfg, collector=ExplorationCollector(cfg))
+    collector = _WORKER_COLLECTOR["collector"]
     for i in indices:
         arrays, manifest = collector.collect_shard(i)
         write_shard(Path(out_dir), i, arrays, manifest)
