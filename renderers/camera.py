@@ -93,11 +93,11 @@ class CameraConfig:
         return cls(**{"width_px": 160, "height_px": 160, **overrides})
 
 
-def _clip_convex(poly: np.ndarray, plane: np.ndarray) -> np.ndarray:
-    """Sutherland-Hodgman: keep the part of polygon `(N, 2)` where `plane @ (x, y, 1) >= 0`."""
+def clip_convex(poly: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """Sutherland-Hodgman: keep the part of polygon `(N, D)` where `plane[:D] @ p + plane[D] >= 0`."""
     if len(poly) == 0:
         return poly
-    d = poly @ plane[:2] + plane[2]
+    d = poly @ plane[:-1] + plane[-1]
     out = []
     n = len(poly)
     for i in range(n):
@@ -107,7 +107,7 @@ def _clip_convex(poly: np.ndarray, plane: np.ndarray) -> np.ndarray:
         if (d[i] >= 0.0) != (d[j] >= 0.0):
             t = d[i] / (d[i] - d[j])
             out.append(poly[i] + t * (poly[j] - poly[i]))
-    return np.array(out, dtype=float).reshape(-1, 2)
+    return np.array(out, dtype=float).reshape(-1, poly.shape[1])
 
 
 class Camera:
@@ -158,7 +158,7 @@ class Camera:
             if norm < 1e-12:   # a constant constraint: all or nothing
                 poly = poly if plane[2] >= 0.0 else poly[:0]
                 continue
-            poly = _clip_convex(poly, plane / norm)
+            poly = clip_convex(poly, plane / norm)
         #: Convex polygon `(M, 2)` (ego frame, metres, CCW) of the ground the camera sees.
         self.view_polygon_m = poly
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from pml_sumo.errors import ConfigError
 
-from .camera import Camera
+from .camera import Camera, clip_convex
 from .scene import RoadScene
 from .world_raster import road_union
 
@@ -205,20 +205,11 @@ _BOX_FACES = ((0, 1, 2, 3), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 
 
 def _clip_planes(face_cam: np.ndarray, planes: np.ndarray) -> np.ndarray:
     """Clip a convex face `(N, 3)` (camera frame) to the half-spaces `planes[:, :3] @ p + planes[:, 3] >= 0`."""
-    poly = face_cam
+    poly = np.asarray(face_cam, dtype=float)
     for plane in planes:
         if len(poly) == 0:
             break
-        d = poly @ plane[:3] + plane[3]
-        out = []
-        n = len(poly)
-        for i in range(n):
-            j = (i + 1) % n
-            if d[i] >= 0.0:
-                out.append(poly[i])
-            if (d[i] >= 0.0) != (d[j] >= 0.0):
-                out.append(poly[i] + d[i] / (d[i] - d[j]) * (poly[j] - poly[i]))
-        poly = np.array(out).reshape(-1, 3)
+        poly = clip_convex(poly, plane)
     return poly
 
 
