@@ -145,6 +145,7 @@ class ExplorationCollector:
 
     def collect_shard(self, index: int) -> tuple[dict[str, np.ndarray], pd.DataFrame]:
         """Collect shard `index`: `(arrays, manifest)` with exactly `shard_pairs(index)` pairs."""
+        from pml_sumo.agents.base import Observation, TrackInfo
         from pml_sumo.agents.mp import PurePursuitAgent
 
         cfg = self.config
@@ -162,6 +163,7 @@ class ExplorationCollector:
         window_m = expert.config.search_window_m
         tracker = ProgressTracker(egos.paths, window_m=window_m)
         expert.share_tracker(tracker)
+        infos = tuple(TrackInfo(p) for p in egos.paths)  # rebuilt only when an ego respawns
         steering_draws = StratifiedSteering(rng)
         obs_out, fut_out, steer_out, rows = [], [], [], []
         dt, H = cfg.control_period_s, cfg.horizon_steps
@@ -179,6 +181,7 @@ class ExplorationCollector:
                     egos.phase_left[b] = cfg.recovery_steps[1]
                 tracker = ProgressTracker(egos.paths, window_m=window_m)
                 expert.share_tracker(tracker)
+                infos = tuple(TrackInfo(p) for p in egos.paths)
                 proj = tracker.project(egos.state[:, :2], egos.progress_m)
                 egos.progress_m = proj.s_m
             # egos whose recovery ended and that are close enough to the lane start exploring
@@ -205,11 +208,9 @@ class ExplorationCollector:
                                   else rng.uniform(-1.0, 1.0, size=len(idx)))
                 egos.phase_left[idx] = H
             # steering: held value while exploring, noisy pure pursuit while recovering
-            from pml_sumo.agents.base import Observation, TrackInfo
-
             obs = Observation(time_s=step_i * dt, dt_s=dt, states=egos.state, z_m=np.zeros(B),
                               progress_m=egos.progress_m, deviation_m=proj.deviation_m,
-                              active=np.ones(B, bool), tracks=tuple(TrackInfo(p) for p in egos.paths),
+                              active=np.ones(B, bool), tracks=infos,
                               bicycle=self.bicycle)
             recover = np.clip(expert.act(obs) + rng.normal(0.0, cfg.recovery_noise, size=B), -1.0, 1.0)
             steering = np.where(egos.exploring, egos.held, recover)
