@@ -10,23 +10,20 @@ Times are this process's CPU time (`time.process_time`), so other jobs on a shar
 inflate them less; the best of `--repeat` runs is shown.
 
 moveToXY's cost is mostly SUMO mapping each pose onto a lane: it scans the whole shape of every
-lane whose bounding box lies near the ego, so long, finely curved edges make it expensive.
-`--split-edges-m 100` reruns on a copy of the town whose edges are split into pieces of at most
-that length (same geometry), to show the cost on a network built that way.
+lane whose bounding box lies near the ego, so long, finely curved edges make it expensive. The
+towns are therefore written as pieces of at most 50 m with thinned shapes
+(`tools/generate_town_sources.py --max-edge-m`, which also lets one try other lengths).
 
 `--town testnet` uses the tiny test network instead (lanes with few shape points).
 
 Run: /work/venv/bin/python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
-     [--steps 200] [--repeat 3] [--split-edges-m 100]
+     [--steps 200] [--repeat 3]
 """
 from __future__ import annotations
 
 import argparse
-import shutil
 import tempfile
 import time
-import xml.etree.ElementTree as ET
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -41,10 +38,13 @@ from pml_sumo.towns.town import load_town
 
 
 def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[EgoTask]:
-    """Egos spread over the track's lane variants, each starting `spacing_m` after the previous."""
+    """Egos spread over the track's lane variants, each starting `spacing_m` after the previous.
+
+    Each ego's route starts on the piece of the track's lanes under its front bumper.
+    """
+    from pml_sumo.geometry import project_to_polyline
+
     variants = town.track(track_id).variants
-    if any(len(v.edges) != 1 for v in variants):
-        raise SystemExit(f"track {track_id} must lie on one edge per lane for staggered starts")
     tasks = []
     for k in range(n_egos):
         v = variants[k % len(variants)]
@@ -52,9 +52,18 @@ def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[
         keep = v.s_m >= s0
         if keep.sum() < 200:
             raise SystemExit(f"track {track_id} is too short for {n_egos} egos")
-        tasks.append(EgoTask(f"ego{k}", ReferencePath.from_polyline(v.centreline_xyz[keep]),
-                             tuple(v.edges), v.lane_ids[0], track_id=track_id,
-                             variant_index=v.index, lane_ids=tuple(v.lane_ids)))
+        path = ReferencePath.from_polyline(v.centreline_xyz[keep])
+        yaw = path.heading_rad[0]
+        front = path.xyz_m[0, :2] + 2.3 * np.array([np.cos(yaw), np.sin(yaw)])
+        normal = [lid for lid in v.lane_ids if not lid.startswith(":")]
+        dist = [float(project_to_polyline(front[None, :], np.asarray(town.net.getLane(lid).getShape()))[0][0])
+                for lid in normal]
+        lane = normal[int(np.argmin(dist))]
+        edges = list(v.edges)
+        route = edges[edges.index(town.net.getLane(lane).getEdge().getID()):]
+        lanes = v.lane_ids[v.lane_ids.index(lane):]
+        tasks.append(EgoTask(f"ego{k}", path, tuple(route), lane, track_id=track_id,
+                             variant_index=v.index, lane_ids=tuple(lanes)))
     return tasks
 
 
@@ -74,62 +83,6 @@ def testnet_tasks(directory: Path, n_egos: int, spacing_m: float) -> tuple[Path,
         tasks.append(EgoTask(f"ego{k}", ReferencePath.from_polyline(path.xyz_m[keep]),
                              tuple(route), lane_ids[0], lane_ids=tuple(lane_ids)))
     return net, tasks
-
-
-def split_town_network(town, max_edge_m: float, out_dir: Path) -> tuple[Path, dict[str, list[str]]]:
-    """Rebuild the town from its plain-XML sources with long edges split; edge id -> pieces."""
-    from pml_sumo.geometry import cumulative_length_m
-    from pml_sumo.towns.build import build_from_sources
-
-    src = town.net_path.parent
-    for ext in (".nod.xml", ".con.xml"):
-        if (src / f"{town.name}{ext}").exists():
-            shutil.copy(src / f"{town.name}{ext}", out_dir)
-    tree = ET.parse(src / f"{town.name}.edg.xml")
-    for edge in tree.getroot().iter("edge"):
-        shape = edge.get("shape")
-        if not shape:
-            continue
-        pts = np.array([[float(v) for v in p.split(",")[:2]] for p in shape.split()])
-        length = cumulative_length_m(pts)[-1]
-        for pos in np.arange(max_edge_m, length - 0.5 * max_edge_m, max_edge_m):
-            ET.SubElement(edge, "split", pos=f"{pos:.0f}")
-    tree.write(out_dir / f"{town.name}.edg.xml")
-    net_path = build_from_sources(out_dir, town.name, out_dir)
-    import sumolib
-
-    ids = [e.getID() for e in sumolib.net.readNet(str(net_path)).getEdges()]
-    pieces: dict[str, list[str]] = {}
-    for e in ids:
-        base, _, pos = e.partition(".")
-        pieces.setdefault(base, []).append(e)
-    for base, lst in pieces.items():
-        lst.sort(key=lambda e: float(e.partition(".")[2] or 0.0))
-    return net_path, pieces
-
-
-def retarget_tasks(tasks: list[EgoTask], net_path: Path,
-                   pieces: dict[str, list[str]]) -> list[EgoTask]:
-    """The same egos on the split network: routes over the pieces, start lane nearest the ego."""
-    import sumolib
-
-    from pml_sumo.geometry import project_to_polyline
-
-    net = sumolib.net.readNet(str(net_path))
-    out = []
-    for t in tasks:
-        route = [p for e in t.route_edges for p in pieces[e]]
-        index = int(t.start_lane_id.rsplit("_", 1)[1])
-        yaw = t.path.heading_rad[0]
-        front = t.path.xyz_m[0, :2] + 2.3 * np.array([np.cos(yaw), np.sin(yaw)])
-
-        def dist(k: int) -> float:
-            shape = np.asarray(net.getEdge(route[k]).getLane(index).getShape())
-            return float(project_to_polyline(front[None, :], shape)[0][0])
-
-        k = min(range(len(route)), key=dist)
-        out.append(replace(t, route_edges=tuple(route[k:]), start_lane_id=f"{route[k]}_{index}"))
-    return out
 
 
 def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]:
@@ -235,8 +188,6 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--spacing-m", type=float, default=30.0)
     parser.add_argument("--repeat", type=int, default=3, help="runs per network; best is shown")
-    parser.add_argument("--split-edges-m", type=float, default=None,
-                        help="also run on a copy of the town with edges split to this length")
     args = parser.parse_args()
 
     if args.town == "testnet":
@@ -249,13 +200,6 @@ def main() -> None:
     tasks = staggered_tasks(town, args.track, args.egos, args.spacing_m)
     print(f"{args.egos} egos on {args.town} track {args.track}, {args.steps} steps of 0.1 s, mp")
     bench(town.net_path, tasks, args.steps, args.repeat)
-    if args.split_edges_m:
-        with tempfile.TemporaryDirectory() as tmp:
-            net_path, pieces = split_town_network(town, args.split_edges_m, Path(tmp))
-            n_edges = sum(len(v) for v in pieces.values())
-            print(f"same egos, {args.town} rebuilt with edges split to <= {args.split_edges_m:g} m "
-                  f"({len(pieces)} -> {n_edges} edges)")
-            bench(net_path, retarget_tasks(tasks, net_path, pieces), args.steps, args.repeat)
 
 
 if __name__ == "__main__":

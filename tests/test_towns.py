@@ -10,7 +10,7 @@ from pml_sumo.errors import NetworkBuildError, TrackFileError, UnknownTownError
 from pml_sumo.geometry import cumulative_length_m
 from pml_sumo.towns.build import build_from_sources
 from pml_sumo.towns.town import BUILTIN_TOWNS, builtin_networks_dir, known_towns, load_town
-from pml_sumo.towns.tracks import load_tracks, measure_turns_deg
+from pml_sumo.towns.tracks import load_tracks, measure_turns_deg, split_chain
 
 TOWNS = list(BUILTIN_TOWNS)
 
@@ -85,14 +85,19 @@ def test_track_geometry_matches_kind(name, towns):
 
 def test_highway_promises(towns):
     net = towns["highway"].net
-    main = [net.getEdge(e) for e in ("eb_a", "eb_b", "eb_c")]
+    chains = {m: split_chain(net, m) for m in ("eb_a", "eb_b", "eb_c", "wb_a", "wb_b", "wb_c")}
+    main = [e for m in ("eb_a", "eb_b", "eb_c") for e in chains[m]]
     assert all(e.getLaneNumber() == 4 and all(abs(l.getWidth() - 3.5) < 1e-6 for l in e.getLanes()) for e in main)
     assert sum(e.getLength() for e in main) >= 3000
-    main_ids = {"eb_a", "eb_b", "eb_c", "wb_a", "wb_b", "wb_c"}
-    off = [e for e in net.getEdges() if e.getFromNode().getID() in {n for m in main_ids
-           for n in (net.getEdge(m).getToNode().getID(),)} and e.getID() not in main_ids]
-    on = [e for e in net.getEdges() if e.getToNode().getID() in {net.getEdge(m).getFromNode().getID()
-          for m in main_ids} and e.getID() not in main_ids]
+    # long edges come as pieces of at most 50 m (cheap moveToXY mapping; netconvert stretches a
+    # piece into a diverging junction), joined end to end
+    assert np.median([e.getLength() for e in main]) <= 50.5 and max(e.getLength() for e in main) < 80
+    assert len(chains["eb_c"]) >= 2900 / 50
+    main_ids = {e.getID() for c in chains.values() for e in c}
+    off = [e for e in net.getEdges() if e.getFromNode().getID() in {c[-1].getToNode().getID()
+           for c in chains.values()} and e.getID() not in main_ids]
+    on = [e for e in net.getEdges() if e.getToNode().getID() in {c[0].getFromNode().getID()
+          for c in chains.values()} and e.getID() not in main_ids]
     assert len(off) >= 2 and len(on) >= 2
     for ramp in off:  # off-ramps lead to local roads where one can turn
         assert len(ramp.getToNode().getOutgoing()) >= 2
@@ -101,11 +106,13 @@ def test_highway_promises(towns):
 def test_mountain_promises(towns):
     town = towns["mountain"]
     net = town.net
-    loop = [net.getEdge("loop_e"), net.getEdge("loop_w")]
-    assert loop[0].getToNode() == loop[1].getFromNode() and loop[1].getToNode() == loop[0].getFromNode()
+    east, west = split_chain(net, "loop_e"), split_chain(net, "loop_w")
+    assert east[-1].getToNode() == west[0].getFromNode() and west[-1].getToNode() == east[0].getFromNode()
+    loop = east + west
     length = sum(e.getLength() for e in loop)
     assert 2000 <= length <= 4000
-    assert all(e.getLaneNumber() == 2 and net.getEdge("-" + e.getID()).getLaneNumber() == 2 for e in loop)
+    assert all(e.getLaneNumber() == 2 for e in loop)
+    assert all(e.getLaneNumber() == 2 for c in ("-loop_e", "-loop_w") for e in split_chain(net, c))
     shape = np.vstack([np.asarray(e.getShape3D()) for e in loop])
     assert shape[:, 2].max() - shape[:, 2].min() >= 30
     s = cumulative_length_m(shape)
@@ -209,3 +216,18 @@ def test_netconvert_failure_carries_its_message_and_leaves_nothing(tmp_path):
     assert "missing" in str(err.value)
     assert not (tmp_path / "bad.net.xml").exists()
     assert not list(tmp_path.glob("*.tmp"))
+
+
+def test_tracks_name_split_edges_by_their_base_id(towns):
+    """`eb_c` in a tracks file means the chain of 50 m pieces; a variant keeps the pieces it uses."""
+    net = towns["highway"].net
+    chain = [e.getID() for e in split_chain(net, "eb_c")]
+    assert chain[0] == "eb_c" and all(e.startswith("eb_c.") for e in chain[1:])
+    a0 = towns["highway"].track("A").variants[0]
+    assert set(a0.edges) <= set(chain) and 0 < len(a0.edges) < len(chain)
+    assert a0.edges == tuple(sorted(a0.edges, key=chain.index))  # in driving order
+    first = net.getLane(a0.lane_ids[0])
+    start = a0.centreline_xyz[0, :2]
+    from pml_sumo.geometry import project_to_polyline
+    assert project_to_polyline(start[None], np.asarray(first.getShape()))[0][0] < 0.5  # starts on it
+    assert a0.length_m == pytest.approx(360.0, abs=1.0)

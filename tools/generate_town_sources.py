@@ -16,6 +16,11 @@ import numpy as np
 
 NETWORKS = Path(__file__).resolve().parents[1] / "networks"
 ARC_STEP_M = 2.0
+# Edges are written as pieces of at most this length, with shapes thinned to this tolerance.
+# SUMO's moveToXY scans every shape point of each lane whose bounding box lies near the pose,
+# so long, densely sampled edges make each override slow (benchmarks/bench_bridge.py).
+MAX_EDGE_M = 50.0
+SHAPE_TOLERANCE_M = 0.01
 
 
 def path_points(start_xy: tuple[float, float], heading_deg: float, commands: list[tuple]) -> np.ndarray:
@@ -42,6 +47,26 @@ def path_points(start_xy: tuple[float, float], heading_deg: float, commands: lis
             h += side * angle
             x, y = pts[-1]
     return np.array(pts)
+
+
+def simplified_indices(points: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """Indices of the points Douglas-Peucker keeps (any dimension; both ends always kept)."""
+    keep = np.zeros(len(points), dtype=bool)
+    keep[[0, -1]] = True
+    stack = [(0, len(points) - 1)]
+    while stack:
+        i, j = stack.pop()
+        if j <= i + 1:
+            continue
+        a, b = points[i], points[j]
+        ab = b - a
+        t = np.clip((points[i + 1:j] - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        dist = np.linalg.norm(points[i + 1:j] - (a + t[:, None] * ab), axis=1)
+        k = int(np.argmax(dist))
+        if dist[k] > tolerance_m:
+            keep[i + 1 + k] = True
+            stack += [(i, i + 1 + k), (i + 1 + k, j)]
+    return np.flatnonzero(keep)
 
 
 def offset_polyline(points: np.ndarray, offset_left_m: float) -> np.ndarray:
@@ -103,6 +128,35 @@ class Sources:
             self.edges.append(dict(id="-" + eid, src=dst, dst=src, shape=shape[::-1].copy(), lanes=lanes,
                                    width=width, speed=speed, priority=priority, spread=spread))
 
+    def split_long_edges(self, max_m: float = MAX_EDGE_M) -> None:
+        """Cut every edge longer than `max_m` into equal pieces `E`, `E.<pos>`, ... (netconvert's
+        naming for split edges); an edge and its reverse twin share the nodes between pieces."""
+        out, cuts = [], {}
+        for e in self.edges:
+            shape = e["shape"]
+            s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(shape, axis=0), axis=1))])
+            length = float(s[-1])
+            twin = e["id"][1:] if e["id"].startswith("-") else None
+            n = max(int(math.ceil(length / max_m - 1e-9)), 1)
+            positions = [length * k / n for k in range(1, n)]
+            if twin is not None and twin in cuts:  # reuse the twin's nodes, in reverse order
+                node_ids = [nid for _, nid in reversed(cuts[twin])]
+                positions = [length - p for p, _ in reversed(cuts[twin])]
+            else:
+                node_ids = []
+                for p in positions:
+                    x, y, z = (float(np.interp(p, s, shape[:, d])) for d in range(3))
+                    node_ids.append(self.node(f"{e['id']}.{p:.0f}", x, y, z))
+                cuts[e["id"]] = list(zip(positions, node_ids))
+            bounds = [0.0, *positions, length]
+            ends = [e["src"], *node_ids, e["dst"]]
+            for k in range(len(bounds) - 1):
+                piece = cut(shape, bounds[k], bounds[k + 1])
+                piece[0], piece[-1] = self.nodes[ends[k]], self.nodes[ends[k + 1]]
+                eid = e["id"] if k == 0 else f"{e['id']}.{bounds[k]:.0f}"
+                out.append(dict(e, id=eid, src=ends[k], dst=ends[k + 1], shape=piece))
+        self.edges = out
+
     def write(self, folder: Path) -> None:
         folder.mkdir(parents=True, exist_ok=True)
         with open(folder / f"{self.name}.nod.xml", "w") as f:
@@ -113,7 +167,8 @@ class Sources:
         with open(folder / f"{self.name}.edg.xml", "w") as f:
             f.write('<?xml version="1.0" encoding="UTF-8"?>\n<edges>\n')
             for e in self.edges:
-                shape = " ".join(f"{x:.3f},{y:.3f},{z:.3f}" for x, y, z in e["shape"])
+                points = e["shape"][simplified_indices(e["shape"], SHAPE_TOLERANCE_M)]
+                shape = " ".join(f"{x:.3f},{y:.3f},{z:.3f}" for x, y, z in points)
                 f.write(f'    <edge id={quoteattr(e["id"])} from="{e["src"]}" to="{e["dst"]}" '
                         f'priority="{e["priority"]}" numLanes="{e["lanes"]}" speed="{e["speed"]:.2f}" '
                         f'width="{e["width"]:.2f}" spreadType="{e["spread"]}" allow="passenger" '
@@ -278,8 +333,15 @@ def village() -> Sources:
 
 
 def main() -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--max-edge-m", type=float, default=MAX_EDGE_M,
+                        help=f"split edges into pieces of at most this length (default {MAX_EDGE_M:g})")
+    args = parser.parse_args()
     for build in (highway, mountain, bridges, village):
         sources = build()
+        sources.split_long_edges(args.max_edge_m)
         sources.write(NETWORKS / sources.name)
         print(f"wrote {sources.name}: {len(sources.nodes)} nodes, {len(sources.edges)} edges")
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T21:54:49.317254+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-14T00:46:12.430517+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
 
     <output>
         <write-license value="false"/>
-        <output-file value="/work/main/networks/highway/highway.net.xml.c2wh1gu6.tmp"/>
+        <output-file value="/work/main/networks/highway/highway.net.xml.cop31cy4.tmp"/>
         <output.street-names value="false"/>
     </output>
 
@@ -38,18 +38,456 @@
 
     <location netOffset="0.00,0.00" convBoundary="0.00,-220.00,2700.00,1520.00" origBoundary="0.00,-220.00,2700.00,1520.00" projParameter="!"/>
 
+    <edge id=":eb_a.100_0" function="internal">
+        <lane id=":eb_a.100_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="100.00,-14.25 100.00,-14.25"/>
+        <lane id=":eb_a.100_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="100.00,-10.75 100.00,-10.75"/>
+        <lane id=":eb_a.100_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="100.00,-7.25 100.00,-7.25"/>
+        <lane id=":eb_a.100_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="100.00,-3.75 100.00,-3.75"/>
+    </edge>
+    <edge id=":eb_a.150_0" function="internal">
+        <lane id=":eb_a.150_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="150.00,-14.25 150.00,-14.25"/>
+        <lane id=":eb_a.150_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="150.00,-10.75 150.00,-10.75"/>
+        <lane id=":eb_a.150_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="150.00,-7.25 150.00,-7.25"/>
+        <lane id=":eb_a.150_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="150.00,-3.75 150.00,-3.75"/>
+    </edge>
+    <edge id=":eb_a.200_0" function="internal">
+        <lane id=":eb_a.200_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="200.00,-14.25 200.00,-14.25"/>
+        <lane id=":eb_a.200_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="200.00,-10.75 200.00,-10.75"/>
+        <lane id=":eb_a.200_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="200.00,-7.25 200.00,-7.25"/>
+        <lane id=":eb_a.200_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="200.00,-3.75 200.00,-3.75"/>
+    </edge>
+    <edge id=":eb_a.50_0" function="internal">
+        <lane id=":eb_a.50_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="50.00,-14.25 50.00,-14.25"/>
+        <lane id=":eb_a.50_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="50.00,-10.75 50.00,-10.75"/>
+        <lane id=":eb_a.50_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="50.00,-7.25 50.00,-7.25"/>
+        <lane id=":eb_a.50_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="50.00,-3.75 50.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.100_0" function="internal">
+        <lane id=":eb_b.100_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="350.00,-14.25 350.00,-14.25"/>
+        <lane id=":eb_b.100_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="350.00,-10.75 350.00,-10.75"/>
+        <lane id=":eb_b.100_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="350.00,-7.25 350.00,-7.25"/>
+        <lane id=":eb_b.100_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="350.00,-3.75 350.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.150_0" function="internal">
+        <lane id=":eb_b.150_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="400.00,-14.25 400.00,-14.25"/>
+        <lane id=":eb_b.150_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="400.00,-10.75 400.00,-10.75"/>
+        <lane id=":eb_b.150_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="400.00,-7.25 400.00,-7.25"/>
+        <lane id=":eb_b.150_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="400.00,-3.75 400.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.200_0" function="internal">
+        <lane id=":eb_b.200_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="450.00,-14.25 450.00,-14.25"/>
+        <lane id=":eb_b.200_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="450.00,-10.75 450.00,-10.75"/>
+        <lane id=":eb_b.200_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="450.00,-7.25 450.00,-7.25"/>
+        <lane id=":eb_b.200_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="450.00,-3.75 450.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.250_0" function="internal">
+        <lane id=":eb_b.250_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="500.00,-14.25 500.00,-14.25"/>
+        <lane id=":eb_b.250_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="500.00,-10.75 500.00,-10.75"/>
+        <lane id=":eb_b.250_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="500.00,-7.25 500.00,-7.25"/>
+        <lane id=":eb_b.250_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="500.00,-3.75 500.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.300_0" function="internal">
+        <lane id=":eb_b.300_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="550.00,-14.25 550.00,-14.25"/>
+        <lane id=":eb_b.300_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="550.00,-10.75 550.00,-10.75"/>
+        <lane id=":eb_b.300_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="550.00,-7.25 550.00,-7.25"/>
+        <lane id=":eb_b.300_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="550.00,-3.75 550.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.350_0" function="internal">
+        <lane id=":eb_b.350_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="600.00,-14.25 600.00,-14.25"/>
+        <lane id=":eb_b.350_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="600.00,-10.75 600.00,-10.75"/>
+        <lane id=":eb_b.350_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="600.00,-7.25 600.00,-7.25"/>
+        <lane id=":eb_b.350_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="600.00,-3.75 600.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.400_0" function="internal">
+        <lane id=":eb_b.400_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="650.00,-14.25 650.00,-14.25"/>
+        <lane id=":eb_b.400_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="650.00,-10.75 650.00,-10.75"/>
+        <lane id=":eb_b.400_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="650.00,-7.25 650.00,-7.25"/>
+        <lane id=":eb_b.400_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="650.00,-3.75 650.00,-3.75"/>
+    </edge>
+    <edge id=":eb_b.50_0" function="internal">
+        <lane id=":eb_b.50_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="300.00,-14.25 300.00,-14.25"/>
+        <lane id=":eb_b.50_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="300.00,-10.75 300.00,-10.75"/>
+        <lane id=":eb_b.50_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="300.00,-7.25 300.00,-7.25"/>
+        <lane id=":eb_b.50_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="300.00,-3.75 300.00,-3.75"/>
+    </edge>
+    <edge id=":eb_c.1037_0" function="internal">
+        <lane id=":eb_c.1037_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,566.09 1364.25,566.09"/>
+        <lane id=":eb_c.1037_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,566.09 1360.75,566.09"/>
+        <lane id=":eb_c.1037_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,566.09 1357.25,566.09"/>
+        <lane id=":eb_c.1037_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,566.09 1353.75,566.09"/>
+    </edge>
+    <edge id=":eb_c.1086_0" function="internal">
+        <lane id=":eb_c.1086_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,615.48 1364.25,615.48"/>
+        <lane id=":eb_c.1086_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,615.48 1360.75,615.48"/>
+        <lane id=":eb_c.1086_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,615.48 1357.25,615.48"/>
+        <lane id=":eb_c.1086_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,615.48 1353.75,615.48"/>
+    </edge>
+    <edge id=":eb_c.1136_0" function="internal">
+        <lane id=":eb_c.1136_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,664.86 1364.25,664.86"/>
+        <lane id=":eb_c.1136_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,664.86 1360.75,664.86"/>
+        <lane id=":eb_c.1136_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,664.86 1357.25,664.86"/>
+        <lane id=":eb_c.1136_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,664.86 1353.75,664.86"/>
+    </edge>
+    <edge id=":eb_c.1185_0" function="internal">
+        <lane id=":eb_c.1185_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,714.24 1364.25,714.24"/>
+        <lane id=":eb_c.1185_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,714.24 1360.75,714.24"/>
+        <lane id=":eb_c.1185_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,714.24 1357.25,714.24"/>
+        <lane id=":eb_c.1185_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,714.24 1353.75,714.24"/>
+    </edge>
+    <edge id=":eb_c.1235_0" function="internal">
+        <lane id=":eb_c.1235_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,763.63 1364.25,763.63"/>
+        <lane id=":eb_c.1235_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,763.63 1360.75,763.63"/>
+        <lane id=":eb_c.1235_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,763.63 1357.25,763.63"/>
+        <lane id=":eb_c.1235_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,763.63 1353.75,763.63"/>
+    </edge>
+    <edge id=":eb_c.1284_0" function="internal">
+        <lane id=":eb_c.1284_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,813.02 1364.25,813.02"/>
+        <lane id=":eb_c.1284_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,813.02 1360.75,813.02"/>
+        <lane id=":eb_c.1284_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,813.02 1357.25,813.02"/>
+        <lane id=":eb_c.1284_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,813.02 1353.75,813.02"/>
+    </edge>
+    <edge id=":eb_c.1333_0" function="internal">
+        <lane id=":eb_c.1333_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1364.42,862.12 1364.43,862.39"/>
+        <lane id=":eb_c.1333_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1360.93,862.21 1360.93,862.50"/>
+        <lane id=":eb_c.1333_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1357.43,862.29 1357.44,862.60"/>
+        <lane id=":eb_c.1333_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1353.93,862.38 1353.94,862.71"/>
+    </edge>
+    <edge id=":eb_c.1383_0" function="internal">
+        <lane id=":eb_c.1383_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1368.50,910.72 1368.54,910.97"/>
+        <lane id=":eb_c.1383_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1365.03,911.19 1365.07,911.48"/>
+        <lane id=":eb_c.1383_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1361.57,911.67 1361.61,911.98"/>
+        <lane id=":eb_c.1383_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1358.10,912.15 1358.15,912.48"/>
+    </edge>
+    <edge id=":eb_c.1432_0" function="internal">
+        <lane id=":eb_c.1432_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1377.99,958.57 1378.06,958.83"/>
+        <lane id=":eb_c.1432_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1374.60,959.43 1374.67,959.71"/>
+        <lane id=":eb_c.1432_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1371.21,960.28 1371.28,960.58"/>
+        <lane id=":eb_c.1432_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1367.81,961.14 1367.89,961.46"/>
+    </edge>
+    <edge id=":eb_c.148_0" function="internal">
+        <lane id=":eb_c.148_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="848.16,-14.25 848.16,-14.25"/>
+        <lane id=":eb_c.148_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="848.16,-10.75 848.16,-10.75"/>
+        <lane id=":eb_c.148_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="848.16,-7.25 848.16,-7.25"/>
+        <lane id=":eb_c.148_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="848.16,-3.75 848.16,-3.75"/>
+    </edge>
+    <edge id=":eb_c.1482_0" function="internal">
+        <lane id=":eb_c.1482_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1392.78,1005.05 1392.86,1005.28"/>
+        <lane id=":eb_c.1482_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1389.50,1006.28 1389.60,1006.54"/>
+        <lane id=":eb_c.1482_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1386.22,1007.50 1386.33,1007.80"/>
+        <lane id=":eb_c.1482_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1382.94,1008.73 1383.06,1009.05"/>
+    </edge>
+    <edge id=":eb_c.1531_0" function="internal">
+        <lane id=":eb_c.1531_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1412.64,1049.57 1412.77,1049.82"/>
+        <lane id=":eb_c.1531_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1409.53,1051.17 1409.66,1051.43"/>
+        <lane id=":eb_c.1531_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1406.41,1052.77 1406.55,1053.04"/>
+        <lane id=":eb_c.1531_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1403.30,1054.36 1403.44,1054.64"/>
+    </edge>
+    <edge id=":eb_c.1580_0" function="internal">
+        <lane id=":eb_c.1580_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1437.37,1091.62 1437.52,1091.84"/>
+        <lane id=":eb_c.1580_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1434.46,1093.55 1434.62,1093.79"/>
+        <lane id=":eb_c.1580_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1431.54,1095.48 1431.71,1095.74"/>
+        <lane id=":eb_c.1580_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1428.62,1097.42 1428.80,1097.69"/>
+    </edge>
+    <edge id=":eb_c.1630_0" function="internal">
+        <lane id=":eb_c.1630_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1466.64,1130.63 1466.81,1130.83"/>
+        <lane id=":eb_c.1630_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1463.96,1132.87 1464.14,1133.09"/>
+        <lane id=":eb_c.1630_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1461.27,1135.12 1461.47,1135.36"/>
+        <lane id=":eb_c.1630_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1458.59,1137.37 1458.80,1137.62"/>
+    </edge>
+    <edge id=":eb_c.1679_0" function="internal">
+        <lane id=":eb_c.1679_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1500.09,1166.13 1500.26,1166.28"/>
+        <lane id=":eb_c.1679_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1497.67,1168.65 1497.87,1168.84"/>
+        <lane id=":eb_c.1679_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1495.25,1171.18 1495.48,1171.40"/>
+        <lane id=":eb_c.1679_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1492.83,1173.71 1493.09,1173.96"/>
+    </edge>
+    <edge id=":eb_c.1728_0" function="internal">
+        <lane id=":eb_c.1728_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1537.29,1197.64 1537.52,1197.82"/>
+        <lane id=":eb_c.1728_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1535.18,1200.43 1535.41,1200.61"/>
+        <lane id=":eb_c.1728_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1533.06,1203.22 1533.31,1203.41"/>
+        <lane id=":eb_c.1728_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1530.95,1206.02 1531.20,1206.20"/>
+    </edge>
+    <edge id=":eb_c.1778_0" function="internal">
+        <lane id=":eb_c.1778_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1577.80,1224.84 1578.02,1224.97"/>
+        <lane id=":eb_c.1778_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1576.00,1227.84 1576.25,1227.99"/>
+        <lane id=":eb_c.1778_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1574.20,1230.84 1574.47,1231.00"/>
+        <lane id=":eb_c.1778_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1572.40,1233.85 1572.69,1234.02"/>
+    </edge>
+    <edge id=":eb_c.1827_0" function="internal">
+        <lane id=":eb_c.1827_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1621.07,1247.32 1621.32,1247.43"/>
+        <lane id=":eb_c.1827_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1619.62,1250.50 1619.89,1250.62"/>
+        <lane id=":eb_c.1827_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1618.18,1253.69 1618.46,1253.82"/>
+        <lane id=":eb_c.1827_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1616.74,1256.88 1617.03,1257.01"/>
+    </edge>
+    <edge id=":eb_c.1877_0" function="internal">
+        <lane id=":eb_c.1877_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1666.60,1264.82 1666.82,1264.90"/>
+        <lane id=":eb_c.1877_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1665.51,1268.15 1665.77,1268.23"/>
+        <lane id=":eb_c.1877_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1664.43,1271.48 1664.73,1271.57"/>
+        <lane id=":eb_c.1877_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1663.34,1274.81 1663.68,1274.91"/>
+    </edge>
+    <edge id=":eb_c.1926_0" function="internal">
+        <lane id=":eb_c.1926_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1713.80,1277.14 1714.04,1277.19"/>
+        <lane id=":eb_c.1926_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1713.09,1280.57 1713.36,1280.62"/>
+        <lane id=":eb_c.1926_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1712.38,1283.99 1712.69,1284.06"/>
+        <lane id=":eb_c.1926_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1711.67,1287.42 1712.01,1287.49"/>
+    </edge>
+    <edge id=":eb_c.1975_0" function="internal">
+        <lane id=":eb_c.1975_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1762.06,1284.10 1762.30,1284.12"/>
+        <lane id=":eb_c.1975_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1761.74,1287.58 1762.02,1287.61"/>
+        <lane id=":eb_c.1975_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1761.42,1291.07 1761.74,1291.10"/>
+        <lane id=":eb_c.1975_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1761.11,1294.56 1761.45,1294.58"/>
+    </edge>
+    <edge id=":eb_c.198_0" function="internal">
+        <lane id=":eb_c.198_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="897.39,-14.25 897.71,-14.25"/>
+        <lane id=":eb_c.198_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="897.39,-10.75 897.70,-10.75"/>
+        <lane id=":eb_c.198_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="897.39,-7.25 897.68,-7.25"/>
+        <lane id=":eb_c.198_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="897.39,-3.75 897.67,-3.75"/>
+    </edge>
+    <edge id=":eb_c.2025_0" function="internal">
+        <lane id=":eb_c.2025_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1811.07,1285.75 1811.07,1285.75"/>
+        <lane id=":eb_c.2025_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1811.07,1289.25 1811.07,1289.25"/>
+        <lane id=":eb_c.2025_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1811.07,1292.75 1811.07,1292.75"/>
+        <lane id=":eb_c.2025_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1811.07,1296.25 1811.07,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2074_0" function="internal">
+        <lane id=":eb_c.2074_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1860.46,1285.75 1860.46,1285.75"/>
+        <lane id=":eb_c.2074_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1860.46,1289.25 1860.46,1289.25"/>
+        <lane id=":eb_c.2074_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1860.46,1292.75 1860.46,1292.75"/>
+        <lane id=":eb_c.2074_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1860.46,1296.25 1860.46,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2124_0" function="internal">
+        <lane id=":eb_c.2124_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1909.84,1285.75 1909.84,1285.75"/>
+        <lane id=":eb_c.2124_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1909.84,1289.25 1909.84,1289.25"/>
+        <lane id=":eb_c.2124_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1909.84,1292.75 1909.84,1292.75"/>
+        <lane id=":eb_c.2124_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1909.84,1296.25 1909.84,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2173_0" function="internal">
+        <lane id=":eb_c.2173_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1959.22,1285.75 1959.22,1285.75"/>
+        <lane id=":eb_c.2173_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1959.22,1289.25 1959.22,1289.25"/>
+        <lane id=":eb_c.2173_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1959.22,1292.75 1959.22,1292.75"/>
+        <lane id=":eb_c.2173_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1959.22,1296.25 1959.22,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2222_0" function="internal">
+        <lane id=":eb_c.2222_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2008.61,1285.75 2008.61,1285.75"/>
+        <lane id=":eb_c.2222_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2008.61,1289.25 2008.61,1289.25"/>
+        <lane id=":eb_c.2222_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2008.61,1292.75 2008.61,1292.75"/>
+        <lane id=":eb_c.2222_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2008.61,1296.25 2008.61,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2272_0" function="internal">
+        <lane id=":eb_c.2272_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2058.00,1285.75 2058.00,1285.75"/>
+        <lane id=":eb_c.2272_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2058.00,1289.25 2058.00,1289.25"/>
+        <lane id=":eb_c.2272_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2058.00,1292.75 2058.00,1292.75"/>
+        <lane id=":eb_c.2272_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2058.00,1296.25 2058.00,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2321_0" function="internal">
+        <lane id=":eb_c.2321_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2107.38,1285.75 2107.38,1285.75"/>
+        <lane id=":eb_c.2321_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2107.38,1289.25 2107.38,1289.25"/>
+        <lane id=":eb_c.2321_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2107.38,1292.75 2107.38,1292.75"/>
+        <lane id=":eb_c.2321_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2107.38,1296.25 2107.38,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2370_0" function="internal">
+        <lane id=":eb_c.2370_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2156.76,1285.75 2156.76,1285.75"/>
+        <lane id=":eb_c.2370_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2156.76,1289.25 2156.76,1289.25"/>
+        <lane id=":eb_c.2370_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2156.76,1292.75 2156.76,1292.75"/>
+        <lane id=":eb_c.2370_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2156.76,1296.25 2156.76,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2420_0" function="internal">
+        <lane id=":eb_c.2420_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2206.15,1285.75 2206.15,1285.75"/>
+        <lane id=":eb_c.2420_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2206.15,1289.25 2206.15,1289.25"/>
+        <lane id=":eb_c.2420_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2206.15,1292.75 2206.15,1292.75"/>
+        <lane id=":eb_c.2420_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2206.15,1296.25 2206.15,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2469_0" function="internal">
+        <lane id=":eb_c.2469_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2255.54,1285.75 2255.54,1285.75"/>
+        <lane id=":eb_c.2469_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2255.54,1289.25 2255.54,1289.25"/>
+        <lane id=":eb_c.2469_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2255.54,1292.75 2255.54,1292.75"/>
+        <lane id=":eb_c.2469_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2255.54,1296.25 2255.54,1296.25"/>
+    </edge>
+    <edge id=":eb_c.247_0" function="internal">
+        <lane id=":eb_c.247_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="947.19,-11.84 947.55,-11.80"/>
+        <lane id=":eb_c.247_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="946.86,-8.36 947.17,-8.32"/>
+        <lane id=":eb_c.247_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="946.53,-4.87 946.80,-4.84"/>
+        <lane id=":eb_c.247_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="946.19,-1.39 946.42,-1.36"/>
+    </edge>
+    <edge id=":eb_c.2519_0" function="internal">
+        <lane id=":eb_c.2519_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2304.92,1285.75 2304.92,1285.75"/>
+        <lane id=":eb_c.2519_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2304.92,1289.25 2304.92,1289.25"/>
+        <lane id=":eb_c.2519_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2304.92,1292.75 2304.92,1292.75"/>
+        <lane id=":eb_c.2519_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2304.92,1296.25 2304.92,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2568_0" function="internal">
+        <lane id=":eb_c.2568_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2354.30,1285.75 2354.30,1285.75"/>
+        <lane id=":eb_c.2568_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2354.30,1289.25 2354.30,1289.25"/>
+        <lane id=":eb_c.2568_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2354.30,1292.75 2354.30,1292.75"/>
+        <lane id=":eb_c.2568_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2354.30,1296.25 2354.30,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2617_0" function="internal">
+        <lane id=":eb_c.2617_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2403.69,1285.75 2403.69,1285.75"/>
+        <lane id=":eb_c.2617_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2403.69,1289.25 2403.69,1289.25"/>
+        <lane id=":eb_c.2617_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2403.69,1292.75 2403.69,1292.75"/>
+        <lane id=":eb_c.2617_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2403.69,1296.25 2403.69,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2667_0" function="internal">
+        <lane id=":eb_c.2667_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2453.07,1285.75 2453.07,1285.75"/>
+        <lane id=":eb_c.2667_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2453.07,1289.25 2453.07,1289.25"/>
+        <lane id=":eb_c.2667_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2453.07,1292.75 2453.07,1292.75"/>
+        <lane id=":eb_c.2667_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2453.07,1296.25 2453.07,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2716_0" function="internal">
+        <lane id=":eb_c.2716_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2502.46,1285.75 2502.46,1285.75"/>
+        <lane id=":eb_c.2716_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2502.46,1289.25 2502.46,1289.25"/>
+        <lane id=":eb_c.2716_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2502.46,1292.75 2502.46,1292.75"/>
+        <lane id=":eb_c.2716_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2502.46,1296.25 2502.46,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2766_0" function="internal">
+        <lane id=":eb_c.2766_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2551.84,1285.75 2551.84,1285.75"/>
+        <lane id=":eb_c.2766_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2551.84,1289.25 2551.84,1289.25"/>
+        <lane id=":eb_c.2766_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2551.84,1292.75 2551.84,1292.75"/>
+        <lane id=":eb_c.2766_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2551.84,1296.25 2551.84,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2815_0" function="internal">
+        <lane id=":eb_c.2815_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2601.23,1285.75 2601.23,1285.75"/>
+        <lane id=":eb_c.2815_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2601.23,1289.25 2601.23,1289.25"/>
+        <lane id=":eb_c.2815_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2601.23,1292.75 2601.23,1292.75"/>
+        <lane id=":eb_c.2815_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2601.23,1296.25 2601.23,1296.25"/>
+    </edge>
+    <edge id=":eb_c.2864_0" function="internal">
+        <lane id=":eb_c.2864_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.62,1285.75 2650.62,1285.75"/>
+        <lane id=":eb_c.2864_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.62,1289.25 2650.62,1289.25"/>
+        <lane id=":eb_c.2864_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.62,1292.75 2650.62,1292.75"/>
+        <lane id=":eb_c.2864_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.62,1296.25 2650.62,1296.25"/>
+    </edge>
+    <edge id=":eb_c.296_0" function="internal">
+        <lane id=":eb_c.296_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="996.54,-4.10 996.87,-4.03"/>
+        <lane id=":eb_c.296_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="995.82,-0.67 996.12,-0.61"/>
+        <lane id=":eb_c.296_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="995.09,2.75 995.37,2.81"/>
+        <lane id=":eb_c.296_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="994.37,6.18 994.62,6.23"/>
+    </edge>
+    <edge id=":eb_c.346_0" function="internal">
+        <lane id=":eb_c.346_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1044.75,8.89 1045.06,8.99"/>
+        <lane id=":eb_c.346_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1043.66,12.22 1043.95,12.32"/>
+        <lane id=":eb_c.346_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1042.57,15.55 1042.85,15.64"/>
+        <lane id=":eb_c.346_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1041.49,18.87 1041.75,18.96"/>
+    </edge>
+    <edge id=":eb_c.395_0" function="internal">
+        <lane id=":eb_c.395_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1091.26,26.98 1091.56,27.12"/>
+        <lane id=":eb_c.395_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1089.84,30.18 1090.12,30.31"/>
+        <lane id=":eb_c.395_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1088.41,33.38 1088.68,33.50"/>
+        <lane id=":eb_c.395_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1086.99,36.57 1087.24,36.69"/>
+    </edge>
+    <edge id=":eb_c.444_0" function="internal">
+        <lane id=":eb_c.444_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1135.58,49.97 1135.89,50.15"/>
+        <lane id=":eb_c.444_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1133.82,52.99 1134.09,53.15"/>
+        <lane id=":eb_c.444_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1132.06,56.02 1132.30,56.16"/>
+        <lane id=":eb_c.444_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1130.31,59.05 1130.50,59.16"/>
+    </edge>
+    <edge id=":eb_c.49_0" function="internal">
+        <lane id=":eb_c.49_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="749.38,-14.25 749.38,-14.25"/>
+        <lane id=":eb_c.49_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="749.38,-10.75 749.38,-10.75"/>
+        <lane id=":eb_c.49_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="749.38,-7.25 749.38,-7.25"/>
+        <lane id=":eb_c.49_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="749.38,-3.75 749.38,-3.75"/>
+    </edge>
+    <edge id=":eb_c.494_0" function="internal">
+        <lane id=":eb_c.494_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1177.20,77.59 1177.46,77.79"/>
+        <lane id=":eb_c.494_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1175.11,80.40 1175.35,80.58"/>
+        <lane id=":eb_c.494_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1173.01,83.20 1173.25,83.38"/>
+        <lane id=":eb_c.494_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1170.92,86.01 1171.14,86.17"/>
+    </edge>
+    <edge id=":eb_c.543_0" function="internal">
+        <lane id=":eb_c.543_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1215.58,109.50 1215.83,109.73"/>
+        <lane id=":eb_c.543_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1213.21,112.07 1213.43,112.28"/>
+        <lane id=":eb_c.543_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1210.84,114.65 1211.04,114.84"/>
+        <lane id=":eb_c.543_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1208.46,117.22 1208.65,117.39"/>
+    </edge>
+    <edge id=":eb_c.593_0" function="internal">
+        <lane id=":eb_c.593_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1250.30,145.35 1250.52,145.60"/>
+        <lane id=":eb_c.593_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1247.68,147.66 1247.88,147.90"/>
+        <lane id=":eb_c.593_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1245.05,149.97 1245.24,150.19"/>
+        <lane id=":eb_c.593_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1242.42,152.29 1242.59,152.48"/>
+    </edge>
+    <edge id=":eb_c.642_0" function="internal">
+        <lane id=":eb_c.642_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1280.99,184.72 1281.20,185.02"/>
+        <lane id=":eb_c.642_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1278.14,186.74 1278.32,187.00"/>
+        <lane id=":eb_c.642_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1275.28,188.76 1275.43,188.98"/>
+        <lane id=":eb_c.642_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1272.42,190.78 1272.54,190.95"/>
+    </edge>
+    <edge id=":eb_c.691_0" function="internal">
+        <lane id=":eb_c.691_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1307.29,227.19 1307.45,227.49"/>
+        <lane id=":eb_c.691_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1304.22,228.88 1304.37,229.15"/>
+        <lane id=":eb_c.691_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1301.15,230.56 1301.29,230.81"/>
+        <lane id=":eb_c.691_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1298.09,232.24 1298.21,232.47"/>
+    </edge>
+    <edge id=":eb_c.741_0" function="internal">
+        <lane id=":eb_c.741_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1328.86,272.22 1328.98,272.52"/>
+        <lane id=":eb_c.741_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1325.63,273.57 1325.75,273.85"/>
+        <lane id=":eb_c.741_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1322.40,274.92 1322.51,275.18"/>
+        <lane id=":eb_c.741_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1319.17,276.27 1319.27,276.51"/>
+    </edge>
+    <edge id=":eb_c.790_0" function="internal">
+        <lane id=":eb_c.790_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1345.47,319.28 1345.56,319.61"/>
+        <lane id=":eb_c.790_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1342.11,320.29 1342.20,320.59"/>
+        <lane id=":eb_c.790_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1338.76,321.29 1338.84,321.56"/>
+        <lane id=":eb_c.790_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1335.41,322.30 1335.48,322.53"/>
+    </edge>
+    <edge id=":eb_c.840_0" function="internal">
+        <lane id=":eb_c.840_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1356.92,367.88 1356.99,368.23"/>
+        <lane id=":eb_c.840_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1353.48,368.52 1353.54,368.83"/>
+        <lane id=":eb_c.840_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1350.04,369.16 1350.09,369.42"/>
+        <lane id=":eb_c.840_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1346.60,369.79 1346.64,370.02"/>
+    </edge>
+    <edge id=":eb_c.889_0" function="internal">
+        <lane id=":eb_c.889_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1363.11,417.44 1363.13,417.77"/>
+        <lane id=":eb_c.889_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1359.62,417.69 1359.64,418.00"/>
+        <lane id=":eb_c.889_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1356.12,417.93 1356.14,418.22"/>
+        <lane id=":eb_c.889_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1352.63,418.18 1352.65,418.45"/>
+    </edge>
+    <edge id=":eb_c.938_0" function="internal">
+        <lane id=":eb_c.938_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,467.32 1364.25,467.32"/>
+        <lane id=":eb_c.938_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,467.32 1360.75,467.32"/>
+        <lane id=":eb_c.938_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,467.32 1357.25,467.32"/>
+        <lane id=":eb_c.938_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,467.32 1353.75,467.32"/>
+    </edge>
+    <edge id=":eb_c.988_0" function="internal">
+        <lane id=":eb_c.988_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1364.25,516.70 1364.25,516.70"/>
+        <lane id=":eb_c.988_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1360.75,516.70 1360.75,516.70"/>
+        <lane id=":eb_c.988_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1357.25,516.70 1357.25,516.70"/>
+        <lane id=":eb_c.988_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1353.75,516.70 1353.75,516.70"/>
+    </edge>
+    <edge id=":eb_c.99_0" function="internal">
+        <lane id=":eb_c.99_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="798.77,-14.25 798.77,-14.25"/>
+        <lane id=":eb_c.99_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="798.77,-10.75 798.77,-10.75"/>
+        <lane id=":eb_c.99_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="798.77,-7.25 798.77,-7.25"/>
+        <lane id=":eb_c.99_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="798.77,-3.75 798.77,-3.75"/>
+    </edge>
+    <edge id=":eb_entry.130_0" function="internal">
+        <lane id=":eb_entry.130_0_0" index="0" allow="passenger" speed="16.67" length="2.05" width="3.50" shape="658.16,-19.34 656.26,-20.12"/>
+    </edge>
+    <edge id=":eb_entry.43_0" function="internal">
+        <lane id=":eb_entry.43_0_0" index="0" allow="passenger" speed="16.67" length="0.22" width="3.50" shape="581.64,-59.75 581.84,-59.66"/>
+    </edge>
+    <edge id=":eb_entry.87_0" function="internal">
+        <lane id=":eb_entry.87_0_0" index="0" allow="passenger" speed="16.67" length="0.10" width="3.50" shape="620.00,-39.50 620.00,-39.50"/>
+    </edge>
+    <edge id=":eb_exit.137_0" function="internal">
+        <lane id=":eb_exit.137_0_0" index="0" allow="passenger" speed="16.67" length="0.23" width="3.50" shape="375.73,-59.73 375.95,-59.82"/>
+    </edge>
+    <edge id=":eb_exit.46_0" function="internal">
+        <lane id=":eb_exit.46_0_0" index="0" allow="passenger" speed="16.67" length="2.04" width="3.50" shape="296.08,-20.20 294.27,-19.27"/>
+    </edge>
+    <edge id=":eb_exit.91_0" function="internal">
+        <lane id=":eb_exit.91_0_0" index="0" allow="passenger" speed="16.67" length="0.10" width="3.50" shape="335.00,-39.50 335.00,-39.50"/>
+    </edge>
     <edge id=":eb_off_0" function="internal">
-        <lane id=":eb_off_0_0" index="0" allow="passenger" speed="22.23" length="26.79" width="3.50" shape="272.33,-14.25 281.30,-15.01 288.44,-16.82 293.95,-19.01 298.03,-20.89"/>
+        <lane id=":eb_off_0_0" index="0" allow="passenger" speed="22.23" length="24.45" width="3.50" shape="272.33,-14.25 280.46,-14.98 286.86,-16.69 291.89,-18.65 295.89,-20.14"/>
     </edge>
     <edge id=":eb_off_1" function="internal">
-        <lane id=":eb_off_1_0" index="0" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="272.33,-14.25 298.74,-14.25"/>
-        <lane id=":eb_off_1_1" index="1" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="272.33,-10.75 298.74,-10.75"/>
-        <lane id=":eb_off_1_2" index="2" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="272.33,-7.25 298.74,-7.25"/>
-        <lane id=":eb_off_1_3" index="3" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="272.33,-3.75 298.74,-3.75"/>
+        <lane id=":eb_off_1_0" index="0" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="272.33,-14.25 298.74,-14.25"/>
+        <lane id=":eb_off_1_1" index="1" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="272.33,-10.75 298.74,-10.75"/>
+        <lane id=":eb_off_1_2" index="2" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="272.33,-7.25 298.74,-7.25"/>
+        <lane id=":eb_off_1_3" index="3" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="272.33,-3.75 298.74,-3.75"/>
     </edge>
     <edge id=":eb_on_0" function="internal">
-        <lane id=":eb_on_0_0" index="0" allow="passenger" speed="22.23" length="26.91" width="3.50" shape="654.41,-21.07 658.42,-19.12 663.78,-16.87 670.72,-15.02 679.48,-14.25"/>
-        <lane id=":eb_on_0_1" index="1" allow="passenger" speed="22.23" length="26.91" width="3.50" shape="654.41,-21.07 658.34,-18.57 663.57,-15.12 670.48,-12.07 679.48,-10.75"/>
+        <lane id=":eb_on_0_0" index="0" allow="passenger" speed="22.23" length="24.60" width="3.50" shape="656.45,-20.04 660.32,-18.33 665.24,-16.43 671.52,-14.89 679.48,-14.25"/>
+        <lane id=":eb_on_0_1" index="1" allow="passenger" speed="22.23" length="24.60" width="3.50" shape="656.45,-20.04 660.25,-17.78 665.04,-14.68 671.29,-11.93 679.48,-10.75"/>
     </edge>
     <edge id=":eb_on_2" function="internal">
         <lane id=":eb_on_2_0" index="0" allow="passenger" speed="27.78" length="25.86" width="3.50" shape="653.62,-14.25 679.48,-14.25"/>
@@ -72,6 +510,30 @@
     <edge id=":n1_4" function="internal">
         <lane id=":n1_4_0" index="0" allow="passenger" speed="9.73" length="17.14" width="3.50" shape="2322.68,1368.85 2324.30,1369.08 2328.44,1371.56 2330.92,1375.70 2331.75,1381.50"/>
     </edge>
+    <edge id=":n12.40_0" function="internal">
+        <lane id=":n12.40_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2290.00,1371.75 2290.00,1371.75"/>
+    </edge>
+    <edge id=":n12.40_1" function="internal">
+        <lane id=":n12.40_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2290.00,1368.25 2290.00,1368.25"/>
+    </edge>
+    <edge id=":n12.80_0" function="internal">
+        <lane id=":n12.80_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2250.00,1371.75 2250.00,1371.75"/>
+    </edge>
+    <edge id=":n12.80_1" function="internal">
+        <lane id=":n12.80_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2250.00,1368.25 2250.00,1368.25"/>
+    </edge>
+    <edge id=":n13.100_0" function="internal">
+        <lane id=":n13.100_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2328.25,1470.00 2328.25,1470.00"/>
+    </edge>
+    <edge id=":n13.100_1" function="internal">
+        <lane id=":n13.100_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2331.75,1470.00 2331.75,1470.00"/>
+    </edge>
+    <edge id=":n13.50_0" function="internal">
+        <lane id=":n13.50_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2328.25,1420.00 2328.25,1420.00"/>
+    </edge>
+    <edge id=":n13.50_1" function="internal">
+        <lane id=":n13.50_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2331.75,1420.00 2331.75,1420.00"/>
+    </edge>
     <edge id=":n2_0" function="internal">
         <lane id=":n2_0_0" index="0" allow="passenger" speed="9.31" length="17.43" width="3.50" shape="2208.25,1381.50 2207.65,1376.55 2205.85,1372.83 2202.84,1370.33 2198.63,1369.05"/>
     </edge>
@@ -84,11 +546,35 @@
     <edge id=":n2_3" function="internal">
         <lane id=":n2_3_0" index="0" allow="passenger" speed="15.28" length="23.04" width="3.50" shape="2221.50,1371.75 2216.51,1371.42 2210.05,1370.66 2203.59,1369.76 2198.63,1369.05"/>
     </edge>
+    <edge id=":n24.100_0" function="internal">
+        <lane id=":n24.100_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2208.25,1470.00 2208.25,1470.00"/>
+    </edge>
+    <edge id=":n24.100_1" function="internal">
+        <lane id=":n24.100_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2211.75,1470.00 2211.75,1470.00"/>
+    </edge>
+    <edge id=":n24.50_0" function="internal">
+        <lane id=":n24.50_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2208.25,1420.00 2208.25,1420.00"/>
+    </edge>
+    <edge id=":n24.50_1" function="internal">
+        <lane id=":n24.50_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2211.75,1420.00 2211.75,1420.00"/>
+    </edge>
     <edge id=":n3_0" function="internal">
         <lane id=":n3_0_0" index="0" allow="passenger" speed="6.36" length="8.47" width="3.50" shape="2331.75,1516.50 2331.42,1518.80 2330.44,1520.44 2328.80,1521.42 2326.50,1521.75"/>
     </edge>
     <edge id=":n3_1" function="internal">
         <lane id=":n3_1_0" index="0" allow="passenger" speed="4.08" length="2.82" width="3.50" shape="2326.50,1518.25 2327.27,1518.14 2327.81,1517.81 2328.14,1517.27 2328.25,1516.50"/>
+    </edge>
+    <edge id=":n34.40_0" function="internal">
+        <lane id=":n34.40_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2290.00,1521.75 2290.00,1521.75"/>
+    </edge>
+    <edge id=":n34.40_1" function="internal">
+        <lane id=":n34.40_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2290.00,1518.25 2290.00,1518.25"/>
+    </edge>
+    <edge id=":n34.80_0" function="internal">
+        <lane id=":n34.80_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2250.00,1521.75 2250.00,1521.75"/>
+    </edge>
+    <edge id=":n34.80_1" function="internal">
+        <lane id=":n34.80_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="2250.00,1518.25 2250.00,1518.25"/>
     </edge>
     <edge id=":n4_0" function="internal">
         <lane id=":n4_0_0" index="0" allow="passenger" speed="6.36" length="8.47" width="3.50" shape="2213.50,1521.75 2211.20,1521.42 2209.56,1520.44 2208.58,1518.80 2208.25,1516.50"/>
@@ -111,6 +597,30 @@
     <edge id=":s1_3" function="internal">
         <lane id=":s1_3_0" index="0" allow="passenger" speed="15.28" length="23.04" width="3.50" shape="408.62,-69.14 413.58,-69.82 420.04,-70.69 426.51,-71.43 431.50,-71.75"/>
     </edge>
+    <edge id=":s12.40_0" function="internal">
+        <lane id=":s12.40_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="460.00,-68.25 460.00,-68.25"/>
+    </edge>
+    <edge id=":s12.40_1" function="internal">
+        <lane id=":s12.40_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="460.00,-71.75 460.00,-71.75"/>
+    </edge>
+    <edge id=":s12.80_0" function="internal">
+        <lane id=":s12.80_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="500.00,-68.25 500.00,-68.25"/>
+    </edge>
+    <edge id=":s12.80_1" function="internal">
+        <lane id=":s12.80_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="500.00,-71.75 500.00,-71.75"/>
+    </edge>
+    <edge id=":s13.100_0" function="internal">
+        <lane id=":s13.100_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="418.25,-170.00 418.25,-170.00"/>
+    </edge>
+    <edge id=":s13.100_1" function="internal">
+        <lane id=":s13.100_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="421.75,-170.00 421.75,-170.00"/>
+    </edge>
+    <edge id=":s13.50_0" function="internal">
+        <lane id=":s13.50_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="418.25,-120.00 418.25,-120.00"/>
+    </edge>
+    <edge id=":s13.50_1" function="internal">
+        <lane id=":s13.50_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="421.75,-120.00 421.75,-120.00"/>
+    </edge>
     <edge id=":s2_0" function="internal">
         <lane id=":s2_0_0" index="0" allow="passenger" speed="9.31" length="17.43" width="3.50" shape="541.75,-81.50 542.35,-76.55 544.15,-72.83 547.16,-70.33 551.37,-69.05"/>
     </edge>
@@ -123,11 +633,35 @@
     <edge id=":s2_3" function="internal">
         <lane id=":s2_3_0" index="0" allow="passenger" speed="15.28" length="23.04" width="3.50" shape="528.50,-71.75 533.49,-71.42 539.95,-70.66 546.41,-69.76 551.37,-69.05"/>
     </edge>
+    <edge id=":s24.100_0" function="internal">
+        <lane id=":s24.100_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="538.25,-170.00 538.25,-170.00"/>
+    </edge>
+    <edge id=":s24.100_1" function="internal">
+        <lane id=":s24.100_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="541.75,-170.00 541.75,-170.00"/>
+    </edge>
+    <edge id=":s24.50_0" function="internal">
+        <lane id=":s24.50_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="538.25,-120.00 538.25,-120.00"/>
+    </edge>
+    <edge id=":s24.50_1" function="internal">
+        <lane id=":s24.50_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="541.75,-120.00 541.75,-120.00"/>
+    </edge>
     <edge id=":s3_0" function="internal">
         <lane id=":s3_0_0" index="0" allow="passenger" speed="6.36" length="8.47" width="3.50" shape="418.25,-216.50 418.58,-218.80 419.56,-220.44 421.20,-221.42 423.50,-221.75"/>
     </edge>
     <edge id=":s3_1" function="internal">
         <lane id=":s3_1_0" index="0" allow="passenger" speed="4.08" length="2.82" width="3.50" shape="423.50,-218.25 422.73,-218.14 422.19,-217.81 421.86,-217.27 421.75,-216.50"/>
+    </edge>
+    <edge id=":s34.40_0" function="internal">
+        <lane id=":s34.40_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="460.00,-218.25 460.00,-218.25"/>
+    </edge>
+    <edge id=":s34.40_1" function="internal">
+        <lane id=":s34.40_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="460.00,-221.75 460.00,-221.75"/>
+    </edge>
+    <edge id=":s34.80_0" function="internal">
+        <lane id=":s34.80_0_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="500.00,-218.25 500.00,-218.25"/>
+    </edge>
+    <edge id=":s34.80_1" function="internal">
+        <lane id=":s34.80_1_0" index="0" allow="passenger" speed="13.89" length="0.10" width="3.50" shape="500.00,-221.75 500.00,-221.75"/>
     </edge>
     <edge id=":s4_0" function="internal">
         <lane id=":s4_0_0" index="0" allow="passenger" speed="4.08" length="2.82" width="3.50" shape="538.25,-216.50 538.14,-217.27 537.81,-217.81 537.27,-218.14 536.50,-218.25"/>
@@ -135,18 +669,456 @@
     <edge id=":s4_1" function="internal">
         <lane id=":s4_1_0" index="0" allow="passenger" speed="6.36" length="8.47" width="3.50" shape="536.50,-221.75 538.80,-221.42 540.44,-220.44 541.42,-218.80 541.75,-216.50"/>
     </edge>
+    <edge id=":wb_a.100_0" function="internal">
+        <lane id=":wb_a.100_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2600.00,1314.25 2600.00,1314.25"/>
+        <lane id=":wb_a.100_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2600.00,1310.75 2600.00,1310.75"/>
+        <lane id=":wb_a.100_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2600.00,1307.25 2600.00,1307.25"/>
+        <lane id=":wb_a.100_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2600.00,1303.75 2600.00,1303.75"/>
+    </edge>
+    <edge id=":wb_a.150_0" function="internal">
+        <lane id=":wb_a.150_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2550.00,1314.25 2550.00,1314.25"/>
+        <lane id=":wb_a.150_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2550.00,1310.75 2550.00,1310.75"/>
+        <lane id=":wb_a.150_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2550.00,1307.25 2550.00,1307.25"/>
+        <lane id=":wb_a.150_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2550.00,1303.75 2550.00,1303.75"/>
+    </edge>
+    <edge id=":wb_a.50_0" function="internal">
+        <lane id=":wb_a.50_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.00,1314.25 2650.00,1314.25"/>
+        <lane id=":wb_a.50_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.00,1310.75 2650.00,1310.75"/>
+        <lane id=":wb_a.50_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.00,1307.25 2650.00,1307.25"/>
+        <lane id=":wb_a.50_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2650.00,1303.75 2650.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.100_0" function="internal">
+        <lane id=":wb_b.100_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2400.00,1314.25 2400.00,1314.25"/>
+        <lane id=":wb_b.100_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2400.00,1310.75 2400.00,1310.75"/>
+        <lane id=":wb_b.100_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2400.00,1307.25 2400.00,1307.25"/>
+        <lane id=":wb_b.100_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2400.00,1303.75 2400.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.150_0" function="internal">
+        <lane id=":wb_b.150_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2350.00,1314.25 2350.00,1314.25"/>
+        <lane id=":wb_b.150_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2350.00,1310.75 2350.00,1310.75"/>
+        <lane id=":wb_b.150_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2350.00,1307.25 2350.00,1307.25"/>
+        <lane id=":wb_b.150_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2350.00,1303.75 2350.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.200_0" function="internal">
+        <lane id=":wb_b.200_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2300.00,1314.25 2300.00,1314.25"/>
+        <lane id=":wb_b.200_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2300.00,1310.75 2300.00,1310.75"/>
+        <lane id=":wb_b.200_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2300.00,1307.25 2300.00,1307.25"/>
+        <lane id=":wb_b.200_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2300.00,1303.75 2300.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.250_0" function="internal">
+        <lane id=":wb_b.250_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2250.00,1314.25 2250.00,1314.25"/>
+        <lane id=":wb_b.250_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2250.00,1310.75 2250.00,1310.75"/>
+        <lane id=":wb_b.250_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2250.00,1307.25 2250.00,1307.25"/>
+        <lane id=":wb_b.250_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2250.00,1303.75 2250.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.300_0" function="internal">
+        <lane id=":wb_b.300_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2200.00,1314.25 2200.00,1314.25"/>
+        <lane id=":wb_b.300_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2200.00,1310.75 2200.00,1310.75"/>
+        <lane id=":wb_b.300_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2200.00,1307.25 2200.00,1307.25"/>
+        <lane id=":wb_b.300_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2200.00,1303.75 2200.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.350_0" function="internal">
+        <lane id=":wb_b.350_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2150.00,1314.25 2150.00,1314.25"/>
+        <lane id=":wb_b.350_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2150.00,1310.75 2150.00,1310.75"/>
+        <lane id=":wb_b.350_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2150.00,1307.25 2150.00,1307.25"/>
+        <lane id=":wb_b.350_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2150.00,1303.75 2150.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.400_0" function="internal">
+        <lane id=":wb_b.400_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2100.00,1314.25 2100.00,1314.25"/>
+        <lane id=":wb_b.400_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2100.00,1310.75 2100.00,1310.75"/>
+        <lane id=":wb_b.400_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2100.00,1307.25 2100.00,1307.25"/>
+        <lane id=":wb_b.400_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2100.00,1303.75 2100.00,1303.75"/>
+    </edge>
+    <edge id=":wb_b.50_0" function="internal">
+        <lane id=":wb_b.50_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2450.00,1314.25 2450.00,1314.25"/>
+        <lane id=":wb_b.50_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2450.00,1310.75 2450.00,1310.75"/>
+        <lane id=":wb_b.50_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2450.00,1307.25 2450.00,1307.25"/>
+        <lane id=":wb_b.50_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2450.00,1303.75 2450.00,1303.75"/>
+    </edge>
+    <edge id=":wb_c.1037_0" function="internal">
+        <lane id=":wb_c.1037_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,783.69 1335.75,783.69"/>
+        <lane id=":wb_c.1037_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,783.69 1339.25,783.69"/>
+        <lane id=":wb_c.1037_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,783.69 1342.75,783.69"/>
+        <lane id=":wb_c.1037_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,783.69 1346.25,783.69"/>
+    </edge>
+    <edge id=":wb_c.1087_0" function="internal">
+        <lane id=":wb_c.1087_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,734.30 1335.75,734.30"/>
+        <lane id=":wb_c.1087_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,734.30 1339.25,734.30"/>
+        <lane id=":wb_c.1087_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,734.30 1342.75,734.30"/>
+        <lane id=":wb_c.1087_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,734.30 1346.25,734.30"/>
+    </edge>
+    <edge id=":wb_c.1136_0" function="internal">
+        <lane id=":wb_c.1136_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,684.90 1335.75,684.90"/>
+        <lane id=":wb_c.1136_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,684.90 1339.25,684.90"/>
+        <lane id=":wb_c.1136_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,684.90 1342.75,684.90"/>
+        <lane id=":wb_c.1136_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,684.90 1346.25,684.90"/>
+    </edge>
+    <edge id=":wb_c.1185_0" function="internal">
+        <lane id=":wb_c.1185_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,635.51 1335.75,635.51"/>
+        <lane id=":wb_c.1185_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,635.51 1339.25,635.51"/>
+        <lane id=":wb_c.1185_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,635.51 1342.75,635.51"/>
+        <lane id=":wb_c.1185_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,635.51 1346.25,635.51"/>
+    </edge>
+    <edge id=":wb_c.1235_0" function="internal">
+        <lane id=":wb_c.1235_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,586.11 1335.75,586.11"/>
+        <lane id=":wb_c.1235_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,586.11 1339.25,586.11"/>
+        <lane id=":wb_c.1235_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,586.11 1342.75,586.11"/>
+        <lane id=":wb_c.1235_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,586.11 1346.25,586.11"/>
+    </edge>
+    <edge id=":wb_c.1284_0" function="internal">
+        <lane id=":wb_c.1284_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,536.72 1335.75,536.72"/>
+        <lane id=":wb_c.1284_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,536.72 1339.25,536.72"/>
+        <lane id=":wb_c.1284_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,536.72 1342.75,536.72"/>
+        <lane id=":wb_c.1284_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,536.72 1346.25,536.72"/>
+    </edge>
+    <edge id=":wb_c.1334_0" function="internal">
+        <lane id=":wb_c.1334_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,487.32 1335.75,487.32"/>
+        <lane id=":wb_c.1334_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,487.32 1339.25,487.32"/>
+        <lane id=":wb_c.1334_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,487.32 1342.75,487.32"/>
+        <lane id=":wb_c.1334_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,487.32 1346.25,487.32"/>
+    </edge>
+    <edge id=":wb_c.1383_0" function="internal">
+        <lane id=":wb_c.1383_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1335.58,438.20 1335.58,437.94"/>
+        <lane id=":wb_c.1383_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1339.08,438.12 1339.08,437.83"/>
+        <lane id=":wb_c.1383_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1342.58,438.04 1342.57,437.73"/>
+        <lane id=":wb_c.1383_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1346.08,437.96 1346.07,437.62"/>
+    </edge>
+    <edge id=":wb_c.1432_0" function="internal">
+        <lane id=":wb_c.1432_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1331.54,389.60 1331.50,389.33"/>
+        <lane id=":wb_c.1432_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1335.01,389.12 1334.97,388.83"/>
+        <lane id=":wb_c.1432_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1338.47,388.64 1338.43,388.33"/>
+        <lane id=":wb_c.1432_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1341.94,388.16 1341.90,387.84"/>
+    </edge>
+    <edge id=":wb_c.148_0" function="internal">
+        <lane id=":wb_c.148_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1901.81,1314.25 1901.81,1314.25"/>
+        <lane id=":wb_c.148_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1901.81,1310.75 1901.81,1310.75"/>
+        <lane id=":wb_c.148_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1901.81,1307.25 1901.81,1307.25"/>
+        <lane id=":wb_c.148_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1901.81,1303.75 1901.81,1303.75"/>
+    </edge>
+    <edge id=":wb_c.1482_0" function="internal">
+        <lane id=":wb_c.1482_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1322.09,341.73 1322.02,341.47"/>
+        <lane id=":wb_c.1482_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1325.48,340.87 1325.41,340.59"/>
+        <lane id=":wb_c.1482_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1328.87,340.02 1328.80,339.72"/>
+        <lane id=":wb_c.1482_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1332.27,339.16 1332.19,338.84"/>
+    </edge>
+    <edge id=":wb_c.1531_0" function="internal">
+        <lane id=":wb_c.1531_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1307.34,295.23 1307.25,295.01"/>
+        <lane id=":wb_c.1531_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1310.61,294.00 1310.52,293.75"/>
+        <lane id=":wb_c.1531_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1313.89,292.77 1313.78,292.48"/>
+        <lane id=":wb_c.1531_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1317.17,291.55 1317.04,291.21"/>
+    </edge>
+    <edge id=":wb_c.1581_0" function="internal">
+        <lane id=":wb_c.1581_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1287.49,250.68 1287.37,250.44"/>
+        <lane id=":wb_c.1581_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1290.61,249.09 1290.48,248.83"/>
+        <lane id=":wb_c.1581_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1293.73,247.50 1293.58,247.22"/>
+        <lane id=":wb_c.1581_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1296.84,245.91 1296.69,245.61"/>
+    </edge>
+    <edge id=":wb_c.1630_0" function="internal">
+        <lane id=":wb_c.1630_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1262.78,208.60 1262.64,208.40"/>
+        <lane id=":wb_c.1630_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1265.70,206.68 1265.55,206.44"/>
+        <lane id=":wb_c.1630_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1268.62,204.75 1268.45,204.49"/>
+        <lane id=":wb_c.1630_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1271.54,202.82 1271.35,202.54"/>
+    </edge>
+    <edge id=":wb_c.1679_0" function="internal">
+        <lane id=":wb_c.1679_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1233.54,169.59 1233.35,169.37"/>
+        <lane id=":wb_c.1679_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1236.22,167.34 1236.03,167.11"/>
+        <lane id=":wb_c.1679_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1238.90,165.09 1238.70,164.86"/>
+        <lane id=":wb_c.1679_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1241.58,162.84 1241.37,162.60"/>
+    </edge>
+    <edge id=":wb_c.1729_0" function="internal">
+        <lane id=":wb_c.1729_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1200.09,134.06 1199.88,133.86"/>
+        <lane id=":wb_c.1729_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1202.51,131.53 1202.30,131.33"/>
+        <lane id=":wb_c.1729_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1204.93,129.00 1204.71,128.79"/>
+        <lane id=":wb_c.1729_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1207.34,126.47 1207.12,126.25"/>
+    </edge>
+    <edge id=":wb_c.1778_0" function="internal">
+        <lane id=":wb_c.1778_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1162.88,102.47 1162.69,102.33"/>
+        <lane id=":wb_c.1778_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1165.01,99.70 1164.79,99.53"/>
+        <lane id=":wb_c.1778_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1167.14,96.92 1166.89,96.73"/>
+        <lane id=":wb_c.1778_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1169.27,94.15 1168.99,93.93"/>
+    </edge>
+    <edge id=":wb_c.1828_0" function="internal">
+        <lane id=":wb_c.1828_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1122.40,75.28 1122.17,75.15"/>
+        <lane id=":wb_c.1828_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1124.20,72.28 1123.95,72.13"/>
+        <lane id=":wb_c.1828_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1126.00,69.28 1125.73,69.12"/>
+        <lane id=":wb_c.1828_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1127.80,66.27 1127.51,66.10"/>
+    </edge>
+    <edge id=":wb_c.1877_0" function="internal">
+        <lane id=":wb_c.1877_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1079.13,52.77 1078.89,52.66"/>
+        <lane id=":wb_c.1877_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1080.58,49.58 1080.32,49.47"/>
+        <lane id=":wb_c.1877_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1082.03,46.40 1081.75,46.27"/>
+        <lane id=":wb_c.1877_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1083.48,43.21 1083.17,43.07"/>
+    </edge>
+    <edge id=":wb_c.1926_0" function="internal">
+        <lane id=":wb_c.1926_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1033.60,35.24 1033.36,35.16"/>
+        <lane id=":wb_c.1926_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1034.69,31.91 1034.42,31.82"/>
+        <lane id=":wb_c.1926_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1035.78,28.58 1035.48,28.49"/>
+        <lane id=":wb_c.1926_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1036.86,25.26 1036.54,25.15"/>
+    </edge>
+    <edge id=":wb_c.1976_0" function="internal">
+        <lane id=":wb_c.1976_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="986.39,22.90 986.16,22.85"/>
+        <lane id=":wb_c.1976_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="987.11,19.47 986.84,19.42"/>
+        <lane id=":wb_c.1976_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="987.82,16.05 987.51,15.98"/>
+        <lane id=":wb_c.1976_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="988.54,12.62 988.19,12.55"/>
+    </edge>
+    <edge id=":wb_c.198_0" function="internal">
+        <lane id=":wb_c.198_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1852.42,1314.25 1852.42,1314.25"/>
+        <lane id=":wb_c.198_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1852.42,1310.75 1852.42,1310.75"/>
+        <lane id=":wb_c.198_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1852.42,1307.25 1852.42,1307.25"/>
+        <lane id=":wb_c.198_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1852.42,1303.75 1852.42,1303.75"/>
+    </edge>
+    <edge id=":wb_c.2025_0" function="internal">
+        <lane id=":wb_c.2025_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="938.14,15.92 937.88,15.90"/>
+        <lane id=":wb_c.2025_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="938.45,12.44 938.17,12.41"/>
+        <lane id=":wb_c.2025_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="938.76,8.95 938.46,8.92"/>
+        <lane id=":wb_c.2025_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="939.08,5.46 938.74,5.44"/>
+    </edge>
+    <edge id=":wb_c.2075_0" function="internal">
+        <lane id=":wb_c.2075_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="889.12,14.25 889.12,14.25"/>
+        <lane id=":wb_c.2075_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="889.12,10.75 889.12,10.75"/>
+        <lane id=":wb_c.2075_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="889.12,7.25 889.12,7.25"/>
+        <lane id=":wb_c.2075_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="889.12,3.75 889.12,3.75"/>
+    </edge>
+    <edge id=":wb_c.2124_0" function="internal">
+        <lane id=":wb_c.2124_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="839.72,14.25 839.72,14.25"/>
+        <lane id=":wb_c.2124_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="839.72,10.75 839.72,10.75"/>
+        <lane id=":wb_c.2124_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="839.72,7.25 839.72,7.25"/>
+        <lane id=":wb_c.2124_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="839.72,3.75 839.72,3.75"/>
+    </edge>
+    <edge id=":wb_c.2173_0" function="internal">
+        <lane id=":wb_c.2173_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="790.32,14.25 790.32,14.25"/>
+        <lane id=":wb_c.2173_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="790.32,10.75 790.32,10.75"/>
+        <lane id=":wb_c.2173_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="790.32,7.25 790.32,7.25"/>
+        <lane id=":wb_c.2173_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="790.32,3.75 790.32,3.75"/>
+    </edge>
+    <edge id=":wb_c.2223_0" function="internal">
+        <lane id=":wb_c.2223_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="740.93,14.25 740.93,14.25"/>
+        <lane id=":wb_c.2223_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="740.93,10.75 740.93,10.75"/>
+        <lane id=":wb_c.2223_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="740.93,7.25 740.93,7.25"/>
+        <lane id=":wb_c.2223_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="740.93,3.75 740.93,3.75"/>
+    </edge>
+    <edge id=":wb_c.2272_0" function="internal">
+        <lane id=":wb_c.2272_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="691.53,14.25 691.53,14.25"/>
+        <lane id=":wb_c.2272_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="691.53,10.75 691.53,10.75"/>
+        <lane id=":wb_c.2272_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="691.53,7.25 691.53,7.25"/>
+        <lane id=":wb_c.2272_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="691.53,3.75 691.53,3.75"/>
+    </edge>
+    <edge id=":wb_c.2322_0" function="internal">
+        <lane id=":wb_c.2322_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="642.14,14.25 642.14,14.25"/>
+        <lane id=":wb_c.2322_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="642.14,10.75 642.14,10.75"/>
+        <lane id=":wb_c.2322_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="642.14,7.25 642.14,7.25"/>
+        <lane id=":wb_c.2322_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="642.14,3.75 642.14,3.75"/>
+    </edge>
+    <edge id=":wb_c.2371_0" function="internal">
+        <lane id=":wb_c.2371_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="592.74,14.25 592.74,14.25"/>
+        <lane id=":wb_c.2371_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="592.74,10.75 592.74,10.75"/>
+        <lane id=":wb_c.2371_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="592.74,7.25 592.74,7.25"/>
+        <lane id=":wb_c.2371_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="592.74,3.75 592.74,3.75"/>
+    </edge>
+    <edge id=":wb_c.2420_0" function="internal">
+        <lane id=":wb_c.2420_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="543.35,14.25 543.35,14.25"/>
+        <lane id=":wb_c.2420_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="543.35,10.75 543.35,10.75"/>
+        <lane id=":wb_c.2420_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="543.35,7.25 543.35,7.25"/>
+        <lane id=":wb_c.2420_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="543.35,3.75 543.35,3.75"/>
+    </edge>
+    <edge id=":wb_c.247_0" function="internal">
+        <lane id=":wb_c.247_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1803.17,1314.25 1802.86,1314.25"/>
+        <lane id=":wb_c.247_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1803.17,1310.75 1802.87,1310.75"/>
+        <lane id=":wb_c.247_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1803.17,1307.25 1802.88,1307.25"/>
+        <lane id=":wb_c.247_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1803.17,1303.75 1802.88,1303.75"/>
+    </edge>
+    <edge id=":wb_c.2470_0" function="internal">
+        <lane id=":wb_c.2470_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="493.95,14.25 493.95,14.25"/>
+        <lane id=":wb_c.2470_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="493.95,10.75 493.95,10.75"/>
+        <lane id=":wb_c.2470_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="493.95,7.25 493.95,7.25"/>
+        <lane id=":wb_c.2470_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="493.95,3.75 493.95,3.75"/>
+    </edge>
+    <edge id=":wb_c.2519_0" function="internal">
+        <lane id=":wb_c.2519_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="444.56,14.25 444.56,14.25"/>
+        <lane id=":wb_c.2519_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="444.56,10.75 444.56,10.75"/>
+        <lane id=":wb_c.2519_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="444.56,7.25 444.56,7.25"/>
+        <lane id=":wb_c.2519_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="444.56,3.75 444.56,3.75"/>
+    </edge>
+    <edge id=":wb_c.2569_0" function="internal">
+        <lane id=":wb_c.2569_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="395.16,14.25 395.16,14.25"/>
+        <lane id=":wb_c.2569_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="395.16,10.75 395.16,10.75"/>
+        <lane id=":wb_c.2569_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="395.16,7.25 395.16,7.25"/>
+        <lane id=":wb_c.2569_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="395.16,3.75 395.16,3.75"/>
+    </edge>
+    <edge id=":wb_c.2618_0" function="internal">
+        <lane id=":wb_c.2618_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="345.77,14.25 345.77,14.25"/>
+        <lane id=":wb_c.2618_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="345.77,10.75 345.77,10.75"/>
+        <lane id=":wb_c.2618_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="345.77,7.25 345.77,7.25"/>
+        <lane id=":wb_c.2618_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="345.77,3.75 345.77,3.75"/>
+    </edge>
+    <edge id=":wb_c.2667_0" function="internal">
+        <lane id=":wb_c.2667_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="296.37,14.25 296.37,14.25"/>
+        <lane id=":wb_c.2667_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="296.37,10.75 296.37,10.75"/>
+        <lane id=":wb_c.2667_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="296.37,7.25 296.37,7.25"/>
+        <lane id=":wb_c.2667_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="296.37,3.75 296.37,3.75"/>
+    </edge>
+    <edge id=":wb_c.2717_0" function="internal">
+        <lane id=":wb_c.2717_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="246.98,14.25 246.98,14.25"/>
+        <lane id=":wb_c.2717_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="246.98,10.75 246.98,10.75"/>
+        <lane id=":wb_c.2717_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="246.98,7.25 246.98,7.25"/>
+        <lane id=":wb_c.2717_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="246.98,3.75 246.98,3.75"/>
+    </edge>
+    <edge id=":wb_c.2766_0" function="internal">
+        <lane id=":wb_c.2766_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="197.58,14.25 197.58,14.25"/>
+        <lane id=":wb_c.2766_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="197.58,10.75 197.58,10.75"/>
+        <lane id=":wb_c.2766_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="197.58,7.25 197.58,7.25"/>
+        <lane id=":wb_c.2766_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="197.58,3.75 197.58,3.75"/>
+    </edge>
+    <edge id=":wb_c.2816_0" function="internal">
+        <lane id=":wb_c.2816_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="148.19,14.25 148.19,14.25"/>
+        <lane id=":wb_c.2816_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="148.19,10.75 148.19,10.75"/>
+        <lane id=":wb_c.2816_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="148.19,7.25 148.19,7.25"/>
+        <lane id=":wb_c.2816_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="148.19,3.75 148.19,3.75"/>
+    </edge>
+    <edge id=":wb_c.2865_0" function="internal">
+        <lane id=":wb_c.2865_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="98.79,14.25 98.79,14.25"/>
+        <lane id=":wb_c.2865_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="98.79,10.75 98.79,10.75"/>
+        <lane id=":wb_c.2865_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="98.79,7.25 98.79,7.25"/>
+        <lane id=":wb_c.2865_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="98.79,3.75 98.79,3.75"/>
+    </edge>
+    <edge id=":wb_c.2914_0" function="internal">
+        <lane id=":wb_c.2914_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="49.40,14.25 49.40,14.25"/>
+        <lane id=":wb_c.2914_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="49.40,10.75 49.40,10.75"/>
+        <lane id=":wb_c.2914_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="49.40,7.25 49.40,7.25"/>
+        <lane id=":wb_c.2914_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="49.40,3.75 49.40,3.75"/>
+    </edge>
+    <edge id=":wb_c.296_0" function="internal">
+        <lane id=":wb_c.296_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1753.36,1311.90 1753.02,1311.87"/>
+        <lane id=":wb_c.296_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1753.69,1308.42 1753.38,1308.39"/>
+        <lane id=":wb_c.296_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1754.02,1304.93 1753.74,1304.90"/>
+        <lane id=":wb_c.296_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1754.35,1301.45 1754.11,1301.42"/>
+    </edge>
+    <edge id=":wb_c.346_0" function="internal">
+        <lane id=":wb_c.346_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1704.02,1304.22 1703.66,1304.15"/>
+        <lane id=":wb_c.346_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1704.72,1300.79 1704.41,1300.73"/>
+        <lane id=":wb_c.346_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1705.42,1297.36 1705.16,1297.31"/>
+        <lane id=":wb_c.346_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1706.12,1293.94 1705.91,1293.89"/>
+    </edge>
+    <edge id=":wb_c.395_0" function="internal">
+        <lane id=":wb_c.395_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1655.77,1291.28 1655.45,1291.17"/>
+        <lane id=":wb_c.395_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1656.85,1287.95 1656.55,1287.85"/>
+        <lane id=":wb_c.395_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1657.93,1284.62 1657.66,1284.53"/>
+        <lane id=":wb_c.395_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1659.02,1281.29 1658.77,1281.21"/>
+    </edge>
+    <edge id=":wb_c.445_0" function="internal">
+        <lane id=":wb_c.445_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1609.21,1273.23 1608.92,1273.10"/>
+        <lane id=":wb_c.445_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1610.64,1270.04 1610.36,1269.91"/>
+        <lane id=":wb_c.445_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1612.07,1266.84 1611.80,1266.72"/>
+        <lane id=":wb_c.445_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1613.51,1263.65 1613.25,1263.54"/>
+    </edge>
+    <edge id=":wb_c.49_0" function="internal">
+        <lane id=":wb_c.49_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2000.60,1314.25 2000.60,1314.25"/>
+        <lane id=":wb_c.49_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2000.60,1310.75 2000.60,1310.75"/>
+        <lane id=":wb_c.49_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2000.60,1307.25 2000.60,1307.25"/>
+        <lane id=":wb_c.49_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="2000.60,1303.75 2000.60,1303.75"/>
+    </edge>
+    <edge id=":wb_c.494_0" function="internal">
+        <lane id=":wb_c.494_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1564.87,1250.30 1564.58,1250.13"/>
+        <lane id=":wb_c.494_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1566.62,1247.27 1566.35,1247.11"/>
+        <lane id=":wb_c.494_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1568.38,1244.24 1568.13,1244.10"/>
+        <lane id=":wb_c.494_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1570.13,1241.21 1569.91,1241.08"/>
+    </edge>
+    <edge id=":wb_c.543_0" function="internal">
+        <lane id=":wb_c.543_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1523.23,1222.73 1522.94,1222.51"/>
+        <lane id=":wb_c.543_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1525.30,1219.91 1525.05,1219.72"/>
+        <lane id=":wb_c.543_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1527.37,1217.08 1527.16,1216.92"/>
+        <lane id=":wb_c.543_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1529.44,1214.26 1529.26,1214.13"/>
+    </edge>
+    <edge id=":wb_c.593_0" function="internal">
+        <lane id=":wb_c.593_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1484.78,1190.83 1484.53,1190.60"/>
+        <lane id=":wb_c.593_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1487.15,1188.26 1486.93,1188.05"/>
+        <lane id=":wb_c.593_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1489.53,1185.68 1489.32,1185.49"/>
+        <lane id=":wb_c.593_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1491.90,1183.11 1491.71,1182.93"/>
+    </edge>
+    <edge id=":wb_c.642_0" function="internal">
+        <lane id=":wb_c.642_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1450.01,1155.02 1449.78,1154.76"/>
+        <lane id=":wb_c.642_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1452.63,1152.71 1452.43,1152.47"/>
+        <lane id=":wb_c.642_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1455.26,1150.39 1455.08,1150.19"/>
+        <lane id=":wb_c.642_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1457.89,1148.08 1457.73,1147.90"/>
+    </edge>
+    <edge id=":wb_c.692_0" function="internal">
+        <lane id=":wb_c.692_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1419.28,1115.66 1419.08,1115.38"/>
+        <lane id=":wb_c.692_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1422.14,1113.64 1421.96,1113.39"/>
+        <lane id=":wb_c.692_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1424.99,1111.62 1424.83,1111.39"/>
+        <lane id=":wb_c.692_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1427.85,1109.60 1427.71,1109.39"/>
+    </edge>
+    <edge id=":wb_c.741_0" function="internal">
+        <lane id=":wb_c.741_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1392.94,1073.23 1392.77,1072.91"/>
+        <lane id=":wb_c.741_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1396.00,1071.53 1395.85,1071.25"/>
+        <lane id=":wb_c.741_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1399.06,1069.83 1398.93,1069.59"/>
+        <lane id=":wb_c.741_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1402.12,1068.13 1402.01,1067.93"/>
+    </edge>
+    <edge id=":wb_c.790_0" function="internal">
+        <lane id=":wb_c.790_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1371.32,1028.21 1371.18,1027.89"/>
+        <lane id=":wb_c.790_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1374.54,1026.85 1374.42,1026.56"/>
+        <lane id=":wb_c.790_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1377.77,1025.50 1377.66,1025.24"/>
+        <lane id=":wb_c.790_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1381.00,1024.14 1380.91,1023.92"/>
+    </edge>
+    <edge id=":wb_c.840_0" function="internal">
+        <lane id=":wb_c.840_0_0" index="0" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1354.66,981.12 1354.57,980.82"/>
+        <lane id=":wb_c.840_0_1" index="1" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1358.01,980.13 1357.93,979.84"/>
+        <lane id=":wb_c.840_0_2" index="2" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1361.37,979.14 1361.29,978.86"/>
+        <lane id=":wb_c.840_0_3" index="3" allow="passenger" speed="27.78" length="0.30" width="3.50" shape="1364.73,978.15 1364.65,977.87"/>
+    </edge>
+    <edge id=":wb_c.889_0" function="internal">
+        <lane id=":wb_c.889_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1343.15,932.56 1343.08,932.21"/>
+        <lane id=":wb_c.889_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1346.59,931.92 1346.53,931.61"/>
+        <lane id=":wb_c.889_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1350.03,931.27 1349.98,931.01"/>
+        <lane id=":wb_c.889_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1353.47,930.63 1353.43,930.40"/>
+    </edge>
+    <edge id=":wb_c.939_0" function="internal">
+        <lane id=":wb_c.939_0_0" index="0" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1336.93,883.01 1336.90,882.65"/>
+        <lane id=":wb_c.939_0_1" index="1" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1340.42,882.74 1340.39,882.43"/>
+        <lane id=":wb_c.939_0_2" index="2" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1343.91,882.47 1343.89,882.20"/>
+        <lane id=":wb_c.939_0_3" index="3" allow="passenger" speed="27.78" length="0.29" width="3.50" shape="1347.40,882.20 1347.38,881.97"/>
+    </edge>
+    <edge id=":wb_c.988_0" function="internal">
+        <lane id=":wb_c.988_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1335.75,833.09 1335.75,833.09"/>
+        <lane id=":wb_c.988_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1339.25,833.09 1339.25,833.09"/>
+        <lane id=":wb_c.988_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1342.75,833.09 1342.75,833.09"/>
+        <lane id=":wb_c.988_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1346.25,833.09 1346.25,833.09"/>
+    </edge>
+    <edge id=":wb_c.99_0" function="internal">
+        <lane id=":wb_c.99_0_0" index="0" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1951.21,1314.25 1951.21,1314.25"/>
+        <lane id=":wb_c.99_0_1" index="1" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1951.21,1310.75 1951.21,1310.75"/>
+        <lane id=":wb_c.99_0_2" index="2" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1951.21,1307.25 1951.21,1307.25"/>
+        <lane id=":wb_c.99_0_3" index="3" allow="passenger" speed="27.78" length="0.10" width="3.50" shape="1951.21,1303.75 1951.21,1303.75"/>
+    </edge>
+    <edge id=":wb_entry.130_0" function="internal">
+        <lane id=":wb_entry.130_0_0" index="0" allow="passenger" speed="16.67" length="2.05" width="3.50" shape="2091.84,1319.34 2093.74,1320.12"/>
+    </edge>
+    <edge id=":wb_entry.43_0" function="internal">
+        <lane id=":wb_entry.43_0_0" index="0" allow="passenger" speed="16.67" length="0.22" width="3.50" shape="2168.36,1359.75 2168.16,1359.66"/>
+    </edge>
+    <edge id=":wb_entry.87_0" function="internal">
+        <lane id=":wb_entry.87_0_0" index="0" allow="passenger" speed="16.67" length="0.10" width="3.50" shape="2130.00,1339.50 2130.00,1339.50"/>
+    </edge>
+    <edge id=":wb_exit.137_0" function="internal">
+        <lane id=":wb_exit.137_0_0" index="0" allow="passenger" speed="16.67" length="0.23" width="3.50" shape="2374.27,1359.73 2374.05,1359.82"/>
+    </edge>
+    <edge id=":wb_exit.46_0" function="internal">
+        <lane id=":wb_exit.46_0_0" index="0" allow="passenger" speed="16.67" length="2.04" width="3.50" shape="2453.92,1320.20 2455.73,1319.27"/>
+    </edge>
+    <edge id=":wb_exit.91_0" function="internal">
+        <lane id=":wb_exit.91_0_0" index="0" allow="passenger" speed="16.67" length="0.10" width="3.50" shape="2415.00,1339.50 2415.00,1339.50"/>
+    </edge>
     <edge id=":wb_off_0" function="internal">
-        <lane id=":wb_off_0_0" index="0" allow="passenger" speed="22.23" length="26.79" width="3.50" shape="2477.67,1314.25 2468.70,1315.01 2461.56,1316.82 2456.05,1319.01 2451.97,1320.89"/>
+        <lane id=":wb_off_0_0" index="0" allow="passenger" speed="22.23" length="24.45" width="3.50" shape="2477.67,1314.25 2469.54,1314.98 2463.14,1316.69 2458.11,1318.65 2454.11,1320.14"/>
     </edge>
     <edge id=":wb_off_1" function="internal">
-        <lane id=":wb_off_1_0" index="0" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="2477.67,1314.25 2451.26,1314.25"/>
-        <lane id=":wb_off_1_1" index="1" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="2477.67,1310.75 2451.26,1310.75"/>
-        <lane id=":wb_off_1_2" index="2" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="2477.67,1307.25 2451.26,1307.25"/>
-        <lane id=":wb_off_1_3" index="3" allow="passenger" speed="27.78" length="26.41" width="3.50" shape="2477.67,1303.75 2451.26,1303.75"/>
+        <lane id=":wb_off_1_0" index="0" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="2477.67,1314.25 2451.26,1314.25"/>
+        <lane id=":wb_off_1_1" index="1" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="2477.67,1310.75 2451.26,1310.75"/>
+        <lane id=":wb_off_1_2" index="2" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="2477.67,1307.25 2451.26,1307.25"/>
+        <lane id=":wb_off_1_3" index="3" allow="passenger" speed="27.78" length="26.40" width="3.50" shape="2477.67,1303.75 2451.26,1303.75"/>
     </edge>
     <edge id=":wb_on_0" function="internal">
-        <lane id=":wb_on_0_0" index="0" allow="passenger" speed="22.23" length="26.91" width="3.50" shape="2095.59,1321.07 2091.58,1319.12 2086.22,1316.87 2079.28,1315.02 2070.52,1314.25"/>
-        <lane id=":wb_on_0_1" index="1" allow="passenger" speed="22.23" length="26.91" width="3.50" shape="2095.59,1321.07 2091.66,1318.57 2086.43,1315.12 2079.52,1312.07 2070.52,1310.75"/>
+        <lane id=":wb_on_0_0" index="0" allow="passenger" speed="22.23" length="24.60" width="3.50" shape="2093.55,1320.04 2089.68,1318.33 2084.76,1316.43 2078.48,1314.89 2070.52,1314.25"/>
+        <lane id=":wb_on_0_1" index="1" allow="passenger" speed="22.23" length="24.60" width="3.50" shape="2093.55,1320.04 2089.75,1317.78 2084.96,1314.68 2078.71,1311.93 2070.52,1310.75"/>
     </edge>
     <edge id=":wb_on_2" function="internal">
         <lane id=":wb_on_2_0" index="0" allow="passenger" speed="27.78" length="25.86" width="3.50" shape="2096.38,1314.25 2070.52,1314.25"/>
@@ -155,113 +1127,1523 @@
         <lane id=":wb_on_2_3" index="3" allow="passenger" speed="27.78" length="25.86" width="3.50" shape="2096.38,1303.75 2070.52,1303.75"/>
     </edge>
 
-    <edge id="-n12" from="n2" to="n1" priority="3">
-        <lane id="-n12_0" index="0" allow="passenger" speed="13.89" length="97.00" width="3.50" shape="2221.50,1368.25 2318.50,1368.25"/>
+    <edge id="-n12" from="n2" to="n12.80" priority="3">
+        <lane id="-n12_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="2221.50,1368.25 2250.00,1368.25"/>
     </edge>
-    <edge id="-n13" from="n3" to="n1" priority="3">
-        <lane id="-n13_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="2328.25,1516.50 2328.25,1381.50"/>
+    <edge id="-n12.40" from="n12.80" to="n12.40" priority="3">
+        <lane id="-n12.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="2250.00,1368.25 2290.00,1368.25"/>
     </edge>
-    <edge id="-n24" from="n4" to="n2" priority="3">
-        <lane id="-n24_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="2208.25,1516.50 2208.25,1381.50"/>
+    <edge id="-n12.80" from="n12.40" to="n1" priority="3">
+        <lane id="-n12.80_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="2290.00,1368.25 2318.50,1368.25"/>
     </edge>
-    <edge id="-n34" from="n4" to="n3" priority="3">
-        <lane id="-n34_0" index="0" allow="passenger" speed="13.89" length="113.00" width="3.50" shape="2213.50,1518.25 2326.50,1518.25"/>
+    <edge id="-n13" from="n3" to="n13.100" priority="3">
+        <lane id="-n13_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="2328.25,1516.50 2328.25,1470.00"/>
     </edge>
-    <edge id="-s12" from="s2" to="s1" priority="3">
-        <lane id="-s12_0" index="0" allow="passenger" speed="13.89" length="97.00" width="3.50" shape="528.50,-68.25 431.50,-68.25"/>
+    <edge id="-n13.100" from="n13.50" to="n1" priority="3">
+        <lane id="-n13.100_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="2328.25,1420.00 2328.25,1381.50"/>
     </edge>
-    <edge id="-s13" from="s3" to="s1" priority="3">
-        <lane id="-s13_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="421.75,-216.50 421.75,-81.50"/>
+    <edge id="-n13.50" from="n13.100" to="n13.50" priority="3">
+        <lane id="-n13.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="2328.25,1470.00 2328.25,1420.00"/>
     </edge>
-    <edge id="-s24" from="s4" to="s2" priority="3">
-        <lane id="-s24_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="541.75,-216.50 541.75,-81.50"/>
+    <edge id="-n24" from="n4" to="n24.100" priority="3">
+        <lane id="-n24_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="2208.25,1516.50 2208.25,1470.00"/>
     </edge>
-    <edge id="-s34" from="s4" to="s3" priority="3">
-        <lane id="-s34_0" index="0" allow="passenger" speed="13.89" length="113.00" width="3.50" shape="536.50,-218.25 423.50,-218.25"/>
+    <edge id="-n24.100" from="n24.50" to="n2" priority="3">
+        <lane id="-n24.100_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="2208.25,1420.00 2208.25,1381.50"/>
     </edge>
-    <edge id="eb_a" from="eb0" to="eb_off" priority="10" spreadType="center" shape="0.00,-9.00 50.00,-9.00 100.00,-9.00 150.00,-9.00 200.00,-9.00 250.00,-9.00">
-        <lane id="eb_a_0" index="0" allow="passenger" speed="27.78" length="272.33" width="3.50" shape="0.00,-14.25 50.00,-14.25 100.00,-14.25 150.00,-14.25 200.00,-14.25 272.33,-14.25"/>
-        <lane id="eb_a_1" index="1" allow="passenger" speed="27.78" length="272.33" width="3.50" shape="0.00,-10.75 50.00,-10.75 100.00,-10.75 150.00,-10.75 200.00,-10.75 272.33,-10.75"/>
-        <lane id="eb_a_2" index="2" allow="passenger" speed="27.78" length="272.33" width="3.50" shape="0.00,-7.25 50.00,-7.25 100.00,-7.25 150.00,-7.25 200.00,-7.25 272.33,-7.25"/>
-        <lane id="eb_a_3" index="3" allow="passenger" speed="27.78" length="272.33" width="3.50" shape="0.00,-3.75 50.00,-3.75 100.00,-3.75 150.00,-3.75 200.00,-3.75 272.33,-3.75"/>
+    <edge id="-n24.50" from="n24.100" to="n24.50" priority="3">
+        <lane id="-n24.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="2208.25,1470.00 2208.25,1420.00"/>
     </edge>
-    <edge id="eb_b" from="eb_off" to="eb_on" priority="10" spreadType="center" shape="250.00,-9.00 300.00,-9.00 350.00,-9.00 400.00,-9.00 450.00,-9.00 500.00,-9.00 550.00,-9.00 600.00,-9.00 650.00,-9.00 700.00,-9.00">
-        <lane id="eb_b_0" index="0" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="298.74,-14.25 300.00,-14.25 350.00,-14.25 400.00,-14.25 450.00,-14.25 500.00,-14.25 550.00,-14.25 600.00,-14.25 650.00,-14.25 653.62,-14.25"/>
-        <lane id="eb_b_1" index="1" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="298.74,-10.75 300.00,-10.75 350.00,-10.75 400.00,-10.75 450.00,-10.75 500.00,-10.75 550.00,-10.75 600.00,-10.75 650.00,-10.75 653.62,-10.75"/>
-        <lane id="eb_b_2" index="2" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="298.74,-7.25 300.00,-7.25 350.00,-7.25 400.00,-7.25 450.00,-7.25 500.00,-7.25 550.00,-7.25 600.00,-7.25 650.00,-7.25 653.62,-7.25"/>
-        <lane id="eb_b_3" index="3" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="298.74,-3.75 300.00,-3.75 350.00,-3.75 400.00,-3.75 450.00,-3.75 500.00,-3.75 550.00,-3.75 600.00,-3.75 650.00,-3.75 653.62,-3.75"/>
+    <edge id="-n34" from="n4" to="n34.80" priority="3">
+        <lane id="-n34_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="2213.50,1518.25 2250.00,1518.25"/>
     </edge>
-    <edge id="eb_c" from="eb_on" to="eb1" priority="10" spreadType="center" shape="700.00,-9.00 750.00,-9.00 800.00,-9.00 850.00,-9.00 900.00,-9.00 902.04,-8.99 904.07,-8.98 906.11,-8.96 908.15,-8.93 910.18,-8.89 912.22,-8.84 914.26,-8.78 916.29,-8.71 918.33,-8.63 920.36,-8.55 922.40,-8.45 924.43,-8.35 926.46,-8.24 928.50,-8.12 930.53,-7.98 932.56,-7.84 934.59,-7.69 936.62,-7.54 938.65,-7.37 940.68,-7.19 942.71,-7.01 944.74,-6.82 946.76,-6.61 948.79,-6.40 950.81,-6.18 952.84,-5.95 954.86,-5.71 956.88,-5.46 958.90,-5.20 960.92,-4.94 962.94,-4.66 964.96,-4.38 966.97,-4.09 968.99,-3.79 971.00,-3.48 973.01,-3.16 975.02,-2.83 977.03,-2.49 979.04,-2.14 981.04,-1.79 983.04,-1.42 985.05,-1.05 987.05,-0.67 989.05,-0.28 991.04,0.12 993.04,0.53 995.03,0.95 997.02,1.37 999.01,1.81 1001.00,2.25 1002.99,2.70 1004.97,3.16 1006.95,3.64 1008.93,4.11 1010.91,4.60 1012.89,5.10 1014.86,5.60 1016.83,6.12 1018.80,6.64 1020.76,7.17 1022.73,7.71 1024.69,8.26 1026.65,8.82 1028.60,9.38 1030.56,9.96 1032.51,10.54 1034.46,11.14 1036.40,11.74 1038.35,12.35 1040.29,12.96 1042.23,13.59 1044.16,14.23 1046.09,14.87 1048.02,15.52 1049.95,16.18 1051.87,16.85 1053.79,17.53 1055.71,18.22 1057.62,18.91 1059.54,19.62 1061.44,20.33 1063.35,21.05 1065.25,21.78 1067.15,22.52 1069.04,23.26 1070.94,24.02 1072.82,24.78 1074.71,25.55 1076.59,26.33 1078.47,27.12 1080.34,27.91 1082.22,28.72 1084.08,29.53 1085.95,30.35 1087.81,31.18 1089.66,32.02 1091.52,32.86 1093.37,33.72 1095.21,34.58 1097.05,35.45 1098.89,36.33 1100.72,37.22 1102.55,38.11 1104.38,39.01 1106.20,39.92 1108.02,40.84 1109.83,41.77 1111.64,42.70 1113.45,43.65 1115.25,44.60 1117.04,45.56 1118.84,46.53 1120.62,47.50 1122.41,48.48 1124.19,49.47 1125.96,50.47 1127.73,51.48 1129.50,52.49 1131.26,53.52 1133.02,54.55 1134.77,55.58 1136.52,56.63 1138.26,57.68 1140.00,58.74 1141.73,59.81 1143.46,60.89 1145.19,61.97 1146.91,63.07 1148.62,64.16 1150.33,65.27 1152.04,66.39 1153.73,67.51 1155.43,68.64 1157.12,69.78 1158.80,70.92 1160.48,72.07 1162.16,73.23 1163.83,74.40 1165.49,75.57 1167.15,76.76 1168.80,77.94 1170.45,79.14 1172.10,80.34 1173.73,81.55 1175.36,82.77 1176.99,84.00 1178.61,85.23 1180.23,86.47 1181.84,87.72 1183.44,88.97 1185.04,90.23 1186.64,91.50 1188.22,92.78 1189.81,94.06 1191.38,95.35 1192.95,96.65 1194.52,97.95 1196.08,99.26 1197.63,100.58 1199.18,101.90 1200.72,103.23 1202.26,104.57 1203.79,105.92 1205.31,107.27 1206.83,108.62 1208.34,109.99 1209.85,111.36 1211.34,112.74 1212.84,114.12 1214.33,115.52 1215.81,116.91 1217.28,118.32 1218.75,119.73 1220.21,121.15 1221.67,122.57 1223.12,124.00 1224.56,125.44 1226.00,126.88 1227.43,128.33 1228.85,129.79 1230.27,131.25 1231.68,132.72 1233.09,134.19 1234.48,135.67 1235.88,137.16 1237.26,138.66 1238.64,140.15 1240.01,141.66 1241.38,143.17 1242.73,144.69 1244.08,146.21 1245.43,147.74 1246.77,149.28 1248.10,150.82 1249.42,152.37 1250.74,153.92 1252.05,155.48 1253.35,157.05 1254.65,158.62 1255.94,160.19 1257.22,161.78 1258.50,163.36 1259.77,164.96 1261.03,166.56 1262.28,168.16 1263.53,169.77 1264.77,171.39 1266.00,173.01 1267.23,174.64 1268.44,176.27 1269.66,177.90 1270.86,179.55 1272.06,181.20 1273.24,182.85 1274.43,184.51 1275.60,186.17 1276.77,187.84 1277.93,189.52 1279.08,191.20 1280.22,192.88 1281.36,194.57 1282.49,196.26 1283.61,197.96 1284.73,199.67 1285.84,201.38 1286.93,203.09 1288.03,204.81 1289.11,206.54 1290.19,208.27 1291.25,210.00 1292.32,211.74 1293.37,213.48 1294.42,215.23 1295.45,216.98 1296.48,218.74 1297.51,220.50 1298.52,222.27 1299.53,224.04 1300.52,225.81 1301.52,227.59 1302.50,229.38 1303.47,231.16 1304.44,232.96 1305.40,234.75 1306.35,236.55 1307.29,238.36 1308.23,240.17 1309.16,241.98 1310.08,243.80 1310.99,245.62 1311.89,247.45 1312.78,249.28 1313.67,251.11 1314.55,252.95 1315.42,254.79 1316.28,256.63 1317.14,258.48 1317.98,260.34 1318.82,262.19 1319.65,264.05 1320.47,265.92 1321.28,267.78 1322.09,269.65 1322.88,271.53 1323.67,273.41 1324.45,275.29 1325.22,277.18 1325.98,279.06 1326.74,280.96 1327.48,282.85 1328.22,284.75 1328.95,286.65 1329.67,288.56 1330.38,290.46 1331.09,292.38 1331.78,294.29 1332.47,296.21 1333.15,298.13 1333.82,300.05 1334.48,301.98 1335.13,303.91 1335.77,305.84 1336.41,307.77 1337.04,309.71 1337.65,311.65 1338.26,313.60 1338.86,315.54 1339.46,317.49 1340.04,319.44 1340.62,321.40 1341.18,323.35 1341.74,325.31 1342.29,327.27 1342.83,329.24 1343.36,331.20 1343.88,333.17 1344.40,335.14 1344.90,337.11 1345.40,339.09 1345.89,341.07 1346.36,343.05 1346.84,345.03 1347.30,347.01 1347.75,349.00 1348.19,350.99 1348.63,352.98 1349.05,354.97 1349.47,356.96 1349.88,358.96 1350.28,360.95 1350.67,362.95 1351.05,364.95 1351.42,366.96 1351.79,368.96 1352.14,370.96 1352.49,372.97 1352.83,374.98 1353.16,376.99 1353.48,379.00 1353.79,381.01 1354.09,383.03 1354.38,385.04 1354.66,387.06 1354.94,389.08 1355.20,391.10 1355.46,393.12 1355.71,395.14 1355.95,397.16 1356.18,399.19 1356.40,401.21 1356.61,403.24 1356.81,405.26 1357.01,407.29 1357.19,409.32 1357.37,411.35 1357.54,413.38 1357.70,415.41 1357.84,417.44 1357.98,419.47 1358.12,421.50 1358.24,423.54 1358.35,425.57 1358.45,427.60 1358.55,429.64 1358.63,431.67 1358.71,433.71 1358.78,435.74 1358.84,437.78 1358.89,439.82 1358.93,441.85 1358.96,443.89 1358.98,445.93 1359.00,447.96 1359.00,450.00 1359.00,500.00 1359.00,550.00 1359.00,600.00 1359.00,650.00 1359.00,700.00 1359.00,750.00 1359.00,800.00 1359.00,850.00 1359.00,851.96 1359.02,853.91 1359.04,855.87 1359.07,857.83 1359.11,859.78 1359.16,861.74 1359.21,863.70 1359.28,865.65 1359.35,867.61 1359.43,869.56 1359.52,871.52 1359.62,873.47 1359.73,875.42 1359.85,877.38 1359.98,879.33 1360.11,881.28 1360.25,883.24 1360.41,885.19 1360.57,887.14 1360.74,889.08 1360.91,891.03 1361.10,892.98 1361.29,894.93 1361.50,896.88 1361.71,898.82 1361.93,900.76 1362.16,902.71 1362.40,904.65 1362.65,906.59 1362.90,908.53 1363.17,910.47 1363.44,912.41 1363.72,914.34 1364.01,916.28 1364.31,918.21 1364.62,920.15 1364.93,922.08 1365.25,924.01 1365.59,925.94 1365.93,927.86 1366.28,929.79 1366.64,931.71 1367.00,933.63 1367.38,935.56 1367.76,937.47 1368.16,939.39 1368.56,941.31 1368.96,943.22 1369.38,945.13 1369.81,947.04 1370.24,948.95 1370.69,950.85 1371.14,952.76 1371.60,954.66 1372.07,956.56 1372.54,958.46 1373.03,960.35 1373.52,962.25 1374.03,964.14 1374.54,966.03 1375.06,967.92 1375.58,969.80 1376.12,971.68 1376.66,973.56 1377.22,975.44 1377.78,977.31 1378.35,979.18 1378.92,981.06 1379.51,982.92 1380.10,984.79 1380.70,986.65 1381.32,988.51 1381.93,990.36 1382.56,992.22 1383.20,994.07 1383.84,995.92 1384.49,997.76 1385.15,999.60 1385.82,1001.44 1386.50,1003.28 1387.18,1005.11 1387.87,1006.94 1388.57,1008.77 1389.28,1010.59 1390.00,1012.42 1390.72,1014.23 1391.46,1016.05 1392.20,1017.86 1392.94,1019.67 1393.70,1021.47 1394.47,1023.27 1395.24,1025.07 1396.02,1026.86 1396.81,1028.66 1397.60,1030.44 1398.41,1032.23 1399.22,1034.01 1400.04,1035.78 1400.87,1037.56 1401.71,1039.32 1402.55,1041.09 1403.40,1042.85 1404.26,1044.61 1405.13,1046.36 1406.01,1048.12 1406.89,1049.86 1407.78,1051.60 1408.68,1053.34 1409.58,1055.08 1410.50,1056.81 1411.42,1058.53 1412.35,1060.25 1413.28,1061.97 1414.23,1063.69 1415.18,1065.40 1416.14,1067.10 1417.11,1068.80 1418.08,1070.50 1419.06,1072.19 1420.05,1073.88 1421.05,1075.56 1422.06,1077.24 1423.07,1078.92 1424.09,1080.59 1425.12,1082.25 1426.15,1083.92 1427.19,1085.57 1428.24,1087.22 1429.30,1088.87 1430.36,1090.51 1431.43,1092.15 1432.51,1093.78 1433.59,1095.41 1434.69,1097.04 1435.79,1098.66 1436.89,1100.27 1438.01,1101.88 1439.13,1103.48 1440.26,1105.08 1441.39,1106.67 1442.54,1108.26 1443.68,1109.85 1444.84,1111.42 1446.00,1113.00 1447.18,1114.57 1448.35,1116.13 1449.54,1117.69 1450.73,1119.24 1451.93,1120.79 1453.13,1122.33 1454.34,1123.86 1455.56,1125.40 1456.79,1126.92 1458.02,1128.44 1459.26,1129.96 1460.50,1131.47 1461.76,1132.97 1463.01,1134.47 1464.28,1135.96 1465.55,1137.45 1466.83,1138.93 1468.12,1140.40 1469.41,1141.87 1470.71,1143.34 1472.01,1144.80 1473.32,1146.25 1474.64,1147.70 1475.96,1149.14 1477.29,1150.57 1478.63,1152.00 1479.98,1153.42 1481.32,1154.84 1482.68,1156.25 1484.04,1157.66 1485.41,1159.05 1486.78,1160.45 1488.17,1161.83 1489.55,1163.21 1490.95,1164.59 1492.34,1165.96 1493.75,1167.32 1495.16,1168.68 1496.58,1170.02 1498.00,1171.37 1499.43,1172.70 1500.86,1174.03 1502.30,1175.36 1503.75,1176.68 1505.20,1177.99 1506.66,1179.29 1508.13,1180.59 1509.60,1181.88 1511.07,1183.17 1512.55,1184.45 1514.04,1185.72 1515.53,1186.99 1517.03,1188.24 1518.53,1189.50 1520.04,1190.74 1521.56,1191.98 1523.08,1193.21 1524.60,1194.44 1526.14,1195.66 1527.67,1196.87 1529.21,1198.07 1530.76,1199.27 1532.31,1200.46 1533.87,1201.65 1535.43,1202.82 1537.00,1204.00 1538.57,1205.16 1540.15,1206.32 1541.74,1207.46 1543.33,1208.61 1544.92,1209.74 1546.52,1210.87 1548.12,1211.99 1549.73,1213.11 1551.34,1214.21 1552.96,1215.31 1554.59,1216.41 1556.22,1217.49 1557.85,1218.57 1559.49,1219.64 1561.13,1220.70 1562.78,1221.76 1564.43,1222.81 1566.08,1223.85 1567.75,1224.88 1569.41,1225.91 1571.08,1226.93 1572.76,1227.94 1574.44,1228.95 1576.12,1229.94 1577.81,1230.94 1579.50,1231.92 1581.20,1232.89 1582.90,1233.86 1584.60,1234.82 1586.31,1235.77 1588.03,1236.71 1589.74,1237.65 1591.47,1238.58 1593.19,1239.50 1594.92,1240.42 1596.66,1241.32 1598.40,1242.22 1600.14,1243.11 1601.88,1243.99 1603.64,1244.87 1605.39,1245.74 1607.15,1246.60 1608.91,1247.45 1610.68,1248.29 1612.44,1249.13 1614.22,1249.96 1615.99,1250.78 1617.77,1251.59 1619.56,1252.40 1621.34,1253.19 1623.14,1253.98 1624.93,1254.76 1626.73,1255.53 1628.53,1256.30 1630.33,1257.05 1632.14,1257.80 1633.95,1258.54 1635.77,1259.28 1637.58,1260.00 1639.40,1260.72 1641.23,1261.43 1643.06,1262.13 1644.89,1262.82 1646.72,1263.50 1648.56,1264.18 1650.40,1264.85 1652.24,1265.51 1654.08,1266.16 1655.93,1266.80 1657.78,1267.44 1659.64,1268.07 1661.49,1268.68 1663.35,1269.29 1665.21,1269.90 1667.08,1270.49 1668.94,1271.08 1670.81,1271.65 1672.69,1272.22 1674.56,1272.78 1676.44,1273.34 1678.32,1273.88 1680.20,1274.42 1682.08,1274.94 1683.97,1275.46 1685.86,1275.97 1687.75,1276.48 1689.65,1276.97 1691.54,1277.46 1693.44,1277.93 1695.34,1278.40 1697.24,1278.86 1699.14,1279.31 1701.05,1279.76 1702.96,1280.19 1704.87,1280.62 1706.78,1281.03 1708.69,1281.44 1710.61,1281.84 1712.53,1282.24 1714.44,1282.62 1716.37,1283.00 1718.29,1283.36 1720.21,1283.72 1722.14,1284.07 1724.06,1284.41 1725.99,1284.75 1727.92,1285.07 1729.85,1285.38 1731.79,1285.69 1733.72,1285.99 1735.66,1286.28 1737.59,1286.56 1739.53,1286.83 1741.47,1287.10 1743.41,1287.35 1745.35,1287.60 1747.29,1287.84 1749.24,1288.07 1751.18,1288.29 1753.12,1288.50 1755.07,1288.70 1757.02,1288.90 1758.97,1289.09 1760.92,1289.26 1762.86,1289.43 1764.81,1289.59 1766.76,1289.75 1768.72,1289.89 1770.67,1290.02 1772.62,1290.15 1774.57,1290.27 1776.53,1290.38 1778.48,1290.47 1780.44,1290.57 1782.39,1290.65 1784.35,1290.72 1786.30,1290.79 1788.26,1290.84 1790.22,1290.89 1792.17,1290.93 1794.13,1290.96 1796.09,1290.98 1798.04,1291.00 1800.00,1291.00 1850.00,1291.00 1900.00,1291.00 1950.00,1291.00 2000.00,1291.00 2050.00,1291.00 2100.00,1291.00 2150.00,1291.00 2200.00,1291.00 2250.00,1291.00 2300.00,1291.00 2350.00,1291.00 2400.00,1291.00 2450.00,1291.00 2500.00,1291.00 2550.00,1291.00 2600.00,1291.00 2650.00,1291.00 2700.00,1291.00">
-        <lane id="eb_c_0" index="0" allow="passenger" speed="27.78" length="2934.24" width="3.50" shape="679.48,-14.25 750.00,-14.25 800.00,-14.25 850.00,-14.25 900.00,-14.25 902.07,-14.24 904.11,-14.23 906.17,-14.21 908.24,-14.18 910.30,-14.14 912.36,-14.09 914.43,-14.03 916.48,-13.96 918.54,-13.88 920.59,-13.79 922.66,-13.69 924.70,-13.59 926.76,-13.48 928.83,-13.36 930.89,-13.22 932.93,-13.08 934.98,-12.93 937.03,-12.77 939.10,-12.60 941.14,-12.42 943.19,-12.24 945.26,-12.04 947.30,-11.83 949.34,-11.62 951.39,-11.40 953.45,-11.17 955.49,-10.92 957.54,-10.67 959.57,-10.41 961.62,-10.14 963.66,-9.86 965.70,-9.58 967.73,-9.28 969.78,-8.98 971.81,-8.67 973.85,-8.34 975.88,-8.01 977.92,-7.66 979.94,-7.31 981.97,-6.96 983.99,-6.58 986.02,-6.21 988.04,-5.83 990.07,-5.43 992.08,-5.03 994.11,-4.61 996.11,-4.19 998.13,-3.76 1000.14,-3.32 1002.15,-2.87 1004.16,-2.42 1006.18,-1.95 1008.17,-1.47 1010.17,-0.99 1012.18,-0.49 1014.18,0.01 1016.18,0.52 1018.17,1.04 1020.16,1.57 1022.14,2.10 1024.13,2.65 1026.12,3.21 1028.10,3.77 1030.07,4.34 1032.05,4.93 1034.03,5.51 1036.01,6.12 1037.96,6.73 1039.92,7.34 1041.89,7.96 1043.87,8.60 1045.81,9.25 1047.75,9.89 1049.71,10.55 1051.66,11.22 1053.61,11.90 1055.55,12.59 1057.49,13.28 1059.42,13.98 1061.37,14.70 1063.28,15.41 1065.22,16.14 1067.14,16.88 1069.06,17.63 1070.97,18.38 1072.90,19.15 1074.79,19.92 1076.71,20.69 1078.61,21.49 1080.51,22.28 1082.40,23.08 1084.31,23.90 1086.18,24.72 1088.07,25.55 1089.96,26.39 1091.83,27.24 1093.71,28.09 1095.59,28.96 1097.44,29.83 1099.30,30.71 1101.17,31.60 1103.02,32.50 1104.86,33.39 1106.71,34.31 1108.56,35.23 1110.40,36.16 1112.23,37.10 1114.06,38.04 1115.90,39.00 1117.72,39.97 1119.53,40.94 1121.34,41.91 1123.14,42.89 1124.95,43.88 1126.76,44.89 1128.55,45.90 1130.33,46.92 1132.13,47.94 1133.91,48.99 1135.68,50.02 1137.45,51.07 1139.23,52.13 1140.98,53.19 1142.75,54.27 1144.50,55.35 1146.24,56.44 1147.99,57.53 1149.74,58.65 1151.46,59.74 1153.20,60.87 1154.93,62.01 1156.63,63.14 1158.35,64.28 1160.06,65.43 1161.76,66.58 1163.45,67.74 1165.16,68.92 1166.85,70.10 1168.53,71.29 1170.21,72.49 1171.87,73.68 1173.54,74.89 1175.21,76.11 1176.87,77.34 1178.51,78.57 1180.16,79.81 1181.79,81.05 1183.44,82.31 1185.07,83.58 1186.68,84.84 1188.30,86.11 1189.92,87.40 1191.52,88.70 1193.12,89.99 1194.72,91.30 1196.30,92.61 1197.88,93.92 1199.47,95.25 1201.03,96.58 1202.60,97.91 1204.16,99.26 1205.72,100.62 1207.27,101.99 1208.80,103.34 1210.34,104.71 1211.87,106.10 1213.40,107.49 1214.90,108.88 1216.41,110.28 1217.92,111.69 1219.42,113.10 1220.91,114.53 1222.40,115.95 1223.87,117.39 1225.34,118.82 1226.82,120.27 1228.27,121.73 1229.73,123.18 1231.18,124.66 1232.61,126.13 1234.05,127.60 1235.47,129.09 1236.90,130.58 1238.31,132.08 1239.72,133.59 1241.12,135.10 1242.51,136.60 1243.90,138.13 1245.29,139.66 1246.66,141.20 1248.01,142.73 1249.38,144.28 1250.74,145.84 1252.09,147.40 1253.42,148.97 1254.75,150.53 1256.08,152.12 1257.39,153.70 1258.70,155.28 1260.01,156.88 1261.30,158.48 1262.60,160.08 1263.89,161.70 1265.16,163.32 1266.42,164.93 1267.69,166.56 1268.95,168.21 1270.19,169.84 1271.43,171.49 1272.65,173.13 1273.88,174.78 1275.11,176.46 1276.32,178.13 1277.51,179.79 1278.71,181.47 1279.90,183.15 1281.08,184.84 1282.26,186.55 1283.42,188.24 1284.57,189.94 1285.72,191.64 1286.86,193.36 1288.00,195.08 1289.13,196.80 1290.26,198.54 1291.35,200.26 1292.47,202.01 1293.56,203.76 1294.65,205.51 1295.72,207.25 1296.80,209.01 1297.87,210.77 1298.93,212.55 1299.98,214.32 1301.01,216.09 1302.06,217.87 1303.08,219.67 1304.10,221.46 1305.10,223.24 1306.11,225.04 1307.11,226.86 1308.09,228.66 1309.06,230.47 1310.03,232.28 1311.00,234.11 1311.95,235.94 1312.89,237.76 1313.84,239.60 1314.77,241.44 1315.69,243.29 1316.61,245.14 1317.50,246.98 1318.40,248.83 1319.29,250.70 1320.17,252.56 1321.04,254.41 1321.91,256.29 1322.76,258.17 1323.61,260.04 1324.45,261.93 1325.28,263.82 1326.10,265.69 1326.92,267.59 1327.72,269.50 1328.51,271.39 1329.31,273.29 1330.08,275.21 1330.85,277.10 1331.62,279.03 1332.37,280.94 1333.12,282.86 1333.86,284.78 1334.59,286.72 1335.30,288.63 1336.02,290.58 1336.72,292.51 1337.41,294.45 1338.10,296.39 1338.78,298.34 1339.45,300.29 1340.11,302.25 1340.75,304.19 1341.40,306.13 1342.04,308.11 1342.66,310.08 1343.27,312.04 1343.88,313.99 1344.49,315.97 1345.07,317.95 1345.66,319.93 1346.23,321.90 1346.79,323.88 1347.35,325.87 1347.90,327.86 1348.43,329.84 1348.96,331.83 1349.48,333.82 1349.99,335.82 1350.49,337.82 1350.99,339.83 1351.47,341.83 1351.95,343.82 1352.42,345.84 1352.87,347.85 1353.32,349.86 1353.76,351.87 1354.19,353.89 1354.61,355.89 1355.03,357.92 1355.43,359.93 1355.83,361.96 1356.21,363.98 1356.58,366.01 1356.96,368.03 1357.31,370.06 1357.66,372.08 1358.01,374.12 1358.34,376.15 1358.67,378.19 1358.98,380.22 1359.28,382.27 1359.58,384.30 1359.86,386.34 1360.14,388.38 1360.41,390.43 1360.67,392.46 1360.92,394.51 1361.17,396.55 1361.40,398.61 1361.62,400.66 1361.83,402.71 1362.03,404.74 1362.24,406.80 1362.42,408.86 1362.60,410.90 1362.77,412.95 1362.94,415.02 1363.08,417.08 1363.22,419.11 1363.36,421.17 1363.48,423.24 1363.59,425.30 1363.69,427.34 1363.79,429.41 1363.88,431.46 1363.96,433.52 1364.03,435.57 1364.09,437.64 1364.14,439.70 1364.18,441.76 1364.21,443.83 1364.23,445.88 1364.25,447.93 1364.25,450.00 1364.25,500.00 1364.25,550.00 1364.25,600.00 1364.25,650.00 1364.25,700.00 1364.25,750.00 1364.25,800.00 1364.25,850.00 1364.25,851.93 1364.27,853.86 1364.29,855.80 1364.32,857.74 1364.36,859.66 1364.41,861.61 1364.46,863.54 1364.53,865.46 1364.60,867.41 1364.68,869.33 1364.76,871.27 1364.86,873.19 1364.97,875.11 1365.09,877.05 1365.22,878.98 1365.35,880.92 1365.48,882.84 1365.64,884.76 1365.80,886.70 1365.97,888.62 1366.14,890.55 1366.33,892.47 1366.51,894.39 1366.72,896.32 1366.93,898.24 1367.15,900.16 1367.37,902.08 1367.61,903.99 1367.86,905.92 1368.10,907.83 1368.37,909.75 1368.64,911.67 1368.91,913.57 1369.20,915.49 1369.50,917.39 1369.80,919.32 1370.11,921.23 1370.42,923.13 1370.76,925.03 1371.10,926.93 1371.44,928.84 1371.80,930.74 1372.16,932.64 1372.53,934.54 1372.90,936.42 1373.30,938.32 1373.70,940.24 1374.09,942.12 1374.50,943.99 1374.93,945.89 1375.36,947.77 1375.80,949.64 1376.25,951.54 1376.70,953.41 1377.17,955.30 1377.63,957.17 1378.11,959.04 1378.60,960.91 1379.10,962.77 1379.61,964.65 1380.12,966.52 1380.63,968.38 1381.17,970.23 1381.70,972.09 1382.25,973.94 1382.81,975.79 1383.37,977.65 1383.93,979.50 1384.52,981.34 1385.10,983.19 1385.69,985.01 1386.30,986.86 1386.91,988.70 1387.53,990.52 1388.16,992.35 1388.80,994.19 1389.44,996.00 1390.09,997.82 1390.75,999.63 1391.42,1001.46 1392.10,1003.27 1392.78,1005.08 1393.47,1006.88 1394.17,1008.67 1394.88,1010.49 1395.59,1012.27 1396.32,1014.07 1397.06,1015.87 1397.79,1017.66 1398.53,1019.42 1399.30,1021.21 1400.06,1022.99 1400.83,1024.76 1401.61,1026.54 1402.39,1028.29 1403.19,1030.06 1403.99,1031.82 1404.80,1033.57 1405.62,1035.32 1406.45,1037.06 1407.29,1038.82 1408.12,1040.56 1408.97,1042.29 1409.83,1044.02 1410.70,1045.76 1411.57,1047.48 1412.45,1049.20 1413.34,1050.93 1414.23,1052.64 1415.13,1054.34 1416.04,1056.04 1416.97,1057.75 1417.89,1059.45 1418.82,1061.15 1419.76,1062.83 1420.71,1064.51 1421.67,1066.20 1422.63,1067.88 1423.60,1069.55 1424.57,1071.21 1425.56,1072.86 1426.56,1074.53 1427.56,1076.20 1428.56,1077.84 1429.58,1079.49 1430.61,1081.14 1431.63,1082.76 1432.66,1084.39 1433.71,1086.03 1434.76,1087.65 1435.82,1089.27 1436.89,1090.88 1437.95,1092.49 1439.04,1094.10 1440.13,1095.70 1441.21,1097.29 1442.32,1098.88 1443.42,1100.46 1444.54,1102.05 1445.66,1103.61 1446.80,1105.19 1447.92,1106.76 1449.07,1108.31 1450.21,1109.87 1451.38,1111.42 1452.54,1112.96 1453.71,1114.50 1454.89,1116.03 1456.08,1117.57 1457.26,1119.09 1458.46,1120.60 1459.66,1122.12 1460.87,1123.62 1462.09,1125.13 1463.32,1126.63 1464.54,1128.12 1465.79,1129.60 1467.02,1131.09 1468.28,1132.55 1469.53,1134.03 1470.79,1135.48 1472.07,1136.94 1473.35,1138.40 1474.64,1139.86 1475.92,1141.29 1477.21,1142.72 1478.52,1144.16 1479.82,1145.58 1481.13,1146.99 1482.45,1148.40 1483.79,1149.81 1485.12,1151.22 1486.46,1152.61 1487.80,1153.99 1489.16,1155.37 1490.51,1156.75 1491.88,1158.11 1493.25,1159.48 1494.64,1160.85 1496.01,1162.20 1497.39,1163.54 1498.78,1164.88 1500.19,1166.21 1501.60,1167.55 1503.01,1168.86 1504.43,1170.18 1505.85,1171.49 1507.28,1172.79 1508.71,1174.08 1510.14,1175.36 1511.60,1176.65 1513.06,1177.93 1514.52,1179.21 1515.97,1180.47 1517.45,1181.72 1518.91,1182.98 1520.40,1184.21 1521.88,1185.46 1523.37,1186.68 1524.87,1187.91 1526.38,1189.13 1527.88,1190.34 1529.40,1191.54 1530.91,1192.74 1532.43,1193.92 1533.97,1195.11 1535.50,1196.29 1537.04,1197.46 1538.58,1198.62 1540.14,1199.79 1541.68,1200.93 1543.23,1202.07 1544.81,1203.20 1546.39,1204.34 1547.95,1205.46 1549.54,1206.58 1551.12,1207.68 1552.71,1208.79 1554.30,1209.87 1555.90,1210.96 1557.51,1212.05 1559.12,1213.11 1560.73,1214.18 1562.35,1215.24 1563.97,1216.29 1565.61,1217.34 1567.24,1218.37 1568.86,1219.39 1570.51,1220.42 1572.16,1221.44 1573.80,1222.44 1575.47,1223.44 1577.13,1224.44 1578.79,1225.42 1580.46,1226.41 1582.12,1227.37 1583.80,1228.33 1585.49,1229.29 1587.17,1230.24 1588.84,1231.17 1590.55,1232.11 1592.25,1233.04 1593.95,1233.95 1595.66,1234.87 1597.36,1235.77 1599.07,1236.66 1600.80,1237.55 1602.52,1238.43 1604.24,1239.30 1605.98,1240.17 1607.71,1241.03 1609.44,1241.88 1611.18,1242.71 1612.94,1243.55 1614.68,1244.38 1616.43,1245.20 1618.18,1246.01 1619.94,1246.81 1621.71,1247.61 1623.46,1248.39 1625.24,1249.17 1627.01,1249.94 1628.79,1250.70 1630.57,1251.46 1632.34,1252.20 1634.14,1252.95 1635.93,1253.68 1637.73,1254.41 1639.52,1255.12 1641.32,1255.83 1643.12,1256.53 1644.92,1257.22 1646.73,1257.90 1648.54,1258.58 1650.37,1259.25 1652.18,1259.91 1654.00,1260.56 1655.81,1261.20 1657.65,1261.84 1659.48,1262.47 1661.30,1263.09 1663.13,1263.69 1664.99,1264.30 1666.82,1264.90 1668.66,1265.48 1670.50,1266.07 1672.34,1266.63 1674.20,1267.19 1676.06,1267.75 1677.91,1268.30 1679.77,1268.83 1681.62,1269.37 1683.48,1269.88 1685.35,1270.39 1687.23,1270.90 1689.09,1271.40 1690.96,1271.89 1692.83,1272.37 1694.70,1272.83 1696.59,1273.30 1698.46,1273.75 1700.35,1274.20 1702.23,1274.64 1704.11,1275.07 1706.00,1275.49 1707.88,1275.90 1709.78,1276.30 1711.68,1276.70 1713.58,1277.10 1715.46,1277.47 1717.36,1277.84 1719.26,1278.20 1721.16,1278.56 1723.07,1278.90 1724.97,1279.24 1726.87,1279.58 1728.77,1279.89 1730.68,1280.20 1732.61,1280.50 1734.51,1280.80 1736.43,1281.09 1738.33,1281.36 1740.25,1281.63 1742.17,1281.90 1744.08,1282.14 1746.01,1282.39 1747.92,1282.63 1749.84,1282.85 1751.76,1283.07 1753.67,1283.28 1755.61,1283.48 1757.54,1283.68 1759.45,1283.86 1761.38,1284.03 1763.30,1284.20 1765.24,1284.36 1767.16,1284.52 1769.08,1284.65 1771.02,1284.78 1772.96,1284.91 1774.88,1285.03 1776.80,1285.14 1778.73,1285.23 1780.68,1285.33 1782.59,1285.40 1784.54,1285.47 1786.46,1285.54 1788.39,1285.59 1790.34,1285.64 1792.26,1285.68 1794.20,1285.71 1796.14,1285.73 1798.07,1285.75 1800.00,1285.75 1850.00,1285.75 1900.00,1285.75 1950.00,1285.75 2000.00,1285.75 2050.00,1285.75 2100.00,1285.75 2150.00,1285.75 2200.00,1285.75 2250.00,1285.75 2300.00,1285.75 2350.00,1285.75 2400.00,1285.75 2450.00,1285.75 2500.00,1285.75 2550.00,1285.75 2600.00,1285.75 2650.00,1285.75 2700.00,1285.75"/>
-        <lane id="eb_c_1" index="1" allow="passenger" speed="27.78" length="2934.24" width="3.50" shape="679.48,-10.75 750.00,-10.75 800.00,-10.75 850.00,-10.75 900.00,-10.75 902.05,-10.74 904.08,-10.73 906.13,-10.71 908.18,-10.68 910.22,-10.64 912.27,-10.59 914.32,-10.53 916.35,-10.46 918.40,-10.38 920.44,-10.30 922.49,-10.20 924.52,-10.10 926.56,-9.99 928.61,-9.87 930.65,-9.73 932.68,-9.59 934.72,-9.44 936.76,-9.28 938.80,-9.11 940.83,-8.93 942.87,-8.75 944.91,-8.56 946.94,-8.35 948.97,-8.14 951.00,-7.92 953.04,-7.69 955.07,-7.45 957.10,-7.20 959.12,-6.94 961.15,-6.67 963.18,-6.39 965.21,-6.11 967.22,-5.82 969.25,-5.52 971.27,-5.21 973.29,-4.89 975.31,-4.56 977.33,-4.21 979.34,-3.86 981.35,-3.51 983.36,-3.14 985.37,-2.77 987.38,-2.39 989.39,-2.00 991.39,-1.60 993.40,-1.18 995.39,-0.76 997.39,-0.34 999.39,0.10 1001.38,0.54 1003.38,0.99 1005.37,1.46 1007.36,1.94 1009.34,2.41 1011.33,2.90 1013.32,3.40 1015.30,3.91 1017.28,4.43 1019.25,4.95 1021.22,5.48 1023.20,6.02 1025.17,6.58 1027.13,7.14 1029.09,7.70 1031.06,8.28 1033.02,8.86 1034.98,9.47 1036.92,10.07 1038.87,10.68 1040.82,11.29 1042.78,11.93 1044.71,12.57 1046.64,13.21 1048.58,13.86 1050.52,14.53 1052.45,15.20 1054.38,15.88 1056.30,16.57 1058.22,17.27 1060.15,17.98 1062.05,18.69 1063.97,19.41 1065.88,20.15 1067.79,20.89 1069.68,21.63 1071.59,22.40 1073.48,23.16 1075.38,23.93 1077.26,24.72 1079.15,25.51 1081.03,26.30 1082.92,27.11 1084.78,27.93 1086.66,28.75 1088.53,29.58 1090.38,30.43 1092.25,31.27 1094.11,32.13 1095.95,33.00 1097.80,33.87 1099.65,34.75 1101.49,35.65 1103.32,36.54 1105.16,37.44 1106.99,38.36 1108.81,39.28 1110.63,40.21 1112.45,41.15 1114.27,42.10 1116.07,43.06 1117.87,44.02 1119.67,44.99 1121.46,45.96 1123.26,46.95 1125.05,47.94 1126.82,48.95 1128.60,49.96 1130.38,50.97 1132.14,52.01 1133.91,53.04 1135.66,54.08 1137.42,55.13 1139.17,56.18 1140.92,57.25 1142.65,58.32 1144.39,59.41 1146.12,60.49 1147.85,61.60 1149.57,62.69 1151.29,63.80 1153.00,64.93 1154.70,66.05 1156.40,67.19 1158.10,68.33 1159.79,69.47 1161.47,70.63 1163.16,71.79 1164.84,72.97 1166.50,74.14 1168.17,75.34 1169.82,76.52 1171.48,77.72 1173.14,78.93 1174.78,80.15 1176.41,81.37 1178.05,82.60 1179.67,83.84 1181.30,85.08 1182.92,86.34 1184.52,87.59 1186.13,88.86 1187.73,90.13 1189.32,91.42 1190.91,92.70 1192.49,94.00 1194.07,95.30 1195.64,96.61 1197.21,97.92 1198.76,99.25 1200.32,100.57 1201.87,101.91 1203.41,103.25 1204.95,104.61 1206.47,105.96 1208.00,107.32 1209.52,108.69 1211.03,110.07 1212.53,111.45 1214.03,112.84 1215.53,114.24 1217.01,115.64 1218.49,117.06 1219.97,118.47 1221.43,119.90 1222.89,121.32 1224.35,122.76 1225.80,124.20 1227.24,125.65 1228.68,127.11 1230.10,128.57 1231.53,130.03 1232.94,131.51 1234.36,132.99 1235.76,134.47 1237.16,135.97 1238.55,137.47 1239.93,138.97 1241.31,140.48 1242.68,142.00 1244.04,143.53 1245.39,145.05 1246.75,146.59 1248.09,148.13 1249.43,149.68 1250.75,151.24 1252.08,152.79 1253.39,154.36 1254.70,155.93 1256.00,157.51 1257.30,159.09 1258.58,160.68 1259.87,162.27 1261.14,163.87 1262.41,165.48 1263.66,167.08 1264.92,168.70 1266.16,170.33 1267.40,171.95 1268.63,173.59 1269.84,175.22 1271.07,176.86 1272.28,178.52 1273.48,180.18 1274.66,181.83 1275.86,183.50 1277.03,185.16 1278.21,186.84 1279.37,188.53 1280.53,190.21 1281.67,191.90 1282.81,193.59 1283.95,195.29 1285.07,197.00 1286.20,198.71 1287.31,200.43 1288.40,202.15 1289.51,203.88 1290.59,205.61 1291.68,207.35 1292.74,209.08 1293.81,210.83 1294.87,212.58 1295.92,214.34 1296.96,216.09 1297.99,217.86 1299.03,219.62 1300.04,221.40 1301.05,223.18 1302.05,224.95 1303.05,226.74 1304.04,228.54 1305.01,230.33 1305.98,232.13 1306.94,233.93 1307.90,235.74 1308.84,237.55 1309.78,239.37 1310.72,241.19 1311.64,243.01 1312.56,244.84 1313.46,246.68 1314.35,248.51 1315.25,250.35 1316.13,252.20 1317.00,254.05 1317.87,255.89 1318.73,257.75 1319.57,259.62 1320.42,261.47 1321.25,263.34 1322.07,265.22 1322.89,267.08 1323.70,268.96 1324.49,270.85 1325.28,272.74 1326.07,274.62 1326.84,276.52 1327.60,278.41 1328.37,280.32 1329.11,282.21 1329.85,284.12 1330.59,286.03 1331.31,287.95 1332.02,289.85 1332.73,291.78 1333.43,293.70 1334.12,295.62 1334.80,297.55 1335.47,299.48 1336.14,301.42 1336.79,303.36 1337.43,305.29 1338.07,307.22 1338.71,309.18 1339.32,311.13 1339.93,313.08 1340.53,315.02 1341.14,316.98 1341.72,318.94 1342.30,320.91 1342.86,322.87 1343.42,324.83 1343.98,326.80 1344.52,328.78 1345.05,330.75 1345.57,332.72 1346.09,334.70 1346.60,336.68 1347.10,338.67 1347.59,340.66 1348.06,342.64 1348.54,344.63 1349.01,346.62 1349.46,348.62 1349.90,350.61 1350.34,352.61 1350.76,354.61 1351.18,356.60 1351.60,358.61 1352.00,360.61 1352.39,362.62 1352.77,364.63 1353.14,366.64 1353.51,368.65 1353.86,370.66 1354.21,372.67 1354.56,374.69 1354.89,376.71 1355.21,378.73 1355.52,380.75 1355.82,382.78 1356.11,384.79 1356.39,386.82 1356.67,388.85 1356.94,390.88 1357.20,392.90 1357.45,394.93 1357.69,396.96 1357.92,399.00 1358.14,401.03 1358.35,403.06 1358.55,405.09 1358.75,407.13 1358.93,409.17 1359.11,411.20 1359.28,413.24 1359.45,415.28 1359.59,417.32 1359.73,419.35 1359.87,421.39 1359.99,423.44 1360.10,425.48 1360.20,427.51 1360.30,429.56 1360.38,431.60 1360.46,433.65 1360.53,435.68 1360.59,437.73 1360.64,439.78 1360.68,441.82 1360.71,443.87 1360.73,445.91 1360.75,447.95 1360.75,450.00 1360.75,500.00 1360.75,550.00 1360.75,600.00 1360.75,650.00 1360.75,700.00 1360.75,750.00 1360.75,800.00 1360.75,850.00 1360.75,851.95 1360.77,853.89 1360.79,855.85 1360.82,857.80 1360.86,859.74 1360.91,861.70 1360.96,863.65 1361.03,865.59 1361.10,867.54 1361.18,869.48 1361.27,871.44 1361.37,873.38 1361.48,875.32 1361.60,877.27 1361.73,879.21 1361.86,881.16 1361.99,883.11 1362.15,885.05 1362.31,886.99 1362.48,888.93 1362.65,890.87 1362.84,892.81 1363.03,894.75 1363.24,896.69 1363.45,898.63 1363.67,900.56 1363.90,902.50 1364.14,904.43 1364.39,906.37 1364.63,908.30 1364.90,910.23 1365.17,912.16 1365.45,914.08 1365.74,916.02 1366.04,917.94 1366.35,919.87 1366.66,921.80 1366.97,923.72 1367.31,925.64 1367.65,927.55 1368.00,929.47 1368.36,931.39 1368.72,933.30 1369.10,935.22 1369.47,937.12 1369.87,939.03 1370.27,940.95 1370.67,942.85 1371.09,944.75 1371.52,946.66 1371.95,948.56 1372.39,950.45 1372.84,952.35 1373.30,954.24 1373.77,956.14 1374.24,958.03 1374.72,959.91 1375.21,961.80 1375.72,963.68 1376.23,965.57 1376.75,967.45 1377.26,969.33 1377.80,971.20 1378.34,973.07 1378.90,974.94 1379.46,976.80 1380.02,978.67 1380.59,980.54 1381.18,982.39 1381.77,984.26 1382.36,986.10 1382.98,987.96 1383.59,989.81 1384.22,991.65 1384.85,993.50 1385.49,995.34 1386.14,997.17 1386.80,999.01 1387.46,1000.84 1388.14,1002.67 1388.82,1004.50 1389.51,1006.32 1390.20,1008.14 1390.91,1009.95 1391.63,1011.78 1392.34,1013.58 1393.08,1015.39 1393.82,1017.20 1394.56,1019.00 1395.31,1020.79 1396.08,1022.58 1396.85,1024.38 1397.62,1026.16 1398.41,1027.95 1399.20,1029.72 1400.00,1031.51 1400.81,1033.28 1401.63,1035.04 1402.45,1036.81 1403.29,1038.57 1404.13,1040.33 1404.97,1042.09 1405.83,1043.84 1406.70,1045.58 1407.57,1047.33 1408.45,1049.07 1409.34,1050.80 1410.23,1052.54 1411.13,1054.27 1412.04,1055.99 1412.96,1057.70 1413.89,1059.42 1414.82,1061.13 1415.76,1062.84 1416.71,1064.54 1417.66,1066.24 1418.63,1067.93 1419.60,1069.63 1420.57,1071.31 1421.56,1072.99 1422.55,1074.66 1423.56,1076.34 1424.57,1078.01 1425.58,1079.67 1426.61,1081.33 1427.64,1082.99 1428.67,1084.63 1429.71,1086.28 1430.77,1087.92 1431.83,1089.56 1432.89,1091.19 1433.97,1092.81 1435.04,1094.44 1436.14,1096.06 1437.24,1097.67 1438.33,1099.28 1439.45,1100.88 1440.56,1102.47 1441.69,1104.07 1442.81,1105.65 1443.96,1107.24 1445.09,1108.82 1446.25,1110.38 1447.40,1111.96 1448.58,1113.52 1449.75,1115.07 1450.93,1116.63 1452.12,1118.17 1453.31,1119.72 1454.51,1121.25 1455.71,1122.77 1456.93,1124.31 1458.15,1125.82 1459.38,1127.34 1460.61,1128.85 1461.85,1130.35 1463.10,1131.85 1464.35,1133.34 1465.61,1134.82 1466.88,1136.31 1468.15,1137.78 1469.44,1139.25 1470.72,1140.71 1472.02,1142.18 1473.31,1143.63 1474.62,1145.07 1475.93,1146.52 1477.25,1147.95 1478.57,1149.38 1479.90,1150.80 1481.25,1152.22 1482.59,1153.63 1483.94,1155.04 1485.29,1156.44 1486.66,1157.82 1488.02,1159.22 1489.41,1160.59 1490.78,1161.97 1492.18,1163.34 1493.56,1164.71 1494.96,1166.06 1496.37,1167.41 1497.78,1168.75 1499.20,1170.10 1500.62,1171.42 1502.05,1172.75 1503.48,1174.07 1504.93,1175.38 1506.37,1176.69 1507.82,1177.98 1509.29,1179.28 1510.75,1180.56 1512.22,1181.85 1513.69,1183.12 1515.18,1184.39 1516.66,1185.65 1518.15,1186.90 1519.65,1188.15 1521.15,1189.39 1522.66,1190.62 1524.18,1191.85 1525.69,1193.07 1527.23,1194.29 1528.75,1195.49 1530.28,1196.69 1531.83,1197.88 1533.37,1199.07 1534.93,1200.25 1536.48,1201.42 1538.05,1202.60 1539.61,1203.75 1541.18,1204.90 1542.76,1206.04 1544.35,1207.19 1545.93,1208.31 1547.53,1209.44 1549.12,1210.55 1550.72,1211.67 1552.33,1212.76 1553.94,1213.86 1555.56,1214.96 1557.19,1216.03 1558.81,1217.11 1560.44,1218.17 1562.08,1219.23 1563.72,1220.29 1565.37,1221.33 1567.01,1222.36 1568.67,1223.39 1570.33,1224.42 1571.99,1225.43 1573.66,1226.44 1575.34,1227.45 1577.01,1228.43 1578.69,1229.43 1580.37,1230.40 1582.07,1231.37 1583.76,1232.34 1585.46,1233.29 1587.15,1234.24 1588.87,1235.18 1590.58,1236.11 1592.30,1237.04 1594.01,1237.96 1595.73,1238.87 1597.46,1239.77 1599.20,1240.66 1600.93,1241.55 1602.67,1242.43 1604.42,1243.30 1606.16,1244.17 1607.91,1245.03 1609.67,1245.87 1611.43,1246.71 1613.19,1247.55 1614.96,1248.37 1616.72,1249.19 1618.49,1250.00 1620.28,1250.80 1622.05,1251.59 1623.84,1252.38 1625.62,1253.15 1627.42,1253.92 1629.21,1254.69 1631.00,1255.43 1632.81,1256.18 1634.61,1256.92 1636.42,1257.66 1638.23,1258.37 1640.04,1259.09 1641.86,1259.80 1643.68,1260.49 1645.50,1261.18 1647.33,1261.86 1649.16,1262.54 1650.99,1263.20 1652.83,1263.86 1654.66,1264.51 1656.50,1265.15 1658.35,1265.78 1660.19,1266.41 1662.04,1267.02 1663.90,1267.63 1665.75,1268.23 1667.61,1268.82 1669.46,1269.41 1671.32,1269.98 1673.19,1270.54 1675.06,1271.10 1676.93,1271.66 1678.80,1272.20 1680.67,1272.74 1682.55,1273.25 1684.43,1273.77 1686.32,1274.28 1688.20,1274.79 1690.09,1275.28 1691.97,1275.76 1693.86,1276.23 1695.76,1276.70 1697.65,1277.16 1699.54,1277.61 1701.44,1278.05 1703.34,1278.48 1705.25,1278.91 1707.15,1279.32 1709.05,1279.73 1710.97,1280.13 1712.88,1280.53 1714.78,1280.90 1716.70,1281.28 1718.61,1281.64 1720.53,1282.00 1722.45,1282.35 1724.36,1282.69 1726.28,1283.03 1728.20,1283.34 1730.13,1283.65 1732.06,1283.96 1733.98,1284.26 1735.92,1284.55 1737.84,1284.83 1739.77,1285.10 1741.70,1285.37 1743.63,1285.61 1745.57,1285.86 1747.50,1286.10 1749.44,1286.33 1751.37,1286.55 1753.30,1286.76 1755.25,1286.96 1757.19,1287.16 1759.13,1287.35 1761.07,1287.52 1763.01,1287.69 1764.95,1287.85 1766.89,1288.01 1768.84,1288.14 1770.79,1288.27 1772.73,1288.40 1774.67,1288.52 1776.62,1288.63 1778.56,1288.72 1780.52,1288.82 1782.46,1288.90 1784.41,1288.97 1786.35,1289.04 1788.30,1289.09 1790.26,1289.14 1792.20,1289.18 1794.15,1289.21 1796.11,1289.23 1798.05,1289.25 1800.00,1289.25 1850.00,1289.25 1900.00,1289.25 1950.00,1289.25 2000.00,1289.25 2050.00,1289.25 2100.00,1289.25 2150.00,1289.25 2200.00,1289.25 2250.00,1289.25 2300.00,1289.25 2350.00,1289.25 2400.00,1289.25 2450.00,1289.25 2500.00,1289.25 2550.00,1289.25 2600.00,1289.25 2650.00,1289.25 2700.00,1289.25"/>
-        <lane id="eb_c_2" index="2" allow="passenger" speed="27.78" length="2934.24" width="3.50" shape="679.48,-7.25 750.00,-7.25 800.00,-7.25 850.00,-7.25 900.00,-7.25 902.03,-7.24 904.06,-7.23 906.09,-7.21 908.12,-7.18 910.14,-7.14 912.17,-7.09 914.20,-7.03 916.23,-6.96 918.26,-6.88 920.28,-6.80 922.31,-6.70 924.34,-6.60 926.36,-6.49 928.39,-6.37 930.41,-6.23 932.44,-6.09 934.46,-5.94 936.48,-5.80 938.50,-5.63 940.53,-5.45 942.55,-5.27 944.57,-5.08 946.58,-4.87 948.61,-4.66 950.62,-4.44 952.64,-4.21 954.65,-3.97 956.66,-3.72 958.68,-3.46 960.69,-3.21 962.70,-2.93 964.71,-2.65 966.72,-2.36 968.73,-2.06 970.73,-1.75 972.73,-1.43 974.73,-1.10 976.73,-0.77 978.74,-0.42 980.73,-0.07 982.72,0.30 984.73,0.67 986.72,1.05 988.71,1.44 990.69,1.84 992.68,2.24 994.67,2.66 996.65,3.08 998.63,3.52 1000.62,3.96 1002.60,4.41 1004.57,4.86 1006.54,5.34 1008.52,5.81 1010.49,6.30 1012.46,6.80 1014.42,7.29 1016.38,7.81 1018.35,8.33 1020.30,8.86 1022.26,9.40 1024.21,9.94 1026.17,10.50 1028.11,11.06 1030.06,11.64 1032.00,12.22 1033.94,12.81 1035.88,13.41 1037.83,14.02 1039.76,14.63 1041.68,15.25 1043.61,15.89 1045.54,16.53 1047.46,17.18 1049.38,17.83 1051.29,18.50 1053.20,19.18 1055.12,19.87 1057.02,20.55 1058.93,21.26 1060.83,21.97 1062.73,22.69 1064.62,23.41 1066.51,24.15 1068.40,24.89 1070.29,25.64 1072.16,26.40 1074.04,27.17 1075.92,27.94 1077.79,28.73 1079.65,29.52 1081.52,30.33 1083.38,31.13 1085.24,31.95 1087.09,32.78 1088.94,33.61 1090.79,34.45 1092.63,35.31 1094.47,36.16 1096.30,37.03 1098.13,37.91 1099.95,38.79 1101.78,39.68 1103.60,40.58 1105.41,41.48 1107.23,42.40 1109.03,43.33 1110.83,44.25 1112.63,45.20 1114.43,46.14 1116.21,47.10 1118.01,48.07 1119.78,49.04 1121.56,50.01 1123.33,51.00 1125.10,51.99 1126.86,53.00 1128.62,54.01 1130.38,55.03 1132.13,56.06 1133.88,57.08 1135.62,58.13 1137.35,59.18 1139.08,60.23 1140.81,61.30 1142.53,62.37 1144.26,63.45 1145.97,64.54 1147.67,65.63 1149.37,66.74 1151.08,67.85 1152.76,68.97 1154.46,70.09 1156.14,71.23 1157.81,72.37 1159.49,73.51 1161.16,74.67 1162.82,75.83 1164.48,77.00 1166.13,78.18 1167.78,79.36 1169.42,80.56 1171.06,81.75 1172.68,82.95 1174.31,84.17 1175.93,85.40 1177.55,86.62 1179.16,87.86 1180.76,89.10 1182.36,90.35 1183.95,91.60 1185.55,92.87 1187.12,94.14 1188.71,95.42 1190.27,96.70 1191.83,98.00 1193.40,99.29 1194.95,100.60 1196.50,101.91 1198.04,103.23 1199.57,104.55 1201.11,105.89 1202.63,107.23 1204.15,108.58 1205.66,109.92 1207.16,111.29 1208.67,112.65 1210.15,114.03 1211.65,115.40 1213.13,116.80 1214.61,118.18 1216.07,119.58 1217.53,120.99 1218.99,122.40 1220.45,123.82 1221.89,125.24 1223.32,126.68 1224.76,128.11 1226.18,129.55 1227.60,131.01 1229.01,132.47 1230.42,133.93 1231.82,135.39 1233.20,136.87 1234.60,138.35 1235.97,139.85 1237.35,141.33 1238.71,142.84 1240.08,144.34 1241.42,145.85 1242.77,147.37 1244.11,148.89 1245.45,150.43 1246.77,151.96 1248.09,153.50 1249.40,155.05 1250.71,156.60 1252.00,158.17 1253.30,159.73 1254.58,161.29 1255.86,162.88 1257.13,164.45 1258.40,166.05 1259.65,167.64 1260.90,169.24 1262.14,170.84 1263.38,172.45 1264.60,174.07 1265.83,175.69 1267.04,177.32 1268.25,178.94 1269.44,180.58 1270.64,182.22 1271.82,183.87 1273.00,185.52 1274.17,187.18 1275.33,188.84 1276.49,190.51 1277.63,192.19 1278.77,193.86 1279.91,195.55 1281.03,197.23 1282.15,198.92 1283.26,200.63 1284.37,202.33 1285.46,204.03 1286.55,205.74 1287.63,207.47 1288.70,209.19 1289.76,210.92 1290.83,212.65 1291.87,214.38 1292.92,216.12 1293.94,217.87 1294.97,219.62 1295.99,221.38 1297.00,223.14 1298.01,224.90 1298.99,226.67 1299.99,228.44 1300.96,230.22 1301.93,231.99 1302.90,233.79 1303.86,235.57 1304.80,237.36 1305.74,239.17 1306.68,240.97 1307.60,242.77 1308.52,244.59 1309.42,246.40 1310.32,248.22 1311.21,250.05 1312.09,251.87 1312.97,253.70 1313.84,255.53 1314.69,257.37 1315.55,259.21 1316.39,261.06 1317.22,262.91 1318.05,264.76 1318.87,266.62 1319.67,268.48 1320.48,270.34 1321.27,272.21 1322.06,274.08 1322.83,275.96 1323.60,277.84 1324.36,279.71 1325.11,281.60 1325.85,283.49 1326.59,285.38 1327.31,287.27 1328.03,289.17 1328.74,291.07 1329.45,292.98 1330.13,294.88 1330.82,296.80 1331.50,298.71 1332.17,300.62 1332.82,302.54 1333.47,304.46 1334.11,306.39 1334.75,308.32 1335.37,310.24 1335.98,312.17 1336.59,314.12 1337.19,316.06 1337.78,318.00 1338.36,319.94 1338.94,321.89 1339.50,323.83 1340.06,325.79 1340.60,327.74 1341.14,329.70 1341.67,331.65 1342.19,333.62 1342.71,335.58 1343.20,337.54 1343.70,339.51 1344.19,341.48 1344.66,343.46 1345.14,345.43 1345.59,347.40 1346.04,349.38 1346.48,351.37 1346.92,353.35 1347.34,355.33 1347.76,357.32 1348.16,359.31 1348.56,361.29 1348.95,363.28 1349.33,365.27 1349.70,367.28 1350.07,369.27 1350.42,371.26 1350.77,373.27 1351.10,375.27 1351.43,377.27 1351.75,379.27 1352.06,381.27 1352.36,383.28 1352.65,385.29 1352.93,387.30 1353.21,389.31 1353.46,391.32 1353.72,393.34 1353.97,395.35 1354.21,397.36 1354.44,399.38 1354.66,401.39 1354.87,403.42 1355.07,405.43 1355.27,407.45 1355.45,409.47 1355.63,411.50 1355.80,413.52 1355.95,415.54 1356.09,417.56 1356.23,419.59 1356.37,421.61 1356.49,423.64 1356.60,425.66 1356.70,427.69 1356.80,429.72 1356.88,431.74 1356.96,433.77 1357.03,435.80 1357.09,437.83 1357.14,439.86 1357.18,441.88 1357.21,443.91 1357.23,445.95 1357.25,447.97 1357.25,450.00 1357.25,500.00 1357.25,550.00 1357.25,600.00 1357.25,650.00 1357.25,700.00 1357.25,750.00 1357.25,800.00 1357.25,850.00 1357.25,851.97 1357.27,853.93 1357.29,855.89 1357.32,857.86 1357.36,859.82 1357.41,861.78 1357.46,863.75 1357.53,865.71 1357.60,867.68 1357.68,869.64 1357.77,871.60 1357.87,873.56 1357.98,875.52 1358.10,877.49 1358.23,879.45 1358.36,881.40 1358.51,883.37 1358.67,885.33 1358.83,887.29 1359.00,889.23 1359.17,891.19 1359.36,893.15 1359.55,895.11 1359.76,897.07 1359.97,899.01 1360.19,900.96 1360.42,902.92 1360.66,904.87 1360.91,906.81 1361.17,908.76 1361.44,910.71 1361.71,912.66 1361.99,914.60 1362.28,916.54 1362.58,918.48 1362.89,920.43 1363.20,922.36 1363.53,924.30 1363.87,926.24 1364.21,928.17 1364.56,930.11 1364.92,932.03 1365.28,933.96 1365.66,935.90 1366.05,937.82 1366.45,939.75 1366.85,941.67 1367.25,943.59 1367.67,945.51 1368.10,947.42 1368.53,949.34 1368.99,951.25 1369.44,953.17 1369.90,955.08 1370.37,956.98 1370.84,958.89 1371.34,960.79 1371.83,962.70 1372.34,964.60 1372.85,966.49 1373.37,968.39 1373.90,970.27 1374.44,972.16 1374.98,974.05 1375.54,975.94 1376.10,977.82 1376.68,979.69 1377.25,981.58 1377.84,983.45 1378.43,985.32 1379.04,987.20 1379.66,989.06 1380.27,990.91 1380.90,992.79 1381.55,994.64 1382.19,996.50 1382.84,998.35 1383.50,1000.19 1384.18,1002.04 1384.86,1003.89 1385.54,1005.72 1386.23,1007.56 1386.94,1009.40 1387.65,1011.23 1388.37,1013.06 1389.10,1014.88 1389.84,1016.71 1390.58,1018.52 1391.32,1020.34 1392.09,1022.15 1392.86,1023.96 1393.63,1025.76 1394.42,1027.56 1395.21,1029.37 1396.00,1031.16 1396.82,1032.95 1397.63,1034.74 1398.45,1036.52 1399.29,1038.31 1400.13,1040.07 1400.97,1041.85 1401.83,1043.61 1402.69,1045.38 1403.56,1047.14 1404.45,1048.91 1405.33,1050.65 1406.22,1052.40 1407.13,1054.14 1408.03,1055.89 1408.96,1057.63 1409.88,1059.36 1410.81,1061.08 1411.74,1062.81 1412.70,1064.54 1413.65,1066.26 1414.62,1067.96 1415.59,1069.67 1416.56,1071.37 1417.55,1073.07 1418.54,1074.77 1419.55,1076.46 1420.56,1078.14 1421.57,1079.83 1422.60,1081.51 1423.63,1083.17 1424.66,1084.85 1425.71,1086.51 1426.77,1088.16 1427.83,1089.82 1428.89,1091.46 1429.97,1093.11 1431.05,1094.75 1432.14,1096.38 1433.24,1098.02 1434.34,1099.65 1435.45,1101.26 1436.57,1102.88 1437.70,1104.49 1438.83,1106.09 1439.97,1107.69 1441.12,1109.28 1442.27,1110.88 1443.43,1112.46 1444.60,1114.04 1445.78,1115.62 1446.95,1117.19 1448.15,1118.75 1449.34,1120.31 1450.55,1121.86 1451.75,1123.41 1452.97,1124.95 1454.19,1126.49 1455.43,1128.02 1456.66,1129.54 1457.91,1131.07 1459.15,1132.59 1460.42,1134.09 1461.67,1135.60 1462.95,1137.10 1464.22,1138.59 1465.51,1140.08 1466.80,1141.55 1468.10,1143.03 1469.40,1144.50 1470.71,1145.97 1472.02,1147.43 1473.35,1148.88 1474.67,1150.33 1476.01,1151.76 1477.36,1153.20 1478.71,1154.62 1480.05,1156.05 1481.42,1157.46 1482.79,1158.88 1484.16,1160.28 1485.54,1161.68 1486.93,1163.07 1488.32,1164.45 1489.72,1165.84 1491.12,1167.21 1492.54,1168.58 1493.95,1169.95 1495.38,1171.29 1496.80,1172.64 1498.24,1173.98 1499.67,1175.31 1501.12,1176.65 1502.57,1177.98 1504.03,1179.29 1505.50,1180.60 1506.97,1181.90 1508.45,1183.20 1509.92,1184.49 1511.41,1185.78 1512.90,1187.05 1514.40,1188.33 1515.91,1189.58 1517.41,1190.85 1518.93,1192.09 1520.46,1193.34 1521.98,1194.57 1523.51,1195.81 1525.05,1197.03 1526.59,1198.25 1528.14,1199.45 1529.69,1200.66 1531.25,1201.85 1532.81,1203.05 1534.38,1204.22 1535.95,1205.40 1537.53,1206.57 1539.12,1207.74 1540.72,1208.88 1542.31,1210.03 1543.91,1211.17 1545.51,1212.30 1547.12,1213.43 1548.74,1214.55 1550.35,1215.66 1551.98,1216.76 1553.62,1217.86 1555.25,1218.95 1556.89,1220.03 1558.54,1221.11 1560.18,1222.17 1561.84,1223.23 1563.49,1224.29 1565.15,1225.34 1566.83,1226.37 1568.49,1227.40 1570.17,1228.43 1571.86,1229.44 1573.54,1230.45 1575.23,1231.45 1576.93,1232.45 1578.63,1233.44 1580.33,1234.41 1582.04,1235.38 1583.74,1236.35 1585.47,1237.30 1587.19,1238.24 1588.90,1239.19 1590.64,1240.12 1592.37,1241.04 1594.11,1241.97 1595.86,1242.87 1597.60,1243.78 1599.35,1244.67 1601.09,1245.55 1602.86,1246.44 1604.62,1247.31 1606.39,1248.17 1608.15,1249.03 1609.93,1249.87 1611.69,1250.71 1613.48,1251.55 1615.26,1252.37 1617.05,1253.18 1618.84,1254.00 1620.63,1254.79 1622.44,1255.58 1624.24,1256.37 1626.04,1257.14 1627.85,1257.91 1629.66,1258.67 1631.47,1259.42 1633.29,1260.16 1635.12,1260.90 1636.93,1261.63 1638.76,1262.35 1640.60,1263.06 1642.44,1263.77 1644.28,1264.46 1646.11,1265.14 1647.96,1265.82 1649.81,1266.50 1651.65,1267.16 1653.50,1267.81 1655.36,1268.45 1657.21,1269.10 1659.09,1269.73 1660.94,1270.34 1662.80,1270.95 1664.67,1271.57 1666.55,1272.16 1668.42,1272.75 1670.30,1273.32 1672.19,1273.90 1674.06,1274.46 1675.95,1275.02 1677.84,1275.56 1679.73,1276.10 1681.61,1276.63 1683.51,1277.15 1685.40,1277.66 1687.30,1278.17 1689.21,1278.66 1691.11,1279.16 1693.02,1279.63 1694.92,1280.10 1696.83,1280.56 1698.74,1281.01 1700.66,1281.47 1702.58,1281.90 1704.49,1282.33 1706.41,1282.74 1708.33,1283.15 1710.25,1283.55 1712.18,1283.95 1714.10,1284.34 1716.04,1284.72 1717.97,1285.08 1719.89,1285.44 1721.83,1285.79 1723.76,1286.13 1725.70,1286.47 1727.64,1286.80 1729.57,1287.11 1731.52,1287.42 1733.46,1287.72 1735.40,1288.01 1737.34,1288.29 1739.29,1288.56 1741.24,1288.83 1743.19,1289.09 1745.13,1289.34 1747.08,1289.58 1749.04,1289.81 1750.99,1290.03 1752.94,1290.24 1754.89,1290.44 1756.85,1290.64 1758.81,1290.83 1760.77,1291.00 1762.71,1291.17 1764.67,1291.33 1766.63,1291.49 1768.60,1291.64 1770.55,1291.77 1772.51,1291.90 1774.47,1292.02 1776.44,1292.13 1778.40,1292.22 1780.36,1292.32 1782.32,1292.40 1784.29,1292.47 1786.25,1292.54 1788.22,1292.59 1790.18,1292.64 1792.14,1292.68 1794.11,1292.71 1796.07,1292.73 1798.03,1292.75 1800.00,1292.75 1850.00,1292.75 1900.00,1292.75 1950.00,1292.75 2000.00,1292.75 2050.00,1292.75 2100.00,1292.75 2150.00,1292.75 2200.00,1292.75 2250.00,1292.75 2300.00,1292.75 2350.00,1292.75 2400.00,1292.75 2450.00,1292.75 2500.00,1292.75 2550.00,1292.75 2600.00,1292.75 2650.00,1292.75 2700.00,1292.75"/>
-        <lane id="eb_c_3" index="3" allow="passenger" speed="27.78" length="2934.24" width="3.50" shape="679.48,-3.75 750.00,-3.75 800.00,-3.75 850.00,-3.75 900.00,-3.75 902.01,-3.74 904.03,-3.73 906.05,-3.71 908.06,-3.68 910.06,-3.64 912.08,-3.59 914.09,-3.53 916.10,-3.46 918.12,-3.38 920.13,-3.31 922.14,-3.21 924.16,-3.11 926.16,-3.00 928.17,-2.88 930.17,-2.74 932.19,-2.60 934.20,-2.45 936.21,-2.31 938.20,-2.14 940.22,-1.96 942.23,-1.78 944.22,-1.60 946.22,-1.39 948.24,-1.18 950.23,-0.96 952.23,-0.73 954.23,-0.50 956.22,-0.25 958.23,0.01 960.22,0.26 962.22,0.54 964.22,0.82 966.21,1.10 968.20,1.40 970.19,1.71 972.17,2.02 974.16,2.35 976.14,2.68 978.14,3.03 980.11,3.38 982.09,3.74 984.08,4.11 986.06,4.49 988.03,4.87 990.00,5.27 991.97,5.67 993.95,6.09 995.91,6.50 997.88,6.94 999.85,7.37 1001.82,7.82 1003.76,8.27 1005.73,8.75 1007.69,9.21 1009.64,9.69 1011.60,10.19 1013.54,10.68 1015.49,11.20 1017.44,11.71 1019.38,12.24 1021.33,12.77 1023.26,13.31 1025.20,13.87 1027.13,14.42 1029.07,14.99 1030.99,15.57 1032.91,16.16 1034.84,16.75 1036.78,17.36 1038.69,17.96 1040.59,18.58 1042.51,19.21 1044.43,19.85 1046.33,20.49 1048.24,21.14 1050.13,21.80 1052.03,22.47 1053.93,23.16 1055.82,23.84 1057.71,24.54 1059.60,25.25 1061.48,25.96 1063.36,26.68 1065.24,27.41 1067.11,28.14 1068.98,28.89 1070.85,29.64 1072.71,30.41 1074.57,31.17 1076.43,31.96 1078.28,32.74 1080.13,33.54 1081.98,34.34 1083.83,35.15 1085.66,35.97 1087.49,36.80 1089.33,37.63 1091.15,38.48 1092.98,39.33 1094.80,40.19 1096.61,41.06 1098.42,41.94 1100.24,42.83 1102.05,43.71 1103.84,44.61 1105.64,45.52 1107.43,46.44 1109.22,47.36 1111.00,48.30 1112.78,49.23 1114.55,50.18 1116.34,51.15 1118.10,52.11 1119.87,53.08 1121.62,54.05 1123.37,55.04 1125.13,56.04 1126.87,57.04 1128.61,58.05 1130.36,59.08 1132.09,60.09 1133.81,61.13 1135.54,62.17 1137.25,63.21 1138.96,64.27 1140.68,65.34 1142.39,66.41 1144.08,67.49 1145.78,68.58 1147.46,69.67 1149.15,70.77 1150.83,71.88 1152.51,73.00 1154.18,74.13 1155.84,75.26 1157.51,76.40 1159.16,77.54 1160.81,78.70 1162.45,79.85 1164.09,81.03 1165.73,82.20 1167.36,83.39 1168.99,84.57 1170.59,85.76 1172.21,86.97 1173.82,88.19 1175.43,89.41 1177.02,90.63 1178.61,91.86 1180.20,93.10 1181.78,94.35 1183.36,95.60 1184.92,96.86 1186.50,98.13 1188.04,99.40 1189.60,100.69 1191.16,101.98 1192.69,103.27 1194.23,104.58 1195.76,105.89 1197.28,107.20 1198.80,108.52 1200.31,109.85 1201.82,111.20 1203.32,112.53 1204.81,113.88 1206.30,115.23 1207.78,116.60 1209.27,117.96 1210.74,119.35 1212.20,120.72 1213.65,122.11 1215.10,123.51 1216.55,124.91 1218.00,126.32 1219.42,127.73 1220.85,129.15 1222.27,130.58 1223.68,132.00 1225.09,133.45 1226.49,134.90 1227.89,136.35 1229.28,137.80 1230.65,139.26 1232.04,140.73 1233.40,142.22 1234.77,143.70 1236.12,145.19 1237.47,146.68 1238.80,148.18 1240.15,149.69 1241.48,151.20 1242.80,152.72 1244.11,154.24 1245.42,155.77 1246.73,157.31 1248.02,158.84 1249.31,160.40 1250.60,161.96 1251.87,163.50 1253.14,165.08 1254.40,166.64 1255.65,168.22 1256.90,169.80 1258.14,171.39 1259.37,172.98 1260.59,174.57 1261.81,176.18 1263.03,177.79 1264.23,179.41 1265.44,181.02 1266.61,182.64 1267.80,184.27 1268.97,185.91 1270.15,187.55 1271.30,189.19 1272.46,190.84 1273.60,192.49 1274.74,194.16 1275.87,195.82 1277.00,197.50 1278.12,199.16 1279.22,200.84 1280.33,202.54 1281.42,204.22 1282.51,205.92 1283.59,207.61 1284.66,209.32 1285.73,211.03 1286.78,212.75 1287.84,214.47 1288.87,216.19 1289.91,217.91 1290.92,219.64 1291.95,221.39 1292.96,223.13 1293.96,224.87 1294.96,226.62 1295.94,228.38 1296.93,230.14 1297.89,231.90 1298.85,233.66 1299.82,235.45 1300.77,237.22 1301.70,238.99 1302.63,240.78 1303.57,242.58 1304.48,244.36 1305.39,246.16 1306.29,247.95 1307.17,249.76 1308.06,251.58 1308.94,253.39 1309.81,255.20 1310.67,257.02 1311.52,258.85 1312.37,260.67 1313.20,262.51 1314.03,264.34 1314.85,266.17 1315.66,268.02 1316.46,269.87 1317.26,271.71 1318.04,273.56 1318.83,275.43 1319.59,277.29 1320.36,279.15 1321.11,281.02 1321.86,282.89 1322.59,284.76 1323.32,286.64 1324.04,288.52 1324.75,290.40 1325.46,292.29 1326.16,294.18 1326.84,296.07 1327.53,297.97 1328.20,299.87 1328.86,301.76 1329.51,303.67 1330.15,305.57 1330.79,307.49 1331.42,309.41 1332.04,311.31 1332.64,313.22 1333.25,315.16 1333.84,317.09 1334.43,319.01 1335.01,320.93 1335.58,322.87 1336.13,324.80 1336.69,326.74 1337.23,328.67 1337.76,330.62 1338.29,332.56 1338.80,334.51 1339.32,336.46 1339.81,338.40 1340.31,340.36 1340.79,342.31 1341.25,344.27 1341.73,346.24 1342.18,348.18 1342.63,350.15 1343.06,352.12 1343.50,354.09 1343.91,356.05 1344.33,358.03 1344.73,360.00 1345.13,361.97 1345.51,363.94 1345.89,365.92 1346.26,367.91 1346.62,369.89 1346.97,371.86 1347.32,373.86 1347.65,375.84 1347.98,377.83 1348.29,379.81 1348.60,381.80 1348.90,383.79 1349.18,385.78 1349.46,387.78 1349.74,389.78 1349.99,391.77 1350.25,393.78 1350.50,395.77 1350.73,397.77 1350.96,399.77 1351.18,401.76 1351.39,403.77 1351.59,405.78 1351.78,407.78 1351.96,409.78 1352.14,411.80 1352.31,413.81 1352.46,415.80 1352.60,417.80 1352.74,419.83 1352.88,421.83 1353.00,423.84 1353.11,425.84 1353.21,427.86 1353.31,429.87 1353.38,431.88 1353.46,433.90 1353.53,435.91 1353.59,437.92 1353.64,439.94 1353.68,441.94 1353.71,443.95 1353.73,445.98 1353.75,447.99 1353.75,450.00 1353.75,500.00 1353.75,550.00 1353.75,600.00 1353.75,650.00 1353.75,700.00 1353.75,750.00 1353.75,800.00 1353.75,850.00 1353.75,851.99 1353.77,853.96 1353.79,855.94 1353.82,857.92 1353.86,859.90 1353.91,861.87 1353.96,863.86 1354.03,865.84 1354.10,867.81 1354.18,869.79 1354.28,871.77 1354.38,873.75 1354.49,875.73 1354.61,877.71 1354.74,879.68 1354.87,881.64 1355.02,883.64 1355.18,885.62 1355.34,887.58 1355.51,889.54 1355.68,891.51 1355.87,893.49 1356.07,895.47 1356.28,897.44 1356.49,899.40 1356.71,901.36 1356.95,903.34 1357.19,905.31 1357.44,907.26 1357.70,909.23 1357.97,911.19 1358.24,913.15 1358.53,915.11 1358.82,917.07 1359.12,919.03 1359.44,920.98 1359.75,922.93 1360.08,924.89 1360.42,926.85 1360.76,928.79 1361.12,930.74 1361.48,932.68 1361.84,934.62 1362.23,936.58 1362.62,938.52 1363.02,940.46 1363.42,942.38 1363.83,944.32 1364.26,946.27 1364.69,948.19 1365.12,950.13 1365.58,952.06 1366.03,953.98 1366.50,955.91 1366.97,957.82 1367.45,959.75 1367.95,961.66 1368.44,963.59 1368.96,965.51 1369.47,967.41 1370.00,969.32 1370.53,971.22 1371.07,973.13 1371.62,975.03 1372.19,976.94 1372.75,978.83 1373.33,980.71 1373.91,982.62 1374.50,984.50 1375.10,986.39 1375.71,988.29 1376.34,990.16 1376.95,992.02 1377.59,993.92 1378.24,995.79 1378.88,997.65 1379.54,999.52 1380.21,1001.38 1380.89,1003.25 1381.58,1005.10 1382.26,1006.95 1382.96,1008.80 1383.67,1010.66 1384.39,1012.51 1385.12,1014.35 1385.85,1016.19 1386.60,1018.03 1387.34,1019.85 1388.09,1021.68 1388.87,1023.52 1389.64,1025.33 1390.42,1027.15 1391.21,1028.96 1392.01,1030.78 1392.81,1032.59 1393.63,1034.40 1394.45,1036.20 1395.28,1037.99 1396.12,1039.80 1396.97,1041.58 1397.81,1043.36 1398.68,1045.14 1399.55,1046.93 1400.43,1048.70 1401.32,1050.48 1402.21,1052.24 1403.11,1054.00 1404.02,1055.75 1404.93,1057.52 1405.87,1059.28 1406.80,1061.02 1407.73,1062.75 1408.67,1064.49 1409.64,1066.23 1410.60,1067.97 1411.57,1069.69 1412.55,1071.40 1413.53,1073.12 1414.52,1074.83 1415.53,1076.55 1416.54,1078.26 1417.56,1079.95 1418.58,1081.64 1419.62,1083.34 1420.66,1085.01 1421.69,1086.70 1422.75,1088.38 1423.82,1090.05 1424.89,1091.71 1425.96,1093.37 1427.04,1095.03 1428.13,1096.68 1429.23,1098.33 1430.34,1099.98 1431.45,1101.62 1432.57,1103.25 1433.70,1104.88 1434.84,1106.50 1435.98,1108.11 1437.12,1109.73 1438.28,1111.33 1439.44,1112.94 1440.61,1114.53 1441.79,1116.13 1442.98,1117.72 1444.16,1119.30 1445.37,1120.88 1446.57,1122.45 1447.78,1124.01 1449.00,1125.57 1450.22,1127.12 1451.46,1128.68 1452.71,1130.22 1453.95,1131.75 1455.20,1133.29 1456.46,1134.82 1457.73,1136.34 1459.00,1137.85 1460.28,1139.37 1461.57,1140.87 1462.87,1142.38 1464.17,1143.86 1465.47,1145.34 1466.78,1146.82 1468.10,1148.31 1469.43,1149.78 1470.76,1151.24 1472.10,1152.70 1473.45,1154.15 1474.81,1155.60 1476.17,1157.03 1477.52,1158.46 1478.90,1159.89 1480.28,1161.33 1481.66,1162.73 1483.05,1164.15 1484.46,1165.55 1485.85,1166.94 1487.26,1168.33 1488.67,1169.72 1490.11,1171.10 1491.54,1172.48 1492.97,1173.83 1494.40,1175.19 1495.85,1176.54 1497.29,1177.88 1498.75,1179.23 1500.22,1180.57 1501.69,1181.90 1503.18,1183.22 1504.66,1184.53 1506.14,1185.83 1507.62,1187.13 1509.13,1188.43 1510.63,1189.72 1512.15,1191.00 1513.66,1192.27 1515.18,1193.54 1516.71,1194.80 1518.25,1196.05 1519.78,1197.29 1521.32,1198.54 1522.88,1199.78 1524.43,1201.00 1525.99,1202.22 1527.55,1203.43 1529.12,1204.63 1530.70,1205.84 1532.28,1207.02 1533.86,1208.21 1535.46,1209.39 1537.07,1210.57 1538.67,1211.72 1540.27,1212.88 1541.89,1214.02 1543.50,1215.16 1545.12,1216.30 1546.75,1217.43 1548.38,1218.55 1550.02,1219.66 1551.67,1220.77 1553.32,1221.87 1554.97,1222.96 1556.63,1224.04 1558.29,1225.11 1559.95,1226.18 1561.62,1227.25 1563.30,1228.31 1564.99,1229.34 1566.66,1230.38 1568.36,1231.42 1570.05,1232.44 1571.75,1233.46 1573.45,1234.46 1575.16,1235.47 1576.88,1236.47 1578.60,1237.45 1580.31,1238.43 1582.03,1239.40 1583.78,1240.37 1585.51,1241.31 1587.23,1242.26 1588.99,1243.21 1590.72,1244.13 1592.48,1245.07 1594.25,1245.98 1596.00,1246.89 1597.76,1247.79 1599.52,1248.68 1601.30,1249.57 1603.07,1250.45 1604.86,1251.32 1606.64,1252.19 1608.42,1253.03 1610.20,1253.88 1612.01,1254.72 1613.80,1255.55 1615.60,1256.37 1617.41,1257.19 1619.22,1257.99 1621.04,1258.79 1622.85,1259.58 1624.67,1260.36 1626.49,1261.14 1628.32,1261.90 1630.14,1262.65 1631.97,1263.40 1633.81,1264.15 1635.64,1264.88 1637.48,1265.61 1639.34,1266.33 1641.20,1267.04 1643.05,1267.74 1644.90,1268.42 1646.75,1269.11 1648.62,1269.79 1650.48,1270.46 1652.35,1271.12 1654.21,1271.76 1656.08,1272.41 1657.98,1273.05 1659.85,1273.67 1661.71,1274.28 1663.60,1274.90 1665.50,1275.50 1667.38,1276.09 1669.28,1276.67 1671.18,1277.25 1673.06,1277.81 1674.97,1278.38 1676.87,1278.93 1678.78,1279.47 1680.68,1280.00 1682.59,1280.53 1684.49,1281.04 1686.41,1281.56 1688.34,1282.05 1690.25,1282.55 1692.18,1283.03 1694.09,1283.50 1696.02,1283.97 1697.93,1284.42 1699.87,1284.88 1701.81,1285.31 1703.74,1285.75 1705.68,1286.16 1707.60,1286.58 1709.54,1286.98 1711.48,1287.38 1713.42,1287.77 1715.38,1288.16 1717.32,1288.52 1719.26,1288.88 1721.21,1289.24 1723.15,1289.58 1725.11,1289.92 1727.07,1290.25 1729.02,1290.56 1730.97,1290.88 1732.93,1291.18 1734.89,1291.47 1736.85,1291.76 1738.81,1292.03 1740.77,1292.30 1742.74,1292.56 1744.69,1292.81 1746.66,1293.05 1748.64,1293.29 1750.60,1293.51 1752.57,1293.72 1754.53,1293.92 1756.50,1294.12 1758.49,1294.32 1760.46,1294.49 1762.42,1294.66 1764.38,1294.82 1766.36,1294.98 1768.36,1295.13 1770.32,1295.26 1772.28,1295.39 1774.26,1295.51 1776.26,1295.62 1778.23,1295.71 1780.20,1295.81 1782.19,1295.90 1784.16,1295.97 1786.14,1296.04 1788.13,1296.09 1790.10,1296.14 1792.08,1296.18 1794.06,1296.21 1796.04,1296.23 1798.01,1296.25 1800.00,1296.25 1850.00,1296.25 1900.00,1296.25 1950.00,1296.25 2000.00,1296.25 2050.00,1296.25 2100.00,1296.25 2150.00,1296.25 2200.00,1296.25 2250.00,1296.25 2300.00,1296.25 2350.00,1296.25 2400.00,1296.25 2450.00,1296.25 2500.00,1296.25 2550.00,1296.25 2600.00,1296.25 2650.00,1296.25 2700.00,1296.25"/>
+    <edge id="-n34.40" from="n34.80" to="n34.40" priority="3">
+        <lane id="-n34.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="2250.00,1518.25 2290.00,1518.25"/>
     </edge>
-    <edge id="eb_entry" from="s2" to="eb_on" priority="5" spreadType="center" shape="540.00,-70.00 546.96,-69.66 553.91,-68.70 560.87,-67.16 567.83,-65.11 574.78,-62.60 581.74,-59.71 588.70,-56.49 595.65,-52.99 602.61,-49.29 609.56,-45.43 616.52,-41.49 623.48,-37.51 630.43,-33.57 637.39,-29.71 644.35,-26.01 651.30,-22.51 658.26,-19.29 665.22,-16.40 672.17,-13.89 679.13,-11.84 686.09,-10.30 693.04,-9.34 700.00,-9.00">
-        <lane id="eb_entry_0" index="0" allow="passenger" speed="16.67" length="114.21" width="3.50" shape="551.37,-69.05 553.91,-68.70 560.87,-67.16 567.83,-65.11 574.78,-62.60 581.74,-59.71 588.70,-56.49 595.65,-52.99 602.61,-49.29 609.56,-45.43 616.52,-41.49 623.48,-37.51 630.43,-33.57 637.39,-29.71 644.35,-26.01 651.30,-22.51 654.41,-21.07"/>
+    <edge id="-n34.80" from="n34.40" to="n3" priority="3">
+        <lane id="-n34.80_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="2290.00,1518.25 2326.50,1518.25"/>
     </edge>
-    <edge id="eb_exit" from="eb_off" to="s1" priority="5" spreadType="center" shape="250.00,-9.00 257.39,-9.34 264.78,-10.30 272.17,-11.84 279.56,-13.89 286.96,-16.40 294.35,-19.29 301.74,-22.51 309.13,-26.01 316.52,-29.71 323.91,-33.57 331.30,-37.51 338.70,-41.49 346.09,-45.43 353.48,-49.29 360.87,-52.99 368.26,-56.49 375.65,-59.71 383.04,-62.60 390.44,-65.11 397.83,-67.16 405.22,-68.70 412.61,-69.66 420.00,-70.00">
-        <lane id="eb_exit_0" index="0" allow="passenger" speed="16.67" length="121.21" width="3.50" shape="298.03,-20.89 301.74,-22.51 309.13,-26.01 316.52,-29.71 323.91,-33.57 331.30,-37.51 338.70,-41.49 346.09,-45.43 353.48,-49.29 360.87,-52.99 368.26,-56.49 375.65,-59.71 383.04,-62.60 390.44,-65.11 397.83,-67.16 405.22,-68.70 408.62,-69.14"/>
+    <edge id="-s12" from="s2" to="s12.80" priority="3">
+        <lane id="-s12_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="528.50,-68.25 500.00,-68.25"/>
     </edge>
-    <edge id="n12" from="n1" to="n2" priority="3">
-        <lane id="n12_0" index="0" allow="passenger" speed="13.89" length="97.00" width="3.50" shape="2318.50,1371.75 2221.50,1371.75"/>
+    <edge id="-s12.40" from="s12.80" to="s12.40" priority="3">
+        <lane id="-s12.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="500.00,-68.25 460.00,-68.25"/>
     </edge>
-    <edge id="n13" from="n1" to="n3" priority="3">
-        <lane id="n13_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="2331.75,1381.50 2331.75,1516.50"/>
+    <edge id="-s12.80" from="s12.40" to="s1" priority="3">
+        <lane id="-s12.80_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="460.00,-68.25 431.50,-68.25"/>
     </edge>
-    <edge id="n24" from="n2" to="n4" priority="3">
-        <lane id="n24_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="2211.75,1381.50 2211.75,1516.50"/>
+    <edge id="-s13" from="s3" to="s13.100" priority="3">
+        <lane id="-s13_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="421.75,-216.50 421.75,-170.00"/>
     </edge>
-    <edge id="n34" from="n3" to="n4" priority="3">
-        <lane id="n34_0" index="0" allow="passenger" speed="13.89" length="113.00" width="3.50" shape="2326.50,1521.75 2213.50,1521.75"/>
+    <edge id="-s13.100" from="s13.50" to="s1" priority="3">
+        <lane id="-s13.100_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="421.75,-120.00 421.75,-81.50"/>
     </edge>
-    <edge id="s12" from="s1" to="s2" priority="3">
-        <lane id="s12_0" index="0" allow="passenger" speed="13.89" length="97.00" width="3.50" shape="431.50,-71.75 528.50,-71.75"/>
+    <edge id="-s13.50" from="s13.100" to="s13.50" priority="3">
+        <lane id="-s13.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="421.75,-170.00 421.75,-120.00"/>
     </edge>
-    <edge id="s13" from="s1" to="s3" priority="3">
-        <lane id="s13_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="418.25,-81.50 418.25,-216.50"/>
+    <edge id="-s24" from="s4" to="s24.100" priority="3">
+        <lane id="-s24_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="541.75,-216.50 541.75,-170.00"/>
     </edge>
-    <edge id="s24" from="s2" to="s4" priority="3">
-        <lane id="s24_0" index="0" allow="passenger" speed="13.89" length="135.00" width="3.50" shape="538.25,-81.50 538.25,-216.50"/>
+    <edge id="-s24.100" from="s24.50" to="s2" priority="3">
+        <lane id="-s24.100_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="541.75,-120.00 541.75,-81.50"/>
     </edge>
-    <edge id="s34" from="s3" to="s4" priority="3">
-        <lane id="s34_0" index="0" allow="passenger" speed="13.89" length="113.00" width="3.50" shape="423.50,-221.75 536.50,-221.75"/>
+    <edge id="-s24.50" from="s24.100" to="s24.50" priority="3">
+        <lane id="-s24.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="541.75,-170.00 541.75,-120.00"/>
     </edge>
-    <edge id="wb_a" from="wb0" to="wb_off" priority="10" spreadType="center" shape="2700.00,1309.00 2650.00,1309.00 2600.00,1309.00 2550.00,1309.00 2500.00,1309.00">
-        <lane id="wb_a_0" index="0" allow="passenger" speed="27.78" length="222.33" width="3.50" shape="2700.00,1314.25 2650.00,1314.25 2600.00,1314.25 2550.00,1314.25 2477.67,1314.25"/>
-        <lane id="wb_a_1" index="1" allow="passenger" speed="27.78" length="222.33" width="3.50" shape="2700.00,1310.75 2650.00,1310.75 2600.00,1310.75 2550.00,1310.75 2477.67,1310.75"/>
-        <lane id="wb_a_2" index="2" allow="passenger" speed="27.78" length="222.33" width="3.50" shape="2700.00,1307.25 2650.00,1307.25 2600.00,1307.25 2550.00,1307.25 2477.67,1307.25"/>
-        <lane id="wb_a_3" index="3" allow="passenger" speed="27.78" length="222.33" width="3.50" shape="2700.00,1303.75 2650.00,1303.75 2600.00,1303.75 2550.00,1303.75 2477.67,1303.75"/>
+    <edge id="-s34" from="s4" to="s34.80" priority="3">
+        <lane id="-s34_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="536.50,-218.25 500.00,-218.25"/>
     </edge>
-    <edge id="wb_b" from="wb_off" to="wb_on" priority="10" spreadType="center" shape="2500.00,1309.00 2450.00,1309.00 2400.00,1309.00 2350.00,1309.00 2300.00,1309.00 2250.00,1309.00 2200.00,1309.00 2150.00,1309.00 2100.00,1309.00 2050.00,1309.00">
-        <lane id="wb_b_0" index="0" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="2451.26,1314.25 2450.00,1314.25 2400.00,1314.25 2350.00,1314.25 2300.00,1314.25 2250.00,1314.25 2200.00,1314.25 2150.00,1314.25 2100.00,1314.25 2096.38,1314.25"/>
-        <lane id="wb_b_1" index="1" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="2451.26,1310.75 2450.00,1310.75 2400.00,1310.75 2350.00,1310.75 2300.00,1310.75 2250.00,1310.75 2200.00,1310.75 2150.00,1310.75 2100.00,1310.75 2096.38,1310.75"/>
-        <lane id="wb_b_2" index="2" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="2451.26,1307.25 2450.00,1307.25 2400.00,1307.25 2350.00,1307.25 2300.00,1307.25 2250.00,1307.25 2200.00,1307.25 2150.00,1307.25 2100.00,1307.25 2096.38,1307.25"/>
-        <lane id="wb_b_3" index="3" allow="passenger" speed="27.78" length="354.88" width="3.50" shape="2451.26,1303.75 2450.00,1303.75 2400.00,1303.75 2350.00,1303.75 2300.00,1303.75 2250.00,1303.75 2200.00,1303.75 2150.00,1303.75 2100.00,1303.75 2096.38,1303.75"/>
+    <edge id="-s34.40" from="s34.80" to="s34.40" priority="3">
+        <lane id="-s34.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="500.00,-218.25 460.00,-218.25"/>
     </edge>
-    <edge id="wb_c" from="wb_on" to="wb1" priority="10" spreadType="center" shape="2050.00,1309.00 2000.00,1309.00 1950.00,1309.00 1900.00,1309.00 1850.00,1309.00 1800.00,1309.00 1797.96,1308.99 1795.93,1308.98 1793.89,1308.96 1791.85,1308.93 1789.82,1308.89 1787.78,1308.84 1785.74,1308.78 1783.71,1308.71 1781.67,1308.63 1779.64,1308.55 1777.60,1308.45 1775.57,1308.35 1773.54,1308.24 1771.50,1308.12 1769.47,1307.98 1767.44,1307.84 1765.41,1307.70 1763.38,1307.54 1761.35,1307.37 1759.32,1307.19 1757.29,1307.01 1755.26,1306.81 1753.24,1306.61 1751.21,1306.40 1749.19,1306.18 1747.16,1305.95 1745.14,1305.71 1743.12,1305.46 1741.10,1305.20 1739.08,1304.94 1737.06,1304.66 1735.04,1304.38 1733.03,1304.09 1731.01,1303.79 1729.00,1303.48 1726.99,1303.16 1724.98,1302.83 1722.97,1302.49 1720.96,1302.14 1718.96,1301.79 1716.96,1301.42 1714.95,1301.05 1712.95,1300.67 1710.95,1300.28 1708.96,1299.88 1706.96,1299.47 1704.97,1299.05 1702.98,1298.63 1700.99,1298.19 1699.00,1297.75 1697.01,1297.30 1695.03,1296.84 1693.05,1296.36 1691.07,1295.89 1689.09,1295.40 1687.11,1294.90 1685.14,1294.40 1683.17,1293.88 1681.20,1293.36 1679.24,1292.83 1677.27,1292.29 1675.31,1291.74 1673.35,1291.18 1671.40,1290.62 1669.44,1290.04 1667.49,1289.46 1665.54,1288.86 1663.60,1288.26 1661.65,1287.65 1659.71,1287.04 1657.77,1286.41 1655.84,1285.77 1653.91,1285.13 1651.98,1284.48 1650.05,1283.82 1648.13,1283.15 1646.21,1282.47 1644.29,1281.78 1642.38,1281.09 1640.46,1280.38 1638.56,1279.67 1636.65,1278.95 1634.75,1278.22 1632.85,1277.48 1630.96,1276.74 1629.06,1275.98 1627.18,1275.22 1625.29,1274.45 1623.41,1273.67 1621.53,1272.88 1619.66,1272.09 1617.78,1271.28 1615.92,1270.47 1614.05,1269.65 1612.19,1268.82 1610.34,1267.98 1608.48,1267.14 1606.63,1266.28 1604.79,1265.42 1602.95,1264.55 1601.11,1263.67 1599.28,1262.78 1597.45,1261.89 1595.62,1260.99 1593.80,1260.08 1591.98,1259.16 1590.17,1258.23 1588.36,1257.29 1586.55,1256.35 1584.75,1255.40 1582.96,1254.44 1581.16,1253.47 1579.38,1252.50 1577.59,1251.52 1575.81,1250.52 1574.04,1249.53 1572.27,1248.52 1570.50,1247.51 1568.74,1246.48 1566.98,1245.45 1565.23,1244.42 1563.48,1243.37 1561.74,1242.32 1560.00,1241.25 1558.27,1240.19 1556.54,1239.11 1554.81,1238.03 1553.09,1236.93 1551.38,1235.84 1549.67,1234.73 1547.96,1233.61 1546.26,1232.49 1544.57,1231.36 1542.88,1230.22 1541.20,1229.08 1539.52,1227.93 1537.84,1226.77 1536.17,1225.60 1534.51,1224.43 1532.85,1223.24 1531.20,1222.06 1529.55,1220.86 1527.90,1219.66 1526.27,1218.44 1524.64,1217.23 1523.01,1216.00 1521.39,1214.77 1519.77,1213.53 1518.16,1212.28 1516.56,1211.03 1514.96,1209.77 1513.36,1208.50 1511.78,1207.22 1510.19,1205.94 1508.62,1204.65 1507.05,1203.35 1505.48,1202.05 1503.92,1200.74 1502.37,1199.42 1500.82,1198.10 1499.28,1196.77 1497.74,1195.43 1496.21,1194.08 1494.69,1192.73 1493.17,1191.38 1491.66,1190.01 1490.15,1188.64 1488.66,1187.26 1487.16,1185.88 1485.67,1184.48 1484.19,1183.09 1482.72,1181.68 1481.25,1180.27 1479.79,1178.85 1478.33,1177.43 1476.88,1176.00 1475.44,1174.56 1474.00,1173.12 1472.57,1171.67 1471.15,1170.21 1469.73,1168.75 1468.32,1167.28 1466.91,1165.81 1465.52,1164.33 1464.12,1162.84 1462.74,1161.34 1461.36,1159.85 1459.99,1158.34 1458.62,1156.83 1457.27,1155.31 1455.92,1153.79 1454.57,1152.26 1453.23,1150.72 1451.90,1149.18 1450.58,1147.63 1449.26,1146.08 1447.95,1144.52 1446.65,1142.95 1445.35,1141.38 1444.06,1139.81 1442.78,1138.22 1441.50,1136.64 1440.23,1135.04 1438.97,1133.44 1437.72,1131.84 1436.47,1130.23 1435.23,1128.61 1434.00,1126.99 1432.77,1125.36 1431.55,1123.73 1430.34,1122.10 1429.14,1120.45 1427.94,1118.80 1426.76,1117.15 1425.57,1115.49 1424.40,1113.83 1423.23,1112.16 1422.07,1110.48 1420.92,1108.80 1419.78,1107.12 1418.64,1105.43 1417.51,1103.73 1416.39,1102.04 1415.27,1100.33 1414.16,1098.62 1413.07,1096.91 1411.97,1095.19 1410.89,1093.46 1409.81,1091.73 1408.74,1090.00 1407.68,1088.26 1406.63,1086.52 1405.58,1084.77 1404.55,1083.02 1403.52,1081.26 1402.49,1079.50 1401.48,1077.73 1400.47,1075.96 1399.48,1074.19 1398.48,1072.41 1397.50,1070.62 1396.53,1068.84 1395.56,1067.04 1394.60,1065.25 1393.65,1063.45 1392.70,1061.64 1391.77,1059.83 1390.84,1058.02 1389.92,1056.20 1389.01,1054.38 1388.11,1052.55 1387.22,1050.72 1386.33,1048.89 1385.45,1047.05 1384.58,1045.21 1383.72,1043.37 1382.86,1041.52 1382.02,1039.66 1381.18,1037.81 1380.35,1035.95 1379.53,1034.08 1378.72,1032.22 1377.91,1030.34 1377.12,1028.47 1376.33,1026.59 1375.55,1024.71 1374.78,1022.82 1374.02,1020.94 1373.26,1019.04 1372.52,1017.15 1371.78,1015.25 1371.05,1013.35 1370.33,1011.44 1369.62,1009.54 1368.91,1007.62 1368.22,1005.71 1367.53,1003.79 1366.85,1001.87 1366.18,999.95 1365.52,998.02 1364.87,996.09 1364.23,994.16 1363.59,992.23 1362.96,990.29 1362.35,988.35 1361.74,986.40 1361.14,984.46 1360.54,982.51 1359.96,980.56 1359.38,978.60 1358.82,976.65 1358.26,974.69 1357.71,972.73 1357.17,970.76 1356.64,968.80 1356.12,966.83 1355.60,964.86 1355.10,962.89 1354.60,960.91 1354.11,958.93 1353.64,956.95 1353.16,954.97 1352.70,952.99 1352.25,951.00 1351.81,949.01 1351.37,947.02 1350.95,945.03 1350.53,943.04 1350.12,941.04 1349.72,939.05 1349.33,937.05 1348.95,935.05 1348.58,933.04 1348.21,931.04 1347.86,929.04 1347.51,927.03 1347.17,925.02 1346.84,923.01 1346.52,921.00 1346.21,918.99 1345.91,916.97 1345.62,914.96 1345.34,912.94 1345.06,910.92 1344.79,908.90 1344.54,906.88 1344.29,904.86 1344.05,902.84 1343.82,900.81 1343.60,898.79 1343.39,896.76 1343.18,894.74 1342.99,892.71 1342.81,890.68 1342.63,888.65 1342.46,886.62 1342.30,884.59 1342.16,882.56 1342.02,880.53 1341.88,878.50 1341.76,876.46 1341.65,874.43 1341.55,872.40 1341.45,870.36 1341.37,868.33 1341.29,866.29 1341.22,864.26 1341.16,862.22 1341.11,860.18 1341.07,858.15 1341.04,856.11 1341.02,854.07 1341.00,852.04 1341.00,850.00 1341.00,800.00 1341.00,750.00 1341.00,700.00 1341.00,650.00 1341.00,600.00 1341.00,550.00 1341.00,500.00 1341.00,450.00 1341.00,448.04 1340.98,446.09 1340.96,444.13 1340.93,442.17 1340.89,440.22 1340.84,438.26 1340.79,436.30 1340.72,434.35 1340.65,432.39 1340.57,430.44 1340.48,428.48 1340.38,426.53 1340.27,424.58 1340.15,422.62 1340.02,420.67 1339.89,418.72 1339.75,416.76 1339.59,414.81 1339.43,412.86 1339.26,410.92 1339.09,408.97 1338.90,407.02 1338.70,405.07 1338.50,403.12 1338.29,401.18 1338.07,399.23 1337.84,397.29 1337.60,395.35 1337.35,393.41 1337.10,391.47 1336.83,389.53 1336.56,387.59 1336.28,385.66 1335.99,383.72 1335.69,381.79 1335.38,379.85 1335.07,377.92 1334.75,375.99 1334.41,374.06 1334.07,372.14 1333.72,370.21 1333.36,368.29 1333.00,366.37 1332.62,364.44 1332.24,362.53 1331.84,360.61 1331.44,358.69 1331.04,356.78 1330.62,354.87 1330.19,352.96 1329.76,351.05 1329.31,349.14 1328.86,347.24 1328.40,345.34 1327.93,343.44 1327.46,341.54 1326.97,339.65 1326.48,337.75 1325.97,335.86 1325.46,333.97 1324.94,332.08 1324.42,330.20 1323.88,328.32 1323.34,326.44 1322.78,324.56 1322.22,322.69 1321.65,320.82 1321.08,318.94 1320.49,317.08 1319.90,315.21 1319.29,313.35 1318.68,311.49 1318.07,309.64 1317.44,307.78 1316.80,305.93 1316.16,304.08 1315.51,302.24 1314.85,300.40 1314.18,298.56 1313.50,296.72 1312.82,294.89 1312.13,293.06 1311.43,291.23 1310.72,289.40 1310.00,287.58 1309.28,285.77 1308.54,283.95 1307.80,282.14 1307.05,280.33 1306.30,278.53 1305.53,276.73 1304.76,274.93 1303.98,273.14 1303.19,271.34 1302.40,269.56 1301.59,267.77 1300.78,265.99 1299.96,264.22 1299.13,262.44 1298.29,260.68 1297.45,258.91 1296.60,257.15 1295.74,255.39 1294.87,253.64 1293.99,251.88 1293.11,250.14 1292.22,248.40 1291.32,246.66 1290.42,244.92 1289.50,243.19 1288.58,241.47 1287.65,239.74 1286.71,238.03 1285.77,236.31 1284.82,234.60 1283.86,232.90 1282.89,231.20 1281.92,229.50 1280.94,227.81 1279.94,226.12 1278.95,224.44 1277.94,222.76 1276.93,221.08 1275.91,219.41 1274.88,217.75 1273.85,216.08 1272.81,214.43 1271.76,212.78 1270.70,211.13 1269.64,209.49 1268.57,207.85 1267.49,206.22 1266.41,204.59 1265.31,202.96 1264.21,201.34 1263.11,199.73 1261.99,198.12 1260.87,196.52 1259.74,194.92 1258.61,193.33 1257.46,191.74 1256.32,190.15 1255.16,188.58 1254.00,187.00 1252.82,185.43 1251.65,183.87 1250.46,182.31 1249.27,180.76 1248.07,179.21 1246.87,177.67 1245.66,176.14 1244.44,174.60 1243.21,173.08 1241.98,171.56 1240.74,170.04 1239.50,168.53 1238.24,167.03 1236.99,165.53 1235.72,164.04 1234.45,162.55 1233.17,161.07 1231.88,159.60 1230.59,158.13 1229.29,156.66 1227.99,155.20 1226.68,153.75 1225.36,152.30 1224.03,150.86 1222.70,149.43 1221.37,148.00 1220.02,146.58 1218.68,145.16 1217.32,143.75 1215.96,142.34 1214.59,140.95 1213.21,139.55 1211.83,138.17 1210.45,136.78 1209.05,135.41 1207.66,134.04 1206.25,132.68 1204.84,131.32 1203.42,129.98 1202.00,128.63 1200.57,127.29 1199.14,125.96 1197.70,124.64 1196.25,123.32 1194.80,122.01 1193.34,120.71 1191.87,119.41 1190.40,118.12 1188.93,116.83 1187.45,115.55 1185.96,114.28 1184.47,113.01 1182.97,111.76 1181.47,110.50 1179.96,109.26 1178.44,108.02 1176.92,106.79 1175.40,105.56 1173.86,104.34 1172.33,103.13 1170.79,101.93 1169.24,100.73 1167.69,99.54 1166.13,98.35 1164.57,97.18 1163.00,96.00 1161.42,94.84 1159.85,93.68 1158.26,92.54 1156.67,91.39 1155.08,90.26 1153.48,89.13 1151.88,88.01 1150.27,86.89 1148.66,85.79 1147.04,84.69 1145.41,83.59 1143.78,82.51 1142.15,81.43 1140.51,80.36 1138.87,79.30 1137.22,78.24 1135.57,77.19 1133.92,76.15 1132.25,75.11 1130.59,74.09 1128.92,73.07 1127.24,72.06 1125.56,71.05 1123.88,70.05 1122.19,69.06 1120.50,68.08 1118.80,67.11 1117.10,66.14 1115.40,65.18 1113.69,64.23 1111.97,63.28 1110.25,62.35 1108.53,61.42 1106.81,60.50 1105.08,59.58 1103.34,58.68 1101.60,57.78 1099.86,56.89 1098.12,56.01 1096.36,55.13 1094.61,54.26 1092.85,53.40 1091.09,52.55 1089.32,51.71 1087.56,50.87 1085.78,50.04 1084.01,49.22 1082.23,48.41 1080.44,47.60 1078.66,46.81 1076.86,46.02 1075.07,45.24 1073.27,44.47 1071.47,43.70 1069.67,42.94 1067.86,42.20 1066.05,41.46 1064.23,40.72 1062.42,40.00 1060.60,39.28 1058.77,38.57 1056.94,37.87 1055.11,37.18 1053.28,36.49 1051.44,35.82 1049.60,35.15 1047.76,34.49 1045.92,33.84 1044.07,33.20 1042.22,32.56 1040.36,31.93 1038.51,31.32 1036.65,30.70 1034.79,30.10 1032.92,29.51 1031.06,28.92 1029.18,28.35 1027.31,27.78 1025.44,27.22 1023.56,26.66 1021.68,26.12 1019.80,25.58 1017.92,25.06 1016.03,24.54 1014.14,24.03 1012.25,23.52 1010.35,23.03 1008.46,22.54 1006.56,22.07 1004.66,21.60 1002.76,21.14 1000.85,20.69 998.95,20.24 997.04,19.81 995.13,19.38 993.22,18.96 991.31,18.56 989.39,18.15 987.47,17.76 985.56,17.38 983.63,17.00 981.71,16.64 979.79,16.28 977.86,15.93 975.94,15.59 974.01,15.25 972.08,14.93 970.15,14.62 968.21,14.31 966.28,14.01 964.34,13.72 962.41,13.44 960.47,13.17 958.53,12.90 956.59,12.65 954.65,12.40 952.71,12.16 950.76,11.93 948.82,11.71 946.88,11.50 944.93,11.30 942.98,11.10 941.03,10.91 939.08,10.74 937.14,10.57 935.19,10.41 933.24,10.25 931.28,10.11 929.33,9.98 927.38,9.85 925.42,9.73 923.47,9.62 921.52,9.52 919.56,9.43 917.61,9.35 915.65,9.28 913.70,9.21 911.74,9.16 909.78,9.11 907.83,9.07 905.87,9.04 903.91,9.02 901.96,9.00 900.00,9.00 850.00,9.00 800.00,9.00 750.00,9.00 700.00,9.00 650.00,9.00 600.00,9.00 550.00,9.00 500.00,9.00 450.00,9.00 400.00,9.00 350.00,9.00 300.00,9.00 250.00,9.00 200.00,9.00 150.00,9.00 100.00,9.00 50.00,9.00 0.00,9.00">
-        <lane id="wb_c_0" index="0" allow="passenger" speed="27.78" length="2984.24" width="3.50" shape="2070.52,1314.25 2000.00,1314.25 1950.00,1314.25 1900.00,1314.25 1850.00,1314.25 1800.00,1314.25 1797.93,1314.24 1795.89,1314.23 1793.83,1314.21 1791.76,1314.18 1789.70,1314.14 1787.64,1314.09 1785.57,1314.03 1783.52,1313.96 1781.46,1313.88 1779.41,1313.79 1777.34,1313.69 1775.30,1313.59 1773.24,1313.48 1771.17,1313.36 1769.11,1313.22 1767.08,1313.08 1765.02,1312.94 1762.95,1312.77 1760.90,1312.60 1758.86,1312.42 1756.80,1312.24 1754.74,1312.03 1752.71,1311.83 1750.66,1311.62 1748.61,1311.40 1746.55,1311.17 1744.51,1310.92 1742.46,1310.67 1740.43,1310.41 1738.38,1310.14 1736.34,1309.86 1734.30,1309.58 1732.27,1309.28 1730.22,1308.98 1728.19,1308.67 1726.15,1308.34 1724.12,1308.01 1722.08,1307.66 1720.06,1307.31 1718.03,1306.96 1716.01,1306.58 1713.98,1306.21 1711.96,1305.83 1709.93,1305.43 1707.92,1305.03 1705.89,1304.61 1703.89,1304.19 1701.87,1303.76 1699.86,1303.32 1697.85,1302.87 1695.84,1302.42 1693.82,1301.95 1691.83,1301.47 1689.83,1300.99 1687.82,1300.49 1685.82,1299.99 1683.82,1299.48 1681.83,1298.96 1679.84,1298.43 1677.86,1297.90 1675.87,1297.35 1673.88,1296.79 1671.90,1296.23 1669.93,1295.66 1667.95,1295.07 1665.97,1294.49 1663.99,1293.88 1662.04,1293.27 1660.08,1292.66 1658.11,1292.04 1656.13,1291.40 1654.19,1290.75 1652.25,1290.11 1650.29,1289.45 1648.34,1288.78 1646.39,1288.10 1644.45,1287.41 1642.51,1286.72 1640.58,1286.02 1638.63,1285.30 1636.72,1284.59 1634.78,1283.86 1632.86,1283.12 1630.94,1282.37 1629.03,1281.62 1627.10,1280.85 1625.21,1280.08 1623.29,1279.31 1621.39,1278.51 1619.49,1277.72 1617.60,1276.92 1615.69,1276.10 1613.82,1275.28 1611.93,1274.45 1610.04,1273.61 1608.17,1272.76 1606.29,1271.91 1604.41,1271.04 1602.56,1270.17 1600.70,1269.29 1598.83,1268.40 1596.98,1267.50 1595.14,1266.61 1593.29,1265.69 1591.44,1264.77 1589.60,1263.84 1587.76,1262.89 1585.94,1261.95 1584.11,1261.00 1582.28,1260.03 1580.47,1259.06 1578.66,1258.09 1576.86,1257.11 1575.04,1256.11 1573.24,1255.10 1571.46,1254.10 1569.67,1253.08 1567.87,1252.06 1566.09,1251.01 1564.32,1249.98 1562.55,1248.93 1560.77,1247.87 1559.01,1246.80 1557.25,1245.72 1555.51,1244.65 1553.76,1243.56 1552.01,1242.47 1550.26,1241.35 1548.54,1240.26 1546.80,1239.13 1545.08,1238.00 1543.36,1236.86 1541.64,1235.72 1539.94,1234.57 1538.24,1233.42 1536.55,1232.26 1534.84,1231.08 1533.15,1229.90 1531.47,1228.71 1529.79,1227.51 1528.13,1226.32 1526.46,1225.11 1524.78,1223.88 1523.13,1222.65 1521.49,1221.43 1519.84,1220.19 1518.21,1218.95 1516.56,1217.69 1514.93,1216.42 1513.32,1215.16 1511.70,1213.89 1510.08,1212.60 1508.48,1211.30 1506.88,1210.01 1505.28,1208.70 1503.70,1207.39 1502.12,1206.08 1500.53,1204.75 1498.97,1203.42 1497.40,1202.09 1495.84,1200.74 1494.28,1199.38 1492.73,1198.01 1491.20,1196.66 1489.66,1195.29 1488.13,1193.90 1486.60,1192.51 1485.10,1191.12 1483.59,1189.72 1482.08,1188.31 1480.58,1186.90 1479.09,1185.47 1477.60,1184.05 1476.13,1182.61 1474.66,1181.18 1473.18,1179.73 1471.73,1178.27 1470.27,1176.82 1468.82,1175.34 1467.39,1173.87 1465.95,1172.40 1464.53,1170.91 1463.10,1169.42 1461.69,1167.92 1460.28,1166.41 1458.88,1164.90 1457.49,1163.40 1456.10,1161.87 1454.71,1160.34 1453.34,1158.80 1451.99,1157.27 1450.62,1155.72 1449.26,1154.16 1447.91,1152.60 1446.58,1151.03 1445.25,1149.47 1443.92,1147.88 1442.61,1146.30 1441.30,1144.72 1439.99,1143.12 1438.70,1141.52 1437.40,1139.92 1436.11,1138.30 1434.84,1136.68 1433.58,1135.07 1432.31,1133.44 1431.05,1131.79 1429.81,1130.16 1428.57,1128.51 1427.34,1126.87 1426.11,1125.21 1424.89,1123.54 1423.68,1121.87 1422.49,1120.21 1421.29,1118.53 1420.10,1116.85 1418.92,1115.16 1417.74,1113.45 1416.58,1111.76 1415.43,1110.06 1414.28,1108.35 1413.14,1106.63 1412.01,1104.93 1410.87,1103.20 1409.74,1101.46 1408.65,1099.74 1407.53,1097.99 1406.44,1096.24 1405.35,1094.50 1404.27,1092.75 1403.19,1090.98 1402.13,1089.23 1401.07,1087.45 1400.02,1085.68 1398.99,1083.91 1397.94,1082.13 1396.92,1080.33 1395.90,1078.54 1394.90,1076.76 1393.89,1074.96 1392.89,1073.14 1391.91,1071.34 1390.94,1069.53 1389.97,1067.72 1389.00,1065.90 1388.04,1064.06 1387.10,1062.23 1386.16,1060.40 1385.23,1058.56 1384.31,1056.71 1383.39,1054.86 1382.50,1053.02 1381.60,1051.17 1380.71,1049.30 1379.83,1047.44 1378.96,1045.59 1378.09,1043.71 1377.24,1041.83 1376.39,1039.96 1375.55,1038.07 1374.72,1036.18 1373.90,1034.31 1373.08,1032.40 1372.28,1030.51 1371.49,1028.61 1370.69,1026.71 1369.92,1024.79 1369.15,1022.90 1368.38,1020.97 1367.63,1019.06 1366.88,1017.14 1366.14,1015.22 1365.41,1013.28 1364.70,1011.37 1363.98,1009.42 1363.28,1007.49 1362.59,1005.55 1361.90,1003.61 1361.22,1001.66 1360.55,999.71 1359.89,997.75 1359.25,995.81 1358.60,993.87 1357.96,991.89 1357.34,989.92 1356.73,987.96 1356.12,986.01 1355.51,984.03 1354.93,982.05 1354.34,980.07 1353.77,978.10 1353.21,976.12 1352.65,974.13 1352.10,972.14 1351.57,970.16 1351.04,968.17 1350.52,966.18 1350.01,964.18 1349.51,962.18 1349.01,960.17 1348.53,958.17 1348.05,956.18 1347.58,954.16 1347.13,952.15 1346.68,950.14 1346.24,948.13 1345.81,946.11 1345.39,944.11 1344.97,942.08 1344.57,940.07 1344.17,938.04 1343.79,936.02 1343.42,933.99 1343.04,931.97 1342.69,929.94 1342.34,927.92 1341.99,925.88 1341.66,923.85 1341.33,921.81 1341.02,919.78 1340.72,917.73 1340.42,915.70 1340.14,913.66 1339.86,911.63 1339.58,909.57 1339.33,907.52 1339.08,905.49 1338.83,903.45 1338.60,901.39 1338.38,899.34 1338.17,897.30 1337.96,895.26 1337.76,893.19 1337.58,891.14 1337.40,889.10 1337.23,887.05 1337.06,884.98 1336.92,882.92 1336.78,880.89 1336.64,878.83 1336.52,876.76 1336.41,874.70 1336.31,872.66 1336.21,870.59 1336.12,868.54 1336.04,866.48 1335.97,864.43 1335.91,862.36 1335.86,860.30 1335.82,858.24 1335.79,856.17 1335.77,854.12 1335.75,852.07 1335.75,850.00 1335.75,800.00 1335.75,750.00 1335.75,700.00 1335.75,650.00 1335.75,600.00 1335.75,550.00 1335.75,500.00 1335.75,450.00 1335.75,448.07 1335.73,446.14 1335.71,444.20 1335.68,442.26 1335.64,440.34 1335.59,438.39 1335.54,436.46 1335.47,434.54 1335.40,432.59 1335.32,430.67 1335.24,428.73 1335.14,426.81 1335.03,424.89 1334.91,422.95 1334.78,421.02 1334.65,419.08 1334.52,417.16 1334.36,415.24 1334.20,413.30 1334.03,411.38 1333.86,409.45 1333.68,407.54 1333.48,405.61 1333.28,403.67 1333.07,401.76 1332.85,399.83 1332.63,397.92 1332.39,396.01 1332.14,394.08 1331.90,392.17 1331.63,390.25 1331.36,388.33 1331.09,386.43 1330.80,384.51 1330.50,382.61 1330.20,380.68 1329.89,378.77 1329.58,376.87 1329.24,374.97 1328.90,373.07 1328.56,371.16 1328.20,369.26 1327.84,367.36 1327.47,365.46 1327.10,363.58 1326.70,361.68 1326.30,359.76 1325.91,357.88 1325.50,356.01 1325.07,354.11 1324.64,352.23 1324.20,350.35 1323.75,348.46 1323.30,346.59 1322.83,344.70 1322.37,342.83 1321.89,340.96 1321.40,339.09 1320.90,337.23 1320.39,335.35 1319.88,333.48 1319.37,331.62 1318.83,329.77 1318.30,327.91 1317.75,326.06 1317.19,324.21 1316.63,322.35 1316.07,320.50 1315.48,318.66 1314.90,316.82 1314.30,314.99 1313.69,313.13 1313.09,311.30 1312.47,309.48 1311.84,307.65 1311.20,305.81 1310.56,304.00 1309.91,302.18 1309.25,300.37 1308.58,298.54 1307.90,296.73 1307.22,294.92 1306.53,293.12 1305.83,291.32 1305.12,289.52 1304.41,287.73 1303.68,285.93 1302.95,284.14 1302.20,282.34 1301.46,280.57 1300.70,278.79 1299.94,277.01 1299.17,275.24 1298.39,273.46 1297.61,271.71 1296.81,269.94 1296.01,268.18 1295.20,266.43 1294.38,264.68 1293.55,262.94 1292.71,261.18 1291.88,259.44 1291.03,257.71 1290.17,255.98 1289.30,254.24 1288.43,252.52 1287.55,250.80 1286.66,249.07 1285.77,247.36 1284.87,245.66 1283.95,243.95 1283.04,242.25 1282.11,240.55 1281.17,238.84 1280.24,237.17 1279.29,235.49 1278.33,233.80 1277.37,232.12 1276.41,230.46 1275.42,228.79 1274.44,227.13 1273.44,225.47 1272.44,223.80 1271.44,222.16 1270.42,220.51 1269.39,218.86 1268.37,217.24 1267.34,215.61 1266.29,213.97 1265.24,212.35 1264.18,210.73 1263.11,209.12 1262.05,207.51 1260.96,205.90 1259.87,204.30 1258.79,202.71 1257.68,201.12 1256.58,199.54 1255.46,197.95 1254.34,196.39 1253.20,194.81 1252.08,193.24 1250.93,191.69 1249.79,190.13 1248.62,188.58 1247.46,187.04 1246.29,185.50 1245.11,183.97 1243.92,182.43 1242.74,180.91 1241.54,179.40 1240.34,177.88 1239.13,176.38 1237.91,174.87 1236.68,173.37 1235.46,171.88 1234.21,170.40 1232.98,168.91 1231.72,167.45 1230.47,165.97 1229.21,164.52 1227.93,163.06 1226.65,161.60 1225.36,160.14 1224.08,158.71 1222.79,157.28 1221.49,155.85 1220.18,154.43 1218.86,153.01 1217.55,151.60 1216.21,150.19 1214.88,148.78 1213.54,147.39 1212.20,146.01 1210.85,144.64 1209.48,143.25 1208.11,141.88 1206.75,140.51 1205.37,139.16 1203.99,137.80 1202.61,136.46 1201.22,135.12 1199.81,133.79 1198.40,132.45 1196.99,131.13 1195.58,129.82 1194.16,128.52 1192.72,127.21 1191.29,125.92 1189.86,124.64 1188.40,123.35 1186.94,122.07 1185.48,120.79 1184.03,119.53 1182.55,118.28 1181.09,117.02 1179.60,115.79 1178.12,114.54 1176.63,113.32 1175.13,112.09 1173.62,110.87 1172.12,109.66 1170.60,108.46 1169.09,107.26 1167.57,106.08 1166.03,104.89 1164.50,103.71 1162.96,102.54 1161.42,101.38 1159.87,100.21 1158.31,99.07 1156.76,97.92 1155.19,96.80 1153.61,95.66 1152.05,94.54 1150.46,93.42 1148.88,92.32 1147.29,91.21 1145.70,90.13 1144.10,89.04 1142.49,87.95 1140.88,86.89 1139.27,85.82 1137.65,84.76 1136.03,83.71 1134.39,82.66 1132.76,81.63 1131.13,80.60 1129.49,79.57 1127.85,78.57 1126.20,77.56 1124.53,76.56 1122.86,75.56 1121.21,74.57 1119.55,73.60 1117.88,72.63 1116.20,71.67 1114.51,70.71 1112.83,69.76 1111.15,68.82 1109.45,67.89 1107.75,66.97 1106.04,66.04 1104.34,65.13 1102.64,64.23 1100.93,63.34 1099.20,62.45 1097.48,61.57 1095.76,60.70 1094.02,59.83 1092.29,58.97 1090.56,58.12 1088.82,57.29 1087.06,56.45 1085.32,55.62 1083.57,54.80 1081.82,53.99 1080.06,53.19 1078.29,52.39 1076.54,51.61 1074.76,50.83 1072.99,50.06 1071.21,49.30 1069.42,48.53 1067.66,47.79 1065.87,47.06 1064.07,46.32 1062.27,45.59 1060.48,44.88 1058.68,44.17 1056.88,43.47 1055.08,42.78 1053.26,42.09 1051.46,41.41 1049.64,40.75 1047.82,40.09 1046.00,39.44 1044.19,38.80 1042.35,38.16 1040.52,37.53 1038.70,36.91 1036.86,36.30 1035.01,35.69 1033.19,35.10 1031.34,34.52 1029.50,33.93 1027.65,33.37 1025.79,32.81 1023.94,32.25 1022.09,31.70 1020.23,31.17 1018.38,30.63 1016.52,30.12 1014.65,29.61 1012.77,29.10 1010.91,28.60 1009.04,28.11 1007.17,27.63 1005.30,27.17 1003.41,26.70 1001.54,26.25 999.64,25.80 997.77,25.36 995.89,24.93 993.99,24.50 992.12,24.09 990.22,23.70 988.32,23.29 986.44,22.91 984.54,22.53 982.64,22.16 980.74,21.80 978.84,21.44 976.93,21.10 975.03,20.76 973.13,20.42 971.23,20.11 969.32,19.80 967.39,19.50 965.49,19.20 963.57,18.91 961.67,18.64 959.75,18.37 957.83,18.10 955.92,17.86 953.99,17.61 952.08,17.37 950.16,17.15 948.24,16.93 946.33,16.72 944.39,16.52 942.46,16.32 940.55,16.14 938.62,15.97 936.70,15.80 934.76,15.64 932.84,15.48 930.92,15.35 928.98,15.22 927.05,15.09 925.11,14.97 923.19,14.86 921.27,14.76 919.33,14.68 917.41,14.60 915.46,14.53 913.54,14.46 911.61,14.41 909.66,14.36 907.74,14.32 905.80,14.29 903.86,14.27 901.93,14.25 900.00,14.25 850.00,14.25 800.00,14.25 750.00,14.25 700.00,14.25 650.00,14.25 600.00,14.25 550.00,14.25 500.00,14.25 450.00,14.25 400.00,14.25 350.00,14.25 300.00,14.25 250.00,14.25 200.00,14.25 150.00,14.25 100.00,14.25 50.00,14.25 0.00,14.25"/>
-        <lane id="wb_c_1" index="1" allow="passenger" speed="27.78" length="2984.24" width="3.50" shape="2070.52,1310.75 2000.00,1310.75 1950.00,1310.75 1900.00,1310.75 1850.00,1310.75 1800.00,1310.75 1797.95,1310.74 1795.92,1310.73 1793.87,1310.71 1791.82,1310.68 1789.78,1310.64 1787.73,1310.59 1785.68,1310.53 1783.65,1310.46 1781.60,1310.38 1779.56,1310.30 1777.51,1310.20 1775.48,1310.10 1773.44,1309.99 1771.39,1309.87 1769.35,1309.73 1767.32,1309.59 1765.28,1309.45 1763.24,1309.28 1761.20,1309.11 1759.17,1308.93 1757.13,1308.75 1755.09,1308.55 1753.06,1308.35 1751.03,1308.14 1749.00,1307.92 1746.96,1307.69 1744.93,1307.45 1742.90,1307.20 1740.88,1306.94 1738.85,1306.67 1736.82,1306.39 1734.79,1306.11 1732.78,1305.82 1730.75,1305.52 1728.73,1305.21 1726.71,1304.89 1724.69,1304.56 1722.67,1304.21 1720.66,1303.86 1718.65,1303.51 1716.64,1303.14 1714.63,1302.77 1712.62,1302.39 1710.61,1302.00 1708.61,1301.60 1706.60,1301.18 1704.61,1300.76 1702.61,1300.34 1700.61,1299.90 1698.62,1299.46 1696.62,1299.01 1694.63,1298.54 1692.64,1298.06 1690.66,1297.59 1688.67,1297.10 1686.68,1296.60 1684.70,1296.09 1682.72,1295.57 1680.75,1295.05 1678.78,1294.52 1676.80,1293.98 1674.83,1293.42 1672.87,1292.86 1670.91,1292.30 1668.94,1291.72 1666.98,1291.14 1665.02,1290.53 1663.08,1289.93 1661.13,1289.32 1659.18,1288.71 1657.22,1288.07 1655.29,1287.43 1653.36,1286.79 1651.42,1286.14 1649.48,1285.47 1647.55,1284.80 1645.62,1284.12 1643.70,1283.43 1641.78,1282.73 1639.85,1282.02 1637.95,1281.31 1636.03,1280.59 1634.12,1279.85 1632.21,1279.11 1630.32,1278.37 1628.41,1277.60 1626.52,1276.84 1624.62,1276.07 1622.74,1275.28 1620.85,1274.49 1618.97,1273.70 1617.08,1272.89 1615.22,1272.07 1613.34,1271.25 1611.47,1270.42 1609.62,1269.57 1607.75,1268.73 1605.89,1267.87 1604.05,1267.00 1602.20,1266.13 1600.35,1265.25 1598.51,1264.35 1596.68,1263.46 1594.84,1262.56 1593.01,1261.64 1591.19,1260.72 1589.37,1259.78 1587.55,1258.84 1585.74,1257.90 1583.93,1256.94 1582.13,1255.98 1580.33,1255.01 1578.54,1254.04 1576.74,1253.05 1574.95,1252.05 1573.18,1251.05 1571.40,1250.04 1569.62,1249.03 1567.86,1247.99 1566.09,1246.96 1564.34,1245.92 1562.58,1244.87 1560.83,1243.81 1559.08,1242.74 1557.35,1241.68 1555.61,1240.59 1553.88,1239.51 1552.15,1238.40 1550.43,1237.31 1548.71,1236.20 1547.00,1235.07 1545.29,1233.95 1543.59,1232.81 1541.90,1231.67 1540.21,1230.53 1538.53,1229.37 1536.84,1228.21 1535.16,1227.03 1533.50,1225.86 1531.83,1224.66 1530.18,1223.48 1528.52,1222.28 1526.86,1221.07 1525.22,1219.84 1523.59,1218.63 1521.95,1217.40 1520.33,1216.16 1518.70,1214.92 1517.08,1213.66 1515.48,1212.41 1513.87,1211.14 1512.27,1209.87 1510.68,1208.58 1509.09,1207.30 1507.51,1206.00 1505.93,1204.70 1504.36,1203.39 1502.79,1202.08 1501.24,1200.75 1499.68,1199.43 1498.13,1198.09 1496.59,1196.75 1495.05,1195.39 1493.53,1194.04 1492.00,1192.68 1490.48,1191.31 1488.97,1189.93 1487.47,1188.55 1485.97,1187.16 1484.47,1185.76 1482.99,1184.36 1481.51,1182.94 1480.03,1181.53 1478.57,1180.10 1477.11,1178.68 1475.65,1177.24 1474.20,1175.80 1472.76,1174.35 1471.32,1172.89 1469.90,1171.43 1468.47,1169.97 1467.06,1168.49 1465.64,1167.01 1464.24,1165.53 1462.84,1164.03 1461.45,1162.53 1460.07,1161.03 1458.69,1159.52 1457.32,1158.00 1455.96,1156.47 1454.61,1154.95 1453.25,1153.41 1451.91,1151.87 1450.57,1150.32 1449.25,1148.76 1447.92,1147.21 1446.61,1145.64 1445.30,1144.07 1444.00,1142.49 1442.70,1140.91 1441.42,1139.32 1440.13,1137.73 1438.86,1136.13 1437.59,1134.52 1436.34,1132.92 1435.08,1131.30 1433.84,1129.67 1432.60,1128.05 1431.37,1126.41 1430.15,1124.78 1428.93,1123.14 1427.72,1121.48 1426.52,1119.82 1425.34,1118.17 1424.14,1116.50 1422.97,1114.84 1421.79,1113.16 1420.63,1111.47 1419.47,1109.79 1418.33,1108.10 1417.19,1106.40 1416.05,1104.70 1414.93,1103.00 1413.80,1101.29 1412.69,1099.57 1411.60,1097.85 1410.49,1096.12 1409.41,1094.39 1408.32,1092.65 1407.25,1090.92 1406.18,1089.17 1405.13,1087.42 1404.08,1085.66 1403.04,1083.91 1402.01,1082.14 1400.97,1080.38 1399.96,1078.60 1398.95,1076.82 1397.95,1075.05 1396.95,1073.26 1395.96,1071.46 1394.99,1069.67 1394.02,1067.87 1393.06,1066.07 1392.10,1064.27 1391.15,1062.45 1390.21,1060.63 1389.28,1058.81 1388.36,1056.99 1387.44,1055.16 1386.54,1053.32 1385.65,1051.49 1384.75,1049.65 1383.87,1047.80 1383.00,1045.95 1382.13,1044.11 1381.27,1042.25 1380.43,1040.38 1379.58,1038.53 1378.75,1036.66 1377.93,1034.78 1377.11,1032.92 1376.30,1031.03 1375.51,1029.15 1374.72,1027.26 1373.93,1025.38 1373.16,1023.48 1372.40,1021.59 1371.63,1019.68 1370.89,1017.79 1370.15,1015.88 1369.41,1013.97 1368.69,1012.05 1367.98,1010.15 1367.27,1008.22 1366.57,1006.30 1365.88,1004.38 1365.20,1002.45 1364.53,1000.52 1363.86,998.58 1363.21,996.64 1362.57,994.71 1361.93,992.78 1361.29,990.82 1360.68,988.87 1360.07,986.92 1359.47,984.98 1358.86,983.02 1358.28,981.06 1357.70,979.09 1357.14,977.13 1356.58,975.17 1356.02,973.20 1355.48,971.22 1354.95,969.25 1354.43,967.28 1353.91,965.30 1353.40,963.32 1352.90,961.33 1352.41,959.34 1351.94,957.36 1351.46,955.37 1350.99,953.38 1350.54,951.38 1350.10,949.39 1349.66,947.39 1349.24,945.39 1348.82,943.40 1348.40,941.39 1348.00,939.39 1347.61,937.38 1347.23,935.37 1346.86,933.36 1346.49,931.35 1346.14,929.34 1345.79,927.33 1345.44,925.31 1345.11,923.29 1344.79,921.27 1344.48,919.25 1344.18,917.22 1343.89,915.21 1343.61,913.18 1343.33,911.16 1343.05,909.12 1342.80,907.09 1342.55,905.07 1342.31,903.04 1342.08,901.00 1341.86,898.97 1341.65,896.94 1341.44,894.91 1341.25,892.87 1341.07,890.83 1340.89,888.80 1340.72,886.76 1340.55,884.72 1340.41,882.68 1340.27,880.65 1340.13,878.61 1340.01,876.56 1339.90,874.52 1339.80,872.49 1339.70,870.44 1339.62,868.40 1339.54,866.35 1339.47,864.32 1339.41,862.27 1339.36,860.22 1339.32,858.18 1339.29,856.13 1339.27,854.09 1339.25,852.05 1339.25,850.00 1339.25,800.00 1339.25,750.00 1339.25,700.00 1339.25,650.00 1339.25,600.00 1339.25,550.00 1339.25,500.00 1339.25,450.00 1339.25,448.05 1339.23,446.11 1339.21,444.15 1339.18,442.20 1339.14,440.26 1339.09,438.30 1339.04,436.35 1338.97,434.41 1338.90,432.46 1338.82,430.52 1338.73,428.56 1338.63,426.62 1338.52,424.68 1338.40,422.73 1338.27,420.79 1338.14,418.84 1338.01,416.89 1337.85,414.95 1337.69,413.01 1337.52,411.07 1337.35,409.13 1337.16,407.19 1336.96,405.25 1336.76,403.30 1336.55,401.37 1336.33,399.43 1336.10,397.50 1335.86,395.57 1335.61,393.63 1335.37,391.70 1335.10,389.77 1334.83,387.84 1334.55,385.92 1334.26,383.98 1333.96,382.06 1333.65,380.13 1333.34,378.20 1333.03,376.28 1332.69,374.36 1332.35,372.45 1332.00,370.53 1331.64,368.61 1331.28,366.70 1330.90,364.78 1330.53,362.88 1330.13,360.97 1329.73,359.05 1329.33,357.15 1328.91,355.25 1328.48,353.34 1328.05,351.44 1327.61,349.54 1327.16,347.65 1326.70,345.76 1326.23,343.86 1325.76,341.97 1325.28,340.09 1324.79,338.20 1324.28,336.32 1323.77,334.43 1323.25,332.55 1322.74,330.67 1322.20,328.80 1321.66,326.93 1321.10,325.06 1320.54,323.20 1319.98,321.33 1319.41,319.46 1318.82,317.61 1318.23,315.75 1317.63,313.90 1317.02,312.04 1316.41,310.19 1315.78,308.35 1315.15,306.50 1314.51,304.66 1313.86,302.83 1313.20,300.99 1312.54,299.16 1311.86,297.33 1311.18,295.50 1310.49,293.68 1309.80,291.86 1309.09,290.04 1308.37,288.23 1307.66,286.42 1306.92,284.61 1306.18,282.81 1305.43,281.00 1304.69,279.21 1303.92,277.42 1303.15,275.62 1302.38,273.84 1301.59,272.05 1300.80,270.28 1300.00,268.49 1299.19,266.72 1298.37,264.96 1297.55,263.19 1296.71,261.43 1295.87,259.67 1295.03,257.91 1294.17,256.16 1293.30,254.42 1292.43,252.67 1291.55,250.93 1290.66,249.20 1289.77,247.46 1288.87,245.73 1287.96,244.01 1287.04,242.30 1286.11,240.58 1285.18,238.87 1284.24,237.15 1283.29,235.46 1282.34,233.76 1281.37,232.07 1280.40,230.37 1279.43,228.69 1278.43,227.01 1277.45,225.34 1276.44,223.66 1275.43,221.99 1274.42,220.33 1273.39,218.67 1272.36,217.01 1271.33,215.37 1270.29,213.72 1269.23,212.08 1268.17,210.44 1267.11,208.81 1266.03,207.19 1264.96,205.56 1263.86,203.94 1262.76,202.33 1261.67,200.72 1260.55,199.12 1259.44,197.53 1258.31,195.93 1257.19,194.35 1256.04,192.76 1254.91,191.18 1253.75,189.62 1252.60,188.04 1251.42,186.48 1250.25,184.93 1249.07,183.37 1247.88,181.83 1246.69,180.28 1245.49,178.75 1244.29,177.23 1243.07,175.69 1241.85,174.18 1240.62,172.66 1239.39,171.15 1238.15,169.65 1236.90,168.15 1235.65,166.66 1234.39,165.18 1233.12,163.69 1231.85,162.22 1230.56,160.75 1229.28,159.29 1227.98,157.82 1226.69,156.37 1225.38,154.93 1224.07,153.48 1222.75,152.05 1221.42,150.62 1220.10,149.20 1218.75,147.78 1217.41,146.37 1216.06,144.96 1214.71,143.56 1213.34,142.18 1211.97,140.78 1210.59,139.41 1209.22,138.02 1207.82,136.66 1206.44,135.29 1205.04,133.94 1203.63,132.59 1202.22,131.25 1200.80,129.90 1199.38,128.57 1197.95,127.25 1196.52,125.93 1195.07,124.62 1193.63,123.31 1192.18,122.02 1190.71,120.72 1189.25,119.44 1187.78,118.15 1186.31,116.88 1184.82,115.61 1183.34,114.35 1181.85,113.10 1180.35,111.85 1178.85,110.61 1177.34,109.38 1175.82,108.15 1174.31,106.93 1172.77,105.71 1171.25,104.51 1169.72,103.31 1168.17,102.12 1166.63,100.93 1165.07,99.75 1163.52,98.58 1161.96,97.40 1160.38,96.25 1158.82,95.09 1157.24,93.96 1155.65,92.81 1154.07,91.69 1152.47,90.56 1150.88,89.45 1149.28,88.33 1147.67,87.24 1146.06,86.14 1144.44,85.04 1142.81,83.97 1141.19,82.89 1139.56,81.83 1137.92,80.77 1136.28,79.71 1134.63,78.67 1132.99,77.63 1131.33,76.60 1129.68,75.58 1128.01,74.57 1126.34,73.56 1124.66,72.55 1122.99,71.56 1121.31,70.57 1119.63,69.60 1117.93,68.63 1116.24,67.66 1114.54,66.71 1112.84,65.76 1111.13,64.82 1109.42,63.89 1107.70,62.96 1105.99,62.04 1104.27,61.13 1102.54,60.23 1100.80,59.34 1099.07,58.45 1097.33,57.57 1095.58,56.70 1093.84,55.83 1092.09,54.97 1090.33,54.13 1088.57,53.29 1086.81,52.45 1085.04,51.63 1083.28,50.81 1081.51,50.00 1079.72,49.20 1077.95,48.41 1076.16,47.62 1074.38,46.85 1072.58,46.08 1070.79,45.31 1069.00,44.56 1067.20,43.82 1065.39,43.08 1063.58,42.34 1061.77,41.63 1059.96,40.91 1058.14,40.20 1056.32,39.51 1054.49,38.82 1052.67,38.13 1050.84,37.46 1049.01,36.80 1047.17,36.14 1045.34,35.49 1043.50,34.85 1041.65,34.22 1039.81,33.59 1037.96,32.98 1036.10,32.36 1034.26,31.77 1032.39,31.18 1030.54,30.59 1028.67,30.02 1026.80,29.46 1024.94,28.90 1023.07,28.34 1021.20,27.80 1019.33,27.26 1017.45,26.75 1015.57,26.23 1013.68,25.72 1011.80,25.21 1009.91,24.72 1008.03,24.24 1006.14,23.77 1004.24,23.30 1002.35,22.84 1000.45,22.39 998.56,21.95 996.66,21.52 994.75,21.09 992.85,20.67 990.95,20.27 989.03,19.86 987.13,19.48 985.22,19.10 983.30,18.72 981.39,18.36 979.47,18.00 977.55,17.65 975.64,17.31 973.72,16.97 971.80,16.66 969.87,16.35 967.94,16.04 966.02,15.74 964.08,15.45 962.16,15.17 960.23,14.90 958.30,14.63 956.37,14.39 954.43,14.14 952.50,13.90 950.56,13.67 948.63,13.45 946.70,13.24 944.75,13.04 942.81,12.84 940.87,12.65 938.93,12.48 936.99,12.31 935.05,12.15 933.11,11.99 931.16,11.86 929.21,11.73 927.27,11.60 925.32,11.48 923.38,11.37 921.44,11.27 919.48,11.18 917.54,11.10 915.59,11.03 913.65,10.96 911.70,10.91 909.74,10.86 907.80,10.82 905.85,10.79 903.89,10.77 901.95,10.75 900.00,10.75 850.00,10.75 800.00,10.75 750.00,10.75 700.00,10.75 650.00,10.75 600.00,10.75 550.00,10.75 500.00,10.75 450.00,10.75 400.00,10.75 350.00,10.75 300.00,10.75 250.00,10.75 200.00,10.75 150.00,10.75 100.00,10.75 50.00,10.75 0.00,10.75"/>
-        <lane id="wb_c_2" index="2" allow="passenger" speed="27.78" length="2984.24" width="3.50" shape="2070.52,1307.25 2000.00,1307.25 1950.00,1307.25 1900.00,1307.25 1850.00,1307.25 1800.00,1307.25 1797.97,1307.24 1795.94,1307.23 1793.91,1307.21 1791.88,1307.18 1789.86,1307.14 1787.83,1307.09 1785.80,1307.03 1783.77,1306.96 1781.74,1306.88 1779.72,1306.80 1777.69,1306.70 1775.66,1306.60 1773.64,1306.49 1771.61,1306.37 1769.59,1306.23 1767.56,1306.09 1765.54,1305.95 1763.52,1305.80 1761.50,1305.63 1759.47,1305.45 1757.45,1305.27 1755.43,1305.07 1753.42,1304.87 1751.39,1304.66 1749.38,1304.44 1747.36,1304.21 1745.35,1303.97 1743.34,1303.72 1741.32,1303.46 1739.31,1303.21 1737.30,1302.93 1735.29,1302.65 1733.28,1302.36 1731.27,1302.06 1729.27,1301.75 1727.27,1301.43 1725.27,1301.10 1723.27,1300.77 1721.26,1300.42 1719.27,1300.07 1717.28,1299.70 1715.27,1299.33 1713.28,1298.95 1711.29,1298.56 1709.31,1298.16 1707.32,1297.76 1705.33,1297.34 1703.35,1296.92 1701.37,1296.48 1699.38,1296.04 1697.40,1295.59 1695.43,1295.14 1693.46,1294.66 1691.48,1294.19 1689.51,1293.70 1687.54,1293.20 1685.58,1292.71 1683.62,1292.19 1681.65,1291.67 1679.70,1291.14 1677.74,1290.60 1675.79,1290.06 1673.83,1289.50 1671.89,1288.94 1669.94,1288.36 1668.00,1287.78 1666.06,1287.19 1664.12,1286.59 1662.17,1285.98 1660.24,1285.37 1658.32,1284.75 1656.39,1284.11 1654.46,1283.47 1652.54,1282.82 1650.62,1282.17 1648.71,1281.50 1646.80,1280.82 1644.88,1280.13 1642.98,1279.45 1641.07,1278.74 1639.17,1278.03 1637.27,1277.31 1635.38,1276.59 1633.49,1275.85 1631.60,1275.11 1629.71,1274.36 1627.84,1273.60 1625.96,1272.83 1624.08,1272.06 1622.21,1271.27 1620.35,1270.48 1618.48,1269.67 1616.62,1268.87 1614.76,1268.05 1612.91,1267.22 1611.06,1266.39 1609.21,1265.55 1607.37,1264.69 1605.53,1263.84 1603.70,1262.97 1601.87,1262.09 1600.05,1261.21 1598.22,1260.32 1596.40,1259.42 1594.59,1258.52 1592.77,1257.60 1590.97,1256.68 1589.17,1255.74 1587.36,1254.80 1585.57,1253.86 1583.79,1252.90 1581.99,1251.93 1580.22,1250.96 1578.44,1249.99 1576.67,1248.99 1574.90,1248.01 1573.14,1247.00 1571.38,1245.99 1569.62,1244.97 1567.87,1243.94 1566.12,1242.92 1564.38,1241.87 1562.65,1240.83 1560.92,1239.76 1559.19,1238.70 1557.47,1237.63 1555.74,1236.55 1554.03,1235.46 1552.33,1234.37 1550.63,1233.26 1548.92,1232.15 1547.23,1231.03 1545.55,1229.91 1543.86,1228.77 1542.19,1227.63 1540.51,1226.49 1538.84,1225.33 1537.18,1224.17 1535.52,1223.00 1533.87,1221.82 1532.22,1220.64 1530.58,1219.44 1528.94,1218.25 1527.32,1217.04 1525.69,1215.83 1524.07,1214.60 1522.45,1213.38 1520.84,1212.14 1519.24,1210.90 1517.64,1209.65 1516.05,1208.40 1514.45,1207.13 1512.88,1205.86 1511.29,1204.58 1509.73,1203.30 1508.17,1202.00 1506.60,1200.71 1505.05,1199.40 1503.50,1198.09 1501.96,1196.77 1500.43,1195.45 1498.89,1194.11 1497.37,1192.77 1495.85,1191.42 1494.34,1190.08 1492.84,1188.71 1491.33,1187.35 1489.85,1185.97 1488.35,1184.60 1486.87,1183.20 1485.39,1181.82 1483.93,1180.42 1482.47,1179.01 1481.01,1177.60 1479.55,1176.18 1478.11,1174.76 1476.68,1173.32 1475.24,1171.89 1473.82,1170.45 1472.40,1168.99 1470.99,1167.53 1469.58,1166.07 1468.18,1164.61 1466.80,1163.13 1465.40,1161.65 1464.03,1160.15 1462.65,1158.67 1461.29,1157.16 1459.92,1155.66 1458.58,1154.15 1457.23,1152.63 1455.89,1151.11 1454.55,1149.57 1453.23,1148.04 1451.91,1146.50 1450.60,1144.95 1449.29,1143.40 1448.00,1141.83 1446.70,1140.27 1445.42,1138.71 1444.14,1137.12 1442.87,1135.55 1441.60,1133.95 1440.35,1132.36 1439.10,1130.76 1437.86,1129.16 1436.62,1127.55 1435.40,1125.93 1434.17,1124.31 1432.95,1122.68 1431.75,1121.06 1430.56,1119.42 1429.36,1117.78 1428.18,1116.13 1427.00,1114.48 1425.83,1112.82 1424.67,1111.16 1423.51,1109.49 1422.37,1107.81 1421.23,1106.14 1420.09,1104.46 1418.97,1102.76 1417.85,1101.08 1416.74,1099.37 1415.63,1097.67 1414.54,1095.97 1413.45,1094.26 1412.37,1092.53 1411.30,1090.81 1410.23,1089.08 1409.18,1087.35 1408.13,1085.62 1407.08,1083.88 1406.06,1082.13 1405.03,1080.38 1404.01,1078.62 1403.00,1076.86 1401.99,1075.10 1401.01,1073.33 1400.01,1071.56 1399.04,1069.78 1398.07,1068.01 1397.10,1066.21 1396.14,1064.43 1395.20,1062.63 1394.25,1060.83 1393.33,1059.03 1392.40,1057.23 1391.48,1055.41 1390.58,1053.60 1389.68,1051.78 1388.79,1049.95 1387.91,1048.13 1387.03,1046.30 1386.16,1044.47 1385.31,1042.63 1384.45,1040.79 1383.61,1038.94 1382.78,1037.09 1381.95,1035.24 1381.13,1033.38 1380.33,1031.52 1379.52,1029.65 1378.73,1027.79 1377.94,1025.92 1377.17,1024.04 1376.40,1022.16 1375.64,1020.29 1374.89,1018.40 1374.15,1016.51 1373.41,1014.62 1372.69,1012.73 1371.97,1010.83 1371.26,1008.93 1370.55,1007.02 1369.87,1005.12 1369.18,1003.20 1368.50,1001.29 1367.83,999.38 1367.18,997.46 1366.53,995.54 1365.89,993.61 1365.25,991.68 1364.63,989.76 1364.02,987.83 1363.41,985.88 1362.81,983.94 1362.22,982.00 1361.64,980.06 1361.06,978.11 1360.50,976.17 1359.94,974.21 1359.40,972.26 1358.86,970.30 1358.33,968.35 1357.81,966.38 1357.29,964.42 1356.80,962.46 1356.30,960.49 1355.81,958.52 1355.34,956.54 1354.86,954.57 1354.41,952.60 1353.96,950.62 1353.52,948.63 1353.08,946.65 1352.66,944.67 1352.24,942.68 1351.84,940.69 1351.44,938.71 1351.05,936.72 1350.67,934.73 1350.30,932.72 1349.93,930.73 1349.58,928.74 1349.23,926.73 1348.90,924.73 1348.57,922.73 1348.25,920.73 1347.94,918.73 1347.64,916.72 1347.35,914.71 1347.07,912.70 1346.79,910.68 1346.53,908.68 1346.28,906.67 1346.03,904.65 1345.79,902.64 1345.56,900.62 1345.34,898.61 1345.13,896.58 1344.92,894.57 1344.73,892.55 1344.55,890.53 1344.37,888.50 1344.20,886.48 1344.05,884.46 1343.91,882.44 1343.77,880.41 1343.63,878.39 1343.51,876.36 1343.40,874.34 1343.30,872.31 1343.20,870.28 1343.12,868.26 1343.04,866.23 1342.97,864.20 1342.91,862.17 1342.86,860.14 1342.82,858.12 1342.79,856.09 1342.77,854.05 1342.75,852.03 1342.75,850.00 1342.75,800.00 1342.75,750.00 1342.75,700.00 1342.75,650.00 1342.75,600.00 1342.75,550.00 1342.75,500.00 1342.75,450.00 1342.75,448.03 1342.73,446.07 1342.71,444.11 1342.68,442.14 1342.64,440.18 1342.59,438.22 1342.54,436.25 1342.47,434.29 1342.40,432.32 1342.32,430.36 1342.23,428.40 1342.13,426.44 1342.02,424.48 1341.90,422.51 1341.77,420.55 1341.64,418.60 1341.49,416.63 1341.33,414.67 1341.17,412.71 1341.00,410.77 1340.83,408.81 1340.64,406.85 1340.44,404.89 1340.24,402.94 1340.03,400.99 1339.81,399.03 1339.58,397.08 1339.34,395.13 1339.09,393.19 1338.83,391.24 1338.56,389.29 1338.29,387.34 1338.01,385.40 1337.72,383.46 1337.42,381.52 1337.11,379.57 1336.80,377.64 1336.47,375.70 1336.13,373.76 1335.79,371.83 1335.44,369.89 1335.08,367.97 1334.72,366.04 1334.34,364.10 1333.95,362.18 1333.55,360.25 1333.15,358.33 1332.75,356.41 1332.33,354.49 1331.90,352.58 1331.47,350.66 1331.01,348.74 1330.56,346.83 1330.10,344.92 1329.63,343.02 1329.16,341.11 1328.66,339.21 1328.17,337.30 1327.66,335.40 1327.15,333.51 1326.63,331.61 1326.10,329.73 1325.56,327.84 1325.02,325.95 1324.46,324.06 1323.90,322.18 1323.32,320.31 1322.75,318.42 1322.16,316.55 1321.57,314.67 1320.95,312.80 1320.34,310.94 1319.73,309.09 1319.10,307.21 1318.45,305.36 1317.81,303.50 1317.16,301.65 1316.50,299.81 1315.82,297.96 1315.14,296.11 1314.46,294.28 1313.77,292.44 1313.06,290.60 1312.35,288.76 1311.63,286.93 1310.90,285.12 1310.16,283.29 1309.42,281.47 1308.67,279.66 1307.91,277.85 1307.14,276.04 1306.37,274.24 1305.58,272.44 1304.79,270.63 1304.00,268.84 1303.18,267.05 1302.37,265.26 1301.55,263.48 1300.71,261.69 1299.87,259.93 1299.03,258.15 1298.17,256.39 1297.31,254.62 1296.44,252.86 1295.55,251.09 1294.67,249.35 1293.78,247.60 1292.87,245.86 1291.97,244.11 1291.04,242.37 1290.12,240.64 1289.19,238.90 1288.24,237.19 1287.30,235.47 1286.35,233.74 1285.38,232.04 1284.41,230.33 1283.44,228.63 1282.45,226.93 1281.45,225.23 1280.45,223.54 1279.44,221.86 1278.43,220.17 1277.40,218.49 1276.37,216.83 1275.34,215.15 1274.29,213.49 1273.23,211.84 1272.17,210.18 1271.11,208.54 1270.03,206.89 1268.95,205.25 1267.86,203.62 1266.76,201.98 1265.66,200.35 1264.55,198.74 1263.43,197.12 1262.30,195.51 1261.17,193.91 1260.03,192.31 1258.88,190.72 1257.73,189.12 1256.57,187.54 1255.40,185.96 1254.22,184.38 1253.05,182.81 1251.85,181.25 1250.66,179.69 1249.45,178.14 1248.25,176.59 1247.03,175.05 1245.81,173.51 1244.57,171.98 1243.34,170.46 1242.09,168.93 1240.85,167.41 1239.58,165.91 1238.33,164.40 1237.05,162.90 1235.78,161.41 1234.49,159.92 1233.20,158.45 1231.90,156.97 1230.60,155.50 1229.29,154.03 1227.98,152.57 1226.65,151.12 1225.31,149.67 1223.98,148.24 1222.64,146.80 1221.29,145.38 1219.95,143.95 1218.58,142.54 1217.21,141.12 1215.84,139.72 1214.45,138.32 1213.07,136.93 1211.68,135.54 1210.28,134.16 1208.88,132.79 1207.46,131.42 1206.05,130.05 1204.62,128.71 1203.20,127.36 1201.76,126.01 1200.33,124.67 1198.88,123.35 1197.43,122.02 1195.97,120.71 1194.50,119.40 1193.03,118.10 1191.55,116.80 1190.08,115.51 1188.59,114.22 1187.10,112.95 1185.60,111.67 1184.09,110.42 1182.59,109.15 1181.07,107.91 1179.54,106.66 1178.02,105.43 1176.49,104.19 1174.95,102.97 1173.41,101.75 1171.86,100.55 1170.31,99.34 1168.75,98.15 1167.19,96.95 1165.62,95.78 1164.04,94.60 1162.46,93.43 1160.88,92.27 1159.28,91.12 1157.69,89.97 1156.09,88.83 1154.49,87.70 1152.88,86.57 1151.26,85.45 1149.65,84.34 1148.02,83.24 1146.38,82.14 1144.75,81.05 1143.11,79.97 1141.46,78.89 1139.82,77.83 1138.16,76.77 1136.51,75.71 1134.85,74.67 1133.17,73.62 1131.50,72.60 1129.83,71.57 1128.14,70.56 1126.46,69.55 1124.77,68.54 1123.07,67.55 1121.37,66.56 1119.67,65.59 1117.96,64.62 1116.26,63.65 1114.54,62.70 1112.81,61.74 1111.08,60.81 1109.36,59.88 1107.63,58.96 1105.89,58.03 1104.14,57.13 1102.40,56.22 1100.65,55.33 1098.91,54.45 1097.14,53.56 1095.38,52.69 1093.61,51.83 1091.85,50.97 1090.07,50.13 1088.31,49.29 1086.52,48.45 1084.74,47.63 1082.95,46.82 1081.16,46.00 1079.37,45.21 1077.56,44.42 1075.76,43.63 1073.96,42.86 1072.15,42.09 1070.34,41.32 1068.52,40.58 1066.71,39.84 1064.88,39.10 1063.07,38.37 1061.24,37.65 1059.40,36.94 1057.56,36.23 1055.73,35.54 1053.89,34.85 1052.04,34.18 1050.19,33.50 1048.35,32.84 1046.50,32.19 1044.64,31.55 1042.79,30.90 1040.91,30.27 1039.06,29.66 1037.20,29.04 1035.32,28.43 1033.45,27.84 1031.58,27.25 1029.69,26.68 1027.82,26.10 1025.94,25.54 1024.05,24.98 1022.16,24.44 1020.27,23.90 1018.39,23.37 1016.49,22.85 1014.60,22.34 1012.70,21.83 1010.79,21.34 1008.89,20.84 1006.98,20.37 1005.08,19.90 1003.17,19.44 1001.25,18.99 999.34,18.53 997.42,18.10 995.51,17.67 993.59,17.25 991.67,16.85 989.75,16.44 987.81,16.04 985.90,15.66 983.96,15.28 982.03,14.92 980.11,14.56 978.17,14.21 976.24,13.87 974.30,13.53 972.36,13.20 970.43,12.89 968.48,12.58 966.54,12.28 964.60,11.99 962.66,11.71 960.71,11.44 958.76,11.17 956.81,10.91 954.87,10.66 952.92,10.42 950.96,10.19 949.01,9.97 947.06,9.76 945.11,9.56 943.15,9.36 941.19,9.17 939.23,9.00 937.29,8.83 935.33,8.67 933.37,8.51 931.40,8.36 929.45,8.23 927.49,8.10 925.52,7.98 923.56,7.87 921.60,7.77 919.64,7.68 917.68,7.60 915.71,7.53 913.75,7.46 911.78,7.41 909.82,7.36 907.86,7.32 905.89,7.29 903.93,7.27 901.97,7.25 900.00,7.25 850.00,7.25 800.00,7.25 750.00,7.25 700.00,7.25 650.00,7.25 600.00,7.25 550.00,7.25 500.00,7.25 450.00,7.25 400.00,7.25 350.00,7.25 300.00,7.25 250.00,7.25 200.00,7.25 150.00,7.25 100.00,7.25 50.00,7.25 0.00,7.25"/>
-        <lane id="wb_c_3" index="3" allow="passenger" speed="27.78" length="2984.24" width="3.50" shape="2070.52,1303.75 2000.00,1303.75 1950.00,1303.75 1900.00,1303.75 1850.00,1303.75 1800.00,1303.75 1797.99,1303.74 1795.97,1303.73 1793.95,1303.71 1791.94,1303.68 1789.94,1303.64 1787.92,1303.59 1785.91,1303.53 1783.90,1303.46 1781.88,1303.38 1779.87,1303.31 1777.86,1303.21 1775.84,1303.11 1773.84,1303.00 1771.83,1302.88 1769.83,1302.74 1767.80,1302.60 1765.80,1302.46 1763.81,1302.31 1761.80,1302.14 1759.78,1301.96 1757.78,1301.78 1755.78,1301.59 1753.77,1301.39 1751.76,1301.18 1749.77,1300.96 1747.77,1300.73 1745.77,1300.50 1743.78,1300.25 1741.77,1299.99 1739.78,1299.74 1737.78,1299.46 1735.78,1299.18 1733.79,1298.90 1731.80,1298.60 1729.81,1298.29 1727.83,1297.98 1725.84,1297.65 1723.86,1297.32 1721.86,1296.97 1719.89,1296.62 1717.91,1296.26 1715.92,1295.89 1713.94,1295.51 1711.97,1295.13 1710.00,1294.73 1708.03,1294.33 1706.05,1293.91 1704.09,1293.50 1702.12,1293.06 1700.15,1292.63 1698.18,1292.18 1696.24,1291.73 1694.27,1291.25 1692.31,1290.79 1690.36,1290.31 1688.40,1289.81 1686.46,1289.32 1684.51,1288.80 1682.56,1288.29 1680.62,1287.76 1678.67,1287.23 1676.74,1286.69 1674.80,1286.13 1672.87,1285.58 1670.93,1285.01 1669.01,1284.43 1667.09,1283.84 1665.16,1283.25 1663.22,1282.64 1661.31,1282.04 1659.41,1281.42 1657.49,1280.79 1655.57,1280.15 1653.67,1279.51 1651.76,1278.86 1649.87,1278.20 1647.97,1277.53 1646.07,1276.84 1644.18,1276.16 1642.29,1275.46 1640.40,1274.75 1638.52,1274.04 1636.64,1273.32 1634.76,1272.59 1632.89,1271.86 1631.02,1271.11 1629.15,1270.36 1627.29,1269.59 1625.43,1268.83 1623.57,1268.04 1621.72,1267.26 1619.87,1266.46 1618.02,1265.66 1616.17,1264.85 1614.34,1264.03 1612.51,1263.20 1610.67,1262.37 1608.85,1261.52 1607.02,1260.67 1605.20,1259.81 1603.39,1258.94 1601.58,1258.06 1599.76,1257.17 1597.95,1256.29 1596.16,1255.39 1594.36,1254.48 1592.58,1253.57 1590.78,1252.63 1588.99,1251.70 1587.22,1250.77 1585.45,1249.82 1583.66,1248.85 1581.90,1247.89 1580.14,1246.93 1578.38,1245.94 1576.62,1244.96 1574.87,1243.96 1573.13,1242.96 1571.39,1241.95 1569.64,1240.92 1567.91,1239.91 1566.19,1238.87 1564.47,1237.84 1562.75,1236.78 1561.03,1235.73 1559.32,1234.66 1557.61,1233.59 1555.92,1232.51 1554.22,1231.42 1552.54,1230.33 1550.84,1229.22 1549.16,1228.12 1547.50,1227.00 1545.82,1225.87 1544.16,1224.74 1542.49,1223.60 1540.84,1222.46 1539.19,1221.30 1537.55,1220.15 1535.91,1218.97 1534.27,1217.80 1532.64,1216.61 1531.02,1215.44 1529.41,1214.23 1527.79,1213.03 1526.18,1211.81 1524.57,1210.59 1522.98,1209.37 1521.39,1208.14 1519.80,1206.90 1518.22,1205.65 1516.64,1204.40 1515.08,1203.14 1513.50,1201.87 1511.96,1200.60 1510.40,1199.31 1508.84,1198.02 1507.31,1196.73 1505.77,1195.42 1504.24,1194.11 1502.72,1192.80 1501.20,1191.48 1499.69,1190.15 1498.18,1188.80 1496.68,1187.47 1495.19,1186.12 1493.70,1184.77 1492.22,1183.40 1490.73,1182.04 1489.26,1180.65 1487.80,1179.28 1486.35,1177.89 1484.90,1176.49 1483.45,1175.09 1482.00,1173.68 1480.58,1172.27 1479.15,1170.85 1477.73,1169.42 1476.32,1168.00 1474.91,1166.55 1473.51,1165.10 1472.11,1163.65 1470.72,1162.20 1469.35,1160.74 1467.96,1159.27 1466.60,1157.78 1465.23,1156.30 1463.88,1154.81 1462.53,1153.32 1461.20,1151.82 1459.85,1150.31 1458.52,1148.80 1457.20,1147.28 1455.89,1145.76 1454.58,1144.23 1453.27,1142.69 1451.98,1141.16 1450.69,1139.60 1449.40,1138.04 1448.13,1136.50 1446.86,1134.92 1445.60,1133.36 1444.35,1131.78 1443.10,1130.20 1441.86,1128.61 1440.63,1127.02 1439.41,1125.43 1438.19,1123.82 1436.97,1122.21 1435.76,1120.59 1434.57,1118.99 1433.39,1117.36 1432.20,1115.73 1431.03,1114.09 1429.85,1112.45 1428.70,1110.81 1427.54,1109.16 1426.40,1107.51 1425.26,1105.84 1424.13,1104.18 1423.00,1102.51 1421.88,1100.83 1420.77,1099.15 1419.67,1097.46 1418.58,1095.78 1417.49,1094.08 1416.41,1092.39 1415.34,1090.68 1414.27,1088.96 1413.21,1087.25 1412.17,1085.54 1411.13,1083.81 1410.09,1082.09 1409.08,1080.36 1408.05,1078.61 1407.04,1076.87 1406.04,1075.13 1405.04,1073.38 1404.06,1071.62 1403.07,1069.86 1402.11,1068.10 1401.15,1066.34 1400.18,1064.55 1399.23,1062.78 1398.30,1061.00 1397.36,1059.22 1396.44,1057.43 1395.52,1055.64 1394.61,1053.84 1393.71,1052.05 1392.83,1050.24 1391.94,1048.42 1391.06,1046.61 1390.19,1044.80 1389.33,1042.98 1388.48,1041.15 1387.63,1039.33 1386.80,1037.49 1385.97,1035.66 1385.15,1033.83 1384.34,1031.98 1383.54,1030.13 1382.74,1028.28 1381.96,1026.43 1381.17,1024.57 1380.41,1022.71 1379.64,1020.85 1378.89,1018.98 1378.14,1017.11 1377.41,1015.24 1376.68,1013.36 1375.96,1011.48 1375.25,1009.60 1374.54,1007.71 1373.84,1005.82 1373.16,1003.93 1372.47,1002.03 1371.80,1000.13 1371.14,998.24 1370.49,996.33 1369.85,994.43 1369.21,992.51 1368.58,990.59 1367.96,988.69 1367.36,986.78 1366.75,984.84 1366.16,982.91 1365.57,980.99 1364.99,979.07 1364.42,977.13 1363.87,975.20 1363.31,973.26 1362.77,971.33 1362.24,969.38 1361.71,967.44 1361.20,965.49 1360.68,963.54 1360.19,961.60 1359.69,959.64 1359.21,957.69 1358.75,955.73 1358.27,953.76 1357.82,951.82 1357.37,949.85 1356.94,947.88 1356.50,945.91 1356.09,943.95 1355.67,941.97 1355.27,940.00 1354.87,938.03 1354.49,936.06 1354.11,934.08 1353.74,932.09 1353.38,930.11 1353.03,928.14 1352.68,926.14 1352.35,924.16 1352.02,922.17 1351.71,920.19 1351.40,918.20 1351.10,916.21 1350.82,914.22 1350.54,912.22 1350.26,910.21 1350.00,908.23 1349.75,906.24 1349.50,904.23 1349.27,902.23 1349.04,900.23 1348.82,898.24 1348.61,896.22 1348.40,894.22 1348.22,892.23 1348.04,890.22 1347.86,888.20 1347.69,886.19 1347.54,884.20 1347.40,882.20 1347.26,880.17 1347.12,878.17 1347.00,876.16 1346.89,874.16 1346.79,872.14 1346.69,870.13 1346.62,868.12 1346.54,866.10 1346.47,864.09 1346.41,862.08 1346.36,860.06 1346.32,858.06 1346.29,856.05 1346.27,854.02 1346.25,852.01 1346.25,850.00 1346.25,800.00 1346.25,750.00 1346.25,700.00 1346.25,650.00 1346.25,600.00 1346.25,550.00 1346.25,500.00 1346.25,450.00 1346.25,448.01 1346.23,446.04 1346.21,444.06 1346.18,442.08 1346.14,440.10 1346.09,438.13 1346.04,436.14 1345.97,434.16 1345.90,432.19 1345.82,430.21 1345.72,428.23 1345.62,426.25 1345.51,424.27 1345.39,422.29 1345.26,420.32 1345.13,418.36 1344.98,416.36 1344.82,414.38 1344.66,412.42 1344.49,410.46 1344.32,408.49 1344.12,406.50 1343.92,404.53 1343.72,402.57 1343.51,400.60 1343.29,398.63 1343.05,396.66 1342.81,394.69 1342.56,392.74 1342.30,390.77 1342.03,388.81 1341.76,386.85 1341.47,384.89 1341.18,382.93 1340.88,380.97 1340.56,379.02 1340.25,377.07 1339.92,375.11 1339.58,373.15 1339.24,371.21 1338.88,369.26 1338.52,367.32 1338.16,365.38 1337.77,363.42 1337.38,361.48 1336.98,359.54 1336.58,357.62 1336.17,355.68 1335.74,353.73 1335.31,351.81 1334.88,349.87 1334.42,347.93 1333.97,346.02 1333.50,344.09 1333.03,342.18 1332.55,340.25 1332.05,338.34 1331.56,336.41 1331.04,334.49 1330.53,332.59 1330.00,330.68 1329.47,328.78 1328.93,326.87 1328.38,324.97 1327.81,323.06 1327.25,321.17 1326.67,319.29 1326.09,317.38 1325.50,315.50 1324.90,313.60 1324.28,311.71 1323.67,309.85 1323.05,307.98 1322.41,306.08 1321.76,304.21 1321.12,302.35 1320.46,300.48 1319.79,298.62 1319.11,296.75 1318.42,294.90 1317.74,293.05 1317.04,291.20 1316.33,289.34 1315.61,287.48 1314.88,285.64 1314.15,283.81 1313.40,281.97 1312.65,280.14 1311.90,278.32 1311.14,276.49 1310.36,274.67 1309.58,272.85 1308.79,271.04 1307.99,269.22 1307.19,267.41 1306.37,265.60 1305.55,263.80 1304.72,262.01 1303.88,260.20 1303.03,258.42 1302.19,256.64 1301.32,254.86 1300.45,253.07 1299.57,251.30 1298.68,249.52 1297.79,247.76 1296.89,246.00 1295.98,244.25 1295.07,242.48 1294.13,240.72 1293.21,238.99 1292.26,237.23 1291.31,235.51 1290.37,233.78 1289.40,232.03 1288.43,230.31 1287.45,228.60 1286.47,226.88 1285.47,225.16 1284.46,223.45 1283.46,221.75 1282.44,220.05 1281.42,218.36 1280.38,216.66 1279.34,214.99 1278.31,213.30 1277.25,211.62 1276.18,209.95 1275.11,208.29 1274.04,206.63 1272.96,204.97 1271.87,203.32 1270.77,201.67 1269.66,200.02 1268.55,198.38 1267.43,196.75 1266.30,195.12 1265.16,193.50 1264.02,191.89 1262.88,190.27 1261.72,188.67 1260.56,187.06 1259.39,185.47 1258.21,183.87 1257.02,182.28 1255.84,180.70 1254.63,179.12 1253.43,177.55 1252.22,175.99 1251.00,174.43 1249.78,172.88 1248.54,171.32 1247.29,169.78 1246.05,168.25 1244.80,166.71 1243.54,165.18 1242.27,163.66 1241.00,162.15 1239.72,160.63 1238.43,159.13 1237.13,157.62 1235.83,156.14 1234.53,154.66 1233.22,153.18 1231.90,151.69 1230.57,150.22 1229.23,148.75 1227.88,147.29 1226.54,145.85 1225.19,144.40 1223.83,142.97 1222.48,141.54 1221.10,140.11 1219.72,138.67 1218.33,137.26 1216.94,135.85 1215.55,134.46 1214.15,133.05 1212.73,131.66 1211.33,130.28 1209.89,128.90 1208.46,127.52 1207.03,126.17 1205.60,124.81 1204.15,123.45 1202.70,122.10 1201.24,120.76 1199.78,119.43 1198.31,118.10 1196.82,116.78 1195.34,115.47 1193.86,114.17 1192.38,112.87 1190.87,111.57 1189.37,110.28 1187.85,109.00 1186.34,107.73 1184.82,106.46 1183.29,105.20 1181.75,103.95 1180.22,102.71 1178.68,101.46 1177.12,100.22 1175.57,99.00 1174.01,97.78 1172.45,96.57 1170.88,95.37 1169.30,94.16 1167.72,92.98 1166.13,91.79 1164.53,90.61 1162.94,89.44 1161.33,88.28 1159.73,87.12 1158.11,85.98 1156.50,84.84 1154.88,83.70 1153.25,82.57 1151.62,81.45 1149.98,80.34 1148.33,79.23 1146.68,78.13 1145.03,77.04 1143.37,75.96 1141.71,74.89 1140.05,73.82 1138.38,72.75 1136.71,71.70 1135.01,70.65 1133.33,69.61 1131.64,68.58 1129.95,67.56 1128.26,66.54 1126.55,65.53 1124.83,64.52 1123.12,63.53 1121.40,62.55 1119.69,61.57 1117.97,60.60 1116.23,59.64 1114.49,58.67 1112.75,57.73 1111.02,56.80 1109.28,55.87 1107.52,54.93 1105.75,54.02 1104.00,53.11 1102.24,52.21 1100.48,51.32 1098.70,50.43 1096.93,49.55 1095.14,48.68 1093.36,47.81 1091.58,46.97 1089.80,46.12 1087.99,45.28 1086.20,44.45 1084.40,43.63 1082.59,42.81 1080.78,42.01 1078.96,41.21 1077.15,40.42 1075.33,39.64 1073.52,38.87 1071.68,38.09 1069.85,37.34 1068.03,36.60 1066.19,35.85 1064.36,35.12 1062.52,34.39 1060.66,33.67 1058.80,32.96 1056.96,32.27 1055.10,31.57 1053.24,30.89 1051.38,30.21 1049.52,29.54 1047.65,28.88 1045.79,28.24 1043.92,27.59 1042.02,26.95 1040.16,26.34 1038.29,25.71 1036.39,25.10 1034.50,24.50 1032.62,23.91 1030.71,23.33 1028.83,22.75 1026.94,22.19 1025.03,21.62 1023.13,21.07 1021.22,20.53 1019.32,20.00 1017.41,19.47 1015.51,18.96 1013.59,18.44 1011.66,17.95 1009.75,17.45 1007.82,16.97 1005.91,16.50 1003.98,16.03 1002.06,15.58 1000.13,15.12 998.19,14.69 996.27,14.26 994.32,13.83 992.40,13.42 990.46,13.01 988.50,12.61 986.58,12.23 984.62,11.84 982.68,11.48 980.74,11.12 978.79,10.76 976.85,10.42 974.89,10.08 972.93,9.75 970.98,9.44 969.03,9.12 967.07,8.82 965.11,8.53 963.15,8.24 961.19,7.97 959.23,7.70 957.26,7.44 955.31,7.19 953.34,6.95 951.36,6.71 949.40,6.49 947.43,6.28 945.47,6.08 943.50,5.88 941.51,5.68 939.54,5.51 937.58,5.34 935.62,5.18 933.64,5.02 931.64,4.87 929.68,4.74 927.71,4.61 925.73,4.49 923.75,4.38 921.77,4.28 919.79,4.18 917.81,4.10 915.84,4.03 913.86,3.96 911.87,3.91 909.90,3.86 907.92,3.82 905.94,3.79 903.96,3.77 901.99,3.75 900.00,3.75 850.00,3.75 800.00,3.75 750.00,3.75 700.00,3.75 650.00,3.75 600.00,3.75 550.00,3.75 500.00,3.75 450.00,3.75 400.00,3.75 350.00,3.75 300.00,3.75 250.00,3.75 200.00,3.75 150.00,3.75 100.00,3.75 50.00,3.75 0.00,3.75"/>
+    <edge id="-s34.80" from="s34.40" to="s3" priority="3">
+        <lane id="-s34.80_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="460.00,-218.25 423.50,-218.25"/>
     </edge>
-    <edge id="wb_entry" from="n2" to="wb_on" priority="5" spreadType="center" shape="2210.00,1370.00 2203.04,1369.66 2196.09,1368.70 2189.13,1367.16 2182.17,1365.11 2175.22,1362.60 2168.26,1359.71 2161.30,1356.49 2154.35,1352.99 2147.39,1349.29 2140.44,1345.43 2133.48,1341.49 2126.52,1337.51 2119.56,1333.57 2112.61,1329.71 2105.65,1326.01 2098.70,1322.51 2091.74,1319.29 2084.78,1316.40 2077.83,1313.89 2070.87,1311.84 2063.91,1310.30 2056.96,1309.34 2050.00,1309.00">
-        <lane id="wb_entry_0" index="0" allow="passenger" speed="16.67" length="114.21" width="3.50" shape="2198.63,1369.05 2196.09,1368.70 2189.13,1367.16 2182.17,1365.11 2175.22,1362.60 2168.26,1359.71 2161.30,1356.49 2154.35,1352.99 2147.39,1349.29 2140.44,1345.43 2133.48,1341.49 2126.52,1337.51 2119.56,1333.57 2112.61,1329.71 2105.65,1326.01 2098.70,1322.51 2095.59,1321.07"/>
+    <edge id="eb_a" from="eb0" to="eb_a.50" priority="10" spreadType="center">
+        <lane id="eb_a_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="0.00,-14.25 50.00,-14.25"/>
+        <lane id="eb_a_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="0.00,-10.75 50.00,-10.75"/>
+        <lane id="eb_a_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="0.00,-7.25 50.00,-7.25"/>
+        <lane id="eb_a_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="0.00,-3.75 50.00,-3.75"/>
     </edge>
-    <edge id="wb_exit" from="wb_off" to="n1" priority="5" spreadType="center" shape="2500.00,1309.00 2492.61,1309.34 2485.22,1310.30 2477.83,1311.84 2470.44,1313.89 2463.04,1316.40 2455.65,1319.29 2448.26,1322.51 2440.87,1326.01 2433.48,1329.71 2426.09,1333.57 2418.70,1337.51 2411.30,1341.49 2403.91,1345.43 2396.52,1349.29 2389.13,1352.99 2381.74,1356.49 2374.35,1359.71 2366.96,1362.60 2359.56,1365.11 2352.17,1367.16 2344.78,1368.70 2337.39,1369.66 2330.00,1370.00">
-        <lane id="wb_exit_0" index="0" allow="passenger" speed="16.67" length="121.21" width="3.50" shape="2451.97,1320.89 2448.26,1322.51 2440.87,1326.01 2433.48,1329.71 2426.09,1333.57 2418.70,1337.51 2411.30,1341.49 2403.91,1345.43 2396.52,1349.29 2389.13,1352.99 2381.74,1356.49 2374.35,1359.71 2366.96,1362.60 2359.56,1365.11 2352.17,1367.16 2344.78,1368.70 2341.38,1369.14"/>
+    <edge id="eb_a.100" from="eb_a.100" to="eb_a.150" priority="10" spreadType="center">
+        <lane id="eb_a.100_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="100.00,-14.25 150.00,-14.25"/>
+        <lane id="eb_a.100_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="100.00,-10.75 150.00,-10.75"/>
+        <lane id="eb_a.100_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="100.00,-7.25 150.00,-7.25"/>
+        <lane id="eb_a.100_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="100.00,-3.75 150.00,-3.75"/>
+    </edge>
+    <edge id="eb_a.150" from="eb_a.150" to="eb_a.200" priority="10" spreadType="center">
+        <lane id="eb_a.150_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="150.00,-14.25 200.00,-14.25"/>
+        <lane id="eb_a.150_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="150.00,-10.75 200.00,-10.75"/>
+        <lane id="eb_a.150_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="150.00,-7.25 200.00,-7.25"/>
+        <lane id="eb_a.150_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="150.00,-3.75 200.00,-3.75"/>
+    </edge>
+    <edge id="eb_a.200" from="eb_a.200" to="eb_off" priority="10" spreadType="center">
+        <lane id="eb_a.200_0" index="0" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="200.00,-14.25 272.33,-14.25"/>
+        <lane id="eb_a.200_1" index="1" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="200.00,-10.75 272.33,-10.75"/>
+        <lane id="eb_a.200_2" index="2" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="200.00,-7.25 272.33,-7.25"/>
+        <lane id="eb_a.200_3" index="3" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="200.00,-3.75 272.33,-3.75"/>
+    </edge>
+    <edge id="eb_a.50" from="eb_a.50" to="eb_a.100" priority="10" spreadType="center">
+        <lane id="eb_a.50_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="50.00,-14.25 100.00,-14.25"/>
+        <lane id="eb_a.50_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="50.00,-10.75 100.00,-10.75"/>
+        <lane id="eb_a.50_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="50.00,-7.25 100.00,-7.25"/>
+        <lane id="eb_a.50_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="50.00,-3.75 100.00,-3.75"/>
+    </edge>
+    <edge id="eb_b" from="eb_off" to="eb_b.50" priority="10" spreadType="center">
+        <lane id="eb_b_0" index="0" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="298.74,-14.25 300.00,-14.25"/>
+        <lane id="eb_b_1" index="1" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="298.74,-10.75 300.00,-10.75"/>
+        <lane id="eb_b_2" index="2" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="298.74,-7.25 300.00,-7.25"/>
+        <lane id="eb_b_3" index="3" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="298.74,-3.75 300.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.100" from="eb_b.100" to="eb_b.150" priority="10" spreadType="center">
+        <lane id="eb_b.100_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="350.00,-14.25 400.00,-14.25"/>
+        <lane id="eb_b.100_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="350.00,-10.75 400.00,-10.75"/>
+        <lane id="eb_b.100_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="350.00,-7.25 400.00,-7.25"/>
+        <lane id="eb_b.100_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="350.00,-3.75 400.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.150" from="eb_b.150" to="eb_b.200" priority="10" spreadType="center">
+        <lane id="eb_b.150_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="400.00,-14.25 450.00,-14.25"/>
+        <lane id="eb_b.150_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="400.00,-10.75 450.00,-10.75"/>
+        <lane id="eb_b.150_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="400.00,-7.25 450.00,-7.25"/>
+        <lane id="eb_b.150_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="400.00,-3.75 450.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.200" from="eb_b.200" to="eb_b.250" priority="10" spreadType="center">
+        <lane id="eb_b.200_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="450.00,-14.25 500.00,-14.25"/>
+        <lane id="eb_b.200_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="450.00,-10.75 500.00,-10.75"/>
+        <lane id="eb_b.200_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="450.00,-7.25 500.00,-7.25"/>
+        <lane id="eb_b.200_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="450.00,-3.75 500.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.250" from="eb_b.250" to="eb_b.300" priority="10" spreadType="center">
+        <lane id="eb_b.250_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="500.00,-14.25 550.00,-14.25"/>
+        <lane id="eb_b.250_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="500.00,-10.75 550.00,-10.75"/>
+        <lane id="eb_b.250_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="500.00,-7.25 550.00,-7.25"/>
+        <lane id="eb_b.250_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="500.00,-3.75 550.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.300" from="eb_b.300" to="eb_b.350" priority="10" spreadType="center">
+        <lane id="eb_b.300_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="550.00,-14.25 600.00,-14.25"/>
+        <lane id="eb_b.300_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="550.00,-10.75 600.00,-10.75"/>
+        <lane id="eb_b.300_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="550.00,-7.25 600.00,-7.25"/>
+        <lane id="eb_b.300_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="550.00,-3.75 600.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.350" from="eb_b.350" to="eb_b.400" priority="10" spreadType="center">
+        <lane id="eb_b.350_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="600.00,-14.25 650.00,-14.25"/>
+        <lane id="eb_b.350_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="600.00,-10.75 650.00,-10.75"/>
+        <lane id="eb_b.350_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="600.00,-7.25 650.00,-7.25"/>
+        <lane id="eb_b.350_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="600.00,-3.75 650.00,-3.75"/>
+    </edge>
+    <edge id="eb_b.400" from="eb_b.400" to="eb_on" priority="10" spreadType="center">
+        <lane id="eb_b.400_0" index="0" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="650.00,-14.25 653.62,-14.25"/>
+        <lane id="eb_b.400_1" index="1" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="650.00,-10.75 653.62,-10.75"/>
+        <lane id="eb_b.400_2" index="2" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="650.00,-7.25 653.62,-7.25"/>
+        <lane id="eb_b.400_3" index="3" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="650.00,-3.75 653.62,-3.75"/>
+    </edge>
+    <edge id="eb_b.50" from="eb_b.50" to="eb_b.100" priority="10" spreadType="center">
+        <lane id="eb_b.50_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="300.00,-14.25 350.00,-14.25"/>
+        <lane id="eb_b.50_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="300.00,-10.75 350.00,-10.75"/>
+        <lane id="eb_b.50_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="300.00,-7.25 350.00,-7.25"/>
+        <lane id="eb_b.50_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="300.00,-3.75 350.00,-3.75"/>
+    </edge>
+    <edge id="eb_c" from="eb_on" to="eb_c.49" priority="10" spreadType="center">
+        <lane id="eb_c_0" index="0" allow="passenger" speed="27.78" length="69.90" width="3.50" shape="679.48,-14.25 749.38,-14.25"/>
+        <lane id="eb_c_1" index="1" allow="passenger" speed="27.78" length="69.90" width="3.50" shape="679.48,-10.75 749.38,-10.75"/>
+        <lane id="eb_c_2" index="2" allow="passenger" speed="27.78" length="69.90" width="3.50" shape="679.48,-7.25 749.38,-7.25"/>
+        <lane id="eb_c_3" index="3" allow="passenger" speed="27.78" length="69.90" width="3.50" shape="679.48,-3.75 749.38,-3.75"/>
+    </edge>
+    <edge id="eb_c.1037" from="eb_c.1037" to="eb_c.1086" priority="10" spreadType="center">
+        <lane id="eb_c.1037_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1364.25,566.09 1364.25,615.48"/>
+        <lane id="eb_c.1037_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1360.75,566.09 1360.75,615.48"/>
+        <lane id="eb_c.1037_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1357.25,566.09 1357.25,615.48"/>
+        <lane id="eb_c.1037_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1353.75,566.09 1353.75,615.48"/>
+    </edge>
+    <edge id="eb_c.1086" from="eb_c.1086" to="eb_c.1136" priority="10" spreadType="center">
+        <lane id="eb_c.1086_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1364.25,615.48 1364.25,664.86"/>
+        <lane id="eb_c.1086_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1360.75,615.48 1360.75,664.86"/>
+        <lane id="eb_c.1086_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1357.25,615.48 1357.25,664.86"/>
+        <lane id="eb_c.1086_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1353.75,615.48 1353.75,664.86"/>
+    </edge>
+    <edge id="eb_c.1136" from="eb_c.1136" to="eb_c.1185" priority="10" spreadType="center">
+        <lane id="eb_c.1136_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1364.25,664.86 1364.25,714.24"/>
+        <lane id="eb_c.1136_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1360.75,664.86 1360.75,714.24"/>
+        <lane id="eb_c.1136_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1357.25,664.86 1357.25,714.24"/>
+        <lane id="eb_c.1136_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1353.75,664.86 1353.75,714.24"/>
+    </edge>
+    <edge id="eb_c.1185" from="eb_c.1185" to="eb_c.1235" priority="10" spreadType="center">
+        <lane id="eb_c.1185_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1364.25,714.24 1364.25,763.63"/>
+        <lane id="eb_c.1185_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1360.75,714.24 1360.75,763.63"/>
+        <lane id="eb_c.1185_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1357.25,714.24 1357.25,763.63"/>
+        <lane id="eb_c.1185_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1353.75,714.24 1353.75,763.63"/>
+    </edge>
+    <edge id="eb_c.1235" from="eb_c.1235" to="eb_c.1284" priority="10" spreadType="center">
+        <lane id="eb_c.1235_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1364.25,763.63 1364.25,813.02"/>
+        <lane id="eb_c.1235_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1360.75,763.63 1360.75,813.02"/>
+        <lane id="eb_c.1235_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1357.25,763.63 1357.25,813.02"/>
+        <lane id="eb_c.1235_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1353.75,763.63 1353.75,813.02"/>
+    </edge>
+    <edge id="eb_c.1284" from="eb_c.1284" to="eb_c.1333" priority="10" spreadType="center" shape="1359.00,813.02 1359.00,851.96 1359.07,857.83 1359.18,862.40">
+        <lane id="eb_c.1284_0" index="0" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="1364.25,813.02 1364.25,851.95 1364.32,857.74 1364.42,862.12"/>
+        <lane id="eb_c.1284_1" index="1" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="1360.75,813.02 1360.75,851.96 1360.82,857.80 1360.93,862.21"/>
+        <lane id="eb_c.1284_2" index="2" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="1357.25,813.02 1357.25,851.96 1357.32,857.86 1357.43,862.29"/>
+        <lane id="eb_c.1284_3" index="3" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="1353.75,813.02 1353.75,851.97 1353.82,857.92 1353.93,862.38"/>
+    </edge>
+    <edge id="eb_c.1333" from="eb_c.1333" to="eb_c.1383" priority="10" spreadType="center" shape="1359.18,862.40 1359.28,865.65 1359.43,869.56 1359.73,875.42 1360.11,881.28 1360.57,887.14 1361.10,892.98 1361.71,898.82 1362.40,904.65 1362.90,908.53 1363.32,911.58">
+        <lane id="eb_c.1333_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1364.43,862.39 1364.53,865.47 1364.67,869.32 1364.97,875.12 1365.35,880.90 1365.80,886.70 1366.33,892.47 1366.93,898.24 1367.61,904.01 1368.10,907.84 1368.50,910.72"/>
+        <lane id="eb_c.1333_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1360.93,862.50 1361.03,865.59 1361.18,869.48 1361.48,875.32 1361.86,881.15 1362.31,886.99 1362.84,892.81 1363.45,898.63 1364.14,904.44 1364.63,908.30 1365.03,911.19"/>
+        <lane id="eb_c.1333_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1357.44,862.60 1357.53,865.71 1357.68,869.64 1357.98,875.52 1358.36,881.41 1358.83,887.29 1359.36,893.15 1359.97,899.01 1360.66,904.86 1361.17,908.76 1361.57,911.67"/>
+        <lane id="eb_c.1333_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1353.94,862.71 1354.03,865.83 1354.19,869.80 1354.49,875.72 1354.87,881.66 1355.34,887.58 1355.87,893.49 1356.49,899.40 1357.19,905.29 1357.70,909.22 1358.10,912.15"/>
+    </edge>
+    <edge id="eb_c.1383" from="eb_c.1383" to="eb_c.1432" priority="10" spreadType="center" shape="1363.32,911.58 1363.72,914.34 1364.31,918.21 1365.25,924.01 1366.28,929.79 1367.38,935.56 1368.56,941.31 1369.81,947.04 1371.14,952.76 1372.07,956.56 1372.94,960.00">
+        <lane id="eb_c.1383_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1368.54,910.97 1368.91,913.56 1369.50,917.39 1370.43,923.13 1371.44,928.84 1372.53,934.54 1373.70,940.22 1374.93,945.89 1376.25,951.55 1377.16,955.29 1377.99,958.57"/>
+        <lane id="eb_c.1383_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1365.07,911.48 1365.45,914.08 1366.04,917.94 1366.98,923.72 1368.00,929.47 1369.10,935.22 1370.27,940.95 1371.52,946.66 1372.84,952.36 1373.77,956.14 1374.60,959.43"/>
+        <lane id="eb_c.1383_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1361.61,911.98 1361.99,914.60 1362.58,918.48 1363.52,924.30 1364.56,930.11 1365.66,935.90 1366.85,941.67 1368.10,947.42 1369.44,953.16 1370.37,956.98 1371.21,960.28"/>
+        <lane id="eb_c.1383_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1358.15,912.48 1358.53,915.12 1359.12,919.03 1360.07,924.89 1361.12,930.74 1362.23,936.58 1363.42,942.40 1364.69,948.19 1366.03,953.97 1366.98,957.83 1367.81,961.14"/>
+    </edge>
+    <edge id="eb_c.1432" from="eb_c.1432" to="eb_c.1482" priority="10" spreadType="center" shape="1372.94,960.00 1373.52,962.25 1374.54,966.03 1376.12,971.68 1377.78,977.31 1379.51,982.92 1380.70,986.65 1381.93,990.36 1383.84,995.92 1385.82,1001.44 1387.91,1007.03">
+        <lane id="eb_c.1432_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1378.06,958.83 1378.59,960.90 1379.60,964.63 1381.17,970.23 1382.81,975.79 1384.52,981.35 1385.69,985.03 1386.90,988.68 1388.79,994.18 1390.75,999.63 1392.78,1005.05"/>
+        <lane id="eb_c.1432_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1374.67,959.71 1375.21,961.80 1376.23,965.56 1377.80,971.20 1379.46,976.80 1381.18,982.40 1382.36,986.11 1383.59,989.80 1385.49,995.34 1387.46,1000.84 1389.50,1006.28"/>
+        <lane id="eb_c.1432_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1371.28,960.58 1371.83,962.70 1372.85,966.50 1374.44,972.16 1376.10,977.82 1377.84,983.44 1379.04,987.19 1380.27,990.92 1382.19,996.50 1384.18,1002.04 1386.22,1007.50"/>
+        <lane id="eb_c.1432_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1367.89,961.46 1368.45,963.60 1369.48,967.43 1371.07,973.13 1372.75,978.83 1374.50,984.49 1375.71,988.27 1376.96,992.04 1378.89,997.66 1380.89,1003.25 1382.94,1008.73"/>
+    </edge>
+    <edge id="eb_c.148" from="eb_c.148" to="eb_c.198" priority="10" spreadType="center">
+        <lane id="eb_c.148_0" index="0" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="848.16,-14.25 897.39,-14.25"/>
+        <lane id="eb_c.148_1" index="1" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="848.16,-10.75 897.39,-10.75"/>
+        <lane id="eb_c.148_2" index="2" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="848.16,-7.25 897.39,-7.25"/>
+        <lane id="eb_c.148_3" index="3" allow="passenger" speed="27.78" length="49.23" width="3.50" shape="848.16,-3.75 897.39,-3.75"/>
+    </edge>
+    <edge id="eb_c.1482" from="eb_c.1482" to="eb_c.1531" priority="10" spreadType="center" shape="1387.91,1007.03 1389.28,1010.59 1390.72,1014.23 1392.94,1019.67 1395.24,1025.07 1397.60,1030.44 1400.04,1035.78 1402.55,1041.09 1405.13,1046.36 1406.89,1049.86 1408.04,1052.10">
+        <lane id="eb_c.1482_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1392.86,1005.28 1394.17,1008.68 1395.59,1012.27 1397.79,1017.65 1400.06,1022.99 1402.39,1028.29 1404.80,1033.57 1407.28,1038.81 1409.84,1044.03 1411.57,1047.49 1412.64,1049.57"/>
+        <lane id="eb_c.1482_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1389.60,1006.54 1390.91,1009.95 1392.34,1013.58 1394.56,1019.00 1396.85,1024.38 1399.20,1029.72 1401.63,1035.04 1404.13,1040.33 1406.70,1045.58 1408.45,1049.07 1409.53,1051.17"/>
+        <lane id="eb_c.1482_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1386.33,1007.80 1387.65,1011.23 1389.10,1014.88 1391.32,1020.34 1393.63,1025.76 1396.00,1031.16 1398.45,1036.52 1400.97,1041.85 1403.56,1047.14 1405.33,1050.65 1406.41,1052.77"/>
+        <lane id="eb_c.1482_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1383.06,1009.05 1384.39,1012.50 1385.85,1016.19 1388.09,1021.69 1390.42,1027.15 1392.81,1032.59 1395.28,1037.99 1397.82,1043.37 1400.42,1048.69 1402.21,1052.23 1403.30,1054.36"/>
+    </edge>
+    <edge id="eb_c.1531" from="eb_c.1531" to="eb_c.1580" priority="10" spreadType="center" shape="1408.04,1052.10 1409.58,1055.08 1411.42,1058.53 1414.23,1063.69 1417.11,1068.80 1420.05,1073.88 1423.07,1078.92 1426.15,1083.92 1429.30,1088.87 1431.43,1092.15 1433.08,1094.64">
+        <lane id="eb_c.1531_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1412.77,1049.82 1414.23,1052.64 1416.04,1056.04 1418.82,1061.15 1421.67,1066.20 1424.57,1071.22 1427.56,1076.19 1430.60,1081.13 1433.72,1086.04 1435.82,1089.27 1437.37,1091.62"/>
+        <lane id="eb_c.1531_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1409.66,1051.43 1411.13,1054.27 1412.96,1057.70 1415.76,1062.84 1418.63,1067.93 1421.56,1072.99 1424.57,1078.01 1427.63,1082.99 1430.77,1087.93 1432.89,1091.19 1434.46,1093.55"/>
+        <lane id="eb_c.1531_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1406.55,1053.04 1408.03,1055.89 1409.88,1059.36 1412.70,1064.54 1415.59,1069.67 1418.54,1074.77 1421.57,1079.83 1424.67,1084.85 1427.83,1089.81 1429.97,1093.11 1431.54,1095.48"/>
+        <lane id="eb_c.1531_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1403.44,1054.64 1404.93,1057.52 1406.80,1061.02 1409.64,1066.23 1412.55,1071.40 1415.53,1076.54 1418.58,1081.65 1421.70,1086.71 1424.88,1091.70 1427.04,1095.03 1428.62,1097.42"/>
+    </edge>
+    <edge id="eb_c.1580" from="eb_c.1580" to="eb_c.1630" priority="10" spreadType="center" shape="1433.08,1094.64 1434.69,1097.04 1436.89,1100.27 1440.26,1105.08 1443.68,1109.85 1447.18,1114.57 1450.73,1119.24 1454.34,1123.86 1458.02,1128.44 1460.50,1131.47 1462.71,1134.11">
+        <lane id="eb_c.1580_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1437.52,1091.84 1439.04,1094.10 1441.21,1097.28 1444.54,1102.04 1447.92,1106.76 1451.38,1111.42 1454.89,1116.04 1458.45,1120.60 1462.10,1125.14 1464.55,1128.12 1466.64,1130.63"/>
+        <lane id="eb_c.1580_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1434.62,1093.79 1436.14,1096.06 1438.33,1099.27 1441.69,1104.07 1445.09,1108.82 1448.58,1113.52 1452.12,1118.17 1455.71,1122.77 1459.38,1127.34 1461.85,1130.35 1463.96,1132.87"/>
+        <lane id="eb_c.1580_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1431.71,1095.74 1433.24,1098.02 1435.45,1101.27 1438.83,1106.09 1442.27,1110.88 1445.78,1115.62 1449.34,1120.31 1452.97,1124.95 1456.66,1129.54 1459.15,1132.59 1461.27,1135.12"/>
+        <lane id="eb_c.1580_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1428.80,1097.69 1430.34,1099.98 1432.57,1103.26 1435.98,1108.12 1439.44,1112.94 1442.98,1117.72 1446.57,1122.44 1450.23,1127.12 1453.94,1131.74 1456.45,1134.82 1458.59,1137.37"/>
+    </edge>
+    <edge id="eb_c.1630" from="eb_c.1630" to="eb_c.1679" priority="10" spreadType="center" shape="1462.71,1134.11 1464.28,1135.96 1466.83,1138.93 1470.71,1143.34 1474.64,1147.70 1478.63,1152.00 1482.68,1156.25 1486.78,1160.45 1490.95,1164.59 1493.75,1167.32 1496.57,1170.02">
+        <lane id="eb_c.1630_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1466.81,1130.83 1468.27,1132.55 1470.79,1135.48 1474.63,1139.85 1478.51,1144.16 1482.45,1148.40 1486.46,1152.61 1490.51,1156.75 1494.64,1160.85 1497.40,1163.54 1500.09,1166.13"/>
+        <lane id="eb_c.1630_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1464.14,1133.09 1465.61,1134.82 1468.15,1137.78 1472.02,1142.18 1475.93,1146.52 1479.90,1150.80 1483.94,1155.04 1488.02,1159.22 1492.18,1163.34 1494.97,1166.06 1497.67,1168.65"/>
+        <lane id="eb_c.1630_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1461.47,1135.36 1462.95,1137.10 1465.51,1140.08 1469.40,1144.50 1473.35,1148.88 1477.36,1153.20 1481.42,1157.46 1485.54,1161.68 1489.72,1165.84 1492.53,1168.58 1495.25,1171.18"/>
+        <lane id="eb_c.1630_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1458.80,1137.62 1460.29,1139.37 1462.87,1142.38 1466.79,1146.83 1470.77,1151.24 1474.81,1155.60 1478.90,1159.89 1483.05,1164.15 1487.26,1168.33 1490.10,1171.10 1492.83,1173.71"/>
+    </edge>
+    <edge id="eb_c.1679" from="eb_c.1679" to="eb_c.1728" priority="10" spreadType="center" shape="1496.57,1170.02 1500.86,1174.03 1505.20,1177.99 1509.60,1181.88 1512.55,1184.45 1515.53,1186.99 1520.04,1190.74 1524.60,1194.44 1529.21,1198.07 1532.31,1200.46 1534.24,1201.92">
+        <lane id="eb_c.1679_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1500.26,1166.28 1504.42,1170.17 1508.71,1174.08 1513.07,1177.94 1515.98,1180.47 1518.91,1182.97 1523.37,1186.68 1527.88,1190.34 1532.44,1193.93 1535.50,1196.29 1537.29,1197.64"/>
+        <lane id="eb_c.1679_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1497.87,1168.84 1502.05,1172.74 1506.37,1176.69 1510.76,1180.57 1513.69,1183.12 1516.66,1185.65 1521.15,1189.39 1525.69,1193.07 1530.29,1196.69 1533.37,1199.07 1535.18,1200.43"/>
+        <lane id="eb_c.1679_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1495.48,1171.40 1499.67,1175.32 1504.03,1179.29 1508.44,1183.19 1511.41,1185.78 1514.40,1188.33 1518.93,1192.09 1523.51,1195.81 1528.13,1199.45 1531.25,1201.85 1533.06,1203.22"/>
+        <lane id="eb_c.1679_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1493.09,1173.96 1497.30,1177.89 1501.69,1181.90 1506.13,1185.82 1509.12,1188.43 1512.15,1191.01 1516.71,1194.80 1521.32,1198.54 1525.98,1202.21 1529.12,1204.63 1530.95,1206.02"/>
+    </edge>
+    <edge id="eb_c.1728" from="eb_c.1728" to="eb_c.1778" priority="10" spreadType="center" shape="1534.24,1201.92 1537.00,1204.00 1540.15,1206.32 1544.92,1209.74 1549.73,1213.11 1554.59,1216.41 1559.49,1219.64 1564.43,1222.81 1569.41,1225.91 1572.76,1227.94 1575.23,1229.42">
+        <lane id="eb_c.1728_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1537.52,1197.82 1540.14,1199.79 1543.23,1202.07 1547.96,1205.46 1552.71,1208.79 1557.51,1212.05 1562.35,1215.24 1567.23,1218.37 1572.16,1221.44 1575.47,1223.44 1577.80,1224.84"/>
+        <lane id="eb_c.1728_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1535.41,1200.61 1538.05,1202.60 1541.18,1204.90 1545.93,1208.31 1550.72,1211.67 1555.56,1214.96 1560.44,1218.17 1565.36,1221.33 1570.33,1224.42 1573.66,1226.44 1576.00,1227.84"/>
+        <lane id="eb_c.1728_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1533.31,1203.41 1535.95,1205.40 1539.12,1207.74 1543.91,1211.17 1548.74,1214.55 1553.62,1217.86 1558.54,1221.11 1563.50,1224.29 1568.49,1227.40 1571.86,1229.44 1574.20,1230.84"/>
+        <lane id="eb_c.1728_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1531.20,1206.20 1533.86,1208.21 1537.07,1210.57 1541.88,1214.02 1546.75,1217.43 1551.67,1220.77 1556.63,1224.04 1561.63,1227.25 1566.66,1230.38 1570.05,1232.44 1572.40,1233.85"/>
+    </edge>
+    <edge id="eb_c.1778" from="eb_c.1778" to="eb_c.1827" priority="10" spreadType="center" shape="1575.23,1229.42 1577.81,1230.94 1581.20,1232.89 1586.31,1235.77 1591.47,1238.58 1596.66,1241.32 1601.88,1243.99 1607.15,1246.60 1612.44,1249.13 1615.99,1250.78 1619.04,1252.16">
+        <lane id="eb_c.1778_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1578.02,1224.97 1580.45,1226.40 1583.79,1228.33 1588.85,1231.18 1593.95,1233.95 1599.08,1236.66 1604.24,1239.30 1609.45,1241.88 1614.68,1244.38 1618.18,1246.01 1621.07,1247.32"/>
+        <lane id="eb_c.1778_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1576.25,1227.99 1578.69,1229.43 1582.06,1231.37 1587.16,1234.24 1592.30,1237.04 1597.47,1239.77 1602.67,1242.43 1607.92,1245.03 1613.19,1247.55 1616.72,1249.19 1619.62,1250.50"/>
+        <lane id="eb_c.1778_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1574.47,1231.00 1576.93,1232.45 1580.34,1234.41 1585.46,1237.30 1590.64,1240.12 1595.85,1242.87 1601.09,1245.55 1606.38,1248.17 1611.69,1250.71 1615.26,1252.37 1618.18,1253.69"/>
+        <lane id="eb_c.1778_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1572.69,1234.02 1575.17,1235.48 1578.61,1237.45 1583.77,1240.36 1588.99,1243.21 1594.24,1245.98 1599.52,1248.68 1604.85,1251.32 1610.20,1253.88 1613.80,1255.55 1616.74,1256.88"/>
+    </edge>
+    <edge id="eb_c.1827" from="eb_c.1827" to="eb_c.1877" priority="10" spreadType="center" shape="1619.04,1252.16 1621.34,1253.19 1624.93,1254.76 1630.33,1257.05 1635.77,1259.28 1641.23,1261.43 1646.72,1263.50 1652.24,1265.51 1657.78,1267.44 1661.49,1268.68 1665.11,1269.86">
+        <lane id="eb_c.1827_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1621.32,1247.43 1623.46,1248.39 1627.00,1249.94 1632.35,1252.20 1637.73,1254.41 1643.12,1256.53 1648.54,1258.58 1654.00,1260.56 1659.48,1262.47 1663.14,1263.69 1666.60,1264.82"/>
+        <lane id="eb_c.1827_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1619.89,1250.62 1622.05,1251.59 1625.62,1253.15 1631.00,1255.43 1636.42,1257.66 1641.86,1259.80 1647.33,1261.86 1652.83,1263.86 1658.35,1265.78 1662.04,1267.02 1665.51,1268.15"/>
+        <lane id="eb_c.1827_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1618.46,1253.82 1620.63,1254.79 1624.24,1256.37 1629.66,1258.67 1635.12,1260.90 1640.60,1263.06 1646.11,1265.14 1651.65,1267.16 1657.21,1269.10 1660.94,1270.34 1664.43,1271.48"/>
+        <lane id="eb_c.1827_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1617.03,1257.01 1619.22,1257.99 1622.86,1259.58 1628.31,1261.90 1633.81,1264.15 1639.34,1266.33 1644.90,1268.42 1650.48,1270.46 1656.08,1272.41 1659.84,1273.67 1663.34,1274.81"/>
+    </edge>
+    <edge id="eb_c.1877" from="eb_c.1877" to="eb_c.1926" priority="10" spreadType="center" shape="1665.11,1269.86 1670.81,1271.65 1676.44,1273.34 1680.20,1274.42 1683.97,1275.46 1689.65,1276.97 1695.34,1278.40 1701.05,1279.76 1706.78,1281.03 1710.61,1281.84 1712.88,1282.31">
+        <lane id="eb_c.1877_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1666.82,1264.90 1672.35,1266.63 1677.93,1268.30 1681.62,1269.37 1685.34,1270.39 1690.96,1271.89 1696.59,1273.30 1702.23,1274.64 1707.90,1275.90 1711.69,1276.70 1713.80,1277.14"/>
+        <lane id="eb_c.1877_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1665.77,1268.23 1671.32,1269.98 1676.94,1271.66 1680.67,1272.74 1684.43,1273.77 1690.09,1275.28 1695.76,1276.70 1701.44,1278.05 1707.15,1279.32 1710.97,1280.13 1713.09,1280.57"/>
+        <lane id="eb_c.1877_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1664.73,1271.57 1670.30,1273.32 1675.94,1275.02 1679.73,1276.10 1683.51,1277.15 1689.21,1278.66 1694.92,1280.10 1700.66,1281.47 1706.41,1282.74 1710.25,1283.55 1712.38,1283.99"/>
+        <lane id="eb_c.1877_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1663.68,1274.91 1669.27,1276.67 1674.95,1278.38 1678.78,1279.47 1682.60,1280.53 1688.34,1282.05 1694.09,1283.50 1699.87,1284.88 1705.66,1286.16 1709.53,1286.98 1711.67,1287.42"/>
+    </edge>
+    <edge id="eb_c.1926" from="eb_c.1926" to="eb_c.1975" priority="10" spreadType="center" shape="1712.88,1282.31 1716.37,1283.00 1720.21,1283.72 1725.99,1284.75 1731.79,1285.69 1737.59,1286.56 1743.41,1287.35 1749.24,1288.07 1755.07,1288.70 1758.97,1289.09 1761.73,1289.34">
+        <lane id="eb_c.1926_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1714.04,1277.19 1717.36,1277.84 1721.15,1278.55 1726.87,1279.57 1732.60,1280.50 1738.33,1281.36 1744.08,1282.14 1749.84,1282.85 1755.62,1283.48 1759.47,1283.86 1762.06,1284.10"/>
+        <lane id="eb_c.1926_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1713.36,1280.62 1716.70,1281.28 1720.52,1282.00 1726.28,1283.02 1732.06,1283.96 1737.84,1284.83 1743.63,1285.61 1749.44,1286.33 1755.25,1286.96 1759.14,1287.35 1761.74,1287.58"/>
+        <lane id="eb_c.1926_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1712.69,1284.06 1716.04,1284.72 1719.90,1285.44 1725.70,1286.48 1731.52,1287.42 1737.34,1288.29 1743.19,1289.09 1749.04,1289.81 1754.89,1290.44 1758.80,1290.83 1761.42,1291.07"/>
+        <lane id="eb_c.1926_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1712.01,1287.49 1715.38,1288.16 1719.27,1288.89 1725.11,1289.93 1730.98,1290.88 1736.85,1291.76 1742.74,1292.56 1748.64,1293.29 1754.52,1293.92 1758.47,1294.32 1761.11,1294.56"/>
+    </edge>
+    <edge id="eb_c.1975" from="eb_c.1975" to="eb_c.2025" priority="10" spreadType="center" shape="1761.73,1289.34 1766.76,1289.75 1772.62,1290.15 1778.48,1290.47 1784.35,1290.72 1790.22,1290.89 1796.09,1290.98 1800.00,1291.00 1811.07,1291.00">
+        <lane id="eb_c.1975_0" index="0" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1762.30,1284.12 1767.15,1284.51 1772.94,1284.91 1778.73,1285.23 1784.54,1285.47 1790.34,1285.64 1796.15,1285.73 1800.01,1285.75 1811.07,1285.75"/>
+        <lane id="eb_c.1975_1" index="1" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1762.02,1287.61 1766.89,1288.00 1772.73,1288.40 1778.56,1288.72 1784.41,1288.97 1790.26,1289.14 1796.11,1289.23 1800.00,1289.25 1811.07,1289.25"/>
+        <lane id="eb_c.1975_2" index="2" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1761.74,1291.10 1766.63,1291.50 1772.51,1291.90 1778.40,1292.22 1784.29,1292.47 1790.18,1292.64 1796.07,1292.73 1800.00,1292.75 1811.07,1292.75"/>
+        <lane id="eb_c.1975_3" index="3" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1761.45,1294.58 1766.37,1294.99 1772.30,1295.39 1778.23,1295.71 1784.16,1295.97 1790.10,1296.14 1796.03,1296.23 1799.99,1296.25 1811.07,1296.25"/>
+    </edge>
+    <edge id="eb_c.198" from="eb_c.198" to="eb_c.247" priority="10" spreadType="center" shape="897.54,-9.00 904.07,-8.98 910.18,-8.89 916.29,-8.71 922.40,-8.45 928.50,-8.12 934.59,-7.69 940.68,-7.19 946.84,-6.60">
+        <lane id="eb_c.198_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="897.71,-14.25 904.12,-14.23 910.30,-14.14 916.48,-13.96 922.65,-13.69 928.83,-13.36 934.99,-12.92 941.15,-12.42 947.19,-11.84"/>
+        <lane id="eb_c.198_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="897.70,-10.75 904.09,-10.73 910.22,-10.64 916.35,-10.46 922.48,-10.20 928.61,-9.87 934.72,-9.43 940.84,-8.93 946.86,-8.36"/>
+        <lane id="eb_c.198_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="897.68,-7.25 904.05,-7.23 910.14,-7.14 916.23,-6.96 922.32,-6.70 928.39,-6.37 934.46,-5.95 940.52,-5.45 946.53,-4.87"/>
+        <lane id="eb_c.198_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="897.67,-3.75 904.02,-3.73 910.06,-3.64 916.10,-3.46 922.15,-3.21 928.17,-2.88 934.19,-2.46 940.21,-1.96 946.19,-1.39"/>
+    </edge>
+    <edge id="eb_c.2025" from="eb_c.2025" to="eb_c.2074" priority="10" spreadType="center">
+        <lane id="eb_c.2025_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1811.07,1285.75 1860.46,1285.75"/>
+        <lane id="eb_c.2025_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1811.07,1289.25 1860.46,1289.25"/>
+        <lane id="eb_c.2025_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1811.07,1292.75 1860.46,1292.75"/>
+        <lane id="eb_c.2025_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1811.07,1296.25 1860.46,1296.25"/>
+    </edge>
+    <edge id="eb_c.2074" from="eb_c.2074" to="eb_c.2124" priority="10" spreadType="center">
+        <lane id="eb_c.2074_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1860.46,1285.75 1909.84,1285.75"/>
+        <lane id="eb_c.2074_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1860.46,1289.25 1909.84,1289.25"/>
+        <lane id="eb_c.2074_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1860.46,1292.75 1909.84,1292.75"/>
+        <lane id="eb_c.2074_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1860.46,1296.25 1909.84,1296.25"/>
+    </edge>
+    <edge id="eb_c.2124" from="eb_c.2124" to="eb_c.2173" priority="10" spreadType="center">
+        <lane id="eb_c.2124_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1909.84,1285.75 1959.22,1285.75"/>
+        <lane id="eb_c.2124_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1909.84,1289.25 1959.22,1289.25"/>
+        <lane id="eb_c.2124_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1909.84,1292.75 1959.22,1292.75"/>
+        <lane id="eb_c.2124_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1909.84,1296.25 1959.22,1296.25"/>
+    </edge>
+    <edge id="eb_c.2173" from="eb_c.2173" to="eb_c.2222" priority="10" spreadType="center">
+        <lane id="eb_c.2173_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1959.22,1285.75 2008.61,1285.75"/>
+        <lane id="eb_c.2173_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1959.22,1289.25 2008.61,1289.25"/>
+        <lane id="eb_c.2173_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1959.22,1292.75 2008.61,1292.75"/>
+        <lane id="eb_c.2173_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1959.22,1296.25 2008.61,1296.25"/>
+    </edge>
+    <edge id="eb_c.2222" from="eb_c.2222" to="eb_c.2272" priority="10" spreadType="center">
+        <lane id="eb_c.2222_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2008.61,1285.75 2058.00,1285.75"/>
+        <lane id="eb_c.2222_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2008.61,1289.25 2058.00,1289.25"/>
+        <lane id="eb_c.2222_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2008.61,1292.75 2058.00,1292.75"/>
+        <lane id="eb_c.2222_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2008.61,1296.25 2058.00,1296.25"/>
+    </edge>
+    <edge id="eb_c.2272" from="eb_c.2272" to="eb_c.2321" priority="10" spreadType="center">
+        <lane id="eb_c.2272_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2058.00,1285.75 2107.38,1285.75"/>
+        <lane id="eb_c.2272_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2058.00,1289.25 2107.38,1289.25"/>
+        <lane id="eb_c.2272_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2058.00,1292.75 2107.38,1292.75"/>
+        <lane id="eb_c.2272_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2058.00,1296.25 2107.38,1296.25"/>
+    </edge>
+    <edge id="eb_c.2321" from="eb_c.2321" to="eb_c.2370" priority="10" spreadType="center">
+        <lane id="eb_c.2321_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2107.38,1285.75 2156.76,1285.75"/>
+        <lane id="eb_c.2321_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2107.38,1289.25 2156.76,1289.25"/>
+        <lane id="eb_c.2321_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2107.38,1292.75 2156.76,1292.75"/>
+        <lane id="eb_c.2321_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2107.38,1296.25 2156.76,1296.25"/>
+    </edge>
+    <edge id="eb_c.2370" from="eb_c.2370" to="eb_c.2420" priority="10" spreadType="center">
+        <lane id="eb_c.2370_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2156.76,1285.75 2206.15,1285.75"/>
+        <lane id="eb_c.2370_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2156.76,1289.25 2206.15,1289.25"/>
+        <lane id="eb_c.2370_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2156.76,1292.75 2206.15,1292.75"/>
+        <lane id="eb_c.2370_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2156.76,1296.25 2206.15,1296.25"/>
+    </edge>
+    <edge id="eb_c.2420" from="eb_c.2420" to="eb_c.2469" priority="10" spreadType="center">
+        <lane id="eb_c.2420_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2206.15,1285.75 2255.54,1285.75"/>
+        <lane id="eb_c.2420_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2206.15,1289.25 2255.54,1289.25"/>
+        <lane id="eb_c.2420_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2206.15,1292.75 2255.54,1292.75"/>
+        <lane id="eb_c.2420_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2206.15,1296.25 2255.54,1296.25"/>
+    </edge>
+    <edge id="eb_c.2469" from="eb_c.2469" to="eb_c.2519" priority="10" spreadType="center">
+        <lane id="eb_c.2469_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2255.54,1285.75 2304.92,1285.75"/>
+        <lane id="eb_c.2469_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2255.54,1289.25 2304.92,1289.25"/>
+        <lane id="eb_c.2469_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2255.54,1292.75 2304.92,1292.75"/>
+        <lane id="eb_c.2469_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2255.54,1296.25 2304.92,1296.25"/>
+    </edge>
+    <edge id="eb_c.247" from="eb_c.247" to="eb_c.296" priority="10" spreadType="center" shape="946.84,-6.60 952.84,-5.95 958.90,-5.20 964.96,-4.38 971.00,-3.48 977.03,-2.49 983.04,-1.42 989.05,-0.28 993.04,0.53 995.60,1.07">
+        <lane id="eb_c.247_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="947.55,-11.80 953.45,-11.16 959.57,-10.41 965.70,-9.58 971.81,-8.67 977.92,-7.66 983.99,-6.58 990.05,-5.43 994.10,-4.61 996.54,-4.10"/>
+        <lane id="eb_c.247_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="947.17,-8.32 953.04,-7.69 959.12,-6.94 965.21,-6.11 971.27,-5.21 977.33,-4.21 983.36,-3.14 989.38,-2.00 993.39,-1.18 995.82,-0.67"/>
+        <lane id="eb_c.247_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="946.80,-4.84 952.64,-4.21 958.68,-3.46 964.71,-2.65 970.73,-1.75 976.73,-0.77 982.72,0.30 988.72,1.44 992.69,2.24 995.09,2.75"/>
+        <lane id="eb_c.247_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="946.42,-1.36 952.23,-0.74 958.23,0.01 964.22,0.82 970.19,1.71 976.14,2.68 982.09,3.74 988.05,4.87 991.98,5.67 994.37,6.18"/>
+    </edge>
+    <edge id="eb_c.2519" from="eb_c.2519" to="eb_c.2568" priority="10" spreadType="center">
+        <lane id="eb_c.2519_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2304.92,1285.75 2354.30,1285.75"/>
+        <lane id="eb_c.2519_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2304.92,1289.25 2354.30,1289.25"/>
+        <lane id="eb_c.2519_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2304.92,1292.75 2354.30,1292.75"/>
+        <lane id="eb_c.2519_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2304.92,1296.25 2354.30,1296.25"/>
+    </edge>
+    <edge id="eb_c.2568" from="eb_c.2568" to="eb_c.2617" priority="10" spreadType="center">
+        <lane id="eb_c.2568_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2354.30,1285.75 2403.69,1285.75"/>
+        <lane id="eb_c.2568_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2354.30,1289.25 2403.69,1289.25"/>
+        <lane id="eb_c.2568_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2354.30,1292.75 2403.69,1292.75"/>
+        <lane id="eb_c.2568_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2354.30,1296.25 2403.69,1296.25"/>
+    </edge>
+    <edge id="eb_c.2617" from="eb_c.2617" to="eb_c.2667" priority="10" spreadType="center">
+        <lane id="eb_c.2617_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2403.69,1285.75 2453.07,1285.75"/>
+        <lane id="eb_c.2617_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2403.69,1289.25 2453.07,1289.25"/>
+        <lane id="eb_c.2617_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2403.69,1292.75 2453.07,1292.75"/>
+        <lane id="eb_c.2617_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2403.69,1296.25 2453.07,1296.25"/>
+    </edge>
+    <edge id="eb_c.2667" from="eb_c.2667" to="eb_c.2716" priority="10" spreadType="center">
+        <lane id="eb_c.2667_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2453.07,1285.75 2502.46,1285.75"/>
+        <lane id="eb_c.2667_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2453.07,1289.25 2502.46,1289.25"/>
+        <lane id="eb_c.2667_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2453.07,1292.75 2502.46,1292.75"/>
+        <lane id="eb_c.2667_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2453.07,1296.25 2502.46,1296.25"/>
+    </edge>
+    <edge id="eb_c.2716" from="eb_c.2716" to="eb_c.2766" priority="10" spreadType="center">
+        <lane id="eb_c.2716_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2502.46,1285.75 2551.84,1285.75"/>
+        <lane id="eb_c.2716_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2502.46,1289.25 2551.84,1289.25"/>
+        <lane id="eb_c.2716_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2502.46,1292.75 2551.84,1292.75"/>
+        <lane id="eb_c.2716_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2502.46,1296.25 2551.84,1296.25"/>
+    </edge>
+    <edge id="eb_c.2766" from="eb_c.2766" to="eb_c.2815" priority="10" spreadType="center">
+        <lane id="eb_c.2766_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2551.84,1285.75 2601.23,1285.75"/>
+        <lane id="eb_c.2766_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2551.84,1289.25 2601.23,1289.25"/>
+        <lane id="eb_c.2766_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2551.84,1292.75 2601.23,1292.75"/>
+        <lane id="eb_c.2766_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2551.84,1296.25 2601.23,1296.25"/>
+    </edge>
+    <edge id="eb_c.2815" from="eb_c.2815" to="eb_c.2864" priority="10" spreadType="center">
+        <lane id="eb_c.2815_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2601.23,1285.75 2650.62,1285.75"/>
+        <lane id="eb_c.2815_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2601.23,1289.25 2650.62,1289.25"/>
+        <lane id="eb_c.2815_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2601.23,1292.75 2650.62,1292.75"/>
+        <lane id="eb_c.2815_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2601.23,1296.25 2650.62,1296.25"/>
+    </edge>
+    <edge id="eb_c.2864" from="eb_c.2864" to="eb1" priority="10" spreadType="center">
+        <lane id="eb_c.2864_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2650.62,1285.75 2700.00,1285.75"/>
+        <lane id="eb_c.2864_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2650.62,1289.25 2700.00,1289.25"/>
+        <lane id="eb_c.2864_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2650.62,1292.75 2700.00,1292.75"/>
+        <lane id="eb_c.2864_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="2650.62,1296.25 2700.00,1296.25"/>
+    </edge>
+    <edge id="eb_c.296" from="eb_c.296" to="eb_c.346" priority="10" spreadType="center" shape="995.60,1.07 1001.00,2.25 1006.95,3.64 1012.89,5.10 1018.80,6.64 1024.69,8.26 1030.56,9.96 1036.40,11.74 1040.29,12.96 1043.26,13.93">
+        <lane id="eb_c.296_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="996.87,-4.03 1002.16,-2.87 1008.17,-1.47 1014.18,0.01 1020.16,1.57 1026.12,3.21 1032.06,4.93 1037.95,6.72 1041.89,7.96 1044.75,8.89"/>
+        <lane id="eb_c.296_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="996.12,-0.61 1001.39,0.54 1007.36,1.94 1013.32,3.40 1019.25,4.95 1025.17,6.58 1031.06,8.28 1036.92,10.07 1040.82,11.29 1043.66,12.22"/>
+        <lane id="eb_c.296_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="995.37,2.81 1000.61,3.96 1006.54,5.34 1012.46,6.80 1018.35,8.33 1024.21,9.94 1030.06,11.64 1035.88,13.41 1039.76,14.63 1042.57,15.55"/>
+        <lane id="eb_c.296_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="994.62,6.23 999.84,7.37 1005.73,8.75 1011.60,10.19 1017.44,11.71 1023.26,13.31 1029.06,14.99 1034.85,16.76 1038.69,17.96 1041.49,18.87"/>
+    </edge>
+    <edge id="eb_c.346" from="eb_c.346" to="eb_c.395" priority="10" spreadType="center" shape="1043.26,13.93 1046.09,14.87 1049.95,16.18 1055.71,18.22 1061.44,20.33 1067.15,22.52 1072.82,24.78 1078.47,27.12 1084.08,29.53 1089.26,31.84">
+        <lane id="eb_c.346_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1045.06,8.99 1047.76,9.89 1051.68,11.22 1057.49,13.28 1063.29,15.42 1069.06,17.63 1074.80,19.92 1080.51,22.28 1086.18,24.72 1091.26,26.98"/>
+        <lane id="eb_c.346_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1043.95,12.32 1046.65,13.21 1050.53,14.53 1056.30,16.57 1062.06,18.69 1067.79,20.89 1073.48,23.16 1079.15,25.51 1084.78,27.93 1089.84,30.18"/>
+        <lane id="eb_c.346_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1042.85,15.64 1045.53,16.53 1049.37,17.83 1055.12,19.87 1060.82,21.97 1066.51,24.15 1072.16,26.40 1077.79,28.73 1083.38,31.13 1088.41,33.38"/>
+        <lane id="eb_c.346_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1041.75,18.96 1044.42,19.85 1048.22,21.14 1053.93,23.16 1059.59,25.24 1065.24,27.41 1070.84,29.64 1076.43,31.96 1081.98,34.34 1086.99,36.57"/>
+    </edge>
+    <edge id="eb_c.395" from="eb_c.395" to="eb_c.444" priority="10" spreadType="center" shape="1089.26,31.84 1091.52,32.86 1095.21,34.58 1100.72,37.22 1106.20,39.92 1111.64,42.70 1117.04,45.56 1122.41,48.48 1127.73,51.48 1133.07,54.58">
+        <lane id="eb_c.395_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1091.56,27.12 1093.72,28.09 1097.46,29.84 1103.01,32.50 1108.55,35.23 1114.06,38.04 1119.52,40.93 1124.95,43.89 1130.34,46.92 1135.58,49.97"/>
+        <lane id="eb_c.395_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1090.12,30.31 1092.25,31.27 1095.96,33.00 1101.48,35.65 1106.98,38.36 1112.45,41.15 1117.87,44.02 1123.26,46.95 1128.60,49.96 1133.82,52.99"/>
+        <lane id="eb_c.395_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1088.68,33.50 1090.79,34.45 1094.46,36.16 1099.96,38.79 1105.42,41.48 1110.83,44.25 1116.21,47.10 1121.56,50.01 1126.86,53.00 1132.06,56.02"/>
+        <lane id="eb_c.395_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1087.24,36.69 1089.32,37.63 1092.96,39.32 1098.43,41.94 1103.85,44.61 1109.22,47.36 1114.56,50.19 1119.87,53.07 1125.12,56.04 1130.31,59.05"/>
+    </edge>
+    <edge id="eb_c.444" from="eb_c.444" to="eb_c.494" priority="10" spreadType="center" shape="1133.07,54.58 1138.26,57.68 1143.46,60.89 1148.62,64.16 1153.73,67.51 1158.80,70.92 1163.83,74.40 1168.80,77.94 1172.10,80.34 1174.18,81.89">
+        <lane id="eb_c.444_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1135.89,50.15 1140.99,53.19 1146.24,56.44 1151.46,59.75 1156.63,63.14 1161.76,66.58 1166.85,70.10 1171.86,73.68 1175.21,76.11 1177.20,77.59"/>
+        <lane id="eb_c.444_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1134.09,53.15 1139.17,56.18 1144.39,59.41 1149.57,62.69 1154.70,66.05 1159.79,69.47 1164.84,72.97 1169.82,76.52 1173.14,78.93 1175.11,80.40"/>
+        <lane id="eb_c.444_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1132.30,56.16 1137.35,59.18 1142.53,62.37 1147.67,65.63 1152.76,68.97 1157.81,72.37 1162.82,75.83 1167.78,79.36 1171.06,81.75 1173.01,83.20"/>
+        <lane id="eb_c.444_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1130.50,59.16 1135.53,62.17 1140.68,65.34 1145.78,68.57 1150.83,71.88 1155.84,75.26 1160.81,78.70 1165.74,82.20 1168.99,84.57 1170.92,86.01"/>
+    </edge>
+    <edge id="eb_c.49" from="eb_c.49" to="eb_c.99" priority="10" spreadType="center">
+        <lane id="eb_c.49_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="749.38,-14.25 798.77,-14.25"/>
+        <lane id="eb_c.49_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="749.38,-10.75 798.77,-10.75"/>
+        <lane id="eb_c.49_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="749.38,-7.25 798.77,-7.25"/>
+        <lane id="eb_c.49_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="749.38,-3.75 798.77,-3.75"/>
+    </edge>
+    <edge id="eb_c.494" from="eb_c.494" to="eb_c.543" priority="10" spreadType="center" shape="1174.18,81.89 1178.61,85.23 1183.44,88.97 1188.22,92.78 1192.95,96.65 1197.63,100.58 1202.26,104.57 1206.83,108.62 1209.85,111.36 1212.13,113.46">
+        <lane id="eb_c.494_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1177.46,77.79 1181.80,81.06 1186.68,84.84 1191.52,88.70 1196.30,92.61 1201.03,96.58 1205.71,100.62 1210.33,104.71 1213.39,107.48 1215.58,109.50"/>
+        <lane id="eb_c.494_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1175.35,80.58 1179.67,83.84 1184.52,87.59 1189.32,91.42 1194.07,95.30 1198.76,99.25 1203.41,103.25 1208.00,107.32 1211.03,110.07 1213.21,112.07"/>
+        <lane id="eb_c.494_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1173.25,83.38 1177.55,86.62 1182.36,90.35 1187.12,94.14 1191.83,98.00 1196.50,101.91 1201.11,105.89 1205.66,109.92 1208.67,112.65 1210.84,114.65"/>
+        <lane id="eb_c.494_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1171.14,86.17 1175.42,89.40 1180.20,93.10 1184.92,96.86 1189.60,100.69 1194.23,104.58 1198.81,108.52 1203.33,112.53 1206.31,115.24 1208.46,117.22"/>
+    </edge>
+    <edge id="eb_c.543" from="eb_c.543" to="eb_c.593" priority="10" spreadType="center" shape="1212.13,113.46 1214.33,115.52 1217.28,118.32 1221.67,122.57 1226.00,126.88 1230.27,131.25 1234.48,135.67 1238.64,140.15 1242.73,144.69 1246.46,148.93">
+        <lane id="eb_c.543_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1215.83,109.73 1217.93,111.70 1220.92,114.53 1225.35,118.82 1229.73,123.18 1234.05,127.60 1238.30,132.07 1242.51,136.61 1246.65,141.20 1250.30,145.35"/>
+        <lane id="eb_c.543_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1213.43,112.28 1215.53,114.25 1218.49,117.06 1222.90,121.32 1227.24,125.65 1231.53,130.03 1235.75,134.47 1239.93,138.97 1244.04,143.53 1247.68,147.66"/>
+        <lane id="eb_c.543_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1211.04,114.84 1213.13,116.79 1216.07,119.58 1220.44,123.82 1224.76,128.11 1229.01,132.47 1233.21,136.87 1237.35,141.33 1241.42,145.85 1245.05,149.97"/>
+        <lane id="eb_c.543_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1208.65,117.39 1210.73,119.34 1213.64,122.11 1217.99,126.32 1222.27,130.58 1226.49,134.90 1230.66,139.27 1234.77,143.69 1238.81,148.18 1242.42,152.29"/>
+    </edge>
+    <edge id="eb_c.593" from="eb_c.593" to="eb_c.642" priority="10" spreadType="center" shape="1246.46,148.93 1248.10,150.82 1250.74,153.92 1254.65,158.62 1258.50,163.36 1262.28,168.16 1266.00,173.01 1269.66,177.90 1273.24,182.85 1276.79,187.87">
+        <lane id="eb_c.593_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1250.52,145.60 1252.08,147.40 1254.76,150.54 1258.71,155.29 1262.60,160.08 1266.43,164.94 1270.18,169.84 1273.89,174.79 1277.51,179.80 1280.99,184.72"/>
+        <lane id="eb_c.593_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1247.88,147.90 1249.43,149.68 1252.08,152.79 1256.00,157.51 1259.87,162.27 1263.66,167.09 1267.39,171.95 1271.07,176.86 1274.66,181.83 1278.14,186.74"/>
+        <lane id="eb_c.593_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1245.24,150.19 1246.77,151.96 1249.40,155.05 1253.30,159.73 1257.13,164.45 1260.90,169.23 1264.61,174.07 1268.25,178.94 1271.82,183.87 1275.28,188.76"/>
+        <lane id="eb_c.593_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1242.59,152.48 1244.12,154.24 1246.72,157.30 1250.59,161.95 1254.40,166.64 1258.13,171.38 1261.82,176.18 1265.43,181.01 1268.97,185.90 1272.42,190.78"/>
+    </edge>
+    <edge id="eb_c.642" from="eb_c.642" to="eb_c.691" priority="10" spreadType="center" shape="1276.79,187.87 1280.22,192.88 1283.61,197.96 1286.93,203.09 1290.19,208.27 1293.37,213.48 1296.48,218.74 1299.53,224.04 1301.52,227.59 1302.76,229.85">
+        <lane id="eb_c.642_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1281.20,185.02 1284.57,189.94 1288.00,195.08 1291.36,200.27 1294.65,205.50 1297.87,210.78 1301.01,216.09 1304.09,221.44 1306.11,225.04 1307.29,227.19"/>
+        <lane id="eb_c.642_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1278.32,187.00 1281.67,191.90 1285.07,197.00 1288.41,202.15 1291.68,207.35 1294.87,212.58 1297.99,217.86 1301.05,223.17 1303.05,226.74 1304.22,228.88"/>
+        <lane id="eb_c.642_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1275.43,188.98 1278.77,193.86 1282.15,198.92 1285.45,204.03 1288.70,209.19 1291.87,214.38 1294.97,219.62 1298.01,224.91 1299.99,228.44 1301.15,230.56"/>
+        <lane id="eb_c.642_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1272.54,190.95 1275.87,195.82 1279.22,200.84 1282.50,205.91 1285.73,211.04 1288.87,216.18 1291.95,221.39 1294.97,226.64 1296.93,230.14 1298.09,232.24"/>
+    </edge>
+    <edge id="eb_c.691" from="eb_c.691" to="eb_c.741" priority="10" spreadType="center" shape="1302.76,229.85 1305.40,234.75 1308.23,240.17 1310.99,245.62 1313.67,251.11 1316.28,256.63 1318.82,262.19 1321.28,267.78 1322.88,271.53 1324.07,274.38">
+        <lane id="eb_c.691_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1307.45,227.49 1310.04,232.29 1312.90,237.77 1315.69,243.28 1318.40,248.84 1321.04,254.42 1323.61,260.04 1326.09,265.69 1327.72,269.49 1328.86,272.22"/>
+        <lane id="eb_c.691_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1304.37,229.15 1306.95,233.93 1309.79,239.37 1312.56,244.84 1315.25,250.35 1317.87,255.89 1320.42,261.47 1322.88,267.08 1324.49,270.85 1325.63,273.57"/>
+        <lane id="eb_c.691_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1301.29,230.81 1303.85,235.57 1306.67,240.97 1309.42,246.40 1312.09,251.87 1314.69,257.37 1317.22,262.91 1319.68,268.48 1321.27,272.21 1322.40,274.92"/>
+        <lane id="eb_c.691_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1298.21,232.47 1300.76,237.21 1303.56,242.57 1306.29,247.96 1308.94,253.38 1311.52,258.84 1314.03,264.34 1316.47,269.87 1318.04,273.57 1319.17,276.27"/>
+    </edge>
+    <edge id="eb_c.741" from="eb_c.741" to="eb_c.790" priority="10" spreadType="center" shape="1324.07,274.38 1325.22,277.18 1326.74,280.96 1328.95,286.65 1331.09,292.38 1333.15,298.13 1335.13,303.91 1337.04,309.71 1338.86,315.54 1340.48,320.93">
+        <lane id="eb_c.741_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1328.98,272.52 1330.08,275.21 1331.62,279.04 1333.86,284.78 1336.02,290.58 1338.10,296.39 1340.11,302.24 1342.04,308.11 1343.88,314.00 1345.47,319.28"/>
+        <lane id="eb_c.741_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1325.75,273.85 1326.84,276.52 1328.37,280.32 1330.59,286.03 1332.73,291.78 1334.80,297.55 1336.79,303.35 1338.71,309.18 1340.53,315.03 1342.11,320.29"/>
+        <lane id="eb_c.741_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1322.51,275.18 1323.60,277.84 1325.11,281.60 1327.31,287.27 1329.45,292.98 1331.50,298.71 1333.47,304.47 1335.37,310.24 1337.19,316.05 1338.76,321.29"/>
+        <lane id="eb_c.741_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1319.27,276.51 1320.36,279.15 1321.86,282.88 1324.04,288.52 1326.16,294.18 1328.20,299.87 1330.15,305.58 1332.04,311.31 1333.84,317.08 1335.41,322.30"/>
+    </edge>
+    <edge id="eb_c.790" from="eb_c.790" to="eb_c.840" priority="10" spreadType="center" shape="1340.48,320.93 1341.18,323.35 1342.29,327.27 1343.88,333.17 1345.40,339.09 1346.84,345.03 1348.19,350.99 1349.47,356.96 1350.67,362.95 1351.79,368.98">
+        <lane id="eb_c.790_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1345.56,319.61 1346.23,321.91 1347.35,325.88 1348.96,331.83 1350.49,337.82 1351.95,343.83 1353.32,349.86 1354.61,355.89 1355.82,361.96 1356.92,367.88"/>
+        <lane id="eb_c.790_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1342.20,320.59 1342.86,322.87 1343.98,326.81 1345.57,332.72 1347.10,338.67 1348.54,344.63 1349.90,350.61 1351.18,356.60 1352.39,362.62 1353.48,368.52"/>
+        <lane id="eb_c.790_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1338.84,321.56 1339.50,323.83 1340.60,327.73 1342.19,333.62 1343.70,339.51 1345.14,345.43 1346.48,351.37 1347.76,357.32 1348.95,363.28 1350.04,369.16"/>
+        <lane id="eb_c.790_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1335.48,322.53 1336.13,324.79 1337.23,328.66 1338.80,334.51 1340.31,340.36 1341.73,346.23 1343.06,352.12 1344.33,358.03 1345.52,363.94 1346.60,369.79"/>
+    </edge>
+    <edge id="eb_c.840" from="eb_c.840" to="eb_c.889" priority="10" spreadType="center" shape="1351.79,368.98 1352.83,374.98 1353.79,381.01 1354.66,387.06 1355.46,393.12 1356.18,399.19 1356.81,405.26 1357.37,411.35 1357.70,415.41 1357.88,417.96">
+        <lane id="eb_c.840_0" index="0" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1356.99,368.23 1358.01,374.12 1358.98,380.22 1359.86,386.34 1360.67,392.47 1361.40,398.61 1362.04,404.75 1362.60,410.89 1362.93,415.01 1363.11,417.44"/>
+        <lane id="eb_c.840_1" index="1" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1353.54,368.83 1354.56,374.69 1355.52,380.75 1356.39,386.82 1357.20,392.90 1357.92,399.00 1358.55,405.09 1359.11,411.20 1359.44,415.28 1359.62,417.69"/>
+        <lane id="eb_c.840_2" index="2" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1350.09,369.42 1351.10,375.27 1352.06,381.27 1352.93,387.30 1353.72,393.34 1354.44,399.38 1355.07,405.43 1355.63,411.50 1355.96,415.54 1356.12,417.93"/>
+        <lane id="eb_c.840_3" index="3" allow="passenger" speed="27.78" length="49.08" width="3.50" shape="1346.64,370.02 1347.65,375.84 1348.60,381.80 1349.46,387.78 1350.25,393.77 1350.96,399.77 1351.58,405.77 1352.14,411.81 1352.47,415.81 1352.63,418.18"/>
+    </edge>
+    <edge id="eb_c.889" from="eb_c.889" to="eb_c.938" priority="10" spreadType="center" shape="1357.88,417.96 1358.24,423.54 1358.55,429.64 1358.71,433.71 1358.89,439.82 1358.96,443.89 1359.00,447.96 1359.00,467.32">
+        <lane id="eb_c.889_0" index="0" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1363.13,417.77 1363.48,423.24 1363.79,429.40 1363.96,433.53 1364.14,439.69 1364.21,443.82 1364.25,447.93 1364.25,467.32"/>
+        <lane id="eb_c.889_1" index="1" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1359.64,418.00 1359.99,423.44 1360.30,429.56 1360.46,433.65 1360.64,439.78 1360.71,443.87 1360.75,447.95 1360.75,467.32"/>
+        <lane id="eb_c.889_2" index="2" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1356.14,418.22 1356.49,423.64 1356.80,429.72 1356.96,433.77 1357.14,439.86 1357.21,443.91 1357.25,447.97 1357.25,467.32"/>
+        <lane id="eb_c.889_3" index="3" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1352.65,418.45 1353.00,423.84 1353.31,429.88 1353.46,433.89 1353.64,439.95 1353.71,443.96 1353.75,447.99 1353.75,467.32"/>
+    </edge>
+    <edge id="eb_c.938" from="eb_c.938" to="eb_c.988" priority="10" spreadType="center">
+        <lane id="eb_c.938_0" index="0" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1364.25,467.32 1364.25,516.70"/>
+        <lane id="eb_c.938_1" index="1" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1360.75,467.32 1360.75,516.70"/>
+        <lane id="eb_c.938_2" index="2" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1357.25,467.32 1357.25,516.70"/>
+        <lane id="eb_c.938_3" index="3" allow="passenger" speed="27.78" length="49.38" width="3.50" shape="1353.75,467.32 1353.75,516.70"/>
+    </edge>
+    <edge id="eb_c.988" from="eb_c.988" to="eb_c.1037" priority="10" spreadType="center">
+        <lane id="eb_c.988_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1364.25,516.70 1364.25,566.09"/>
+        <lane id="eb_c.988_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1360.75,516.70 1360.75,566.09"/>
+        <lane id="eb_c.988_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1357.25,516.70 1357.25,566.09"/>
+        <lane id="eb_c.988_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1353.75,516.70 1353.75,566.09"/>
+    </edge>
+    <edge id="eb_c.99" from="eb_c.99" to="eb_c.148" priority="10" spreadType="center">
+        <lane id="eb_c.99_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="798.77,-14.25 848.16,-14.25"/>
+        <lane id="eb_c.99_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="798.77,-10.75 848.16,-10.75"/>
+        <lane id="eb_c.99_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="798.77,-7.25 848.16,-7.25"/>
+        <lane id="eb_c.99_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="798.77,-3.75 848.16,-3.75"/>
+    </edge>
+    <edge id="eb_entry" from="s2" to="eb_entry.43" priority="5" spreadType="center" shape="540.00,-70.00 546.96,-69.66 553.91,-68.70 560.87,-67.16 567.83,-65.11 574.78,-62.60 581.74,-59.71">
+        <lane id="eb_entry_0" index="0" allow="passenger" speed="16.67" length="31.76" width="3.50" shape="551.37,-69.05 553.91,-68.70 560.87,-67.16 567.83,-65.11 574.78,-62.60 581.64,-59.75"/>
+    </edge>
+    <edge id="eb_entry.130" from="eb_entry.130" to="eb_on" priority="5" spreadType="center" shape="658.26,-19.29 665.22,-16.40 672.17,-13.89 679.13,-11.84 686.09,-10.30 693.04,-9.34 700.00,-9.00">
+        <lane id="eb_entry.130_0" index="0" allow="passenger" speed="16.67" length="0.20" width="3.50" shape="656.26,-20.12 656.45,-20.04"/>
+    </edge>
+    <edge id="eb_entry.43" from="eb_entry.43" to="eb_entry.87" priority="5" spreadType="center" shape="581.74,-59.71 588.70,-56.49 595.65,-52.99 602.61,-49.29 609.56,-45.43 620.00,-39.50">
+        <lane id="eb_entry.43_0" index="0" allow="passenger" speed="16.67" length="43.18" width="3.50" shape="581.84,-59.66 588.70,-56.49 595.65,-52.99 602.61,-49.29 609.56,-45.43 620.00,-39.50"/>
+    </edge>
+    <edge id="eb_entry.87" from="eb_entry.87" to="eb_entry.130" priority="5" spreadType="center" shape="620.00,-39.50 630.43,-33.57 637.39,-29.71 644.35,-26.01 651.30,-22.51 658.26,-19.29">
+        <lane id="eb_entry.87_0" index="0" allow="passenger" speed="16.67" length="43.18" width="3.50" shape="620.00,-39.50 630.43,-33.57 637.39,-29.71 644.35,-26.01 651.30,-22.51 658.16,-19.34"/>
+    </edge>
+    <edge id="eb_exit" from="eb_off" to="eb_exit.46" priority="5" spreadType="center" shape="250.00,-9.00 257.39,-9.34 264.78,-10.30 272.17,-11.84 279.56,-13.89 286.96,-16.40 294.16,-19.22">
+        <lane id="eb_exit_0" index="0" allow="passenger" speed="16.67" length="0.20" width="3.50" shape="295.89,-20.14 296.08,-20.20"/>
+    </edge>
+    <edge id="eb_exit.137" from="eb_exit.137" to="s1" priority="5" spreadType="center" shape="375.84,-59.78 383.04,-62.60 390.44,-65.11 397.83,-67.16 405.22,-68.70 412.61,-69.66 420.00,-70.00">
+        <lane id="eb_exit.137_0" index="0" allow="passenger" speed="16.67" length="34.07" width="3.50" shape="375.95,-59.82 383.04,-62.60 390.44,-65.11 397.83,-67.16 405.22,-68.70 408.62,-69.14"/>
+    </edge>
+    <edge id="eb_exit.46" from="eb_exit.46" to="eb_exit.91" priority="5" spreadType="center" shape="294.16,-19.22 301.74,-22.51 309.13,-26.01 316.52,-29.71 323.91,-33.57 335.00,-39.50">
+        <lane id="eb_exit.46_0" index="0" allow="passenger" speed="16.67" length="45.50" width="3.50" shape="294.27,-19.27 301.74,-22.51 309.13,-26.01 316.52,-29.71 323.91,-33.57 335.00,-39.50"/>
+    </edge>
+    <edge id="eb_exit.91" from="eb_exit.91" to="eb_exit.137" priority="5" spreadType="center" shape="335.00,-39.50 346.09,-45.43 353.48,-49.29 360.87,-52.99 368.26,-56.49 375.84,-59.78">
+        <lane id="eb_exit.91_0" index="0" allow="passenger" speed="16.67" length="45.50" width="3.50" shape="335.00,-39.50 346.09,-45.43 353.48,-49.29 360.87,-52.99 368.26,-56.49 375.73,-59.73"/>
+    </edge>
+    <edge id="n12" from="n1" to="n12.40" priority="3">
+        <lane id="n12_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="2318.50,1371.75 2290.00,1371.75"/>
+    </edge>
+    <edge id="n12.40" from="n12.40" to="n12.80" priority="3">
+        <lane id="n12.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="2290.00,1371.75 2250.00,1371.75"/>
+    </edge>
+    <edge id="n12.80" from="n12.80" to="n2" priority="3">
+        <lane id="n12.80_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="2250.00,1371.75 2221.50,1371.75"/>
+    </edge>
+    <edge id="n13" from="n1" to="n13.50" priority="3">
+        <lane id="n13_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="2331.75,1381.50 2331.75,1420.00"/>
+    </edge>
+    <edge id="n13.100" from="n13.100" to="n3" priority="3">
+        <lane id="n13.100_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="2331.75,1470.00 2331.75,1516.50"/>
+    </edge>
+    <edge id="n13.50" from="n13.50" to="n13.100" priority="3">
+        <lane id="n13.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="2331.75,1420.00 2331.75,1470.00"/>
+    </edge>
+    <edge id="n24" from="n2" to="n24.50" priority="3">
+        <lane id="n24_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="2211.75,1381.50 2211.75,1420.00"/>
+    </edge>
+    <edge id="n24.100" from="n24.100" to="n4" priority="3">
+        <lane id="n24.100_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="2211.75,1470.00 2211.75,1516.50"/>
+    </edge>
+    <edge id="n24.50" from="n24.50" to="n24.100" priority="3">
+        <lane id="n24.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="2211.75,1420.00 2211.75,1470.00"/>
+    </edge>
+    <edge id="n34" from="n3" to="n34.40" priority="3">
+        <lane id="n34_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="2326.50,1521.75 2290.00,1521.75"/>
+    </edge>
+    <edge id="n34.40" from="n34.40" to="n34.80" priority="3">
+        <lane id="n34.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="2290.00,1521.75 2250.00,1521.75"/>
+    </edge>
+    <edge id="n34.80" from="n34.80" to="n4" priority="3">
+        <lane id="n34.80_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="2250.00,1521.75 2213.50,1521.75"/>
+    </edge>
+    <edge id="s12" from="s1" to="s12.40" priority="3">
+        <lane id="s12_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="431.50,-71.75 460.00,-71.75"/>
+    </edge>
+    <edge id="s12.40" from="s12.40" to="s12.80" priority="3">
+        <lane id="s12.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="460.00,-71.75 500.00,-71.75"/>
+    </edge>
+    <edge id="s12.80" from="s12.80" to="s2" priority="3">
+        <lane id="s12.80_0" index="0" allow="passenger" speed="13.89" length="28.50" width="3.50" shape="500.00,-71.75 528.50,-71.75"/>
+    </edge>
+    <edge id="s13" from="s1" to="s13.50" priority="3">
+        <lane id="s13_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="418.25,-81.50 418.25,-120.00"/>
+    </edge>
+    <edge id="s13.100" from="s13.100" to="s3" priority="3">
+        <lane id="s13.100_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="418.25,-170.00 418.25,-216.50"/>
+    </edge>
+    <edge id="s13.50" from="s13.50" to="s13.100" priority="3">
+        <lane id="s13.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="418.25,-120.00 418.25,-170.00"/>
+    </edge>
+    <edge id="s24" from="s2" to="s24.50" priority="3">
+        <lane id="s24_0" index="0" allow="passenger" speed="13.89" length="38.50" width="3.50" shape="538.25,-81.50 538.25,-120.00"/>
+    </edge>
+    <edge id="s24.100" from="s24.100" to="s4" priority="3">
+        <lane id="s24.100_0" index="0" allow="passenger" speed="13.89" length="46.50" width="3.50" shape="538.25,-170.00 538.25,-216.50"/>
+    </edge>
+    <edge id="s24.50" from="s24.50" to="s24.100" priority="3">
+        <lane id="s24.50_0" index="0" allow="passenger" speed="13.89" length="50.00" width="3.50" shape="538.25,-120.00 538.25,-170.00"/>
+    </edge>
+    <edge id="s34" from="s3" to="s34.40" priority="3">
+        <lane id="s34_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="423.50,-221.75 460.00,-221.75"/>
+    </edge>
+    <edge id="s34.40" from="s34.40" to="s34.80" priority="3">
+        <lane id="s34.40_0" index="0" allow="passenger" speed="13.89" length="40.00" width="3.50" shape="460.00,-221.75 500.00,-221.75"/>
+    </edge>
+    <edge id="s34.80" from="s34.80" to="s4" priority="3">
+        <lane id="s34.80_0" index="0" allow="passenger" speed="13.89" length="36.50" width="3.50" shape="500.00,-221.75 536.50,-221.75"/>
+    </edge>
+    <edge id="wb_a" from="wb0" to="wb_a.50" priority="10" spreadType="center">
+        <lane id="wb_a_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2700.00,1314.25 2650.00,1314.25"/>
+        <lane id="wb_a_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2700.00,1310.75 2650.00,1310.75"/>
+        <lane id="wb_a_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2700.00,1307.25 2650.00,1307.25"/>
+        <lane id="wb_a_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2700.00,1303.75 2650.00,1303.75"/>
+    </edge>
+    <edge id="wb_a.100" from="wb_a.100" to="wb_a.150" priority="10" spreadType="center">
+        <lane id="wb_a.100_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2600.00,1314.25 2550.00,1314.25"/>
+        <lane id="wb_a.100_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2600.00,1310.75 2550.00,1310.75"/>
+        <lane id="wb_a.100_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2600.00,1307.25 2550.00,1307.25"/>
+        <lane id="wb_a.100_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2600.00,1303.75 2550.00,1303.75"/>
+    </edge>
+    <edge id="wb_a.150" from="wb_a.150" to="wb_off" priority="10" spreadType="center">
+        <lane id="wb_a.150_0" index="0" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="2550.00,1314.25 2477.67,1314.25"/>
+        <lane id="wb_a.150_1" index="1" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="2550.00,1310.75 2477.67,1310.75"/>
+        <lane id="wb_a.150_2" index="2" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="2550.00,1307.25 2477.67,1307.25"/>
+        <lane id="wb_a.150_3" index="3" allow="passenger" speed="27.78" length="72.33" width="3.50" shape="2550.00,1303.75 2477.67,1303.75"/>
+    </edge>
+    <edge id="wb_a.50" from="wb_a.50" to="wb_a.100" priority="10" spreadType="center">
+        <lane id="wb_a.50_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2650.00,1314.25 2600.00,1314.25"/>
+        <lane id="wb_a.50_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2650.00,1310.75 2600.00,1310.75"/>
+        <lane id="wb_a.50_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2650.00,1307.25 2600.00,1307.25"/>
+        <lane id="wb_a.50_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2650.00,1303.75 2600.00,1303.75"/>
+    </edge>
+    <edge id="wb_b" from="wb_off" to="wb_b.50" priority="10" spreadType="center">
+        <lane id="wb_b_0" index="0" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="2451.26,1314.25 2450.00,1314.25"/>
+        <lane id="wb_b_1" index="1" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="2451.26,1310.75 2450.00,1310.75"/>
+        <lane id="wb_b_2" index="2" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="2451.26,1307.25 2450.00,1307.25"/>
+        <lane id="wb_b_3" index="3" allow="passenger" speed="27.78" length="1.26" width="3.50" shape="2451.26,1303.75 2450.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.100" from="wb_b.100" to="wb_b.150" priority="10" spreadType="center">
+        <lane id="wb_b.100_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2400.00,1314.25 2350.00,1314.25"/>
+        <lane id="wb_b.100_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2400.00,1310.75 2350.00,1310.75"/>
+        <lane id="wb_b.100_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2400.00,1307.25 2350.00,1307.25"/>
+        <lane id="wb_b.100_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2400.00,1303.75 2350.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.150" from="wb_b.150" to="wb_b.200" priority="10" spreadType="center">
+        <lane id="wb_b.150_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2350.00,1314.25 2300.00,1314.25"/>
+        <lane id="wb_b.150_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2350.00,1310.75 2300.00,1310.75"/>
+        <lane id="wb_b.150_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2350.00,1307.25 2300.00,1307.25"/>
+        <lane id="wb_b.150_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2350.00,1303.75 2300.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.200" from="wb_b.200" to="wb_b.250" priority="10" spreadType="center">
+        <lane id="wb_b.200_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2300.00,1314.25 2250.00,1314.25"/>
+        <lane id="wb_b.200_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2300.00,1310.75 2250.00,1310.75"/>
+        <lane id="wb_b.200_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2300.00,1307.25 2250.00,1307.25"/>
+        <lane id="wb_b.200_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2300.00,1303.75 2250.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.250" from="wb_b.250" to="wb_b.300" priority="10" spreadType="center">
+        <lane id="wb_b.250_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2250.00,1314.25 2200.00,1314.25"/>
+        <lane id="wb_b.250_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2250.00,1310.75 2200.00,1310.75"/>
+        <lane id="wb_b.250_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2250.00,1307.25 2200.00,1307.25"/>
+        <lane id="wb_b.250_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2250.00,1303.75 2200.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.300" from="wb_b.300" to="wb_b.350" priority="10" spreadType="center">
+        <lane id="wb_b.300_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2200.00,1314.25 2150.00,1314.25"/>
+        <lane id="wb_b.300_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2200.00,1310.75 2150.00,1310.75"/>
+        <lane id="wb_b.300_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2200.00,1307.25 2150.00,1307.25"/>
+        <lane id="wb_b.300_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2200.00,1303.75 2150.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.350" from="wb_b.350" to="wb_b.400" priority="10" spreadType="center">
+        <lane id="wb_b.350_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2150.00,1314.25 2100.00,1314.25"/>
+        <lane id="wb_b.350_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2150.00,1310.75 2100.00,1310.75"/>
+        <lane id="wb_b.350_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2150.00,1307.25 2100.00,1307.25"/>
+        <lane id="wb_b.350_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2150.00,1303.75 2100.00,1303.75"/>
+    </edge>
+    <edge id="wb_b.400" from="wb_b.400" to="wb_on" priority="10" spreadType="center">
+        <lane id="wb_b.400_0" index="0" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="2100.00,1314.25 2096.38,1314.25"/>
+        <lane id="wb_b.400_1" index="1" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="2100.00,1310.75 2096.38,1310.75"/>
+        <lane id="wb_b.400_2" index="2" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="2100.00,1307.25 2096.38,1307.25"/>
+        <lane id="wb_b.400_3" index="3" allow="passenger" speed="27.78" length="3.62" width="3.50" shape="2100.00,1303.75 2096.38,1303.75"/>
+    </edge>
+    <edge id="wb_b.50" from="wb_b.50" to="wb_b.100" priority="10" spreadType="center">
+        <lane id="wb_b.50_0" index="0" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2450.00,1314.25 2400.00,1314.25"/>
+        <lane id="wb_b.50_1" index="1" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2450.00,1310.75 2400.00,1310.75"/>
+        <lane id="wb_b.50_2" index="2" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2450.00,1307.25 2400.00,1307.25"/>
+        <lane id="wb_b.50_3" index="3" allow="passenger" speed="27.78" length="50.00" width="3.50" shape="2450.00,1303.75 2400.00,1303.75"/>
+    </edge>
+    <edge id="wb_c" from="wb_on" to="wb_c.49" priority="10" spreadType="center">
+        <lane id="wb_c_0" index="0" allow="passenger" speed="27.78" length="69.92" width="3.50" shape="2070.52,1314.25 2000.60,1314.25"/>
+        <lane id="wb_c_1" index="1" allow="passenger" speed="27.78" length="69.92" width="3.50" shape="2070.52,1310.75 2000.60,1310.75"/>
+        <lane id="wb_c_2" index="2" allow="passenger" speed="27.78" length="69.92" width="3.50" shape="2070.52,1307.25 2000.60,1307.25"/>
+        <lane id="wb_c_3" index="3" allow="passenger" speed="27.78" length="69.92" width="3.50" shape="2070.52,1303.75 2000.60,1303.75"/>
+    </edge>
+    <edge id="wb_c.1037" from="wb_c.1037" to="wb_c.1087" priority="10" spreadType="center">
+        <lane id="wb_c.1037_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1335.75,783.69 1335.75,734.30"/>
+        <lane id="wb_c.1037_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1339.25,783.69 1339.25,734.30"/>
+        <lane id="wb_c.1037_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1342.75,783.69 1342.75,734.30"/>
+        <lane id="wb_c.1037_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1346.25,783.69 1346.25,734.30"/>
+    </edge>
+    <edge id="wb_c.1087" from="wb_c.1087" to="wb_c.1136" priority="10" spreadType="center">
+        <lane id="wb_c.1087_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1335.75,734.30 1335.75,684.90"/>
+        <lane id="wb_c.1087_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1339.25,734.30 1339.25,684.90"/>
+        <lane id="wb_c.1087_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1342.75,734.30 1342.75,684.90"/>
+        <lane id="wb_c.1087_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1346.25,734.30 1346.25,684.90"/>
+    </edge>
+    <edge id="wb_c.1136" from="wb_c.1136" to="wb_c.1185" priority="10" spreadType="center">
+        <lane id="wb_c.1136_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1335.75,684.90 1335.75,635.51"/>
+        <lane id="wb_c.1136_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1339.25,684.90 1339.25,635.51"/>
+        <lane id="wb_c.1136_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1342.75,684.90 1342.75,635.51"/>
+        <lane id="wb_c.1136_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1346.25,684.90 1346.25,635.51"/>
+    </edge>
+    <edge id="wb_c.1185" from="wb_c.1185" to="wb_c.1235" priority="10" spreadType="center">
+        <lane id="wb_c.1185_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1335.75,635.51 1335.75,586.11"/>
+        <lane id="wb_c.1185_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1339.25,635.51 1339.25,586.11"/>
+        <lane id="wb_c.1185_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1342.75,635.51 1342.75,586.11"/>
+        <lane id="wb_c.1185_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1346.25,635.51 1346.25,586.11"/>
+    </edge>
+    <edge id="wb_c.1235" from="wb_c.1235" to="wb_c.1284" priority="10" spreadType="center">
+        <lane id="wb_c.1235_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1335.75,586.11 1335.75,536.72"/>
+        <lane id="wb_c.1235_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1339.25,586.11 1339.25,536.72"/>
+        <lane id="wb_c.1235_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1342.75,586.11 1342.75,536.72"/>
+        <lane id="wb_c.1235_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1346.25,586.11 1346.25,536.72"/>
+    </edge>
+    <edge id="wb_c.1284" from="wb_c.1284" to="wb_c.1334" priority="10" spreadType="center">
+        <lane id="wb_c.1284_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1335.75,536.72 1335.75,487.32"/>
+        <lane id="wb_c.1284_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1339.25,536.72 1339.25,487.32"/>
+        <lane id="wb_c.1284_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1342.75,536.72 1342.75,487.32"/>
+        <lane id="wb_c.1284_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1346.25,536.72 1346.25,487.32"/>
+    </edge>
+    <edge id="wb_c.1334" from="wb_c.1334" to="wb_c.1383" priority="10" spreadType="center" shape="1341.00,487.32 1341.00,448.04 1340.93,442.17 1340.83,437.93">
+        <lane id="wb_c.1334_0" index="0" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1335.75,487.32 1335.75,448.05 1335.68,442.26 1335.58,438.20"/>
+        <lane id="wb_c.1334_1" index="1" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1339.25,487.32 1339.25,448.04 1339.18,442.20 1339.08,438.12"/>
+        <lane id="wb_c.1334_2" index="2" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1342.75,487.32 1342.75,448.04 1342.68,442.14 1342.58,438.04"/>
+        <lane id="wb_c.1334_3" index="3" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="1346.25,487.32 1346.25,448.03 1346.18,442.08 1346.08,437.96"/>
+    </edge>
+    <edge id="wb_c.1383" from="wb_c.1383" to="wb_c.1432" priority="10" spreadType="center" shape="1340.83,437.93 1340.72,434.35 1340.57,430.44 1340.27,424.58 1339.89,418.72 1339.43,412.86 1338.90,407.02 1338.29,401.18 1337.60,395.35 1337.10,391.47 1336.72,388.73">
+        <lane id="wb_c.1383_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1335.58,437.94 1335.47,434.53 1335.33,430.68 1335.03,424.88 1334.65,419.10 1334.20,413.30 1333.67,407.53 1333.07,401.76 1332.39,395.99 1331.90,392.16 1331.54,389.60"/>
+        <lane id="wb_c.1383_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1339.08,437.83 1338.97,434.41 1338.82,430.52 1338.52,424.68 1338.14,418.85 1337.69,413.01 1337.16,407.19 1336.55,401.37 1335.86,395.56 1335.37,391.70 1335.01,389.12"/>
+        <lane id="wb_c.1383_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1342.57,437.73 1342.47,434.29 1342.32,430.36 1342.02,424.48 1341.64,418.59 1341.17,412.71 1340.64,406.85 1340.03,400.99 1339.34,395.14 1338.83,391.24 1338.47,388.64"/>
+        <lane id="wb_c.1383_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1346.07,437.62 1345.97,434.17 1345.81,430.20 1345.51,424.28 1345.13,418.34 1344.66,412.42 1344.13,406.51 1343.51,400.60 1342.81,394.71 1342.30,390.78 1341.94,388.16"/>
+    </edge>
+    <edge id="wb_c.1432" from="wb_c.1432" to="wb_c.1482" priority="10" spreadType="center" shape="1336.72,388.73 1336.28,385.66 1335.69,381.79 1334.75,375.99 1333.72,370.21 1332.62,364.44 1331.44,358.69 1330.19,352.96 1328.86,347.24 1327.93,343.44 1327.14,340.30">
+        <lane id="wb_c.1432_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1331.50,389.33 1331.09,386.43 1330.50,382.61 1329.57,376.87 1328.56,371.16 1327.47,365.46 1326.30,359.78 1325.07,354.11 1323.75,348.45 1322.83,344.70 1322.09,341.73"/>
+        <lane id="wb_c.1432_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1334.97,388.83 1334.55,385.92 1333.96,382.06 1333.02,376.28 1332.00,370.53 1330.90,364.78 1329.73,359.05 1328.48,353.34 1327.16,347.64 1326.23,343.86 1325.48,340.87"/>
+        <lane id="wb_c.1432_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1338.43,388.33 1338.01,385.40 1337.42,381.52 1336.48,375.70 1335.44,369.89 1334.34,364.10 1333.15,358.33 1331.90,352.58 1330.56,346.84 1329.63,343.02 1328.87,340.02"/>
+        <lane id="wb_c.1432_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1341.90,387.84 1341.47,384.89 1340.88,380.97 1339.93,375.11 1338.88,369.26 1337.77,363.42 1336.58,357.60 1335.31,351.81 1333.97,346.03 1333.03,342.18 1332.27,339.16"/>
+    </edge>
+    <edge id="wb_c.148" from="wb_c.148" to="wb_c.198" priority="10" spreadType="center">
+        <lane id="wb_c.148_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1901.81,1314.25 1852.42,1314.25"/>
+        <lane id="wb_c.148_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1901.81,1310.75 1852.42,1310.75"/>
+        <lane id="wb_c.148_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1901.81,1307.25 1852.42,1307.25"/>
+        <lane id="wb_c.148_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="1901.81,1303.75 1852.42,1303.75"/>
+    </edge>
+    <edge id="wb_c.1482" from="wb_c.1482" to="wb_c.1531" priority="10" spreadType="center" shape="1327.14,340.30 1326.48,337.75 1325.46,333.97 1323.88,328.32 1322.22,322.69 1320.49,317.08 1318.68,311.49 1316.80,305.93 1314.85,300.40 1313.50,296.72 1312.20,293.25">
+        <lane id="wb_c.1482_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1322.02,341.47 1321.41,339.10 1320.40,335.37 1318.83,329.77 1317.19,324.21 1315.48,318.66 1313.70,313.14 1311.84,307.64 1309.91,302.17 1308.58,298.54 1307.34,295.23"/>
+        <lane id="wb_c.1482_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1325.41,340.59 1324.79,338.20 1323.77,334.44 1322.20,328.80 1320.54,323.20 1318.82,317.61 1317.02,312.04 1315.15,306.50 1313.20,300.99 1311.86,297.33 1310.61,294.00"/>
+        <lane id="wb_c.1482_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1328.80,339.72 1328.17,337.30 1327.15,333.50 1325.56,327.84 1323.90,322.18 1322.16,316.55 1320.34,310.94 1318.45,305.36 1316.50,299.81 1315.14,296.11 1313.89,292.77"/>
+        <lane id="wb_c.1482_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1332.19,338.84 1331.55,336.40 1330.52,332.57 1328.93,326.87 1327.25,321.17 1325.50,315.50 1323.66,309.84 1321.76,304.22 1319.79,298.63 1318.42,294.90 1317.17,291.55"/>
+    </edge>
+    <edge id="wb_c.1531" from="wb_c.1531" to="wb_c.1581" priority="10" spreadType="center" shape="1312.20,293.25 1310.00,287.58 1307.80,282.14 1306.30,278.53 1304.76,274.93 1302.40,269.56 1299.96,264.22 1297.45,258.91 1294.87,253.64 1293.11,250.14 1292.10,248.16">
+        <lane id="wb_c.1531_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1307.25,295.01 1305.12,289.51 1302.94,284.13 1301.46,280.57 1299.95,277.02 1297.61,271.71 1295.20,266.43 1292.72,261.19 1290.16,255.97 1288.42,252.51 1287.49,250.68"/>
+        <lane id="wb_c.1531_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1310.52,293.75 1308.37,288.22 1306.18,282.80 1304.69,279.21 1303.16,275.63 1300.80,270.28 1298.37,264.96 1295.87,259.67 1293.30,254.42 1291.55,250.93 1290.61,249.09"/>
+        <lane id="wb_c.1531_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1313.78,292.48 1311.63,286.94 1309.42,281.48 1307.91,277.85 1306.36,274.23 1304.00,268.84 1301.55,263.48 1299.03,258.15 1296.44,252.86 1294.67,249.35 1293.73,247.50"/>
+        <lane id="wb_c.1531_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1317.04,291.21 1314.88,285.65 1312.66,280.15 1311.14,276.49 1309.57,272.84 1307.19,267.41 1304.72,262.01 1302.18,256.63 1299.58,251.31 1297.80,247.77 1296.84,245.91"/>
+    </edge>
+    <edge id="wb_c.1581" from="wb_c.1581" to="wb_c.1630" priority="10" spreadType="center" shape="1292.10,248.16 1290.42,244.92 1288.58,241.47 1285.77,236.31 1282.89,231.20 1279.94,226.12 1276.93,221.08 1273.85,216.08 1270.70,211.13 1268.57,207.85 1267.08,205.59">
+        <lane id="wb_c.1581_0" index="0" allow="passenger" speed="27.78" length="49.11" width="3.50" shape="1287.37,250.44 1285.77,247.36 1283.96,243.96 1281.18,238.85 1278.33,233.81 1275.42,228.78 1272.44,223.80 1269.40,218.87 1266.28,213.96 1264.18,210.72 1262.78,208.60"/>
+        <lane id="wb_c.1581_1" index="1" allow="passenger" speed="27.78" length="49.11" width="3.50" shape="1290.48,248.83 1288.87,245.73 1287.04,242.30 1284.24,237.16 1281.37,232.07 1278.43,227.01 1275.43,221.99 1272.37,217.01 1269.23,212.07 1267.11,208.81 1265.70,206.68"/>
+        <lane id="wb_c.1581_2" index="2" allow="passenger" speed="27.78" length="49.11" width="3.50" shape="1293.58,247.22 1291.97,244.11 1290.12,240.64 1287.30,235.46 1284.41,230.33 1281.45,225.23 1278.43,220.17 1275.33,215.15 1272.17,210.19 1270.03,206.89 1268.62,204.75"/>
+        <lane id="wb_c.1581_3" index="3" allow="passenger" speed="27.78" length="49.11" width="3.50" shape="1296.69,245.61 1295.07,242.48 1293.20,238.98 1290.36,233.77 1287.45,228.59 1284.46,223.46 1281.42,218.36 1278.30,213.29 1275.12,208.30 1272.96,204.98 1271.54,202.82"/>
+    </edge>
+    <edge id="wb_c.1630" from="wb_c.1630" to="wb_c.1679" priority="10" spreadType="center" shape="1267.08,205.59 1265.31,202.96 1263.11,199.73 1259.74,194.92 1256.32,190.15 1252.82,185.43 1249.27,180.76 1245.66,176.14 1241.98,171.56 1239.50,168.53 1237.46,166.10">
+        <lane id="wb_c.1630_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1262.64,208.40 1260.96,205.90 1258.79,202.72 1255.46,197.96 1252.08,193.24 1248.62,188.58 1245.11,183.96 1241.55,179.40 1237.90,174.86 1235.46,171.88 1233.54,169.59"/>
+        <lane id="wb_c.1630_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1265.55,206.44 1263.86,203.94 1261.67,200.73 1258.31,195.93 1254.91,191.18 1251.42,186.48 1247.88,181.83 1244.29,177.23 1240.62,172.66 1238.15,169.65 1236.22,167.34"/>
+        <lane id="wb_c.1630_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1268.45,204.49 1266.76,201.98 1264.55,198.73 1261.17,193.91 1257.73,189.12 1254.22,184.38 1250.66,179.69 1247.03,175.05 1243.34,170.46 1240.85,167.41 1238.90,165.09"/>
+        <lane id="wb_c.1630_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1271.35,202.54 1269.66,200.02 1267.43,196.74 1264.02,191.88 1260.56,187.06 1257.02,182.28 1253.43,177.56 1249.77,172.88 1246.06,168.26 1243.54,165.18 1241.58,162.84"/>
+    </edge>
+    <edge id="wb_c.1679" from="wb_c.1679" to="wb_c.1729" priority="10" spreadType="center" shape="1237.46,166.10 1235.72,164.04 1233.17,161.07 1229.29,156.66 1225.36,152.30 1221.37,148.00 1217.32,143.75 1213.21,139.55 1209.05,135.41 1206.25,132.68 1203.61,130.16">
+        <lane id="wb_c.1679_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1233.35,169.37 1231.73,167.45 1229.21,164.52 1225.37,160.15 1221.49,155.84 1217.55,151.60 1213.54,147.40 1209.48,143.25 1205.36,139.15 1202.60,136.46 1200.09,134.06"/>
+        <lane id="wb_c.1679_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1236.03,167.11 1234.39,165.18 1231.85,162.22 1227.98,157.82 1224.07,153.48 1220.10,149.20 1216.06,144.97 1211.97,140.78 1207.82,136.66 1205.03,133.94 1202.51,131.53"/>
+        <lane id="wb_c.1679_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1238.70,164.86 1237.05,162.90 1234.49,159.92 1230.60,155.50 1226.65,151.12 1222.64,146.80 1218.58,142.53 1214.45,138.32 1210.28,134.16 1207.47,131.42 1204.93,129.00"/>
+        <lane id="wb_c.1679_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1241.37,162.60 1239.71,160.63 1237.13,157.62 1233.21,153.17 1229.23,148.76 1225.19,144.40 1221.10,140.10 1216.94,135.85 1212.74,131.67 1209.90,128.90 1207.34,126.47"/>
+    </edge>
+    <edge id="wb_c.1729" from="wb_c.1729" to="wb_c.1778" priority="10" spreadType="center" shape="1203.61,130.16 1202.00,128.63 1199.14,125.96 1194.80,122.01 1190.40,118.12 1185.96,114.28 1181.47,110.50 1178.44,108.02 1175.40,105.56 1170.79,101.93 1165.96,98.22">
+        <lane id="wb_c.1729_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1199.88,133.86 1198.41,132.46 1195.59,129.82 1191.29,125.92 1186.94,122.07 1182.55,118.27 1178.11,114.53 1175.13,112.09 1172.13,109.67 1167.57,106.07 1162.88,102.47"/>
+        <lane id="wb_c.1729_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1202.30,131.33 1200.80,129.91 1197.96,127.25 1193.63,123.31 1189.25,119.44 1184.82,115.61 1180.35,111.84 1177.34,109.38 1174.31,106.93 1169.72,103.31 1165.01,99.70"/>
+        <lane id="wb_c.1729_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1204.71,128.79 1203.20,127.35 1200.32,124.67 1195.97,120.71 1191.55,116.80 1187.10,112.95 1182.59,109.16 1179.54,106.66 1176.49,104.19 1171.86,100.55 1167.14,96.92"/>
+        <lane id="wb_c.1729_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1207.12,126.25 1205.59,124.80 1202.69,122.10 1198.31,118.10 1193.86,114.17 1189.37,110.29 1184.83,106.47 1181.75,103.95 1178.67,101.45 1174.01,97.79 1169.27,94.15"/>
+    </edge>
+    <edge id="wb_c.1778" from="wb_c.1778" to="wb_c.1828" priority="10" spreadType="center" shape="1165.96,98.22 1163.00,96.00 1159.85,93.68 1155.08,90.26 1150.27,86.89 1145.41,83.59 1140.51,80.36 1135.57,77.19 1130.59,74.09 1127.24,72.06 1124.97,70.70">
+        <lane id="wb_c.1778_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1162.69,102.33 1159.87,100.21 1156.77,97.93 1152.04,94.54 1147.29,91.21 1142.49,87.95 1137.65,84.76 1132.77,81.63 1127.84,78.56 1124.53,76.56 1122.40,75.28"/>
+        <lane id="wb_c.1778_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1164.79,99.53 1161.96,97.40 1158.82,95.10 1154.07,91.69 1149.28,88.33 1144.44,85.04 1139.56,81.83 1134.64,78.67 1129.67,75.58 1126.34,73.56 1124.20,72.28"/>
+        <lane id="wb_c.1778_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1166.89,96.73 1164.04,94.60 1160.88,92.26 1156.09,88.83 1151.26,85.45 1146.38,82.14 1141.46,78.89 1136.50,75.71 1131.51,72.60 1128.14,70.56 1126.00,69.28"/>
+        <lane id="wb_c.1778_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1168.99,93.93 1166.13,91.79 1162.93,89.43 1158.12,85.98 1153.25,82.57 1148.33,79.23 1143.37,75.96 1138.37,72.75 1133.34,69.62 1129.95,67.56 1127.80,66.27"/>
+    </edge>
+    <edge id="wb_c.1828" from="wb_c.1828" to="wb_c.1877" priority="10" spreadType="center" shape="1124.97,70.70 1122.19,69.06 1118.80,67.11 1113.69,64.23 1108.53,61.42 1103.34,58.68 1098.12,56.01 1092.85,53.40 1087.56,50.87 1084.01,49.22 1081.17,47.93">
+        <lane id="wb_c.1828_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1122.17,75.15 1119.55,73.60 1116.21,71.67 1111.15,68.82 1106.05,66.05 1100.92,63.34 1095.76,60.70 1090.55,58.12 1085.32,55.62 1081.82,53.99 1079.13,52.77"/>
+        <lane id="wb_c.1828_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1123.95,72.13 1121.31,70.57 1117.94,68.63 1112.84,65.76 1107.70,62.96 1102.53,60.23 1097.33,57.57 1092.08,54.97 1086.81,52.45 1083.28,50.81 1080.58,49.58"/>
+        <lane id="wb_c.1828_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1125.73,69.12 1123.07,67.55 1119.66,65.59 1114.54,62.70 1109.36,59.88 1104.15,57.13 1098.91,54.45 1093.62,51.83 1088.31,49.29 1084.74,47.63 1082.03,46.40"/>
+        <lane id="wb_c.1828_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1127.51,66.10 1124.83,64.52 1121.39,62.55 1116.23,59.64 1111.01,56.79 1105.76,54.02 1100.48,51.32 1095.15,48.68 1089.80,46.12 1086.20,44.45 1083.48,43.21"/>
+    </edge>
+    <edge id="wb_c.1877" from="wb_c.1877" to="wb_c.1926" priority="10" spreadType="center" shape="1081.17,47.93 1078.66,46.81 1075.07,45.24 1069.67,42.94 1064.23,40.72 1058.77,38.57 1053.28,36.49 1047.76,34.49 1042.22,32.56 1038.51,31.32 1035.09,30.20">
+        <lane id="wb_c.1877_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1078.89,52.66 1076.54,51.61 1072.99,50.06 1067.65,47.79 1062.28,45.59 1056.88,43.47 1051.46,41.41 1046.00,39.44 1040.52,37.53 1036.86,36.30 1033.60,35.24"/>
+        <lane id="wb_c.1877_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1080.32,49.47 1077.95,48.41 1074.38,46.85 1069.00,44.56 1063.58,42.34 1058.14,40.20 1052.67,38.13 1047.17,36.14 1041.65,34.22 1037.96,32.98 1034.69,31.91"/>
+        <lane id="wb_c.1877_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1081.75,46.27 1079.37,45.21 1075.76,43.63 1070.34,41.32 1064.88,39.10 1059.40,36.94 1053.89,34.85 1048.35,32.84 1042.79,30.90 1039.06,29.66 1035.78,28.58"/>
+        <lane id="wb_c.1877_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1083.17,43.07 1080.78,42.01 1077.15,40.42 1071.69,38.09 1066.18,35.85 1060.66,33.67 1055.10,31.57 1049.52,29.54 1043.92,27.59 1040.16,26.34 1036.86,25.26"/>
+    </edge>
+    <edge id="wb_c.1926" from="wb_c.1926" to="wb_c.1976" priority="10" spreadType="center" shape="1035.09,30.20 1032.92,29.51 1029.18,28.35 1023.56,26.66 1017.92,25.06 1012.25,23.52 1008.46,22.54 1004.66,21.60 998.95,20.24 993.22,18.96 987.32,17.73">
+        <lane id="wb_c.1926_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1033.36,35.16 1031.35,34.52 1027.65,33.37 1022.09,31.70 1016.52,30.12 1010.90,28.59 1007.17,27.63 1003.43,26.70 997.77,25.36 992.11,24.09 986.39,22.90"/>
+        <lane id="wb_c.1926_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1034.42,31.82 1032.40,31.18 1028.67,30.02 1023.07,28.34 1017.45,26.75 1011.80,25.21 1008.03,24.24 1004.25,23.30 998.56,21.95 992.85,20.67 987.11,19.47"/>
+        <lane id="wb_c.1926_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1035.48,28.49 1033.44,27.84 1029.69,26.68 1024.05,24.98 1018.39,23.37 1012.70,21.83 1008.89,20.84 1005.07,19.90 999.34,18.53 993.59,17.25 987.82,16.05"/>
+        <lane id="wb_c.1926_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1036.54,25.15 1034.49,24.50 1030.71,23.33 1025.03,21.62 1019.32,20.00 1013.60,18.45 1009.75,17.45 1005.89,16.50 1000.13,15.12 994.33,13.83 988.54,12.62"/>
+    </edge>
+    <edge id="wb_c.1976" from="wb_c.1976" to="wb_c.2025" priority="10" spreadType="center" shape="987.32,17.73 983.63,17.00 979.79,16.28 974.01,15.25 968.21,14.31 962.41,13.44 956.59,12.65 950.76,11.93 944.93,11.30 941.03,10.91 938.46,10.68">
+        <lane id="wb_c.1976_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="986.16,22.85 982.64,22.16 978.85,21.45 973.13,20.43 967.40,19.50 961.67,18.64 955.92,17.86 950.16,17.15 944.38,16.52 940.53,16.14 938.14,15.92"/>
+        <lane id="wb_c.1976_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="986.84,19.42 983.30,18.72 979.48,18.00 973.72,16.98 967.94,16.04 962.16,15.17 956.37,14.39 950.56,13.67 944.75,13.04 940.86,12.65 938.45,12.44"/>
+        <lane id="wb_c.1976_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="987.51,15.98 983.96,15.28 980.10,14.56 974.30,13.52 968.48,12.58 962.66,11.71 956.81,10.91 950.96,10.19 945.11,9.56 941.20,9.17 938.76,8.95"/>
+        <lane id="wb_c.1976_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="988.19,12.55 984.62,11.84 980.73,11.11 974.89,10.07 969.02,9.12 963.15,8.24 957.26,7.44 951.36,6.71 945.48,6.08 941.53,5.68 939.08,5.46"/>
+    </edge>
+    <edge id="wb_c.198" from="wb_c.198" to="wb_c.247" priority="10" spreadType="center">
+        <lane id="wb_c.198_0" index="0" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1852.42,1314.25 1803.17,1314.25"/>
+        <lane id="wb_c.198_1" index="1" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1852.42,1310.75 1803.17,1310.75"/>
+        <lane id="wb_c.198_2" index="2" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1852.42,1307.25 1803.17,1307.25"/>
+        <lane id="wb_c.198_3" index="3" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1852.42,1303.75 1803.17,1303.75"/>
+    </edge>
+    <edge id="wb_c.2025" from="wb_c.2025" to="wb_c.2075" priority="10" spreadType="center" shape="938.46,10.68 933.24,10.25 927.38,9.85 921.52,9.52 915.65,9.28 909.78,9.11 903.91,9.02 900.00,9.00 889.12,9.00">
+        <lane id="wb_c.2025_0" index="0" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="937.88,15.90 932.85,15.49 927.05,15.09 921.27,14.76 915.47,14.53 909.66,14.36 903.85,14.27 899.99,14.25 889.12,14.25"/>
+        <lane id="wb_c.2025_1" index="1" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="938.17,12.41 933.11,12.00 927.27,11.60 921.44,11.27 915.59,11.03 909.74,10.86 903.89,10.77 900.00,10.75 889.12,10.75"/>
+        <lane id="wb_c.2025_2" index="2" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="938.46,8.92 933.37,8.50 927.49,8.10 921.60,7.77 915.71,7.53 909.82,7.36 903.93,7.27 900.00,7.25 889.12,7.25"/>
+        <lane id="wb_c.2025_3" index="3" allow="passenger" speed="27.78" length="49.24" width="3.50" shape="938.74,5.44 933.63,5.01 927.71,4.61 921.77,4.28 915.83,4.03 909.90,3.86 903.97,3.77 900.01,3.75 889.12,3.75"/>
+    </edge>
+    <edge id="wb_c.2075" from="wb_c.2075" to="wb_c.2124" priority="10" spreadType="center">
+        <lane id="wb_c.2075_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="889.12,14.25 839.72,14.25"/>
+        <lane id="wb_c.2075_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="889.12,10.75 839.72,10.75"/>
+        <lane id="wb_c.2075_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="889.12,7.25 839.72,7.25"/>
+        <lane id="wb_c.2075_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="889.12,3.75 839.72,3.75"/>
+    </edge>
+    <edge id="wb_c.2124" from="wb_c.2124" to="wb_c.2173" priority="10" spreadType="center">
+        <lane id="wb_c.2124_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="839.72,14.25 790.32,14.25"/>
+        <lane id="wb_c.2124_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="839.72,10.75 790.32,10.75"/>
+        <lane id="wb_c.2124_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="839.72,7.25 790.32,7.25"/>
+        <lane id="wb_c.2124_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="839.72,3.75 790.32,3.75"/>
+    </edge>
+    <edge id="wb_c.2173" from="wb_c.2173" to="wb_c.2223" priority="10" spreadType="center">
+        <lane id="wb_c.2173_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="790.32,14.25 740.93,14.25"/>
+        <lane id="wb_c.2173_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="790.32,10.75 740.93,10.75"/>
+        <lane id="wb_c.2173_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="790.32,7.25 740.93,7.25"/>
+        <lane id="wb_c.2173_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="790.32,3.75 740.93,3.75"/>
+    </edge>
+    <edge id="wb_c.2223" from="wb_c.2223" to="wb_c.2272" priority="10" spreadType="center">
+        <lane id="wb_c.2223_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="740.93,14.25 691.53,14.25"/>
+        <lane id="wb_c.2223_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="740.93,10.75 691.53,10.75"/>
+        <lane id="wb_c.2223_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="740.93,7.25 691.53,7.25"/>
+        <lane id="wb_c.2223_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="740.93,3.75 691.53,3.75"/>
+    </edge>
+    <edge id="wb_c.2272" from="wb_c.2272" to="wb_c.2322" priority="10" spreadType="center">
+        <lane id="wb_c.2272_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="691.53,14.25 642.14,14.25"/>
+        <lane id="wb_c.2272_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="691.53,10.75 642.14,10.75"/>
+        <lane id="wb_c.2272_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="691.53,7.25 642.14,7.25"/>
+        <lane id="wb_c.2272_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="691.53,3.75 642.14,3.75"/>
+    </edge>
+    <edge id="wb_c.2322" from="wb_c.2322" to="wb_c.2371" priority="10" spreadType="center">
+        <lane id="wb_c.2322_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="642.14,14.25 592.74,14.25"/>
+        <lane id="wb_c.2322_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="642.14,10.75 592.74,10.75"/>
+        <lane id="wb_c.2322_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="642.14,7.25 592.74,7.25"/>
+        <lane id="wb_c.2322_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="642.14,3.75 592.74,3.75"/>
+    </edge>
+    <edge id="wb_c.2371" from="wb_c.2371" to="wb_c.2420" priority="10" spreadType="center">
+        <lane id="wb_c.2371_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="592.74,14.25 543.35,14.25"/>
+        <lane id="wb_c.2371_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="592.74,10.75 543.35,10.75"/>
+        <lane id="wb_c.2371_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="592.74,7.25 543.35,7.25"/>
+        <lane id="wb_c.2371_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="592.74,3.75 543.35,3.75"/>
+    </edge>
+    <edge id="wb_c.2420" from="wb_c.2420" to="wb_c.2470" priority="10" spreadType="center">
+        <lane id="wb_c.2420_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="543.35,14.25 493.95,14.25"/>
+        <lane id="wb_c.2420_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="543.35,10.75 493.95,10.75"/>
+        <lane id="wb_c.2420_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="543.35,7.25 493.95,7.25"/>
+        <lane id="wb_c.2420_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="543.35,3.75 493.95,3.75"/>
+    </edge>
+    <edge id="wb_c.247" from="wb_c.247" to="wb_c.296" priority="10" spreadType="center" shape="1803.02,1309.00 1795.93,1308.98 1789.82,1308.89 1783.71,1308.71 1777.60,1308.45 1771.50,1308.12 1765.41,1307.70 1759.32,1307.19 1753.71,1306.66">
+        <lane id="wb_c.247_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1802.86,1314.25 1795.89,1314.23 1789.70,1314.14 1783.52,1313.96 1777.35,1313.69 1771.18,1313.36 1765.01,1312.93 1758.86,1312.42 1753.36,1311.90"/>
+        <lane id="wb_c.247_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1802.87,1310.75 1795.92,1310.73 1789.78,1310.64 1783.65,1310.46 1777.52,1310.20 1771.39,1309.87 1765.28,1309.44 1759.17,1308.93 1753.69,1308.42"/>
+        <lane id="wb_c.247_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1802.88,1307.25 1795.94,1307.23 1789.86,1307.14 1783.77,1306.96 1777.68,1306.70 1771.61,1306.37 1765.54,1305.96 1759.47,1305.45 1754.02,1304.93"/>
+        <lane id="wb_c.247_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1802.88,1303.75 1795.97,1303.73 1789.94,1303.64 1783.90,1303.46 1777.85,1303.21 1771.82,1302.88 1765.81,1302.47 1759.78,1301.96 1754.35,1301.45"/>
+    </edge>
+    <edge id="wb_c.2470" from="wb_c.2470" to="wb_c.2519" priority="10" spreadType="center">
+        <lane id="wb_c.2470_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="493.95,14.25 444.56,14.25"/>
+        <lane id="wb_c.2470_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="493.95,10.75 444.56,10.75"/>
+        <lane id="wb_c.2470_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="493.95,7.25 444.56,7.25"/>
+        <lane id="wb_c.2470_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="493.95,3.75 444.56,3.75"/>
+    </edge>
+    <edge id="wb_c.2519" from="wb_c.2519" to="wb_c.2569" priority="10" spreadType="center">
+        <lane id="wb_c.2519_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="444.56,14.25 395.16,14.25"/>
+        <lane id="wb_c.2519_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="444.56,10.75 395.16,10.75"/>
+        <lane id="wb_c.2519_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="444.56,7.25 395.16,7.25"/>
+        <lane id="wb_c.2519_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="444.56,3.75 395.16,3.75"/>
+    </edge>
+    <edge id="wb_c.2569" from="wb_c.2569" to="wb_c.2618" priority="10" spreadType="center">
+        <lane id="wb_c.2569_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="395.16,14.25 345.77,14.25"/>
+        <lane id="wb_c.2569_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="395.16,10.75 345.77,10.75"/>
+        <lane id="wb_c.2569_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="395.16,7.25 345.77,7.25"/>
+        <lane id="wb_c.2569_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="395.16,3.75 345.77,3.75"/>
+    </edge>
+    <edge id="wb_c.2618" from="wb_c.2618" to="wb_c.2667" priority="10" spreadType="center">
+        <lane id="wb_c.2618_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="345.77,14.25 296.37,14.25"/>
+        <lane id="wb_c.2618_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="345.77,10.75 296.37,10.75"/>
+        <lane id="wb_c.2618_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="345.77,7.25 296.37,7.25"/>
+        <lane id="wb_c.2618_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="345.77,3.75 296.37,3.75"/>
+    </edge>
+    <edge id="wb_c.2667" from="wb_c.2667" to="wb_c.2717" priority="10" spreadType="center">
+        <lane id="wb_c.2667_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="296.37,14.25 246.98,14.25"/>
+        <lane id="wb_c.2667_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="296.37,10.75 246.98,10.75"/>
+        <lane id="wb_c.2667_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="296.37,7.25 246.98,7.25"/>
+        <lane id="wb_c.2667_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="296.37,3.75 246.98,3.75"/>
+    </edge>
+    <edge id="wb_c.2717" from="wb_c.2717" to="wb_c.2766" priority="10" spreadType="center">
+        <lane id="wb_c.2717_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="246.98,14.25 197.58,14.25"/>
+        <lane id="wb_c.2717_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="246.98,10.75 197.58,10.75"/>
+        <lane id="wb_c.2717_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="246.98,7.25 197.58,7.25"/>
+        <lane id="wb_c.2717_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="246.98,3.75 197.58,3.75"/>
+    </edge>
+    <edge id="wb_c.2766" from="wb_c.2766" to="wb_c.2816" priority="10" spreadType="center">
+        <lane id="wb_c.2766_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="197.58,14.25 148.19,14.25"/>
+        <lane id="wb_c.2766_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="197.58,10.75 148.19,10.75"/>
+        <lane id="wb_c.2766_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="197.58,7.25 148.19,7.25"/>
+        <lane id="wb_c.2766_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="197.58,3.75 148.19,3.75"/>
+    </edge>
+    <edge id="wb_c.2816" from="wb_c.2816" to="wb_c.2865" priority="10" spreadType="center">
+        <lane id="wb_c.2816_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="148.19,14.25 98.79,14.25"/>
+        <lane id="wb_c.2816_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="148.19,10.75 98.79,10.75"/>
+        <lane id="wb_c.2816_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="148.19,7.25 98.79,7.25"/>
+        <lane id="wb_c.2816_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="148.19,3.75 98.79,3.75"/>
+    </edge>
+    <edge id="wb_c.2865" from="wb_c.2865" to="wb_c.2914" priority="10" spreadType="center">
+        <lane id="wb_c.2865_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="98.79,14.25 49.40,14.25"/>
+        <lane id="wb_c.2865_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="98.79,10.75 49.40,10.75"/>
+        <lane id="wb_c.2865_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="98.79,7.25 49.40,7.25"/>
+        <lane id="wb_c.2865_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="98.79,3.75 49.40,3.75"/>
+    </edge>
+    <edge id="wb_c.2914" from="wb_c.2914" to="wb1" priority="10" spreadType="center">
+        <lane id="wb_c.2914_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="49.40,14.25 0.00,14.25"/>
+        <lane id="wb_c.2914_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="49.40,10.75 0.00,10.75"/>
+        <lane id="wb_c.2914_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="49.40,7.25 0.00,7.25"/>
+        <lane id="wb_c.2914_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="49.40,3.75 0.00,3.75"/>
+    </edge>
+    <edge id="wb_c.296" from="wb_c.296" to="wb_c.346" priority="10" spreadType="center" shape="1753.71,1306.66 1751.21,1306.40 1747.16,1305.95 1741.10,1305.20 1735.04,1304.38 1729.00,1303.48 1722.97,1302.49 1716.96,1301.42 1710.95,1300.28 1704.93,1299.05">
+        <lane id="wb_c.296_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1753.02,1311.87 1750.64,1311.62 1746.54,1311.16 1740.43,1310.41 1734.30,1309.58 1728.19,1308.67 1722.08,1307.66 1716.01,1306.58 1709.94,1305.43 1704.02,1304.22"/>
+        <lane id="wb_c.296_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1753.38,1308.39 1751.02,1308.14 1746.95,1307.69 1740.88,1306.94 1734.79,1306.11 1728.73,1305.21 1722.67,1304.21 1716.64,1303.14 1710.61,1302.00 1704.72,1300.79"/>
+        <lane id="wb_c.296_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1753.74,1304.90 1751.40,1304.66 1747.37,1304.21 1741.32,1303.46 1735.29,1302.65 1729.27,1301.75 1723.27,1300.77 1717.28,1299.70 1711.29,1298.56 1705.42,1297.36"/>
+        <lane id="wb_c.296_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1754.11,1301.42 1751.78,1301.18 1747.78,1300.74 1741.77,1299.99 1735.78,1299.18 1729.81,1298.29 1723.86,1297.32 1717.91,1296.26 1711.96,1295.13 1706.12,1293.94"/>
+    </edge>
+    <edge id="wb_c.346" from="wb_c.346" to="wb_c.395" priority="10" spreadType="center" shape="1704.93,1299.05 1699.00,1297.75 1693.05,1296.36 1687.11,1294.90 1681.20,1293.36 1675.31,1291.74 1669.44,1290.04 1663.60,1288.26 1659.71,1287.04 1657.25,1286.24">
+        <lane id="wb_c.346_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1703.66,1304.15 1697.84,1302.87 1691.83,1301.47 1685.82,1299.99 1679.84,1298.43 1673.88,1296.79 1667.94,1295.07 1662.05,1293.28 1658.12,1292.04 1655.77,1291.28"/>
+        <lane id="wb_c.346_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1704.41,1300.73 1698.61,1299.46 1692.64,1298.06 1686.68,1296.60 1680.75,1295.05 1674.83,1293.42 1668.94,1291.72 1663.08,1289.93 1659.18,1288.71 1656.85,1287.95"/>
+        <lane id="wb_c.346_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1705.16,1297.31 1699.39,1296.04 1693.46,1294.66 1687.54,1293.20 1681.65,1291.67 1675.79,1290.06 1669.94,1288.36 1664.12,1286.59 1660.24,1285.37 1657.93,1284.62"/>
+        <lane id="wb_c.346_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1705.91,1293.89 1700.16,1292.63 1694.27,1291.25 1688.40,1289.81 1682.56,1288.29 1676.74,1286.69 1670.94,1285.01 1665.15,1283.24 1661.30,1282.04 1659.02,1281.29"/>
+    </edge>
+    <edge id="wb_c.395" from="wb_c.395" to="wb_c.445" priority="10" spreadType="center" shape="1657.25,1286.24 1651.98,1284.48 1646.21,1282.47 1640.46,1280.38 1634.75,1278.22 1629.06,1275.98 1623.41,1273.67 1617.78,1271.28 1614.05,1269.65 1611.22,1268.38">
+        <lane id="wb_c.395_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1655.45,1291.17 1650.28,1289.45 1644.45,1287.42 1638.63,1285.30 1632.86,1283.12 1627.11,1280.85 1621.39,1278.52 1615.71,1276.10 1611.93,1274.45 1609.21,1273.23"/>
+        <lane id="wb_c.395_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1656.55,1287.85 1651.41,1286.14 1645.62,1284.12 1639.85,1282.02 1634.12,1279.85 1628.41,1277.60 1622.74,1275.29 1617.09,1272.89 1613.34,1271.25 1610.64,1270.04"/>
+        <lane id="wb_c.395_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1657.66,1284.53 1652.55,1282.82 1646.80,1280.82 1641.07,1278.74 1635.38,1276.59 1629.71,1274.36 1624.08,1272.05 1618.47,1269.67 1614.76,1268.05 1612.07,1266.84"/>
+        <lane id="wb_c.395_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1658.77,1281.21 1653.68,1279.51 1647.97,1277.52 1642.29,1275.46 1636.64,1273.32 1631.01,1271.11 1625.43,1268.82 1619.85,1266.46 1616.17,1264.85 1613.51,1263.65"/>
+    </edge>
+    <edge id="wb_c.445" from="wb_c.445" to="wb_c.494" priority="10" spreadType="center" shape="1611.22,1268.38 1608.48,1267.14 1604.79,1265.42 1599.28,1262.78 1593.80,1260.08 1588.36,1257.29 1582.96,1254.44 1577.59,1251.52 1572.27,1248.52 1567.37,1245.68">
+        <lane id="wb_c.445_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1608.92,1273.10 1606.28,1271.91 1602.54,1270.16 1596.99,1267.50 1591.44,1264.77 1585.94,1261.95 1580.48,1259.07 1575.05,1256.11 1569.67,1253.08 1564.87,1250.30"/>
+        <lane id="wb_c.445_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1610.36,1269.91 1607.75,1268.73 1604.04,1267.00 1598.52,1264.35 1593.01,1261.64 1587.55,1258.84 1582.13,1255.98 1576.74,1253.05 1571.40,1250.04 1566.62,1247.27"/>
+        <lane id="wb_c.445_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1611.80,1266.72 1609.21,1265.55 1605.54,1263.84 1600.04,1261.21 1594.59,1258.52 1589.17,1255.74 1583.79,1252.90 1578.44,1249.99 1573.14,1247.00 1568.38,1244.24"/>
+        <lane id="wb_c.445_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1613.25,1263.54 1610.68,1262.37 1607.04,1260.68 1601.57,1258.06 1596.16,1255.39 1590.78,1252.63 1585.44,1249.81 1580.13,1246.93 1574.87,1243.96 1570.13,1241.21"/>
+    </edge>
+    <edge id="wb_c.49" from="wb_c.49" to="wb_c.99" priority="10" spreadType="center">
+        <lane id="wb_c.49_0" index="0" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2000.60,1314.25 1951.21,1314.25"/>
+        <lane id="wb_c.49_1" index="1" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2000.60,1310.75 1951.21,1310.75"/>
+        <lane id="wb_c.49_2" index="2" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2000.60,1307.25 1951.21,1307.25"/>
+        <lane id="wb_c.49_3" index="3" allow="passenger" speed="27.78" length="49.39" width="3.50" shape="2000.60,1303.75 1951.21,1303.75"/>
+    </edge>
+    <edge id="wb_c.494" from="wb_c.494" to="wb_c.543" priority="10" spreadType="center" shape="1567.37,1245.68 1565.23,1244.42 1561.74,1242.32 1556.54,1239.11 1551.38,1235.84 1546.26,1232.49 1541.20,1229.08 1536.17,1225.60 1531.20,1222.06 1526.22,1218.41">
+        <lane id="wb_c.494_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1564.58,1250.13 1562.54,1248.93 1559.00,1246.80 1553.76,1243.56 1548.54,1240.25 1543.36,1236.86 1538.24,1233.42 1533.15,1229.90 1528.13,1226.32 1523.23,1222.73"/>
+        <lane id="wb_c.494_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1566.35,1247.11 1564.33,1245.92 1560.83,1243.81 1555.61,1240.59 1550.43,1237.31 1545.29,1233.95 1540.21,1230.53 1535.16,1227.03 1530.18,1223.48 1525.30,1219.91"/>
+        <lane id="wb_c.494_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1568.13,1244.10 1566.13,1242.92 1562.65,1240.83 1557.47,1237.63 1552.33,1234.37 1547.23,1231.03 1542.19,1227.63 1537.18,1224.17 1532.22,1220.64 1527.37,1217.08"/>
+        <lane id="wb_c.494_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1569.91,1241.08 1567.92,1239.91 1564.48,1237.84 1559.32,1234.66 1554.22,1231.43 1549.16,1228.12 1544.16,1224.74 1539.19,1221.30 1534.27,1217.80 1529.44,1214.26"/>
+    </edge>
+    <edge id="wb_c.543" from="wb_c.543" to="wb_c.593" priority="10" spreadType="center" shape="1526.22,1218.41 1521.39,1214.77 1516.56,1211.03 1511.78,1207.22 1507.05,1203.35 1502.37,1199.42 1497.74,1195.43 1493.17,1191.38 1490.15,1188.64 1488.23,1186.87">
+        <lane id="wb_c.543_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1522.94,1222.51 1518.20,1218.94 1513.32,1215.16 1508.48,1211.30 1503.70,1207.39 1498.97,1203.42 1494.29,1199.38 1489.67,1195.29 1486.61,1192.52 1484.78,1190.83"/>
+        <lane id="wb_c.543_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1525.05,1219.72 1520.33,1216.16 1515.48,1212.41 1510.68,1208.58 1505.93,1204.70 1501.24,1200.75 1496.59,1196.75 1492.00,1192.68 1488.97,1189.93 1487.15,1188.26"/>
+        <lane id="wb_c.543_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1527.16,1216.92 1522.45,1213.38 1517.64,1209.65 1512.88,1205.86 1508.17,1202.00 1503.50,1198.09 1498.89,1194.11 1494.34,1190.08 1491.33,1187.35 1489.53,1185.68"/>
+        <lane id="wb_c.543_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1529.26,1214.13 1524.58,1210.60 1519.80,1206.90 1515.08,1203.14 1510.40,1199.31 1505.77,1195.42 1501.19,1191.48 1496.67,1187.47 1493.69,1184.76 1491.90,1183.11"/>
+    </edge>
+    <edge id="wb_c.593" from="wb_c.593" to="wb_c.642" priority="10" spreadType="center" shape="1488.23,1186.87 1484.19,1183.09 1479.79,1178.85 1475.44,1174.56 1471.15,1170.21 1466.91,1165.81 1462.74,1161.34 1458.62,1156.83 1455.92,1153.79 1453.85,1151.44">
+        <lane id="wb_c.593_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1484.53,1190.60 1480.57,1186.90 1476.13,1182.61 1471.73,1178.27 1467.39,1173.87 1463.10,1169.42 1458.88,1164.90 1454.72,1160.35 1451.99,1157.27 1450.01,1155.02"/>
+        <lane id="wb_c.593_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1486.93,1188.05 1482.98,1184.36 1478.57,1180.10 1474.20,1175.80 1469.90,1171.43 1465.64,1167.01 1461.45,1162.53 1457.32,1158.00 1454.61,1154.95 1452.63,1152.71"/>
+        <lane id="wb_c.593_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1489.32,1185.49 1485.40,1181.82 1481.01,1177.60 1476.68,1173.32 1472.40,1168.99 1468.18,1164.61 1464.03,1160.15 1459.92,1155.66 1457.23,1152.63 1455.26,1150.39"/>
+        <lane id="wb_c.593_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1491.71,1182.93 1487.81,1179.28 1483.45,1175.09 1479.15,1170.85 1474.91,1166.55 1470.72,1162.20 1466.60,1157.78 1462.52,1153.31 1459.85,1150.31 1457.89,1148.08"/>
+    </edge>
+    <edge id="wb_c.642" from="wb_c.642" to="wb_c.692" priority="10" spreadType="center" shape="1453.85,1151.44 1451.90,1149.18 1449.26,1146.08 1445.35,1141.38 1441.50,1136.64 1437.72,1131.84 1434.00,1126.99 1430.34,1122.10 1426.76,1117.15 1423.48,1112.51">
+        <lane id="wb_c.642_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1449.78,1154.76 1447.91,1152.59 1445.24,1149.46 1441.29,1144.71 1437.40,1139.92 1433.57,1135.06 1429.82,1130.16 1426.11,1125.21 1422.49,1120.20 1419.28,1115.66"/>
+        <lane id="wb_c.642_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1452.43,1152.47 1450.57,1150.32 1447.92,1147.21 1444.00,1142.49 1440.13,1137.73 1436.34,1132.91 1432.61,1128.05 1428.93,1123.14 1425.34,1118.17 1422.14,1113.64"/>
+        <lane id="wb_c.642_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1455.08,1150.19 1453.23,1148.04 1450.60,1144.95 1446.70,1140.27 1442.87,1135.55 1439.10,1130.77 1435.39,1125.93 1431.75,1121.06 1428.18,1116.13 1424.99,1111.62"/>
+        <lane id="wb_c.642_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1457.73,1147.90 1455.89,1145.77 1453.28,1142.70 1449.41,1138.05 1445.60,1133.36 1441.87,1128.62 1438.18,1123.82 1434.57,1118.99 1431.03,1114.10 1427.85,1109.60"/>
+    </edge>
+    <edge id="wb_c.692" from="wb_c.692" to="wb_c.741" priority="10" spreadType="center" shape="1423.48,1112.51 1422.07,1110.48 1419.78,1107.12 1416.39,1102.04 1413.07,1096.91 1409.81,1091.73 1406.63,1086.52 1403.52,1081.26 1400.47,1075.96 1397.46,1070.55">
+        <lane id="wb_c.692_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1419.08,1115.38 1417.74,1113.45 1415.42,1110.05 1412.00,1104.92 1408.64,1099.73 1405.35,1094.50 1402.13,1089.22 1398.99,1083.91 1395.90,1078.55 1392.94,1073.23"/>
+        <lane id="wb_c.692_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1421.96,1113.39 1420.63,1111.47 1418.33,1108.10 1414.93,1103.00 1411.59,1097.85 1408.32,1092.65 1405.13,1087.42 1402.01,1082.14 1398.95,1076.82 1396.00,1071.53"/>
+        <lane id="wb_c.692_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1424.83,1111.39 1423.51,1109.49 1421.23,1106.14 1417.85,1101.08 1414.55,1095.97 1411.30,1090.81 1408.13,1085.62 1405.03,1080.38 1401.99,1075.10 1399.06,1069.83"/>
+        <lane id="wb_c.692_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1427.71,1109.39 1426.40,1107.51 1424.14,1104.19 1420.78,1099.16 1417.50,1094.09 1414.27,1088.96 1411.13,1083.82 1408.05,1078.61 1405.04,1073.37 1402.12,1068.13"/>
+    </edge>
+    <edge id="wb_c.741" from="wb_c.741" to="wb_c.790" priority="10" spreadType="center" shape="1397.46,1070.55 1394.60,1065.25 1391.77,1059.83 1389.01,1054.38 1386.33,1048.89 1383.72,1043.37 1381.18,1037.81 1378.72,1032.22 1377.12,1028.47 1376.10,1026.04">
+        <lane id="wb_c.741_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1392.77,1072.91 1389.96,1067.71 1387.10,1062.23 1384.31,1056.72 1381.60,1051.16 1378.96,1045.58 1376.39,1039.96 1373.91,1034.31 1372.29,1030.52 1371.32,1028.21"/>
+        <lane id="wb_c.741_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1395.85,1071.25 1393.05,1066.07 1390.21,1060.63 1387.44,1055.16 1384.75,1049.65 1382.13,1044.11 1379.58,1038.53 1377.12,1032.92 1375.51,1029.15 1374.54,1026.85"/>
+        <lane id="wb_c.741_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1398.93,1069.59 1396.15,1064.43 1393.33,1059.03 1390.58,1053.60 1387.91,1048.13 1385.31,1042.63 1382.78,1037.09 1380.32,1031.52 1378.73,1027.79 1377.77,1025.50"/>
+        <lane id="wb_c.741_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1402.01,1067.93 1399.24,1062.79 1396.44,1057.43 1393.71,1052.04 1391.06,1046.62 1388.48,1041.16 1385.97,1035.66 1383.53,1030.13 1381.95,1026.42 1381.00,1024.14"/>
+    </edge>
+    <edge id="wb_c.790" from="wb_c.790" to="wb_c.840" priority="10" spreadType="center" shape="1376.10,1026.04 1374.02,1020.94 1371.78,1015.25 1369.62,1009.54 1367.53,1003.79 1365.52,998.02 1363.59,992.23 1361.74,986.40 1360.54,982.51 1359.65,979.49">
+        <lane id="wb_c.790_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1371.18,1027.89 1369.15,1022.89 1366.88,1017.14 1364.70,1011.37 1362.58,1005.55 1360.55,999.71 1358.60,993.85 1356.73,987.97 1355.51,984.03 1354.66,981.12"/>
+        <lane id="wb_c.790_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1374.42,1026.56 1372.40,1021.59 1370.15,1015.88 1367.98,1010.15 1365.88,1004.38 1363.86,998.58 1361.93,992.77 1360.07,986.92 1358.86,983.02 1358.01,980.13"/>
+        <lane id="wb_c.790_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1377.66,1025.24 1375.64,1020.29 1373.41,1014.62 1371.26,1008.93 1369.18,1003.20 1367.18,997.46 1365.25,991.69 1363.41,985.88 1362.22,982.00 1361.37,979.14"/>
+        <lane id="wb_c.790_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1380.91,1023.92 1378.89,1018.99 1376.68,1013.36 1374.54,1007.71 1372.48,1002.03 1370.49,996.33 1368.58,990.61 1366.75,984.83 1365.57,980.99 1364.73,978.15"/>
+    </edge>
+    <edge id="wb_c.840" from="wb_c.840" to="wb_c.889" priority="10" spreadType="center" shape="1359.65,979.49 1358.82,976.65 1357.71,972.73 1356.12,966.83 1354.60,960.91 1353.16,954.97 1351.81,949.01 1350.53,943.04 1349.33,937.05 1348.28,931.45">
+        <lane id="wb_c.840_0" index="0" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1354.57,980.82 1353.77,978.10 1352.65,974.12 1351.04,968.17 1349.51,962.18 1348.05,956.17 1346.68,950.14 1345.39,944.11 1344.18,938.05 1343.15,932.56"/>
+        <lane id="wb_c.840_1" index="1" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1357.93,979.84 1357.14,977.13 1356.02,973.19 1354.43,967.28 1352.90,961.33 1351.46,955.37 1350.10,949.39 1348.82,943.40 1347.61,937.38 1346.59,931.92"/>
+        <lane id="wb_c.840_2" index="2" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1361.29,978.86 1360.50,976.17 1359.40,972.27 1357.81,966.38 1356.30,960.49 1354.86,954.57 1353.52,948.63 1352.24,942.68 1351.05,936.72 1350.03,931.27"/>
+        <lane id="wb_c.840_3" index="3" allow="passenger" speed="27.78" length="49.09" width="3.50" shape="1364.65,977.87 1363.87,975.20 1362.77,971.34 1361.20,965.49 1359.69,959.64 1358.27,953.77 1356.94,947.88 1355.67,941.97 1354.48,936.05 1353.47,930.63"/>
+    </edge>
+    <edge id="wb_c.889" from="wb_c.889" to="wb_c.939" priority="10" spreadType="center" shape="1348.28,931.45 1347.86,929.04 1347.17,925.02 1346.21,918.99 1345.34,912.94 1344.54,906.88 1343.82,900.81 1343.18,894.74 1342.63,888.65 1342.15,882.46">
+        <lane id="wb_c.889_0" index="0" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1343.08,932.21 1342.69,929.93 1341.99,925.87 1341.02,919.78 1340.14,913.66 1339.33,907.53 1338.60,901.39 1337.95,895.25 1337.40,889.09 1336.93,883.01"/>
+        <lane id="wb_c.889_1" index="1" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1346.53,931.61 1346.14,929.34 1345.44,925.30 1344.48,919.25 1343.61,913.18 1342.80,907.10 1342.08,901.00 1341.44,894.91 1340.89,888.80 1340.42,882.74"/>
+        <lane id="wb_c.889_2" index="2" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1349.98,931.01 1349.58,928.74 1348.90,924.74 1347.94,918.73 1347.07,912.70 1346.28,906.66 1345.56,900.62 1344.92,894.57 1344.37,888.50 1343.91,882.47"/>
+        <lane id="wb_c.889_3" index="3" allow="passenger" speed="27.78" length="49.10" width="3.50" shape="1353.43,930.40 1353.03,928.15 1352.35,924.17 1351.40,918.20 1350.54,912.22 1349.75,906.23 1349.04,900.23 1348.41,894.23 1347.86,888.21 1347.40,882.20"/>
+    </edge>
+    <edge id="wb_c.939" from="wb_c.939" to="wb_c.988" priority="10" spreadType="center" shape="1342.15,882.46 1341.76,876.46 1341.45,870.36 1341.29,866.29 1341.11,860.18 1341.04,856.11 1341.00,852.04 1341.00,833.09">
+        <lane id="wb_c.939_0" index="0" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1336.90,882.65 1336.52,876.76 1336.21,870.60 1336.04,866.47 1335.86,860.31 1335.79,856.18 1335.75,852.07 1335.75,833.09"/>
+        <lane id="wb_c.939_1" index="1" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1340.39,882.43 1340.01,876.56 1339.70,870.44 1339.54,866.35 1339.36,860.22 1339.29,856.13 1339.25,852.05 1339.25,833.09"/>
+        <lane id="wb_c.939_2" index="2" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1343.89,882.20 1343.51,876.36 1343.20,870.28 1343.04,866.23 1342.86,860.14 1342.79,856.09 1342.75,852.03 1342.75,833.09"/>
+        <lane id="wb_c.939_3" index="3" allow="passenger" speed="27.78" length="49.25" width="3.50" shape="1347.38,881.97 1347.00,876.16 1346.69,870.12 1346.54,866.11 1346.36,860.05 1346.29,856.04 1346.25,852.01 1346.25,833.09"/>
+    </edge>
+    <edge id="wb_c.988" from="wb_c.988" to="wb_c.1037" priority="10" spreadType="center">
+        <lane id="wb_c.988_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1335.75,833.09 1335.75,783.69"/>
+        <lane id="wb_c.988_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1339.25,833.09 1339.25,783.69"/>
+        <lane id="wb_c.988_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1342.75,833.09 1342.75,783.69"/>
+        <lane id="wb_c.988_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1346.25,833.09 1346.25,783.69"/>
+    </edge>
+    <edge id="wb_c.99" from="wb_c.99" to="wb_c.148" priority="10" spreadType="center">
+        <lane id="wb_c.99_0" index="0" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1951.21,1314.25 1901.81,1314.25"/>
+        <lane id="wb_c.99_1" index="1" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1951.21,1310.75 1901.81,1310.75"/>
+        <lane id="wb_c.99_2" index="2" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1951.21,1307.25 1901.81,1307.25"/>
+        <lane id="wb_c.99_3" index="3" allow="passenger" speed="27.78" length="49.40" width="3.50" shape="1951.21,1303.75 1901.81,1303.75"/>
+    </edge>
+    <edge id="wb_entry" from="n2" to="wb_entry.43" priority="5" spreadType="center" shape="2210.00,1370.00 2203.04,1369.66 2196.09,1368.70 2189.13,1367.16 2182.17,1365.11 2175.22,1362.60 2168.26,1359.71">
+        <lane id="wb_entry_0" index="0" allow="passenger" speed="16.67" length="31.76" width="3.50" shape="2198.63,1369.05 2196.09,1368.70 2189.13,1367.16 2182.17,1365.11 2175.22,1362.60 2168.36,1359.75"/>
+    </edge>
+    <edge id="wb_entry.130" from="wb_entry.130" to="wb_on" priority="5" spreadType="center" shape="2091.74,1319.29 2084.78,1316.40 2077.83,1313.89 2070.87,1311.84 2063.91,1310.30 2056.96,1309.34 2050.00,1309.00">
+        <lane id="wb_entry.130_0" index="0" allow="passenger" speed="16.67" length="0.20" width="3.50" shape="2093.74,1320.12 2093.55,1320.04"/>
+    </edge>
+    <edge id="wb_entry.43" from="wb_entry.43" to="wb_entry.87" priority="5" spreadType="center" shape="2168.26,1359.71 2161.30,1356.49 2154.35,1352.99 2147.39,1349.29 2140.44,1345.43 2130.00,1339.50">
+        <lane id="wb_entry.43_0" index="0" allow="passenger" speed="16.67" length="43.18" width="3.50" shape="2168.16,1359.66 2161.30,1356.49 2154.35,1352.99 2147.39,1349.29 2140.44,1345.43 2130.00,1339.50"/>
+    </edge>
+    <edge id="wb_entry.87" from="wb_entry.87" to="wb_entry.130" priority="5" spreadType="center" shape="2130.00,1339.50 2119.56,1333.57 2112.61,1329.71 2105.65,1326.01 2098.70,1322.51 2091.74,1319.29">
+        <lane id="wb_entry.87_0" index="0" allow="passenger" speed="16.67" length="43.18" width="3.50" shape="2130.00,1339.50 2119.56,1333.57 2112.61,1329.71 2105.65,1326.01 2098.70,1322.51 2091.84,1319.34"/>
+    </edge>
+    <edge id="wb_exit" from="wb_off" to="wb_exit.46" priority="5" spreadType="center" shape="2500.00,1309.00 2492.61,1309.34 2485.22,1310.30 2477.83,1311.84 2470.44,1313.89 2463.04,1316.40 2455.84,1319.22">
+        <lane id="wb_exit_0" index="0" allow="passenger" speed="16.67" length="0.20" width="3.50" shape="2454.11,1320.14 2453.92,1320.20"/>
+    </edge>
+    <edge id="wb_exit.137" from="wb_exit.137" to="n1" priority="5" spreadType="center" shape="2374.16,1359.78 2366.96,1362.60 2359.56,1365.11 2352.17,1367.16 2344.78,1368.70 2337.39,1369.66 2330.00,1370.00">
+        <lane id="wb_exit.137_0" index="0" allow="passenger" speed="16.67" length="34.07" width="3.50" shape="2374.05,1359.82 2366.96,1362.60 2359.56,1365.11 2352.17,1367.16 2344.78,1368.70 2341.38,1369.14"/>
+    </edge>
+    <edge id="wb_exit.46" from="wb_exit.46" to="wb_exit.91" priority="5" spreadType="center" shape="2455.84,1319.22 2448.26,1322.51 2440.87,1326.01 2433.48,1329.71 2426.09,1333.57 2415.00,1339.50">
+        <lane id="wb_exit.46_0" index="0" allow="passenger" speed="16.67" length="45.50" width="3.50" shape="2455.73,1319.27 2448.26,1322.51 2440.87,1326.01 2433.48,1329.71 2426.09,1333.57 2415.00,1339.50"/>
+    </edge>
+    <edge id="wb_exit.91" from="wb_exit.91" to="wb_exit.137" priority="5" spreadType="center" shape="2415.00,1339.50 2403.91,1345.43 2396.52,1349.29 2389.13,1352.99 2381.74,1356.49 2374.16,1359.78">
+        <lane id="wb_exit.91_0" index="0" allow="passenger" speed="16.67" length="45.50" width="3.50" shape="2415.00,1339.50 2403.91,1345.43 2396.52,1349.29 2389.13,1352.99 2381.74,1356.49 2374.27,1359.73"/>
     </edge>
 
     <junction id="eb0" type="dead_end" x="0.00" y="-9.00" incLanes="" intLanes="" shape="0.00,-2.00 0.00,-16.00"/>
-    <junction id="eb1" type="dead_end" x="2700.00" y="1291.00" incLanes="eb_c_0 eb_c_1 eb_c_2 eb_c_3" intLanes="" shape="2700.00,1284.00 2700.00,1298.00"/>
-    <junction id="eb_off" type="priority" x="250.00" y="-9.00" incLanes="eb_a_0 eb_a_1 eb_a_2 eb_a_3" intLanes=":eb_off_0_0 :eb_off_1_0 :eb_off_1_1 :eb_off_1_2 :eb_off_1_3" shape="298.74,-2.00 298.74,-16.00 298.14,-19.03 297.92,-22.75 294.28,-21.13 291.32,-19.77 288.83,-18.65 286.61,-17.76 284.45,-17.08 282.15,-16.58 279.50,-16.24 276.30,-16.06 272.33,-16.00 272.33,-2.00" radius="8.00">
+    <junction id="eb1" type="dead_end" x="2700.00" y="1291.00" incLanes="eb_c.2864_0 eb_c.2864_1 eb_c.2864_2 eb_c.2864_3" intLanes="" shape="2700.00,1284.00 2700.00,1298.00"/>
+    <junction id="eb_a.100" type="priority" x="100.00" y="-9.00" incLanes="eb_a.50_0 eb_a.50_1 eb_a.50_2 eb_a.50_3" intLanes=":eb_a.100_0_0 :eb_a.100_0_1 :eb_a.100_0_2 :eb_a.100_0_3" shape="100.00,-2.00 100.00,-16.00 100.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_a.150" type="priority" x="150.00" y="-9.00" incLanes="eb_a.100_0 eb_a.100_1 eb_a.100_2 eb_a.100_3" intLanes=":eb_a.150_0_0 :eb_a.150_0_1 :eb_a.150_0_2 :eb_a.150_0_3" shape="150.00,-2.00 150.00,-16.00 150.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_a.200" type="priority" x="200.00" y="-9.00" incLanes="eb_a.150_0 eb_a.150_1 eb_a.150_2 eb_a.150_3" intLanes=":eb_a.200_0_0 :eb_a.200_0_1 :eb_a.200_0_2 :eb_a.200_0_3" shape="200.00,-2.00 200.00,-16.00 200.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_a.50" type="priority" x="50.00" y="-9.00" incLanes="eb_a_0 eb_a_1 eb_a_2 eb_a_3" intLanes=":eb_a.50_0_0 :eb_a.50_0_1 :eb_a.50_0_2 :eb_a.50_0_3" shape="50.00,-2.00 50.00,-16.00 50.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.100" type="priority" x="350.00" y="-9.00" incLanes="eb_b.50_0 eb_b.50_1 eb_b.50_2 eb_b.50_3" intLanes=":eb_b.100_0_0 :eb_b.100_0_1 :eb_b.100_0_2 :eb_b.100_0_3" shape="350.00,-2.00 350.00,-16.00 350.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.150" type="priority" x="400.00" y="-9.00" incLanes="eb_b.100_0 eb_b.100_1 eb_b.100_2 eb_b.100_3" intLanes=":eb_b.150_0_0 :eb_b.150_0_1 :eb_b.150_0_2 :eb_b.150_0_3" shape="400.00,-2.00 400.00,-16.00 400.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.200" type="priority" x="450.00" y="-9.00" incLanes="eb_b.150_0 eb_b.150_1 eb_b.150_2 eb_b.150_3" intLanes=":eb_b.200_0_0 :eb_b.200_0_1 :eb_b.200_0_2 :eb_b.200_0_3" shape="450.00,-2.00 450.00,-16.00 450.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.250" type="priority" x="500.00" y="-9.00" incLanes="eb_b.200_0 eb_b.200_1 eb_b.200_2 eb_b.200_3" intLanes=":eb_b.250_0_0 :eb_b.250_0_1 :eb_b.250_0_2 :eb_b.250_0_3" shape="500.00,-2.00 500.00,-16.00 500.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.300" type="priority" x="550.00" y="-9.00" incLanes="eb_b.250_0 eb_b.250_1 eb_b.250_2 eb_b.250_3" intLanes=":eb_b.300_0_0 :eb_b.300_0_1 :eb_b.300_0_2 :eb_b.300_0_3" shape="550.00,-2.00 550.00,-16.00 550.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.350" type="priority" x="600.00" y="-9.00" incLanes="eb_b.300_0 eb_b.300_1 eb_b.300_2 eb_b.300_3" intLanes=":eb_b.350_0_0 :eb_b.350_0_1 :eb_b.350_0_2 :eb_b.350_0_3" shape="600.00,-2.00 600.00,-16.00 600.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.400" type="priority" x="650.00" y="-9.00" incLanes="eb_b.350_0 eb_b.350_1 eb_b.350_2 eb_b.350_3" intLanes=":eb_b.400_0_0 :eb_b.400_0_1 :eb_b.400_0_2 :eb_b.400_0_3" shape="650.00,-2.00 650.00,-16.00 650.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_b.50" type="priority" x="300.00" y="-9.00" incLanes="eb_b_0 eb_b_1 eb_b_2 eb_b_3" intLanes=":eb_b.50_0_0 :eb_b.50_0_1 :eb_b.50_0_2 :eb_b.50_0_3" shape="300.00,-2.00 300.00,-16.00 300.00,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1037" type="priority" x="1359.00" y="566.09" incLanes="eb_c.988_0 eb_c.988_1 eb_c.988_2 eb_c.988_3" intLanes=":eb_c.1037_0_0 :eb_c.1037_0_1 :eb_c.1037_0_2 :eb_c.1037_0_3" shape="1352.00,566.09 1366.00,566.09 1352.00,566.09" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1086" type="priority" x="1359.00" y="615.48" incLanes="eb_c.1037_0 eb_c.1037_1 eb_c.1037_2 eb_c.1037_3" intLanes=":eb_c.1086_0_0 :eb_c.1086_0_1 :eb_c.1086_0_2 :eb_c.1086_0_3" shape="1352.00,615.48 1366.00,615.48 1352.00,615.48" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1136" type="priority" x="1359.00" y="664.86" incLanes="eb_c.1086_0 eb_c.1086_1 eb_c.1086_2 eb_c.1086_3" intLanes=":eb_c.1136_0_0 :eb_c.1136_0_1 :eb_c.1136_0_2 :eb_c.1136_0_3" shape="1352.00,664.86 1366.00,664.86 1352.00,664.86" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1185" type="priority" x="1359.00" y="714.24" incLanes="eb_c.1136_0 eb_c.1136_1 eb_c.1136_2 eb_c.1136_3" intLanes=":eb_c.1185_0_0 :eb_c.1185_0_1 :eb_c.1185_0_2 :eb_c.1185_0_3" shape="1352.00,714.24 1366.00,714.24 1352.00,714.24" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1235" type="priority" x="1359.00" y="763.63" incLanes="eb_c.1185_0 eb_c.1185_1 eb_c.1185_2 eb_c.1185_3" intLanes=":eb_c.1235_0_0 :eb_c.1235_0_1 :eb_c.1235_0_2 :eb_c.1235_0_3" shape="1352.00,763.63 1366.00,763.63 1352.00,763.63" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1284" type="priority" x="1359.00" y="813.02" incLanes="eb_c.1235_0 eb_c.1235_1 eb_c.1235_2 eb_c.1235_3" intLanes=":eb_c.1284_0_0 :eb_c.1284_0_1 :eb_c.1284_0_2 :eb_c.1284_0_3" shape="1352.00,813.02 1366.00,813.02 1352.00,813.02" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1333" type="priority" x="1359.18" y="862.40" incLanes="eb_c.1284_0 eb_c.1284_1 eb_c.1284_2 eb_c.1284_3" intLanes=":eb_c.1333_0_0 :eb_c.1333_0_1 :eb_c.1333_0_2 :eb_c.1333_0_3" shape="1352.19,862.76 1366.18,862.33 1366.17,862.08 1352.18,862.42" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1383" type="priority" x="1363.32" y="911.58" incLanes="eb_c.1333_0 eb_c.1333_1 eb_c.1333_2 eb_c.1333_3" intLanes=":eb_c.1383_0_0 :eb_c.1383_0_1 :eb_c.1383_0_2 :eb_c.1383_0_3" shape="1356.41,912.73 1370.27,910.72 1370.23,910.48 1356.37,912.39" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1432" type="priority" x="1372.94" y="960.00" incLanes="eb_c.1383_0 eb_c.1383_1 eb_c.1383_2 eb_c.1383_3" intLanes=":eb_c.1432_0_0 :eb_c.1432_0_1 :eb_c.1432_0_2 :eb_c.1432_0_3" shape="1366.20,961.89 1379.76,958.40 1379.69,958.14 1366.12,961.57" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.148" type="priority" x="848.16" y="-9.00" incLanes="eb_c.99_0 eb_c.99_1 eb_c.99_2 eb_c.99_3" intLanes=":eb_c.148_0_0 :eb_c.148_0_1 :eb_c.148_0_2 :eb_c.148_0_3" shape="848.16,-2.00 848.16,-16.00 848.16,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1482" type="priority" x="1387.91" y="1007.03" incLanes="eb_c.1432_0 eb_c.1432_1 eb_c.1432_2 eb_c.1432_3" intLanes=":eb_c.1482_0_0 :eb_c.1482_0_1 :eb_c.1482_0_2 :eb_c.1482_0_3" shape="1381.43,1009.68 1394.50,1004.65 1394.41,1004.44 1381.30,1009.34" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1531" type="priority" x="1408.04" y="1052.10" incLanes="eb_c.1482_0 eb_c.1482_1 eb_c.1482_2 eb_c.1482_3" intLanes=":eb_c.1531_0_0 :eb_c.1531_0_1 :eb_c.1531_0_2 :eb_c.1531_0_3" shape="1401.89,1055.45 1414.33,1049.02 1414.20,1048.77 1401.74,1055.16" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1580" type="priority" x="1433.08" y="1094.64" incLanes="eb_c.1531_0 eb_c.1531_1 eb_c.1531_2 eb_c.1531_3" intLanes=":eb_c.1580_0_0 :eb_c.1580_0_1 :eb_c.1580_0_2 :eb_c.1580_0_3" shape="1427.35,1098.66 1438.98,1090.86 1438.83,1090.65 1427.16,1098.38" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1630" type="priority" x="1462.71" y="1134.11" incLanes="eb_c.1580_0 eb_c.1580_1 eb_c.1580_2 eb_c.1580_3" intLanes=":eb_c.1630_0_0 :eb_c.1630_0_1 :eb_c.1630_0_2 :eb_c.1630_0_3" shape="1457.47,1138.75 1468.14,1129.69 1467.98,1129.50 1457.25,1138.49" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1679" type="priority" x="1496.57" y="1170.02" incLanes="eb_c.1630_0 eb_c.1630_1 eb_c.1630_2 eb_c.1630_3" intLanes=":eb_c.1679_0_0 :eb_c.1679_0_1 :eb_c.1679_0_2 :eb_c.1679_0_3" shape="1491.90,1175.23 1501.46,1165.01 1501.31,1164.86 1491.62,1174.97" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1728" type="priority" x="1534.24" y="1201.92" incLanes="eb_c.1679_0 eb_c.1679_1 eb_c.1679_2 eb_c.1679_3" intLanes=":eb_c.1728_0_0 :eb_c.1728_0_1 :eb_c.1728_0_2 :eb_c.1728_0_3" shape="1530.15,1207.60 1538.57,1196.42 1538.34,1196.25 1529.90,1207.41" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1778" type="priority" x="1575.23" y="1229.42" incLanes="eb_c.1728_0 eb_c.1728_1 eb_c.1728_2 eb_c.1728_3" intLanes=":eb_c.1778_0_0 :eb_c.1778_0_1 :eb_c.1778_0_2 :eb_c.1778_0_3" shape="1571.81,1235.53 1578.91,1223.46 1578.70,1223.34 1571.50,1235.35" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1827" type="priority" x="1619.04" y="1252.16" incLanes="eb_c.1778_0 eb_c.1778_1 eb_c.1778_2 eb_c.1778_3" intLanes=":eb_c.1827_0_0 :eb_c.1827_0_1 :eb_c.1827_0_2 :eb_c.1827_0_3" shape="1616.32,1258.61 1622.04,1245.83 1621.79,1245.72 1616.02,1258.48" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1877" type="priority" x="1665.11" y="1269.86" incLanes="eb_c.1827_0 eb_c.1827_1 eb_c.1827_2 eb_c.1827_3" intLanes=":eb_c.1877_0_0 :eb_c.1877_0_1 :eb_c.1877_0_2 :eb_c.1877_0_3" shape="1663.15,1276.58 1667.35,1263.23 1667.14,1263.16 1662.80,1276.47" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1926" type="priority" x="1712.88" y="1282.31" incLanes="eb_c.1877_0 eb_c.1877_1 eb_c.1877_2 eb_c.1877_3" intLanes=":eb_c.1926_0_0 :eb_c.1926_0_1 :eb_c.1926_0_2 :eb_c.1926_0_3" shape="1711.67,1289.21 1714.38,1275.47 1714.15,1275.43 1711.32,1289.13" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.1975" type="priority" x="1761.73" y="1289.34" incLanes="eb_c.1926_0 eb_c.1926_1 eb_c.1926_2 eb_c.1926_3" intLanes=":eb_c.1975_0_0 :eb_c.1975_0_1 :eb_c.1975_0_2 :eb_c.1975_0_3" shape="1761.31,1296.33 1762.45,1282.38 1762.21,1282.36 1760.95,1296.30" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.198" type="priority" x="897.54" y="-9.00" incLanes="eb_c.148_0 eb_c.148_1 eb_c.148_2 eb_c.148_3" intLanes=":eb_c.198_0_0 :eb_c.198_0_1 :eb_c.198_0_2 :eb_c.198_0_3" shape="897.67,-2.00 897.71,-16.00 897.39,-16.00 897.39,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2025" type="priority" x="1811.07" y="1291.00" incLanes="eb_c.1975_0 eb_c.1975_1 eb_c.1975_2 eb_c.1975_3" intLanes=":eb_c.2025_0_0 :eb_c.2025_0_1 :eb_c.2025_0_2 :eb_c.2025_0_3" shape="1811.07,1298.00 1811.07,1284.00 1811.07,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2074" type="priority" x="1860.46" y="1291.00" incLanes="eb_c.2025_0 eb_c.2025_1 eb_c.2025_2 eb_c.2025_3" intLanes=":eb_c.2074_0_0 :eb_c.2074_0_1 :eb_c.2074_0_2 :eb_c.2074_0_3" shape="1860.46,1298.00 1860.46,1284.00 1860.46,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2124" type="priority" x="1909.84" y="1291.00" incLanes="eb_c.2074_0 eb_c.2074_1 eb_c.2074_2 eb_c.2074_3" intLanes=":eb_c.2124_0_0 :eb_c.2124_0_1 :eb_c.2124_0_2 :eb_c.2124_0_3" shape="1909.84,1298.00 1909.84,1284.00 1909.84,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2173" type="priority" x="1959.22" y="1291.00" incLanes="eb_c.2124_0 eb_c.2124_1 eb_c.2124_2 eb_c.2124_3" intLanes=":eb_c.2173_0_0 :eb_c.2173_0_1 :eb_c.2173_0_2 :eb_c.2173_0_3" shape="1959.22,1298.00 1959.22,1284.00 1959.22,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2222" type="priority" x="2008.61" y="1291.00" incLanes="eb_c.2173_0 eb_c.2173_1 eb_c.2173_2 eb_c.2173_3" intLanes=":eb_c.2222_0_0 :eb_c.2222_0_1 :eb_c.2222_0_2 :eb_c.2222_0_3" shape="2008.61,1298.00 2008.61,1284.00 2008.61,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2272" type="priority" x="2058.00" y="1291.00" incLanes="eb_c.2222_0 eb_c.2222_1 eb_c.2222_2 eb_c.2222_3" intLanes=":eb_c.2272_0_0 :eb_c.2272_0_1 :eb_c.2272_0_2 :eb_c.2272_0_3" shape="2058.00,1298.00 2058.00,1284.00 2058.00,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2321" type="priority" x="2107.38" y="1291.00" incLanes="eb_c.2272_0 eb_c.2272_1 eb_c.2272_2 eb_c.2272_3" intLanes=":eb_c.2321_0_0 :eb_c.2321_0_1 :eb_c.2321_0_2 :eb_c.2321_0_3" shape="2107.38,1298.00 2107.38,1284.00 2107.38,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2370" type="priority" x="2156.76" y="1291.00" incLanes="eb_c.2321_0 eb_c.2321_1 eb_c.2321_2 eb_c.2321_3" intLanes=":eb_c.2370_0_0 :eb_c.2370_0_1 :eb_c.2370_0_2 :eb_c.2370_0_3" shape="2156.76,1298.00 2156.76,1284.00 2156.76,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2420" type="priority" x="2206.15" y="1291.00" incLanes="eb_c.2370_0 eb_c.2370_1 eb_c.2370_2 eb_c.2370_3" intLanes=":eb_c.2420_0_0 :eb_c.2420_0_1 :eb_c.2420_0_2 :eb_c.2420_0_3" shape="2206.15,1298.00 2206.15,1284.00 2206.15,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2469" type="priority" x="2255.54" y="1291.00" incLanes="eb_c.2420_0 eb_c.2420_1 eb_c.2420_2 eb_c.2420_3" intLanes=":eb_c.2469_0_0 :eb_c.2469_0_1 :eb_c.2469_0_2 :eb_c.2469_0_3" shape="2255.54,1298.00 2255.54,1284.00 2255.54,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.247" type="priority" x="946.84" y="-6.60" incLanes="eb_c.198_0 eb_c.198_1 eb_c.198_2 eb_c.198_3" intLanes=":eb_c.247_0_0 :eb_c.247_0_1 :eb_c.247_0_2 :eb_c.247_0_3" shape="946.23,0.38 947.74,-13.54 947.36,-13.58 946.03,0.35" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2519" type="priority" x="2304.92" y="1291.00" incLanes="eb_c.2469_0 eb_c.2469_1 eb_c.2469_2 eb_c.2469_3" intLanes=":eb_c.2519_0_0 :eb_c.2519_0_1 :eb_c.2519_0_2 :eb_c.2519_0_3" shape="2304.92,1298.00 2304.92,1284.00 2304.92,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2568" type="priority" x="2354.30" y="1291.00" incLanes="eb_c.2519_0 eb_c.2519_1 eb_c.2519_2 eb_c.2519_3" intLanes=":eb_c.2568_0_0 :eb_c.2568_0_1 :eb_c.2568_0_2 :eb_c.2568_0_3" shape="2354.30,1298.00 2354.30,1284.00 2354.30,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2617" type="priority" x="2403.69" y="1291.00" incLanes="eb_c.2568_0 eb_c.2568_1 eb_c.2568_2 eb_c.2568_3" intLanes=":eb_c.2617_0_0 :eb_c.2617_0_1 :eb_c.2617_0_2 :eb_c.2617_0_3" shape="2403.69,1298.00 2403.69,1284.00 2403.69,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2667" type="priority" x="2453.07" y="1291.00" incLanes="eb_c.2617_0 eb_c.2617_1 eb_c.2617_2 eb_c.2617_3" intLanes=":eb_c.2667_0_0 :eb_c.2667_0_1 :eb_c.2667_0_2 :eb_c.2667_0_3" shape="2453.07,1298.00 2453.07,1284.00 2453.07,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2716" type="priority" x="2502.46" y="1291.00" incLanes="eb_c.2667_0 eb_c.2667_1 eb_c.2667_2 eb_c.2667_3" intLanes=":eb_c.2716_0_0 :eb_c.2716_0_1 :eb_c.2716_0_2 :eb_c.2716_0_3" shape="2502.46,1298.00 2502.46,1284.00 2502.46,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2766" type="priority" x="2551.84" y="1291.00" incLanes="eb_c.2716_0 eb_c.2716_1 eb_c.2716_2 eb_c.2716_3" intLanes=":eb_c.2766_0_0 :eb_c.2766_0_1 :eb_c.2766_0_2 :eb_c.2766_0_3" shape="2551.84,1298.00 2551.84,1284.00 2551.84,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2815" type="priority" x="2601.23" y="1291.00" incLanes="eb_c.2766_0 eb_c.2766_1 eb_c.2766_2 eb_c.2766_3" intLanes=":eb_c.2815_0_0 :eb_c.2815_0_1 :eb_c.2815_0_2 :eb_c.2815_0_3" shape="2601.23,1298.00 2601.23,1284.00 2601.23,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.2864" type="priority" x="2650.62" y="1291.00" incLanes="eb_c.2815_0 eb_c.2815_1 eb_c.2815_2 eb_c.2815_3" intLanes=":eb_c.2864_0_0 :eb_c.2864_0_1 :eb_c.2864_0_2 :eb_c.2864_0_3" shape="2650.62,1298.00 2650.62,1284.00 2650.62,1298.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.296" type="priority" x="995.60" y="1.07" incLanes="eb_c.247_0 eb_c.247_1 eb_c.247_2 eb_c.247_3" intLanes=":eb_c.296_0_0 :eb_c.296_0_1 :eb_c.296_0_2 :eb_c.296_0_3" shape="994.25,7.94 997.24,-5.74 996.90,-5.81 994.01,7.89" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.346" type="priority" x="1043.26" y="13.93" incLanes="eb_c.296_0 eb_c.296_1 eb_c.296_2 eb_c.296_3" intLanes=":eb_c.346_0_0 :eb_c.346_0_1 :eb_c.346_0_2 :eb_c.346_0_3" shape="1041.20,20.62 1045.61,7.33 1045.29,7.23 1040.94,20.54" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.395" type="priority" x="1089.26" y="31.84" incLanes="eb_c.346_0 eb_c.346_1 eb_c.346_2 eb_c.346_3" intLanes=":eb_c.395_0_0 :eb_c.395_0_1 :eb_c.395_0_2 :eb_c.395_0_3" shape="1086.52,38.28 1092.28,25.52 1091.97,25.39 1086.27,38.17" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.444" type="priority" x="1133.07" y="54.58" incLanes="eb_c.395_0 eb_c.395_1 eb_c.395_2 eb_c.395_3" intLanes=":eb_c.444_0_0 :eb_c.444_0_1 :eb_c.444_0_2 :eb_c.444_0_3" shape="1129.61,60.66 1136.79,48.65 1136.46,48.45 1129.43,60.56" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.49" type="priority" x="749.38" y="-9.00" incLanes="eb_c_0 eb_c_1 eb_c_2 eb_c_3" intLanes=":eb_c.49_0_0 :eb_c.49_0_1 :eb_c.49_0_2 :eb_c.49_0_3" shape="749.38,-2.00 749.38,-16.00 749.38,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.494" type="priority" x="1174.18" y="81.89" incLanes="eb_c.444_0 eb_c.444_1 eb_c.444_2 eb_c.444_3" intLanes=":eb_c.494_0_0 :eb_c.494_0_1 :eb_c.494_0_2 :eb_c.494_0_3" shape="1170.09,87.57 1178.51,76.39 1178.24,76.19 1169.88,87.41" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.543" type="priority" x="1212.13" y="113.46" incLanes="eb_c.494_0 eb_c.494_1 eb_c.494_2 eb_c.494_3" intLanes=":eb_c.543_0_0 :eb_c.543_0_1 :eb_c.543_0_2 :eb_c.543_0_3" shape="1207.45,118.67 1217.02,108.45 1216.76,108.21 1207.28,118.51" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.593" type="priority" x="1246.46" y="148.93" incLanes="eb_c.543_0 eb_c.543_1 eb_c.543_2 eb_c.543_3" intLanes=":eb_c.593_0_0 :eb_c.593_0_1 :eb_c.593_0_2 :eb_c.593_0_3" shape="1241.27,153.63 1251.84,144.45 1251.62,144.19 1241.11,153.44" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.642" type="priority" x="1276.79" y="187.87" incLanes="eb_c.593_0 eb_c.593_1 eb_c.593_2 eb_c.593_3" intLanes=":eb_c.642_0_0 :eb_c.642_0_1 :eb_c.642_0_2 :eb_c.642_0_3" shape="1271.10,191.94 1282.65,184.03 1282.42,183.71 1270.99,191.79" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.691" type="priority" x="1302.76" y="229.85" incLanes="eb_c.642_0 eb_c.642_1 eb_c.642_2 eb_c.642_3" intLanes=":eb_c.691_0_0 :eb_c.691_0_1 :eb_c.691_0_2 :eb_c.691_0_3" shape="1296.67,233.30 1308.99,226.66 1308.83,226.35 1296.55,233.09" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.741" type="priority" x="1324.07" y="274.38" incLanes="eb_c.691_0 eb_c.691_1 eb_c.691_2 eb_c.691_3" intLanes=":eb_c.741_0_0 :eb_c.741_0_1 :eb_c.741_0_2 :eb_c.741_0_3" shape="1317.65,277.18 1330.60,271.86 1330.47,271.55 1317.55,276.94" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.790" type="priority" x="1340.48" y="320.93" incLanes="eb_c.741_0 eb_c.741_1 eb_c.741_2 eb_c.741_3" intLanes=":eb_c.790_0_0 :eb_c.790_0_1 :eb_c.790_0_2 :eb_c.790_0_3" shape="1333.80,323.02 1347.25,319.13 1347.14,318.77 1333.73,322.80" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.840" type="priority" x="1351.79" y="368.98" incLanes="eb_c.790_0 eb_c.790_1 eb_c.790_2 eb_c.790_3" intLanes=":eb_c.840_0_0 :eb_c.840_0_1 :eb_c.840_0_2 :eb_c.840_0_3" shape="1344.92,370.32 1358.71,367.93 1358.65,367.56 1344.88,370.11" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.889" type="priority" x="1357.88" y="417.96" incLanes="eb_c.840_0 eb_c.840_1 eb_c.840_2 eb_c.840_3" intLanes=":eb_c.889_0_0 :eb_c.889_0_1 :eb_c.889_0_2 :eb_c.889_0_3" shape="1350.90,418.56 1364.88,417.66 1364.85,417.32 1350.89,418.30" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.938" type="priority" x="1359.00" y="467.32" incLanes="eb_c.889_0 eb_c.889_1 eb_c.889_2 eb_c.889_3" intLanes=":eb_c.938_0_0 :eb_c.938_0_1 :eb_c.938_0_2 :eb_c.938_0_3" shape="1352.00,467.32 1366.00,467.32 1352.00,467.32" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.988" type="priority" x="1359.00" y="516.70" incLanes="eb_c.938_0 eb_c.938_1 eb_c.938_2 eb_c.938_3" intLanes=":eb_c.988_0_0 :eb_c.988_0_1 :eb_c.988_0_2 :eb_c.988_0_3" shape="1352.00,516.70 1366.00,516.70 1352.00,516.70" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_c.99" type="priority" x="798.77" y="-9.00" incLanes="eb_c.49_0 eb_c.49_1 eb_c.49_2 eb_c.49_3" intLanes=":eb_c.99_0_0 :eb_c.99_0_1 :eb_c.99_0_2 :eb_c.99_0_3" shape="798.77,-2.00 798.77,-16.00 798.77,-2.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="eb_entry.130" type="priority" x="658.26" y="-19.29" incLanes="eb_entry.87_0" intLanes=":eb_entry.130_0_0" shape="657.69,-17.63 659.03,-20.86 658.89,-20.92 657.42,-17.75" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_entry.43" type="priority" x="581.74" y="-59.71" incLanes="eb_entry_0" intLanes=":eb_entry.43_0_0" shape="581.11,-58.08 582.58,-61.25 582.31,-61.37 580.97,-58.14" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_entry.87" type="priority" x="620.00" y="-39.50" incLanes="eb_entry.43_0" intLanes=":eb_entry.87_0_0" shape="619.14,-37.98 620.87,-41.02 619.13,-37.98" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_exit.137" type="priority" x="375.84" y="-59.78" incLanes="eb_exit.91_0" intLanes=":eb_exit.137_0_0" shape="376.59,-58.19 375.31,-61.45 375.04,-61.34 376.43,-58.13" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_exit.46" type="priority" x="294.16" y="-19.22" incLanes="eb_exit_0" intLanes=":eb_exit.46_0_0" shape="294.96,-17.66 293.57,-20.87 293.41,-20.81 294.69,-17.55" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_exit.91" type="priority" x="335.00" y="-39.50" incLanes="eb_exit.46_0" intLanes=":eb_exit.91_0_0" shape="335.83,-37.96 334.17,-41.04 335.83,-37.96" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="eb_off" type="priority" x="250.00" y="-9.00" incLanes="eb_a.200_0 eb_a.200_1 eb_a.200_2 eb_a.200_3" intLanes=":eb_off_0_0 :eb_off_1_0 :eb_off_1_1 :eb_off_1_2 :eb_off_1_3" shape="298.74,-2.00 298.74,-16.00 298.19,-18.92 297.98,-22.59 272.33,-16.00 272.33,-2.00" radius="8.00">
         <request index="0" response="00000" foes="00000" cont="0"/>
         <request index="1" response="00000" foes="00000" cont="0"/>
         <request index="2" response="00000" foes="00000" cont="0"/>
         <request index="3" response="00000" foes="00000" cont="0"/>
         <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="eb_on" type="priority" x="700.00" y="-9.00" incLanes="eb_entry_0 eb_b_0 eb_b_1 eb_b_2 eb_b_3" intLanes=":eb_on_0_0 :eb_on_0_1 :eb_on_2_0 :eb_on_2_1 :eb_on_2_2 :eb_on_2_3" shape="679.48,-2.00 679.48,-16.00 675.60,-16.06 672.46,-16.25 669.87,-16.59 667.62,-17.10 665.51,-17.81 663.35,-18.73 660.93,-19.87 658.06,-21.27 654.54,-22.94 654.29,-19.20 653.62,-16.00 653.62,-2.00" radius="8.00">
+    <junction id="eb_on" type="priority" x="700.00" y="-9.00" incLanes="eb_entry.130_0 eb_b.400_0 eb_b.400_1 eb_b.400_2 eb_b.400_3" intLanes=":eb_on_0_0 :eb_on_0_1 :eb_on_2_0 :eb_on_2_1 :eb_on_2_2 :eb_on_2_3" shape="679.48,-2.00 679.48,-16.00 654.46,-22.76 654.23,-19.07 653.62,-16.00 653.62,-2.00" radius="8.00">
         <request index="0" response="111100" foes="111100" cont="0"/>
         <request index="1" response="111100" foes="111100" cont="0"/>
         <request index="2" response="000000" foes="000011" cont="0"/>
@@ -269,56 +2651,558 @@
         <request index="4" response="000000" foes="000011" cont="0"/>
         <request index="5" response="000000" foes="000011" cont="0"/>
     </junction>
-    <junction id="n1" type="priority" x="2330.00" y="1370.00" incLanes="-n13_0 wb_exit_0 -n12_0" intLanes=":n1_0_0 :n1_1_0 :n1_2_0 :n1_4_0" shape="2326.50,1381.50 2333.50,1381.50 2333.60,1379.48 2333.89,1377.67 2334.38,1376.07 2335.07,1374.68 2335.96,1373.50 2337.04,1372.53 2338.32,1371.78 2339.79,1371.23 2341.46,1370.90 2341.30,1367.39 2337.91,1367.74 2335.18,1367.87 2332.90,1367.81 2330.89,1367.62 2328.98,1367.35 2326.97,1367.06 2324.67,1366.78 2321.91,1366.58 2318.50,1366.50 2318.50,1373.50 2321.66,1373.90 2322.94,1374.39 2324.03,1375.08 2324.92,1375.97 2325.61,1377.06 2326.10,1378.34 2326.40,1379.82" radius="8.00">
+    <junction id="n1" type="priority" x="2330.00" y="1370.00" incLanes="-n13.100_0 wb_exit.137_0 -n12.80_0" intLanes=":n1_0_0 :n1_1_0 :n1_2_0 :n1_4_0" shape="2326.50,1381.50 2333.50,1381.50 2333.60,1379.48 2333.89,1377.67 2334.38,1376.07 2335.07,1374.68 2335.96,1373.50 2337.04,1372.53 2338.32,1371.78 2339.79,1371.23 2341.46,1370.90 2341.30,1367.39 2337.91,1367.74 2335.18,1367.87 2332.90,1367.81 2330.89,1367.62 2328.98,1367.35 2326.97,1367.06 2324.67,1366.78 2321.91,1366.58 2318.50,1366.50 2318.50,1373.50 2321.66,1373.90 2322.94,1374.39 2324.03,1375.08 2324.92,1375.97 2325.61,1377.06 2326.10,1378.34 2326.40,1379.82" radius="8.00">
         <request index="0" response="0100" foes="0100" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
         <request index="2" response="0000" foes="1001" cont="0"/>
         <request index="3" response="0110" foes="0110" cont="1"/>
     </junction>
-    <junction id="n2" type="priority" x="2210.00" y="1370.00" incLanes="-n24_0 n12_0" intLanes=":n2_0_0 :n2_1_0 :n2_2_0 :n2_3_0" shape="2206.50,1381.50 2213.50,1381.50 2213.90,1378.34 2214.39,1377.06 2215.08,1375.97 2215.97,1375.08 2217.06,1374.39 2218.34,1373.90 2219.82,1373.60 2221.50,1373.50 2221.50,1366.50 2218.09,1366.58 2215.33,1366.78 2213.04,1367.05 2211.03,1367.35 2209.11,1367.61 2207.11,1367.78 2204.83,1367.82 2202.10,1367.68 2198.72,1367.30 2198.55,1370.81 2201.69,1371.71 2202.96,1372.48 2204.04,1373.46 2204.93,1374.65 2205.62,1376.05 2206.11,1377.65 2206.40,1379.47" radius="8.00">
+    <junction id="n12.40" type="priority" x="2290.00" y="1370.00" incLanes="n12_0 -n12.40_0" intLanes=":n12.40_0_0 :n12.40_1_0" shape="2290.00,1373.50 2290.00,1366.50 2290.00,1373.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n12.80" type="priority" x="2250.00" y="1370.00" incLanes="n12.40_0 -n12_0" intLanes=":n12.80_0_0 :n12.80_1_0" shape="2250.00,1373.50 2250.00,1366.50 2250.00,1373.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n13.100" type="priority" x="2330.00" y="1470.00" incLanes="-n13_0 n13.50_0" intLanes=":n13.100_0_0 :n13.100_1_0" shape="2326.50,1470.00 2333.50,1470.00 2326.50,1470.00" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n13.50" type="priority" x="2330.00" y="1420.00" incLanes="-n13.50_0 n13_0" intLanes=":n13.50_0_0 :n13.50_1_0" shape="2326.50,1420.00 2333.50,1420.00 2326.50,1420.00" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n2" type="priority" x="2210.00" y="1370.00" incLanes="-n24.100_0 n12.80_0" intLanes=":n2_0_0 :n2_1_0 :n2_2_0 :n2_3_0" shape="2206.50,1381.50 2213.50,1381.50 2213.90,1378.34 2214.39,1377.06 2215.08,1375.97 2215.97,1375.08 2217.06,1374.39 2218.34,1373.90 2219.82,1373.60 2221.50,1373.50 2221.50,1366.50 2218.09,1366.58 2215.33,1366.78 2213.04,1367.05 2211.03,1367.35 2209.11,1367.61 2207.11,1367.78 2204.83,1367.82 2202.10,1367.68 2198.72,1367.30 2198.55,1370.81 2201.69,1371.71 2202.96,1372.48 2204.04,1373.46 2204.93,1374.65 2205.62,1376.05 2206.11,1377.65 2206.40,1379.47" radius="8.00">
         <request index="0" response="0000" foes="1000" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="n3" type="priority" x="2330.00" y="1520.00" incLanes="n13_0 -n34_0" intLanes=":n3_0_0 :n3_1_0" shape="2333.50,1516.50 2326.50,1516.50 2326.50,1523.50 2329.27,1523.15 2330.39,1522.72 2331.34,1522.12 2332.12,1521.34 2332.72,1520.39 2333.15,1519.27 2333.41,1517.97" radius="8.00">
+    <junction id="n24.100" type="priority" x="2210.00" y="1470.00" incLanes="-n24_0 n24.50_0" intLanes=":n24.100_0_0 :n24.100_1_0" shape="2206.50,1470.00 2213.50,1470.00 2206.50,1470.00" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="n4" type="priority" x="2210.00" y="1520.00" incLanes="n34_0 n24_0" intLanes=":n4_0_0 :n4_1_0" shape="2213.50,1523.50 2213.50,1516.50 2206.50,1516.50 2206.85,1519.27 2207.28,1520.39 2207.88,1521.34 2208.66,1522.12 2209.61,1522.72 2210.73,1523.15 2212.03,1523.41" radius="8.00">
+    <junction id="n24.50" type="priority" x="2210.00" y="1420.00" incLanes="-n24.50_0 n24_0" intLanes=":n24.50_0_0 :n24.50_1_0" shape="2206.50,1420.00 2213.50,1420.00 2206.50,1420.00" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="s1" type="priority" x="420.00" y="-70.00" incLanes="-s12_0 -s13_0 eb_exit_0" intLanes=":s1_4_0 :s1_1_0 :s1_2_0 :s1_3_0" shape="431.50,-66.50 431.50,-73.50 428.34,-73.90 427.06,-74.39 425.97,-75.08 425.08,-75.97 424.39,-77.06 423.90,-78.34 423.60,-79.82 423.50,-81.50 416.50,-81.50 416.40,-79.48 416.11,-77.67 415.62,-76.07 414.93,-74.68 414.04,-73.50 412.96,-72.53 411.68,-71.78 410.21,-71.23 408.54,-70.90 408.70,-67.39 412.09,-67.74 414.82,-67.87 417.10,-67.81 419.11,-67.62 421.02,-67.35 423.03,-67.06 425.33,-66.78 428.09,-66.58" radius="8.00">
+    <junction id="n3" type="priority" x="2330.00" y="1520.00" incLanes="n13.100_0 -n34.80_0" intLanes=":n3_0_0 :n3_1_0" shape="2333.50,1516.50 2326.50,1516.50 2326.50,1523.50 2329.27,1523.15 2330.39,1522.72 2331.34,1522.12 2332.12,1521.34 2332.72,1520.39 2333.15,1519.27 2333.41,1517.97" radius="8.00">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n34.40" type="priority" x="2290.00" y="1520.00" incLanes="n34_0 -n34.40_0" intLanes=":n34.40_0_0 :n34.40_1_0" shape="2290.00,1523.50 2290.00,1516.50 2290.00,1523.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n34.80" type="priority" x="2250.00" y="1520.00" incLanes="n34.40_0 -n34_0" intLanes=":n34.80_0_0 :n34.80_1_0" shape="2250.00,1523.50 2250.00,1516.50 2250.00,1523.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="n4" type="priority" x="2210.00" y="1520.00" incLanes="n34.80_0 n24.100_0" intLanes=":n4_0_0 :n4_1_0" shape="2213.50,1523.50 2213.50,1516.50 2206.50,1516.50 2206.85,1519.27 2207.28,1520.39 2207.88,1521.34 2208.66,1522.12 2209.61,1522.72 2210.73,1523.15 2212.03,1523.41" radius="8.00">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s1" type="priority" x="420.00" y="-70.00" incLanes="-s12.80_0 -s13.100_0 eb_exit.137_0" intLanes=":s1_4_0 :s1_1_0 :s1_2_0 :s1_3_0" shape="431.50,-66.50 431.50,-73.50 428.34,-73.90 427.06,-74.39 425.97,-75.08 425.08,-75.97 424.39,-77.06 423.90,-78.34 423.60,-79.82 423.50,-81.50 416.50,-81.50 416.40,-79.48 416.11,-77.67 415.62,-76.07 414.93,-74.68 414.04,-73.50 412.96,-72.53 411.68,-71.78 410.21,-71.23 408.54,-70.90 408.70,-67.39 412.09,-67.74 414.82,-67.87 417.10,-67.81 419.11,-67.62 421.02,-67.35 423.03,-67.06 425.33,-66.78 428.09,-66.58" radius="8.00">
         <request index="0" response="1100" foes="1100" cont="1"/>
         <request index="1" response="1000" foes="1000" cont="0"/>
         <request index="2" response="0000" foes="0001" cont="0"/>
         <request index="3" response="0000" foes="0011" cont="0"/>
     </junction>
-    <junction id="s2" type="priority" x="540.00" y="-70.00" incLanes="-s24_0 s12_0" intLanes=":s2_0_0 :s2_1_0 :s2_2_0 :s2_3_0" shape="551.28,-67.30 551.45,-70.81 548.31,-71.71 547.04,-72.48 545.96,-73.46 545.07,-74.65 544.38,-76.05 543.89,-77.65 543.60,-79.47 543.50,-81.50 536.50,-81.50 536.10,-78.34 535.61,-77.06 534.92,-75.97 534.03,-75.08 532.94,-74.39 531.66,-73.90 530.18,-73.60 528.50,-73.50 528.50,-66.50 531.91,-66.58 534.67,-66.78 536.96,-67.05 538.97,-67.35 540.89,-67.61 542.89,-67.78 545.17,-67.82 547.90,-67.68" radius="8.00">
+    <junction id="s12.40" type="priority" x="460.00" y="-70.00" incLanes="-s12.40_0 s12_0" intLanes=":s12.40_0_0 :s12.40_1_0" shape="460.00,-66.50 460.00,-73.50 460.00,-66.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s12.80" type="priority" x="500.00" y="-70.00" incLanes="-s12_0 s12.40_0" intLanes=":s12.80_0_0 :s12.80_1_0" shape="500.00,-66.50 500.00,-73.50 500.00,-66.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s13.100" type="priority" x="420.00" y="-170.00" incLanes="s13.50_0 -s13_0" intLanes=":s13.100_0_0 :s13.100_1_0" shape="416.50,-170.00 423.50,-170.00 416.50,-170.00" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s13.50" type="priority" x="420.00" y="-120.00" incLanes="s13_0 -s13.50_0" intLanes=":s13.50_0_0 :s13.50_1_0" shape="416.50,-120.00 423.50,-120.00 416.50,-120.00" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s2" type="priority" x="540.00" y="-70.00" incLanes="-s24.100_0 s12.80_0" intLanes=":s2_0_0 :s2_1_0 :s2_2_0 :s2_3_0" shape="551.28,-67.30 551.45,-70.81 548.31,-71.71 547.04,-72.48 545.96,-73.46 545.07,-74.65 544.38,-76.05 543.89,-77.65 543.60,-79.47 543.50,-81.50 536.50,-81.50 536.10,-78.34 535.61,-77.06 534.92,-75.97 534.03,-75.08 532.94,-74.39 531.66,-73.90 530.18,-73.60 528.50,-73.50 528.50,-66.50 531.91,-66.58 534.67,-66.78 536.96,-67.05 538.97,-67.35 540.89,-67.61 542.89,-67.78 545.17,-67.82 547.90,-67.68" radius="8.00">
         <request index="0" response="0000" foes="1000" cont="0"/>
         <request index="1" response="0000" foes="1000" cont="0"/>
         <request index="2" response="0000" foes="0000" cont="0"/>
         <request index="3" response="0011" foes="0011" cont="0"/>
     </junction>
-    <junction id="s3" type="priority" x="420.00" y="-220.00" incLanes="s13_0 -s34_0" intLanes=":s3_0_0 :s3_1_0" shape="416.50,-216.50 423.50,-216.50 423.50,-223.50 420.73,-223.15 419.61,-222.72 418.66,-222.12 417.88,-221.34 417.28,-220.39 416.85,-219.27 416.59,-217.97" radius="8.00">
+    <junction id="s24.100" type="priority" x="540.00" y="-170.00" incLanes="s24.50_0 -s24_0" intLanes=":s24.100_0_0 :s24.100_1_0" shape="536.50,-170.00 543.50,-170.00 536.50,-170.00" radius="1.50">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="s4" type="priority" x="540.00" y="-220.00" incLanes="s24_0 s34_0" intLanes=":s4_0_0 :s4_1_0" shape="536.50,-216.50 543.50,-216.50 543.15,-219.27 542.72,-220.39 542.12,-221.34 541.34,-222.12 540.39,-222.72 539.27,-223.15 537.97,-223.41 536.50,-223.50" radius="8.00">
+    <junction id="s24.50" type="priority" x="540.00" y="-120.00" incLanes="s24_0 -s24.50_0" intLanes=":s24.50_0_0 :s24.50_1_0" shape="536.50,-120.00 543.50,-120.00 536.50,-120.00" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s3" type="priority" x="420.00" y="-220.00" incLanes="s13.100_0 -s34.80_0" intLanes=":s3_0_0 :s3_1_0" shape="416.50,-216.50 423.50,-216.50 423.50,-223.50 420.73,-223.15 419.61,-222.72 418.66,-222.12 417.88,-221.34 417.28,-220.39 416.85,-219.27 416.59,-217.97" radius="8.00">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s34.40" type="priority" x="460.00" y="-220.00" incLanes="-s34.40_0 s34_0" intLanes=":s34.40_0_0 :s34.40_1_0" shape="460.00,-216.50 460.00,-223.50 460.00,-216.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s34.80" type="priority" x="500.00" y="-220.00" incLanes="-s34_0 s34.40_0" intLanes=":s34.80_0_0 :s34.80_1_0" shape="500.00,-216.50 500.00,-223.50 500.00,-216.50" radius="1.50">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="s4" type="priority" x="540.00" y="-220.00" incLanes="s24.100_0 s34.80_0" intLanes=":s4_0_0 :s4_1_0" shape="536.50,-216.50 543.50,-216.50 543.15,-219.27 542.72,-220.39 542.12,-221.34 541.34,-222.12 540.39,-222.72 539.27,-223.15 537.97,-223.41 536.50,-223.50" radius="8.00">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="wb0" type="dead_end" x="2700.00" y="1309.00" incLanes="" intLanes="" shape="2700.00,1302.00 2700.00,1316.00"/>
-    <junction id="wb1" type="dead_end" x="0.00" y="9.00" incLanes="wb_c_0 wb_c_1 wb_c_2 wb_c_3" intLanes="" shape="0.00,16.00 0.00,2.00"/>
-    <junction id="wb_off" type="priority" x="2500.00" y="1309.00" incLanes="wb_a_0 wb_a_1 wb_a_2 wb_a_3" intLanes=":wb_off_0_0 :wb_off_1_0 :wb_off_1_1 :wb_off_1_2 :wb_off_1_3" shape="2477.67,1316.00 2477.67,1302.00 2451.26,1302.00 2451.26,1316.00 2451.86,1319.03 2452.08,1322.75 2455.72,1321.13 2458.68,1319.77 2461.17,1318.65 2463.39,1317.76 2465.55,1317.08 2467.85,1316.58 2470.50,1316.24 2473.70,1316.06" radius="8.00">
+    <junction id="wb1" type="dead_end" x="0.00" y="9.00" incLanes="wb_c.2914_0 wb_c.2914_1 wb_c.2914_2 wb_c.2914_3" intLanes="" shape="0.00,16.00 0.00,2.00"/>
+    <junction id="wb_a.100" type="priority" x="2600.00" y="1309.00" incLanes="wb_a.50_0 wb_a.50_1 wb_a.50_2 wb_a.50_3" intLanes=":wb_a.100_0_0 :wb_a.100_0_1 :wb_a.100_0_2 :wb_a.100_0_3" shape="2600.00,1316.00 2600.00,1302.00 2600.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_a.150" type="priority" x="2550.00" y="1309.00" incLanes="wb_a.100_0 wb_a.100_1 wb_a.100_2 wb_a.100_3" intLanes=":wb_a.150_0_0 :wb_a.150_0_1 :wb_a.150_0_2 :wb_a.150_0_3" shape="2550.00,1316.00 2550.00,1302.00 2550.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_a.50" type="priority" x="2650.00" y="1309.00" incLanes="wb_a_0 wb_a_1 wb_a_2 wb_a_3" intLanes=":wb_a.50_0_0 :wb_a.50_0_1 :wb_a.50_0_2 :wb_a.50_0_3" shape="2650.00,1316.00 2650.00,1302.00 2650.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.100" type="priority" x="2400.00" y="1309.00" incLanes="wb_b.50_0 wb_b.50_1 wb_b.50_2 wb_b.50_3" intLanes=":wb_b.100_0_0 :wb_b.100_0_1 :wb_b.100_0_2 :wb_b.100_0_3" shape="2400.00,1316.00 2400.00,1302.00 2400.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.150" type="priority" x="2350.00" y="1309.00" incLanes="wb_b.100_0 wb_b.100_1 wb_b.100_2 wb_b.100_3" intLanes=":wb_b.150_0_0 :wb_b.150_0_1 :wb_b.150_0_2 :wb_b.150_0_3" shape="2350.00,1316.00 2350.00,1302.00 2350.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.200" type="priority" x="2300.00" y="1309.00" incLanes="wb_b.150_0 wb_b.150_1 wb_b.150_2 wb_b.150_3" intLanes=":wb_b.200_0_0 :wb_b.200_0_1 :wb_b.200_0_2 :wb_b.200_0_3" shape="2300.00,1316.00 2300.00,1302.00 2300.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.250" type="priority" x="2250.00" y="1309.00" incLanes="wb_b.200_0 wb_b.200_1 wb_b.200_2 wb_b.200_3" intLanes=":wb_b.250_0_0 :wb_b.250_0_1 :wb_b.250_0_2 :wb_b.250_0_3" shape="2250.00,1316.00 2250.00,1302.00 2250.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.300" type="priority" x="2200.00" y="1309.00" incLanes="wb_b.250_0 wb_b.250_1 wb_b.250_2 wb_b.250_3" intLanes=":wb_b.300_0_0 :wb_b.300_0_1 :wb_b.300_0_2 :wb_b.300_0_3" shape="2200.00,1316.00 2200.00,1302.00 2200.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.350" type="priority" x="2150.00" y="1309.00" incLanes="wb_b.300_0 wb_b.300_1 wb_b.300_2 wb_b.300_3" intLanes=":wb_b.350_0_0 :wb_b.350_0_1 :wb_b.350_0_2 :wb_b.350_0_3" shape="2150.00,1316.00 2150.00,1302.00 2150.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.400" type="priority" x="2100.00" y="1309.00" incLanes="wb_b.350_0 wb_b.350_1 wb_b.350_2 wb_b.350_3" intLanes=":wb_b.400_0_0 :wb_b.400_0_1 :wb_b.400_0_2 :wb_b.400_0_3" shape="2100.00,1316.00 2100.00,1302.00 2100.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_b.50" type="priority" x="2450.00" y="1309.00" incLanes="wb_b_0 wb_b_1 wb_b_2 wb_b_3" intLanes=":wb_b.50_0_0 :wb_b.50_0_1 :wb_b.50_0_2 :wb_b.50_0_3" shape="2450.00,1316.00 2450.00,1302.00 2450.00,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1037" type="priority" x="1341.00" y="783.69" incLanes="wb_c.988_0 wb_c.988_1 wb_c.988_2 wb_c.988_3" intLanes=":wb_c.1037_0_0 :wb_c.1037_0_1 :wb_c.1037_0_2 :wb_c.1037_0_3" shape="1334.00,783.69 1348.00,783.69 1334.00,783.69" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1087" type="priority" x="1341.00" y="734.30" incLanes="wb_c.1037_0 wb_c.1037_1 wb_c.1037_2 wb_c.1037_3" intLanes=":wb_c.1087_0_0 :wb_c.1087_0_1 :wb_c.1087_0_2 :wb_c.1087_0_3" shape="1334.00,734.30 1348.00,734.30 1334.00,734.30" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1136" type="priority" x="1341.00" y="684.90" incLanes="wb_c.1087_0 wb_c.1087_1 wb_c.1087_2 wb_c.1087_3" intLanes=":wb_c.1136_0_0 :wb_c.1136_0_1 :wb_c.1136_0_2 :wb_c.1136_0_3" shape="1334.00,684.90 1348.00,684.90 1334.00,684.90" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1185" type="priority" x="1341.00" y="635.51" incLanes="wb_c.1136_0 wb_c.1136_1 wb_c.1136_2 wb_c.1136_3" intLanes=":wb_c.1185_0_0 :wb_c.1185_0_1 :wb_c.1185_0_2 :wb_c.1185_0_3" shape="1334.00,635.51 1348.00,635.51 1334.00,635.51" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1235" type="priority" x="1341.00" y="586.11" incLanes="wb_c.1185_0 wb_c.1185_1 wb_c.1185_2 wb_c.1185_3" intLanes=":wb_c.1235_0_0 :wb_c.1235_0_1 :wb_c.1235_0_2 :wb_c.1235_0_3" shape="1334.00,586.11 1348.00,586.11 1334.00,586.11" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1284" type="priority" x="1341.00" y="536.72" incLanes="wb_c.1235_0 wb_c.1235_1 wb_c.1235_2 wb_c.1235_3" intLanes=":wb_c.1284_0_0 :wb_c.1284_0_1 :wb_c.1284_0_2 :wb_c.1284_0_3" shape="1334.00,536.72 1348.00,536.72 1334.00,536.72" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1334" type="priority" x="1341.00" y="487.32" incLanes="wb_c.1284_0 wb_c.1284_1 wb_c.1284_2 wb_c.1284_3" intLanes=":wb_c.1334_0_0 :wb_c.1334_0_1 :wb_c.1334_0_2 :wb_c.1334_0_3" shape="1334.00,487.32 1348.00,487.32 1334.00,487.32" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1383" type="priority" x="1340.83" y="437.93" incLanes="wb_c.1334_0 wb_c.1334_1 wb_c.1334_2 wb_c.1334_3" intLanes=":wb_c.1383_0_0 :wb_c.1383_0_1 :wb_c.1383_0_2 :wb_c.1383_0_3" shape="1333.84,438.24 1347.83,437.91 1347.82,437.57 1333.83,438.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1432" type="priority" x="1336.72" y="388.73" incLanes="wb_c.1383_0 wb_c.1383_1 wb_c.1383_2 wb_c.1383_3" intLanes=":wb_c.1432_0_0 :wb_c.1432_0_1 :wb_c.1432_0_2 :wb_c.1432_0_3" shape="1329.81,389.84 1343.67,387.92 1343.63,387.59 1329.77,389.57" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.148" type="priority" x="1901.81" y="1309.00" incLanes="wb_c.99_0 wb_c.99_1 wb_c.99_2 wb_c.99_3" intLanes=":wb_c.148_0_0 :wb_c.148_0_1 :wb_c.148_0_2 :wb_c.148_0_3" shape="1901.81,1316.00 1901.81,1302.00 1901.81,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1482" type="priority" x="1327.14" y="340.30" incLanes="wb_c.1432_0 wb_c.1432_1 wb_c.1432_2 wb_c.1432_3" intLanes=":wb_c.1482_0_0 :wb_c.1482_0_1 :wb_c.1482_0_2 :wb_c.1482_0_3" shape="1320.39,342.15 1333.96,338.74 1333.88,338.40 1320.33,341.91" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1531" type="priority" x="1312.20" y="293.25" incLanes="wb_c.1482_0 wb_c.1482_1 wb_c.1482_2 wb_c.1482_3" intLanes=":wb_c.1531_0_0 :wb_c.1531_0_1 :wb_c.1531_0_2 :wb_c.1531_0_3" shape="1305.70,295.84 1318.81,290.93 1318.67,290.58 1305.62,295.65" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1581" type="priority" x="1292.10" y="248.16" incLanes="wb_c.1531_0 wb_c.1531_1 wb_c.1531_2 wb_c.1531_3" intLanes=":wb_c.1581_0_0 :wb_c.1581_0_1 :wb_c.1581_0_2 :wb_c.1581_0_3" shape="1285.93,251.47 1298.40,245.11 1298.25,244.81 1285.82,251.25" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1630" type="priority" x="1267.08" y="205.59" incLanes="wb_c.1581_0 wb_c.1581_1 wb_c.1581_2 wb_c.1581_3" intLanes=":wb_c.1630_0_0 :wb_c.1630_0_1 :wb_c.1630_0_2 :wb_c.1630_0_3" shape="1261.32,209.57 1273.01,201.86 1272.80,201.56 1261.19,209.38" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1679" type="priority" x="1237.46" y="166.10" incLanes="wb_c.1630_0 wb_c.1630_1 wb_c.1630_2 wb_c.1630_3" intLanes=":wb_c.1679_0_0 :wb_c.1679_0_1 :wb_c.1679_0_2 :wb_c.1679_0_3" shape="1232.20,170.72 1242.92,161.71 1242.71,161.47 1232.02,170.50" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1729" type="priority" x="1203.61" y="130.16" incLanes="wb_c.1679_0 wb_c.1679_1 wb_c.1679_2 wb_c.1679_3" intLanes=":wb_c.1729_0_0 :wb_c.1729_0_1 :wb_c.1729_0_2 :wb_c.1729_0_3" shape="1198.89,135.33 1208.55,125.20 1208.32,124.98 1198.68,135.13" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1778" type="priority" x="1165.96" y="98.22" incLanes="wb_c.1729_0 wb_c.1729_1 wb_c.1729_2 wb_c.1729_3" intLanes=":wb_c.1778_0_0 :wb_c.1778_0_1 :wb_c.1778_0_2 :wb_c.1778_0_3" shape="1161.81,103.86 1170.34,92.76 1170.04,92.53 1161.64,103.73" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1828" type="priority" x="1124.97" y="70.70" incLanes="wb_c.1778_0 wb_c.1778_1 wb_c.1778_2 wb_c.1778_3" intLanes=":wb_c.1828_0_0 :wb_c.1828_0_1 :wb_c.1828_0_2 :wb_c.1828_0_3" shape="1121.50,76.78 1128.70,64.77 1128.40,64.60 1121.28,76.65" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1877" type="priority" x="1081.17" y="47.93" incLanes="wb_c.1828_0 wb_c.1828_1 wb_c.1828_2 wb_c.1828_3" intLanes=":wb_c.1877_0_0 :wb_c.1877_0_1 :wb_c.1877_0_2 :wb_c.1877_0_3" shape="1078.41,54.36 1084.20,41.62 1083.89,41.48 1078.18,54.26" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1926" type="priority" x="1035.09" y="30.20" incLanes="wb_c.1877_0 wb_c.1877_1 wb_c.1877_2 wb_c.1877_3" intLanes=":wb_c.1926_0_0 :wb_c.1926_0_1 :wb_c.1926_0_2 :wb_c.1926_0_3" shape="1033.05,36.90 1037.41,23.59 1037.07,23.48 1032.83,36.83" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.1976" type="priority" x="987.32" y="17.73" incLanes="wb_c.1926_0 wb_c.1926_1 wb_c.1926_2 wb_c.1926_3" intLanes=":wb_c.1976_0_0 :wb_c.1976_0_1 :wb_c.1976_0_2 :wb_c.1976_0_3" shape="986.04,24.61 988.89,10.91 988.53,10.83 985.82,24.57" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.198" type="priority" x="1852.42" y="1309.00" incLanes="wb_c.148_0 wb_c.148_1 wb_c.148_2 wb_c.148_3" intLanes=":wb_c.198_0_0 :wb_c.198_0_1 :wb_c.198_0_2 :wb_c.198_0_3" shape="1852.42,1316.00 1852.42,1302.00 1852.42,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2025" type="priority" x="938.46" y="10.68" incLanes="wb_c.1976_0 wb_c.1976_1 wb_c.1976_2 wb_c.1976_3" intLanes=":wb_c.2025_0_0 :wb_c.2025_0_1 :wb_c.2025_0_2 :wb_c.2025_0_3" shape="937.98,17.67 939.23,3.72 938.89,3.69 937.74,17.64" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2075" type="priority" x="889.12" y="9.00" incLanes="wb_c.2025_0 wb_c.2025_1 wb_c.2025_2 wb_c.2025_3" intLanes=":wb_c.2075_0_0 :wb_c.2075_0_1 :wb_c.2075_0_2 :wb_c.2075_0_3" shape="889.12,16.00 889.12,2.00 889.12,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2124" type="priority" x="839.72" y="9.00" incLanes="wb_c.2075_0 wb_c.2075_1 wb_c.2075_2 wb_c.2075_3" intLanes=":wb_c.2124_0_0 :wb_c.2124_0_1 :wb_c.2124_0_2 :wb_c.2124_0_3" shape="839.72,16.00 839.72,2.00 839.72,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2173" type="priority" x="790.32" y="9.00" incLanes="wb_c.2124_0 wb_c.2124_1 wb_c.2124_2 wb_c.2124_3" intLanes=":wb_c.2173_0_0 :wb_c.2173_0_1 :wb_c.2173_0_2 :wb_c.2173_0_3" shape="790.32,16.00 790.32,2.00 790.32,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2223" type="priority" x="740.93" y="9.00" incLanes="wb_c.2173_0 wb_c.2173_1 wb_c.2173_2 wb_c.2173_3" intLanes=":wb_c.2223_0_0 :wb_c.2223_0_1 :wb_c.2223_0_2 :wb_c.2223_0_3" shape="740.93,16.00 740.93,2.00 740.93,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2272" type="priority" x="691.53" y="9.00" incLanes="wb_c.2223_0 wb_c.2223_1 wb_c.2223_2 wb_c.2223_3" intLanes=":wb_c.2272_0_0 :wb_c.2272_0_1 :wb_c.2272_0_2 :wb_c.2272_0_3" shape="691.53,16.00 691.53,2.00 691.53,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2322" type="priority" x="642.14" y="9.00" incLanes="wb_c.2272_0 wb_c.2272_1 wb_c.2272_2 wb_c.2272_3" intLanes=":wb_c.2322_0_0 :wb_c.2322_0_1 :wb_c.2322_0_2 :wb_c.2322_0_3" shape="642.14,16.00 642.14,2.00 642.14,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2371" type="priority" x="592.74" y="9.00" incLanes="wb_c.2322_0 wb_c.2322_1 wb_c.2322_2 wb_c.2322_3" intLanes=":wb_c.2371_0_0 :wb_c.2371_0_1 :wb_c.2371_0_2 :wb_c.2371_0_3" shape="592.74,16.00 592.74,2.00 592.74,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2420" type="priority" x="543.35" y="9.00" incLanes="wb_c.2371_0 wb_c.2371_1 wb_c.2371_2 wb_c.2371_3" intLanes=":wb_c.2420_0_0 :wb_c.2420_0_1 :wb_c.2420_0_2 :wb_c.2420_0_3" shape="543.35,16.00 543.35,2.00 543.35,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.247" type="priority" x="1803.02" y="1309.00" incLanes="wb_c.198_0 wb_c.198_1 wb_c.198_2 wb_c.198_3" intLanes=":wb_c.247_0_0 :wb_c.247_0_1 :wb_c.247_0_2 :wb_c.247_0_3" shape="1803.17,1316.00 1803.17,1302.00 1802.89,1302.00 1802.85,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2470" type="priority" x="493.95" y="9.00" incLanes="wb_c.2420_0 wb_c.2420_1 wb_c.2420_2 wb_c.2420_3" intLanes=":wb_c.2470_0_0 :wb_c.2470_0_1 :wb_c.2470_0_2 :wb_c.2470_0_3" shape="493.95,16.00 493.95,2.00 493.95,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2519" type="priority" x="444.56" y="9.00" incLanes="wb_c.2470_0 wb_c.2470_1 wb_c.2470_2 wb_c.2470_3" intLanes=":wb_c.2519_0_0 :wb_c.2519_0_1 :wb_c.2519_0_2 :wb_c.2519_0_3" shape="444.56,16.00 444.56,2.00 444.56,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2569" type="priority" x="395.16" y="9.00" incLanes="wb_c.2519_0 wb_c.2519_1 wb_c.2519_2 wb_c.2519_3" intLanes=":wb_c.2569_0_0 :wb_c.2569_0_1 :wb_c.2569_0_2 :wb_c.2569_0_3" shape="395.16,16.00 395.16,2.00 395.16,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2618" type="priority" x="345.77" y="9.00" incLanes="wb_c.2569_0 wb_c.2569_1 wb_c.2569_2 wb_c.2569_3" intLanes=":wb_c.2618_0_0 :wb_c.2618_0_1 :wb_c.2618_0_2 :wb_c.2618_0_3" shape="345.77,16.00 345.77,2.00 345.77,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2667" type="priority" x="296.37" y="9.00" incLanes="wb_c.2618_0 wb_c.2618_1 wb_c.2618_2 wb_c.2618_3" intLanes=":wb_c.2667_0_0 :wb_c.2667_0_1 :wb_c.2667_0_2 :wb_c.2667_0_3" shape="296.37,16.00 296.37,2.00 296.37,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2717" type="priority" x="246.98" y="9.00" incLanes="wb_c.2667_0 wb_c.2667_1 wb_c.2667_2 wb_c.2667_3" intLanes=":wb_c.2717_0_0 :wb_c.2717_0_1 :wb_c.2717_0_2 :wb_c.2717_0_3" shape="246.98,16.00 246.98,2.00 246.98,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2766" type="priority" x="197.58" y="9.00" incLanes="wb_c.2717_0 wb_c.2717_1 wb_c.2717_2 wb_c.2717_3" intLanes=":wb_c.2766_0_0 :wb_c.2766_0_1 :wb_c.2766_0_2 :wb_c.2766_0_3" shape="197.58,16.00 197.58,2.00 197.58,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2816" type="priority" x="148.19" y="9.00" incLanes="wb_c.2766_0 wb_c.2766_1 wb_c.2766_2 wb_c.2766_3" intLanes=":wb_c.2816_0_0 :wb_c.2816_0_1 :wb_c.2816_0_2 :wb_c.2816_0_3" shape="148.19,16.00 148.19,2.00 148.19,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2865" type="priority" x="98.79" y="9.00" incLanes="wb_c.2816_0 wb_c.2816_1 wb_c.2816_2 wb_c.2816_3" intLanes=":wb_c.2865_0_0 :wb_c.2865_0_1 :wb_c.2865_0_2 :wb_c.2865_0_3" shape="98.79,16.00 98.79,2.00 98.79,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.2914" type="priority" x="49.40" y="9.00" incLanes="wb_c.2865_0 wb_c.2865_1 wb_c.2865_2 wb_c.2865_3" intLanes=":wb_c.2914_0_0 :wb_c.2914_0_1 :wb_c.2914_0_2 :wb_c.2914_0_3" shape="49.40,16.00 49.40,2.00 49.40,16.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.296" type="priority" x="1753.71" y="1306.66" incLanes="wb_c.247_0 wb_c.247_1 wb_c.247_2 wb_c.247_3" intLanes=":wb_c.296_0_0 :wb_c.296_0_1 :wb_c.296_0_2 :wb_c.296_0_3" shape="1753.20,1313.64 1754.52,1299.70 1754.29,1299.68 1752.84,1313.61" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.346" type="priority" x="1704.93" y="1299.05" incLanes="wb_c.296_0 wb_c.296_1 wb_c.296_2 wb_c.296_3" intLanes=":wb_c.346_0_0 :wb_c.346_0_1 :wb_c.346_0_2 :wb_c.346_0_3" shape="1703.67,1305.94 1706.47,1292.22 1706.29,1292.18 1703.29,1305.86" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.395" type="priority" x="1657.25" y="1286.24" incLanes="wb_c.346_0 wb_c.346_1 wb_c.346_2 wb_c.346_3" intLanes=":wb_c.395_0_0 :wb_c.395_0_1 :wb_c.395_0_2 :wb_c.395_0_3" shape="1655.23,1292.94 1659.56,1279.63 1659.33,1279.55 1654.89,1292.83" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.445" type="priority" x="1611.22" y="1268.38" incLanes="wb_c.395_0 wb_c.395_1 wb_c.395_2 wb_c.395_3" intLanes=":wb_c.445_0_0 :wb_c.445_0_1 :wb_c.445_0_2 :wb_c.445_0_3" shape="1608.49,1274.83 1614.22,1262.06 1613.97,1261.94 1608.20,1274.70" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.49" type="priority" x="2000.60" y="1309.00" incLanes="wb_c_0 wb_c_1 wb_c_2 wb_c_3" intLanes=":wb_c.49_0_0 :wb_c.49_0_1 :wb_c.49_0_2 :wb_c.49_0_3" shape="2000.60,1316.00 2000.60,1302.00 2000.60,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.494" type="priority" x="1567.37" y="1245.68" incLanes="wb_c.445_0 wb_c.445_1 wb_c.445_2 wb_c.445_3" intLanes=":wb_c.494_0_0 :wb_c.494_0_1 :wb_c.494_0_2 :wb_c.494_0_3" shape="1563.99,1251.81 1571.01,1239.70 1570.79,1239.57 1563.69,1251.64" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.543" type="priority" x="1526.22" y="1218.41" incLanes="wb_c.494_0 wb_c.494_1 wb_c.494_2 wb_c.494_3" intLanes=":wb_c.543_0_0 :wb_c.543_0_1 :wb_c.543_0_2 :wb_c.543_0_3" shape="1522.20,1224.14 1530.48,1212.85 1530.32,1212.73 1521.89,1223.91" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.593" type="priority" x="1488.23" y="1186.87" incLanes="wb_c.543_0 wb_c.543_1 wb_c.543_2 wb_c.543_3" intLanes=":wb_c.593_0_0 :wb_c.593_0_1 :wb_c.593_0_2 :wb_c.593_0_3" shape="1483.59,1192.12 1493.08,1181.82 1492.90,1181.66 1483.34,1191.88" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.642" type="priority" x="1453.85" y="1151.44" incLanes="wb_c.593_0 wb_c.593_1 wb_c.593_2 wb_c.593_3" intLanes=":wb_c.642_0_0 :wb_c.642_0_1 :wb_c.642_0_2 :wb_c.642_0_3" shape="1448.69,1156.18 1459.20,1146.92 1459.05,1146.76 1448.45,1155.90" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.692" type="priority" x="1423.48" y="1112.51" incLanes="wb_c.642_0 wb_c.642_1 wb_c.642_2 wb_c.642_3" intLanes=":wb_c.692_0_0 :wb_c.692_0_1 :wb_c.692_0_2 :wb_c.692_0_3" shape="1417.85,1116.67 1429.28,1108.59 1429.14,1108.39 1417.65,1116.38" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.741" type="priority" x="1397.46" y="1070.55" incLanes="wb_c.692_0 wb_c.692_1 wb_c.692_2 wb_c.692_3" intLanes=":wb_c.741_0_0 :wb_c.741_0_1 :wb_c.741_0_2 :wb_c.741_0_3" shape="1391.41,1074.08 1403.65,1067.27 1403.55,1067.10 1391.23,1073.75" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.790" type="priority" x="1376.10" y="1026.04" incLanes="wb_c.741_0 wb_c.741_1 wb_c.741_2 wb_c.741_3" intLanes=":wb_c.790_0_0 :wb_c.790_0_1 :wb_c.790_0_2 :wb_c.790_0_3" shape="1369.70,1028.89 1382.61,1023.47 1382.53,1023.26 1369.56,1028.55" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.840" type="priority" x="1359.65" y="979.49" incLanes="wb_c.790_0 wb_c.790_1 wb_c.790_2 wb_c.790_3" intLanes=":wb_c.840_0_0 :wb_c.840_0_1 :wb_c.840_0_2 :wb_c.840_0_3" shape="1352.98,981.61 1366.41,977.66 1366.33,977.38 1352.89,981.31" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.889" type="priority" x="1348.28" y="931.45" incLanes="wb_c.840_0 wb_c.840_1 wb_c.840_2 wb_c.840_3" intLanes=":wb_c.889_0_0 :wb_c.889_0_1 :wb_c.889_0_2 :wb_c.889_0_3" shape="1341.43,932.88 1355.19,930.30 1355.15,930.10 1341.36,932.51" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.939" type="priority" x="1342.15" y="882.46" incLanes="wb_c.889_0 wb_c.889_1 wb_c.889_2 wb_c.889_3" intLanes=":wb_c.939_0_0 :wb_c.939_0_1 :wb_c.939_0_2 :wb_c.939_0_3" shape="1335.18,883.15 1349.14,882.06 1349.13,881.86 1335.16,882.77" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.988" type="priority" x="1341.00" y="833.09" incLanes="wb_c.939_0 wb_c.939_1 wb_c.939_2 wb_c.939_3" intLanes=":wb_c.988_0_0 :wb_c.988_0_1 :wb_c.988_0_2 :wb_c.988_0_3" shape="1334.00,833.09 1348.00,833.09 1334.00,833.09" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_c.99" type="priority" x="1951.21" y="1309.00" incLanes="wb_c.49_0 wb_c.49_1 wb_c.49_2 wb_c.49_3" intLanes=":wb_c.99_0_0 :wb_c.99_0_1 :wb_c.99_0_2 :wb_c.99_0_3" shape="1951.21,1316.00 1951.21,1302.00 1951.21,1316.00" radius="1.50">
+        <request index="0" response="0000" foes="0000" cont="0"/>
+        <request index="1" response="0000" foes="0000" cont="0"/>
+        <request index="2" response="0000" foes="0000" cont="0"/>
+        <request index="3" response="0000" foes="0000" cont="0"/>
+    </junction>
+    <junction id="wb_entry.130" type="priority" x="2091.74" y="1319.29" incLanes="wb_entry.87_0" intLanes=":wb_entry.130_0_0" shape="2091.11,1320.92 2092.58,1317.75 2092.31,1317.63 2090.97,1320.86" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_entry.43" type="priority" x="2168.26" y="1359.71" incLanes="wb_entry_0" intLanes=":wb_entry.43_0_0" shape="2167.69,1361.37 2169.03,1358.14 2168.89,1358.08 2167.42,1361.25" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_entry.87" type="priority" x="2130.00" y="1339.50" incLanes="wb_entry.43_0" intLanes=":wb_entry.87_0_0" shape="2129.14,1341.02 2130.86,1337.98 2129.14,1341.02" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_exit.137" type="priority" x="2374.16" y="1359.78" incLanes="wb_exit.91_0" intLanes=":wb_exit.137_0_0" shape="2374.96,1361.34 2373.57,1358.13 2373.41,1358.19 2374.69,1361.45" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_exit.46" type="priority" x="2455.84" y="1319.22" incLanes="wb_exit_0" intLanes=":wb_exit.46_0_0" shape="2456.59,1320.81 2455.31,1317.55 2455.04,1317.66 2456.43,1320.87" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_exit.91" type="priority" x="2415.00" y="1339.50" incLanes="wb_exit.46_0" intLanes=":wb_exit.91_0_0" shape="2415.83,1341.04 2414.17,1337.96 2415.83,1341.04" radius="1.50">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="wb_off" type="priority" x="2500.00" y="1309.00" incLanes="wb_a.150_0 wb_a.150_1 wb_a.150_2 wb_a.150_3" intLanes=":wb_off_0_0 :wb_off_1_0 :wb_off_1_1 :wb_off_1_2 :wb_off_1_3" shape="2477.67,1316.00 2477.67,1302.00 2451.26,1302.00 2451.26,1316.00 2451.81,1318.92 2452.02,1322.59" radius="8.00">
         <request index="0" response="00000" foes="00000" cont="0"/>
         <request index="1" response="00000" foes="00000" cont="0"/>
         <request index="2" response="00000" foes="00000" cont="0"/>
         <request index="3" response="00000" foes="00000" cont="0"/>
         <request index="4" response="00000" foes="00000" cont="0"/>
     </junction>
-    <junction id="wb_on" type="priority" x="2050.00" y="1309.00" incLanes="wb_entry_0 wb_b_0 wb_b_1 wb_b_2 wb_b_3" intLanes=":wb_on_0_0 :wb_on_0_1 :wb_on_2_0 :wb_on_2_1 :wb_on_2_2 :wb_on_2_3" shape="2095.46,1322.94 2095.71,1319.20 2096.38,1316.00 2096.38,1302.00 2070.52,1302.00 2070.52,1316.00 2074.40,1316.06 2077.54,1316.25 2080.13,1316.59 2082.38,1317.10 2084.49,1317.81 2086.65,1318.73 2089.07,1319.87 2091.94,1321.27" radius="8.00">
+    <junction id="wb_on" type="priority" x="2050.00" y="1309.00" incLanes="wb_entry.130_0 wb_b.400_0 wb_b.400_1 wb_b.400_2 wb_b.400_3" intLanes=":wb_on_0_0 :wb_on_0_1 :wb_on_2_0 :wb_on_2_1 :wb_on_2_2 :wb_on_2_3" shape="2095.54,1322.76 2095.77,1319.07 2096.38,1316.00 2096.38,1302.00 2070.52,1302.00 2070.52,1316.00" radius="8.00">
         <request index="0" response="111100" foes="111100" cont="0"/>
         <request index="1" response="111100" foes="111100" cont="0"/>
         <request index="2" response="000000" foes="000011" cont="0"/>
@@ -327,56 +3211,946 @@
         <request index="5" response="000000" foes="000011" cont="0"/>
     </junction>
 
-    <junction id=":n1_4_0" type="internal" x="2322.68" y="1368.85" incLanes=":n1_3_0 wb_exit_0" intLanes=":n1_1_0 :n1_2_0"/>
-    <junction id=":s1_4_0" type="internal" x="427.32" y="-68.85" incLanes=":s1_0_0 eb_exit_0" intLanes=":s1_2_0 :s1_3_0"/>
+    <junction id=":n1_4_0" type="internal" x="2322.68" y="1368.85" incLanes=":n1_3_0 wb_exit.137_0" intLanes=":n1_1_0 :n1_2_0"/>
+    <junction id=":s1_4_0" type="internal" x="427.32" y="-68.85" incLanes=":s1_0_0 eb_exit.137_0" intLanes=":s1_2_0 :s1_3_0"/>
 
-    <connection from="-n12" to="n13" fromLane="0" toLane="0" via=":n1_3_0" dir="l" state="m"/>
-    <connection from="-n13" to="n12" fromLane="0" toLane="0" via=":n1_0_0" dir="r" state="m"/>
-    <connection from="-n24" to="wb_entry" fromLane="0" toLane="0" via=":n2_0_0" dir="r" state="M"/>
-    <connection from="-n24" to="-n12" fromLane="0" toLane="0" via=":n2_1_0" dir="l" state="M"/>
-    <connection from="-n34" to="-n13" fromLane="0" toLane="0" via=":n3_1_0" dir="r" state="M"/>
-    <connection from="-s12" to="s13" fromLane="0" toLane="0" via=":s1_0_0" dir="l" state="m"/>
-    <connection from="-s13" to="s12" fromLane="0" toLane="0" via=":s1_1_0" dir="r" state="m"/>
-    <connection from="-s24" to="eb_entry" fromLane="0" toLane="0" via=":s2_0_0" dir="r" state="M"/>
-    <connection from="-s24" to="-s12" fromLane="0" toLane="0" via=":s2_1_0" dir="l" state="M"/>
-    <connection from="-s34" to="-s13" fromLane="0" toLane="0" via=":s3_1_0" dir="r" state="M"/>
-    <connection from="eb_a" to="eb_exit" fromLane="0" toLane="0" via=":eb_off_0_0" dir="s" state="M"/>
-    <connection from="eb_a" to="eb_b" fromLane="0" toLane="0" via=":eb_off_1_0" dir="s" state="M"/>
-    <connection from="eb_a" to="eb_b" fromLane="1" toLane="1" via=":eb_off_1_1" dir="s" state="M"/>
-    <connection from="eb_a" to="eb_b" fromLane="2" toLane="2" via=":eb_off_1_2" dir="s" state="M"/>
-    <connection from="eb_a" to="eb_b" fromLane="3" toLane="3" via=":eb_off_1_3" dir="s" state="M"/>
-    <connection from="eb_b" to="eb_c" fromLane="0" toLane="0" via=":eb_on_2_0" dir="s" state="M"/>
-    <connection from="eb_b" to="eb_c" fromLane="1" toLane="1" via=":eb_on_2_1" dir="s" state="M"/>
-    <connection from="eb_b" to="eb_c" fromLane="2" toLane="2" via=":eb_on_2_2" dir="s" state="M"/>
-    <connection from="eb_b" to="eb_c" fromLane="3" toLane="3" via=":eb_on_2_3" dir="s" state="M"/>
-    <connection from="eb_entry" to="eb_c" fromLane="0" toLane="0" via=":eb_on_0_0" dir="s" state="m"/>
-    <connection from="eb_entry" to="eb_c" fromLane="0" toLane="1" via=":eb_on_0_1" dir="s" state="m"/>
-    <connection from="eb_exit" to="s13" fromLane="0" toLane="0" via=":s1_2_0" dir="r" state="M"/>
-    <connection from="eb_exit" to="s12" fromLane="0" toLane="0" via=":s1_3_0" dir="s" state="M"/>
-    <connection from="n12" to="n24" fromLane="0" toLane="0" via=":n2_2_0" dir="r" state="M"/>
-    <connection from="n12" to="wb_entry" fromLane="0" toLane="0" via=":n2_3_0" dir="s" state="m"/>
-    <connection from="n13" to="n34" fromLane="0" toLane="0" via=":n3_0_0" dir="l" state="M"/>
-    <connection from="n24" to="-n34" fromLane="0" toLane="0" via=":n4_1_0" dir="r" state="M"/>
-    <connection from="n34" to="-n24" fromLane="0" toLane="0" via=":n4_0_0" dir="l" state="M"/>
-    <connection from="s12" to="s24" fromLane="0" toLane="0" via=":s2_2_0" dir="r" state="M"/>
-    <connection from="s12" to="eb_entry" fromLane="0" toLane="0" via=":s2_3_0" dir="s" state="m"/>
-    <connection from="s13" to="s34" fromLane="0" toLane="0" via=":s3_0_0" dir="l" state="M"/>
-    <connection from="s24" to="-s34" fromLane="0" toLane="0" via=":s4_0_0" dir="r" state="M"/>
-    <connection from="s34" to="-s24" fromLane="0" toLane="0" via=":s4_1_0" dir="l" state="M"/>
-    <connection from="wb_a" to="wb_exit" fromLane="0" toLane="0" via=":wb_off_0_0" dir="s" state="M"/>
-    <connection from="wb_a" to="wb_b" fromLane="0" toLane="0" via=":wb_off_1_0" dir="s" state="M"/>
-    <connection from="wb_a" to="wb_b" fromLane="1" toLane="1" via=":wb_off_1_1" dir="s" state="M"/>
-    <connection from="wb_a" to="wb_b" fromLane="2" toLane="2" via=":wb_off_1_2" dir="s" state="M"/>
-    <connection from="wb_a" to="wb_b" fromLane="3" toLane="3" via=":wb_off_1_3" dir="s" state="M"/>
-    <connection from="wb_b" to="wb_c" fromLane="0" toLane="0" via=":wb_on_2_0" dir="s" state="M"/>
-    <connection from="wb_b" to="wb_c" fromLane="1" toLane="1" via=":wb_on_2_1" dir="s" state="M"/>
-    <connection from="wb_b" to="wb_c" fromLane="2" toLane="2" via=":wb_on_2_2" dir="s" state="M"/>
-    <connection from="wb_b" to="wb_c" fromLane="3" toLane="3" via=":wb_on_2_3" dir="s" state="M"/>
-    <connection from="wb_entry" to="wb_c" fromLane="0" toLane="0" via=":wb_on_0_0" dir="s" state="m"/>
-    <connection from="wb_entry" to="wb_c" fromLane="0" toLane="1" via=":wb_on_0_1" dir="s" state="m"/>
-    <connection from="wb_exit" to="n13" fromLane="0" toLane="0" via=":n1_1_0" dir="r" state="M"/>
-    <connection from="wb_exit" to="n12" fromLane="0" toLane="0" via=":n1_2_0" dir="s" state="M"/>
+    <connection from="-n12" to="-n12.40" fromLane="0" toLane="0" via=":n12.80_1_0" dir="s" state="M"/>
+    <connection from="-n12.40" to="-n12.80" fromLane="0" toLane="0" via=":n12.40_1_0" dir="s" state="M"/>
+    <connection from="-n12.80" to="n13" fromLane="0" toLane="0" via=":n1_3_0" dir="l" state="m"/>
+    <connection from="-n13" to="-n13.50" fromLane="0" toLane="0" via=":n13.100_0_0" dir="s" state="M"/>
+    <connection from="-n13.100" to="n12" fromLane="0" toLane="0" via=":n1_0_0" dir="r" state="m"/>
+    <connection from="-n13.50" to="-n13.100" fromLane="0" toLane="0" via=":n13.50_0_0" dir="s" state="M"/>
+    <connection from="-n24" to="-n24.50" fromLane="0" toLane="0" via=":n24.100_0_0" dir="s" state="M"/>
+    <connection from="-n24.100" to="wb_entry" fromLane="0" toLane="0" via=":n2_0_0" dir="r" state="M"/>
+    <connection from="-n24.100" to="-n12" fromLane="0" toLane="0" via=":n2_1_0" dir="l" state="M"/>
+    <connection from="-n24.50" to="-n24.100" fromLane="0" toLane="0" via=":n24.50_0_0" dir="s" state="M"/>
+    <connection from="-n34" to="-n34.40" fromLane="0" toLane="0" via=":n34.80_1_0" dir="s" state="M"/>
+    <connection from="-n34.40" to="-n34.80" fromLane="0" toLane="0" via=":n34.40_1_0" dir="s" state="M"/>
+    <connection from="-n34.80" to="-n13" fromLane="0" toLane="0" via=":n3_1_0" dir="r" state="M"/>
+    <connection from="-s12" to="-s12.40" fromLane="0" toLane="0" via=":s12.80_0_0" dir="s" state="M"/>
+    <connection from="-s12.40" to="-s12.80" fromLane="0" toLane="0" via=":s12.40_0_0" dir="s" state="M"/>
+    <connection from="-s12.80" to="s13" fromLane="0" toLane="0" via=":s1_0_0" dir="l" state="m"/>
+    <connection from="-s13" to="-s13.50" fromLane="0" toLane="0" via=":s13.100_1_0" dir="s" state="M"/>
+    <connection from="-s13.100" to="s12" fromLane="0" toLane="0" via=":s1_1_0" dir="r" state="m"/>
+    <connection from="-s13.50" to="-s13.100" fromLane="0" toLane="0" via=":s13.50_1_0" dir="s" state="M"/>
+    <connection from="-s24" to="-s24.50" fromLane="0" toLane="0" via=":s24.100_1_0" dir="s" state="M"/>
+    <connection from="-s24.100" to="eb_entry" fromLane="0" toLane="0" via=":s2_0_0" dir="r" state="M"/>
+    <connection from="-s24.100" to="-s12" fromLane="0" toLane="0" via=":s2_1_0" dir="l" state="M"/>
+    <connection from="-s24.50" to="-s24.100" fromLane="0" toLane="0" via=":s24.50_1_0" dir="s" state="M"/>
+    <connection from="-s34" to="-s34.40" fromLane="0" toLane="0" via=":s34.80_0_0" dir="s" state="M"/>
+    <connection from="-s34.40" to="-s34.80" fromLane="0" toLane="0" via=":s34.40_0_0" dir="s" state="M"/>
+    <connection from="-s34.80" to="-s13" fromLane="0" toLane="0" via=":s3_1_0" dir="r" state="M"/>
+    <connection from="eb_a" to="eb_a.50" fromLane="0" toLane="0" via=":eb_a.50_0_0" dir="s" state="M"/>
+    <connection from="eb_a" to="eb_a.50" fromLane="1" toLane="1" via=":eb_a.50_0_1" dir="s" state="M"/>
+    <connection from="eb_a" to="eb_a.50" fromLane="2" toLane="2" via=":eb_a.50_0_2" dir="s" state="M"/>
+    <connection from="eb_a" to="eb_a.50" fromLane="3" toLane="3" via=":eb_a.50_0_3" dir="s" state="M"/>
+    <connection from="eb_a.100" to="eb_a.150" fromLane="0" toLane="0" via=":eb_a.150_0_0" dir="s" state="M"/>
+    <connection from="eb_a.100" to="eb_a.150" fromLane="1" toLane="1" via=":eb_a.150_0_1" dir="s" state="M"/>
+    <connection from="eb_a.100" to="eb_a.150" fromLane="2" toLane="2" via=":eb_a.150_0_2" dir="s" state="M"/>
+    <connection from="eb_a.100" to="eb_a.150" fromLane="3" toLane="3" via=":eb_a.150_0_3" dir="s" state="M"/>
+    <connection from="eb_a.150" to="eb_a.200" fromLane="0" toLane="0" via=":eb_a.200_0_0" dir="s" state="M"/>
+    <connection from="eb_a.150" to="eb_a.200" fromLane="1" toLane="1" via=":eb_a.200_0_1" dir="s" state="M"/>
+    <connection from="eb_a.150" to="eb_a.200" fromLane="2" toLane="2" via=":eb_a.200_0_2" dir="s" state="M"/>
+    <connection from="eb_a.150" to="eb_a.200" fromLane="3" toLane="3" via=":eb_a.200_0_3" dir="s" state="M"/>
+    <connection from="eb_a.200" to="eb_exit" fromLane="0" toLane="0" via=":eb_off_0_0" dir="s" state="M"/>
+    <connection from="eb_a.200" to="eb_b" fromLane="0" toLane="0" via=":eb_off_1_0" dir="s" state="M"/>
+    <connection from="eb_a.200" to="eb_b" fromLane="1" toLane="1" via=":eb_off_1_1" dir="s" state="M"/>
+    <connection from="eb_a.200" to="eb_b" fromLane="2" toLane="2" via=":eb_off_1_2" dir="s" state="M"/>
+    <connection from="eb_a.200" to="eb_b" fromLane="3" toLane="3" via=":eb_off_1_3" dir="s" state="M"/>
+    <connection from="eb_a.50" to="eb_a.100" fromLane="0" toLane="0" via=":eb_a.100_0_0" dir="s" state="M"/>
+    <connection from="eb_a.50" to="eb_a.100" fromLane="1" toLane="1" via=":eb_a.100_0_1" dir="s" state="M"/>
+    <connection from="eb_a.50" to="eb_a.100" fromLane="2" toLane="2" via=":eb_a.100_0_2" dir="s" state="M"/>
+    <connection from="eb_a.50" to="eb_a.100" fromLane="3" toLane="3" via=":eb_a.100_0_3" dir="s" state="M"/>
+    <connection from="eb_b" to="eb_b.50" fromLane="0" toLane="0" via=":eb_b.50_0_0" dir="s" state="M"/>
+    <connection from="eb_b" to="eb_b.50" fromLane="1" toLane="1" via=":eb_b.50_0_1" dir="s" state="M"/>
+    <connection from="eb_b" to="eb_b.50" fromLane="2" toLane="2" via=":eb_b.50_0_2" dir="s" state="M"/>
+    <connection from="eb_b" to="eb_b.50" fromLane="3" toLane="3" via=":eb_b.50_0_3" dir="s" state="M"/>
+    <connection from="eb_b.100" to="eb_b.150" fromLane="0" toLane="0" via=":eb_b.150_0_0" dir="s" state="M"/>
+    <connection from="eb_b.100" to="eb_b.150" fromLane="1" toLane="1" via=":eb_b.150_0_1" dir="s" state="M"/>
+    <connection from="eb_b.100" to="eb_b.150" fromLane="2" toLane="2" via=":eb_b.150_0_2" dir="s" state="M"/>
+    <connection from="eb_b.100" to="eb_b.150" fromLane="3" toLane="3" via=":eb_b.150_0_3" dir="s" state="M"/>
+    <connection from="eb_b.150" to="eb_b.200" fromLane="0" toLane="0" via=":eb_b.200_0_0" dir="s" state="M"/>
+    <connection from="eb_b.150" to="eb_b.200" fromLane="1" toLane="1" via=":eb_b.200_0_1" dir="s" state="M"/>
+    <connection from="eb_b.150" to="eb_b.200" fromLane="2" toLane="2" via=":eb_b.200_0_2" dir="s" state="M"/>
+    <connection from="eb_b.150" to="eb_b.200" fromLane="3" toLane="3" via=":eb_b.200_0_3" dir="s" state="M"/>
+    <connection from="eb_b.200" to="eb_b.250" fromLane="0" toLane="0" via=":eb_b.250_0_0" dir="s" state="M"/>
+    <connection from="eb_b.200" to="eb_b.250" fromLane="1" toLane="1" via=":eb_b.250_0_1" dir="s" state="M"/>
+    <connection from="eb_b.200" to="eb_b.250" fromLane="2" toLane="2" via=":eb_b.250_0_2" dir="s" state="M"/>
+    <connection from="eb_b.200" to="eb_b.250" fromLane="3" toLane="3" via=":eb_b.250_0_3" dir="s" state="M"/>
+    <connection from="eb_b.250" to="eb_b.300" fromLane="0" toLane="0" via=":eb_b.300_0_0" dir="s" state="M"/>
+    <connection from="eb_b.250" to="eb_b.300" fromLane="1" toLane="1" via=":eb_b.300_0_1" dir="s" state="M"/>
+    <connection from="eb_b.250" to="eb_b.300" fromLane="2" toLane="2" via=":eb_b.300_0_2" dir="s" state="M"/>
+    <connection from="eb_b.250" to="eb_b.300" fromLane="3" toLane="3" via=":eb_b.300_0_3" dir="s" state="M"/>
+    <connection from="eb_b.300" to="eb_b.350" fromLane="0" toLane="0" via=":eb_b.350_0_0" dir="s" state="M"/>
+    <connection from="eb_b.300" to="eb_b.350" fromLane="1" toLane="1" via=":eb_b.350_0_1" dir="s" state="M"/>
+    <connection from="eb_b.300" to="eb_b.350" fromLane="2" toLane="2" via=":eb_b.350_0_2" dir="s" state="M"/>
+    <connection from="eb_b.300" to="eb_b.350" fromLane="3" toLane="3" via=":eb_b.350_0_3" dir="s" state="M"/>
+    <connection from="eb_b.350" to="eb_b.400" fromLane="0" toLane="0" via=":eb_b.400_0_0" dir="s" state="M"/>
+    <connection from="eb_b.350" to="eb_b.400" fromLane="1" toLane="1" via=":eb_b.400_0_1" dir="s" state="M"/>
+    <connection from="eb_b.350" to="eb_b.400" fromLane="2" toLane="2" via=":eb_b.400_0_2" dir="s" state="M"/>
+    <connection from="eb_b.350" to="eb_b.400" fromLane="3" toLane="3" via=":eb_b.400_0_3" dir="s" state="M"/>
+    <connection from="eb_b.400" to="eb_c" fromLane="0" toLane="0" via=":eb_on_2_0" dir="s" state="M"/>
+    <connection from="eb_b.400" to="eb_c" fromLane="1" toLane="1" via=":eb_on_2_1" dir="s" state="M"/>
+    <connection from="eb_b.400" to="eb_c" fromLane="2" toLane="2" via=":eb_on_2_2" dir="s" state="M"/>
+    <connection from="eb_b.400" to="eb_c" fromLane="3" toLane="3" via=":eb_on_2_3" dir="s" state="M"/>
+    <connection from="eb_b.50" to="eb_b.100" fromLane="0" toLane="0" via=":eb_b.100_0_0" dir="s" state="M"/>
+    <connection from="eb_b.50" to="eb_b.100" fromLane="1" toLane="1" via=":eb_b.100_0_1" dir="s" state="M"/>
+    <connection from="eb_b.50" to="eb_b.100" fromLane="2" toLane="2" via=":eb_b.100_0_2" dir="s" state="M"/>
+    <connection from="eb_b.50" to="eb_b.100" fromLane="3" toLane="3" via=":eb_b.100_0_3" dir="s" state="M"/>
+    <connection from="eb_c" to="eb_c.49" fromLane="0" toLane="0" via=":eb_c.49_0_0" dir="s" state="M"/>
+    <connection from="eb_c" to="eb_c.49" fromLane="1" toLane="1" via=":eb_c.49_0_1" dir="s" state="M"/>
+    <connection from="eb_c" to="eb_c.49" fromLane="2" toLane="2" via=":eb_c.49_0_2" dir="s" state="M"/>
+    <connection from="eb_c" to="eb_c.49" fromLane="3" toLane="3" via=":eb_c.49_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1037" to="eb_c.1086" fromLane="0" toLane="0" via=":eb_c.1086_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1037" to="eb_c.1086" fromLane="1" toLane="1" via=":eb_c.1086_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1037" to="eb_c.1086" fromLane="2" toLane="2" via=":eb_c.1086_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1037" to="eb_c.1086" fromLane="3" toLane="3" via=":eb_c.1086_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1086" to="eb_c.1136" fromLane="0" toLane="0" via=":eb_c.1136_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1086" to="eb_c.1136" fromLane="1" toLane="1" via=":eb_c.1136_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1086" to="eb_c.1136" fromLane="2" toLane="2" via=":eb_c.1136_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1086" to="eb_c.1136" fromLane="3" toLane="3" via=":eb_c.1136_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1136" to="eb_c.1185" fromLane="0" toLane="0" via=":eb_c.1185_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1136" to="eb_c.1185" fromLane="1" toLane="1" via=":eb_c.1185_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1136" to="eb_c.1185" fromLane="2" toLane="2" via=":eb_c.1185_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1136" to="eb_c.1185" fromLane="3" toLane="3" via=":eb_c.1185_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1185" to="eb_c.1235" fromLane="0" toLane="0" via=":eb_c.1235_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1185" to="eb_c.1235" fromLane="1" toLane="1" via=":eb_c.1235_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1185" to="eb_c.1235" fromLane="2" toLane="2" via=":eb_c.1235_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1185" to="eb_c.1235" fromLane="3" toLane="3" via=":eb_c.1235_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1235" to="eb_c.1284" fromLane="0" toLane="0" via=":eb_c.1284_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1235" to="eb_c.1284" fromLane="1" toLane="1" via=":eb_c.1284_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1235" to="eb_c.1284" fromLane="2" toLane="2" via=":eb_c.1284_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1235" to="eb_c.1284" fromLane="3" toLane="3" via=":eb_c.1284_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1284" to="eb_c.1333" fromLane="0" toLane="0" via=":eb_c.1333_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1284" to="eb_c.1333" fromLane="1" toLane="1" via=":eb_c.1333_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1284" to="eb_c.1333" fromLane="2" toLane="2" via=":eb_c.1333_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1284" to="eb_c.1333" fromLane="3" toLane="3" via=":eb_c.1333_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1333" to="eb_c.1383" fromLane="0" toLane="0" via=":eb_c.1383_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1333" to="eb_c.1383" fromLane="1" toLane="1" via=":eb_c.1383_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1333" to="eb_c.1383" fromLane="2" toLane="2" via=":eb_c.1383_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1333" to="eb_c.1383" fromLane="3" toLane="3" via=":eb_c.1383_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1383" to="eb_c.1432" fromLane="0" toLane="0" via=":eb_c.1432_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1383" to="eb_c.1432" fromLane="1" toLane="1" via=":eb_c.1432_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1383" to="eb_c.1432" fromLane="2" toLane="2" via=":eb_c.1432_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1383" to="eb_c.1432" fromLane="3" toLane="3" via=":eb_c.1432_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1432" to="eb_c.1482" fromLane="0" toLane="0" via=":eb_c.1482_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1432" to="eb_c.1482" fromLane="1" toLane="1" via=":eb_c.1482_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1432" to="eb_c.1482" fromLane="2" toLane="2" via=":eb_c.1482_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1432" to="eb_c.1482" fromLane="3" toLane="3" via=":eb_c.1482_0_3" dir="s" state="M"/>
+    <connection from="eb_c.148" to="eb_c.198" fromLane="0" toLane="0" via=":eb_c.198_0_0" dir="s" state="M"/>
+    <connection from="eb_c.148" to="eb_c.198" fromLane="1" toLane="1" via=":eb_c.198_0_1" dir="s" state="M"/>
+    <connection from="eb_c.148" to="eb_c.198" fromLane="2" toLane="2" via=":eb_c.198_0_2" dir="s" state="M"/>
+    <connection from="eb_c.148" to="eb_c.198" fromLane="3" toLane="3" via=":eb_c.198_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1482" to="eb_c.1531" fromLane="0" toLane="0" via=":eb_c.1531_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1482" to="eb_c.1531" fromLane="1" toLane="1" via=":eb_c.1531_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1482" to="eb_c.1531" fromLane="2" toLane="2" via=":eb_c.1531_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1482" to="eb_c.1531" fromLane="3" toLane="3" via=":eb_c.1531_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1531" to="eb_c.1580" fromLane="0" toLane="0" via=":eb_c.1580_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1531" to="eb_c.1580" fromLane="1" toLane="1" via=":eb_c.1580_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1531" to="eb_c.1580" fromLane="2" toLane="2" via=":eb_c.1580_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1531" to="eb_c.1580" fromLane="3" toLane="3" via=":eb_c.1580_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1580" to="eb_c.1630" fromLane="0" toLane="0" via=":eb_c.1630_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1580" to="eb_c.1630" fromLane="1" toLane="1" via=":eb_c.1630_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1580" to="eb_c.1630" fromLane="2" toLane="2" via=":eb_c.1630_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1580" to="eb_c.1630" fromLane="3" toLane="3" via=":eb_c.1630_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1630" to="eb_c.1679" fromLane="0" toLane="0" via=":eb_c.1679_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1630" to="eb_c.1679" fromLane="1" toLane="1" via=":eb_c.1679_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1630" to="eb_c.1679" fromLane="2" toLane="2" via=":eb_c.1679_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1630" to="eb_c.1679" fromLane="3" toLane="3" via=":eb_c.1679_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1679" to="eb_c.1728" fromLane="0" toLane="0" via=":eb_c.1728_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1679" to="eb_c.1728" fromLane="1" toLane="1" via=":eb_c.1728_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1679" to="eb_c.1728" fromLane="2" toLane="2" via=":eb_c.1728_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1679" to="eb_c.1728" fromLane="3" toLane="3" via=":eb_c.1728_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1728" to="eb_c.1778" fromLane="0" toLane="0" via=":eb_c.1778_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1728" to="eb_c.1778" fromLane="1" toLane="1" via=":eb_c.1778_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1728" to="eb_c.1778" fromLane="2" toLane="2" via=":eb_c.1778_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1728" to="eb_c.1778" fromLane="3" toLane="3" via=":eb_c.1778_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1778" to="eb_c.1827" fromLane="0" toLane="0" via=":eb_c.1827_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1778" to="eb_c.1827" fromLane="1" toLane="1" via=":eb_c.1827_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1778" to="eb_c.1827" fromLane="2" toLane="2" via=":eb_c.1827_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1778" to="eb_c.1827" fromLane="3" toLane="3" via=":eb_c.1827_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1827" to="eb_c.1877" fromLane="0" toLane="0" via=":eb_c.1877_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1827" to="eb_c.1877" fromLane="1" toLane="1" via=":eb_c.1877_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1827" to="eb_c.1877" fromLane="2" toLane="2" via=":eb_c.1877_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1827" to="eb_c.1877" fromLane="3" toLane="3" via=":eb_c.1877_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1877" to="eb_c.1926" fromLane="0" toLane="0" via=":eb_c.1926_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1877" to="eb_c.1926" fromLane="1" toLane="1" via=":eb_c.1926_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1877" to="eb_c.1926" fromLane="2" toLane="2" via=":eb_c.1926_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1877" to="eb_c.1926" fromLane="3" toLane="3" via=":eb_c.1926_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1926" to="eb_c.1975" fromLane="0" toLane="0" via=":eb_c.1975_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1926" to="eb_c.1975" fromLane="1" toLane="1" via=":eb_c.1975_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1926" to="eb_c.1975" fromLane="2" toLane="2" via=":eb_c.1975_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1926" to="eb_c.1975" fromLane="3" toLane="3" via=":eb_c.1975_0_3" dir="s" state="M"/>
+    <connection from="eb_c.1975" to="eb_c.2025" fromLane="0" toLane="0" via=":eb_c.2025_0_0" dir="s" state="M"/>
+    <connection from="eb_c.1975" to="eb_c.2025" fromLane="1" toLane="1" via=":eb_c.2025_0_1" dir="s" state="M"/>
+    <connection from="eb_c.1975" to="eb_c.2025" fromLane="2" toLane="2" via=":eb_c.2025_0_2" dir="s" state="M"/>
+    <connection from="eb_c.1975" to="eb_c.2025" fromLane="3" toLane="3" via=":eb_c.2025_0_3" dir="s" state="M"/>
+    <connection from="eb_c.198" to="eb_c.247" fromLane="0" toLane="0" via=":eb_c.247_0_0" dir="s" state="M"/>
+    <connection from="eb_c.198" to="eb_c.247" fromLane="1" toLane="1" via=":eb_c.247_0_1" dir="s" state="M"/>
+    <connection from="eb_c.198" to="eb_c.247" fromLane="2" toLane="2" via=":eb_c.247_0_2" dir="s" state="M"/>
+    <connection from="eb_c.198" to="eb_c.247" fromLane="3" toLane="3" via=":eb_c.247_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2025" to="eb_c.2074" fromLane="0" toLane="0" via=":eb_c.2074_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2025" to="eb_c.2074" fromLane="1" toLane="1" via=":eb_c.2074_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2025" to="eb_c.2074" fromLane="2" toLane="2" via=":eb_c.2074_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2025" to="eb_c.2074" fromLane="3" toLane="3" via=":eb_c.2074_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2074" to="eb_c.2124" fromLane="0" toLane="0" via=":eb_c.2124_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2074" to="eb_c.2124" fromLane="1" toLane="1" via=":eb_c.2124_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2074" to="eb_c.2124" fromLane="2" toLane="2" via=":eb_c.2124_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2074" to="eb_c.2124" fromLane="3" toLane="3" via=":eb_c.2124_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2124" to="eb_c.2173" fromLane="0" toLane="0" via=":eb_c.2173_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2124" to="eb_c.2173" fromLane="1" toLane="1" via=":eb_c.2173_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2124" to="eb_c.2173" fromLane="2" toLane="2" via=":eb_c.2173_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2124" to="eb_c.2173" fromLane="3" toLane="3" via=":eb_c.2173_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2173" to="eb_c.2222" fromLane="0" toLane="0" via=":eb_c.2222_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2173" to="eb_c.2222" fromLane="1" toLane="1" via=":eb_c.2222_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2173" to="eb_c.2222" fromLane="2" toLane="2" via=":eb_c.2222_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2173" to="eb_c.2222" fromLane="3" toLane="3" via=":eb_c.2222_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2222" to="eb_c.2272" fromLane="0" toLane="0" via=":eb_c.2272_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2222" to="eb_c.2272" fromLane="1" toLane="1" via=":eb_c.2272_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2222" to="eb_c.2272" fromLane="2" toLane="2" via=":eb_c.2272_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2222" to="eb_c.2272" fromLane="3" toLane="3" via=":eb_c.2272_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2272" to="eb_c.2321" fromLane="0" toLane="0" via=":eb_c.2321_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2272" to="eb_c.2321" fromLane="1" toLane="1" via=":eb_c.2321_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2272" to="eb_c.2321" fromLane="2" toLane="2" via=":eb_c.2321_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2272" to="eb_c.2321" fromLane="3" toLane="3" via=":eb_c.2321_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2321" to="eb_c.2370" fromLane="0" toLane="0" via=":eb_c.2370_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2321" to="eb_c.2370" fromLane="1" toLane="1" via=":eb_c.2370_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2321" to="eb_c.2370" fromLane="2" toLane="2" via=":eb_c.2370_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2321" to="eb_c.2370" fromLane="3" toLane="3" via=":eb_c.2370_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2370" to="eb_c.2420" fromLane="0" toLane="0" via=":eb_c.2420_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2370" to="eb_c.2420" fromLane="1" toLane="1" via=":eb_c.2420_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2370" to="eb_c.2420" fromLane="2" toLane="2" via=":eb_c.2420_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2370" to="eb_c.2420" fromLane="3" toLane="3" via=":eb_c.2420_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2420" to="eb_c.2469" fromLane="0" toLane="0" via=":eb_c.2469_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2420" to="eb_c.2469" fromLane="1" toLane="1" via=":eb_c.2469_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2420" to="eb_c.2469" fromLane="2" toLane="2" via=":eb_c.2469_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2420" to="eb_c.2469" fromLane="3" toLane="3" via=":eb_c.2469_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2469" to="eb_c.2519" fromLane="0" toLane="0" via=":eb_c.2519_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2469" to="eb_c.2519" fromLane="1" toLane="1" via=":eb_c.2519_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2469" to="eb_c.2519" fromLane="2" toLane="2" via=":eb_c.2519_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2469" to="eb_c.2519" fromLane="3" toLane="3" via=":eb_c.2519_0_3" dir="s" state="M"/>
+    <connection from="eb_c.247" to="eb_c.296" fromLane="0" toLane="0" via=":eb_c.296_0_0" dir="s" state="M"/>
+    <connection from="eb_c.247" to="eb_c.296" fromLane="1" toLane="1" via=":eb_c.296_0_1" dir="s" state="M"/>
+    <connection from="eb_c.247" to="eb_c.296" fromLane="2" toLane="2" via=":eb_c.296_0_2" dir="s" state="M"/>
+    <connection from="eb_c.247" to="eb_c.296" fromLane="3" toLane="3" via=":eb_c.296_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2519" to="eb_c.2568" fromLane="0" toLane="0" via=":eb_c.2568_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2519" to="eb_c.2568" fromLane="1" toLane="1" via=":eb_c.2568_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2519" to="eb_c.2568" fromLane="2" toLane="2" via=":eb_c.2568_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2519" to="eb_c.2568" fromLane="3" toLane="3" via=":eb_c.2568_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2568" to="eb_c.2617" fromLane="0" toLane="0" via=":eb_c.2617_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2568" to="eb_c.2617" fromLane="1" toLane="1" via=":eb_c.2617_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2568" to="eb_c.2617" fromLane="2" toLane="2" via=":eb_c.2617_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2568" to="eb_c.2617" fromLane="3" toLane="3" via=":eb_c.2617_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2617" to="eb_c.2667" fromLane="0" toLane="0" via=":eb_c.2667_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2617" to="eb_c.2667" fromLane="1" toLane="1" via=":eb_c.2667_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2617" to="eb_c.2667" fromLane="2" toLane="2" via=":eb_c.2667_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2617" to="eb_c.2667" fromLane="3" toLane="3" via=":eb_c.2667_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2667" to="eb_c.2716" fromLane="0" toLane="0" via=":eb_c.2716_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2667" to="eb_c.2716" fromLane="1" toLane="1" via=":eb_c.2716_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2667" to="eb_c.2716" fromLane="2" toLane="2" via=":eb_c.2716_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2667" to="eb_c.2716" fromLane="3" toLane="3" via=":eb_c.2716_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2716" to="eb_c.2766" fromLane="0" toLane="0" via=":eb_c.2766_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2716" to="eb_c.2766" fromLane="1" toLane="1" via=":eb_c.2766_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2716" to="eb_c.2766" fromLane="2" toLane="2" via=":eb_c.2766_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2716" to="eb_c.2766" fromLane="3" toLane="3" via=":eb_c.2766_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2766" to="eb_c.2815" fromLane="0" toLane="0" via=":eb_c.2815_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2766" to="eb_c.2815" fromLane="1" toLane="1" via=":eb_c.2815_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2766" to="eb_c.2815" fromLane="2" toLane="2" via=":eb_c.2815_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2766" to="eb_c.2815" fromLane="3" toLane="3" via=":eb_c.2815_0_3" dir="s" state="M"/>
+    <connection from="eb_c.2815" to="eb_c.2864" fromLane="0" toLane="0" via=":eb_c.2864_0_0" dir="s" state="M"/>
+    <connection from="eb_c.2815" to="eb_c.2864" fromLane="1" toLane="1" via=":eb_c.2864_0_1" dir="s" state="M"/>
+    <connection from="eb_c.2815" to="eb_c.2864" fromLane="2" toLane="2" via=":eb_c.2864_0_2" dir="s" state="M"/>
+    <connection from="eb_c.2815" to="eb_c.2864" fromLane="3" toLane="3" via=":eb_c.2864_0_3" dir="s" state="M"/>
+    <connection from="eb_c.296" to="eb_c.346" fromLane="0" toLane="0" via=":eb_c.346_0_0" dir="s" state="M"/>
+    <connection from="eb_c.296" to="eb_c.346" fromLane="1" toLane="1" via=":eb_c.346_0_1" dir="s" state="M"/>
+    <connection from="eb_c.296" to="eb_c.346" fromLane="2" toLane="2" via=":eb_c.346_0_2" dir="s" state="M"/>
+    <connection from="eb_c.296" to="eb_c.346" fromLane="3" toLane="3" via=":eb_c.346_0_3" dir="s" state="M"/>
+    <connection from="eb_c.346" to="eb_c.395" fromLane="0" toLane="0" via=":eb_c.395_0_0" dir="s" state="M"/>
+    <connection from="eb_c.346" to="eb_c.395" fromLane="1" toLane="1" via=":eb_c.395_0_1" dir="s" state="M"/>
+    <connection from="eb_c.346" to="eb_c.395" fromLane="2" toLane="2" via=":eb_c.395_0_2" dir="s" state="M"/>
+    <connection from="eb_c.346" to="eb_c.395" fromLane="3" toLane="3" via=":eb_c.395_0_3" dir="s" state="M"/>
+    <connection from="eb_c.395" to="eb_c.444" fromLane="0" toLane="0" via=":eb_c.444_0_0" dir="s" state="M"/>
+    <connection from="eb_c.395" to="eb_c.444" fromLane="1" toLane="1" via=":eb_c.444_0_1" dir="s" state="M"/>
+    <connection from="eb_c.395" to="eb_c.444" fromLane="2" toLane="2" via=":eb_c.444_0_2" dir="s" state="M"/>
+    <connection from="eb_c.395" to="eb_c.444" fromLane="3" toLane="3" via=":eb_c.444_0_3" dir="s" state="M"/>
+    <connection from="eb_c.444" to="eb_c.494" fromLane="0" toLane="0" via=":eb_c.494_0_0" dir="s" state="M"/>
+    <connection from="eb_c.444" to="eb_c.494" fromLane="1" toLane="1" via=":eb_c.494_0_1" dir="s" state="M"/>
+    <connection from="eb_c.444" to="eb_c.494" fromLane="2" toLane="2" via=":eb_c.494_0_2" dir="s" state="M"/>
+    <connection from="eb_c.444" to="eb_c.494" fromLane="3" toLane="3" via=":eb_c.494_0_3" dir="s" state="M"/>
+    <connection from="eb_c.49" to="eb_c.99" fromLane="0" toLane="0" via=":eb_c.99_0_0" dir="s" state="M"/>
+    <connection from="eb_c.49" to="eb_c.99" fromLane="1" toLane="1" via=":eb_c.99_0_1" dir="s" state="M"/>
+    <connection from="eb_c.49" to="eb_c.99" fromLane="2" toLane="2" via=":eb_c.99_0_2" dir="s" state="M"/>
+    <connection from="eb_c.49" to="eb_c.99" fromLane="3" toLane="3" via=":eb_c.99_0_3" dir="s" state="M"/>
+    <connection from="eb_c.494" to="eb_c.543" fromLane="0" toLane="0" via=":eb_c.543_0_0" dir="s" state="M"/>
+    <connection from="eb_c.494" to="eb_c.543" fromLane="1" toLane="1" via=":eb_c.543_0_1" dir="s" state="M"/>
+    <connection from="eb_c.494" to="eb_c.543" fromLane="2" toLane="2" via=":eb_c.543_0_2" dir="s" state="M"/>
+    <connection from="eb_c.494" to="eb_c.543" fromLane="3" toLane="3" via=":eb_c.543_0_3" dir="s" state="M"/>
+    <connection from="eb_c.543" to="eb_c.593" fromLane="0" toLane="0" via=":eb_c.593_0_0" dir="s" state="M"/>
+    <connection from="eb_c.543" to="eb_c.593" fromLane="1" toLane="1" via=":eb_c.593_0_1" dir="s" state="M"/>
+    <connection from="eb_c.543" to="eb_c.593" fromLane="2" toLane="2" via=":eb_c.593_0_2" dir="s" state="M"/>
+    <connection from="eb_c.543" to="eb_c.593" fromLane="3" toLane="3" via=":eb_c.593_0_3" dir="s" state="M"/>
+    <connection from="eb_c.593" to="eb_c.642" fromLane="0" toLane="0" via=":eb_c.642_0_0" dir="s" state="M"/>
+    <connection from="eb_c.593" to="eb_c.642" fromLane="1" toLane="1" via=":eb_c.642_0_1" dir="s" state="M"/>
+    <connection from="eb_c.593" to="eb_c.642" fromLane="2" toLane="2" via=":eb_c.642_0_2" dir="s" state="M"/>
+    <connection from="eb_c.593" to="eb_c.642" fromLane="3" toLane="3" via=":eb_c.642_0_3" dir="s" state="M"/>
+    <connection from="eb_c.642" to="eb_c.691" fromLane="0" toLane="0" via=":eb_c.691_0_0" dir="s" state="M"/>
+    <connection from="eb_c.642" to="eb_c.691" fromLane="1" toLane="1" via=":eb_c.691_0_1" dir="s" state="M"/>
+    <connection from="eb_c.642" to="eb_c.691" fromLane="2" toLane="2" via=":eb_c.691_0_2" dir="s" state="M"/>
+    <connection from="eb_c.642" to="eb_c.691" fromLane="3" toLane="3" via=":eb_c.691_0_3" dir="s" state="M"/>
+    <connection from="eb_c.691" to="eb_c.741" fromLane="0" toLane="0" via=":eb_c.741_0_0" dir="s" state="M"/>
+    <connection from="eb_c.691" to="eb_c.741" fromLane="1" toLane="1" via=":eb_c.741_0_1" dir="s" state="M"/>
+    <connection from="eb_c.691" to="eb_c.741" fromLane="2" toLane="2" via=":eb_c.741_0_2" dir="s" state="M"/>
+    <connection from="eb_c.691" to="eb_c.741" fromLane="3" toLane="3" via=":eb_c.741_0_3" dir="s" state="M"/>
+    <connection from="eb_c.741" to="eb_c.790" fromLane="0" toLane="0" via=":eb_c.790_0_0" dir="s" state="M"/>
+    <connection from="eb_c.741" to="eb_c.790" fromLane="1" toLane="1" via=":eb_c.790_0_1" dir="s" state="M"/>
+    <connection from="eb_c.741" to="eb_c.790" fromLane="2" toLane="2" via=":eb_c.790_0_2" dir="s" state="M"/>
+    <connection from="eb_c.741" to="eb_c.790" fromLane="3" toLane="3" via=":eb_c.790_0_3" dir="s" state="M"/>
+    <connection from="eb_c.790" to="eb_c.840" fromLane="0" toLane="0" via=":eb_c.840_0_0" dir="s" state="M"/>
+    <connection from="eb_c.790" to="eb_c.840" fromLane="1" toLane="1" via=":eb_c.840_0_1" dir="s" state="M"/>
+    <connection from="eb_c.790" to="eb_c.840" fromLane="2" toLane="2" via=":eb_c.840_0_2" dir="s" state="M"/>
+    <connection from="eb_c.790" to="eb_c.840" fromLane="3" toLane="3" via=":eb_c.840_0_3" dir="s" state="M"/>
+    <connection from="eb_c.840" to="eb_c.889" fromLane="0" toLane="0" via=":eb_c.889_0_0" dir="s" state="M"/>
+    <connection from="eb_c.840" to="eb_c.889" fromLane="1" toLane="1" via=":eb_c.889_0_1" dir="s" state="M"/>
+    <connection from="eb_c.840" to="eb_c.889" fromLane="2" toLane="2" via=":eb_c.889_0_2" dir="s" state="M"/>
+    <connection from="eb_c.840" to="eb_c.889" fromLane="3" toLane="3" via=":eb_c.889_0_3" dir="s" state="M"/>
+    <connection from="eb_c.889" to="eb_c.938" fromLane="0" toLane="0" via=":eb_c.938_0_0" dir="s" state="M"/>
+    <connection from="eb_c.889" to="eb_c.938" fromLane="1" toLane="1" via=":eb_c.938_0_1" dir="s" state="M"/>
+    <connection from="eb_c.889" to="eb_c.938" fromLane="2" toLane="2" via=":eb_c.938_0_2" dir="s" state="M"/>
+    <connection from="eb_c.889" to="eb_c.938" fromLane="3" toLane="3" via=":eb_c.938_0_3" dir="s" state="M"/>
+    <connection from="eb_c.938" to="eb_c.988" fromLane="0" toLane="0" via=":eb_c.988_0_0" dir="s" state="M"/>
+    <connection from="eb_c.938" to="eb_c.988" fromLane="1" toLane="1" via=":eb_c.988_0_1" dir="s" state="M"/>
+    <connection from="eb_c.938" to="eb_c.988" fromLane="2" toLane="2" via=":eb_c.988_0_2" dir="s" state="M"/>
+    <connection from="eb_c.938" to="eb_c.988" fromLane="3" toLane="3" via=":eb_c.988_0_3" dir="s" state="M"/>
+    <connection from="eb_c.988" to="eb_c.1037" fromLane="0" toLane="0" via=":eb_c.1037_0_0" dir="s" state="M"/>
+    <connection from="eb_c.988" to="eb_c.1037" fromLane="1" toLane="1" via=":eb_c.1037_0_1" dir="s" state="M"/>
+    <connection from="eb_c.988" to="eb_c.1037" fromLane="2" toLane="2" via=":eb_c.1037_0_2" dir="s" state="M"/>
+    <connection from="eb_c.988" to="eb_c.1037" fromLane="3" toLane="3" via=":eb_c.1037_0_3" dir="s" state="M"/>
+    <connection from="eb_c.99" to="eb_c.148" fromLane="0" toLane="0" via=":eb_c.148_0_0" dir="s" state="M"/>
+    <connection from="eb_c.99" to="eb_c.148" fromLane="1" toLane="1" via=":eb_c.148_0_1" dir="s" state="M"/>
+    <connection from="eb_c.99" to="eb_c.148" fromLane="2" toLane="2" via=":eb_c.148_0_2" dir="s" state="M"/>
+    <connection from="eb_c.99" to="eb_c.148" fromLane="3" toLane="3" via=":eb_c.148_0_3" dir="s" state="M"/>
+    <connection from="eb_entry" to="eb_entry.43" fromLane="0" toLane="0" via=":eb_entry.43_0_0" dir="s" state="M"/>
+    <connection from="eb_entry.130" to="eb_c" fromLane="0" toLane="0" via=":eb_on_0_0" dir="s" state="m"/>
+    <connection from="eb_entry.130" to="eb_c" fromLane="0" toLane="1" via=":eb_on_0_1" dir="s" state="m"/>
+    <connection from="eb_entry.43" to="eb_entry.87" fromLane="0" toLane="0" via=":eb_entry.87_0_0" dir="s" state="M"/>
+    <connection from="eb_entry.87" to="eb_entry.130" fromLane="0" toLane="0" via=":eb_entry.130_0_0" dir="s" state="M"/>
+    <connection from="eb_exit" to="eb_exit.46" fromLane="0" toLane="0" via=":eb_exit.46_0_0" dir="s" state="M"/>
+    <connection from="eb_exit.137" to="s13" fromLane="0" toLane="0" via=":s1_2_0" dir="r" state="M"/>
+    <connection from="eb_exit.137" to="s12" fromLane="0" toLane="0" via=":s1_3_0" dir="s" state="M"/>
+    <connection from="eb_exit.46" to="eb_exit.91" fromLane="0" toLane="0" via=":eb_exit.91_0_0" dir="s" state="M"/>
+    <connection from="eb_exit.91" to="eb_exit.137" fromLane="0" toLane="0" via=":eb_exit.137_0_0" dir="s" state="M"/>
+    <connection from="n12" to="n12.40" fromLane="0" toLane="0" via=":n12.40_0_0" dir="s" state="M"/>
+    <connection from="n12.40" to="n12.80" fromLane="0" toLane="0" via=":n12.80_0_0" dir="s" state="M"/>
+    <connection from="n12.80" to="n24" fromLane="0" toLane="0" via=":n2_2_0" dir="r" state="M"/>
+    <connection from="n12.80" to="wb_entry" fromLane="0" toLane="0" via=":n2_3_0" dir="s" state="m"/>
+    <connection from="n13" to="n13.50" fromLane="0" toLane="0" via=":n13.50_1_0" dir="s" state="M"/>
+    <connection from="n13.100" to="n34" fromLane="0" toLane="0" via=":n3_0_0" dir="l" state="M"/>
+    <connection from="n13.50" to="n13.100" fromLane="0" toLane="0" via=":n13.100_1_0" dir="s" state="M"/>
+    <connection from="n24" to="n24.50" fromLane="0" toLane="0" via=":n24.50_1_0" dir="s" state="M"/>
+    <connection from="n24.100" to="-n34" fromLane="0" toLane="0" via=":n4_1_0" dir="r" state="M"/>
+    <connection from="n24.50" to="n24.100" fromLane="0" toLane="0" via=":n24.100_1_0" dir="s" state="M"/>
+    <connection from="n34" to="n34.40" fromLane="0" toLane="0" via=":n34.40_0_0" dir="s" state="M"/>
+    <connection from="n34.40" to="n34.80" fromLane="0" toLane="0" via=":n34.80_0_0" dir="s" state="M"/>
+    <connection from="n34.80" to="-n24" fromLane="0" toLane="0" via=":n4_0_0" dir="l" state="M"/>
+    <connection from="s12" to="s12.40" fromLane="0" toLane="0" via=":s12.40_1_0" dir="s" state="M"/>
+    <connection from="s12.40" to="s12.80" fromLane="0" toLane="0" via=":s12.80_1_0" dir="s" state="M"/>
+    <connection from="s12.80" to="s24" fromLane="0" toLane="0" via=":s2_2_0" dir="r" state="M"/>
+    <connection from="s12.80" to="eb_entry" fromLane="0" toLane="0" via=":s2_3_0" dir="s" state="m"/>
+    <connection from="s13" to="s13.50" fromLane="0" toLane="0" via=":s13.50_0_0" dir="s" state="M"/>
+    <connection from="s13.100" to="s34" fromLane="0" toLane="0" via=":s3_0_0" dir="l" state="M"/>
+    <connection from="s13.50" to="s13.100" fromLane="0" toLane="0" via=":s13.100_0_0" dir="s" state="M"/>
+    <connection from="s24" to="s24.50" fromLane="0" toLane="0" via=":s24.50_0_0" dir="s" state="M"/>
+    <connection from="s24.100" to="-s34" fromLane="0" toLane="0" via=":s4_0_0" dir="r" state="M"/>
+    <connection from="s24.50" to="s24.100" fromLane="0" toLane="0" via=":s24.100_0_0" dir="s" state="M"/>
+    <connection from="s34" to="s34.40" fromLane="0" toLane="0" via=":s34.40_1_0" dir="s" state="M"/>
+    <connection from="s34.40" to="s34.80" fromLane="0" toLane="0" via=":s34.80_1_0" dir="s" state="M"/>
+    <connection from="s34.80" to="-s24" fromLane="0" toLane="0" via=":s4_1_0" dir="l" state="M"/>
+    <connection from="wb_a" to="wb_a.50" fromLane="0" toLane="0" via=":wb_a.50_0_0" dir="s" state="M"/>
+    <connection from="wb_a" to="wb_a.50" fromLane="1" toLane="1" via=":wb_a.50_0_1" dir="s" state="M"/>
+    <connection from="wb_a" to="wb_a.50" fromLane="2" toLane="2" via=":wb_a.50_0_2" dir="s" state="M"/>
+    <connection from="wb_a" to="wb_a.50" fromLane="3" toLane="3" via=":wb_a.50_0_3" dir="s" state="M"/>
+    <connection from="wb_a.100" to="wb_a.150" fromLane="0" toLane="0" via=":wb_a.150_0_0" dir="s" state="M"/>
+    <connection from="wb_a.100" to="wb_a.150" fromLane="1" toLane="1" via=":wb_a.150_0_1" dir="s" state="M"/>
+    <connection from="wb_a.100" to="wb_a.150" fromLane="2" toLane="2" via=":wb_a.150_0_2" dir="s" state="M"/>
+    <connection from="wb_a.100" to="wb_a.150" fromLane="3" toLane="3" via=":wb_a.150_0_3" dir="s" state="M"/>
+    <connection from="wb_a.150" to="wb_exit" fromLane="0" toLane="0" via=":wb_off_0_0" dir="s" state="M"/>
+    <connection from="wb_a.150" to="wb_b" fromLane="0" toLane="0" via=":wb_off_1_0" dir="s" state="M"/>
+    <connection from="wb_a.150" to="wb_b" fromLane="1" toLane="1" via=":wb_off_1_1" dir="s" state="M"/>
+    <connection from="wb_a.150" to="wb_b" fromLane="2" toLane="2" via=":wb_off_1_2" dir="s" state="M"/>
+    <connection from="wb_a.150" to="wb_b" fromLane="3" toLane="3" via=":wb_off_1_3" dir="s" state="M"/>
+    <connection from="wb_a.50" to="wb_a.100" fromLane="0" toLane="0" via=":wb_a.100_0_0" dir="s" state="M"/>
+    <connection from="wb_a.50" to="wb_a.100" fromLane="1" toLane="1" via=":wb_a.100_0_1" dir="s" state="M"/>
+    <connection from="wb_a.50" to="wb_a.100" fromLane="2" toLane="2" via=":wb_a.100_0_2" dir="s" state="M"/>
+    <connection from="wb_a.50" to="wb_a.100" fromLane="3" toLane="3" via=":wb_a.100_0_3" dir="s" state="M"/>
+    <connection from="wb_b" to="wb_b.50" fromLane="0" toLane="0" via=":wb_b.50_0_0" dir="s" state="M"/>
+    <connection from="wb_b" to="wb_b.50" fromLane="1" toLane="1" via=":wb_b.50_0_1" dir="s" state="M"/>
+    <connection from="wb_b" to="wb_b.50" fromLane="2" toLane="2" via=":wb_b.50_0_2" dir="s" state="M"/>
+    <connection from="wb_b" to="wb_b.50" fromLane="3" toLane="3" via=":wb_b.50_0_3" dir="s" state="M"/>
+    <connection from="wb_b.100" to="wb_b.150" fromLane="0" toLane="0" via=":wb_b.150_0_0" dir="s" state="M"/>
+    <connection from="wb_b.100" to="wb_b.150" fromLane="1" toLane="1" via=":wb_b.150_0_1" dir="s" state="M"/>
+    <connection from="wb_b.100" to="wb_b.150" fromLane="2" toLane="2" via=":wb_b.150_0_2" dir="s" state="M"/>
+    <connection from="wb_b.100" to="wb_b.150" fromLane="3" toLane="3" via=":wb_b.150_0_3" dir="s" state="M"/>
+    <connection from="wb_b.150" to="wb_b.200" fromLane="0" toLane="0" via=":wb_b.200_0_0" dir="s" state="M"/>
+    <connection from="wb_b.150" to="wb_b.200" fromLane="1" toLane="1" via=":wb_b.200_0_1" dir="s" state="M"/>
+    <connection from="wb_b.150" to="wb_b.200" fromLane="2" toLane="2" via=":wb_b.200_0_2" dir="s" state="M"/>
+    <connection from="wb_b.150" to="wb_b.200" fromLane="3" toLane="3" via=":wb_b.200_0_3" dir="s" state="M"/>
+    <connection from="wb_b.200" to="wb_b.250" fromLane="0" toLane="0" via=":wb_b.250_0_0" dir="s" state="M"/>
+    <connection from="wb_b.200" to="wb_b.250" fromLane="1" toLane="1" via=":wb_b.250_0_1" dir="s" state="M"/>
+    <connection from="wb_b.200" to="wb_b.250" fromLane="2" toLane="2" via=":wb_b.250_0_2" dir="s" state="M"/>
+    <connection from="wb_b.200" to="wb_b.250" fromLane="3" toLane="3" via=":wb_b.250_0_3" dir="s" state="M"/>
+    <connection from="wb_b.250" to="wb_b.300" fromLane="0" toLane="0" via=":wb_b.300_0_0" dir="s" state="M"/>
+    <connection from="wb_b.250" to="wb_b.300" fromLane="1" toLane="1" via=":wb_b.300_0_1" dir="s" state="M"/>
+    <connection from="wb_b.250" to="wb_b.300" fromLane="2" toLane="2" via=":wb_b.300_0_2" dir="s" state="M"/>
+    <connection from="wb_b.250" to="wb_b.300" fromLane="3" toLane="3" via=":wb_b.300_0_3" dir="s" state="M"/>
+    <connection from="wb_b.300" to="wb_b.350" fromLane="0" toLane="0" via=":wb_b.350_0_0" dir="s" state="M"/>
+    <connection from="wb_b.300" to="wb_b.350" fromLane="1" toLane="1" via=":wb_b.350_0_1" dir="s" state="M"/>
+    <connection from="wb_b.300" to="wb_b.350" fromLane="2" toLane="2" via=":wb_b.350_0_2" dir="s" state="M"/>
+    <connection from="wb_b.300" to="wb_b.350" fromLane="3" toLane="3" via=":wb_b.350_0_3" dir="s" state="M"/>
+    <connection from="wb_b.350" to="wb_b.400" fromLane="0" toLane="0" via=":wb_b.400_0_0" dir="s" state="M"/>
+    <connection from="wb_b.350" to="wb_b.400" fromLane="1" toLane="1" via=":wb_b.400_0_1" dir="s" state="M"/>
+    <connection from="wb_b.350" to="wb_b.400" fromLane="2" toLane="2" via=":wb_b.400_0_2" dir="s" state="M"/>
+    <connection from="wb_b.350" to="wb_b.400" fromLane="3" toLane="3" via=":wb_b.400_0_3" dir="s" state="M"/>
+    <connection from="wb_b.400" to="wb_c" fromLane="0" toLane="0" via=":wb_on_2_0" dir="s" state="M"/>
+    <connection from="wb_b.400" to="wb_c" fromLane="1" toLane="1" via=":wb_on_2_1" dir="s" state="M"/>
+    <connection from="wb_b.400" to="wb_c" fromLane="2" toLane="2" via=":wb_on_2_2" dir="s" state="M"/>
+    <connection from="wb_b.400" to="wb_c" fromLane="3" toLane="3" via=":wb_on_2_3" dir="s" state="M"/>
+    <connection from="wb_b.50" to="wb_b.100" fromLane="0" toLane="0" via=":wb_b.100_0_0" dir="s" state="M"/>
+    <connection from="wb_b.50" to="wb_b.100" fromLane="1" toLane="1" via=":wb_b.100_0_1" dir="s" state="M"/>
+    <connection from="wb_b.50" to="wb_b.100" fromLane="2" toLane="2" via=":wb_b.100_0_2" dir="s" state="M"/>
+    <connection from="wb_b.50" to="wb_b.100" fromLane="3" toLane="3" via=":wb_b.100_0_3" dir="s" state="M"/>
+    <connection from="wb_c" to="wb_c.49" fromLane="0" toLane="0" via=":wb_c.49_0_0" dir="s" state="M"/>
+    <connection from="wb_c" to="wb_c.49" fromLane="1" toLane="1" via=":wb_c.49_0_1" dir="s" state="M"/>
+    <connection from="wb_c" to="wb_c.49" fromLane="2" toLane="2" via=":wb_c.49_0_2" dir="s" state="M"/>
+    <connection from="wb_c" to="wb_c.49" fromLane="3" toLane="3" via=":wb_c.49_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1037" to="wb_c.1087" fromLane="0" toLane="0" via=":wb_c.1087_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1037" to="wb_c.1087" fromLane="1" toLane="1" via=":wb_c.1087_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1037" to="wb_c.1087" fromLane="2" toLane="2" via=":wb_c.1087_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1037" to="wb_c.1087" fromLane="3" toLane="3" via=":wb_c.1087_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1087" to="wb_c.1136" fromLane="0" toLane="0" via=":wb_c.1136_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1087" to="wb_c.1136" fromLane="1" toLane="1" via=":wb_c.1136_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1087" to="wb_c.1136" fromLane="2" toLane="2" via=":wb_c.1136_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1087" to="wb_c.1136" fromLane="3" toLane="3" via=":wb_c.1136_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1136" to="wb_c.1185" fromLane="0" toLane="0" via=":wb_c.1185_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1136" to="wb_c.1185" fromLane="1" toLane="1" via=":wb_c.1185_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1136" to="wb_c.1185" fromLane="2" toLane="2" via=":wb_c.1185_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1136" to="wb_c.1185" fromLane="3" toLane="3" via=":wb_c.1185_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1185" to="wb_c.1235" fromLane="0" toLane="0" via=":wb_c.1235_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1185" to="wb_c.1235" fromLane="1" toLane="1" via=":wb_c.1235_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1185" to="wb_c.1235" fromLane="2" toLane="2" via=":wb_c.1235_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1185" to="wb_c.1235" fromLane="3" toLane="3" via=":wb_c.1235_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1235" to="wb_c.1284" fromLane="0" toLane="0" via=":wb_c.1284_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1235" to="wb_c.1284" fromLane="1" toLane="1" via=":wb_c.1284_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1235" to="wb_c.1284" fromLane="2" toLane="2" via=":wb_c.1284_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1235" to="wb_c.1284" fromLane="3" toLane="3" via=":wb_c.1284_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1284" to="wb_c.1334" fromLane="0" toLane="0" via=":wb_c.1334_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1284" to="wb_c.1334" fromLane="1" toLane="1" via=":wb_c.1334_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1284" to="wb_c.1334" fromLane="2" toLane="2" via=":wb_c.1334_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1284" to="wb_c.1334" fromLane="3" toLane="3" via=":wb_c.1334_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1334" to="wb_c.1383" fromLane="0" toLane="0" via=":wb_c.1383_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1334" to="wb_c.1383" fromLane="1" toLane="1" via=":wb_c.1383_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1334" to="wb_c.1383" fromLane="2" toLane="2" via=":wb_c.1383_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1334" to="wb_c.1383" fromLane="3" toLane="3" via=":wb_c.1383_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1383" to="wb_c.1432" fromLane="0" toLane="0" via=":wb_c.1432_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1383" to="wb_c.1432" fromLane="1" toLane="1" via=":wb_c.1432_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1383" to="wb_c.1432" fromLane="2" toLane="2" via=":wb_c.1432_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1383" to="wb_c.1432" fromLane="3" toLane="3" via=":wb_c.1432_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1432" to="wb_c.1482" fromLane="0" toLane="0" via=":wb_c.1482_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1432" to="wb_c.1482" fromLane="1" toLane="1" via=":wb_c.1482_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1432" to="wb_c.1482" fromLane="2" toLane="2" via=":wb_c.1482_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1432" to="wb_c.1482" fromLane="3" toLane="3" via=":wb_c.1482_0_3" dir="s" state="M"/>
+    <connection from="wb_c.148" to="wb_c.198" fromLane="0" toLane="0" via=":wb_c.198_0_0" dir="s" state="M"/>
+    <connection from="wb_c.148" to="wb_c.198" fromLane="1" toLane="1" via=":wb_c.198_0_1" dir="s" state="M"/>
+    <connection from="wb_c.148" to="wb_c.198" fromLane="2" toLane="2" via=":wb_c.198_0_2" dir="s" state="M"/>
+    <connection from="wb_c.148" to="wb_c.198" fromLane="3" toLane="3" via=":wb_c.198_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1482" to="wb_c.1531" fromLane="0" toLane="0" via=":wb_c.1531_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1482" to="wb_c.1531" fromLane="1" toLane="1" via=":wb_c.1531_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1482" to="wb_c.1531" fromLane="2" toLane="2" via=":wb_c.1531_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1482" to="wb_c.1531" fromLane="3" toLane="3" via=":wb_c.1531_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1531" to="wb_c.1581" fromLane="0" toLane="0" via=":wb_c.1581_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1531" to="wb_c.1581" fromLane="1" toLane="1" via=":wb_c.1581_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1531" to="wb_c.1581" fromLane="2" toLane="2" via=":wb_c.1581_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1531" to="wb_c.1581" fromLane="3" toLane="3" via=":wb_c.1581_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1581" to="wb_c.1630" fromLane="0" toLane="0" via=":wb_c.1630_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1581" to="wb_c.1630" fromLane="1" toLane="1" via=":wb_c.1630_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1581" to="wb_c.1630" fromLane="2" toLane="2" via=":wb_c.1630_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1581" to="wb_c.1630" fromLane="3" toLane="3" via=":wb_c.1630_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1630" to="wb_c.1679" fromLane="0" toLane="0" via=":wb_c.1679_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1630" to="wb_c.1679" fromLane="1" toLane="1" via=":wb_c.1679_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1630" to="wb_c.1679" fromLane="2" toLane="2" via=":wb_c.1679_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1630" to="wb_c.1679" fromLane="3" toLane="3" via=":wb_c.1679_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1679" to="wb_c.1729" fromLane="0" toLane="0" via=":wb_c.1729_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1679" to="wb_c.1729" fromLane="1" toLane="1" via=":wb_c.1729_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1679" to="wb_c.1729" fromLane="2" toLane="2" via=":wb_c.1729_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1679" to="wb_c.1729" fromLane="3" toLane="3" via=":wb_c.1729_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1729" to="wb_c.1778" fromLane="0" toLane="0" via=":wb_c.1778_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1729" to="wb_c.1778" fromLane="1" toLane="1" via=":wb_c.1778_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1729" to="wb_c.1778" fromLane="2" toLane="2" via=":wb_c.1778_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1729" to="wb_c.1778" fromLane="3" toLane="3" via=":wb_c.1778_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1778" to="wb_c.1828" fromLane="0" toLane="0" via=":wb_c.1828_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1778" to="wb_c.1828" fromLane="1" toLane="1" via=":wb_c.1828_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1778" to="wb_c.1828" fromLane="2" toLane="2" via=":wb_c.1828_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1778" to="wb_c.1828" fromLane="3" toLane="3" via=":wb_c.1828_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1828" to="wb_c.1877" fromLane="0" toLane="0" via=":wb_c.1877_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1828" to="wb_c.1877" fromLane="1" toLane="1" via=":wb_c.1877_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1828" to="wb_c.1877" fromLane="2" toLane="2" via=":wb_c.1877_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1828" to="wb_c.1877" fromLane="3" toLane="3" via=":wb_c.1877_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1877" to="wb_c.1926" fromLane="0" toLane="0" via=":wb_c.1926_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1877" to="wb_c.1926" fromLane="1" toLane="1" via=":wb_c.1926_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1877" to="wb_c.1926" fromLane="2" toLane="2" via=":wb_c.1926_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1877" to="wb_c.1926" fromLane="3" toLane="3" via=":wb_c.1926_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1926" to="wb_c.1976" fromLane="0" toLane="0" via=":wb_c.1976_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1926" to="wb_c.1976" fromLane="1" toLane="1" via=":wb_c.1976_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1926" to="wb_c.1976" fromLane="2" toLane="2" via=":wb_c.1976_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1926" to="wb_c.1976" fromLane="3" toLane="3" via=":wb_c.1976_0_3" dir="s" state="M"/>
+    <connection from="wb_c.1976" to="wb_c.2025" fromLane="0" toLane="0" via=":wb_c.2025_0_0" dir="s" state="M"/>
+    <connection from="wb_c.1976" to="wb_c.2025" fromLane="1" toLane="1" via=":wb_c.2025_0_1" dir="s" state="M"/>
+    <connection from="wb_c.1976" to="wb_c.2025" fromLane="2" toLane="2" via=":wb_c.2025_0_2" dir="s" state="M"/>
+    <connection from="wb_c.1976" to="wb_c.2025" fromLane="3" toLane="3" via=":wb_c.2025_0_3" dir="s" state="M"/>
+    <connection from="wb_c.198" to="wb_c.247" fromLane="0" toLane="0" via=":wb_c.247_0_0" dir="s" state="M"/>
+    <connection from="wb_c.198" to="wb_c.247" fromLane="1" toLane="1" via=":wb_c.247_0_1" dir="s" state="M"/>
+    <connection from="wb_c.198" to="wb_c.247" fromLane="2" toLane="2" via=":wb_c.247_0_2" dir="s" state="M"/>
+    <connection from="wb_c.198" to="wb_c.247" fromLane="3" toLane="3" via=":wb_c.247_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2025" to="wb_c.2075" fromLane="0" toLane="0" via=":wb_c.2075_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2025" to="wb_c.2075" fromLane="1" toLane="1" via=":wb_c.2075_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2025" to="wb_c.2075" fromLane="2" toLane="2" via=":wb_c.2075_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2025" to="wb_c.2075" fromLane="3" toLane="3" via=":wb_c.2075_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2075" to="wb_c.2124" fromLane="0" toLane="0" via=":wb_c.2124_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2075" to="wb_c.2124" fromLane="1" toLane="1" via=":wb_c.2124_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2075" to="wb_c.2124" fromLane="2" toLane="2" via=":wb_c.2124_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2075" to="wb_c.2124" fromLane="3" toLane="3" via=":wb_c.2124_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2124" to="wb_c.2173" fromLane="0" toLane="0" via=":wb_c.2173_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2124" to="wb_c.2173" fromLane="1" toLane="1" via=":wb_c.2173_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2124" to="wb_c.2173" fromLane="2" toLane="2" via=":wb_c.2173_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2124" to="wb_c.2173" fromLane="3" toLane="3" via=":wb_c.2173_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2173" to="wb_c.2223" fromLane="0" toLane="0" via=":wb_c.2223_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2173" to="wb_c.2223" fromLane="1" toLane="1" via=":wb_c.2223_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2173" to="wb_c.2223" fromLane="2" toLane="2" via=":wb_c.2223_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2173" to="wb_c.2223" fromLane="3" toLane="3" via=":wb_c.2223_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2223" to="wb_c.2272" fromLane="0" toLane="0" via=":wb_c.2272_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2223" to="wb_c.2272" fromLane="1" toLane="1" via=":wb_c.2272_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2223" to="wb_c.2272" fromLane="2" toLane="2" via=":wb_c.2272_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2223" to="wb_c.2272" fromLane="3" toLane="3" via=":wb_c.2272_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2272" to="wb_c.2322" fromLane="0" toLane="0" via=":wb_c.2322_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2272" to="wb_c.2322" fromLane="1" toLane="1" via=":wb_c.2322_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2272" to="wb_c.2322" fromLane="2" toLane="2" via=":wb_c.2322_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2272" to="wb_c.2322" fromLane="3" toLane="3" via=":wb_c.2322_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2322" to="wb_c.2371" fromLane="0" toLane="0" via=":wb_c.2371_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2322" to="wb_c.2371" fromLane="1" toLane="1" via=":wb_c.2371_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2322" to="wb_c.2371" fromLane="2" toLane="2" via=":wb_c.2371_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2322" to="wb_c.2371" fromLane="3" toLane="3" via=":wb_c.2371_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2371" to="wb_c.2420" fromLane="0" toLane="0" via=":wb_c.2420_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2371" to="wb_c.2420" fromLane="1" toLane="1" via=":wb_c.2420_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2371" to="wb_c.2420" fromLane="2" toLane="2" via=":wb_c.2420_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2371" to="wb_c.2420" fromLane="3" toLane="3" via=":wb_c.2420_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2420" to="wb_c.2470" fromLane="0" toLane="0" via=":wb_c.2470_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2420" to="wb_c.2470" fromLane="1" toLane="1" via=":wb_c.2470_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2420" to="wb_c.2470" fromLane="2" toLane="2" via=":wb_c.2470_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2420" to="wb_c.2470" fromLane="3" toLane="3" via=":wb_c.2470_0_3" dir="s" state="M"/>
+    <connection from="wb_c.247" to="wb_c.296" fromLane="0" toLane="0" via=":wb_c.296_0_0" dir="s" state="M"/>
+    <connection from="wb_c.247" to="wb_c.296" fromLane="1" toLane="1" via=":wb_c.296_0_1" dir="s" state="M"/>
+    <connection from="wb_c.247" to="wb_c.296" fromLane="2" toLane="2" via=":wb_c.296_0_2" dir="s" state="M"/>
+    <connection from="wb_c.247" to="wb_c.296" fromLane="3" toLane="3" via=":wb_c.296_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2470" to="wb_c.2519" fromLane="0" toLane="0" via=":wb_c.2519_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2470" to="wb_c.2519" fromLane="1" toLane="1" via=":wb_c.2519_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2470" to="wb_c.2519" fromLane="2" toLane="2" via=":wb_c.2519_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2470" to="wb_c.2519" fromLane="3" toLane="3" via=":wb_c.2519_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2519" to="wb_c.2569" fromLane="0" toLane="0" via=":wb_c.2569_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2519" to="wb_c.2569" fromLane="1" toLane="1" via=":wb_c.2569_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2519" to="wb_c.2569" fromLane="2" toLane="2" via=":wb_c.2569_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2519" to="wb_c.2569" fromLane="3" toLane="3" via=":wb_c.2569_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2569" to="wb_c.2618" fromLane="0" toLane="0" via=":wb_c.2618_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2569" to="wb_c.2618" fromLane="1" toLane="1" via=":wb_c.2618_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2569" to="wb_c.2618" fromLane="2" toLane="2" via=":wb_c.2618_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2569" to="wb_c.2618" fromLane="3" toLane="3" via=":wb_c.2618_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2618" to="wb_c.2667" fromLane="0" toLane="0" via=":wb_c.2667_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2618" to="wb_c.2667" fromLane="1" toLane="1" via=":wb_c.2667_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2618" to="wb_c.2667" fromLane="2" toLane="2" via=":wb_c.2667_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2618" to="wb_c.2667" fromLane="3" toLane="3" via=":wb_c.2667_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2667" to="wb_c.2717" fromLane="0" toLane="0" via=":wb_c.2717_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2667" to="wb_c.2717" fromLane="1" toLane="1" via=":wb_c.2717_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2667" to="wb_c.2717" fromLane="2" toLane="2" via=":wb_c.2717_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2667" to="wb_c.2717" fromLane="3" toLane="3" via=":wb_c.2717_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2717" to="wb_c.2766" fromLane="0" toLane="0" via=":wb_c.2766_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2717" to="wb_c.2766" fromLane="1" toLane="1" via=":wb_c.2766_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2717" to="wb_c.2766" fromLane="2" toLane="2" via=":wb_c.2766_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2717" to="wb_c.2766" fromLane="3" toLane="3" via=":wb_c.2766_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2766" to="wb_c.2816" fromLane="0" toLane="0" via=":wb_c.2816_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2766" to="wb_c.2816" fromLane="1" toLane="1" via=":wb_c.2816_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2766" to="wb_c.2816" fromLane="2" toLane="2" via=":wb_c.2816_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2766" to="wb_c.2816" fromLane="3" toLane="3" via=":wb_c.2816_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2816" to="wb_c.2865" fromLane="0" toLane="0" via=":wb_c.2865_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2816" to="wb_c.2865" fromLane="1" toLane="1" via=":wb_c.2865_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2816" to="wb_c.2865" fromLane="2" toLane="2" via=":wb_c.2865_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2816" to="wb_c.2865" fromLane="3" toLane="3" via=":wb_c.2865_0_3" dir="s" state="M"/>
+    <connection from="wb_c.2865" to="wb_c.2914" fromLane="0" toLane="0" via=":wb_c.2914_0_0" dir="s" state="M"/>
+    <connection from="wb_c.2865" to="wb_c.2914" fromLane="1" toLane="1" via=":wb_c.2914_0_1" dir="s" state="M"/>
+    <connection from="wb_c.2865" to="wb_c.2914" fromLane="2" toLane="2" via=":wb_c.2914_0_2" dir="s" state="M"/>
+    <connection from="wb_c.2865" to="wb_c.2914" fromLane="3" toLane="3" via=":wb_c.2914_0_3" dir="s" state="M"/>
+    <connection from="wb_c.296" to="wb_c.346" fromLane="0" toLane="0" via=":wb_c.346_0_0" dir="s" state="M"/>
+    <connection from="wb_c.296" to="wb_c.346" fromLane="1" toLane="1" via=":wb_c.346_0_1" dir="s" state="M"/>
+    <connection from="wb_c.296" to="wb_c.346" fromLane="2" toLane="2" via=":wb_c.346_0_2" dir="s" state="M"/>
+    <connection from="wb_c.296" to="wb_c.346" fromLane="3" toLane="3" via=":wb_c.346_0_3" dir="s" state="M"/>
+    <connection from="wb_c.346" to="wb_c.395" fromLane="0" toLane="0" via=":wb_c.395_0_0" dir="s" state="M"/>
+    <connection from="wb_c.346" to="wb_c.395" fromLane="1" toLane="1" via=":wb_c.395_0_1" dir="s" state="M"/>
+    <connection from="wb_c.346" to="wb_c.395" fromLane="2" toLane="2" via=":wb_c.395_0_2" dir="s" state="M"/>
+    <connection from="wb_c.346" to="wb_c.395" fromLane="3" toLane="3" via=":wb_c.395_0_3" dir="s" state="M"/>
+    <connection from="wb_c.395" to="wb_c.445" fromLane="0" toLane="0" via=":wb_c.445_0_0" dir="s" state="M"/>
+    <connection from="wb_c.395" to="wb_c.445" fromLane="1" toLane="1" via=":wb_c.445_0_1" dir="s" state="M"/>
+    <connection from="wb_c.395" to="wb_c.445" fromLane="2" toLane="2" via=":wb_c.445_0_2" dir="s" state="M"/>
+    <connection from="wb_c.395" to="wb_c.445" fromLane="3" toLane="3" via=":wb_c.445_0_3" dir="s" state="M"/>
+    <connection from="wb_c.445" to="wb_c.494" fromLane="0" toLane="0" via=":wb_c.494_0_0" dir="s" state="M"/>
+    <connection from="wb_c.445" to="wb_c.494" fromLane="1" toLane="1" via=":wb_c.494_0_1" dir="s" state="M"/>
+    <connection from="wb_c.445" to="wb_c.494" fromLane="2" toLane="2" via=":wb_c.494_0_2" dir="s" state="M"/>
+    <connection from="wb_c.445" to="wb_c.494" fromLane="3" toLane="3" via=":wb_c.494_0_3" dir="s" state="M"/>
+    <connection from="wb_c.49" to="wb_c.99" fromLane="0" toLane="0" via=":wb_c.99_0_0" dir="s" state="M"/>
+    <connection from="wb_c.49" to="wb_c.99" fromLane="1" toLane="1" via=":wb_c.99_0_1" dir="s" state="M"/>
+    <connection from="wb_c.49" to="wb_c.99" fromLane="2" toLane="2" via=":wb_c.99_0_2" dir="s" state="M"/>
+    <connection from="wb_c.49" to="wb_c.99" fromLane="3" toLane="3" via=":wb_c.99_0_3" dir="s" state="M"/>
+    <connection from="wb_c.494" to="wb_c.543" fromLane="0" toLane="0" via=":wb_c.543_0_0" dir="s" state="M"/>
+    <connection from="wb_c.494" to="wb_c.543" fromLane="1" toLane="1" via=":wb_c.543_0_1" dir="s" state="M"/>
+    <connection from="wb_c.494" to="wb_c.543" fromLane="2" toLane="2" via=":wb_c.543_0_2" dir="s" state="M"/>
+    <connection from="wb_c.494" to="wb_c.543" fromLane="3" toLane="3" via=":wb_c.543_0_3" dir="s" state="M"/>
+    <connection from="wb_c.543" to="wb_c.593" fromLane="0" toLane="0" via=":wb_c.593_0_0" dir="s" state="M"/>
+    <connection from="wb_c.543" to="wb_c.593" fromLane="1" toLane="1" via=":wb_c.593_0_1" dir="s" state="M"/>
+    <connection from="wb_c.543" to="wb_c.593" fromLane="2" toLane="2" via=":wb_c.593_0_2" dir="s" state="M"/>
+    <connection from="wb_c.543" to="wb_c.593" fromLane="3" toLane="3" via=":wb_c.593_0_3" dir="s" state="M"/>
+    <connection from="wb_c.593" to="wb_c.642" fromLane="0" toLane="0" via=":wb_c.642_0_0" dir="s" state="M"/>
+    <connection from="wb_c.593" to="wb_c.642" fromLane="1" toLane="1" via=":wb_c.642_0_1" dir="s" state="M"/>
+    <connection from="wb_c.593" to="wb_c.642" fromLane="2" toLane="2" via=":wb_c.642_0_2" dir="s" state="M"/>
+    <connection from="wb_c.593" to="wb_c.642" fromLane="3" toLane="3" via=":wb_c.642_0_3" dir="s" state="M"/>
+    <connection from="wb_c.642" to="wb_c.692" fromLane="0" toLane="0" via=":wb_c.692_0_0" dir="s" state="M"/>
+    <connection from="wb_c.642" to="wb_c.692" fromLane="1" toLane="1" via=":wb_c.692_0_1" dir="s" state="M"/>
+    <connection from="wb_c.642" to="wb_c.692" fromLane="2" toLane="2" via=":wb_c.692_0_2" dir="s" state="M"/>
+    <connection from="wb_c.642" to="wb_c.692" fromLane="3" toLane="3" via=":wb_c.692_0_3" dir="s" state="M"/>
+    <connection from="wb_c.692" to="wb_c.741" fromLane="0" toLane="0" via=":wb_c.741_0_0" dir="s" state="M"/>
+    <connection from="wb_c.692" to="wb_c.741" fromLane="1" toLane="1" via=":wb_c.741_0_1" dir="s" state="M"/>
+    <connection from="wb_c.692" to="wb_c.741" fromLane="2" toLane="2" via=":wb_c.741_0_2" dir="s" state="M"/>
+    <connection from="wb_c.692" to="wb_c.741" fromLane="3" toLane="3" via=":wb_c.741_0_3" dir="s" state="M"/>
+    <connection from="wb_c.741" to="wb_c.790" fromLane="0" toLane="0" via=":wb_c.790_0_0" dir="s" state="M"/>
+    <connection from="wb_c.741" to="wb_c.790" fromLane="1" toLane="1" via=":wb_c.790_0_1" dir="s" state="M"/>
+    <connection from="wb_c.741" to="wb_c.790" fromLane="2" toLane="2" via=":wb_c.790_0_2" dir="s" state="M"/>
+    <connection from="wb_c.741" to="wb_c.790" fromLane="3" toLane="3" via=":wb_c.790_0_3" dir="s" state="M"/>
+    <connection from="wb_c.790" to="wb_c.840" fromLane="0" toLane="0" via=":wb_c.840_0_0" dir="s" state="M"/>
+    <connection from="wb_c.790" to="wb_c.840" fromLane="1" toLane="1" via=":wb_c.840_0_1" dir="s" state="M"/>
+    <connection from="wb_c.790" to="wb_c.840" fromLane="2" toLane="2" via=":wb_c.840_0_2" dir="s" state="M"/>
+    <connection from="wb_c.790" to="wb_c.840" fromLane="3" toLane="3" via=":wb_c.840_0_3" dir="s" state="M"/>
+    <connection from="wb_c.840" to="wb_c.889" fromLane="0" toLane="0" via=":wb_c.889_0_0" dir="s" state="M"/>
+    <connection from="wb_c.840" to="wb_c.889" fromLane="1" toLane="1" via=":wb_c.889_0_1" dir="s" state="M"/>
+    <connection from="wb_c.840" to="wb_c.889" fromLane="2" toLane="2" via=":wb_c.889_0_2" dir="s" state="M"/>
+    <connection from="wb_c.840" to="wb_c.889" fromLane="3" toLane="3" via=":wb_c.889_0_3" dir="s" state="M"/>
+    <connection from="wb_c.889" to="wb_c.939" fromLane="0" toLane="0" via=":wb_c.939_0_0" dir="s" state="M"/>
+    <connection from="wb_c.889" to="wb_c.939" fromLane="1" toLane="1" via=":wb_c.939_0_1" dir="s" state="M"/>
+    <connection from="wb_c.889" to="wb_c.939" fromLane="2" toLane="2" via=":wb_c.939_0_2" dir="s" state="M"/>
+    <connection from="wb_c.889" to="wb_c.939" fromLane="3" toLane="3" via=":wb_c.939_0_3" dir="s" state="M"/>
+    <connection from="wb_c.939" to="wb_c.988" fromLane="0" toLane="0" via=":wb_c.988_0_0" dir="s" state="M"/>
+    <connection from="wb_c.939" to="wb_c.988" fromLane="1" toLane="1" via=":wb_c.988_0_1" dir="s" state="M"/>
+    <connection from="wb_c.939" to="wb_c.988" fromLane="2" toLane="2" via=":wb_c.988_0_2" dir="s" state="M"/>
+    <connection from="wb_c.939" to="wb_c.988" fromLane="3" toLane="3" via=":wb_c.988_0_3" dir="s" state="M"/>
+    <connection from="wb_c.988" to="wb_c.1037" fromLane="0" toLane="0" via=":wb_c.1037_0_0" dir="s" state="M"/>
+    <connection from="wb_c.988" to="wb_c.1037" fromLane="1" toLane="1" via=":wb_c.1037_0_1" dir="s" state="M"/>
+    <connection from="wb_c.988" to="wb_c.1037" fromLane="2" toLane="2" via=":wb_c.1037_0_2" dir="s" state="M"/>
+    <connection from="wb_c.988" to="wb_c.1037" fromLane="3" toLane="3" via=":wb_c.1037_0_3" dir="s" state="M"/>
+    <connection from="wb_c.99" to="wb_c.148" fromLane="0" toLane="0" via=":wb_c.148_0_0" dir="s" state="M"/>
+    <connection from="wb_c.99" to="wb_c.148" fromLane="1" toLane="1" via=":wb_c.148_0_1" dir="s" state="M"/>
+    <connection from="wb_c.99" to="wb_c.148" fromLane="2" toLane="2" via=":wb_c.148_0_2" dir="s" state="M"/>
+    <connection from="wb_c.99" to="wb_c.148" fromLane="3" toLane="3" via=":wb_c.148_0_3" dir="s" state="M"/>
+    <connection from="wb_entry" to="wb_entry.43" fromLane="0" toLane="0" via=":wb_entry.43_0_0" dir="s" state="M"/>
+    <connection from="wb_entry.130" to="wb_c" fromLane="0" toLane="0" via=":wb_on_0_0" dir="s" state="m"/>
+    <connection from="wb_entry.130" to="wb_c" fromLane="0" toLane="1" via=":wb_on_0_1" dir="s" state="m"/>
+    <connection from="wb_entry.43" to="wb_entry.87" fromLane="0" toLane="0" via=":wb_entry.87_0_0" dir="s" state="M"/>
+    <connection from="wb_entry.87" to="wb_entry.130" fromLane="0" toLane="0" via=":wb_entry.130_0_0" dir="s" state="M"/>
+    <connection from="wb_exit" to="wb_exit.46" fromLane="0" toLane="0" via=":wb_exit.46_0_0" dir="s" state="M"/>
+    <connection from="wb_exit.137" to="n13" fromLane="0" toLane="0" via=":n1_1_0" dir="r" state="M"/>
+    <connection from="wb_exit.137" to="n12" fromLane="0" toLane="0" via=":n1_2_0" dir="s" state="M"/>
+    <connection from="wb_exit.46" to="wb_exit.91" fromLane="0" toLane="0" via=":wb_exit.91_0_0" dir="s" state="M"/>
+    <connection from="wb_exit.91" to="wb_exit.137" fromLane="0" toLane="0" via=":wb_exit.137_0_0" dir="s" state="M"/>
 
+    <connection from=":eb_a.100_0" to="eb_a.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_a.100_0" to="eb_a.100" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_a.100_0" to="eb_a.100" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_a.100_0" to="eb_a.100" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_a.150_0" to="eb_a.150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_a.150_0" to="eb_a.150" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_a.150_0" to="eb_a.150" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_a.150_0" to="eb_a.150" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_a.200_0" to="eb_a.200" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_a.200_0" to="eb_a.200" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_a.200_0" to="eb_a.200" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_a.200_0" to="eb_a.200" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_a.50_0" to="eb_a.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_a.50_0" to="eb_a.50" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_a.50_0" to="eb_a.50" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_a.50_0" to="eb_a.50" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.100_0" to="eb_b.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.100_0" to="eb_b.100" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.100_0" to="eb_b.100" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.100_0" to="eb_b.100" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.150_0" to="eb_b.150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.150_0" to="eb_b.150" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.150_0" to="eb_b.150" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.150_0" to="eb_b.150" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.200_0" to="eb_b.200" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.200_0" to="eb_b.200" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.200_0" to="eb_b.200" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.200_0" to="eb_b.200" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.250_0" to="eb_b.250" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.250_0" to="eb_b.250" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.250_0" to="eb_b.250" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.250_0" to="eb_b.250" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.300_0" to="eb_b.300" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.300_0" to="eb_b.300" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.300_0" to="eb_b.300" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.300_0" to="eb_b.300" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.350_0" to="eb_b.350" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.350_0" to="eb_b.350" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.350_0" to="eb_b.350" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.350_0" to="eb_b.350" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.400_0" to="eb_b.400" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.400_0" to="eb_b.400" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.400_0" to="eb_b.400" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.400_0" to="eb_b.400" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_b.50_0" to="eb_b.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_b.50_0" to="eb_b.50" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_b.50_0" to="eb_b.50" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_b.50_0" to="eb_b.50" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1037_0" to="eb_c.1037" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1037_0" to="eb_c.1037" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1037_0" to="eb_c.1037" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1037_0" to="eb_c.1037" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1086_0" to="eb_c.1086" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1086_0" to="eb_c.1086" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1086_0" to="eb_c.1086" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1086_0" to="eb_c.1086" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1136_0" to="eb_c.1136" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1136_0" to="eb_c.1136" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1136_0" to="eb_c.1136" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1136_0" to="eb_c.1136" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1185_0" to="eb_c.1185" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1185_0" to="eb_c.1185" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1185_0" to="eb_c.1185" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1185_0" to="eb_c.1185" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1235_0" to="eb_c.1235" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1235_0" to="eb_c.1235" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1235_0" to="eb_c.1235" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1235_0" to="eb_c.1235" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1284_0" to="eb_c.1284" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1284_0" to="eb_c.1284" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1284_0" to="eb_c.1284" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1284_0" to="eb_c.1284" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1333_0" to="eb_c.1333" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1333_0" to="eb_c.1333" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1333_0" to="eb_c.1333" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1333_0" to="eb_c.1333" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1383_0" to="eb_c.1383" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1383_0" to="eb_c.1383" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1383_0" to="eb_c.1383" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1383_0" to="eb_c.1383" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1432_0" to="eb_c.1432" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1432_0" to="eb_c.1432" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1432_0" to="eb_c.1432" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1432_0" to="eb_c.1432" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.148_0" to="eb_c.148" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.148_0" to="eb_c.148" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.148_0" to="eb_c.148" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.148_0" to="eb_c.148" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1482_0" to="eb_c.1482" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1482_0" to="eb_c.1482" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1482_0" to="eb_c.1482" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1482_0" to="eb_c.1482" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1531_0" to="eb_c.1531" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1531_0" to="eb_c.1531" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1531_0" to="eb_c.1531" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1531_0" to="eb_c.1531" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1580_0" to="eb_c.1580" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1580_0" to="eb_c.1580" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1580_0" to="eb_c.1580" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1580_0" to="eb_c.1580" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1630_0" to="eb_c.1630" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1630_0" to="eb_c.1630" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1630_0" to="eb_c.1630" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1630_0" to="eb_c.1630" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1679_0" to="eb_c.1679" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1679_0" to="eb_c.1679" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1679_0" to="eb_c.1679" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1679_0" to="eb_c.1679" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1728_0" to="eb_c.1728" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1728_0" to="eb_c.1728" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1728_0" to="eb_c.1728" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1728_0" to="eb_c.1728" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1778_0" to="eb_c.1778" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1778_0" to="eb_c.1778" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1778_0" to="eb_c.1778" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1778_0" to="eb_c.1778" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1827_0" to="eb_c.1827" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1827_0" to="eb_c.1827" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1827_0" to="eb_c.1827" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1827_0" to="eb_c.1827" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1877_0" to="eb_c.1877" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1877_0" to="eb_c.1877" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1877_0" to="eb_c.1877" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1877_0" to="eb_c.1877" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1926_0" to="eb_c.1926" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1926_0" to="eb_c.1926" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1926_0" to="eb_c.1926" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1926_0" to="eb_c.1926" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.1975_0" to="eb_c.1975" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.1975_0" to="eb_c.1975" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.1975_0" to="eb_c.1975" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.1975_0" to="eb_c.1975" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.198_0" to="eb_c.198" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.198_0" to="eb_c.198" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.198_0" to="eb_c.198" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.198_0" to="eb_c.198" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2025_0" to="eb_c.2025" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2025_0" to="eb_c.2025" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2025_0" to="eb_c.2025" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2025_0" to="eb_c.2025" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2074_0" to="eb_c.2074" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2074_0" to="eb_c.2074" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2074_0" to="eb_c.2074" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2074_0" to="eb_c.2074" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2124_0" to="eb_c.2124" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2124_0" to="eb_c.2124" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2124_0" to="eb_c.2124" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2124_0" to="eb_c.2124" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2173_0" to="eb_c.2173" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2173_0" to="eb_c.2173" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2173_0" to="eb_c.2173" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2173_0" to="eb_c.2173" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2222_0" to="eb_c.2222" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2222_0" to="eb_c.2222" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2222_0" to="eb_c.2222" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2222_0" to="eb_c.2222" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2272_0" to="eb_c.2272" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2272_0" to="eb_c.2272" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2272_0" to="eb_c.2272" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2272_0" to="eb_c.2272" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2321_0" to="eb_c.2321" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2321_0" to="eb_c.2321" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2321_0" to="eb_c.2321" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2321_0" to="eb_c.2321" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2370_0" to="eb_c.2370" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2370_0" to="eb_c.2370" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2370_0" to="eb_c.2370" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2370_0" to="eb_c.2370" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2420_0" to="eb_c.2420" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2420_0" to="eb_c.2420" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2420_0" to="eb_c.2420" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2420_0" to="eb_c.2420" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2469_0" to="eb_c.2469" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2469_0" to="eb_c.2469" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2469_0" to="eb_c.2469" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2469_0" to="eb_c.2469" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.247_0" to="eb_c.247" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.247_0" to="eb_c.247" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.247_0" to="eb_c.247" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.247_0" to="eb_c.247" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2519_0" to="eb_c.2519" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2519_0" to="eb_c.2519" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2519_0" to="eb_c.2519" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2519_0" to="eb_c.2519" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2568_0" to="eb_c.2568" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2568_0" to="eb_c.2568" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2568_0" to="eb_c.2568" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2568_0" to="eb_c.2568" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2617_0" to="eb_c.2617" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2617_0" to="eb_c.2617" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2617_0" to="eb_c.2617" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2617_0" to="eb_c.2617" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2667_0" to="eb_c.2667" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2667_0" to="eb_c.2667" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2667_0" to="eb_c.2667" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2667_0" to="eb_c.2667" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2716_0" to="eb_c.2716" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2716_0" to="eb_c.2716" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2716_0" to="eb_c.2716" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2716_0" to="eb_c.2716" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2766_0" to="eb_c.2766" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2766_0" to="eb_c.2766" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2766_0" to="eb_c.2766" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2766_0" to="eb_c.2766" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2815_0" to="eb_c.2815" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2815_0" to="eb_c.2815" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2815_0" to="eb_c.2815" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2815_0" to="eb_c.2815" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.2864_0" to="eb_c.2864" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.2864_0" to="eb_c.2864" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.2864_0" to="eb_c.2864" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.2864_0" to="eb_c.2864" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.296_0" to="eb_c.296" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.296_0" to="eb_c.296" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.296_0" to="eb_c.296" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.296_0" to="eb_c.296" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.346_0" to="eb_c.346" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.346_0" to="eb_c.346" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.346_0" to="eb_c.346" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.346_0" to="eb_c.346" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.395_0" to="eb_c.395" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.395_0" to="eb_c.395" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.395_0" to="eb_c.395" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.395_0" to="eb_c.395" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.444_0" to="eb_c.444" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.444_0" to="eb_c.444" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.444_0" to="eb_c.444" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.444_0" to="eb_c.444" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.49_0" to="eb_c.49" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.49_0" to="eb_c.49" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.49_0" to="eb_c.49" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.49_0" to="eb_c.49" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.494_0" to="eb_c.494" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.494_0" to="eb_c.494" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.494_0" to="eb_c.494" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.494_0" to="eb_c.494" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.543_0" to="eb_c.543" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.543_0" to="eb_c.543" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.543_0" to="eb_c.543" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.543_0" to="eb_c.543" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.593_0" to="eb_c.593" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.593_0" to="eb_c.593" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.593_0" to="eb_c.593" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.593_0" to="eb_c.593" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.642_0" to="eb_c.642" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.642_0" to="eb_c.642" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.642_0" to="eb_c.642" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.642_0" to="eb_c.642" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.691_0" to="eb_c.691" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.691_0" to="eb_c.691" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.691_0" to="eb_c.691" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.691_0" to="eb_c.691" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.741_0" to="eb_c.741" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.741_0" to="eb_c.741" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.741_0" to="eb_c.741" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.741_0" to="eb_c.741" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.790_0" to="eb_c.790" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.790_0" to="eb_c.790" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.790_0" to="eb_c.790" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.790_0" to="eb_c.790" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.840_0" to="eb_c.840" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.840_0" to="eb_c.840" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.840_0" to="eb_c.840" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.840_0" to="eb_c.840" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.889_0" to="eb_c.889" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.889_0" to="eb_c.889" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.889_0" to="eb_c.889" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.889_0" to="eb_c.889" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.938_0" to="eb_c.938" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.938_0" to="eb_c.938" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.938_0" to="eb_c.938" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.938_0" to="eb_c.938" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.988_0" to="eb_c.988" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.988_0" to="eb_c.988" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.988_0" to="eb_c.988" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.988_0" to="eb_c.988" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_c.99_0" to="eb_c.99" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_c.99_0" to="eb_c.99" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":eb_c.99_0" to="eb_c.99" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":eb_c.99_0" to="eb_c.99" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":eb_entry.130_0" to="eb_entry.130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_entry.43_0" to="eb_entry.43" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_entry.87_0" to="eb_entry.87" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_exit.137_0" to="eb_exit.137" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_exit.46_0" to="eb_exit.46" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":eb_exit.91_0" to="eb_exit.91" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":eb_off_0" to="eb_exit" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":eb_off_1" to="eb_b" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":eb_off_1" to="eb_b" fromLane="1" toLane="1" dir="s" state="M"/>
@@ -393,12 +4167,28 @@
     <connection from=":n1_2" to="n12" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n1_3" to="n13" fromLane="0" toLane="0" via=":n1_4_0" dir="l" state="m"/>
     <connection from=":n1_4" to="n13" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n12.40_0" to="n12.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12.40_1" to="-n12.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12.80_0" to="n12.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n12.80_1" to="-n12.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13.100_0" to="-n13.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13.100_1" to="n13.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13.50_0" to="-n13.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n13.50_1" to="n13.50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n2_0" to="wb_entry" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n2_1" to="-n12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n2_2" to="n24" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n2_3" to="wb_entry" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n24.100_0" to="-n24.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n24.100_1" to="n24.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n24.50_0" to="-n24.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n24.50_1" to="n24.50" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n3_0" to="n34" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n3_1" to="-n13" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n34.40_0" to="n34.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n34.40_1" to="-n34.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n34.80_0" to="n34.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n34.80_1" to="-n34.40" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n4_0" to="-n24" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n4_1" to="-n34" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s1_0" to="s13" fromLane="0" toLane="0" via=":s1_4_0" dir="l" state="m"/>
@@ -406,14 +4196,316 @@
     <connection from=":s1_1" to="s12" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s1_2" to="s13" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s1_3" to="s12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s12.40_0" to="-s12.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s12.40_1" to="s12.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s12.80_0" to="-s12.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s12.80_1" to="s12.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s13.100_0" to="s13.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s13.100_1" to="-s13.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s13.50_0" to="s13.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s13.50_1" to="-s13.100" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s2_0" to="eb_entry" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s2_1" to="-s12" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":s2_2" to="s24" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s2_3" to="eb_entry" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s24.100_0" to="s24.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s24.100_1" to="-s24.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s24.50_0" to="s24.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s24.50_1" to="-s24.100" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s3_0" to="s34" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":s3_1" to="-s13" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":s34.40_0" to="-s34.80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s34.40_1" to="s34.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s34.80_0" to="-s34.40" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":s34.80_1" to="s34.80" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":s4_0" to="-s34" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s4_1" to="-s24" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":wb_a.100_0" to="wb_a.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_a.100_0" to="wb_a.100" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_a.100_0" to="wb_a.100" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_a.100_0" to="wb_a.100" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_a.150_0" to="wb_a.150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_a.150_0" to="wb_a.150" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_a.150_0" to="wb_a.150" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_a.150_0" to="wb_a.150" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_a.50_0" to="wb_a.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_a.50_0" to="wb_a.50" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_a.50_0" to="wb_a.50" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_a.50_0" to="wb_a.50" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.100_0" to="wb_b.100" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.100_0" to="wb_b.100" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.100_0" to="wb_b.100" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.100_0" to="wb_b.100" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.150_0" to="wb_b.150" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.150_0" to="wb_b.150" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.150_0" to="wb_b.150" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.150_0" to="wb_b.150" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.200_0" to="wb_b.200" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.200_0" to="wb_b.200" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.200_0" to="wb_b.200" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.200_0" to="wb_b.200" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.250_0" to="wb_b.250" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.250_0" to="wb_b.250" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.250_0" to="wb_b.250" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.250_0" to="wb_b.250" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.300_0" to="wb_b.300" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.300_0" to="wb_b.300" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.300_0" to="wb_b.300" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.300_0" to="wb_b.300" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.350_0" to="wb_b.350" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.350_0" to="wb_b.350" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.350_0" to="wb_b.350" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.350_0" to="wb_b.350" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.400_0" to="wb_b.400" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.400_0" to="wb_b.400" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.400_0" to="wb_b.400" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.400_0" to="wb_b.400" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_b.50_0" to="wb_b.50" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_b.50_0" to="wb_b.50" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_b.50_0" to="wb_b.50" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_b.50_0" to="wb_b.50" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1037_0" to="wb_c.1037" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1037_0" to="wb_c.1037" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1037_0" to="wb_c.1037" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1037_0" to="wb_c.1037" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1087_0" to="wb_c.1087" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1087_0" to="wb_c.1087" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1087_0" to="wb_c.1087" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1087_0" to="wb_c.1087" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1136_0" to="wb_c.1136" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1136_0" to="wb_c.1136" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1136_0" to="wb_c.1136" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1136_0" to="wb_c.1136" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1185_0" to="wb_c.1185" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1185_0" to="wb_c.1185" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1185_0" to="wb_c.1185" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1185_0" to="wb_c.1185" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1235_0" to="wb_c.1235" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1235_0" to="wb_c.1235" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1235_0" to="wb_c.1235" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1235_0" to="wb_c.1235" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1284_0" to="wb_c.1284" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1284_0" to="wb_c.1284" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1284_0" to="wb_c.1284" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1284_0" to="wb_c.1284" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1334_0" to="wb_c.1334" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1334_0" to="wb_c.1334" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1334_0" to="wb_c.1334" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1334_0" to="wb_c.1334" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1383_0" to="wb_c.1383" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1383_0" to="wb_c.1383" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1383_0" to="wb_c.1383" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1383_0" to="wb_c.1383" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1432_0" to="wb_c.1432" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1432_0" to="wb_c.1432" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1432_0" to="wb_c.1432" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1432_0" to="wb_c.1432" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.148_0" to="wb_c.148" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.148_0" to="wb_c.148" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.148_0" to="wb_c.148" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.148_0" to="wb_c.148" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1482_0" to="wb_c.1482" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1482_0" to="wb_c.1482" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1482_0" to="wb_c.1482" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1482_0" to="wb_c.1482" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1531_0" to="wb_c.1531" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1531_0" to="wb_c.1531" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1531_0" to="wb_c.1531" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1531_0" to="wb_c.1531" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1581_0" to="wb_c.1581" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1581_0" to="wb_c.1581" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1581_0" to="wb_c.1581" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1581_0" to="wb_c.1581" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1630_0" to="wb_c.1630" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1630_0" to="wb_c.1630" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1630_0" to="wb_c.1630" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1630_0" to="wb_c.1630" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1679_0" to="wb_c.1679" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1679_0" to="wb_c.1679" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1679_0" to="wb_c.1679" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1679_0" to="wb_c.1679" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1729_0" to="wb_c.1729" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1729_0" to="wb_c.1729" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1729_0" to="wb_c.1729" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1729_0" to="wb_c.1729" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1778_0" to="wb_c.1778" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1778_0" to="wb_c.1778" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1778_0" to="wb_c.1778" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1778_0" to="wb_c.1778" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1828_0" to="wb_c.1828" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1828_0" to="wb_c.1828" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1828_0" to="wb_c.1828" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1828_0" to="wb_c.1828" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1877_0" to="wb_c.1877" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1877_0" to="wb_c.1877" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1877_0" to="wb_c.1877" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1877_0" to="wb_c.1877" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1926_0" to="wb_c.1926" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1926_0" to="wb_c.1926" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1926_0" to="wb_c.1926" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1926_0" to="wb_c.1926" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.1976_0" to="wb_c.1976" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.1976_0" to="wb_c.1976" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.1976_0" to="wb_c.1976" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.1976_0" to="wb_c.1976" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.198_0" to="wb_c.198" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.198_0" to="wb_c.198" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.198_0" to="wb_c.198" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.198_0" to="wb_c.198" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2025_0" to="wb_c.2025" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2025_0" to="wb_c.2025" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2025_0" to="wb_c.2025" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2025_0" to="wb_c.2025" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2075_0" to="wb_c.2075" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2075_0" to="wb_c.2075" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2075_0" to="wb_c.2075" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2075_0" to="wb_c.2075" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2124_0" to="wb_c.2124" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2124_0" to="wb_c.2124" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2124_0" to="wb_c.2124" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2124_0" to="wb_c.2124" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2173_0" to="wb_c.2173" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2173_0" to="wb_c.2173" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2173_0" to="wb_c.2173" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2173_0" to="wb_c.2173" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2223_0" to="wb_c.2223" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2223_0" to="wb_c.2223" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2223_0" to="wb_c.2223" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2223_0" to="wb_c.2223" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2272_0" to="wb_c.2272" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2272_0" to="wb_c.2272" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2272_0" to="wb_c.2272" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2272_0" to="wb_c.2272" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2322_0" to="wb_c.2322" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2322_0" to="wb_c.2322" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2322_0" to="wb_c.2322" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2322_0" to="wb_c.2322" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2371_0" to="wb_c.2371" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2371_0" to="wb_c.2371" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2371_0" to="wb_c.2371" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2371_0" to="wb_c.2371" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2420_0" to="wb_c.2420" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2420_0" to="wb_c.2420" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2420_0" to="wb_c.2420" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2420_0" to="wb_c.2420" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.247_0" to="wb_c.247" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.247_0" to="wb_c.247" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.247_0" to="wb_c.247" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.247_0" to="wb_c.247" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2470_0" to="wb_c.2470" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2470_0" to="wb_c.2470" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2470_0" to="wb_c.2470" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2470_0" to="wb_c.2470" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2519_0" to="wb_c.2519" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2519_0" to="wb_c.2519" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2519_0" to="wb_c.2519" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2519_0" to="wb_c.2519" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2569_0" to="wb_c.2569" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2569_0" to="wb_c.2569" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2569_0" to="wb_c.2569" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2569_0" to="wb_c.2569" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2618_0" to="wb_c.2618" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2618_0" to="wb_c.2618" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2618_0" to="wb_c.2618" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2618_0" to="wb_c.2618" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2667_0" to="wb_c.2667" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2667_0" to="wb_c.2667" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2667_0" to="wb_c.2667" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2667_0" to="wb_c.2667" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2717_0" to="wb_c.2717" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2717_0" to="wb_c.2717" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2717_0" to="wb_c.2717" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2717_0" to="wb_c.2717" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2766_0" to="wb_c.2766" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2766_0" to="wb_c.2766" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2766_0" to="wb_c.2766" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2766_0" to="wb_c.2766" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2816_0" to="wb_c.2816" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2816_0" to="wb_c.2816" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2816_0" to="wb_c.2816" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2816_0" to="wb_c.2816" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2865_0" to="wb_c.2865" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2865_0" to="wb_c.2865" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2865_0" to="wb_c.2865" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2865_0" to="wb_c.2865" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.2914_0" to="wb_c.2914" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.2914_0" to="wb_c.2914" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.2914_0" to="wb_c.2914" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.2914_0" to="wb_c.2914" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.296_0" to="wb_c.296" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.296_0" to="wb_c.296" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.296_0" to="wb_c.296" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.296_0" to="wb_c.296" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.346_0" to="wb_c.346" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.346_0" to="wb_c.346" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.346_0" to="wb_c.346" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.346_0" to="wb_c.346" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.395_0" to="wb_c.395" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.395_0" to="wb_c.395" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.395_0" to="wb_c.395" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.395_0" to="wb_c.395" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.445_0" to="wb_c.445" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.445_0" to="wb_c.445" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.445_0" to="wb_c.445" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.445_0" to="wb_c.445" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.49_0" to="wb_c.49" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.49_0" to="wb_c.49" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.49_0" to="wb_c.49" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.49_0" to="wb_c.49" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.494_0" to="wb_c.494" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.494_0" to="wb_c.494" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.494_0" to="wb_c.494" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.494_0" to="wb_c.494" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.543_0" to="wb_c.543" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.543_0" to="wb_c.543" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.543_0" to="wb_c.543" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.543_0" to="wb_c.543" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.593_0" to="wb_c.593" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.593_0" to="wb_c.593" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.593_0" to="wb_c.593" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.593_0" to="wb_c.593" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.642_0" to="wb_c.642" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.642_0" to="wb_c.642" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.642_0" to="wb_c.642" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.642_0" to="wb_c.642" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.692_0" to="wb_c.692" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.692_0" to="wb_c.692" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.692_0" to="wb_c.692" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.692_0" to="wb_c.692" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.741_0" to="wb_c.741" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.741_0" to="wb_c.741" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.741_0" to="wb_c.741" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.741_0" to="wb_c.741" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.790_0" to="wb_c.790" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.790_0" to="wb_c.790" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.790_0" to="wb_c.790" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.790_0" to="wb_c.790" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.840_0" to="wb_c.840" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.840_0" to="wb_c.840" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.840_0" to="wb_c.840" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.840_0" to="wb_c.840" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.889_0" to="wb_c.889" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.889_0" to="wb_c.889" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.889_0" to="wb_c.889" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.889_0" to="wb_c.889" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.939_0" to="wb_c.939" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.939_0" to="wb_c.939" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.939_0" to="wb_c.939" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.939_0" to="wb_c.939" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.988_0" to="wb_c.988" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.988_0" to="wb_c.988" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.988_0" to="wb_c.988" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.988_0" to="wb_c.988" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_c.99_0" to="wb_c.99" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_c.99_0" to="wb_c.99" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":wb_c.99_0" to="wb_c.99" fromLane="2" toLane="2" dir="s" state="M"/>
+    <connection from=":wb_c.99_0" to="wb_c.99" fromLane="3" toLane="3" dir="s" state="M"/>
+    <connection from=":wb_entry.130_0" to="wb_entry.130" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_entry.43_0" to="wb_entry.43" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_entry.87_0" to="wb_entry.87" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_exit.137_0" to="wb_exit.137" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_exit.46_0" to="wb_exit.46" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":wb_exit.91_0" to="wb_exit.91" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":wb_off_0" to="wb_exit" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":wb_off_1" to="wb_b" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":wb_off_1" to="wb_b" fromLane="1" toLane="1" dir="s" state="M"/>

@@ -4,6 +4,10 @@ A tracks file (YAML, next to the town's net) lists tracks by id; each has a `kin
 `variants`. A variant names its normal edges in driving order, the lane index on the first edge
 (optionally one index per edge), and world start/end points that are projected onto the lane
 sequence. Loading validates edges, connections and the measured heading changes of the kind.
+
+Long edges of the built-in towns are split by netconvert into pieces `E`, `E.<pos>`, ... (see
+`tools/generate_town_sources.py`); a tracks file may name just `E` and means the whole chain. A
+variant's `edges` and `lane_ids` keep only the pieces between its start and end points.
 """
 from __future__ import annotations
 
@@ -116,6 +120,52 @@ def measure_turns_deg(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.
     return turns, total
 
 
+def _is_piece_of(edge_id: str, base_id: str) -> bool:
+    """True for `E.<pos>`, a piece netconvert split off edge `E` at `pos` metres."""
+    head, dot, tail = edge_id.rpartition(".")
+    if not dot or head != base_id:
+        return False
+    try:
+        float(tail)
+    except ValueError:
+        return False
+    return True
+
+
+def expand_split_edges(net: Any, edges: list[str], where: str) -> tuple[list[str], list[int]]:
+    """Each listed edge followed by the pieces netconvert split off it, in driving order.
+
+    Also returns, for every edge of the result, the index of the listed edge it comes from.
+    """
+    out: list[str] = []
+    source: list[int] = []
+    for k, eid in enumerate(edges):
+        if not net.hasEdge(eid):
+            raise TrackFileError(f"{where}: edge {eid!r} does not exist in the network")
+        out.append(eid)
+        source.append(k)
+        head = eid.rpartition(".")[0]
+        base = head if _is_piece_of(eid, head) else eid
+        following = edges[k + 1] if k + 1 < len(edges) else None
+        if following is not None and _is_piece_of(following, base):
+            continue  # the file lists the pieces itself
+        current = net.getEdge(eid)
+        while True:
+            pieces = [e for e in current.getOutgoing() if _is_piece_of(e.getID(), base)]
+            if len(pieces) != 1 or pieces[0].getID() in out:
+                break
+            current = pieces[0]
+            out.append(current.getID())
+            source.append(k)
+    return out, source
+
+
+def split_chain(net: Any, edge_id: str) -> list:
+    """The sumolib edges of `edge_id` and of the pieces netconvert split off it, in order."""
+    ids, _ = expand_split_edges(net, [edge_id], f"edge {edge_id!r}")
+    return [net.getEdge(e) for e in ids]
+
+
 def _lane_sequence(net: Any, edges: list[str], lanes: list[int] | None, first_lane: int,
                    where: str) -> tuple[list[str], list[tuple[str, Any]]]:
     """Lane ids (with internal lanes) along `edges`; also the connections taken at each junction."""
@@ -179,6 +229,11 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
     if not edges:
         raise TrackFileError(f"{where}: 'edges' is empty")
     lanes = [int(v) for v in spec["lanes"]] if "lanes" in spec else None
+    if lanes and len(lanes) > len(edges):
+        raise TrackFileError(f"{where}: 'lanes' has {len(lanes)} entries for {len(edges)} edges")
+    edges, source = expand_split_edges(net, edges, where)
+    if lanes:
+        lanes = [lanes[k] for k in source if k < len(lanes)]
     lane_ids, taken = _lane_sequence(net, edges, lanes, int(spec.get("lane", 0)), where)
     pieces, starts, s_acc = [], {}, 0.0
     for lid in lane_ids:
@@ -210,8 +265,22 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
     commands = [JunctionCommand(c.junction_id, c.s_m - s0[0], c.command)
                 for c in _junction_commands(net, taken, lane_ids, starts) if s0[0] <= c.s_m <= s1[0]]
     turns, _ = measure_turns_deg(centre)
+    lane_ids = _lanes_between(lane_ids, starts, s0[0], s1[0])
+    edges = list(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids
+                               if not lid.startswith(":")))
     return TrackVariant(track_id, index, tuple(edges), tuple(lane_ids), centre, s,
                         polyline_headings_rad(centre), tuple(t for t in turns), tuple(commands))
+
+
+def _lanes_between(lane_ids: list[str], starts: dict[str, float], s_from: float,
+                   s_to: float) -> list[str]:
+    """The lanes that the stretch `[s_from, s_to]` touches, starting on a normal lane."""
+    first = 0
+    for i, lid in enumerate(lane_ids):
+        if starts[lid] <= s_from and not lid.startswith(":"):
+            first = i
+    last = max(i for i, lid in enumerate(lane_ids) if starts[lid] < s_to)
+    return lane_ids[first:last + 1]
 
 
 def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> None:
