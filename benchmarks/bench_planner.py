@@ -1,7 +1,9 @@
 """Planner decision time: one ego, all K candidates, CPU default and paper-size forward models.
 
 Prints, side by side in one run: the naive one-candidate-at-a-time loop, the batched decision
-(encoder once, decoder per candidate) in fp32, and the batched decision in bf16 + channels-last,
+(encoder once, decoder per candidate) in fp32, the batched decision under bf16 autocast +
+channels-last (the planner's previous default), and the planner's default now: the same batch
+through `InferenceForwardModel` (batch norms folded, transposed convs as convs, bf16 weights),
 each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Untrained
 weights: speed does not depend on them.
 
@@ -16,6 +18,7 @@ import numpy as np
 import torch
 
 from pml_sumo.models.forward import PRESETS, ForwardModel
+from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.ssim import ssim_batch
 
 
@@ -38,7 +41,8 @@ def main() -> None:
         torch.set_num_threads(args.threads)
     cands = torch.linspace(-1, 1, 21)
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego")
-    print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'batched bf16':>13s}   ratios vs naive")
+    print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'autocast bf16':>14s} "
+          f"{'inference bf16':>15s}   ratios vs naive")
     for name, cfg in PRESETS.items():
         torch.manual_seed(0)
         model = ForwardModel(cfg).eval()
@@ -63,12 +67,21 @@ def main() -> None:
                 out = model_cl.imagine(x_cl, cands)
             ssim_batch(out.float()[0], pref)
 
+        fast = InferenceForwardModel(model, torch.bfloat16)
+
+        def inference_bf16() -> None:
+            with torch.inference_mode():
+                out = fast.imagine(x, cands)
+            ssim_batch(out.float()[0], pref)
+
         r = max(3, args.repeats // (4 if n > 100 else 1))
         t_naive = median_ms(naive, max(2, r // 4))
         t_fp32 = median_ms(batched, r)
         t_bf16 = median_ms(batched_bf16, r)
-        print(f"{name + ' ' + str(n):8s} {t_naive:9.1f}ms {t_fp32:11.1f}ms {t_bf16:11.1f}ms   "
-              f"fp32 x{t_naive / t_fp32:.1f}, bf16 x{t_naive / t_bf16:.1f}")
+        t_fast = median_ms(inference_bf16, r)
+        print(f"{name + ' ' + str(n):8s} {t_naive:9.1f}ms {t_fp32:11.1f}ms {t_bf16:12.1f}ms "
+              f"{t_fast:13.1f}ms   fp32 x{t_naive / t_fp32:.1f}, autocast x{t_naive / t_bf16:.1f}, "
+              f"inference x{t_naive / t_fast:.1f} (x{t_bf16 / t_fast:.2f} vs autocast)")
 
 
 if __name__ == "__main__":

@@ -124,3 +124,42 @@ def test_ssim_matches_scikit_image():
     ref = np.array([structural_similarity(a[i], b[i], data_range=1.0) for i in range(5)])
     assert np.allclose(ours, ref, atol=1e-5)
     assert np.allclose(ssim_batch(torch.from_numpy(a), torch.from_numpy(a)).numpy(), 1.0)
+
+
+@pytest.mark.parametrize("preset", ["cpu", "paper"])
+def test_inference_model_equals_trained_model(preset):
+    """Folded batch norms, convs for transposed convs and the sub-pixel head change nothing."""
+    import torch.nn as nn
+
+    from pml_sumo.models.inference import InferenceForwardModel
+
+    torch.manual_seed(0)
+    model = ForwardModel(PRESETS[preset]).eval()
+    for m in model.modules():  # non-trivial batch-norm statistics, so folding is exercised
+        if isinstance(m, nn.BatchNorm2d):
+            m.running_mean.uniform_(-0.2, 0.2)
+            m.running_var.uniform_(0.5, 2.0)
+            m.weight.data.uniform_(0.5, 1.5)
+            m.bias.data.uniform_(-0.1, 0.1)
+    model.head.weight.data *= 20.0  # spread the untrained outputs over (0, 1)
+    n = PRESETS[preset].image_size_px
+    x = (torch.rand(2, 1, n, n) > 0.5).float()
+    cands = torch.linspace(-1, 1, 5)
+    with torch.inference_mode():
+        ref = model.imagine(x, cands)
+        fp32 = InferenceForwardModel(model).imagine(x, cands)
+        bf16 = InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float()
+    assert fp32.shape == ref.shape == (2, 5, n, n)
+    assert (fp32 - ref).abs().max() < 1e-5
+    assert (bf16 - ref).abs().max() < 0.05
+    assert ref.std() > 0.03  # the comparison is not between two constants
+
+
+def test_ssim_broadcasts_one_reference_over_candidates():
+    rng = np.random.default_rng(2)
+    x = torch.from_numpy(rng.random((3, 4, 20, 24)).astype(np.float32))
+    y = torch.from_numpy(rng.random((3, 1, 20, 24)).astype(np.float32))
+    pairwise = torch.stack([ssim_batch(x[:, k], y[:, 0]) for k in range(4)], dim=1)
+    assert torch.allclose(ssim_batch(x, y), pairwise, atol=1e-6)
+    with pytest.raises(ValueError, match="at least 7"):
+        ssim_batch(torch.zeros(5, 5), torch.zeros(5, 5))

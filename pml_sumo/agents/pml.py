@@ -131,27 +131,27 @@ def _as_float(mask: np.ndarray) -> np.ndarray:
 class LearnedImaginer:
     """Futures from the forward model: encoder once per ego, decoder per candidate (all egos batched).
 
-    precision 'bf16' runs the model under bfloat16 autocast in channels-last layout (about 6x faster
-    than plain fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32' plainly.
+    The model runs as an `InferenceForwardModel` (batch norms folded, transposed convolutions as
+    convolutions); precision 'bf16' gives it bfloat16 weights in channels-last layout (several
+    times faster than fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32'
+    keeps float32 (same outputs as the trained model up to rounding).
     """
 
     def __init__(self, model: Any, precision: str = "bf16") -> None:
         import torch
 
+        from pml_sumo.models.inference import InferenceForwardModel
+
         if precision not in ("bf16", "fp32"):
             raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
         self.precision = precision
-        self.model = model.eval()
-        if precision == "bf16":
-            self.model = self.model.to(memory_format=torch.channels_last)
+        self.model = InferenceForwardModel(model, torch.bfloat16 if precision == "bf16" else torch.float32)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
         import torch
 
-        with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=self.precision == "bf16"):
+        with torch.inference_mode():
             x = torch.from_numpy(obs.masks).float().div_(255.0)[:, None]     # (B, 1, H, W)
-            if self.precision == "bf16":
-                x = x.contiguous(memory_format=torch.channels_last)
             out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
         return out.float().numpy()
 
