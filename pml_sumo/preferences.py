@@ -2,9 +2,11 @@
 
 Generated from the town itself: for every lane position found on the town's straight track `A`,
 the view from that lane's centre; paper-style, two-lane towns get one preference and multi-lane
-roads one per lane position. Route commands (left / right / straight) get the view a short way
-into a junction lane of the town's `J` track turning that way. Preferences load from and save to
-PNG files too.
+roads one per lane position. Route commands on junction tracks come two ways: route views (the
+default), the views along the track's route through each junction where the lane has other
+exits, which the planner follows in step with its progress, like a taught route; or one turn view
+per command (left / right / straight), the view a short way into a junction lane of the town's
+`J` track turning that way. Preferences load from and save to PNG files too.
 """
 from __future__ import annotations
 
@@ -50,6 +52,58 @@ def command_preferences(town: Any, view: Any, into_m: float = 6.0) -> dict[str, 
                 i = min(int((c.s_m + into_m) / 0.5), len(v.s_m) - 1)
                 state = np.array([[v.centreline_xyz[i, 0], v.centreline_xyz[i, 1], v.heading_rad[i], 0.0]])
                 out[c.command] = view.render(state)[0]
+    return out
+
+
+ROUTE_VIEW_STEP_M = 0.5
+
+
+def lane_plans(town: Any) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]]:
+    """Which lane position each track variant drives where: arc lengths `(L,)` at which its normal
+    lanes begin (the first at 0) and their SUMO lane indices `(L,)`. A route that turns from a
+    two-lane carriageway into a one-lane street changes lane position (and preference) there."""
+    from pml_sumo.geometry import project_to_polyline
+
+    out = {}
+    for track in town.tracks.values():
+        for v in track.variants:
+            normal = [lid for lid in v.lane_ids if not lid.startswith(":")]
+            firsts = np.array([town.net.getLane(lid).getShape()[0][:2] for lid in normal], dtype=float)
+            _, s_start, _ = project_to_polyline(firsts, v.centreline_xyz[:, :2], v.s_m)
+            s_start = np.maximum.accumulate(np.clip(s_start, 0.0, None))
+            s_start[0] = 0.0
+            out[(v.track_id, v.index)] = (s_start, np.array([lane_index_of(lid) for lid in normal]))
+    return out
+
+
+def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_max_m: float = 10.0,
+                body: Any = None) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Views along the route through the junctions of every junction-track variant.
+
+    Per variant `(track_id, index)`: the command windows `(C, 2)` (arc length from, to), the arc
+    lengths `(N,)` of the vehicle centre for each view (every 0.5 m from each window's start to
+    its end plus `lookahead_max_m`) and the views `(N, H, W)` uint8, seen with the rear axle on the
+    track's centreline (as the lane preferences) and the centre `body.rear_axle_to_centre_m` ahead.
+    """
+    from pml_sumo.sim.pose import VehicleBody
+
+    ahead_m = (body or VehicleBody()).rear_axle_to_centre_m
+    out = {}
+    for track in town.tracks.values():
+        if track.kind != "junction":
+            continue
+        for v in track.variants:
+            if not v.junction_commands:
+                continue
+            windows = np.array([[c.s_m - lead_m, c.s_m + hold_m] for c in v.junction_commands])
+            grid = np.unique(np.concatenate([
+                np.arange(max(a, 0.0), min(b + lookahead_max_m, v.length_m), ROUTE_VIEW_STEP_M)
+                for a, b in windows]))
+            rear = np.clip(grid - ahead_m, 0.0, v.length_m)
+            x, y = (np.interp(rear, v.s_m, v.centreline_xyz[:, k]) for k in (0, 1))
+            heading = np.interp(rear, v.s_m, np.unwrap(v.heading_rad))
+            states = np.stack([x, y, heading, np.zeros_like(grid)], axis=1)
+            out[(v.track_id, v.index)] = (windows, grid, view.render(states))
     return out
 
 

@@ -1,18 +1,47 @@
-"""Route commands on J tracks: pml and oracle-pml with and without them, every J variant of every town.
+"""Route commands on J tracks: pml and oracle-pml, every J variant of every town, three ways.
 
-    python studies/junction_tracks.py
+- route views (default): the views along the track's route through each junction, followed in
+  step with the ego's progress, looking one model horizon ahead;
+- turn view: one preference per command (the view 6 m into a turn of the town's J track);
+- none: lane preferences only.
+
+    python studies/junction_tracks.py [--towns village bridges mountain highway]
 """
-import torch; torch.set_num_threads(1)
+import argparse
+
+import torch
+
 import pml_sumo
-from pml_sumo.agents.pml import make_pml, make_oracle
+from pml_sumo.agents.pml import make_oracle, make_pml
 from pml_sumo.ego_view import episode_renderer
 from pml_sumo.episode import run_episodes
-for name in ("village", "bridges", "mountain", "highway"):
-    town = pml_sumo.load_town(name)
-    for label, make in (("pml", make_pml), ("oracle-pml", make_oracle)):
-        for cmds in (True, False):
-            agent = make(town, use_route_commands=cmds)
-            for v in town.track("J").variants:
-                r = run_episodes(town, [v], agent, renderer=episode_renderer(agent.ego_view), record=False).results[0]
-                print(f"{name} {v.name} {label} route_commands={cmds}: {r.outcome} mean dev {r.mean_deviation_m:.3f} m"
-                      f" ({r.reason[:60]})", flush=True)
+
+MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
+         "none": dict(use_route_commands=False)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--towns", nargs="+", default=["village", "bridges", "mountain", "highway"])
+    ap.add_argument("--modes", nargs="+", default=list(MODES), choices=list(MODES))
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    totals: dict[tuple[str, str], list[int]] = {}
+    for name in args.towns:
+        town = pml_sumo.load_town(name)
+        for label, make in (("pml", make_pml), ("oracle-pml", make_oracle)):
+            for mode in args.modes:
+                agent = make(town, **MODES[mode])
+                for v in town.track("J").variants:
+                    r = run_episodes(town, [v], agent, renderer=episode_renderer(agent.ego_view),
+                                     record=False).results[0]
+                    ok = r.outcome == "success"
+                    totals.setdefault((label, mode), []).append(int(ok))
+                    print(f"{name} {v.name} {label} [{mode}]: {r.outcome}, mean deviation "
+                          f"{r.mean_deviation_m:.3f} m ({r.reason[:60]})", flush=True)
+    for (label, mode), oks in totals.items():
+        print(f"{label} [{mode}]: {sum(oks)} of {len(oks)} J runs succeed")
+
+
+if __name__ == "__main__":
+    main()

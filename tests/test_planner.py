@@ -90,3 +90,37 @@ def test_shipped_pml_completes_every_track_kind_in_an_unseen_town():
         (res,) = run.results
         assert res.success, (track_id, res.reason)
         assert res.mean_deviation_m < 0.3, (track_id, res.mean_deviation_m)
+
+
+def test_route_views_are_followed_in_step_with_progress():
+    """Inside a command window the preference is the route view one horizon ahead; outside, the lane's."""
+    lane_pref = np.zeros((16, 16), np.uint8)
+    grid = np.arange(0.0, 60.0, 0.5)
+    views = np.stack([np.full((16, 16), int(k), np.uint8) for k in range(len(grid))])  # view k shows k
+    windows = np.array([[20.0, 40.0]])
+    planner = CovertActionPlanner(lambda o, c: None, {0: lane_pref}, ego_view=None,
+                                  route_views={("J", 0): (windows, grid, views)}, horizon_s=0.5)
+    path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
+    obs = Observation(0.0, 0.1, make_state(np.zeros(3), np.zeros(3), np.zeros(3), 8.0), np.zeros(3),
+                      np.array([10.0, 25.0, 39.0]), np.zeros(3), np.ones(3, bool),
+                      (TrackInfo(path, "J", 0, "right", ("e_0",)),) * 3, BicycleConfig(),
+                      masks=np.zeros((3, 16, 16), np.uint8))
+    prefs = planner.preference_for(obs)
+    assert np.all(prefs[0] == 0.0)                                      # before the window: lane view
+    assert prefs[1, 0, 0] * 255 == pytest.approx(np.searchsorted(grid, 25.0 + 8.0 * 0.5))
+    assert prefs[2, 0, 0] * 255 == pytest.approx(np.searchsorted(grid, 39.0 + 4.0))
+    off = CovertActionPlanner(lambda o, c: None, {0: lane_pref}, config=PlannerConfig(use_route_commands=False),
+                              route_views={("J", 0): (windows, grid, views)})
+    assert np.all(off.preference_for(obs) == 0.0)
+    with pytest.raises(Exception, match="command_mode"):
+        PlannerConfig(command_mode="teleport")
+
+
+def test_oracle_follows_the_route_views_through_a_junction():
+    town = load_town("village")
+    agent = make_oracle(town)
+    run = run_episodes(town, [town.variant("J", 0)], agent, renderer=episode_renderer(agent.ego_view), record=False)
+    assert run.results[0].success, run.results[0].reason
+    off = make_oracle(town, use_route_commands=False)
+    run = run_episodes(town, [town.variant("J", 0)], off, renderer=episode_renderer(off.ego_view), record=False)
+    assert not run.results[0].success  # without the command it does not take the turn

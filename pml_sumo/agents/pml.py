@@ -21,16 +21,28 @@ from pml_sumo.errors import ConfigError, ImageError
 SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 21), 2))
 COMMAND_LEAD_M = 12.0   # switch to the turn preference this far before a commanded junction
 COMMAND_HOLD_M = 25.0   # and keep it this far past the junction's start
+ROUTE_VIEW_HOLD_M = 35.0  # route views: follow them this far past the junction lane's start
+
+
+COMMAND_MODES = ("route_views", "turn_view")
 
 
 @dataclass(frozen=True)
 class PlannerConfig:
-    """Covert actions and scoring; `crop_top_frac` keeps the bottom rows (authors: 82/160)."""
+    """Covert actions and scoring; `crop_top_frac` keeps the bottom rows (authors: 82/160).
+
+    command_mode: how route commands on junction tracks become preferences: 'route_views' (the
+    views along the route through the junction, followed in step with the ego's progress, looking
+    `lookahead_s` ahead: the time the imagined future lies ahead) or 'turn_view' (one view per
+    command). lookahead_s <= 0 takes it from the forward model's horizon.
+    """
 
     candidates: tuple[float, ...] = SYMMETRIC_CANDIDATES
     crop_top_frac: float = 0.0
     use_route_commands: bool = True
     preference_lane: int = -1  # >= 0: every ego uses that lane position's preference (one for all lanes)
+    command_mode: str = "route_views"
+    lookahead_s: float = 0.0
 
     def __post_init__(self) -> None:
         c = np.asarray(self.candidates, dtype=float)
@@ -38,6 +50,8 @@ class PlannerConfig:
             raise ConfigError(f"candidates must be >= 2 finite values in [-1, 1], got {self.candidates}")
         if not 0.0 <= self.crop_top_frac < 0.9:
             raise ConfigError(f"crop_top_frac={self.crop_top_frac} must lie in [0, 0.9)")
+        if self.command_mode not in COMMAND_MODES:
+            raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
 
 
 @dataclass
@@ -62,7 +76,10 @@ class CovertActionPlanner:
     def __init__(self, imaginer: Imaginer, lane_prefs: dict[int, np.ndarray],
                  command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None,
                  track_commands: dict[tuple[str, int], list[tuple[float, str]]] | None = None,
-                 ego_view: Any | None = None) -> None:
+                 ego_view: Any | None = None,
+                 route_views: dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None,
+                 horizon_s: float = 0.4,
+                 lane_plans: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] | None = None) -> None:
         if not lane_prefs:
             raise ImageError("the planner needs at least one preference image")
         shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
@@ -76,6 +93,9 @@ class CovertActionPlanner:
         self.last: Decision | None = None
         self.track_commands = track_commands or {}
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
+        self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
+        self.lookahead_s = self.config.lookahead_s if self.config.lookahead_s > 0 else float(horizon_s)
+        self.lane_plans = lane_plans or {}  # (track, variant) -> (arc length where each lane begins, lane index)
 
     def reset(self, n_egos: int) -> None:
         self.last = None
@@ -87,12 +107,23 @@ class CovertActionPlanner:
         prefs = []
         default = self.lane_prefs[min(self.lane_prefs)]
         for b, info in enumerate(obs.tracks):
+            key = (info.track_id, info.variant_index)
             lane = lane_index_of(info.lane_ids[0]) if info.lane_ids else min(self.lane_prefs)
+            if key in self.lane_plans:  # the lane position the route is in at the ego's progress
+                starts, indices = self.lane_plans[key]
+                lane = int(indices[max(int(np.searchsorted(starts, obs.progress_m[b], side="right")) - 1, 0)])
             if self.config.preference_lane >= 0:
                 lane = self.config.preference_lane
             pref = self.lane_prefs.get(lane, default)
-            commands = self.track_commands.get((info.track_id, info.variant_index), [])
-            if self.config.use_route_commands and self.command_prefs and commands:
+            commands = self.track_commands.get(key, [])
+            if self.config.use_route_commands and self.config.command_mode == "route_views":
+                if key in self.route_views:
+                    windows, grid, views = self.route_views[key]
+                    s = float(obs.progress_m[b])
+                    if np.any((windows[:, 0] <= s) & (s <= windows[:, 1])):
+                        ahead = s + float(obs.states[b, 3]) * self.lookahead_s
+                        pref = views[min(int(np.searchsorted(grid, ahead)), len(grid) - 1)]
+            elif self.config.use_route_commands and self.command_prefs and commands:
                 s = float(obs.progress_m[b])
                 for c_s, command in commands:
                     if c_s - COMMAND_LEAD_M <= s <= c_s + COMMAND_HOLD_M and command in self.command_prefs:
@@ -119,6 +150,11 @@ class CovertActionPlanner:
         self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
                              chosen, (prefs * 255).astype(np.uint8))
         return chosen
+
+
+def _as_float_stack(masks: np.ndarray) -> np.ndarray:
+    m = np.asarray(masks)
+    return (m.astype(np.float32) / 255.0) if m.dtype == np.uint8 else m.astype(np.float32)
 
 
 def _as_float(mask: np.ndarray) -> np.ndarray:
@@ -182,10 +218,11 @@ def default_model_dir() -> Path:
     return Path(__file__).resolve().parent.parent / "models" / "shipped" / "forward"
 
 
-def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray]]:
-    from pml_sumo.preferences import command_preferences, lane_preferences
+def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray], dict, dict]:
+    from pml_sumo.preferences import command_preferences, lane_plans, lane_preferences, route_views
 
-    return lane_preferences(town, view), command_preferences(town, view)
+    return (lane_preferences(town, view), command_preferences(town, view),
+            route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M), lane_plans(town))
 
 
 def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]]]:
@@ -210,11 +247,14 @@ def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any =
     camera = (card.get("data") or {}).get("camera")
     view = (ego_view_from_description(town, camera) if camera
             else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
-    lane_prefs, cmd_prefs = _town_prefs(town, view)
+    lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
     from pml_sumo.agents.base import config_from_kwargs
 
+    data = card.get("data") or {}
+    horizon_s = int(data.get("horizon_steps") or 4) * float(data.get("control_period_s") or 0.1)
     return CovertActionPlanner(LearnedImaginer(model, precision), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view)
+                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view,
+                               views, horizon_s, plans)
 
 
 def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_steps: int | None = None,
@@ -242,9 +282,10 @@ def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_step
         view = ego_view_from_description(town, data["camera"])
     else:
         view = EgoView(town, image_size_px=image_size_px or 64, markings=markings)
-    lane_prefs, cmd_prefs = _town_prefs(town, view)
+    lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
     return CovertActionPlanner(ExactImaginer(view, horizon_steps, control_period_s), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view)
+                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view,
+                               views, horizon_steps * control_period_s, plans)
 
 
 register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
