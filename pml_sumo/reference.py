@@ -3,8 +3,8 @@
 A `ReferencePath` is a track's centreline with vertices at most `max_spacing_m` apart.
 `ProgressTracker` projects a batch of points, each onto its own path, searching only the segments
 within about `window_m` of a progress hint: where a track crosses or loops over itself the nearest
-point is never taken from the wrong pass. Pure numpy, 2-D (x, y); z is carried along for records
-and plots.
+point is never taken from the wrong pass. 2-D (x, y), numpy plus one numba kernel for the
+projection (`pml_sumo._projection_kernel`); z is carried along for records and plots.
 """
 from __future__ import annotations
 
@@ -148,6 +148,20 @@ class ProgressTracker:
         rows = self._rows(rows)
         if xy_m.shape != (len(rows), 2):
             raise ConfigError(f"xy_m must have shape ({len(rows)}, 2), got {xy_m.shape}")
+        centre = self._segment_at(hint_s_m, rows)
+        from pml_sumo._projection_kernel import project_window
+
+        dev, s_m, offset = project_window(
+            np.ascontiguousarray(xy_m[:, 0]), np.ascontiguousarray(xy_m[:, 1]), centre.astype(np.intp),
+            self._row_first[rows], self._row_last_seg[rows], len(self._offsets) // 2, self._ax, self._ay,
+            self._abx, self._aby, self._inv_len2, self._s, self._seg_len)
+        return Projection(deviation_m=dev, s_m=s_m, offset_m=offset)
+
+    def project_numpy(self, xy_m: np.ndarray, hint_s_m: np.ndarray,
+                      rows: np.ndarray | None = None) -> Projection:
+        """`project` as plain numpy array operations (the reference the kernel is tested against)."""
+        xy_m = np.asarray(xy_m, dtype=float)
+        rows = self._rows(rows)
         centre = self._segment_at(hint_s_m, rows)
         seg = np.clip(centre[:, None] + self._offsets[None, :], self._row_first[rows, None],
                       self._row_last_seg[rows, None])  # (B, W) flat segment indices

@@ -124,3 +124,19 @@ def test_oracle_follows_the_route_views_through_a_junction():
     off = make_oracle(town, use_route_commands=False)
     run = run_episodes(town, [town.variant("J", 0)], off, renderer=episode_renderer(off.ego_view), record=False)
     assert not run.results[0].success  # without the command it does not take the turn
+
+
+def test_refined_steering_is_the_vertex_of_the_parabola_through_the_best_scores():
+    from pml_sumo.agents.pml import refine_minimum
+
+    cands = np.round(np.linspace(-1, 1, 21), 2)
+    true = np.array([0.03, -0.57, 0.99, -1.0])
+    scores = (cands[None, :] - true[:, None]) ** 2 + 0.1  # parabolas: the vertex is exact
+    best = scores.argmin(axis=1)
+    # 0.99 lies next to the last candidate, which is the best: an end keeps its candidate
+    np.testing.assert_allclose(refine_minimum(cands, scores, best), [0.03, -0.57, 1.0, -1.0], atol=1e-9)
+    flat = np.zeros((1, 21))  # no curvature: keep the best candidate
+    assert refine_minimum(cands, flat, np.array([7]))[0] == cands[7]
+    uneven = np.array([-1.0, -0.2, 0.0, 0.05, 1.0])  # uneven spacing, still exact on a parabola
+    sc = ((uneven - 0.01) ** 2)[None]
+    assert refine_minimum(uneven, sc, sc.argmin(axis=1))[0] == pytest.approx(0.01)

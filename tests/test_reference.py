@@ -80,3 +80,20 @@ def test_rows_subset_and_point_at():
         ProgressTracker([a], window_m=0.0)
     with pytest.raises(ConfigError, match="xy_m"):
         tracker.project(np.zeros((3, 2)), np.zeros(3))
+
+
+def test_kernel_projection_equals_numpy_projection():
+    """The numba kernel and the numpy formulation agree exactly, ties and clamped ends included."""
+    rng = np.random.default_rng(3)
+    paths = [ReferencePath.from_polyline(_figure_eight(20.0 + 5 * k)) for k in range(3)]
+    tracker = ProgressTracker([paths[i % 3] for i in range(40)])
+    s = rng.uniform(-5.0, paths[2].length_m + 5.0, 40)  # some hints beyond the ends
+    xy = tracker.point_at(s) + rng.normal(0.0, 1.0, (40, 2))
+    hint = s + rng.normal(0.0, 2.0, 40)
+    a, b = tracker.project(xy, hint), tracker.project_numpy(xy, hint)
+    np.testing.assert_array_equal(a.deviation_m, b.deviation_m)
+    np.testing.assert_array_equal(a.s_m, b.s_m)
+    np.testing.assert_array_equal(a.offset_m, b.offset_m)
+    rows = np.array([5, 2, 2, 39])
+    np.testing.assert_array_equal(tracker.project(xy[rows], hint[rows], rows=rows).s_m,
+                                  tracker.project_numpy(xy[rows], hint[rows], rows=rows).s_m)

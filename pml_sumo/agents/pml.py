@@ -43,6 +43,7 @@ class PlannerConfig:
     preference_lane: int = -1  # >= 0: every ego uses that lane position's preference (one for all lanes)
     command_mode: str = "route_views"
     lookahead_s: float = 0.0
+    refine: bool = False
 
     def __post_init__(self) -> None:
         c = np.asarray(self.candidates, dtype=float)
@@ -147,9 +148,34 @@ class CovertActionPlanner:
         scores = 1.0 - sim
         best = scores.argmin(axis=1)
         chosen = self.candidates[best].astype(float)
+        if self.config.refine:
+            chosen = refine_minimum(self.candidates.astype(float), scores, best)
         self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
                              chosen, (prefs * 255).astype(np.uint8))
         return chosen
+
+
+def refine_minimum(candidates: np.ndarray, scores: np.ndarray, best: np.ndarray) -> np.ndarray:
+    """Steering at the vertex of the parabola through the best score and its two neighbours.
+
+    candidates `(K,)` sorted, scores `(B, K)`, best `(B,)` argmin. Where the best lies at an end of
+    the set, or the three scores are not convex, the best candidate itself.
+    """
+    out = candidates[best].copy()
+    inner = (best > 0) & (best < len(candidates) - 1)
+    rows = np.flatnonzero(inner)
+    if rows.size == 0:
+        return out
+    k = best[rows]
+    x0, x1, x2 = candidates[k - 1], candidates[k], candidates[k + 1]
+    y0, y1, y2 = scores[rows, k - 1], scores[rows, k], scores[rows, k + 1]
+    # vertex of the parabola through three points with uneven spacing
+    num = (x1 - x0) ** 2 * (y1 - y2) - (x1 - x2) ** 2 * (y1 - y0)
+    den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0)
+    ok = np.abs(den) > 1e-12
+    vertex = np.where(ok, x1 - 0.5 * num / np.where(ok, den, 1.0), x1)
+    out[rows] = np.clip(vertex, x0, x2)
+    return out
 
 
 def _as_float_stack(masks: np.ndarray) -> np.ndarray:
