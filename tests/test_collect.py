@@ -114,3 +114,16 @@ def test_train_forward_smoke_and_resume(dataset, tmp_path):
     with pytest.raises(ConfigError, match="masks are 32 px"):
         train_forward(dataset, tmp_path / "run2", ForwardModelConfig(image_size_px=64, width=0.1),
                       TrainConfig(epochs=1), progress=False)
+
+
+def test_markings_option_draws_lane_markings_and_is_recorded(tmp_path):
+    from pml_sumo.data.demos import camera_from
+
+    out = tmp_path / "marked"
+    cfg = replace(TINY, pairs=80, shard_size=80, markings=True)
+    collect(cfg, out, workers=1, progress=False)
+    obs = load_arrays(out, ("obs",))["obs"]
+    assert set(np.unique(obs)) == {0, 160, 255}  # off-road, road, markings
+    assert camera_from(out)["markings"] is True
+    with pytest.raises(ConfigError, match="other options"):  # no mixing with a road-only dataset
+        collect(replace(cfg, markings=False), out, workers=1, progress=False)

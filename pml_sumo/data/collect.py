@@ -47,6 +47,7 @@ class CollectConfig:
     route_length_m: float = 600.0
     preset: str = "cpu"
     steering_sampler: str = "stratified"   # or "uniform" (i.i.d. draws; the shipped model's data)
+    markings: bool = False                  # lane markings in the masks (road 160, markings 255)
 
     def __post_init__(self) -> None:
         if self.pairs < 1:
@@ -124,7 +125,8 @@ class ExplorationCollector:
         self.town = load_town(config.town)
         self.graph = LaneGraph(self.town.net)
         self.bicycle = BicycleConfig()
-        self.ego_view = ego_view or EgoView(self.town, image_size_px=config.image_size_px)
+        self.ego_view = ego_view or EgoView(self.town, image_size_px=config.image_size_px,
+                                            markings=config.markings)
         self.speed_m_s = config.speed_kmh / 3.6
 
     # -- spawning -----------------------------------------------------------------------------
@@ -285,7 +287,8 @@ def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bo
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
         old = read_meta(out_dir)
-        old_cfg = {"steering_sampler": "uniform", **old.get("config", {})}  # datasets from before the option
+        # datasets from before an option was added carry its behaviour then
+        old_cfg = {"steering_sampler": "uniform", "markings": False, **old.get("config", {})}
         if old_cfg != meta["config"]:
             diff = {k: (old_cfg.get(k), v) for k, v in meta["config"].items() if old_cfg.get(k) != v}
             raise ConfigError(f"{out_dir} holds a dataset collected with other options {diff}; "

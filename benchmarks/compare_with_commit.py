@@ -1,0 +1,52 @@
+"""Run one benchmark script on an older commit and on the working tree, one after the other.
+
+The older code runs from a temporary `git worktree` (its own towns and package, put first on
+PYTHONPATH), the current code from this checkout, with the same arguments, so their figures come
+from one run on one machine. Lines containing any `--grep` word are shown (default: all).
+
+    python benchmarks/compare_with_commit.py 62378a5 benchmarks/bench_bridge.py --town highway --track C \\
+        --grep "bridge cost" "loop CPU"
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def run(root: Path, script: str, args: list[str], grep: list[str]) -> None:
+    env = dict(os.environ, PYTHONPATH=f"{root}{os.pathsep}{os.environ.get('PYTHONPATH', '')}")
+    proc = subprocess.run([sys.executable, script, *args], cwd=root, env=env, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"{script} failed in {root}:\n{proc.stderr[-2000:]}")
+    for line in proc.stdout.splitlines():
+        if not grep or any(g in line for g in grep):
+            print("   ", line)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("commit")
+    ap.add_argument("script", help="benchmark script path, relative to the repository root")
+    ap.add_argument("--grep", nargs="*", default=[])
+    args, rest = ap.parse_known_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        old = Path(tmp) / "old"
+        subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "-q", str(old), args.commit],
+                       check=True)
+        try:
+            print(f"commit {args.commit}:")
+            run(old, args.script, rest, args.grep)
+            print("working tree:")
+            run(REPO, args.script, rest, args.grep)
+        finally:
+            subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)], check=False)
+
+
+if __name__ == "__main__":
+    main()
