@@ -11,6 +11,10 @@ one session) with:
 Prints each variant's mean deviation (metres).
 
     python studies/curve_bias.py [--town mountain] [--track C]
+    # a forward model trained on masks with lane markings (pml only):
+    pml-sumo collect --preset cpu --markings --out runs/data_highway_64_markings
+    pml-sumo train-forward --data runs/data_highway_64_markings --out runs/fwd_markings --epochs 6 --lr 1e-3
+    python studies/curve_bias.py --model-dir runs/fwd_markings/best --agents pml --settings default "crop 0.45"
 """
 import argparse
 
@@ -55,14 +59,21 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--town", default="mountain")
     ap.add_argument("--track", default="C")
+    ap.add_argument("--model-dir", default=None, help="forward model for pml (default: the shipped one)")
+    ap.add_argument("--agents", nargs="+", default=["pml", "oracle-pml"], choices=["pml", "oracle-pml"])
+    ap.add_argument("--settings", nargs="+", default=None,
+                    help="subset of: default, 'crop 0.45', refine, 'curve views'")
     args = ap.parse_args()
     torch.set_num_threads(1)
     town = pml_sumo.load_town(args.town)
     variants = list(town.track(args.track).variants)
     settings = {"default": {}, "crop 0.45": {"crop_top_frac": 0.45}, "refine": {"refine": True},
                 "curve views": {}}
-    for label, make in (("pml", make_pml), ("oracle-pml", make_oracle)):
-        for name, kwargs in settings.items():
+    makers = {"pml": lambda t, **kw: make_pml(t, model_dir=args.model_dir, **kw), "oracle-pml": make_oracle}
+    chosen = {k: v for k, v in settings.items() if args.settings is None or k in args.settings}
+    for label in args.agents:
+        make = makers[label]
+        for name, kwargs in chosen.items():
             agent = make(town, **kwargs)
             if name == "curve views":
                 agent = with_curve_views(agent, curve_views(town, agent.ego_view))

@@ -1,0 +1,65 @@
+"""What pml and oracle-pml imagine at a junction turn: one J episode driven by pml, both planners
+deciding on the same observations; prints their choices and scores in a time window and writes a
+PNG (per row: current mask, preference, pml's futures for 7 of the 21 candidates, a gap, the
+oracle's futures for the same candidates).
+
+    python studies/junction_snapshot.py --town highway --variant 0 --from-s 43.4 --to-s 44.3 \\
+        --out docs/img/highway_j0_turn.png
+"""
+import argparse
+
+import cv2
+import numpy as np
+import torch
+
+import pml_sumo
+from pml_sumo.agents.pml import make_oracle, make_pml
+from pml_sumo.ego_view import episode_renderer
+from pml_sumo.episode import run_episodes
+
+SHOWN = [0, 5, 10, 13, 15, 18, 20]  # candidate indices: -1.0, -0.5, 0, 0.3, 0.5, 0.8, 1.0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--town", default="highway")
+    ap.add_argument("--variant", type=int, default=0)
+    ap.add_argument("--from-s", type=float, default=43.4, help="window start (simulated seconds)")
+    ap.add_argument("--to-s", type=float, default=44.3)
+    ap.add_argument("--out", default="junction_snapshot.png")
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    town = pml_sumo.load_town(args.town)
+    pml, oracle = make_pml(town), make_oracle(town)
+    rows = []
+
+    class Both:
+        needs_masks = True
+        ego_view = pml.ego_view
+
+        def reset(self, n: int) -> None:
+            pml.reset(n)
+            oracle.reset(n)
+
+        def act(self, obs):
+            a, b = pml.act(obs), oracle.act(obs)
+            if args.from_s <= obs.time_s <= args.to_s:
+                p, o = pml.last, oracle.last
+                print(f"t {obs.time_s:.1f} s: pml {a[0]:+.1f}, oracle {b[0]:+.1f}; 1 - SSIM at "
+                      f"{[float(p.candidates[k]) for k in SHOWN]}: pml {np.round(p.scores[0, SHOWN], 3).tolist()}, "
+                      f"oracle {np.round(o.scores[0, SHOWN], 3).tolist()}")
+                gap = np.full_like(obs.masks[0], 96)
+                rows.append(np.hstack([obs.masks[0], p.preferences[0], *p.imagined[0, SHOWN], gap,
+                                       *o.imagined[0, SHOWN]]))
+            return a
+
+    variant = town.track("J").variants[args.variant]
+    res = run_episodes(town, [variant], Both(), renderer=episode_renderer(pml.ego_view), record=False).results[0]
+    print(f"{args.town} {variant.name} driven by pml: {res.outcome} ({res.reason})")
+    if rows:
+        cv2.imwrite(args.out, cv2.resize(np.vstack(rows), None, fx=2, fy=2, interpolation=cv2.INTER_NEAREST))
+        print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()
