@@ -20,6 +20,16 @@ from pml_sumo.episode import run_episodes
 SHOWN = [0, 5, 10, 13, 15, 18, 20]  # candidate indices: -1.0, -0.5, 0, 0.3, 0.5, 0.8, 1.0
 
 
+def _strip(tiles: list, shape: tuple[int, int], line_px: int = 2) -> np.ndarray:
+    """Tiles side by side with grey lines between them (None: a grey gap) and one below."""
+    grey = 96
+    parts = []
+    for t in tiles:
+        parts += [np.full(shape, grey, np.uint8) if t is None else t, np.full((shape[0], line_px), grey, np.uint8)]
+    row = np.hstack(parts)
+    return np.vstack([row, np.full((line_px, row.shape[1]), grey, np.uint8)])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--town", default="highway")
@@ -45,12 +55,12 @@ def main() -> None:
             a, b = pml.act(obs), oracle.act(obs)
             if args.from_s <= obs.time_s <= args.to_s:
                 p, o = pml.last, oracle.last
+                fmt = lambda v: " ".join(f"{x:.3f}" for x in v)  # noqa: E731
                 print(f"t {obs.time_s:.1f} s: pml {a[0]:+.1f}, oracle {b[0]:+.1f}; 1 - SSIM at "
-                      f"{[float(p.candidates[k]) for k in SHOWN]}: pml {np.round(p.scores[0, SHOWN], 3).tolist()}, "
-                      f"oracle {np.round(o.scores[0, SHOWN], 3).tolist()}")
-                gap = np.full_like(obs.masks[0], 96)
-                rows.append(np.hstack([obs.masks[0], p.preferences[0], *p.imagined[0, SHOWN], gap,
-                                       *o.imagined[0, SHOWN]]))
+                      f"{' '.join(f'{p.candidates[k]:+.1f}' for k in SHOWN)}: pml {fmt(p.scores[0, SHOWN])}, "
+                      f"oracle {fmt(o.scores[0, SHOWN])}")
+                tiles = [obs.masks[0], p.preferences[0], *p.imagined[0, SHOWN], None, *o.imagined[0, SHOWN]]
+                rows.append(_strip(tiles, obs.masks.shape[1:]))
             return a
 
     variant = town.track("J").variants[args.variant]
