@@ -22,11 +22,9 @@ import numpy as np
 def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
                     offset_step_m: float = 8.0) -> list:
     """`n_egos` scenarios: `n_sessions` copies (seeds) of `n_egos / n_sessions` distinct starts."""
-    from pml_sumo.errors import ConfigError
     from pml_sumo.eval.plan import MIN_START_GAP_M
     from pml_sumo.eval.scenario import Scenario
     from pml_sumo.eval.towns import get_town
-    from pml_sumo.eval.worker import check_start_on_first_lane
 
     town = get_town(town_name)
     per_session = n_egos // n_sessions
@@ -37,10 +35,6 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
             for off in np.arange(0.0, 2000.0, offset_step_m):
                 i0 = int(np.searchsorted(v.s_m, off))
                 if i0 >= len(v.s_m) - 10:
-                    break
-                try:
-                    check_start_on_first_lane(town, v, i0, float(off))
-                except ConfigError:
                     break
                 xy = v.centreline_xyz[i0, :2]
                 if all(np.hypot(*(xy - p)) >= MIN_START_GAP_M for p in points):

@@ -18,7 +18,6 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.scenario import CORL_GOAL_RADIUS_M, Scenario
@@ -74,32 +73,17 @@ def make_task(town: Any, sc: Scenario, ego_id: str) -> Any:
     from dataclasses import replace
 
     from pml_sumo.episode import tasks_from_variants
-    from pml_sumo.reference import ReferencePath
+    from pml_sumo.errors import TrackFileError
+    from pml_sumo.towns.tracks import trim_start
 
     variant = town.variant(sc.track, sc.lane)
-    (task,) = tasks_from_variants([variant], sc.perturbation.speed_kmh / 3.6)
-    task = replace(task, ego_id=ego_id)
     if sc.start_offset_m > 0.0:
-        i0 = int(np.searchsorted(variant.s_m, sc.start_offset_m))
-        if i0 >= len(variant.s_m) - 10:
-            raise ConfigError(f"start_offset_m={sc.start_offset_m} is beyond track "
-                              f"{variant.name} of {town.name} ({variant.length_m:.0f} m)")
-        check_start_on_first_lane(town, variant, i0, sc.start_offset_m)
-        task = replace(task, path=ReferencePath.from_polyline(variant.centreline_xyz[i0:]),
-                       start_yaw_rad=float(variant.heading_rad[i0]))
-    return task
-
-
-def check_start_on_first_lane(town: Any, variant: Any, i0: int, offset_m: float) -> None:
-    from pml_sumo.geometry import project_to_polyline
-
-    lane = town.net.getLane(variant.lane_ids[0])
-    shape = np.asarray(lane.getShape(), dtype=float)
-    dist, s, _ = project_to_polyline(variant.centreline_xyz[i0:i0 + 1, :2], shape)
-    if dist[0] > 1.0 or s[0] > lane.getLength() - 10.0:
-        raise ConfigError(f"start_offset_m={offset_m} moves the start of {variant.name} in "
-                          f"{town.name} off its first lane {lane.getID()!r} (keep it within "
-                          f"{max(lane.getLength() - 10.0 - (s[0] - offset_m), 0):.0f} m)")
+        try:
+            variant = trim_start(town.net, variant, sc.start_offset_m)
+        except TrackFileError as exc:
+            raise ConfigError(f"start_offset_m={sc.start_offset_m} in {town.name}: {exc}") from None
+    (task,) = tasks_from_variants([variant], sc.perturbation.speed_kmh / 3.6)
+    return replace(task, ego_id=ego_id)
 
 
 def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:

@@ -62,16 +62,12 @@ def lane_plans(town: Any) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]
     """Which lane position each track variant drives where: arc lengths `(L,)` at which its normal
     lanes begin (the first at 0) and their SUMO lane indices `(L,)`. A route that turns from a
     two-lane carriageway into a one-lane street changes lane position (and preference) there."""
-    from pml_sumo.geometry import project_to_polyline
+    from pml_sumo.towns.tracks import lane_starts_m
 
     out = {}
     for track in town.tracks.values():
         for v in track.variants:
-            normal = [lid for lid in v.lane_ids if not lid.startswith(":")]
-            firsts = np.array([town.net.getLane(lid).getShape()[0][:2] for lid in normal], dtype=float)
-            _, s_start, _ = project_to_polyline(firsts, v.centreline_xyz[:, :2], v.s_m)
-            s_start = np.maximum.accumulate(np.clip(s_start, 0.0, None))
-            s_start[0] = 0.0
+            normal, s_start = lane_starts_m(town.net, v)
             out[(v.track_id, v.index)] = (s_start, np.array([lane_index_of(lid) for lid in normal]))
     return out
 

@@ -231,3 +231,23 @@ def test_tracks_name_split_edges_by_their_base_id(towns):
     from pml_sumo.geometry import project_to_polyline
     assert project_to_polyline(start[None], np.asarray(first.getShape()))[0][0] < 0.5  # starts on it
     assert a0.length_m == pytest.approx(360.0, abs=1.0)
+
+
+def test_trim_start_moves_lanes_edges_and_commands_with_the_start(towns):
+    from pml_sumo.towns.tracks import trim_start
+
+    town = towns["highway"]
+    net = town.net
+    j0 = town.track("J").variants[0]
+    late = trim_start(net, j0, 120.0)
+    assert late.length_m == pytest.approx(j0.length_m - 120.0, abs=0.6)
+    first = np.asarray(net.getLane(late.lane_ids[0]).getShape())
+    from pml_sumo.geometry import project_to_polyline
+    d, s, _ = project_to_polyline(late.centreline_xyz[:1, :2], first)
+    assert d[0] < 0.5 and s[0] <= net.getLane(late.lane_ids[0]).getLength() + 0.5  # starts on its first lane
+    assert late.edges[0] == net.getLane(late.lane_ids[0]).getEdge().getID() and late.edges[0] != j0.edges[0]
+    assert [c.s_m for c in late.junction_commands] == pytest.approx([c.s_m - 120.0 for c in j0.junction_commands],
+                                                                      abs=0.6)
+    assert trim_start(net, j0, 0.0) is j0
+    with pytest.raises(TrackFileError, match="outside track"):
+        trim_start(net, j0, j0.length_m)

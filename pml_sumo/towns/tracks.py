@@ -283,6 +283,40 @@ def _lanes_between(lane_ids: list[str], starts: dict[str, float], s_from: float,
     return lane_ids[first:last + 1]
 
 
+def lane_starts_m(net: Any, variant: TrackVariant) -> tuple[list[str], np.ndarray]:
+    """The variant's normal lanes and the arc length along its centreline where each begins."""
+    normal = [lid for lid in variant.lane_ids if not lid.startswith(":")]
+    firsts = np.array([net.getLane(lid).getShape()[0][:2] for lid in normal], dtype=float)
+    _, s, _ = project_to_polyline(firsts, variant.centreline_xyz[:, :2], variant.s_m)
+    s = np.maximum.accumulate(np.clip(s, 0.0, None))
+    s[0] = 0.0
+    return normal, s
+
+
+def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant:
+    """The same variant starting `offset_m` further along: centreline, lanes (from the one under
+    the new start), edges and junction commands follow."""
+    from dataclasses import replace
+
+    if not 0.0 <= offset_m < variant.length_m - 5.0:
+        raise TrackFileError(f"start offset {offset_m} m lies outside track {variant.name} "
+                             f"({variant.length_m:.0f} m; at most {variant.length_m - 5.0:.0f} m)")
+    if offset_m == 0.0:
+        return variant
+    i0 = int(np.searchsorted(variant.s_m, offset_m))
+    centre = variant.centreline_xyz[i0:]
+    s = cumulative_length_m(centre)
+    shift = float(variant.s_m[i0])
+    normal, starts = lane_starts_m(net, variant)
+    first = normal[int(np.searchsorted(starts, shift, side="right")) - 1]
+    lane_ids = variant.lane_ids[variant.lane_ids.index(first):]
+    edges = tuple(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids if not lid.startswith(":")))
+    commands = tuple(replace(c, s_m=c.s_m - shift) for c in variant.junction_commands if c.s_m >= shift)
+    turns, _ = measure_turns_deg(centre)
+    return replace(variant, edges=edges, lane_ids=lane_ids, centreline_xyz=centre, s_m=s,
+                   heading_rad=polyline_headings_rad(centre), turns_deg=tuple(turns), junction_commands=commands)
+
+
 def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> None:
     """Raise TrackFileError unless the measured geometry matches the track's kind."""
     turns, total = measure_turns_deg(variant.centreline_xyz)
