@@ -293,9 +293,13 @@ def lane_starts_m(net: Any, variant: TrackVariant) -> tuple[list[str], np.ndarra
     return normal, s
 
 
+START_FRONT_M = 2.5  # a vehicle's front bumper lies about this far ahead of its centre
+
+
 def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant:
     """The same variant starting `offset_m` further along: centreline, lanes (from the one under
-    the new start), edges and junction commands follow."""
+    the new start's front bumper, or the next one when that lies in a junction), edges and
+    junction commands follow."""
     from dataclasses import replace
 
     if not 0.0 <= offset_m < variant.length_m - 5.0:
@@ -308,7 +312,11 @@ def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant
     s = cumulative_length_m(centre)
     shift = float(variant.s_m[i0])
     normal, starts = lane_starts_m(net, variant)
-    first = normal[int(np.searchsorted(starts, shift, side="right")) - 1]
+    front = shift + START_FRONT_M
+    k = int(np.searchsorted(starts, front, side="right")) - 1
+    if k + 1 < len(normal) and front > starts[k] + net.getLane(normal[k]).getLength():
+        k += 1  # the front bumper is inside the junction after lane k
+    first = normal[k]
     lane_ids = variant.lane_ids[variant.lane_ids.index(first):]
     edges = tuple(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids if not lid.startswith(":")))
     commands = tuple(replace(c, s_m=c.s_m - shift) for c in variant.junction_commands if c.s_m >= shift)
