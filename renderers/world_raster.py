@@ -45,12 +45,27 @@ def _kernels():
 # ---------------------------------------------------------------------------------------------
 # geometry preparation (shapely / cv2)
 # ---------------------------------------------------------------------------------------------
+CLOSE_GAPS_M = 0.05   # seal slits narrower than twice this between road polygons
+MIN_HOLE_M2 = 1.0     # holes in the road surface smaller than this are numerical slivers
+
+
 def road_union(scene: RoadScene):
-    """Union of the scene's road polygons (shapely), rings oriented with the road on the left."""
+    """Union of the scene's road polygons (shapely), rings oriented with the road on the left.
+
+    Lanes cut into short pieces leave hairline wedges between consecutive pieces on curves; as
+    holes of the union they would be the nearest boundary to much of the road around them and
+    flip the signed distance there, so slits are closed (a 5 cm morphological closing) and holes
+    under 1 m^2 dropped.
+    """
     import shapely
 
     polys = shapely.make_valid(np.array([shapely.Polygon(p) for p in scene.road_polygons], dtype=object))
     union = shapely.union_all(polys)
+    union = shapely.buffer(shapely.buffer(union, CLOSE_GAPS_M, join_style="mitre"), -CLOSE_GAPS_M,
+                           join_style="mitre")
+    union = shapely.union_all([
+        shapely.Polygon(p.exterior, [r for r in p.interiors if shapely.Polygon(r).area >= MIN_HOLE_M2])
+        for p in shapely.get_parts(union) if p.geom_type == "Polygon"])
     if hasattr(shapely, "orient_polygons"):          # shapely >= 2.1
         return shapely.orient_polygons(union)
     from shapely.geometry.polygon import orient

@@ -5,6 +5,7 @@ import math
 import os
 import shutil
 import subprocess
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -260,7 +261,10 @@ def test_road_scene_from_net_lanes_junctions_and_markings(nets, tmp_path):
 def _agreement(scene: RoadScene, poses: np.ndarray, size: int, classes: tuple[str, ...]) -> tuple[float, float, float]:
     r = MaskRenderer(scene, CameraConfig(width_px=size, height_px=size), classes=classes)
     fast, exact = r.render(poses), r.render(poses, path="exact")
-    per_frame = min(iou(f > 0, e > 0) for f, e in zip(fast, exact))
+    # per frame, over frames whose road covers at least 2.5 % of the image (on a sliver of road a
+    # few edge pixels swing the IoU)
+    enough = 0.025 * fast[0].size
+    per_frame = min((iou(f > 0, e > 0) for f, e in zip(fast, exact) if (e > 0).sum() >= enough), default=1.0)
     paint = iou(fast == r.grey.marking, exact == r.grey.marking) if "markings" in classes else 1.0
     return iou(fast > 0, exact > 0), per_frame, paint
 
@@ -280,7 +284,7 @@ def test_fast_and_exact_paths_agree_on_every_town(town):
 
     t = load_town(town)
     scene = road_scene_from_net(t.net)
-    poses = lane_poses(t.net, 10, seed=hash(town) % 1000)
+    poses = lane_poses(t.net, 40, seed=zlib.crc32(town.encode()))  # hash() of a str varies per process
     for size, classes in ((64, ("road",)), (160, ("road",)), (64, ("road", "markings"))):
         overall, worst, paint = _agreement(scene, poses, size, classes)
         assert overall >= 0.98, (town, size, classes, overall)
