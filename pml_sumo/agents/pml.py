@@ -6,6 +6,7 @@ the ego's preference, and apply the argmin. `pml` imagines with the learned forw
 encoder runs once per ego, its decoder once per candidate, all egos batched); `oracle-pml`
 imagines with the exact simulator (bicycle model + renderer), the ceiling that separates planner
 limits from model limits. The last decision's scores and imagined masks are kept for inspection.
+On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
 """
 from __future__ import annotations
 
@@ -34,7 +35,9 @@ class PlannerConfig:
     command_mode: how route commands on junction tracks become preferences: 'route_views' (the
     views along the route through the junction, followed in step with the ego's progress, looking
     `lookahead_s` ahead: the time the imagined future lies ahead) or 'turn_view' (one view per
-    command). lookahead_s <= 0 takes it from the forward model's horizon.
+    command). lookahead_s <= 0 takes it from the forward model's horizon. refine: apply the
+    vertex of the parabola through the best score and its neighbours instead of the best
+    candidate (needs ascending candidates; `studies/curve_bias.py` finds it drives worse).
     """
 
     candidates: tuple[float, ...] = SYMMETRIC_CANDIDATES
@@ -51,6 +54,8 @@ class PlannerConfig:
             raise ConfigError(f"candidates must be >= 2 finite values in [-1, 1], got {self.candidates}")
         if not 0.0 <= self.crop_top_frac < 0.9:
             raise ConfigError(f"crop_top_frac={self.crop_top_frac} must lie in [0, 0.9)")
+        if self.refine and np.any(np.diff(c) <= 0):
+            raise ConfigError("refine=True needs candidates in ascending order")
         if self.command_mode not in COMMAND_MODES:
             raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
 
