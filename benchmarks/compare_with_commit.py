@@ -6,6 +6,11 @@ from one run on one machine. Lines containing any `--grep` word are shown (defau
 
     python benchmarks/compare_with_commit.py 62378a5 benchmarks/bench_bridge.py --town highway --track C \\
         --grep "bridge cost" "loop CPU"
+    # a command-line job: relative output paths land in each checkout
+    python benchmarks/compare_with_commit.py 62378a5 pml_sumo/cli.py evaluate --out cmp_eval --workers 2 \\
+        --grep "success,"
+
+Each run's wall time is printed after its lines.
 """
 from __future__ import annotations
 
@@ -14,6 +19,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -21,12 +27,15 @@ REPO = Path(__file__).resolve().parents[1]
 
 def run(root: Path, script: str, args: list[str], grep: list[str]) -> None:
     env = dict(os.environ, PYTHONPATH=f"{root}{os.pathsep}{os.environ.get('PYTHONPATH', '')}")
+    t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, script, *args], cwd=root, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
     if proc.returncode != 0:
         raise SystemExit(f"{script} failed in {root}:\n{proc.stderr[-2000:]}")
     for line in proc.stdout.splitlines():
         if not grep or any(g in line for g in grep):
             print("   ", line)
+    print(f"    wall time {wall:.1f} s")
 
 
 def main() -> None:
