@@ -30,7 +30,7 @@ import numpy as np
 
 from pml_sumo.agents.base import make_agent
 from pml_sumo.dynamics import ActuatorState, BicycleConfig, make_state, step
-from pml_sumo.episode import EgoTask, run_egos
+from pml_sumo.episode import EgoTask, run_egos, tasks_from_variants
 from pml_sumo.reference import ProgressTracker, ReferencePath
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
 from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
@@ -38,32 +38,26 @@ from pml_sumo.towns.town import load_town
 
 
 def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[EgoTask]:
-    """Egos spread over the track's lane variants, each starting `spacing_m` after the previous.
+    """Egos spread over the track's lane variants, each starting `spacing_m` after the previous
+    (`trim_start`: each route begins on the piece under the ego's front bumper)."""
+    from dataclasses import replace
 
-    Each ego's route starts on the piece of the track's lanes under its front bumper.
-    """
-    from pml_sumo.geometry import project_to_polyline
+    from pml_sumo.errors import TrackFileError
+    from pml_sumo.towns.tracks import trim_start
 
     variants = town.track(track_id).variants
     tasks = []
     for k in range(n_egos):
         v = variants[k % len(variants)]
         s0 = 10.0 + spacing_m * (k // len(variants))
-        keep = v.s_m >= s0
-        if keep.sum() < 200:
+        try:
+            late = trim_start(town.net, v, s0)
+        except TrackFileError:
+            late = None
+        if late is None or len(late.s_m) < 200:
             raise SystemExit(f"track {track_id} is too short for {n_egos} egos")
-        path = ReferencePath.from_polyline(v.centreline_xyz[keep])
-        yaw = path.heading_rad[0]
-        front = path.xyz_m[0, :2] + 2.3 * np.array([np.cos(yaw), np.sin(yaw)])
-        normal = [lid for lid in v.lane_ids if not lid.startswith(":")]
-        dist = [float(project_to_polyline(front[None, :], np.asarray(town.net.getLane(lid).getShape()))[0][0])
-                for lid in normal]
-        lane = normal[int(np.argmin(dist))]
-        edges = list(v.edges)
-        route = edges[edges.index(town.net.getLane(lane).getEdge().getID()):]
-        lanes = v.lane_ids[v.lane_ids.index(lane):]
-        tasks.append(EgoTask(f"ego{k}", path, tuple(route), lane, track_id=track_id,
-                             variant_index=v.index, lane_ids=tuple(lanes)))
+        (task,) = tasks_from_variants([late])
+        tasks.append(replace(task, ego_id=f"ego{k}"))
     return tasks
 
 

@@ -152,7 +152,7 @@ class ProgressTracker:
         from pml_sumo._projection_kernel import project_window
 
         dev, s_m, offset = project_window(
-            np.ascontiguousarray(xy_m[:, 0]), np.ascontiguousarray(xy_m[:, 1]), centre.astype(np.intp),
+            np.ascontiguousarray(xy_m[:, 0]), np.ascontiguousarray(xy_m[:, 1]), centre,
             self._row_first[rows], self._row_last_seg[rows], len(self._offsets) // 2, self._ax, self._ay,
             self._abx, self._aby, self._inv_len2, self._s, self._seg_len)
         return Projection(deviation_m=dev, s_m=s_m, offset_m=offset)

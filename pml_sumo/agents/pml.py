@@ -184,6 +184,7 @@ def refine_minimum(candidates: np.ndarray, scores: np.ndarray, best: np.ndarray)
 
 
 def _as_float_stack(masks: np.ndarray) -> np.ndarray:
+    """Masks as float32 in [0, 1] (uint8 scaled by 1/255, floats kept)."""
     m = np.asarray(masks)
     return (m.astype(np.float32) / 255.0) if m.dtype == np.uint8 else m.astype(np.float32)
 
@@ -192,7 +193,7 @@ def _as_float(mask: np.ndarray) -> np.ndarray:
     m = np.asarray(mask)
     if m.ndim != 2:
         raise ImageError(f"a preference is a (H, W) mask, got shape {m.shape}")
-    return (m.astype(np.float32) / 255.0) if m.dtype == np.uint8 else m.astype(np.float32)
+    return _as_float_stack(m)
 
 
 class LearnedImaginer:
@@ -256,6 +257,11 @@ def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, 
             route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M), lane_plans(town))
 
 
+def _horizon_of(data: dict[str, Any]) -> tuple[int, float]:
+    """(horizon steps, control period s) a training-data description records (defaults 4, 0.1 s)."""
+    return int(data.get("horizon_steps") or 4), float(data.get("control_period_s") or 0.1)
+
+
 def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]]]:
     """Turning route commands (arc length, command) of every track variant of a town."""
     return {(v.track_id, v.index): [(c.s_m, c.command) for c in v.junction_commands if c.command != "straight"]
@@ -281,11 +287,10 @@ def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any =
     lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
     from pml_sumo.agents.base import config_from_kwargs
 
-    data = card.get("data") or {}
-    horizon_s = int(data.get("horizon_steps") or 4) * float(data.get("control_period_s") or 0.1)
+    steps, period_s = _horizon_of(card.get("data") or {})
     return CovertActionPlanner(LearnedImaginer(model, precision), lane_prefs, cmd_prefs,
                                config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view,
-                               views, horizon_s, plans)
+                               views, steps * period_s, plans)
 
 
 def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_steps: int | None = None,
@@ -307,8 +312,9 @@ def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_step
     data: dict[str, Any] = {}
     if (default_model_dir() / "card.json").exists():
         data = read_card(default_model_dir()).get("data") or {}
-    horizon_steps = horizon_steps or int(data.get("horizon_steps") or 4)
-    control_period_s = control_period_s or float(data.get("control_period_s") or 0.1)
+    default_steps, default_period_s = _horizon_of(data)
+    horizon_steps = horizon_steps or default_steps
+    control_period_s = control_period_s or default_period_s
     if data.get("camera") and image_size_px is None and not markings:
         view = ego_view_from_description(town, data["camera"])
     else:

@@ -132,6 +132,18 @@ def _is_piece_of(edge_id: str, base_id: str) -> bool:
     return True
 
 
+def _base_of(edge_id: str) -> str:
+    """The edge a piece was split off (`E` for `E.<pos>`), else the id itself."""
+    head = edge_id.rpartition(".")[0]
+    return head if _is_piece_of(edge_id, head) else edge_id
+
+
+def _normal_edges_of(net: Any, lane_ids: Any) -> tuple[str, ...]:
+    """The normal edges of a lane sequence, in order, each once."""
+    return tuple(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids
+                               if not lid.startswith(":")))
+
+
 def expand_split_edges(net: Any, edges: list[str], where: str) -> tuple[list[str], list[int]]:
     """Each listed edge followed by the pieces netconvert split off it, in driving order.
 
@@ -144,8 +156,7 @@ def expand_split_edges(net: Any, edges: list[str], where: str) -> tuple[list[str
             raise TrackFileError(f"{where}: edge {eid!r} does not exist in the network")
         out.append(eid)
         source.append(k)
-        head = eid.rpartition(".")[0]
-        base = head if _is_piece_of(eid, head) else eid
+        base = _base_of(eid)
         following = edges[k + 1] if k + 1 < len(edges) else None
         if following is not None and _is_piece_of(following, base):
             continue  # the file lists the pieces itself
@@ -266,9 +277,7 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
                 for c in _junction_commands(net, taken, lane_ids, starts) if s0[0] <= c.s_m <= s1[0]]
     turns, _ = measure_turns_deg(centre)
     lane_ids = _lanes_between(lane_ids, starts, s0[0], s1[0])
-    edges = list(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids
-                               if not lid.startswith(":")))
-    return TrackVariant(track_id, index, tuple(edges), tuple(lane_ids), centre, s,
+    return TrackVariant(track_id, index, _normal_edges_of(net, lane_ids), tuple(lane_ids), centre, s,
                         polyline_headings_rad(centre), tuple(t for t in turns), tuple(commands))
 
 
@@ -318,10 +327,9 @@ def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant
         k += 1  # the front bumper is inside the junction after lane k
     first = normal[k]
     lane_ids = variant.lane_ids[variant.lane_ids.index(first):]
-    edges = tuple(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids if not lid.startswith(":")))
     commands = tuple(replace(c, s_m=c.s_m - shift) for c in variant.junction_commands if c.s_m >= shift)
     turns, _ = measure_turns_deg(centre)
-    return replace(variant, edges=edges, lane_ids=lane_ids, centreline_xyz=centre, s_m=s,
+    return replace(variant, edges=_normal_edges_of(net, lane_ids), lane_ids=lane_ids, centreline_xyz=centre, s_m=s,
                    heading_rad=polyline_headings_rad(centre), turns_deg=tuple(turns), junction_commands=commands)
 
 
