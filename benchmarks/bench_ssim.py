@@ -1,0 +1,63 @@
+"""SSIM scoring of one decision: running-sum window means (`pml_sumo.ssim`) vs a 7x7 average pool.
+
+Scores K = 21 imagined masks against one preference at 64 and 160 px, times both formulations
+side by side (median of 20 calls) and prints their largest difference from scikit-image's
+`structural_similarity` on a few random pairs.
+
+    python benchmarks/bench_ssim.py
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pml_sumo.ssim import K1, K2, WIN, ssim_batch
+
+
+def ssim_avg_pool(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
+    """The same SSIM with window means from `avg_pool2d` (the planner's formulation before)."""
+    x, y = torch.broadcast_tensors(x, y)
+    lead, (h, w) = x.shape[:-2], x.shape[-2:]
+    x, y = x.reshape(-1, 1, h, w).float(), y.reshape(-1, 1, h, w).float()
+    pool = lambda t: F.avg_pool2d(t, WIN, stride=1)  # noqa: E731
+    ux, uy, uxx, uyy, uxy = pool(x), pool(y), pool(x * x), pool(y * y), pool(x * y)
+    n = WIN * WIN / (WIN * WIN - 1.0)
+    vx, vy, vxy = n * (uxx - ux * ux), n * (uyy - uy * uy), n * (uxy - ux * uy)
+    c1, c2 = K1 ** 2, K2 ** 2
+    s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
+    return s.mean(dim=(-1, -2, -3)).reshape(lead)
+
+
+def median_ms(fn, repeats: int = 20) -> float:
+    fn()
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return float(np.median(times) * 1000)
+
+
+def main() -> None:
+    from skimage.metrics import structural_similarity
+
+    torch.manual_seed(0)
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, 21 candidates, one preference")
+    for n in (64, 160):
+        x, y = torch.rand(1, 21, n, n), (torch.rand(1, 1, n, n) > 0.5).float()
+        t_new = median_ms(lambda: ssim_batch(x, y))
+        t_old = median_ms(lambda: ssim_avg_pool(x, y))
+        rng = np.random.default_rng(1)
+        a = (rng.random((5, n, n)) > 0.5).astype(np.float32)
+        b = np.clip(a + 0.4 * rng.standard_normal(a.shape), 0, 1).astype(np.float32)
+        ref = np.array([structural_similarity(a[i], b[i], data_range=1.0) for i in range(5)])
+        err = np.abs(ssim_batch(torch.from_numpy(a), torch.from_numpy(b)).numpy() - ref).max()
+        print(f"{n:4d} px: running sums {t_new:.2f} ms, average pool {t_old:.2f} ms (x{t_old / t_new:.1f}); "
+              f"max |difference| from scikit-image {err:.1e}")
+
+
+if __name__ == "__main__":
+    main()
