@@ -84,7 +84,8 @@ def test_resume_after_a_killed_run_reproduces_the_data(dataset, tmp_path):
 
 
 @pytest.mark.parametrize("bad", [dict(horizon_steps=0), dict(pairs=0), dict(speed_kmh=500.0),
-                                 dict(recovery_steps=(5, 2)), dict(control_period_s=3.0)])
+                                 dict(recovery_steps=(5, 2)), dict(control_period_s=3.0),
+                                 dict(road_share=1.5)])
 def test_bad_options_are_rejected(bad):
     with pytest.raises(ConfigError):
         replace(TINY, **bad)
@@ -127,3 +128,25 @@ def test_markings_option_draws_lane_markings_and_is_recorded(tmp_path):
     assert camera_from(out)["markings"] is True
     with pytest.raises(ConfigError, match="other options"):  # no mixing with a road-only dataset
         collect(replace(cfg, markings=False), out, workers=1, progress=False)
+
+
+def test_road_share_spreads_spawns_over_short_roads():
+    from collections import Counter
+
+    from pml_sumo.towns.lane_graph import LaneGraph
+    from pml_sumo.towns.pieces import base_edge_of
+    from pml_sumo.towns.town import load_town
+
+    graph = LaneGraph(load_town("highway").net)
+    rng = np.random.default_rng(0)
+
+    def road_counts(share: float) -> Counter:
+        return Counter(base_edge_of(graph.net.getLane(graph.random_start_lane(rng, share)).getEdge().getID())
+                       for _ in range(3000))
+
+    by_length, by_road = road_counts(0.0), road_counts(1.0)
+    carriageways = {"eb_c", "wb_c"}
+    # by length the two long carriageways hold most lanes; drawn by road each road gets about 1/26
+    assert sum(by_length[r] for r in carriageways) / 3000 > 0.6
+    assert set(by_road) == set(graph.road_ids)
+    assert max(by_road.values()) / 3000 < 2.0 / len(graph.road_ids)

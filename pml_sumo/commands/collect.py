@@ -24,6 +24,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--steering-sampler", choices=["stratified", "uniform"], default="stratified",
                         help="exploration steering: stratified over 0.1 bins (default) or i.i.d. uniform "
                              "(how the shipped model's data was drawn)")
+    parser.add_argument("--road-share", type=float, default=0.0,
+                        help="share of spawns on a road drawn uniformly (short streets, ramps and junctions "
+                             "then weigh as much as long roads); the rest are drawn by lane length (default 0)")
     parser.add_argument("--markings", action="store_true",
                         help="draw lane markings into the masks (road 160, markings 255; default road only)")
     parser.add_argument("--workers", type=int, default=0, help="worker processes (default: every core)")
@@ -39,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
             options[key] = value
     cfg = CollectConfig(town=args.town, horizon_steps=args.horizon, control_period_s=args.control_period,
                         speed_kmh=args.speed_kmh, seed=args.seed, preset=args.preset,
-                        steering_sampler=args.steering_sampler, markings=args.markings, **options)
+                        steering_sampler=args.steering_sampler, markings=args.markings,
+                        road_share=args.road_share, **options)
     result = collect(cfg, args.out, workers=args.workers)
     print(f"{args.out}: {result['pairs']} pairs in {result['shards']} shards; "
           f"{result['new_pairs']} new in {result['seconds']:.1f} s ({result['pairs_per_s']:.0f} pairs/s)")

@@ -48,6 +48,7 @@ class CollectConfig:
     preset: str = "cpu"
     steering_sampler: str = "stratified"   # or "uniform" (i.i.d. draws; the shipped model's data)
     markings: bool = False                  # lane markings in the masks (road 160, markings 255)
+    road_share: float = 0.0                 # share of spawns on a uniformly drawn road (else by length)
 
     def __post_init__(self) -> None:
         if self.pairs < 1:
@@ -62,6 +63,8 @@ class CollectConfig:
             raise ConfigError(f"egos ({self.egos}) and shard_size ({self.shard_size}) must be positive")
         if self.steering_sampler not in ("stratified", "uniform"):
             raise ConfigError(f"steering_sampler={self.steering_sampler!r} is not one of ['stratified', 'uniform']")
+        if not 0.0 <= self.road_share <= 1.0:
+            raise ConfigError(f"road_share={self.road_share} must lie in [0, 1]")
         lo, hi = self.recovery_steps
         if not 0 <= lo <= hi:
             raise ConfigError(f"recovery_steps={self.recovery_steps} must be (min, max) with 0 <= min <= max")
@@ -133,7 +136,7 @@ class ExplorationCollector:
     def _spawn(self, rng: np.random.Generator) -> tuple[LaneRoute, ReferencePath, np.ndarray, float]:
         cfg = self.config
         for _ in range(50):
-            route = self.graph.random_route(rng, cfg.route_length_m)
+            route = self.graph.random_route(rng, cfg.route_length_m, road_share=cfg.road_share)
             path = ReferencePath.from_polyline(route.centreline_xyz)
             if path.length_m >= 60.0:
                 break
@@ -288,7 +291,7 @@ def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bo
     if (out_dir / "dataset.json").exists():
         old = read_meta(out_dir)
         # datasets from before an option was added carry its behaviour then
-        old_cfg = {"steering_sampler": "uniform", "markings": False, **old.get("config", {})}
+        old_cfg = {"steering_sampler": "uniform", "markings": False, "road_share": 0.0, **old.get("config", {})}
         if old_cfg != meta["config"]:
             diff = {k: (old_cfg.get(k), v) for k, v in meta["config"].items() if old_cfg.get(k) != v}
             raise ConfigError(f"{out_dir} holds a dataset collected with other options {diff}; "

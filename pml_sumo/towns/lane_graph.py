@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.geometry import cumulative_length_m, dedupe_polyline
+from pml_sumo.towns.pieces import base_edge_of
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,9 @@ class LaneGraph:
         self.lanes = [lane for e in net.getEdges(withInternal=False) for lane in e.getLanes()
                       if lane.allows(allowed)]
         self.lengths_m = np.array([lane.getLength() for lane in self.lanes])
+        roads = [base_edge_of(lane.getEdge().getID()) for lane in self.lanes]
+        self.road_ids = sorted(set(roads))
+        self._lanes_of_road = {r: np.array([i for i, x in enumerate(roads) if x == r]) for r in self.road_ids}
         self._succ: dict[str, list[tuple[list[str], str]]] = {}
         for lane in self.lanes:
             out = []
@@ -50,11 +54,20 @@ class LaneGraph:
     def successors(self, lane_id: str) -> list[tuple[list[str], str]]:
         return self._succ.get(lane_id, [])
 
+    def random_start_lane(self, rng: np.random.Generator, road_share: float = 0.0) -> str:
+        """A lane drawn by length; with probability `road_share` a road (an edge with all its
+        pieces) is drawn uniformly first, so short streets and ramps weigh as much as long roads."""
+        pool = np.arange(len(self.lanes))
+        if road_share > 0.0 and rng.uniform() < road_share:
+            pool = self._lanes_of_road[self.road_ids[rng.integers(len(self.road_ids))]]
+        weights = self.lengths_m[pool]
+        return self.lanes[int(pool[rng.choice(len(pool), p=weights / weights.sum())])].getID()
+
     def random_route(self, rng: np.random.Generator, min_length_m: float,
-                     start_lane: str | None = None) -> LaneRoute:
-        """A random walk from a lane (drawn by length if None) until `min_length_m` or a dead end."""
+                     start_lane: str | None = None, road_share: float = 0.0) -> LaneRoute:
+        """A random walk from a lane (`random_start_lane` if None) until `min_length_m` or a dead end."""
         if start_lane is None:
-            start_lane = self.lanes[rng.choice(len(self.lanes), p=self.lengths_m / self.lengths_m.sum())].getID()
+            start_lane = self.random_start_lane(rng, road_share)
         ids, total, current = [start_lane], self.net.getLane(start_lane).getLength(), start_lane
         while total < min_length_m:
             succ = self.successors(current)

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import TrackFileError
+from pml_sumo.towns.pieces import base_edge_of, is_piece_of
 from pml_sumo.geometry import (
     cumulative_length_m, dedupe_polyline, polyline_headings_rad, project_to_polyline, resample_polyline,
     unwrapped_headings_rad,
@@ -120,24 +121,6 @@ def measure_turns_deg(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.
     return turns, total
 
 
-def _is_piece_of(edge_id: str, base_id: str) -> bool:
-    """True for `E.<pos>`, a piece netconvert split off edge `E` at `pos` metres."""
-    head, dot, tail = edge_id.rpartition(".")
-    if not dot or head != base_id:
-        return False
-    try:
-        float(tail)
-    except ValueError:
-        return False
-    return True
-
-
-def _base_of(edge_id: str) -> str:
-    """The edge a piece was split off (`E` for `E.<pos>`), else the id itself."""
-    head = edge_id.rpartition(".")[0]
-    return head if _is_piece_of(edge_id, head) else edge_id
-
-
 def _normal_edges_of(net: Any, lane_ids: Any) -> tuple[str, ...]:
     """The normal edges of a lane sequence, in order, each once."""
     return tuple(dict.fromkeys(net.getLane(lid).getEdge().getID() for lid in lane_ids
@@ -156,13 +139,13 @@ def expand_split_edges(net: Any, edges: list[str], where: str) -> tuple[list[str
             raise TrackFileError(f"{where}: edge {eid!r} does not exist in the network")
         out.append(eid)
         source.append(k)
-        base = _base_of(eid)
+        base = base_edge_of(eid)
         following = edges[k + 1] if k + 1 < len(edges) else None
-        if following is not None and _is_piece_of(following, base):
+        if following is not None and is_piece_of(following, base):
             continue  # the file lists the pieces itself
         current = net.getEdge(eid)
         while True:
-            pieces = [e for e in current.getOutgoing() if _is_piece_of(e.getID(), base)]
+            pieces = [e for e in current.getOutgoing() if is_piece_of(e.getID(), base)]
             if len(pieces) != 1 or pieces[0].getID() in out:
                 break
             current = pieces[0]
