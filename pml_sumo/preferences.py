@@ -72,6 +72,48 @@ def lane_plans(town: Any) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]
     return out
 
 
+def centreline_poses(s_m: np.ndarray, xyz_m: np.ndarray, heading_rad: np.ndarray, centre_s_m: np.ndarray,
+                     body: Any = None) -> np.ndarray:
+    """Rear-axle states `(N, 4)` (speed 0) on a centreline (`s_m (M,)`, `xyz_m (M, 3)`,
+    `heading_rad (M,)`) with the vehicle centre at arc lengths `centre_s_m (N,)`: the rear axle
+    `body.rear_axle_to_centre_m` behind on the centreline, heading along it there."""
+    from pml_sumo.sim.pose import VehicleBody
+
+    rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
+                   0.0, float(s_m[-1]))
+    i = np.clip(np.searchsorted(s_m, rear), 1, len(s_m) - 1)
+    w = (rear - s_m[i - 1]) / np.maximum(s_m[i] - s_m[i - 1], 1e-9)
+    xy = xyz_m[i - 1, :2] + w[:, None] * (xyz_m[i, :2] - xyz_m[i - 1, :2])
+    turn = np.remainder(heading_rad[i] - heading_rad[i - 1] + np.pi, 2.0 * np.pi) - np.pi
+    return np.column_stack([xy, heading_rad[i - 1] + w * turn, np.zeros_like(rear)])
+
+
+def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
+    """Per ego, the rear-axle state `(B, 4)` on its route's centreline (`paths[b]`, a
+    `ReferencePath`) with the vehicle centre at `centre_s_m[b]`."""
+    return np.stack([centreline_poses(p.s_m, p.xyz_m, p.heading_rad, np.array([s]), body)[0]
+                     for p, s in zip(paths, np.asarray(centre_s_m, dtype=float))])
+
+
+def route_preferences(view: Any, paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
+    """The taught-route preference: per ego, the view from its route's centreline with the vehicle
+    centre at `centre_s_m[b]`; `(B, H, W)` uint8."""
+    return view.render(route_poses(paths, centre_s_m, body))
+
+
+def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:
+    """Per ego, the mean curvature `(B,)` (1/m, counter-clockwise positive) of its route between
+    two arc lengths: the heading change over the distance."""
+    out = np.zeros(len(paths))
+    for b, p in enumerate(paths):
+        a, c = np.clip([from_s_m[b], to_s_m[b]], 0.0, p.length_m)
+        if c - a < 1e-6:
+            continue
+        h = np.unwrap(p.heading_rad)
+        out[b] = (np.interp(c, p.s_m, h) - np.interp(a, p.s_m, h)) / (c - a)
+    return out
+
+
 def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_max_m: float = 10.0,
                 body: Any = None) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Views along the route through the junctions of every junction-track variant.
@@ -81,9 +123,6 @@ def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_ma
     its end plus `lookahead_max_m`) and the views `(N, H, W)` uint8, seen with the rear axle on the
     track's centreline (as the lane preferences) and the centre `body.rear_axle_to_centre_m` ahead.
     """
-    from pml_sumo.sim.pose import VehicleBody
-
-    ahead_m = (body or VehicleBody()).rear_axle_to_centre_m
     out = {}
     for track in town.tracks.values():
         if track.kind != "junction":
@@ -95,11 +134,8 @@ def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_ma
             grid = np.unique(np.concatenate([
                 np.arange(max(a, 0.0), min(b + lookahead_max_m, v.length_m), ROUTE_VIEW_STEP_M)
                 for a, b in windows]))
-            rear = np.clip(grid - ahead_m, 0.0, v.length_m)
-            x, y = (np.interp(rear, v.s_m, v.centreline_xyz[:, k]) for k in (0, 1))
-            heading = np.interp(rear, v.s_m, np.unwrap(v.heading_rad))
-            states = np.stack([x, y, heading, np.zeros_like(grid)], axis=1)
-            out[(v.track_id, v.index)] = (windows, grid, view.render(states))
+            poses = centreline_poses(v.s_m, v.centreline_xyz, v.heading_rad, grid, body)
+            out[(v.track_id, v.index)] = (windows, grid, view.render(poses))
     return out
 
 

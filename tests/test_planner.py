@@ -140,3 +140,74 @@ def test_refined_steering_is_the_vertex_of_the_parabola_through_the_best_scores(
     uneven = np.array([-1.0, -0.2, 0.0, 0.05, 1.0])  # uneven spacing, still exact on a parabola
     sc = ((uneven - 0.01) ** 2)[None]
     assert refine_minimum(uneven, sc, sc.argmin(axis=1))[0] == pytest.approx(0.01)
+
+
+class _BiasedShiftImaginer:
+    """A stand-in forward model whose futures are the mask shifted by `gain * steering` columns
+    plus a constant `bias` columns: a model with a systematic error."""
+
+    def __init__(self, gain: int = 10, bias: int = 2) -> None:
+        self.gain, self.bias = gain, bias
+
+    def _shift(self, mask: np.ndarray, steering: float) -> np.ndarray:
+        return np.roll(mask, int(round(self.gain * steering)) + self.bias, axis=-1).astype(np.float32) / 255.0
+
+    def __call__(self, obs, candidates):
+        return np.stack([[self._shift(m, c) for c in candidates] for m in obs.masks])
+
+    def future(self, masks, states, steering, bicycle):
+        return np.stack([self._shift(m, s) for m, s in zip(masks, steering)])
+
+
+def test_imagined_preference_cancels_a_model_bias():
+    """Shown its own preference, a biased model steers off unless the preference is imagined too."""
+    pref = np.zeros((16, 16), np.uint8)
+    pref[:, 4:9] = 255
+    cands = tuple(np.round(np.linspace(-1, 1, 21), 2))
+    obs = _obs(1)
+    obs = Observation(**{**obs.__dict__, "masks": pref[None]})
+    plain = CovertActionPlanner(_BiasedShiftImaginer(), {0: pref}, config=PlannerConfig(candidates=cands))
+    imagined = CovertActionPlanner(_BiasedShiftImaginer(), {0: pref},
+                                   config=PlannerConfig(candidates=cands, imagined_preference=True))
+    np.testing.assert_allclose(plain.act(obs), [-0.2])    # undoes the 2-column bias: steers off
+    np.testing.assert_allclose(imagined.act(obs), [0.0])  # bias on both sides: holds its line
+
+
+def test_named_candidate_sets_and_preference_modes():
+    from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
+    from pml_sumo.errors import ConfigError
+
+    assert PlannerConfig(candidates="fine").candidates == FINE_CANDIDATES
+    assert PlannerConfig().candidates == SYMMETRIC_CANDIDATES == PlannerConfig(candidates="paper").candidates
+    assert len(FINE_CANDIDATES) == 21 and np.allclose(FINE_CANDIDATES, -np.array(FINE_CANDIDATES[::-1]))
+    with pytest.raises(ConfigError, match="candidate set 'coarse'"):
+        PlannerConfig(candidates="coarse")
+    with pytest.raises(ConfigError, match="preference 'map'"):
+        PlannerConfig(preference="map")
+
+
+def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
+    """The oracle's route preference equals the view rendered from the centreline at progress +
+    speed x look-ahead, with the rear axle on the line behind the vehicle centre."""
+    from pml_sumo.preferences import centreline_poses
+    from pml_sumo.sim.pose import VehicleBody
+
+    town = load_town("village")
+    agent = make_oracle(town, preference="route")
+    variant = town.variant("B", 0)
+    path = ReferencePath.from_polyline(variant.centreline_xyz)
+    s = np.array([30.0, 95.0])
+    poses = centreline_poses(path.s_m, path.xyz_m, path.heading_rad, s)
+    # rear axles lie on the centreline, rear_axle_to_centre_m behind the centre's arc length
+    back = VehicleBody().rear_axle_to_centre_m
+    for (x, y, yaw, _), s_b in zip(poses, s):
+        i = np.argmin(np.hypot(path.xyz_m[:, 0] - x, path.xyz_m[:, 1] - y))
+        assert np.hypot(path.xyz_m[i, 0] - x, path.xyz_m[i, 1] - y) < 0.3
+        assert abs(path.s_m[i] - (s_b - back)) < 0.6
+        assert abs(np.remainder(yaw - path.heading_rad[i] + np.pi, 2 * np.pi) - np.pi) < 0.05
+    obs = Observation(0.0, 0.1, poses.copy(), np.zeros(2), s - 8.0 * agent.lookahead_s, np.zeros(2),
+                      np.ones(2, bool), tuple(TrackInfo(path, "B", 0, None, variant.lane_ids) for _ in s),
+                      BicycleConfig(), masks=np.zeros((2, 64, 64), np.uint8))
+    obs.states[:, 3] = 8.0
+    expected = agent.ego_view.render(poses).astype(np.float32) / 255.0
+    np.testing.assert_array_equal(agent.preference_for(obs), expected)

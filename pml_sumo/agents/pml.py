@@ -20,6 +20,12 @@ from pml_sumo.agents.base import Observation, register_agent
 from pml_sumo.errors import ConfigError, ImageError
 
 SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 21), 2))
+# 21 values, dense near zero: gentle curves need |steering| of a few hundredths (a 450 m radius
+# takes 0.01 with a 35 degree wheel), which the 0.1 grid can only approximate by switching
+FINE_CANDIDATES = (-1.0, -0.6, -0.4, -0.25, -0.15, -0.1, -0.07, -0.04, -0.02, -0.01, 0.0,
+                   0.01, 0.02, 0.04, 0.07, 0.1, 0.15, 0.25, 0.4, 0.6, 1.0)
+CANDIDATE_SETS = {"paper": SYMMETRIC_CANDIDATES, "fine": FINE_CANDIDATES}
+PREFERENCE_MODES = ("lane", "route")
 COMMAND_LEAD_M = 12.0   # switch to the turn preference this far before a commanded junction
 COMMAND_HOLD_M = 25.0   # and keep it this far past the junction's start
 ROUTE_VIEW_HOLD_M = 35.0  # route views: follow them this far past the junction lane's start
@@ -32,6 +38,18 @@ COMMAND_MODES = ("route_views", "turn_view")
 class PlannerConfig:
     """Covert actions and scoring; `crop_top_frac` keeps the bottom rows (authors: 82/160).
 
+    candidates: steering values, or the name of a set in `CANDIDATE_SETS` ('paper': -1 .. 1 in
+    steps of 0.1, the default; 'fine': 21 values dense near zero).
+    preference: 'lane' (the paper's: one straight-road view per lane position, with route
+    commands near junctions) or 'route' (a taught route: the view from the route's centreline one
+    look-ahead ahead of the ego, rendered every decision; needs the track, as the oracle does).
+    imagined_preference: score against the preference as the imaginer itself would predict it, so
+    that a forward model's systematic errors (a learned model pulls inner lanes towards the middle
+    of the carriageway) cancel: 'lane' takes the model's future of each preference image under zero
+    steering; 'route' the imagined future of the view from the route's centreline at the ego's
+    progress under the steering that follows the route's curvature. The exact imaginer's futures
+    are exact, so in 'lane' mode its preferences stay as they are.
+
     command_mode: how route commands on junction tracks become preferences: 'route_views' (the
     views along the route through the junction, followed in step with the ego's progress, looking
     `lookahead_s` ahead: the time the imagined future lies ahead) or 'turn_view' (one view per
@@ -40,7 +58,9 @@ class PlannerConfig:
     candidate (needs ascending candidates; `studies/curve_bias.py` finds it drives worse).
     """
 
-    candidates: tuple[float, ...] = SYMMETRIC_CANDIDATES
+    candidates: tuple[float, ...] | str = SYMMETRIC_CANDIDATES
+    preference: str = "lane"
+    imagined_preference: bool = False
     crop_top_frac: float = 0.0
     use_route_commands: bool = True
     preference_lane: int = -1  # >= 0: every ego uses that lane position's preference (one for all lanes)
@@ -49,6 +69,12 @@ class PlannerConfig:
     refine: bool = False
 
     def __post_init__(self) -> None:
+        if isinstance(self.candidates, str):
+            if self.candidates not in CANDIDATE_SETS:
+                raise ConfigError(f"candidate set {self.candidates!r} is not one of {sorted(CANDIDATE_SETS)}")
+            object.__setattr__(self, "candidates", CANDIDATE_SETS[self.candidates])
+        if self.preference not in PREFERENCE_MODES:
+            raise ConfigError(f"preference {self.preference!r} is not one of {list(PREFERENCE_MODES)}")
         c = np.asarray(self.candidates, dtype=float)
         if c.ndim != 1 or len(c) < 2 or np.any(np.abs(c) > 1.0) or not np.all(np.isfinite(c)):
             raise ConfigError(f"candidates must be >= 2 finite values in [-1, 1], got {self.candidates}")
@@ -102,13 +128,19 @@ class CovertActionPlanner:
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
         self.lookahead_s = self.config.lookahead_s if self.config.lookahead_s > 0 else float(horizon_s)
         self.lane_plans = lane_plans or {}  # (track, variant) -> (arc length where each lane begins, lane index)
+        if self.config.imagined_preference and self.config.preference == "lane":
+            self._imagined_lane_prefs()
 
     def reset(self, n_egos: int) -> None:
         self.last = None
 
     def preference_for(self, obs: Observation) -> np.ndarray:
-        """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view."""
-        from pml_sumo.preferences import lane_index_of
+        """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view;
+        with `preference='route'` the view from its route one look-ahead ahead."""
+        from pml_sumo.preferences import lane_index_of, route_preferences
+
+        if self.config.preference == "route":
+            return self._route_preference(obs)
 
         prefs = []
         default = self.lane_prefs[min(self.lane_prefs)]
@@ -137,6 +169,32 @@ class CovertActionPlanner:
                         break
             prefs.append(pref)
         return np.stack(prefs)
+
+    def _route_preference(self, obs: Observation) -> np.ndarray:
+        """The taught-route preference `(B, H, W)` float (see `PlannerConfig.preference`)."""
+        from pml_sumo.preferences import route_curvature_1_m, route_poses
+
+        if self.ego_view is None:
+            raise ConfigError("preference='route' needs the planner's ego view (make_pml / make_oracle set it)")
+        paths = [t.path for t in obs.tracks]
+        ahead_m = obs.progress_m + obs.states[:, 3] * self.lookahead_s
+        if not self.config.imagined_preference:
+            return _as_float_stack(self.ego_view.render(route_poses(paths, ahead_m)))
+        here = route_poses(paths, obs.progress_m)
+        here[:, 3] = obs.states[:, 3]
+        curvature = route_curvature_1_m(paths, obs.progress_m, ahead_m)
+        follow = obs.bicycle.angle_to_steering(np.arctan(obs.bicycle.wheelbase_m * curvature))
+        return self.imaginer.future(self.ego_view.render(here), here, follow, obs.bicycle)
+
+    def _imagined_lane_prefs(self) -> None:
+        """Replace each lane preference by the imaginer's future of it under zero steering (an
+        imaginer that is `exact`, or has no `future`, keeps them)."""
+        if getattr(self.imaginer, "exact", False) or not hasattr(self.imaginer, "future"):
+            return
+        keys = sorted(self.lane_prefs)
+        masks = (np.stack([self.lane_prefs[k] for k in keys]) * 255).round().astype(np.uint8)
+        futures = self.imaginer.future(masks, None, np.zeros(len(keys)), None)
+        self.lane_prefs = dict(zip(keys, futures))
 
     def act(self, obs: Observation) -> np.ndarray:
         import torch
@@ -223,9 +281,22 @@ class LearnedImaginer:
             out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
         return out.float().numpy()
 
+    def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
+               bicycle: Any) -> np.ndarray:
+        """The imagined future `(B, H, W)` float of masks `(B, H, W)` uint8, one steering per mask
+        (`states` and `bicycle` are not needed: the model sees only the masks)."""
+        import torch
+
+        with torch.inference_mode():
+            x = torch.from_numpy(np.ascontiguousarray(masks)).float().div_(255.0)[:, None]
+            out = self.model(x, torch.as_tensor(np.asarray(steering, dtype=np.float32)))
+        return out.float().numpy()[:, 0]
+
 
 class ExactImaginer:
     """Futures from the exact simulator: hold each candidate H steps with the bicycle, render."""
+
+    exact = True
 
     def __init__(self, view: Any, horizon_steps: int, control_period_s: float) -> None:
         self.view = view
@@ -242,6 +313,15 @@ class ExactImaginer:
             state, _ = step(state, steer, obs.bicycle, self.control_period_s)
         masks = self.view.render(state)                                       # (B*K, H, W)
         return masks.reshape(B, K, *masks.shape[1:]).astype(np.float32) / 255.0
+
+    def future(self, masks: np.ndarray, states: np.ndarray, steering: np.ndarray, bicycle: Any) -> np.ndarray:
+        """The exact future `(B, H, W)` float of poses `states (B, 4)` under one steering each."""
+        from pml_sumo.dynamics import step
+
+        state = np.asarray(states, dtype=float)
+        for _ in range(self.horizon_steps):
+            state, _ = step(state, np.asarray(steering, dtype=float), bicycle, self.control_period_s)
+        return self.view.render(state).astype(np.float32) / 255.0
 
 
 # -- factories ----------------------------------------------------------------------------------
