@@ -11,7 +11,8 @@ from typing import Any
 
 import numpy as np
 
-AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "bc": "tab:red"}
+AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-route": "tab:purple",
+                 "oracle-pml-route": "tab:olive", "bc": "tab:red"}
 
 
 def _plt() -> Any:

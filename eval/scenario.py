@@ -24,7 +24,7 @@ from pml_sumo.errors import ConfigError
 SUITES = ("lane", "corl2017")
 DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
 DEFAULT_TRACKS = ("A", "B", "C")
-DEFAULT_AGENTS = ("mp", "pml", "oracle-pml", "bc")
+DEFAULT_AGENTS = ("mp", "pml", "oracle-pml", "pml-route", "oracle-pml-route", "bc")
 CORL_TOWNS = ("village", "bridges")          # the small towns (CARLA Town01 / Town02 analogues)
 CORL_TASKS = ("straight", "one_turn")        # track kinds of the CoRL2017 tasks we reproduce
 CORL_EPISODES = 25

@@ -3,9 +3,12 @@
 - route views (default): the views along the track's route through each junction, followed in
   step with the ego's progress, looking one model horizon ahead;
 - turn view: one preference per command (the view 6 m into a turn of the town's J track);
-- none: lane preferences only.
+- none: lane preferences only;
+- taught route: `preference='route'` with imagined preferences and the fine candidate set (the
+  views along the whole route, not just near junctions).
 
-    python studies/junction_tracks.py [--towns village bridges mountain highway]
+    python studies/junction_tracks.py [--towns village bridges mountain highway] [--modes ...]
+                                      [--model-dir DIR]
 """
 import argparse
 
@@ -17,19 +20,22 @@ from pml_sumo.ego_view import episode_renderer
 from pml_sumo.episode import run_episodes
 
 MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
-         "none": dict(use_route_commands=False)}
+         "none": dict(use_route_commands=False),
+         "taught route": dict(preference="route", imagined_preference=True, candidates="fine")}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--towns", nargs="+", default=["village", "bridges", "mountain", "highway"])
     ap.add_argument("--modes", nargs="+", default=list(MODES), choices=list(MODES))
+    ap.add_argument("--model-dir", default=None, help="forward model for pml (default: the shipped one)")
     args = ap.parse_args()
     torch.set_num_threads(1)
     totals: dict[tuple[str, str], list[int]] = {}
     for name in args.towns:
         town = pml_sumo.load_town(name)
-        for label, make in (("pml", make_pml), ("oracle-pml", make_oracle)):
+        for label, make in (("pml", lambda t, **kw: make_pml(t, model_dir=args.model_dir, **kw)),
+                            ("oracle-pml", make_oracle)):
             for mode in args.modes:
                 agent = make(town, **MODES[mode])
                 for v in town.track("J").variants:

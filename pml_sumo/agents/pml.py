@@ -405,7 +405,25 @@ def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_step
                                views, horizon_steps * control_period_s, plans)
 
 
+ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
+
+
+def make_pml_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+    """`pml` with a taught route: route preferences, imagined preferences, fine candidates."""
+    return make_pml(town, **{**ROUTE_PLANNER, **kwargs})
+
+
+def make_oracle_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+    """`oracle-pml` with the route planner's settings: the ceiling of `pml-route`."""
+    return make_oracle(town, **{**ROUTE_PLANNER, **kwargs})
+
+
 register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
+               contract_kwargs=lambda: {"town": "village"})
+register_agent("pml-route", make_pml_route,
+               "PML with a taught route: the route's view ahead as preference, imagined by the model too; "
+               "fine steering candidates", contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml-route", make_oracle_route, "pml-route imagining with the exact simulator (ceiling)",
                contract_kwargs=lambda: {"town": "village"})
