@@ -4,8 +4,10 @@ Prints, side by side in one run: the naive one-candidate-at-a-time loop, the bat
 (encoder once, decoder per candidate) in fp32, the batched decision under bf16 autocast +
 channels-last (the planner's previous default), and the planner's default now: the same batch
 through `InferenceForwardModel` (batch norms folded, transposed convs as convs, bf16 weights),
-each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Untrained
-weights: speed does not depend on them.
+each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Then whole
+decisions through the planner itself (`CovertActionPlanner.act`, one ego on village B): the
+paper-style lane preference and the `pml-route` settings (route view rendered, and imagined by
+the model once more, every decision). Untrained weights: speed does not depend on them.
 
     python benchmarks/bench_planner.py [--threads N] [--repeats R]
 """
@@ -17,7 +19,13 @@ import time
 import numpy as np
 import torch
 
+from pml_sumo.agents.base import Observation, TrackInfo
+from pml_sumo.agents.pml import ROUTE_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
+from pml_sumo.dynamics import BicycleConfig
+from pml_sumo.ego_view import EgoView
 from pml_sumo.models.forward import PRESETS, ForwardModel
+from pml_sumo.reference import ReferencePath
+from pml_sumo.towns.town import load_town
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.ssim import ssim_batch
 
@@ -43,6 +51,7 @@ def main() -> None:
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego")
     print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'autocast bf16':>14s} "
           f"{'inference bf16':>15s}   ratios vs naive")
+    planners = {}
     for name, cfg in PRESETS.items():
         torch.manual_seed(0)
         model = ForwardModel(cfg).eval()
@@ -82,6 +91,24 @@ def main() -> None:
         print(f"{name + ' ' + str(n):8s} {t_naive:9.1f}ms {t_fp32:11.1f}ms {t_bf16:12.1f}ms "
               f"{t_fast:13.1f}ms   fp32 x{t_naive / t_fp32:.1f}, autocast x{t_naive / t_bf16:.1f}, "
               f"inference x{t_naive / t_fast:.1f} (x{t_bf16 / t_fast:.2f} vs autocast)")
+        planners[name] = (model, n)
+    town = load_town("village")
+    variant = town.variant("B", 0)
+    path = ReferencePath.from_polyline(variant.centreline_xyz)
+    print(f"{'model':8s} {'planner, lane preference':>25s} {'planner, pml-route':>19s}   (whole act(), village B, one ego)")
+    for name, (model, n) in planners.items():
+        view = EgoView(town, image_size_px=n)
+        i = int(60.0 / path.spacing_m)
+        state = np.array([[path.xyz_m[i, 0], path.xyz_m[i, 1], path.heading_rad[i], 30 / 3.6]])
+        obs = Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
+                          (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(),
+                          masks=view.render(state))
+        imaginer = LearnedImaginer(model)
+        lane = CovertActionPlanner(imaginer, {0: obs.masks[0]}, ego_view=view)
+        route = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=PlannerConfig(**ROUTE_PLANNER), ego_view=view)
+        r = max(3, args.repeats // (4 if n > 100 else 1))
+        t_lane, t_route = median_ms(lambda: lane.act(obs), r), median_ms(lambda: route.act(obs), r)
+        print(f"{name + ' ' + str(n):8s} {t_lane:23.1f}ms {t_route:17.1f}ms   x{t_route / t_lane:.2f}")
 
 
 if __name__ == "__main__":

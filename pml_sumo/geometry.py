@@ -25,9 +25,14 @@ def cumulative_length_m(points: np.ndarray) -> np.ndarray:
 def dedupe_polyline(points: np.ndarray, min_step_m: float = 1e-3) -> np.ndarray:
     """Drop vertices closer than `min_step_m` (in x, y) to the last vertex kept before them."""
     points = np.asarray(points, dtype=float)
+    return points[_dedupe_keep(points, min_step_m)]
+
+
+def _dedupe_keep(points: np.ndarray, min_step_m: float) -> np.ndarray:
+    """The keep mask `(N,)` of `dedupe_polyline`."""
     n = len(points)
     if n < 2:
-        return points
+        return np.ones(n, dtype=bool)
     step = np.linalg.norm(np.diff(points[:, :2], axis=0), axis=1)  # step[i - 1] = |p_i - p_(i-1)|
     keep = np.ones(n, dtype=bool)
     resume_at = 0
@@ -45,7 +50,31 @@ def dedupe_polyline(points: np.ndarray, min_step_m: float = 1e-3) -> np.ndarray:
                 keep[j] = False
             j += 1
         resume_at = j + 1
-    return points[keep]
+    return keep
+
+
+def spike_free_indices(points: np.ndarray, max_turn_deg: float = 150.0) -> np.ndarray:
+    """Indices of the vertices kept when near-duplicates are dropped (as `dedupe_polyline`) and
+    then every interior vertex where the polyline turns back by more than `max_turn_deg` (in x, y),
+    repeatedly until none is left: where concatenated lane shapes overlap (a lane that starts
+    inside a junction behind the previous lane's end) the centreline would step backwards."""
+    pts = np.asarray(points, dtype=float)
+    idx = np.flatnonzero(_dedupe_keep(pts, 1e-3))
+    limit = np.radians(max_turn_deg)
+    while len(idx) >= 3:
+        d = np.diff(pts[idx, :2], axis=0)
+        turn = np.abs(wrap_angle_rad(np.diff(np.arctan2(d[:, 1], d[:, 0]))))
+        spikes = np.flatnonzero(turn > limit)
+        if spikes.size == 0:
+            break
+        idx = np.delete(idx, spikes[0] + 1)  # the first spike's vertex; its neighbours are re-examined
+    return idx
+
+
+def remove_spikes(points: np.ndarray, max_turn_deg: float = 150.0) -> np.ndarray:
+    """The polyline without near-duplicates and backward spikes (see `spike_free_indices`)."""
+    points = np.asarray(points, dtype=float)
+    return points[spike_free_indices(points, max_turn_deg)]
 
 
 def resample_polyline(points: np.ndarray, step_m: float) -> np.ndarray:

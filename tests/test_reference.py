@@ -97,3 +97,26 @@ def test_kernel_projection_equals_numpy_projection():
     rows = np.array([5, 2, 2, 39])
     np.testing.assert_array_equal(tracker.project(xy[rows], hint[rows], rows=rows).s_m,
                                   tracker.project_numpy(xy[rows], hint[rows], rows=rows).s_m)
+
+
+def test_spikes_where_lane_shapes_overlap_are_removed():
+    """A lane that starts behind the previous lane's end would make the centreline step back."""
+    from pml_sumo.geometry import remove_spikes, spike_free_indices
+
+    pts = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 0.0], [12.0, -0.1], [10.2, 0.5], [30.0, 0.0]])
+    idx = spike_free_indices(pts)
+    assert list(idx) == [0, 1, 4, 5]                  # the duplicate and the point past the turn-back go
+    clean = remove_spikes(pts)
+    d = np.diff(clean[:, :2], axis=0)
+    assert np.all(d[:, 0] > 0)                        # never steps backwards
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert np.array_equal(remove_spikes(square), square)  # right angles stay
+
+
+def test_track_centrelines_never_turn_back():
+    from pml_sumo.towns.town import load_town
+
+    town = load_town("highway")
+    for v in town.track("J").variants:       # the off-ramp starts inside the junction behind its end
+        turn = np.abs(np.diff(np.unwrap(v.heading_rad)))
+        assert turn.max() < 0.5, (v.name, turn.max())

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.geometry import cumulative_length_m, dedupe_polyline
+from pml_sumo.geometry import cumulative_length_m, remove_spikes
 from pml_sumo.towns.pieces import base_edge_of
 
 
@@ -88,4 +88,4 @@ def route_from_lanes(net: Any, lane_ids: list[str]) -> LaneRoute:
         starts.append(s)
         s += float(cumulative_length_m(shape)[-1])
         pieces.append(shape)
-    return LaneRoute(tuple(lane_ids), np.array(starts), dedupe_polyline(np.vstack(pieces)))
+    return LaneRoute(tuple(lane_ids), np.array(starts), remove_spikes(np.vstack(pieces)))

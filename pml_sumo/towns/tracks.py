@@ -20,7 +20,7 @@ import numpy as np
 from pml_sumo.errors import TrackFileError
 from pml_sumo.towns.pieces import base_edge_of, is_piece_of
 from pml_sumo.geometry import (
-    cumulative_length_m, dedupe_polyline, polyline_headings_rad, project_to_polyline, resample_polyline,
+    cumulative_length_m, polyline_headings_rad, project_to_polyline, resample_polyline, spike_free_indices,
     unwrapped_headings_rad,
 )
 
@@ -229,16 +229,21 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
     if lanes:
         lanes = [lanes[k] for k in source if k < len(lanes)]
     lane_ids, taken = _lane_sequence(net, edges, lanes, int(spec.get("lane", 0)), where)
-    pieces, starts, s_acc = [], {}, 0.0
+    pieces, first_vertex, n_vertices = [], {}, 0
     for lid in lane_ids:
         shape = np.asarray(net.getLane(lid).getShape3D(), dtype=float)
         if pieces and np.linalg.norm(shape[0, :2] - pieces[-1][-1, :2]) > 0.5:
             raise TrackFileError(f"{where}: lane {lid!r} does not start where the previous lane ends")
-        starts[lid] = s_acc
-        s_acc += float(cumulative_length_m(shape)[-1])
+        first_vertex[lid] = n_vertices
+        n_vertices += len(shape)
         pieces.append(shape)
-    full = dedupe_polyline(np.vstack(pieces))
+    kept = spike_free_indices(np.vstack(pieces))
+    full = np.vstack(pieces)[kept]
     s_full = cumulative_length_m(full)
+    # each lane begins at the last kept vertex at or before its first one (a lane's first vertex
+    # repeats the previous lane's last, and only one of the two is kept)
+    starts = {lid: float(s_full[max(int(np.searchsorted(kept, v, side="right")) - 1, 0)])
+              for lid, v in first_vertex.items()}
     try:
         start_xy = np.asarray(spec["start"], dtype=float).reshape(2)
         end_xy = np.asarray(spec["end"], dtype=float).reshape(2)
