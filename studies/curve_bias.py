@@ -7,7 +7,11 @@ one session) with:
 - refine: the steering at the vertex of the parabola through the best three scores;
 - curve views: each candidate scored against the straight preference and against the lane-centre
   views at the sharpest point of every curve of the town's one-turn track `B` in the same lane
-  position (the best of them counts).
+  position (the best of them counts);
+- fine candidates: 21 steering values dense near zero instead of the 0.1 grid;
+- imagined preference: the preference as the imaginer itself predicts it;
+- route preference: the view from the route's centreline one look-ahead ahead;
+- pml-route: the three together (the `pml-route` / `oracle-pml-route` agents).
 Prints each variant's mean deviation (metres).
 
     python studies/curve_bias.py [--town mountain] [--track C]
@@ -22,7 +26,7 @@ import numpy as np
 import torch
 
 import pml_sumo
-from pml_sumo.agents.pml import make_oracle, make_pml
+from pml_sumo.agents.pml import ROUTE_PLANNER, make_oracle, make_pml
 from pml_sumo.ego_view import episode_renderer
 from pml_sumo.episode import run_episodes
 from pml_sumo.preferences import lane_index_of
@@ -62,13 +66,16 @@ def main() -> None:
     ap.add_argument("--model-dir", default=None, help="forward model for pml (default: the shipped one)")
     ap.add_argument("--agents", nargs="+", default=["pml", "oracle-pml"], choices=["pml", "oracle-pml"])
     ap.add_argument("--settings", nargs="+", default=None,
-                    help="subset of: default, 'crop 0.45', refine, 'curve views'")
+                    help="subset of: default, 'crop 0.45', refine, 'curve views', 'fine candidates', "
+                         "'imagined preference', 'route preference', pml-route")
     args = ap.parse_args()
     torch.set_num_threads(1)
     town = pml_sumo.load_town(args.town)
     variants = list(town.track(args.track).variants)
     settings = {"default": {}, "crop 0.45": {"crop_top_frac": 0.45}, "refine": {"refine": True},
-                "curve views": {}}
+                "curve views": {}, "fine candidates": {"candidates": "fine"},
+                "imagined preference": {"imagined_preference": True}, "route preference": {"preference": "route"},
+                "pml-route": dict(ROUTE_PLANNER)}
     makers = {"pml": lambda t, **kw: make_pml(t, model_dir=args.model_dir, **kw), "oracle-pml": make_oracle}
     chosen = {k: v for k, v in settings.items() if args.settings is None or k in args.settings}
     for label in args.agents:
@@ -81,7 +88,7 @@ def main() -> None:
                                record=False)
             devs = [r.mean_deviation_m for r in run.results]
             ok = sum(r.success for r in run.results)
-            print(f"{args.town} {args.track} {label:10s} {name:12s}: lanes "
+            print(f"{args.town} {args.track} {label:10s} {name:20s}: lanes "
                   + " ".join(f"{d:.3f}" for d in devs) + f" m, mean {np.mean(devs):.3f} m, {ok}/{len(devs)} succeed",
                   flush=True)
 

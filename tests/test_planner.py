@@ -211,3 +211,21 @@ def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
     obs.states[:, 3] = 8.0
     expected = agent.ego_view.render(poses).astype(np.float32) / 255.0
     np.testing.assert_array_equal(agent.preference_for(obs), expected)
+
+
+@pytest.mark.skipif(not HAVE_MODEL, reason="no shipped forward model yet")
+def test_shipped_pml_route_keeps_close_to_the_lane_centre_in_an_unseen_town():
+    """With a taught route the shipped model keeps village's curves within a tenth of a metre
+    (the paper-style planner: about 0.13 m on this variant)."""
+    town = load_town("village")
+    agent = make_agent_by_name("pml-route", town)
+    run = run_episodes(town, [town.variant("C", 0)], agent, renderer=episode_renderer(agent.ego_view), record=False)
+    (res,) = run.results
+    assert res.success, res.reason
+    assert res.mean_deviation_m < 0.10, res.mean_deviation_m
+
+
+def make_agent_by_name(name: str, town):
+    from pml_sumo.agents.base import make_agent
+
+    return make_agent(name, town=town)

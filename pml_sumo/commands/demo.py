@@ -1,8 +1,9 @@
 """`pml-sumo demo`: the main job on the shipped default.
 
-Draws the four towns, then drives the shipped PML agent (forward model trained only in `highway`)
-over tracks A, B and C of the unseen town `village`, beside the privileged `mp` controller, and
-writes a decision video and trajectory plots.
+Draws the four towns, then drives the shipped PML agent (forward model trained only in `highway`),
+paper-style (`pml`) and with a taught route (`pml-route`), over tracks A, B and C of the unseen
+town `village`, beside the privileged `mp` controller, and writes decision videos and trajectory
+plots.
 """
 from __future__ import annotations
 
@@ -10,8 +11,9 @@ import argparse
 from pathlib import Path
 
 NAME = "demo"
-HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent on an unseen "
-        "town's tracks beside mp, write a decision video and trajectory plots (to --out).")
+HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (paper-style and "
+        "with a taught route) on an unseen town's tracks beside mp, write decision videos and trajectory plots "
+        "(to --out).")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -34,21 +36,22 @@ def run(args: argparse.Namespace) -> int:
         print(f"map of {name} -> {save_town_png(load_town(name), args.out / f'town_{name}.png')}")
     town = load_town(args.town)
     failures = 0
-    for agent_name in ("mp", "pml"):
+    for agent_name in ("mp", "pml", "pml-route"):
         agent, renderer = build_agent(agent_name, town, {})
         for track_id in args.tracks:
             variant = town.variant(track_id, args.lane)
-            driver = DecisionRecorder(agent) if agent_name == "pml" else agent
+            planner = agent_name.startswith("pml")
+            driver = DecisionRecorder(agent) if planner else agent
             run_ = run_episodes(town, [variant], driver, renderer=renderer)
             (res,) = run_.results
             failures += not res.success
-            print(f"{agent_name:4s} {town.name} {variant.name} ({town.track(track_id).kind}): {res.outcome}, "
+            print(f"{agent_name:9s} {town.name} {variant.name} ({town.track(track_id).kind}): {res.outcome}, "
                   f"mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m")
             title = f"{town.name} {variant.name}, {agent_name}: {res.outcome}, mean dev {res.mean_deviation_m:.3f} m"
             save_trajectory_png(town, variant.centreline_xyz, run_.records, title,
                                 args.out / f"{agent_name}_{town.name}_{variant.name}.png")
-            if agent_name == "pml":
-                video = write_decision_video(driver.frames, args.out / f"pml_{town.name}_{variant.name}.mp4")
+            if planner:
+                video = write_decision_video(driver.frames, args.out / f"{agent_name}_{town.name}_{variant.name}.mp4")
                 print(f"     decision video -> {video}")
     print(f"outputs in {args.out}/")
     return 1 if failures else 0
