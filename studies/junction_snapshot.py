@@ -4,7 +4,11 @@ PNG (per row: current mask, preference, pml's futures for 7 of the 21 candidates
 oracle's futures for the same candidates).
 
     python studies/junction_snapshot.py --town highway --variant 0 --from-s 43.4 --to-s 44.3 \\
-        --out docs/img/highway_j0_turn.png
+        --out junction_snapshot.png
+
+(Written to diagnose pml leaving highway J at its right-angle turn; the cause turned out to be a
+backward spike in the track's centreline where the off-ramp starts inside the junction, since
+removed by `pml_sumo.geometry.remove_spikes`.)
 """
 import argparse
 
