@@ -229,3 +229,26 @@ def make_agent_by_name(name: str, town):
     from pml_sumo.agents.base import make_agent
 
     return make_agent(name, town=town)
+
+
+def test_median_filter_option_removes_pixel_flips_before_imagining():
+    from pml_sumo.errors import ConfigError
+
+    clean = np.zeros((16, 16), np.uint8)
+    clean[8:, :] = 255                                   # a road below the horizon
+    noisy = clean.copy()
+    rng = np.random.default_rng(1)
+    for r, c in rng.integers(1, 15, size=(6, 2)):        # isolated flips
+        noisy[r, c] = 255 - noisy[r, c]
+    seen = []
+
+    def imaginer(obs, candidates):
+        seen.append(obs.masks.copy())
+        return np.repeat(obs.masks[:, None].astype(np.float32) / 255.0, len(candidates), axis=1)
+
+    obs = Observation(**{**_obs(1).__dict__, "masks": noisy[None]})
+    CovertActionPlanner(imaginer, {0: clean}, config=PlannerConfig(median_filter_px=3)).act(obs)
+    CovertActionPlanner(imaginer, {0: clean}).act(obs)
+    assert np.array_equal(seen[0][0], clean) and np.array_equal(seen[1][0], noisy)
+    with pytest.raises(ConfigError, match="median_filter_px=4"):
+        PlannerConfig(median_filter_px=4)

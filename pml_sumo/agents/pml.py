@@ -10,7 +10,7 @@ On junction tracks, route commands switch the preference near each junction (`Pl
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable
 
@@ -49,6 +49,8 @@ class PlannerConfig:
     steering; 'route' the imagined future of the view from the route's centreline at the ego's
     progress under the steering that follows the route's curvature. The exact imaginer's futures
     are exact, so in 'lane' mode its preferences stay as they are.
+    median_filter_px: odd aperture (3, 5, ...) of a median filter applied to the observed masks
+    before imagining (removes isolated pixel flips); 0 = off.
 
     command_mode: how route commands on junction tracks become preferences: 'route_views' (the
     views along the route through the junction, followed in step with the ego's progress, looking
@@ -61,6 +63,7 @@ class PlannerConfig:
     candidates: tuple[float, ...] | str = SYMMETRIC_CANDIDATES
     preference: str = "lane"
     imagined_preference: bool = False
+    median_filter_px: int = 0
     crop_top_frac: float = 0.0
     use_route_commands: bool = True
     preference_lane: int = -1  # >= 0: every ego uses that lane position's preference (one for all lanes)
@@ -82,6 +85,8 @@ class PlannerConfig:
             raise ConfigError(f"crop_top_frac={self.crop_top_frac} must lie in [0, 0.9)")
         if self.refine and np.any(np.diff(c) <= 0):
             raise ConfigError("refine=True needs candidates in ascending order")
+        if self.median_filter_px and (self.median_filter_px < 3 or self.median_filter_px % 2 == 0):
+            raise ConfigError(f"median_filter_px={self.median_filter_px} must be 0 (off) or an odd size >= 3")
         if self.command_mode not in COMMAND_MODES:
             raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
 
@@ -203,6 +208,8 @@ class CovertActionPlanner:
 
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
+        if self.config.median_filter_px:
+            obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
         imagined = self.imaginer(obs, self.candidates)                     # (B, K, H, W) float
         prefs = self.preference_for(obs)                                   # (B, H, W)
         top = int(round(self.config.crop_top_frac * imagined.shape[-2]))
@@ -216,6 +223,13 @@ class CovertActionPlanner:
         self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
                              chosen, (prefs * 255).astype(np.uint8))
         return chosen
+
+
+def median_filtered(masks: np.ndarray, aperture_px: int) -> np.ndarray:
+    """Masks `(B, H, W)` uint8, each median-filtered with an odd square aperture."""
+    import cv2
+
+    return np.stack([cv2.medianBlur(np.ascontiguousarray(m), aperture_px) for m in masks])
 
 
 def refine_minimum(candidates: np.ndarray, scores: np.ndarray, best: np.ndarray) -> np.ndarray:
