@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 
 AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-route": "tab:purple",
-                 "oracle-pml-route": "tab:olive", "bc": "tab:red"}
+                 "oracle-pml-route": "tab:olive", "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
+                 "bc": "tab:red"}
 
 
 def _plt() -> Any:

@@ -5,7 +5,9 @@
 - turn view: one preference per command (the view 6 m into a turn of the town's J track);
 - none: lane preferences only;
 - taught route: `preference='route'` with imagined preferences and the fine candidate set (the
-  views along the whole route, not just near junctions).
+  views along the whole route, not just near junctions);
+- tuned: route views near junctions, elsewhere `pml-tuned`'s settings (imagined lane preferences,
+  fine candidates, SSIM on the bottom 55 %).
 
     python studies/junction_tracks.py [--towns village bridges mountain highway] [--modes ...]
                                       [--model-dir DIR]
@@ -21,7 +23,8 @@ from pml_sumo.episode import run_episodes
 
 MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
          "none": dict(use_route_commands=False),
-         "taught route": dict(preference="route", imagined_preference=True, candidates="fine")}
+         "taught route": dict(preference="route", imagined_preference=True, candidates="fine"),
+         "tuned": dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)}
 
 
 def main() -> None:

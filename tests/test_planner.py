@@ -214,11 +214,13 @@ def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
 
 
 @pytest.mark.skipif(not HAVE_MODEL, reason="no shipped forward model yet")
-def test_shipped_pml_route_keeps_close_to_the_lane_centre_in_an_unseen_town():
-    """With a taught route the shipped model keeps village's curves within a tenth of a metre
-    (the paper-style planner: about 0.13 m on this variant)."""
+@pytest.mark.parametrize("agent_name", ["pml-route", "pml-tuned"])
+def test_shipped_pml_route_and_tuned_keep_close_to_the_lane_centre_in_an_unseen_town(agent_name):
+    """With a taught route, or with imagined lane preferences, fine candidates and the near-field
+    crop, the shipped model keeps village's curves within a tenth of a metre (the paper-style
+    planner: about 0.13 m on this variant)."""
     town = load_town("village")
-    agent = make_agent_by_name("pml-route", town)
+    agent = make_agent_by_name(agent_name, town)
     run = run_episodes(town, [town.variant("C", 0)], agent, renderer=episode_renderer(agent.ego_view), record=False)
     (res,) = run.results
     assert res.success, res.reason

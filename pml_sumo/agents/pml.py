@@ -420,6 +420,9 @@ def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_step
 
 
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
+# without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
+# on the near field (the bottom 55 % of the image)
+TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
 
 
 def make_pml_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
@@ -432,6 +435,16 @@ def make_oracle_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
     return make_oracle(town, **{**ROUTE_PLANNER, **kwargs})
 
 
+def make_pml_tuned(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+    """`pml` with imagined lane preferences, fine candidates and the near-field crop (no route)."""
+    return make_pml(town, **{**TUNED_PLANNER, **kwargs})
+
+
+def make_oracle_tuned(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+    """`oracle-pml` with the tuned planner's settings: the ceiling of `pml-tuned`."""
+    return make_oracle(town, **{**TUNED_PLANNER, **kwargs})
+
+
 register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
@@ -440,4 +453,9 @@ register_agent("pml-route", make_pml_route,
                "PML with a taught route: the route's view ahead as preference, imagined by the model too; "
                "fine steering candidates", contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml-route", make_oracle_route, "pml-route imagining with the exact simulator (ceiling)",
+               contract_kwargs=lambda: {"town": "village"})
+register_agent("pml-tuned", make_pml_tuned,
+               "PML with the paper's lane preferences imagined by the model, fine candidates, near-field SSIM",
+               contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml-tuned", make_oracle_tuned, "pml-tuned imagining with the exact simulator (ceiling)",
                contract_kwargs=lambda: {"town": "village"})
