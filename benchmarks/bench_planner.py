@@ -6,7 +6,8 @@ channels-last (the planner's previous default), and the planner's default now: t
 through `InferenceForwardModel` (batch norms folded, transposed convs as convs, bf16 weights),
 each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Then whole
 decisions through the planner itself (`CovertActionPlanner.act`, one ego on village B): the
-paper-style lane preference and the `pml-route` settings (route view rendered, and imagined by
+paper-style lane preference, the `pml-tuned` settings (imagined lane preferences, fine
+candidates, near-field SSIM) and the `pml-route` settings (route view rendered, and imagined by
 the model once more, every decision). Untrained weights: speed does not depend on them.
 
     python benchmarks/bench_planner.py [--threads N] [--repeats R]
@@ -20,7 +21,7 @@ import numpy as np
 import torch
 
 from pml_sumo.agents.base import Observation, TrackInfo
-from pml_sumo.agents.pml import ROUTE_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
+from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
 from pml_sumo.dynamics import BicycleConfig
 from pml_sumo.ego_view import EgoView
 from pml_sumo.models.forward import PRESETS, ForwardModel
@@ -95,7 +96,7 @@ def main() -> None:
     town = load_town("village")
     variant = town.variant("B", 0)
     path = ReferencePath.from_polyline(variant.centreline_xyz)
-    print(f"{'model':8s} {'planner, lane preference':>25s} {'planner, pml-route':>19s}   (whole act(), village B, one ego)")
+    print(f"{'model':8s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml-route':>10s}   (whole act(), village B, one ego)")
     for name, (model, n) in planners.items():
         view = EgoView(town, image_size_px=n)
         i = int(60.0 / path.spacing_m)
@@ -105,10 +106,12 @@ def main() -> None:
                           masks=view.render(state))
         imaginer = LearnedImaginer(model)
         lane = CovertActionPlanner(imaginer, {0: obs.masks[0]}, ego_view=view)
+        tuned = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=PlannerConfig(**TUNED_PLANNER), ego_view=view)
         route = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=PlannerConfig(**ROUTE_PLANNER), ego_view=view)
         r = max(3, args.repeats // (4 if n > 100 else 1))
-        t_lane, t_route = median_ms(lambda: lane.act(obs), r), median_ms(lambda: route.act(obs), r)
-        print(f"{name + ' ' + str(n):8s} {t_lane:23.1f}ms {t_route:17.1f}ms   x{t_route / t_lane:.2f}")
+        t_lane, t_tuned, t_route = (median_ms(lambda p=p: p.act(obs), r) for p in (lane, tuned, route))
+        print(f"{name + ' ' + str(n):8s} {t_lane:10.1f}ms {t_tuned:8.1f}ms {t_route:8.1f}ms   "
+              f"x{t_tuned / t_lane:.2f}, x{t_route / t_lane:.2f} vs paper-style")
 
 
 if __name__ == "__main__":

@@ -46,9 +46,10 @@ class PlannerConfig:
     imagined_preference: score against the preference as the imaginer itself would predict it, so
     that a forward model's systematic errors (a learned model pulls inner lanes towards the middle
     of the carriageway) cancel: 'lane' takes the model's future of each preference image under zero
-    steering; 'route' the imagined future of the view from the route's centreline at the ego's
-    progress under the steering that follows the route's curvature. The exact imaginer's futures
-    are exact, so in 'lane' mode its preferences stay as they are.
+    steering; 'route' (and route views near junctions in 'lane' mode) the imagined future of the
+    view from the route's centreline at the ego's progress under the steering that follows the
+    route's curvature. The exact imaginer's futures are exact, so in 'lane' mode its lane
+    preferences stay as they are.
     median_filter_px: odd aperture (3, 5, ...) of a median filter applied to the observed masks
     before imagining (removes isolated pixel flips); 0 = off.
 
@@ -147,7 +148,7 @@ class CovertActionPlanner:
         if self.config.preference == "route":
             return self._route_preference(obs)
 
-        prefs = []
+        prefs, on_route_view = [], []
         default = self.lane_prefs[min(self.lane_prefs)]
         for b, info in enumerate(obs.tracks):
             key = (info.track_id, info.variant_index)
@@ -166,6 +167,7 @@ class CovertActionPlanner:
                     if np.any((windows[:, 0] <= s) & (s <= windows[:, 1])):
                         ahead = s + float(obs.states[b, 3]) * self.lookahead_s
                         pref = views[min(int(np.searchsorted(grid, ahead)), len(grid) - 1)]
+                        on_route_view.append(b)
             elif self.config.use_route_commands and self.command_prefs and commands:
                 s = float(obs.progress_m[b])
                 for c_s, command in commands:
@@ -173,21 +175,28 @@ class CovertActionPlanner:
                         pref = self.command_prefs[command]
                         break
             prefs.append(pref)
-        return np.stack(prefs)
+        prefs = np.stack(prefs)
+        if self.config.imagined_preference and on_route_view:  # route views as the imaginer sees them too
+            rows = np.array(on_route_view)
+            prefs[rows] = self._route_preference(obs, rows)
+        return prefs
 
-    def _route_preference(self, obs: Observation) -> np.ndarray:
-        """The taught-route preference `(B, H, W)` float (see `PlannerConfig.preference`)."""
+    def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
+        """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
+        `PlannerConfig.preference`)."""
         from pml_sumo.preferences import route_curvature_1_m, route_poses
 
         if self.ego_view is None:
-            raise ConfigError("preference='route' needs the planner's ego view (make_pml / make_oracle set it)")
-        paths = [t.path for t in obs.tracks]
-        ahead_m = obs.progress_m + obs.states[:, 3] * self.lookahead_s
+            raise ConfigError("route preferences need the planner's ego view (make_pml / make_oracle set it)")
+        rows = np.arange(obs.n_egos) if rows is None else rows
+        paths = [obs.tracks[b].path for b in rows]
+        progress, speed = obs.progress_m[rows], obs.states[rows, 3]
+        ahead_m = progress + speed * self.lookahead_s
         if not self.config.imagined_preference:
             return _as_float_stack(self.ego_view.render(route_poses(paths, ahead_m)))
-        here = route_poses(paths, obs.progress_m)
-        here[:, 3] = obs.states[:, 3]
-        curvature = route_curvature_1_m(paths, obs.progress_m, ahead_m)
+        here = route_poses(paths, progress)
+        here[:, 3] = speed
+        curvature = route_curvature_1_m(paths, progress, ahead_m)
         follow = obs.bicycle.angle_to_steering(np.arctan(obs.bicycle.wheelbase_m * curvature))
         return self.imaginer.future(self.ego_view.render(here), here, follow, obs.bicycle)
 
