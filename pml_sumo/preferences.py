@@ -6,7 +6,9 @@ roads one per lane position. Route commands on junction tracks come two ways: ro
 default), the views along the track's route through each junction where the lane has other
 exits, which the planner follows in step with its progress, like a taught route; or one turn view
 per command (left / right / straight), the view a short way into a junction lane of the town's
-`J` track turning that way. Preferences load from and save to PNG files too.
+`J` track turning that way. Beyond the paper, route preferences (`route_preferences`) are the
+view from any route's centreline at a given arc length, rendered as the ego drives (a taught
+route). Preferences load from and save to PNG files too.
 """
 from __future__ import annotations
 

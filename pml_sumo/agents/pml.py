@@ -143,7 +143,7 @@ class CovertActionPlanner:
     def preference_for(self, obs: Observation) -> np.ndarray:
         """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view;
         with `preference='route'` the view from its route one look-ahead ahead."""
-        from pml_sumo.preferences import lane_index_of, route_preferences
+        from pml_sumo.preferences import lane_index_of
 
         if self.config.preference == "route":
             return self._route_preference(obs)
@@ -184,7 +184,7 @@ class CovertActionPlanner:
     def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
         """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
         `PlannerConfig.preference`)."""
-        from pml_sumo.preferences import route_curvature_1_m, route_poses
+        from pml_sumo.preferences import route_curvature_1_m, route_poses, route_preferences
 
         if self.ego_view is None:
             raise ConfigError("route preferences need the planner's ego view (make_pml / make_oracle set it)")
@@ -193,7 +193,7 @@ class CovertActionPlanner:
         progress, speed = obs.progress_m[rows], obs.states[rows, 3]
         ahead_m = progress + speed * self.lookahead_s
         if not self.config.imagined_preference:
-            return _as_float_stack(self.ego_view.render(route_poses(paths, ahead_m)))
+            return _as_float_stack(route_preferences(self.ego_view, paths, ahead_m))
         here = route_poses(paths, progress)
         here[:, 3] = speed
         curvature = route_curvature_1_m(paths, progress, ahead_m)
