@@ -1,4 +1,4 @@
-"""Route commands on J tracks: pml and oracle-pml, every J variant of every town, three ways.
+"""Route commands on J tracks: pml and oracle-pml, every J variant of every town, several ways.
 
 - route views (default): the views along the track's route through each junction, followed in
   step with the ego's progress, looking one model horizon ahead;

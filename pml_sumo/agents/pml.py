@@ -1,4 +1,5 @@
-"""`pml` and `oracle-pml`: covert-action selection against preference images.
+"""`pml` and `oracle-pml` (and their `-route` and `-tuned` variants): covert-action selection
+against preference images.
 
 Per decision and ego: imagine the mask H control steps ahead for each of K covert steering values,
 score each by 1 - SSIM (scikit-image's definition, optionally on the bottom rows only) against
@@ -7,6 +8,9 @@ encoder runs once per ego, its decoder once per candidate, all egos batched); `o
 imagines with the exact simulator (bicycle model + renderer), the ceiling that separates planner
 limits from model limits. The last decision's scores and imagined masks are kept for inspection.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
+`pml-route` and `pml-tuned` are the same planner with the settings `ROUTE_PLANNER` (taught route,
+imagined preferences, fine candidates) and `TUNED_PLANNER` (imagined lane preferences, fine
+candidates, near-field SSIM).
 """
 from __future__ import annotations
 

@@ -34,7 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--records", default=None, metavar="CSV",
                         help="save the per-step records to this CSV file")
     parser.add_argument("--video", default=None, metavar="MP4",
-                        help="for planner agents (pml, oracle-pml): a video of ego view, preference, "
+                        help="for planner agents (pml, oracle-pml, pml-route, pml-tuned, ...): a video of ego view, preference, "
                              "chosen imagined mask and the candidates' scores (.mp4 or .gif)")
 
 
