@@ -4,10 +4,9 @@
   step with the ego's progress, looking one model horizon ahead;
 - turn view: one preference per command (the view 6 m into a turn of the town's J track);
 - none: lane preferences only;
-- taught route: `preference='route'` with imagined preferences and the fine candidate set (the
-  views along the whole route, not just near junctions);
-- tuned: route views near junctions, elsewhere `pml-tuned`'s settings (imagined lane preferences,
-  fine candidates, SSIM on the bottom 55 %).
+- taught route: `pml-route`'s settings (`ROUTE_PLANNER`: the views along the whole route, not just
+  near junctions, imagined preferences, fine candidates, median filter);
+- tuned: route views near junctions, elsewhere `pml-tuned`'s settings (`TUNED_PLANNER`).
 
     python studies/junction_tracks.py [--towns village bridges mountain highway] [--modes ...]
                                       [--model-dir DIR]
@@ -17,14 +16,13 @@ import argparse
 import torch
 
 import pml_sumo
-from pml_sumo.agents.pml import make_oracle, make_pml
+from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, make_oracle, make_pml
 from pml_sumo.ego_view import episode_renderer
 from pml_sumo.episode import run_episodes
 
 MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
          "none": dict(use_route_commands=False),
-         "taught route": dict(preference="route", imagined_preference=True, candidates="fine"),
-         "tuned": dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)}
+         "taught route": dict(ROUTE_PLANNER), "tuned": dict(TUNED_PLANNER)}
 
 
 def main() -> None:
