@@ -6,9 +6,8 @@ roads one per lane position. Route commands on junction tracks come two ways: ro
 default), the views along the track's route through each junction where the lane has other
 exits, which the planner follows in step with its progress, like a taught route; or one turn view
 per command (left / right / straight), the view a short way into a junction lane of the town's
-`J` track turning that way. Beyond the paper, route preferences (`route_preferences`) are the
-view from any route's centreline at a given arc length, rendered as the ego drives (a taught
-route). Preferences load from and save to PNG files too.
+`J` track turning that way. Beyond the paper, route preferences are the view from any route's
+centreline at a given arc length (`route_poses`), rendered as the ego drives (a taught route). Preferences load from and save to PNG files too.
 """
 from __future__ import annotations
 
@@ -95,12 +94,6 @@ def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> n
     `ReferencePath`) with the vehicle centre at `centre_s_m[b]`."""
     return np.stack([centreline_poses(p.s_m, p.xyz_m, p.heading_rad, np.array([s]), body)[0]
                      for p, s in zip(paths, np.asarray(centre_s_m, dtype=float))])
-
-
-def route_preferences(view: Any, paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
-    """The taught-route preference: per ego, the view from its route's centreline with the vehicle
-    centre at `centre_s_m[b]`; `(B, H, W)` uint8."""
-    return view.render(route_poses(paths, centre_s_m, body))
 
 
 def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:

@@ -254,3 +254,8 @@ def test_median_filter_option_removes_pixel_flips_before_imagining():
     assert np.array_equal(seen[0][0], clean) and np.array_equal(seen[1][0], noisy)
     with pytest.raises(ConfigError, match="median_filter_px=4"):
         PlannerConfig(median_filter_px=4)
+    # the preference passes the same filter: a 1-px sliver the filter erases is gone on both sides
+    sliver = clean.copy()
+    sliver[2:6, 7] = 255
+    planner = CovertActionPlanner(imaginer, {0: sliver}, config=PlannerConfig(median_filter_px=3))
+    np.testing.assert_array_equal(planner.lane_prefs[0], clean / 255.0)

@@ -54,8 +54,10 @@ class PlannerConfig:
     view from the route's centreline at the ego's progress under the steering that follows the
     route's curvature. The exact imaginer's futures are exact, so in 'lane' mode its lane
     preferences stay as they are.
-    median_filter_px: odd aperture (3, 5, ...) of a median filter applied to the observed masks
-    before imagining (removes isolated pixel flips); 0 = off.
+    median_filter_px: odd aperture (3, 5, ...) of a median filter applied to every rendered mask
+    the planner compares: the observed masks before imagining (removes isolated pixel flips) and
+    the views its preferences come from, so that structures the filter erases (thin slivers of
+    road far ahead) are missing on both sides; 0 = off.
 
     command_mode: how route commands on junction tracks become preferences: 'route_views' (the
     views along the route through the junction, followed in step with the ego's progress, looking
@@ -138,6 +140,8 @@ class CovertActionPlanner:
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
         self.lookahead_s = self.config.lookahead_s if self.config.lookahead_s > 0 else float(horizon_s)
         self.lane_plans = lane_plans or {}  # (track, variant) -> (arc length where each lane begins, lane index)
+        if self.config.median_filter_px:
+            self._median_filter_views()
         if self.config.imagined_preference and self.config.preference == "lane":
             self._imagined_lane_prefs()
 
@@ -188,7 +192,7 @@ class CovertActionPlanner:
     def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
         """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
         `PlannerConfig.preference`)."""
-        from pml_sumo.preferences import route_curvature_1_m, route_poses, route_preferences
+        from pml_sumo.preferences import route_curvature_1_m, route_poses
 
         if self.ego_view is None:
             raise ConfigError("route preferences need the planner's ego view (make_pml / make_oracle set it)")
@@ -197,12 +201,28 @@ class CovertActionPlanner:
         progress, speed = obs.progress_m[rows], obs.states[rows, 3]
         ahead_m = progress + speed * self.lookahead_s
         if not self.config.imagined_preference:
-            return _as_float_stack(route_preferences(self.ego_view, paths, ahead_m))
+            return _as_float_stack(self._render(route_poses(paths, ahead_m)))
         here = route_poses(paths, progress)
         here[:, 3] = speed
         curvature = route_curvature_1_m(paths, progress, ahead_m)
         follow = obs.bicycle.angle_to_steering(np.arctan(obs.bicycle.wheelbase_m * curvature))
-        return self.imaginer.future(self.ego_view.render(here), here, follow, obs.bicycle)
+        return self.imaginer.future(self._render(here), here, follow, obs.bicycle)
+
+    def _median_filter_views(self) -> None:
+        """Pass the lane, command and route-view preferences through the planner's median filter."""
+        k = self.config.median_filter_px
+
+        def filtered(views: np.ndarray) -> np.ndarray:
+            return _as_float_stack(median_filtered((np.asarray(views) * 255).round().astype(np.uint8), k))
+
+        self.lane_prefs = {key: filtered(v[None])[0] for key, v in self.lane_prefs.items()}
+        self.command_prefs = {key: filtered(v[None])[0] for key, v in self.command_prefs.items()}
+        self.route_views = {key: (w, g, filtered(m)) for key, (w, g, m) in self.route_views.items()}
+
+    def _render(self, states: np.ndarray) -> np.ndarray:
+        """The planner's ego view of rear-axle states, through its median filter if it has one."""
+        masks = self.ego_view.render(states)
+        return median_filtered(masks, self.config.median_filter_px) if self.config.median_filter_px else masks
 
     def _imagined_lane_prefs(self) -> None:
         """Replace each lane preference by the imaginer's future of it under zero steering (an
