@@ -15,30 +15,20 @@ the model once more, every decision). Untrained weights: speed does not depend o
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 import torch
 
+from _timing import median_ms  # benchmarks/ is on the path when run as a script
 from pml_sumo.agents.base import Observation, TrackInfo
 from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
 from pml_sumo.dynamics import BicycleConfig
 from pml_sumo.ego_view import EgoView
 from pml_sumo.models.forward import PRESETS, ForwardModel
-from pml_sumo.reference import ReferencePath
-from pml_sumo.towns.town import load_town
 from pml_sumo.models.inference import InferenceForwardModel
+from pml_sumo.reference import ReferencePath
 from pml_sumo.ssim import ssim_batch
-
-
-def median_ms(fn, repeats: int) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return float(np.median(times) * 1000)
+from pml_sumo.towns.town import load_town
 
 
 def main() -> None:

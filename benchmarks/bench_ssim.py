@@ -8,13 +8,14 @@ side by side (median of 20 calls) and prints their largest difference from sciki
 """
 from __future__ import annotations
 
-import time
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from pml_sumo.ssim import K1, K2, WIN, ssim_batch
+
+from _timing import median_ms  # benchmarks/ is on the path when run as a script
 
 
 def ssim_avg_pool(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
@@ -29,16 +30,6 @@ def ssim_avg_pool(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
     c1, c2 = K1 ** 2, K2 ** 2
     s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
     return s.mean(dim=(-1, -2, -3)).reshape(lead)
-
-
-def median_ms(fn, repeats: int = 20) -> float:
-    fn()
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t)
-    return float(np.median(times) * 1000)
 
 
 def main() -> None:

@@ -7,7 +7,8 @@ default), the views along the track's route through each junction where the lane
 exits, which the planner follows in step with its progress, like a taught route; or one turn view
 per command (left / right / straight), the view a short way into a junction lane of the town's
 `J` track turning that way. Beyond the paper, route preferences are the view from any route's
-centreline at a given arc length (`route_poses`), rendered as the ego drives (a taught route). Preferences load from and save to PNG files too.
+centreline at a given arc length (`route_poses`), rendered as the ego drives (a taught route).
+Preferences load from and save to PNG files too.
 """
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import ImageError
+from pml_sumo.geometry import wrap_angle_rad
 
 PREFERENCE_S_M = 20.0
 
@@ -82,11 +84,22 @@ def centreline_poses(s_m: np.ndarray, xyz_m: np.ndarray, heading_rad: np.ndarray
 
     rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
                    0.0, float(s_m[-1]))
-    i = np.clip(np.searchsorted(s_m, rear), 1, len(s_m) - 1)
-    w = (rear - s_m[i - 1]) / np.maximum(s_m[i] - s_m[i - 1], 1e-9)
+    i, w = _segment_weights(s_m, rear)
     xy = xyz_m[i - 1, :2] + w[:, None] * (xyz_m[i, :2] - xyz_m[i - 1, :2])
-    turn = np.remainder(heading_rad[i] - heading_rad[i - 1] + np.pi, 2.0 * np.pi) - np.pi
-    return np.column_stack([xy, heading_rad[i - 1] + w * turn, np.zeros_like(rear)])
+    return np.column_stack([xy, _heading_at(heading_rad, i, w), np.zeros_like(rear)])
+
+
+def _segment_weights(s_m: np.ndarray, at_s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For arc lengths `at_s_m`, the index i of the vertex after each (>= 1) and the weight of
+    vertex i against vertex i - 1."""
+    i = np.clip(np.searchsorted(s_m, at_s_m), 1, len(s_m) - 1)
+    return i, (at_s_m - s_m[i - 1]) / np.maximum(s_m[i] - s_m[i - 1], 1e-9)
+
+
+def _heading_at(heading_rad: np.ndarray, i: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Headings interpolated between vertices i - 1 and i by weight w, the short way round."""
+    turn = wrap_angle_rad(heading_rad[i] - heading_rad[i - 1])
+    return heading_rad[i - 1] + w * turn
 
 
 def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
@@ -101,11 +114,11 @@ def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarr
     two arc lengths: the heading change over the distance."""
     out = np.zeros(len(paths))
     for b, p in enumerate(paths):
-        a, c = np.clip([from_s_m[b], to_s_m[b]], 0.0, p.length_m)
-        if c - a < 1e-6:
+        ends = np.clip([from_s_m[b], to_s_m[b]], 0.0, p.length_m)
+        if ends[1] - ends[0] < 1e-6:
             continue
-        h = np.unwrap(p.heading_rad)
-        out[b] = (np.interp(c, p.s_m, h) - np.interp(a, p.s_m, h)) / (c - a)
+        h = _heading_at(p.heading_rad, *_segment_weights(p.s_m, ends))
+        out[b] = wrap_angle_rad(h[1] - h[0]) / (ends[1] - ends[0])  # a look-ahead never turns half round
     return out
 
 

@@ -351,17 +351,12 @@ class ExactImaginer:
         self.control_period_s = control_period_s
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
-        from pml_sumo.dynamics import step
-
         B, K = obs.n_egos, len(candidates)
-        state = np.repeat(obs.states, K, axis=0)                              # (B*K, 4)
-        steer = np.tile(candidates.astype(float), B)
-        for _ in range(self.horizon_steps):
-            state, _ = step(state, steer, obs.bicycle, self.control_period_s)
-        masks = self.view.render(state)                                       # (B*K, H, W)
-        return masks.reshape(B, K, *masks.shape[1:]).astype(np.float32) / 255.0
+        futures = self.future(None, np.repeat(obs.states, K, axis=0),        # (B*K, H, W)
+                              np.tile(candidates.astype(float), B), obs.bicycle)
+        return futures.reshape(B, K, *futures.shape[1:])
 
-    def future(self, masks: np.ndarray, states: np.ndarray, steering: np.ndarray, bicycle: Any) -> np.ndarray:
+    def future(self, masks: np.ndarray | None, states: np.ndarray, steering: np.ndarray, bicycle: Any) -> np.ndarray:
         """The exact future `(B, H, W)` float of poses `states (B, 4)` under one steering each."""
         from pml_sumo.dynamics import step
 
@@ -458,37 +453,23 @@ ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="f
 TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
 
 
-def make_pml_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
-    """`pml` with a taught route: route preferences, imagined preferences, fine candidates."""
-    return make_pml(town, **{**ROUTE_PLANNER, **kwargs})
-
-
-def make_oracle_route(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
-    """`oracle-pml` with the route planner's settings: the ceiling of `pml-route`."""
-    return make_oracle(town, **{**ROUTE_PLANNER, **kwargs})
-
-
-def make_pml_tuned(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
-    """`pml` with imagined lane preferences, fine candidates and the near-field crop (no route)."""
-    return make_pml(town, **{**TUNED_PLANNER, **kwargs})
-
-
-def make_oracle_tuned(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
-    """`oracle-pml` with the tuned planner's settings: the ceiling of `pml-tuned`."""
-    return make_oracle(town, **{**TUNED_PLANNER, **kwargs})
+def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str, Any]) -> Callable[..., CovertActionPlanner]:
+    """A factory: `make` (`make_pml` or `make_oracle`) with `settings` as defaults that keyword
+    arguments override (`pml-route` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
+    def factory(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+        return make(town, **{**settings, **kwargs})
+    return factory
 
 
 register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
                contract_kwargs=lambda: {"town": "village"})
-register_agent("pml-route", make_pml_route,
-               "PML with a taught route: the route's view ahead as preference, imagined by the model too; "
-               "fine steering candidates", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml-route", make_oracle_route, "pml-route imagining with the exact simulator (ceiling)",
-               contract_kwargs=lambda: {"town": "village"})
-register_agent("pml-tuned", make_pml_tuned,
-               "PML with the paper's lane preferences imagined by the model, fine candidates, near-field SSIM",
-               contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml-tuned", make_oracle_tuned, "pml-tuned imagining with the exact simulator (ceiling)",
-               contract_kwargs=lambda: {"town": "village"})
+for _name, _make, _settings, _what in (
+        ("pml-route", make_pml, ROUTE_PLANNER, "PML with a taught route: the route's view ahead as preference, "
+                                               "imagined by the model too; fine steering candidates"),
+        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "pml-route imagining with the exact simulator (ceiling)"),
+        ("pml-tuned", make_pml, TUNED_PLANNER, "PML with the paper's lane preferences imagined by the model, "
+                                               "fine candidates, near-field SSIM"),
+        ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, "pml-tuned imagining with the exact simulator (ceiling)")):
+    register_agent(_name, planner_variant(_make, _settings), _what, contract_kwargs=lambda: {"town": "village"})
