@@ -30,6 +30,14 @@ def test_steering_covers_every_bin_evenly(dataset):
     assert counts.min() == counts.max() == 100
 
 
+def test_pairs_per_road_merge_pieces_and_junctions():
+    from pml_sumo.data.stats import JUNCTIONS, road_shares
+
+    shares = road_shares(["eb_c_0", "eb_c.49_1", "eb_c.99_0", ":eb_c.49_0_0", "s13_0", "-s13_0", ":s1_2_0", "s13_0"])
+    assert shares == {"eb_c": 3 / 8, "s13": 2 / 8, JUNCTIONS: 2 / 8, "-s13": 1 / 8}
+    assert list(shares)[0] == "eb_c"
+
+
 def test_recorded_pairs_resimulate_exactly(dataset):
     from pml_sumo.dynamics import BicycleConfig, step
     from pml_sumo.ego_view import ego_view_from_description

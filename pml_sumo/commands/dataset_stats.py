@@ -5,7 +5,8 @@ import argparse
 from pathlib import Path
 
 NAME = "dataset-stats"
-HELP = "Print a dataset's size, steering histogram (0.1 bins) and deviation spread; save the histogram PNG."
+HELP = ("Print a dataset's size, steering histogram (0.1 bins), deviation spread and pairs per road; "
+        "save the histogram PNG.")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -27,6 +28,7 @@ def run(args: argparse.Namespace) -> int:
     d = stats["deviation_m"]
     print(f"deviation at o_t [m]: mean {d['mean']:.3f}, p50 {d['p50']:.3f}, p90 {d['p90']:.3f}, max {d['max']:.3f}")
     print(f"sections (places): {stats['sections']}, lanes: {stats['lanes']}")
+    print("pairs per road: " + ", ".join(f"{road} {100 * share:.1f} %" for road, share in stats["road_shares"].items()))
     out = save_histogram_png(stats, args.output or args.data / "steering_histogram.png")
     print(f"histogram -> {out}")
     return 0

@@ -1,4 +1,4 @@
-"""Dataset statistics: steering histogram in 0.1 bins, deviation spread, places covered."""
+"""Dataset statistics: steering histogram in 0.1 bins, deviation spread, places and roads covered."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -27,7 +27,23 @@ def dataset_stats(data_dir: Path) -> dict[str, Any]:
         "deviation_m": {"mean": float(dev.mean()), "p50": float(np.median(dev)),
                         "p90": float(np.percentile(dev, 90)), "max": float(dev.max())},
         "sections": int(manifest["section"].nunique()), "lanes": int(manifest["lane"].nunique()),
+        "road_shares": road_shares(manifest["lane"]),
     }
+
+
+JUNCTIONS = "(junctions)"
+
+
+def road_shares(lane_ids: Any) -> dict[str, float]:
+    """Share of pairs per road (an edge with all its pieces), largest first; pairs that start on a
+    junction's internal lane count under `JUNCTIONS`."""
+    import pandas as pd
+
+    from pml_sumo.towns.pieces import base_edge_of
+
+    lanes = pd.Series(lane_ids, dtype=str)
+    roads = lanes.str.rsplit("_", n=1).str[0].map(lambda e: JUNCTIONS if e.startswith(":") else base_edge_of(e))
+    return {str(k): float(v) for k, v in roads.value_counts(normalize=True).items()}
 
 
 def save_histogram_png(stats: dict[str, Any], path: Path) -> Path:
