@@ -29,9 +29,9 @@ from pathlib import Path
 import numpy as np
 
 from pml_sumo.agents.base import make_agent
-from pml_sumo.dynamics import ActuatorState, BicycleConfig, make_state, step
-from pml_sumo.episode import EgoTask, run_egos, tasks_from_variants
-from pml_sumo.reference import ProgressTracker, ReferencePath
+from pml_sumo.driving.dynamics import ActuatorState, BicycleConfig, make_state, step
+from pml_sumo.driving.episode import EgoTask, run_egos, tasks_from_variants
+from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
 from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
 from pml_sumo.towns.town import load_town
@@ -63,7 +63,7 @@ def staggered_tasks(town, track_id: str, n_egos: int, spacing_m: float) -> list[
 
 def testnet_tasks(directory: Path, n_egos: int, spacing_m: float) -> tuple[Path, list[EgoTask]]:
     """Egos on the tiny test network (lanes with few shape points: cheap moveToXY mapping)."""
-    from pml_sumo.sim.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
+    from support.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
 
     net = build_test_net(directory)
     groups = [(TEST_ROUTE[e:], lane) for e in range(len(TEST_ROUTE)) for lane in (0, 1)]
@@ -110,7 +110,7 @@ def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]
         for _ in range(repeats):
             states, memory = step(states, steer, cfg, 0.1, memory)
             t0 = time.process_time()
-            sess.move_egos(ids, states)
+            sess.move_egos(ids, states[:, :2], states[:, 2])
             t_move += time.process_time() - t0
             sess.step()
             t0 = time.process_time()
@@ -125,7 +125,7 @@ def plain_sumo_steps_per_s(net_path, tasks: list[EgoTask], steps: int) -> float:
     """Steps/s of SUMO alone with the same number of vehicles, driven by SUMO itself."""
     import libsumo
 
-    from pml_sumo.geometry import project_to_polyline
+    from pml_sumo.utils.geometry import project_to_polyline
 
     with SumoSession(net_path) as sess:
         for k, t in enumerate(tasks):

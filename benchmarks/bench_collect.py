@@ -13,6 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from pml_sumo.agents.mp import PurePursuitAgent
 from pml_sumo.data.collect import CollectConfig, collect
 
 
@@ -25,7 +26,7 @@ def main() -> None:
     cfg = CollectConfig(pairs=args.pairs, image_size_px=args.image_size, shard_size=2_000)
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        result = collect(cfg, Path(tmp) / "data", workers=args.workers, progress=False)
+        result = collect(cfg, Path(tmp) / "data", PurePursuitAgent, workers=args.workers, progress=False)
         wall = time.perf_counter() - t0
     workers = args.workers or os.cpu_count()
     print(f"{result['pairs']} pairs at {args.image_size} px with {workers} workers in {wall:.1f} s: "

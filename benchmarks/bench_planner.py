@@ -18,17 +18,17 @@ import argparse
 
 import numpy as np
 import torch
-
 from _timing import median_ms  # benchmarks/ is on the path when run as a script
+
 from pml_sumo.agents.base import Observation, TrackInfo
 from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
-from pml_sumo.dynamics import BicycleConfig
-from pml_sumo.ego_view import EgoView
+from pml_sumo.driving.dynamics import BicycleConfig
+from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.models.forward import PRESETS, ForwardModel
 from pml_sumo.models.inference import InferenceForwardModel
-from pml_sumo.reference import ReferencePath
-from pml_sumo.ssim import ssim_batch
 from pml_sumo.towns.town import load_town
+from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.views.ego_view import EgoView
 
 
 def main() -> None:

@@ -88,8 +88,9 @@ def main(argv: list[str] | None = None) -> int:
         args.batch, args.repeats = 512, 2
 
     from pml_sumo.renderers.synthetic import grid_city_scene
-    from pml_sumo.road_scene import road_scene_from_net
+
     from pml_sumo.towns.town import known_towns, load_town
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     rng = np.random.default_rng(args.seed)
     rows: list[dict] = []

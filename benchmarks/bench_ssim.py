@@ -1,4 +1,4 @@
-"""SSIM scoring of one decision: running-sum window means (`pml_sumo.ssim`) vs a 7x7 average pool.
+"""SSIM scoring of one decision: running-sum window means (`pml_sumo.utils.ssim`) vs a 7x7 average pool.
 
 Scores K = 21 imagined masks against one preference at 64 and 160 px, times both formulations
 side by side (median of 20 calls) and prints their largest difference from scikit-image's
@@ -8,14 +8,12 @@ side by side (median of 20 calls) and prints their largest difference from sciki
 """
 from __future__ import annotations
 
-
 import numpy as np
 import torch
 import torch.nn.functional as F
-
-from pml_sumo.ssim import K1, K2, WIN, ssim_batch
-
 from _timing import median_ms  # benchmarks/ is on the path when run as a script
+
+from pml_sumo.utils.ssim import K1, K2, WIN, ssim_batch
 
 
 def ssim_avg_pool(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:

@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from pml_sumo.agents.base import make_agent
-from pml_sumo.episode import run_episodes
+from pml_sumo.driving.episode import run_episodes
 from pml_sumo.towns.town import known_towns, load_town
 
 

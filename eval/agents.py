@@ -2,7 +2,7 @@
 mask renderer (for agents that need masks).
 
 The renderer is an `EgoView` of the town at the agent's mask size, adapted to the episode
-driver's callback with `pml_sumo.ego_view.episode_renderer`; the oracle's own view is reused.
+driver's callback with `pml_sumo.views.ego_view.episode_renderer`; the oracle's own view is reused.
 """
 from __future__ import annotations
 
@@ -11,7 +11,11 @@ import warnings
 from importlib import import_module
 from typing import Any, Callable, Sequence
 
+from pml_sumo.agents.base import agent_entry, known_agents, make_agent
+from pml_sumo.driving.interface import Agent
 from pml_sumo.errors import ConfigError
+from pml_sumo.towns.town import Town
+from pml_sumo.views.ego_view import EgoView, episode_renderer
 
 # Agent modules not (yet) in pml_sumo.agents.base.BUILTIN_AGENT_MODULES; imported if present.
 OPTIONAL_AGENT_MODULES = ("pml_sumo.agents.pml", "pml_sumo.agents.bc")
@@ -41,8 +45,6 @@ def available_agents(requested: Sequence[str], town: Any, explicit: bool,
     explicit: the user named these agents, so an unknown or unbuildable one is a ConfigError;
     otherwise (the default set) it is skipped with a warning.
     """
-    from pml_sumo.agents.base import known_agents
-
     known = known_agents()
     out = []
     for name in requested:
@@ -71,8 +73,6 @@ def build_agent(name: str, town: Any, options: dict[str, Any] | None = None
     options = dict(options or {})
     key = (name, str(town.net_path), tuple(sorted(options.items())))
     if key not in _BUILT:
-        from pml_sumo.agents.base import agent_entry, make_agent
-
         factory = agent_entry(name).factory
         kwargs = dict(options)
         if _accepts(factory, "town") and "town" not in kwargs:
@@ -82,38 +82,14 @@ def build_agent(name: str, town: Any, options: dict[str, Any] | None = None
     return _BUILT[key]
 
 
-def mask_renderer_for(agent: Any, town: Any) -> Callable:
+def mask_renderer_for(agent: Agent, town: Town) -> Callable:
     """The episode-driver renderer an agent's masks come from: the agent's own `EgoView` of
-    this town if it keeps one (`ego_view`, `view` or `imaginer.view`: its training camera),
-    else a default ego view at the agent's mask size."""
-    from pml_sumo.ego_view import EgoView, episode_renderer
-
-    candidates = (getattr(agent, "ego_view", None), getattr(agent, "view", None),
-                  getattr(getattr(agent, "imaginer", None), "view", None))
-    view = next((v for v in candidates
-                 if isinstance(v, EgoView) and str(v.town.net_path) == str(town.net_path)), None)
-    if view is None:
-        view = EgoView(town, image_size_px=_mask_size(agent),
-                       markings=bool(getattr(agent, "markings", False)))
+    this town if it keeps one (its training camera), else a default ego view of the agent's
+    `mask_size_px` (and `markings`)."""
+    view = agent.ego_view
+    if view is None or str(view.town.net_path) != str(town.net_path):
+        view = EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)
     return episode_renderer(view)
-
-
-def _mask_size(agent: Any) -> int:
-    prefs = getattr(agent, "lane_prefs", None)
-    if prefs:
-        h, w = next(iter(prefs.values())).shape
-        if h != w:
-            raise ConfigError(f"agent {type(agent).__name__} expects {h}x{w} masks; the ego view "
-                              "renders square masks only")
-        return int(h)
-    for holder in (agent, getattr(agent, "config", None), getattr(agent, "model", None)):
-        size = getattr(holder, "image_size_px", None)
-        if isinstance(size, int):
-            return size
-        cfg = getattr(holder, "config", None)
-        if isinstance(getattr(cfg, "image_size_px", None), int):
-            return int(cfg.image_size_px)
-    return 64
 
 
 def _accepts(factory: Callable, param: str) -> bool:

@@ -6,10 +6,12 @@ import tempfile
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from pml_sumo.eval.report import write_report
+from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import Matrix, load_matrix_config, matrix_from_dict, perturbation_from
 
 
-def build_matrix(config: "str | os.PathLike[str] | Mapping[str, Any] | Matrix | None" = None,
+def build_matrix(config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | None = None,
                  **overrides: Any) -> Matrix:
     """A matrix from a YAML path, a mapping or a Matrix, with non-None keyword overrides
     (same names as the YAML keys; lists for tuples, perturbations as presets/specs/mappings)."""
@@ -38,7 +40,7 @@ def _listify(v: Any) -> list[Any]:
 def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = None,
              lanes: Sequence[int] | None = None, agents: Sequence[str] | None = None,
              seeds: Sequence[int] | None = None, perturbations: Sequence[Any] | None = None, *,
-             config: "str | os.PathLike[str] | Mapping[str, Any] | Matrix | None" = None,
+             config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | None = None,
              corl2017: bool | None = None, lane_suite: bool | None = None,
              agent_options: Mapping[str, Mapping[str, Any]] | None = None,
              agent_modules: Sequence[str] | None = None,
@@ -54,8 +56,6 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
     report_dir: also write the report there. backend: `local` (process pool, `workers`
     processes, default every core) or `ray` (`address` of a cluster, default a local instance).
     """
-    from pml_sumo.eval.runner import run_matrix
-
     matrix = build_matrix(config, towns=towns, tracks=tracks, lanes=lanes, agents=agents,
                           seeds=seeds, perturbations=perturbations, corl2017=corl2017,
                           lane_suite=lane_suite, agent_options=agent_options,
@@ -65,8 +65,6 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
     df = run_matrix(matrix, out, backend=backend, workers=workers, address=address,
                     progress=progress)
     if report_dir is not None:
-        from pml_sumo.eval.report import write_report
-
         write_report(out, report_dir, progress=progress)
     df.attrs["results_dir"] = str(out)
     return df

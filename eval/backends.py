@@ -16,21 +16,12 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import wait as wait_ready
 from typing import Any, Protocol
 
+from pml_sumo.eval.ray_backend import RayBackend
+from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
+
 from pml_sumo.errors import ConfigError
-from pml_sumo.eval.worker import Batch, EpisodeOutput
 
 BACKENDS = ("local", "ray")
-
-
-@dataclass
-class Completion:
-    """A finished batch: `outputs` (one per scenario) or `error` (text), and who ran it."""
-
-    batch: Batch
-    outputs: list[EpisodeOutput] | None = None
-    error: str | None = None
-    worker: str = ""
-    worker_died: bool = False
 
 
 class Backend(Protocol):
@@ -53,8 +44,6 @@ def make_backend(name: str, workers: int | None = None, address: str | None = No
             raise ConfigError("--address applies to the ray backend only")
         return LocalBackend(workers)
     if name == "ray":
-        from pml_sumo.eval.ray_backend import RayBackend
-
         return RayBackend(address=address, workers=workers)
     raise ConfigError(f"unknown backend {name!r}; valid: {', '.join(BACKENDS)}")
 
@@ -70,8 +59,6 @@ def default_workers() -> int:
 # -- local pool ------------------------------------------------------------------------------------
 def _worker_main(conn: Any) -> None:
     """Loop of a local worker: receive a batch, run it, send ("ok"|"error", batch_id, payload)."""
-    from pml_sumo.eval.worker import run_batch, worker_name
-
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # the driver decides when workers stop
     while True:
         try:

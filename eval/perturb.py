@@ -17,6 +17,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
+from pml_sumo.driving.interface import Agent, Observation
 
 
 def noise_generators(seed: int, episode_id: str) -> tuple[np.random.Generator, np.random.Generator]:
@@ -48,12 +49,15 @@ def corrupt_mask(mask: np.ndarray, pert: Any, rng: np.random.Generator) -> np.nd
 class PerturbedAgent:
     """An agent whose masks and steering are perturbed per ego (rows follow the tasks)."""
 
-    def __init__(self, inner: Any, perturbations: Sequence[Any], seeds: Sequence[int],
+    def __init__(self, inner: Agent, perturbations: Sequence[Any], seeds: Sequence[int],
                  episode_ids: Sequence[str]) -> None:
         if not (len(perturbations) == len(seeds) == len(episode_ids)):
             raise ValueError("one perturbation, seed and episode id per ego")
         self.inner = inner
-        self.needs_masks = bool(getattr(inner, "needs_masks", False))
+        self.needs_masks = inner.needs_masks
+        self.ego_view = inner.ego_view
+        self.mask_size_px = inner.mask_size_px
+        self.markings = inner.markings
         self.perturbations = list(perturbations)
         gens = [noise_generators(s, e) for s, e in zip(seeds, episode_ids)]
         self._mask_rng = [g[0] for g in gens]
@@ -68,7 +72,7 @@ class PerturbedAgent:
     def reset(self, n_egos: int) -> None:
         self.inner.reset(n_egos)
 
-    def act(self, observation: Any) -> np.ndarray:
+    def act(self, observation: Observation) -> np.ndarray:
         active = np.asarray(observation.active, dtype=bool)
         if self._mask_rows and observation.masks is not None:
             masks = observation.masks.copy()

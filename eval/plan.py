@@ -11,8 +11,8 @@ import math
 from typing import Any, Sequence
 
 import numpy as np
-
 from pml_sumo.eval.scenario import Scenario
+from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.worker import Batch, session_key
 
 MIN_START_GAP_M = 8.0   # > car length 4.6 m + SUMO's minGap 2.5 m
@@ -20,16 +20,12 @@ MIN_START_GAP_M = 8.0   # > car length 4.6 m + SUMO's minGap 2.5 m
 
 def start_xy(sc: Scenario) -> np.ndarray:
     """Where a scenario's ego starts (the original town's geometry)."""
-    from pml_sumo.eval.towns import get_town
-
     v = get_town(sc.town).variant(sc.track, sc.lane)
     i0 = int(np.searchsorted(v.s_m, sc.start_offset_m)) if sc.start_offset_m else 0
     return np.asarray(v.centreline_xyz[min(i0, len(v.s_m) - 1), :2], dtype=float)
 
 
 def expected_sim_s(sc: Scenario) -> float:
-    from pml_sumo.eval.towns import get_town
-
     v = get_town(sc.town).variant(sc.track, sc.lane)
     return max(v.length_m - sc.start_offset_m, 1.0) / (sc.perturbation.speed_kmh / 3.6)
 

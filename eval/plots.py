@@ -11,6 +11,8 @@ from typing import Any
 
 import numpy as np
 
+from pml_sumo.plots.town_plot import draw_town
+
 AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-route": "tab:purple",
                  "oracle-pml-route": "tab:olive", "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
                  "bc": "tab:red"}
@@ -38,8 +40,6 @@ def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
 def trajectory_figure(town: Any, track_id: str, agent: str, rows: Any, results_dir: Path,
                       path: Path, dpi: int = 90) -> Path:
     """Trajectories of `agent` over every lane variant in `rows` (one town and track)."""
-    from pml_sumo.town_plot import draw_town
-
     plt = _plt()
     fig, ax = plt.subplots(figsize=(7.5, 6.0))
     draw_town(ax, town, tracks=())

@@ -10,14 +10,12 @@ from __future__ import annotations
 
 from typing import Any
 
+from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
+
 from pml_sumo.errors import ConfigError
-from pml_sumo.eval.backends import Completion
-from pml_sumo.eval.worker import Batch
 
 
 def _run_remote(batch: Batch) -> tuple[str, list[Any]]:
-    from pml_sumo.eval.worker import run_batch, worker_name
-
     return worker_name(), run_batch(batch)
 
 

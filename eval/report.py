@@ -13,9 +13,21 @@ import os
 from pathlib import Path
 from typing import Any
 
+from pml_sumo.eval.plots import deviation_figure, trajectory_figure
 from pml_sumo.eval.results import ERROR, final_rows, read_results
-from pml_sumo.eval.tables import (BASELINE, PAPER_FLOATS, PCT_FLOATS, corl_pivot, corl_table,
-                                  lane_width_table, markdown, paper_table, robustness_table)
+from pml_sumo.eval.scenario import perturbation_from
+from pml_sumo.eval.tables import (
+    BASELINE,
+    PAPER_FLOATS,
+    PCT_FLOATS,
+    corl_pivot,
+    corl_table,
+    lane_width_table,
+    markdown,
+    paper_table,
+    robustness_table,
+)
+from pml_sumo.eval.towns import get_town
 
 PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
               "the reference lane centre (m). Success: goal reached within 5 m before the "
@@ -29,7 +41,6 @@ CORL_NOTE = ("CoRL2017-style: 25 episodes per task and town (lane variants x sta
 def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathLike[str], *,
                  plots: bool = True, progress: bool = True, dpi: int = 90) -> Path:
     """Write the report of `results_dir` into `report_dir`; returns the index path."""
-    from tqdm.auto import tqdm
 
     results_dir, report_dir = Path(results_dir), Path(report_dir)
     rows = read_results(results_dir / "results.csv")
@@ -86,7 +97,6 @@ def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
         return {}
     import yaml
 
-    from pml_sumo.eval.scenario import perturbation_from
 
     data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     out = {}
@@ -101,8 +111,6 @@ def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
 def _figures(final: Any, results_dir: Path, report_dir: Path, progress: bool, dpi: int) -> str:
     from tqdm.auto import tqdm
 
-    from pml_sumo.eval.plots import deviation_figure, trajectory_figure
-    from pml_sumo.eval.towns import get_town
 
     base = final[(final["suite"] == "lane") & (final["perturbation"] == BASELINE)
                  & (final["outcome"] != ERROR)]

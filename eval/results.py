@@ -73,7 +73,7 @@ class ResultsStore:
         return df.groupby("episode_id")["attempt"].max().astype(int).to_dict() if len(df) else {}
 
     # -- writing ---------------------------------------------------------------------------------
-    def open(self) -> "ResultsStore":
+    def open(self) -> ResultsStore:
         self.folder.mkdir(parents=True, exist_ok=True)
         self.traces_dir.mkdir(exist_ok=True)
         self.errors_dir.mkdir(exist_ok=True)
@@ -98,7 +98,7 @@ class ResultsStore:
             self._fh.close()
             self._fh = None
 
-    def __enter__(self) -> "ResultsStore":
+    def __enter__(self) -> ResultsStore:
         return self.open()
 
     def __exit__(self, *exc: Any) -> None:
@@ -183,7 +183,6 @@ def _one_line(value: Any) -> Any:
 
 def rows_from(records: Iterable[dict[str, Any]]):  # -> pandas.DataFrame
     """A results table from hand-made row dicts (missing columns empty); for tests and tools."""
-    import pandas as pd
 
     rows = [{c: r.get(c, "") for c in COLUMNS} for r in records]
     buf = io.StringIO()

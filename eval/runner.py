@@ -14,17 +14,21 @@ from collections import deque
 from pathlib import Path
 from typing import Any, Callable
 
-from pml_sumo.errors import ConfigError
+from pml_sumo.eval.agents import available_agents, import_agent_modules
+from pml_sumo.eval.backends import make_backend
+from pml_sumo.eval.plan import plan_batches
+from pml_sumo.eval.results import ResultsStore, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
+from pml_sumo.eval.towns import get_town
+from pml_sumo.eval.worker import Batch, error_row
+
+from pml_sumo.errors import ConfigError
 
 RowHook = Callable[[dict[str, Any]], None]
 
 
 def resolve_agents(matrix: Matrix) -> list[str]:
     """The matrix's agents; the default set drops (with a warning) those not available yet."""
-    from pml_sumo.eval.agents import available_agents, import_agent_modules
-    from pml_sumo.eval.towns import get_town
-
     import_agent_modules(matrix.agent_modules)
     explicit = bool(matrix.agents)
     requested = matrix.agents or DEFAULT_AGENTS
@@ -51,10 +55,6 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     """
     from tqdm.auto import tqdm
 
-    from pml_sumo.eval.backends import make_backend
-    from pml_sumo.eval.plan import plan_batches
-    from pml_sumo.eval.results import ResultsStore, final_rows
-    from pml_sumo.eval.worker import Batch, error_row
 
     if scenarios is None:
         agents = agents if agents is not None else resolve_agents(matrix)

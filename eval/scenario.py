@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.towns.town import load_town
 
 SUITES = ("lane", "corl2017")
 DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
@@ -113,7 +114,7 @@ PRESET_PERTURBATIONS: dict[str, Perturbation] = {p.name: p for p in (
 ROBUSTNESS_SET = tuple(PRESET_PERTURBATIONS)
 
 
-def perturbation_from(spec: "str | Mapping[str, Any] | Perturbation") -> Perturbation:
+def perturbation_from(spec: str | Mapping[str, Any] | Perturbation) -> Perturbation:
     """A perturbation from a preset name, `NAME:key=value,key=value`, or a mapping of fields."""
     if isinstance(spec, Perturbation):
         return spec
@@ -234,8 +235,6 @@ class Matrix:
 
     def scenarios(self, agents: Sequence[str] | None = None) -> list[Scenario]:
         """Every episode, in a stable order; `agents` overrides the matrix's agent list."""
-        from pml_sumo.towns.town import load_town
-
         agents = tuple(agents if agents is not None else (self.agents or DEFAULT_AGENTS))
         out: list[Scenario] = []
         towns = {t: load_town(t) for t in dict.fromkeys(

@@ -18,7 +18,6 @@ import math
 from typing import Any, Sequence
 
 import numpy as np
-
 from pml_sumo.eval.results import ERROR, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, DEFAULT_TOWNS
 

@@ -15,6 +15,8 @@ from pathlib import Path
 from typing import Any
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
+from pml_sumo.towns.town import load_town
 
 _TOWNS: dict[tuple[str, float | None], Any] = {}
 _WIDTH_RE = re.compile(r'(<edge\b[^>]*?\swidth=")([^"]*)(")')
@@ -29,8 +31,6 @@ def get_town(name: str, lane_width_m: float | None = None) -> Any:
     """The `Town` called `name`, or its copy with `lane_width_m` lanes (cached per process)."""
     key = (name, lane_width_m)
     if key not in _TOWNS:
-        from pml_sumo.towns.town import load_town
-
         town = load_town(name)
         if lane_width_m is not None:
             town = load_town(build_lane_width_copy(town, lane_width_m))
@@ -44,8 +44,6 @@ def copy_name(town_name: str, lane_width_m: float) -> str:
 
 def build_lane_width_copy(town: Any, lane_width_m: float, folder: Path | None = None) -> Path:
     """Build (once) `town` with every lane `lane_width_m` wide; returns the copy's net path."""
-    from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
-
     src = Path(town.net_path).parent
     nodes, edges = src / f"{town.name}.nod.xml", src / f"{town.name}.edg.xml"
     if not (nodes.is_file() and edges.is_file()):

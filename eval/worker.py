@@ -18,9 +18,17 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-
-from pml_sumo.errors import ConfigError
+from pml_sumo.eval.agents import build_agent, import_agent_modules
+from pml_sumo.eval.metrics import trace_metrics
+from pml_sumo.eval.perturb import PerturbedAgent
 from pml_sumo.eval.scenario import CORL_GOAL_RADIUS_M, Scenario
+from pml_sumo.eval.towns import get_town, lane_width_of
+
+from pml_sumo.driving.dynamics import BicycleConfig
+from pml_sumo.driving.episode import OutcomeRules, run_egos, tasks_from_variants
+from pml_sumo.errors import ConfigError, TrackFileError
+from pml_sumo.sim.session import FlowSpec, SessionConfig, SumoSession
+from pml_sumo.towns.tracks import trim_start
 
 TRAFFIC_BEGIN_S = 3.0   # background flows start after the egos are inserted
 TRACE_FLOAT_FORMAT = "%.7g"
@@ -50,6 +58,17 @@ class EpisodeOutput:
     trace_csv_gz: bytes = field(repr=False)
 
 
+@dataclass
+class Completion:
+    """A finished batch: `outputs` (one per scenario) or `error` (text), and who ran it."""
+
+    batch: Batch
+    outputs: list[EpisodeOutput] | None = None
+    error: str | None = None
+    worker: str = ""
+    worker_died: bool = False
+
+
 def session_key(sc: Scenario) -> tuple[Any, ...]:
     """Scenarios with equal keys may share a SUMO session."""
     p = sc.perturbation
@@ -59,8 +78,6 @@ def session_key(sc: Scenario) -> tuple[Any, ...]:
 
 
 def rules_for(suite: str) -> Any:
-    from pml_sumo.episode import OutcomeRules
-
     return OutcomeRules(goal_radius_m=CORL_GOAL_RADIUS_M) if suite == "corl2017" else OutcomeRules()
 
 
@@ -72,9 +89,6 @@ def make_task(town: Any, sc: Scenario, ego_id: str) -> Any:
     """The `EgoTask` of a scenario: its variant, start offset along the track, and speed."""
     from dataclasses import replace
 
-    from pml_sumo.episode import tasks_from_variants
-    from pml_sumo.errors import TrackFileError
-    from pml_sumo.towns.tracks import trim_start
 
     variant = town.variant(sc.track, sc.lane)
     if sc.start_offset_m > 0.0:
@@ -87,8 +101,6 @@ def make_task(town: Any, sc: Scenario, ego_id: str) -> Any:
 
 
 def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
-    from pml_sumo.sim.session import FlowSpec
-
     if vehicles_per_hour <= 0:
         return ()
     edges = tuple(variant.edges)
@@ -98,8 +110,6 @@ def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
 
 def eval_session_class() -> type:
     """A `SumoSession` that does not report collisions between two egos."""
-    from pml_sumo.sim.session import SumoSession
-
     class EvalSession(SumoSession):
         def step(self) -> None:
             super().step()
@@ -129,8 +139,6 @@ def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict
 
 def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict[str, Any]:
     """The results row of a failed attempt."""
-    from pml_sumo.eval.towns import get_town
-
     try:
         kind = get_town(sc.town).track(sc.track).kind
     except Exception:  # the town itself may be what failed
@@ -148,14 +156,6 @@ def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict
 
 def run_batch(batch: Batch) -> list[EpisodeOutput]:
     """Drive every episode of `batch` in one SUMO session; one output per scenario, in order."""
-    from pml_sumo.dynamics import BicycleConfig
-    from pml_sumo.episode import run_egos
-    from pml_sumo.eval.agents import build_agent, import_agent_modules
-    from pml_sumo.eval.metrics import trace_metrics
-    from pml_sumo.eval.perturb import PerturbedAgent
-    from pml_sumo.eval.towns import get_town, lane_width_of
-    from pml_sumo.sim.session import SessionConfig
-
     _limit_threads()
     import_agent_modules(batch.agent_modules)
     t0 = time.perf_counter()

@@ -5,15 +5,7 @@ The top-level names are loaded lazily so that ``import pml_sumo`` has no side ef
 from __future__ import annotations
 
 from importlib import import_module
-from pathlib import Path as _Path
 from typing import Any
-
-# In a source checkout the subpackages pml_sumo.renderers, pml_sumo.eval and pml_sumo.networks
-# live in the sibling folders renderers/, eval/ and networks/ (pyproject.toml maps them when
-# installing); make them importable from the checkout too, e.g. when it is the working directory.
-_ROOT = _Path(__file__).resolve().parent.parent
-if (_ROOT / "pyproject.toml").is_file() and (_ROOT / "renderers" / "__init__.py").is_file():
-    __path__.append(str(_ROOT))  # noqa: F821  (package __path__)
 
 __version__ = "0.1.0"
 

@@ -1,13 +1,17 @@
 """The `pml-sumo` command line: the top layer; nothing imports it.
 
 Each subcommand lives in `pml_sumo.commands.<module>` exposing `NAME`, `HELP`,
-`add_arguments(parser)` and `run(args) -> int`; modules are imported only when listed here.
+`add_arguments(parser)` and `run(args) -> int`, where NAME is the module name with '-' for '_'.
+A command line naming a subcommand imports only that module (the layers below load with it);
+the full list (`pml-sumo --help`, or an unknown command) imports them all.
 """
 from __future__ import annotations
 
 import argparse
 import sys
 from importlib import import_module
+
+from pml_sumo.errors import PmlSumoError
 
 COMMAND_MODULES = [
     "pml_sumo.commands.build_networks",
@@ -27,10 +31,17 @@ COMMAND_MODULES = [
 ]
 
 
-def build_parser() -> argparse.ArgumentParser:
+def command_name(module_name: str) -> str:
+    return module_name.rsplit(".", 1)[1].replace("_", "-")
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand, or of the subcommand `only` alone."""
     parser = argparse.ArgumentParser(prog="pml-sumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module_name in COMMAND_MODULES:
+        if only is not None and command_name(module_name) != only:
+            continue
         module = import_module(module_name)
         p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
@@ -39,9 +50,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from pml_sumo.errors import PmlSumoError
-
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    first = next((a for a in argv if not a.startswith("-")), None)
+    known = {command_name(m) for m in COMMAND_MODULES}
+    args = build_parser(first if first in known else None).parse_args(argv)
     try:
         return int(args._run(args) or 0)
     except PmlSumoError as exc:

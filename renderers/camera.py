@@ -79,7 +79,7 @@ class CameraConfig:
                               f"{self.bev_half_width_m} must be positive")
 
     @classmethod
-    def from_mapping(cls, values: Mapping[str, Any]) -> "CameraConfig":
+    def from_mapping(cls, values: Mapping[str, Any]) -> CameraConfig:
         """Build from a dict (e.g. a YAML section); unknown keys are an error."""
         valid = {f.name for f in fields(cls)}
         unknown = sorted(set(values) - valid)
@@ -88,7 +88,7 @@ class CameraConfig:
         return cls(**dict(values))
 
     @classmethod
-    def paper(cls, **overrides: Any) -> "CameraConfig":
+    def paper(cls, **overrides: Any) -> CameraConfig:
         """The paper's observation size, 160 x 160, with the default front-camera mounting."""
         return cls(**{"width_px": 160, "height_px": 160, **overrides})
 

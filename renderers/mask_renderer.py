@@ -88,7 +88,7 @@ class MaskRenderer:
             self._vector = VectorRasteriser(self.scene, markings=self.markings)
         return self._vector
 
-    def prepare(self) -> "MaskRenderer":
+    def prepare(self) -> MaskRenderer:
         """Build the geometry of this renderer's default path now (otherwise done on first render)."""
         _ = self.raster if self.path == "fast" else self.vector
         return self
@@ -98,7 +98,7 @@ class MaskRenderer:
         """Bytes of the fast path's prepared geometry (0 until it is built)."""
         return self._raster.nbytes if self._raster is not None else 0
 
-    def with_camera(self, camera: CameraConfig | Camera) -> "MaskRenderer":
+    def with_camera(self, camera: CameraConfig | Camera) -> MaskRenderer:
         """A renderer for another camera sharing this one's prepared geometry."""
         other = MaskRenderer(self.scene, camera, classes=self.classes, grey=self.grey, path=self.path,
                              raster=self.raster_config, vehicle_height_m=self.vehicle_height_m)

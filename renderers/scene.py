@@ -46,7 +46,7 @@ class MarkingLine:
             raise ConfigError(f"marking kind {self.kind!r} is not one of {MARKING_KINDS}")
         object.__setattr__(self, "points_m", _as_points(self.points_m, "marking polyline", 2))
 
-    def mirrored(self) -> "MarkingLine":
+    def mirrored(self) -> MarkingLine:
         return MarkingLine(self.points_m * np.array([1.0, -1.0]), self.kind)
 
 
@@ -87,7 +87,7 @@ class RoadScene:
         return (float(pts[:, 0].min()), float(pts[:, 1].min()),
                 float(pts[:, 0].max()), float(pts[:, 1].max()))
 
-    def mirrored(self) -> "RoadScene":
+    def mirrored(self) -> RoadScene:
         """The scene reflected across the x axis (y -> -y)."""
         flip = np.array([1.0, -1.0])
         return RoadScene(tuple(p * flip for p in self.road_polygons),
@@ -126,7 +126,7 @@ class GreyLevels:
                 raise ConfigError(f"grey level {name}={value!r} must be an integer in 0..255")
 
     @classmethod
-    def for_classes(cls, classes: Iterable[str]) -> "GreyLevels":
+    def for_classes(cls, classes: Iterable[str]) -> GreyLevels:
         """Default levels: road 255 unless markings are drawn, then road 160 and markings 255."""
         return cls(road=160) if "markings" in set(classes) else cls()
 

@@ -23,6 +23,7 @@ from .camera import Camera, clip_convex
 from .scene import RoadScene
 from .world_raster import road_union
 
+
 def world_to_ego_matrix(pose: np.ndarray) -> np.ndarray:
     """3x3 homogeneous transform world `(x, y, 1)` -> ego frame for pose `(x, y, yaw)`."""
     x, y, yaw = (float(v) for v in pose)

@@ -27,10 +27,10 @@ import torch
 
 import pml_sumo
 from pml_sumo.agents.pml import ROUTE_PLANNER, make_oracle, make_pml
-from pml_sumo.ego_view import episode_renderer
-from pml_sumo.episode import run_episodes
-from pml_sumo.preferences import lane_index_of
-from pml_sumo.ssim import ssim_batch
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.views.ego_view import episode_renderer
+from pml_sumo.views.preferences import lane_index_of
 
 
 def curve_views(town, view, track_id: str = "B") -> dict[int, list[np.ndarray]]:

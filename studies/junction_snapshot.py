@@ -8,7 +8,7 @@ oracle's futures for the same candidates).
 
 (Written to diagnose pml leaving highway J at its right-angle turn; the cause turned out to be a
 backward spike in the track's centreline where the off-ramp starts inside the junction, since
-removed by `pml_sumo.geometry.remove_spikes`.)
+removed by `pml_sumo.utils.geometry.remove_spikes`.)
 """
 import argparse
 
@@ -18,8 +18,8 @@ import torch
 
 import pml_sumo
 from pml_sumo.agents.pml import make_oracle, make_pml
-from pml_sumo.ego_view import episode_renderer
-from pml_sumo.episode import run_episodes
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.views.ego_view import episode_renderer
 
 SHOWN = [0, 5, 10, 13, 15, 18, 20]  # candidate indices: -1.0, -0.5, 0, 0.3, 0.5, 0.8, 1.0
 

@@ -17,8 +17,8 @@ import torch
 
 import pml_sumo
 from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, make_oracle, make_pml
-from pml_sumo.ego_view import episode_renderer
-from pml_sumo.episode import run_episodes
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.views.ego_view import episode_renderer
 
 MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
          "none": dict(use_route_commands=False),

@@ -16,8 +16,8 @@ import torch
 import pml_sumo
 from pml_sumo.agents.base import Observation, TrackInfo
 from pml_sumo.agents.pml import make_oracle, make_pml
-from pml_sumo.dynamics import BicycleConfig
-from pml_sumo.reference import ReferencePath
+from pml_sumo.driving.dynamics import BicycleConfig
+from pml_sumo.driving.reference import ReferencePath
 
 OFFSETS_M = np.array([-0.6, -0.4, -0.2, 0.0, 0.2, 0.4, 0.6])
 

@@ -2,11 +2,17 @@
 
     python studies/one_preference_markings.py [town]
 """
-import sys, torch; torch.set_num_threads(1)
-import numpy as np, pml_sumo
+import sys
+
+import torch
+
+import pml_sumo
 from pml_sumo.agents.pml import make_oracle
-from pml_sumo.ego_view import episode_renderer
-from pml_sumo.episode import run_episodes
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.views.ego_view import episode_renderer
+
+torch.set_num_threads(1)
+
 town = pml_sumo.load_town(sys.argv[1] if len(sys.argv) > 1 else "highway")
 for markings in (False, True):
     for pref_lane in (-1, 0):

@@ -6,11 +6,19 @@ import math
 import numpy as np
 import pytest
 
-from pml_sumo.agents.base import (Agent, Observation, TrackInfo, agent_entry, check_steering,
-                                  known_agents, make_agent, register_agent)
-from pml_sumo.dynamics import BicycleConfig, make_state, step
+from pml_sumo.agents.base import (
+    Agent,
+    Observation,
+    TrackInfo,
+    agent_entry,
+    check_steering,
+    known_agents,
+    make_agent,
+    register_agent,
+)
+from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
+from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.errors import CheckpointError, ConfigError
-from pml_sumo.reference import ReferencePath
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 
 BODY = VehicleBody()
@@ -108,7 +116,7 @@ def test_mp_steers_back_towards_the_line():
 
 def _closed_loop(path: ReferencePath, speed: float, steps: int) -> np.ndarray:
     """mp driving the bicycle model alone; deviations of the vehicle centre (T,)."""
-    from pml_sumo.reference import ProgressTracker
+    from pml_sumo.driving.reference import ProgressTracker
 
     agent = make_agent("mp")
     agent.reset(1)

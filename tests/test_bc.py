@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 import torch
 
+from pml_sumo.agents.mp import PurePursuitAgent
 from pml_sumo.cli import main
-from pml_sumo.data.demos import (DEMO_PRESETS, DemoCollector, DemoConfig, balance_indices, collect_demos,
-                                 steering_bins)
+from pml_sumo.data.demos import DEMO_PRESETS, DemoCollector, DemoConfig, balance_indices, collect_demos, steering_bins
 from pml_sumo.errors import CheckpointError, ConfigError
 from pml_sumo.models.bc import BCConfig, BCNet
-from pml_sumo.models.train_bc import BCTrainConfig, load_bc_model, prepare_data, train_bc
+from pml_sumo.training.train_bc import BCTrainConfig, load_bc_model, prepare_data, train_bc
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -140,12 +140,12 @@ def test_collection_is_deterministic_and_resumable(demos_dir):
     from pml_sumo.data.shards import read_meta
 
     camera = read_meta(demos_dir)["camera"]
-    again = collect_demos(cfg, demos_dir, camera=camera, progress=False)
+    again = collect_demos(cfg, demos_dir, PurePursuitAgent, camera=camera, progress=False)
     assert again["new_samples"] == 0
     with pytest.raises(ConfigError, match="another config"):
-        collect_demos(DemoConfig(**{**DEMO_PRESETS["tiny"], "demos": 301, "recovery": 300, "preset": "tiny"}), demos_dir,
+        collect_demos(DemoConfig(**{**DEMO_PRESETS["tiny"], "demos": 301, "recovery": 300, "preset": "tiny"}), demos_dir, PurePursuitAgent,
                       camera=camera, progress=False)
-    collector = DemoCollector(cfg, camera)
+    collector = DemoCollector(cfg, PurePursuitAgent, camera)
     a1, m1 = collector.collect_shard(2)
     a2, _ = collector.collect_shard(2)
     np.testing.assert_array_equal(a1["obs"], a2["obs"])
@@ -220,8 +220,8 @@ def test_training_resumes_from_last(bc_run, demos_dir, tmp_path):
 
 def test_agent_uses_the_card_camera_and_resizes(bc_run):
     from pml_sumo.agents.base import Observation, TrackInfo, make_agent
-    from pml_sumo.dynamics import BicycleConfig, make_state
-    from pml_sumo.reference import ReferencePath
+    from pml_sumo.driving.dynamics import BicycleConfig, make_state
+    from pml_sumo.driving.reference import ReferencePath
 
     agent = make_agent("bc", town="village", model_dir=bc_run / "best")
     assert agent.needs_masks and agent.ego_view.shape == (64, 64)

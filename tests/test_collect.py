@@ -6,6 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from pml_sumo.agents.mp import PurePursuitAgent
 from pml_sumo.data.collect import CollectConfig, StratifiedSteering, collect
 from pml_sumo.data.pairs import PairDataset, load_pair_splits
 from pml_sumo.data.shards import finished_shards, load_arrays, read_manifest, read_meta, shard_stem
@@ -17,7 +18,7 @@ TINY = CollectConfig(town="highway", pairs=240, shard_size=80, egos=16, image_si
 @pytest.fixture(scope="module")
 def dataset(tmp_path_factory):
     out = tmp_path_factory.mktemp("data")
-    collect(TINY, out, workers=1, progress=False)
+    collect(TINY, out, PurePursuitAgent, workers=1, progress=False)
     return out
 
 
@@ -39,9 +40,9 @@ def test_pairs_per_road_merge_pieces_and_junctions():
 
 
 def test_recorded_pairs_resimulate_exactly(dataset):
-    from pml_sumo.dynamics import BicycleConfig, step
-    from pml_sumo.ego_view import ego_view_from_description
+    from pml_sumo.driving.dynamics import BicycleConfig, step
     from pml_sumo.towns.town import load_town
+    from pml_sumo.views.ego_view import ego_view_from_description
 
     meta = read_meta(dataset)
     view = ego_view_from_description(load_town("highway"), meta["camera"])
@@ -83,12 +84,12 @@ def test_resume_after_a_killed_run_reproduces_the_data(dataset, tmp_path):
     (copy / f"{shard_stem(1)}.npz").unlink()                     # the run died while writing shard 1
     (copy / f"{shard_stem(1)}.tmp.npz").write_bytes(b"half")
     assert finished_shards(copy) == [0, 2]
-    result = collect(TINY, copy, workers=1, progress=False)
+    result = collect(TINY, copy, PurePursuitAgent, workers=1, progress=False)
     assert result["new_pairs"] == TINY.shard_pairs(1) and finished_shards(copy) == [0, 1, 2]
     a, b = load_arrays(dataset, ("obs", "steering")), load_arrays(copy, ("obs", "steering"))
     assert np.array_equal(a["obs"], b["obs"]) and np.array_equal(a["steering"], b["steering"])
     with pytest.raises(ConfigError, match="other options"):
-        collect(replace(TINY, horizon_steps=2), copy, workers=1, progress=False)
+        collect(replace(TINY, horizon_steps=2), copy, PurePursuitAgent, workers=1, progress=False)
 
 
 @pytest.mark.parametrize("bad", [dict(horizon_steps=0), dict(pairs=0), dict(speed_kmh=500.0),
@@ -103,12 +104,12 @@ def test_unknown_town_is_rejected(tmp_path):
     from pml_sumo.errors import UnknownTownError
 
     with pytest.raises(UnknownTownError, match="known towns"):
-        collect(replace(TINY, town="atlantis"), tmp_path / "x", workers=1, progress=False)
+        collect(replace(TINY, town="atlantis"), tmp_path / "x", PurePursuitAgent, workers=1, progress=False)
 
 
 def test_train_forward_smoke_and_resume(dataset, tmp_path):
     from pml_sumo.models.forward import ForwardModelConfig
-    from pml_sumo.models.train_forward import TrainConfig, load_forward_model, train_forward
+    from pml_sumo.training.train_forward import TrainConfig, load_forward_model, train_forward
 
     cfg = ForwardModelConfig(image_size_px=32, width=0.1)
     train_forward(dataset, tmp_path / "run", cfg, TrainConfig(epochs=1, batch_size=64, lr=1e-3, val_pairs_max=40,
@@ -130,12 +131,12 @@ def test_markings_option_draws_lane_markings_and_is_recorded(tmp_path):
 
     out = tmp_path / "marked"
     cfg = replace(TINY, pairs=80, shard_size=80, markings=True)
-    collect(cfg, out, workers=1, progress=False)
+    collect(cfg, out, PurePursuitAgent, workers=1, progress=False)
     obs = load_arrays(out, ("obs",))["obs"]
     assert set(np.unique(obs)) == {0, 160, 255}  # off-road, road, markings
     assert camera_from(out)["markings"] is True
     with pytest.raises(ConfigError, match="other options"):  # no mixing with a road-only dataset
-        collect(replace(cfg, markings=False), out, workers=1, progress=False)
+        collect(replace(cfg, markings=False), out, PurePursuitAgent, workers=1, progress=False)
 
 
 def test_road_share_spreads_spawns_over_short_roads():

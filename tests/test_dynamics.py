@@ -6,11 +6,17 @@ import math
 import numpy as np
 import pytest
 
-from pml_sumo.dynamics import ActuatorState, BicycleConfig, make_state, step
+from pml_sumo.driving.dynamics import ActuatorState, BicycleConfig, make_state, step
 from pml_sumo.errors import ConfigError
-from pml_sumo.sim.pose import (VehicleBody, centre_to_rear_axle, front_bumper_to_rear_axle,
-                               rear_axle_to_centre, rear_axle_to_front_bumper,
-                               sumo_angle_deg_to_yaw, yaw_to_sumo_angle_deg)
+from pml_sumo.sim.pose import (
+    VehicleBody,
+    centre_to_rear_axle,
+    front_bumper_to_rear_axle,
+    rear_axle_to_centre,
+    rear_axle_to_front_bumper,
+    sumo_angle_deg_to_yaw,
+    yaw_to_sumo_angle_deg,
+)
 
 DT = 0.1
 

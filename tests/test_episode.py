@@ -3,14 +3,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from support.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
 
 from pml_sumo.agents.base import Observation, make_agent
-from pml_sumo.episode import (EgoTask, Outcome, OutcomeRules, judge_outcomes, run_egos,
-                              run_episodes)
+from pml_sumo.driving.episode import EgoTask, Outcome, OutcomeRules, judge_outcomes, run_egos, run_episodes
+from pml_sumo.driving.interface import AgentBase
+from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.errors import ConfigError
-from pml_sumo.reference import ReferencePath
 from pml_sumo.sim.records import COLUMNS
-from pml_sumo.sim.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
 
 RULES = OutcomeRules()
 
@@ -65,7 +65,7 @@ def _task(net_path, ego_id, lane=0, edges=TEST_ROUTE, start_m=0.0, length_m=None
                    speed_m_s=speed, lane_ids=tuple(lanes))
 
 
-class ConstantAgent:
+class ConstantAgent(AgentBase):
     needs_masks = False
 
     def __init__(self, value: float) -> None:
@@ -78,7 +78,7 @@ class ConstantAgent:
         return np.full(observation.n_egos, self.value)
 
 
-class FirstRowHardRight:
+class FirstRowHardRight(AgentBase):
     """Row 0 steers hard right; the others follow mp."""
 
     needs_masks = False
@@ -145,7 +145,7 @@ def test_past_a_dead_end_the_ego_stays_off_lane(net_path):
 
 
 def test_ego_dropped_by_sumo_fails_others_continue(net_path):
-    class RemovesFirstEgo:
+    class RemovesFirstEgo(AgentBase):
         """At step 5 takes ego 'gone' out of SUMO behind the session's back, as SUMO may."""
 
         needs_masks = False

@@ -3,12 +3,20 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from pml_sumo.errors import ConfigError, PmlSumoError
 from pml_sumo.eval.perturb import PerturbedAgent, corrupt_mask, noise_generators
 from pml_sumo.eval.plan import MIN_START_GAP_M, plan_batches, start_xy
-from pml_sumo.eval.scenario import (PRESET_PERTURBATIONS, Matrix, Perturbation, Scenario,
-                                    load_matrix_config, matrix_from_dict, perturbation_from)
+from pml_sumo.eval.scenario import (
+    PRESET_PERTURBATIONS,
+    Matrix,
+    Perturbation,
+    Scenario,
+    load_matrix_config,
+    matrix_from_dict,
+    perturbation_from,
+)
+
+from pml_sumo.driving.interface import AgentBase
+from pml_sumo.errors import ConfigError, PmlSumoError
 
 
 def test_config_file_expands_and_rejects_unknown_keys(tmp_path):
@@ -84,7 +92,7 @@ def test_mask_noise_is_seeded_and_does_what_it_says():
     assert 0 < blurred[40, 19] < 255   # the road edge is now grey
 
 
-class _Const:
+class _Const(AgentBase):
     needs_masks = False
 
     def reset(self, n):
@@ -166,6 +174,7 @@ def test_the_example_config_parses():
 
 def test_lane_width_copy_is_a_town_with_narrower_lanes(tmp_path):
     from pml_sumo.eval.towns import build_lane_width_copy, lane_width_of
+
     from pml_sumo.towns.town import load_town
 
     village = load_town("village")

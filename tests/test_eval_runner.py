@@ -9,14 +9,15 @@ import signal
 import numpy as np
 import pandas as pd
 import pytest
-
-import pml_sumo
-from pml_sumo.agents.base import make_agent, register_agent
 from pml_sumo.eval.results import read_results
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import Matrix, Perturbation, Scenario
 from pml_sumo.eval.tables import paper_table
 from pml_sumo.eval.worker import Batch, run_batch
+
+import pml_sumo
+from pml_sumo.agents.base import make_agent, register_agent
+from pml_sumo.driving.interface import AgentBase
 
 CRASH_MARKER_ENV = "PML_SUMO_TEST_CRASH_MARKER"
 CRASH_AT_STEP = 30
@@ -26,7 +27,7 @@ KEY = ["episode_id", "outcome", "success", "mean_deviation_m", "max_deviation_m"
        "lane_departure_s", "steering_change_mean", "progress_m"]
 
 
-class CrashOnce:
+class CrashOnce(AgentBase):
     """Drives like mp; the first instance anywhere to reach step 30 SIGKILLs its own process."""
 
     needs_masks = False

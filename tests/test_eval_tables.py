@@ -4,10 +4,8 @@ from __future__ import annotations
 import math
 
 import pytest
-
 from pml_sumo.eval.results import COLUMNS, ResultsStore, final_rows, read_results
-from pml_sumo.eval.tables import (corl_pivot, corl_table, markdown, paper_table,
-                                  robustness_table)
+from pml_sumo.eval.tables import corl_pivot, corl_table, markdown, paper_table, robustness_table
 
 KINDS = {"A": "straight", "B": "one_turn", "C": "two_turns"}
 

@@ -8,10 +8,11 @@ import pytest
 import torch
 
 from pml_sumo.errors import CheckpointError, ConfigError
-from pml_sumo.models.forward import PRESETS, ForwardModel, ForwardModelConfig
-from pml_sumo.models.train_forward import MODEL_TYPE, build_forward_model, load_forward_model
 from pml_sumo.models.checkpoint import save_checkpoint
-from pml_sumo.ssim import ssim_batch
+from pml_sumo.models.forward import PRESETS, ForwardModel, ForwardModelConfig
+from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
+from pml_sumo.models.loading import load_forward_model
+from pml_sumo.utils.ssim import ssim_batch
 
 TINY = ForwardModelConfig(image_size_px=32, width=0.25)
 

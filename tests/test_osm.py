@@ -81,7 +81,7 @@ def test_tracks_of_every_kind_with_distinct_lane_variants(imported):
 
 def test_mp_drives_every_kind_of_track(imported):
     from pml_sumo.agents.base import make_agent
-    from pml_sumo.episode import run_episodes
+    from pml_sumo.driving.episode import run_episodes
 
     town = load_town("lindenau")
     variants = [town.variant(tid, 0) for tid in ("A", "B", "C", "JB")]
@@ -116,7 +116,7 @@ def test_force_replaces_and_a_failed_replacement_keeps_the_old_town(towns_dir, m
     def broken(*args, **kwargs):
         raise RuntimeError("finder crashed")
 
-    monkeypatch.setattr(track_finder, "find_tracks", broken)
+    monkeypatch.setattr(osm_import, "find_tracks", broken)
     with pytest.raises(RuntimeError, match="finder crashed"):
         import_osm(OSM, "replace_me", force=True)
     assert _leftovers(towns_dir, "replace_me") == ["replace_me"]

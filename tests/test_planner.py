@@ -5,15 +5,16 @@ import numpy as np
 import pytest
 
 from pml_sumo.agents.base import Observation, TrackInfo
-from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, default_model_dir, make_oracle, make_pml
-from pml_sumo.dynamics import BicycleConfig, make_state
-from pml_sumo.ego_view import EgoView, episode_renderer
-from pml_sumo.episode import run_episodes
-from pml_sumo.preferences import lane_preferences
-from pml_sumo.reference import ReferencePath
+from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, make_oracle, make_pml
+from pml_sumo.driving.dynamics import BicycleConfig, make_state
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.driving.reference import ReferencePath
+from pml_sumo.models.loading import shipped_model_dir
 from pml_sumo.towns.town import load_town
+from pml_sumo.views.ego_view import EgoView, episode_renderer
+from pml_sumo.views.preferences import lane_preferences
 
-HAVE_MODEL = (default_model_dir() / "card.json").exists()
+HAVE_MODEL = (shipped_model_dir("forward") / "card.json").exists()
 
 
 def _obs(n: int, shape=(16, 16)) -> Observation:
@@ -189,8 +190,8 @@ def test_named_candidate_sets_and_preference_modes():
 def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
     """The oracle's route preference equals the view rendered from the centreline at progress +
     speed x look-ahead, with the rear axle on the line behind the vehicle centre."""
-    from pml_sumo.preferences import centreline_poses
     from pml_sumo.sim.pose import VehicleBody
+    from pml_sumo.views.preferences import centreline_poses
 
     town = load_town("village")
     agent = make_oracle(town, preference="route")

@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
+from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.errors import ConfigError
-from pml_sumo.geometry import project_to_polyline
-from pml_sumo.reference import ProgressTracker, ReferencePath
+from pml_sumo.utils.geometry import project_to_polyline
 
 
 def _figure_eight(radius_m: float = 30.0) -> np.ndarray:
@@ -101,7 +101,7 @@ def test_kernel_projection_equals_numpy_projection():
 
 def test_spikes_where_lane_shapes_overlap_are_removed():
     """A lane that starts behind the previous lane's end would make the centreline step back."""
-    from pml_sumo.geometry import remove_spikes, spike_free_indices
+    from pml_sumo.utils.geometry import remove_spikes, spike_free_indices
 
     pts = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 0.0], [12.0, -0.1], [10.2, 0.5], [30.0, 0.0]])
     idx = spike_free_indices(pts)

@@ -11,11 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import shapely
-
-from pml_sumo.errors import ConfigError
 from pml_sumo.renderers import Camera, CameraConfig, GreyLevels, MarkingLine, MaskRenderer, RoadScene
 from pml_sumo.renderers.synthetic import grid_city_scene
 from pml_sumo.renderers.world_raster import WorldRaster, road_union
+
+from pml_sumo.errors import ConfigError
 
 GOLDEN = Path(__file__).parent / "golden"
 HALF_W = 3.5   # half width of the test road, m
@@ -209,7 +209,7 @@ def test_mirrored_pose_on_mirrored_scene_gives_mirrored_mask(path):
 
 
 def test_mirrored_sumo_network_gives_mirrored_masks(nets):
-    from pml_sumo.road_scene import road_scene_from_net
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     scene = road_scene_from_net(nets["tee"])
     mirrored = road_scene_from_net(nets["tee_mirrored"])
@@ -222,7 +222,7 @@ def test_mirrored_sumo_network_gives_mirrored_masks(nets):
 
 
 def test_steady_grade_renders_like_flat_road(nets):
-    from pml_sumo.road_scene import road_scene_from_net
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     flat, graded = road_scene_from_net(nets["flat"]), road_scene_from_net(nets["graded"])
     poses = np.array([[50.0, -1.6, 0.0], [300.0, -1.75, 0.02], [400.0, 1.75, math.pi]])
@@ -234,7 +234,7 @@ def test_steady_grade_renders_like_flat_road(nets):
 
 def test_road_scene_from_net_lanes_junctions_and_markings(nets, tmp_path):
     from pml_sumo.errors import NetworkFileError
-    from pml_sumo.road_scene import road_scene_from_net
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     flat = road_scene_from_net(nets["flat"])
     kinds = sorted(m.kind for m in flat.markings)
@@ -279,8 +279,8 @@ def _towns() -> list[str]:
 
 @pytest.mark.parametrize("town", _towns())
 def test_fast_and_exact_paths_agree_on_every_town(town):
-    from pml_sumo.road_scene import road_scene_from_net
     from pml_sumo.towns.town import load_town
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     t = load_town(town)
     scene = road_scene_from_net(t.net)
@@ -293,7 +293,7 @@ def test_fast_and_exact_paths_agree_on_every_town(town):
 
 
 def test_fast_and_exact_paths_agree_on_tiny_network_and_grid_city(nets):
-    from pml_sumo.road_scene import road_scene_from_net
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     tee = road_scene_from_net(nets["tee"])
     import sumolib
@@ -396,7 +396,7 @@ GOLDEN_POSES = np.array([[-60.0, -1.75, 0.0], [-12.0, -5.25, 0.05], [-3.0, -2.0,
 
 
 def _golden_strip(name: str, path: str) -> np.ndarray:
-    from pml_sumo.road_scene import road_scene_from_net
+    from pml_sumo.views.road_scene import road_scene_from_net
 
     cam, classes = GOLDEN_CASES[name]
     scene = road_scene_from_net(GOLDEN / "tee.net.xml")

@@ -5,13 +5,13 @@ import math
 
 import numpy as np
 import pytest
+from support.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
 
-from pml_sumo.dynamics import make_state
+from pml_sumo.driving.dynamics import make_state
 from pml_sumo.errors import ConfigError, SimulationError
-from pml_sumo.geometry import cumulative_length_m
 from pml_sumo.sim.pose import VehicleBody, front_bumper_to_rear_axle, yaw_to_sumo_angle_deg
 from pml_sumo.sim.session import EgoStart, FlowSpec, SessionConfig, SumoSession
-from pml_sumo.sim.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
+from pml_sumo.utils.geometry import cumulative_length_m
 
 BODY = VehicleBody()
 
@@ -57,7 +57,7 @@ def test_pose_sent_is_pose_reported_on_straight_curve_ramp_and_bridge(net_path, 
         sess.add_egos([_start("ab_0", start_centre, yaw[0])])
         for i in range(len(yaw)):
             state = make_state(rear[i, 0], rear[i, 1], yaw_sent[i], 8.0)
-            assert sess.move_egos(["ego"], state).all()
+            assert sess.move_egos(["ego"], state[:, :2], state[:, 2]).all()
             sess.step()
             rb = sess.read_egos(["ego"])
             assert rb.present[0]
@@ -128,7 +128,7 @@ def test_many_egos_inserted_on_lanes_and_dropped_ones_detected(net_path):
         for k in range(3):
             states[:, 0] += 0.8
             live = [i for i, e in enumerate(ids) if e in sess.ego_ids and (i != 3 or k == 0)]
-            assert sess.move_egos([ids[i] for i in live], states[live]).all()
+            assert sess.move_egos([ids[i] for i in live], states[live, :2], states[live, 2]).all()
             sess.step()
         rb = sess.read_egos(ids)
         assert not rb.present[3] and rb.present[np.arange(16) != 3].all()
@@ -159,7 +159,7 @@ def test_background_traffic_brakes_behind_a_slow_ego(net_path):
         collided = False
         for _ in range(250):
             x_rear += ego_speed * sess.step_length_s
-            sess.move_egos(["ego"], make_state(x_rear, 398.25, 0.0, ego_speed))
+            sess.move_egos(["ego"], np.array([[x_rear, 398.25]]), np.zeros(1))
             sess.step()
             rb = sess.read_egos(["ego"])
             collided |= bool(rb.collided[0])

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from pml_sumo.errors import NetworkBuildError, TrackFileError, UnknownTownError
-from pml_sumo.geometry import cumulative_length_m
 from pml_sumo.towns.build import build_from_sources
 from pml_sumo.towns.town import BUILTIN_TOWNS, builtin_networks_dir, known_towns, load_town
 from pml_sumo.towns.tracks import load_tracks, measure_turns_deg, split_chain
+from pml_sumo.utils.geometry import cumulative_length_m
 
 TOWNS = list(BUILTIN_TOWNS)
 
@@ -77,7 +77,7 @@ def test_track_geometry_matches_kind(name, towns):
                 assert len(big) == 2
             # the centreline follows its lanes: every point lies on some lane of the sequence
             net = towns[name].net
-            from pml_sumo.geometry import project_to_polyline
+            from pml_sumo.utils.geometry import project_to_polyline
             pts = np.vstack([np.asarray(net.getLane(l).getShape()) for l in v.lane_ids])
             d, _, _ = project_to_polyline(v.centreline_xyz[::20, :2], pts)
             assert d.max() < 0.6
@@ -228,7 +228,7 @@ def test_tracks_name_split_edges_by_their_base_id(towns):
     assert a0.edges == tuple(sorted(a0.edges, key=chain.index))  # in driving order
     first = net.getLane(a0.lane_ids[0])
     start = a0.centreline_xyz[0, :2]
-    from pml_sumo.geometry import project_to_polyline
+    from pml_sumo.utils.geometry import project_to_polyline
     assert project_to_polyline(start[None], np.asarray(first.getShape()))[0][0] < 0.5  # starts on it
     assert a0.length_m == pytest.approx(360.0, abs=1.0)
 
@@ -242,7 +242,7 @@ def test_trim_start_moves_lanes_edges_and_commands_with_the_start(towns):
     late = trim_start(net, j0, 120.0)
     assert late.length_m == pytest.approx(j0.length_m - 120.0, abs=0.6)
     first = np.asarray(net.getLane(late.lane_ids[0]).getShape())
-    from pml_sumo.geometry import project_to_polyline
+    from pml_sumo.utils.geometry import project_to_polyline
     d, s, _ = project_to_polyline(late.centreline_xyz[:1, :2], first)
     assert d[0] < 0.5 and s[0] <= net.getLane(late.lane_ids[0]).getLength() + 0.5  # starts on its first lane
     assert late.edges[0] == net.getLane(late.lane_ids[0]).getEdge().getID() and late.edges[0] != j0.edges[0]

@@ -1,4 +1,4 @@
-"""The agent interface, the observation batch it receives, and the registry of agents by name.
+"""The registry of agents by name; the agent interface (from `pml_sumo.driving.interface`).
 
 An agent steers a batch of `B` egos: `reset(n_egos)` at the start of a session, then
 `act(observation) -> (B,)` steering in [-1, 1] (negative = left) every step. Agents declare
@@ -10,71 +10,27 @@ load only when needed); each module calls `register_agent` for its agents.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from importlib import import_module
-from typing import Any, Callable, Protocol, runtime_checkable
+from typing import Any, Callable
 
-import numpy as np
-
-from pml_sumo.dynamics import BicycleConfig
+from pml_sumo.driving.interface import (  # re-exported: the agent contract lives with the driver
+    Agent,
+    AgentBase,
+    Observation,
+    TrackInfo,
+    check_steering,
+)
 from pml_sumo.errors import ConfigError
-from pml_sumo.reference import ReferencePath
+
+__all__ = ["Agent", "AgentBase", "AgentEntry", "Observation", "TrackInfo", "agent_entry",
+           "check_steering", "config_from_kwargs", "known_agents", "make_agent", "register_agent"]
 
 BUILTIN_AGENT_MODULES = [
     "pml_sumo.agents.mp",
     "pml_sumo.agents.pml",
     "pml_sumo.agents.bc",
 ]
-
-
-@dataclass(frozen=True, eq=False)
-class TrackInfo:
-    """Privileged knowledge of one ego's track (for MP, oracles and data collection)."""
-
-    path: ReferencePath
-    track_id: str = ""
-    variant_index: int = 0
-    route_command: str | None = None
-    lane_ids: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True, eq=False)
-class Observation:
-    """What every agent sees at one step, batched over `B` egos.
-
-    states: `(B, 4)` bicycle states (x_m, y_m of the rear axle, yaw_rad, speed_m_s).
-    z_m: `(B,)` elevation reported by SUMO. progress_m, deviation_m: `(B,)` of the vehicle centre
-    along / from its track's reference (privileged). active: `(B,)` bool.
-    masks: `(B, H, W)` uint8 ego-view road masks (0..255), only for agents that need them.
-    """
-
-    time_s: float
-    dt_s: float
-    states: np.ndarray
-    z_m: np.ndarray
-    progress_m: np.ndarray
-    deviation_m: np.ndarray
-    active: np.ndarray
-    tracks: tuple[TrackInfo, ...]
-    bicycle: BicycleConfig
-    masks: np.ndarray | None = None
-
-    @property
-    def n_egos(self) -> int:
-        return int(self.states.shape[0])
-
-
-@runtime_checkable
-class Agent(Protocol):
-    """A steering policy over a batch of egos."""
-
-    needs_masks: bool
-
-    def reset(self, n_egos: int) -> None:
-        """Forget all per-episode memory; the next observations hold `n_egos` rows."""
-
-    def act(self, observation: Observation) -> np.ndarray:
-        """Steering `(B,)` in [-1, 1] for every row (values for inactive rows are ignored)."""
 
 
 AgentFactory = Callable[..., Agent]
@@ -143,23 +99,8 @@ def make_agent(name: str, **kwargs: Any) -> Agent:
     return agent
 
 
-def check_steering(steering: np.ndarray, n_egos: int, agent_name: str = "agent") -> np.ndarray:
-    """Validate an agent's output: `(n_egos,)` finite values in [-1, 1]; returns float64 copy."""
-    out = np.asarray(steering, dtype=float)
-    if out.shape != (n_egos,):
-        raise ConfigError(f"{agent_name} returned steering of shape {out.shape}, "
-                          f"expected ({n_egos},)")
-    bad = ~np.isfinite(out) | (np.abs(out) > 1.0)
-    if np.any(bad):
-        raise ConfigError(f"{agent_name} returned steering outside [-1, 1] or non-finite: "
-                          f"{out[bad][:5]}")
-    return out.copy()
-
-
 def config_from_kwargs(config_cls: type, kwargs: dict[str, Any]) -> Any:
     """Build a dataclass config from keyword arguments; unknown keys are a ConfigError."""
-    from dataclasses import fields
-
     valid = {f.name for f in fields(config_cls)}
     unknown = sorted(set(kwargs) - valid)
     if unknown:

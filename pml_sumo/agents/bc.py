@@ -11,11 +11,14 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.agents.base import Observation, register_agent
+from pml_sumo.agents.base import AgentBase, Observation, register_agent
 from pml_sumo.errors import ConfigError
+from pml_sumo.models.loading import load_bc_model, shipped_model_dir
+from pml_sumo.towns.town import Town, load_town
+from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 
 
-class BCAgent:
+class BCAgent(AgentBase):
     """Steering `(B,)` = clip(net(mask), -1, 1); masks of another size are area-resampled first."""
 
     needs_masks = True
@@ -25,6 +28,7 @@ class BCAgent:
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
         self.card = card or {}
         self.image_size_px = int(model.config.image_size_px)
+        self.mask_size_px = self.image_size_px
 
     def reset(self, n_egos: int) -> None:
         """Nothing to forget: the policy is a function of the current mask."""
@@ -47,20 +51,11 @@ class BCAgent:
         return np.clip(out.astype(float), -1.0, 1.0)
 
 
-def default_model_dir() -> Path:
-    """The shipped BC model inside the package."""
-    return Path(__file__).resolve().parent.parent / "models" / "shipped" / "bc"
-
-
 def make_bc(town: Any = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
     """The BC agent with a checkpoint (default: shipped); `town` (name or Town) sets its ego view."""
-    from pml_sumo.ego_view import EgoView, ego_view_from_description
-    from pml_sumo.models.train_bc import load_bc_model
-    from pml_sumo.towns.town import Town, load_town
-
     card: dict[str, Any] = {}
     if model is None:
-        model, card = load_bc_model(model_dir or default_model_dir())
+        model, card = load_bc_model(model_dir or shipped_model_dir("bc"))
     view = None
     if town is not None:
         town = town if isinstance(town, Town) else load_town(town)

@@ -11,10 +11,10 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.agents.base import Observation, config_from_kwargs, register_agent
-from pml_sumo.dynamics import SPEED, YAW
+from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
+from pml_sumo.driving.dynamics import SPEED, YAW
+from pml_sumo.driving.reference import ProgressTracker
 from pml_sumo.errors import ConfigError
-from pml_sumo.reference import ProgressTracker
 
 
 @dataclass(frozen=True)
@@ -36,7 +36,7 @@ class PurePursuitConfig:
                               f"min_lookahead_m={self.min_lookahead_m}")
 
 
-class PurePursuitAgent:
+class PurePursuitAgent(AgentBase):
     """Pure pursuit over a batch of egos; no masks needed."""
 
     needs_masks = False

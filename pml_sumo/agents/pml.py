@@ -14,14 +14,30 @@ candidates, near-field SSIM).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
-from pml_sumo.agents.base import Observation, register_agent
+from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
+from pml_sumo.driving.dynamics import step
 from pml_sumo.errors import ConfigError, ImageError
+from pml_sumo.models.checkpoint import read_card
+from pml_sumo.models.inference import InferenceForwardModel
+from pml_sumo.models.loading import load_forward_model, shipped_model_dir
+from pml_sumo.towns.town import Town, load_town
+from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.views.ego_view import EgoView, ego_view_from_description
+from pml_sumo.views.preferences import (
+    command_preferences,
+    lane_index_of,
+    lane_plans,
+    lane_preferences,
+    route_curvature_1_m,
+    route_poses,
+    route_views,
+)
 
 SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 21), 2))
 # 21 values, dense near zero: gentle curves need |steering| of a few hundredths (a 450 m radius
@@ -112,7 +128,7 @@ class Decision:
 Imaginer = Callable[[Observation, np.ndarray], np.ndarray]  # (obs, candidates (K,)) -> (B, K, H, W) float [0,1]
 
 
-class CovertActionPlanner:
+class CovertActionPlanner(AgentBase):
     """The PML decision rule over any imaginer; preferences chosen per ego by lane and command."""
 
     needs_masks = True
@@ -140,6 +156,8 @@ class CovertActionPlanner:
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
         self.lookahead_s = self.config.lookahead_s if self.config.lookahead_s > 0 else float(horizon_s)
         self.lane_plans = lane_plans or {}  # (track, variant) -> (arc length where each lane begins, lane index)
+        self.mask_size_px = int(next(iter(self.lane_prefs.values())).shape[0])
+        self.markings = bool(ego_view.markings) if ego_view is not None else False
         if self.config.median_filter_px:
             self._median_filter_views()
         if self.config.imagined_preference and self.config.preference == "lane":
@@ -151,8 +169,6 @@ class CovertActionPlanner:
     def preference_for(self, obs: Observation) -> np.ndarray:
         """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view;
         with `preference='route'` the view from its route one look-ahead ahead."""
-        from pml_sumo.preferences import lane_index_of
-
         if self.config.preference == "route":
             return self._route_preference(obs)
 
@@ -192,8 +208,6 @@ class CovertActionPlanner:
     def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
         """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
         `PlannerConfig.preference`)."""
-        from pml_sumo.preferences import route_curvature_1_m, route_poses
-
         if self.ego_view is None:
             raise ConfigError("route preferences need the planner's ego view (make_pml / make_oracle set it)")
         rows = np.arange(obs.n_egos) if rows is None else rows
@@ -237,7 +251,6 @@ class CovertActionPlanner:
     def act(self, obs: Observation) -> np.ndarray:
         import torch
 
-        from pml_sumo.ssim import ssim_batch
 
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
@@ -313,7 +326,6 @@ class LearnedImaginer:
     def __init__(self, model: Any, precision: str = "bf16") -> None:
         import torch
 
-        from pml_sumo.models.inference import InferenceForwardModel
 
         if precision not in ("bf16", "fp32"):
             raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
@@ -358,8 +370,6 @@ class ExactImaginer:
 
     def future(self, masks: np.ndarray | None, states: np.ndarray, steering: np.ndarray, bicycle: Any) -> np.ndarray:
         """The exact future `(B, H, W)` float of poses `states (B, 4)` under one steering each."""
-        from pml_sumo.dynamics import step
-
         state = np.asarray(states, dtype=float)
         for _ in range(self.horizon_steps):
             state, _ = step(state, np.asarray(steering, dtype=float), bicycle, self.control_period_s)
@@ -367,14 +377,7 @@ class ExactImaginer:
 
 
 # -- factories ----------------------------------------------------------------------------------
-def default_model_dir() -> Path:
-    """The shipped forward model inside the package."""
-    return Path(__file__).resolve().parent.parent / "models" / "shipped" / "forward"
-
-
 def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray], dict, dict]:
-    from pml_sumo.preferences import command_preferences, lane_plans, lane_preferences, route_views
-
     return (lane_preferences(town, view), command_preferences(town, view),
             route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M), lane_plans(town))
 
@@ -393,21 +396,16 @@ def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]
 def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any = None,
              markings: bool = False, precision: str = "bf16", **planner_kwargs: Any) -> CovertActionPlanner:
     """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
-    from pml_sumo.ego_view import EgoView, ego_view_from_description
-    from pml_sumo.models.train_forward import load_forward_model
-    from pml_sumo.towns.town import Town, load_town
-
     if town is None:
         raise ConfigError("agent 'pml' needs town=... (preferences are generated from the town)")
     town = town if isinstance(town, Town) else load_town(town)
     card: dict[str, Any] = {}
     if model is None:
-        model, card = load_forward_model(model_dir or default_model_dir())
+        model, card = load_forward_model(model_dir or shipped_model_dir("forward"))
     camera = (card.get("data") or {}).get("camera")
     view = (ego_view_from_description(town, camera) if camera
             else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
     lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
-    from pml_sumo.agents.base import config_from_kwargs
 
     steps, period_s = _horizon_of(card.get("data") or {})
     return CovertActionPlanner(LearnedImaginer(model, precision), lane_prefs, cmd_prefs,
@@ -423,17 +421,12 @@ def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_step
     Camera, horizon and control period default to those of the shipped model's training data, so
     the oracle is the ceiling of exactly the problem `pml` solves.
     """
-    from pml_sumo.agents.base import config_from_kwargs
-    from pml_sumo.ego_view import EgoView, ego_view_from_description
-    from pml_sumo.models.checkpoint import read_card
-    from pml_sumo.towns.town import Town, load_town
-
     if town is None:
         raise ConfigError("agent 'oracle-pml' needs town=... (it imagines with the town's renderer)")
     town = town if isinstance(town, Town) else load_town(town)
     data: dict[str, Any] = {}
-    if (default_model_dir() / "card.json").exists():
-        data = read_card(default_model_dir()).get("data") or {}
+    if (shipped_model_dir("forward") / "card.json").exists():
+        data = read_card(shipped_model_dir("forward")).get("data") or {}
     default_steps, default_period_s = _horizon_of(data)
     horizon_steps = horizon_steps or default_steps
     control_period_s = control_period_s or default_period_s

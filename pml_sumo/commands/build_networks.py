@@ -4,6 +4,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.errors import UnknownTownError
+from pml_sumo.towns.build import build_from_sources
+from pml_sumo.towns.town import BUILTIN_TOWNS, builtin_networks_dir
+
 NAME = "build-networks"
 HELP = "Rebuild the built-in towns' .net.xml files from their plain-XML sources with netconvert."
 
@@ -17,10 +21,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.errors import UnknownTownError
-    from pml_sumo.towns.build import build_from_sources
-    from pml_sumo.towns.town import BUILTIN_TOWNS, builtin_networks_dir
-
     names = args.towns or list(BUILTIN_TOWNS)
     for name in names:
         if name not in BUILTIN_TOWNS:

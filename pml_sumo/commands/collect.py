@@ -4,8 +4,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
+
 NAME = "collect"
 HELP = "Collect exploration pairs (o_t, a, o_{t+H}) with a zigzag policy; resumes an interrupted run."
+
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,8 +37,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
-
     options = dict(COLLECT_PRESETS[args.preset])
     for key, value in (("pairs", args.pairs), ("image_size_px", args.image_size), ("egos", args.egos),
                        ("shard_size", args.shard_size)):
@@ -44,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
                         speed_kmh=args.speed_kmh, seed=args.seed, preset=args.preset,
                         steering_sampler=args.steering_sampler, markings=args.markings,
                         road_share=args.road_share, **options)
-    result = collect(cfg, args.out, workers=args.workers)
+    result = collect(cfg, args.out, PurePursuitAgent, workers=args.workers)
     print(f"{args.out}: {result['pairs']} pairs in {result['shards']} shards; "
           f"{result['new_pairs']} new in {result['seconds']:.1f} s ({result['pairs_per_s']:.0f} pairs/s)")
     return 0

@@ -4,9 +4,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.data.demos import DEMO_PRESETS, DemoConfig, camera_from, collect_demos, demo_stats
+
 NAME = "collect-demos"
 HELP = ("Record expert (mp) demonstrations over every lane of a town plus recovery manoeuvres, "
         "as ego-view masks with steering; resumes an interrupted run.")
+
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -30,8 +34,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.data.demos import DEMO_PRESETS, DemoConfig, camera_from, collect_demos, demo_stats
-
     options = dict(DEMO_PRESETS[args.preset])
     for key, value in (("demos", args.demos), ("recovery", args.recovery), ("image_size_px", args.image_size),
                        ("egos", args.egos), ("shard_size", args.shard_size)):
@@ -42,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
         options["image_size_px"] = int(camera["width_px"])
     cfg = DemoConfig(town=args.town, speed_kmh=args.speed_kmh, control_period_s=args.control_period,
                      seed=args.seed, preset=args.preset, **options)
-    result = collect_demos(cfg, args.out, camera=camera, workers=args.workers)
+    result = collect_demos(cfg, args.out, PurePursuitAgent, camera=camera, workers=args.workers)
     stats = demo_stats(args.out)
     print(f"{args.out}: {result['samples']} samples ({result['demos']} demonstrations + {result['recovery']} "
           f"recovery) in {result['shards']} shards; {result['new_samples']} new in {result['seconds']:.1f} s "

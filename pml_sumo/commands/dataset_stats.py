@@ -4,6 +4,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.data.stats import dataset_stats, save_histogram_png
+
 NAME = "dataset-stats"
 HELP = ("Print a dataset's size, steering histogram (0.1 bins), deviation spread and pairs per road; "
         "save the histogram PNG.")
@@ -16,8 +18,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.data.stats import dataset_stats, save_histogram_png
-
     stats = dataset_stats(args.data)
     print(f"{args.data}: {stats['pairs']} pairs ({stats['pairs'] * 2} with flips), {stats['shards']} shards, "
           f"{stats['image_size_px']} px, H={stats['horizon_steps']} x {stats['control_period_s']} s")

@@ -10,6 +10,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.eval.agents import build_agent
+from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
+from pml_sumo.plots.town_plot import save_town_png
+from pml_sumo.plots.trajectory_plot import save_trajectory_png
+from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
+
 NAME = "demo"
 HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (paper-style and "
         "with a taught route) on an unseen town's tracks beside mp, write decision videos and trajectory plots "
@@ -24,13 +31,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.decision_video import DecisionRecorder, write_decision_video
-    from pml_sumo.episode import run_episodes
-    from pml_sumo.eval.agents import build_agent
-    from pml_sumo.town_plot import save_town_png
-    from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
-    from pml_sumo.trajectory_plot import save_trajectory_png
-
     args.out.mkdir(parents=True, exist_ok=True)
     for name in BUILTIN_TOWNS:
         print(f"map of {name} -> {save_town_png(load_town(name), args.out / f'town_{name}.png')}")

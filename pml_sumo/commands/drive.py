@@ -3,6 +3,13 @@ from __future__ import annotations
 
 import argparse
 
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.eval.agents import build_agent
+from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
+from pml_sumo.plots.trajectory_plot import save_trajectory_png
+from pml_sumo.sim.session import SessionConfig
+from pml_sumo.towns.town import load_town
+
 NAME = "drive"
 HELP = "Drive one track variant of a town with an agent; print the outcome and deviation."
 
@@ -39,18 +46,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.episode import run_episodes
-    from pml_sumo.eval.agents import build_agent
-    from pml_sumo.sim.session import SessionConfig
-    from pml_sumo.towns.town import load_town
-
     town = load_town(args.town)
     variant = town.variant(args.track, args.lane)
     # agents that need masks (pml, oracle-pml) get the town's ego-view renderer with them
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
     if args.video:
-        from pml_sumo.decision_video import DecisionRecorder
-
         agent = DecisionRecorder(agent)
     run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh, renderer=renderer,
                         session_config=SessionConfig(step_length_s=args.step_length,
@@ -65,15 +65,11 @@ def run(args: argparse.Namespace) -> int:
           f"progress {res.progress_m:.1f} / {res.length_m:.1f} m, {res.n_steps} steps, "
           f"steering smoothness (mean |a_t - a_t-1|) {smooth:.3f}")
     if args.video:
-        from pml_sumo.decision_video import write_decision_video
-
         print(f"  video -> {write_decision_video(agent.frames, args.video)}")
     if args.records:
         run_.records.to_csv(args.records, index=False)
         print(f"  records -> {args.records}")
     if args.plot:
-        from pml_sumo.trajectory_plot import save_trajectory_png
-
         title = (f"{town.name} {variant.name}, agent {args.agent}: {res.outcome}, mean deviation "
                  f"{res.mean_deviation_m:.3f} m")
         out = save_trajectory_png(town, variant.centreline_xyz, run_.records, title, args.plot)

@@ -5,6 +5,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from pml_sumo.models.checkpoint import update_card
+from pml_sumo.models.loading import load_forward_model, shipped_model_dir
+from pml_sumo.training.evaluate_forward import evaluate_forward, save_prediction_grid, time_per_candidate_ms
+
 NAME = "eval-forward"
 HELP = ("Report prediction SSIM, the copy-current-frame baseline and action identifiability (with the exact "
         "simulator's ceiling) of a forward model; save a PNG grid of predictions.")
@@ -22,11 +26,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.agents.pml import default_model_dir
-    from pml_sumo.models.evaluate_forward import evaluate_forward, save_prediction_grid
-    from pml_sumo.models.train_forward import load_forward_model
-
-    model_dir = args.model or default_model_dir()
+    model_dir = args.model or shipped_model_dir("forward")
     model, card = load_forward_model(model_dir)
     table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=not args.no_ceiling)
     cols = [c for c in ("town", "split", "n_pairs", "pred_ssim", "copy_ssim", "identifiability",
@@ -35,9 +35,6 @@ def run(args: argparse.Namespace) -> int:
     if args.csv:
         table.to_csv(args.csv, index=False)
     if args.write_card:
-        from pml_sumo.models.checkpoint import update_card
-        from pml_sumo.models.evaluate_forward import time_per_candidate_ms
-
         timing = time_per_candidate_ms(model)
         update_card(model_dir, {"evaluation": {"command": "pml-sumo " + " ".join(sys.argv[1:]),
                                                "table": table.to_dict(orient="records")},

@@ -3,6 +3,12 @@ from __future__ import annotations
 
 import argparse
 
+from pml_sumo.errors import ConfigError
+from pml_sumo.eval.api import build_matrix
+from pml_sumo.eval.report import write_report
+from pml_sumo.eval.runner import run_matrix
+from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+
 NAME = "evaluate"
 HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
         "perturbations, one row per episode, resumable; --report writes tables and figures.")
@@ -22,8 +28,6 @@ def _option(text: str) -> tuple[str, str, object]:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
-
     m = parser.add_argument_group("matrix (overrides --config)")
     m.add_argument("--config", metavar="YAML", help="matrix config file (unknown keys are errors)")
     m.add_argument("--town", action="append", dest="towns", metavar="NAME",
@@ -80,12 +84,6 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from pml_sumo.errors import ConfigError
-    from pml_sumo.eval.api import build_matrix
-    from pml_sumo.eval.report import write_report
-    from pml_sumo.eval.runner import run_matrix
-    from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
-
     progress = not args.no_progress
     if args.report_only:
         if not args.report:

@@ -5,6 +5,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from pml_sumo.errors import ConfigError
+from pml_sumo.towns.track_finder import FinderConfig, find_tracks, read_net, tracks_yaml, write_tracks_file
+
 NAME = "find-tracks"
 HELP = ("Find A (straight), B (one turn), C (two turns) and junction tracks in any .net.xml and write "
         "them as a tracks file (to stdout without -o).")
@@ -20,9 +23,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.errors import ConfigError
-    from pml_sumo.towns.track_finder import FinderConfig, find_tracks, read_net, tracks_yaml, write_tracks_file
-
     if args.output is not None and args.output.exists() and not args.force:
         raise ConfigError(f"{args.output} exists; pass --force to overwrite it")
     net = read_net(args.net)

@@ -4,6 +4,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.errors import ConfigError
+from pml_sumo.towns.osm_import import example_osm_path, import_osm
+from pml_sumo.towns.track_finder import FinderConfig
+
 NAME = "import-osm"
 HELP = ("Build a town from an OpenStreetMap (.osm) file with netconvert, find its tracks, and store it "
         "where every command finds it by name.")
@@ -23,10 +27,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.errors import ConfigError
-    from pml_sumo.towns.osm_import import example_osm_path, import_osm
-    from pml_sumo.towns.track_finder import FinderConfig
-
     if args.osm is not None and args.example:
         raise ConfigError(f"give an OSM file or --example, not both (got {args.osm} and --example)")
     if args.osm is None and not args.example:

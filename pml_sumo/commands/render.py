@@ -4,6 +4,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.agents.base import make_agent
+from pml_sumo.driving.episode import run_episodes
+from pml_sumo.errors import ConfigError, ImageError
+from pml_sumo.renderers.camera import CameraConfig
+from pml_sumo.sim.session import SessionConfig
+from pml_sumo.towns.town import load_town
+from pml_sumo.views.ego_view import EgoView, episode_renderer
+
 NAME = "render"
 HELP = "Drive a track variant (agent mp by default) and write a video and a PNG strip of the ego view."
 
@@ -42,13 +50,6 @@ def run(args: argparse.Namespace) -> int:
     import cv2
     import numpy as np
 
-    from pml_sumo.agents.base import make_agent
-    from pml_sumo.ego_view import EgoView, episode_renderer
-    from pml_sumo.episode import run_episodes
-    from pml_sumo.errors import ConfigError, ImageError
-    from pml_sumo.renderers.camera import CameraConfig
-    from pml_sumo.sim.session import SessionConfig
-    from pml_sumo.towns.town import load_town
 
     if not 8 <= args.size <= 1024:
         raise ConfigError(f"--size {args.size} must be in 8..1024")

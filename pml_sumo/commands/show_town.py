@@ -3,6 +3,9 @@ from __future__ import annotations
 
 import argparse
 
+from pml_sumo.plots.town_plot import save_town_png
+from pml_sumo.towns.town import load_town
+
 NAME = "show-town"
 HELP = "Draw a town (map, river and bridges, tracks with their ids) to a PNG file."
 
@@ -14,9 +17,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pml_sumo.town_plot import save_town_png
-    from pml_sumo.towns.town import load_town
-
     town = load_town(args.town)
     out = save_town_png(town, args.output or f"{town.name}.png", args.tracks)
     lanes = sum(len(e.getLanes()) for e in town.net.getEdges(withInternal=False))

@@ -4,6 +4,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.models.bc import BC_PRESETS
+from pml_sumo.training.train_bc import BCTrainConfig, train_bc
+
 NAME = "train-bc"
 HELP = ("Train the BC network (the paper's CNN) on demonstrations with flips and steering-bin balancing; "
         "resumes from OUT/last; writes OUT/best and a training curve.")
@@ -43,8 +46,6 @@ def command_line(args: argparse.Namespace) -> str:
 def run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from pml_sumo.models.bc import BC_PRESETS
-    from pml_sumo.models.train_bc import BCTrainConfig, train_bc
 
     model_cfg = BC_PRESETS[args.preset]
     if args.image_size is not None:

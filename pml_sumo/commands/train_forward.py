@@ -5,6 +5,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from pml_sumo.models.forward import PRESETS
+from pml_sumo.training.train_forward import TrainConfig, train_forward
+
 NAME = "train-forward"
 HELP = "Train the forward transition model on a dataset; resumes from OUT/last; writes OUT/best and a curve."
 
@@ -29,8 +32,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from pml_sumo.models.forward import PRESETS
-    from pml_sumo.models.train_forward import TrainConfig, train_forward
 
     model_cfg = PRESETS[args.preset]
     if args.image_size is not None:

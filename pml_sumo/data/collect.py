@@ -14,17 +14,41 @@ import math
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
 
 import numpy as np
 import pandas as pd
 
-from pml_sumo.dynamics import BicycleConfig, make_state, step
+from pml_sumo.data.shards import finished_shards, read_meta, write_meta, write_shard
+from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
+from pml_sumo.driving.interface import Agent, Observation, TrackInfo
+from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.errors import ConfigError
-from pml_sumo.reference import ProgressTracker, ReferencePath
+from pml_sumo.models.checkpoint import code_revision
 from pml_sumo.towns.lane_graph import LaneGraph, LaneRoute
+from pml_sumo.towns.pieces import section_label
+from pml_sumo.towns.town import load_town
+from pml_sumo.views.ego_view import EgoView
 
-SECTION_LENGTH_M = 150.0
+if TYPE_CHECKING:
+    from pml_sumo.views.ego_view import EgoView
+
+# Projection window (m) of the collector's tracker (that of the `mp` expert's default); it is shared with an expert
+# that can take it (`SharesTracker`), so both project with the same window.
+EXPERT_WINDOW_M = 6.0
+ExpertFactory = Callable[[], Agent]
+
+
+@runtime_checkable
+class SharesTracker(Protocol):
+    """A policy that can use the collector's progress tracker instead of building its own."""
+
+    def share_tracker(self, tracker: ProgressTracker) -> None: ...
+
+
+def _share(expert: Agent, tracker: ProgressTracker) -> None:
+    if isinstance(expert, SharesTracker):
+        expert.share_tracker(tracker)
 
 
 @dataclass(frozen=True)
@@ -120,11 +144,11 @@ class _Egos:
 class ExplorationCollector:
     """Runs the exploration policy for one town and writes shards."""
 
-    def __init__(self, config: CollectConfig, ego_view: Any | None = None) -> None:
-        from pml_sumo.ego_view import EgoView
-        from pml_sumo.towns.town import load_town
-
+    def __init__(self, config: CollectConfig, expert: ExpertFactory,
+                 ego_view: EgoView | None = None) -> None:
+        """expert: builds the recovery policy (e.g. `pml_sumo.agents.mp.PurePursuitAgent`)."""
         self.config = config
+        self.expert_factory = expert
         self.town = load_town(config.town)
         self.graph = LaneGraph(self.town.net)
         self.bicycle = BicycleConfig()
@@ -150,9 +174,6 @@ class ExplorationCollector:
 
     def collect_shard(self, index: int) -> tuple[dict[str, np.ndarray], pd.DataFrame]:
         """Collect shard `index`: `(arrays, manifest)` with exactly `shard_pairs(index)` pairs."""
-        from pml_sumo.agents.base import Observation, TrackInfo
-        from pml_sumo.agents.mp import PurePursuitAgent
-
         cfg = self.config
         rng = np.random.default_rng([cfg.seed, index])
         n_target = cfg.shard_pairs(index)
@@ -164,10 +185,10 @@ class ExplorationCollector:
                      exploring=np.zeros(B, bool), held=np.zeros(B))
         egos.start_obs = [None] * B
         egos.start_meta = [None] * B
-        expert = PurePursuitAgent()
-        window_m = expert.config.search_window_m
+        expert = self.expert_factory()
+        window_m = EXPERT_WINDOW_M
         tracker = ProgressTracker(egos.paths, window_m=window_m)
-        expert.share_tracker(tracker)
+        _share(expert, tracker)
         infos = tuple(TrackInfo(p) for p in egos.paths)  # rebuilt only when an ego respawns
         steering_draws = StratifiedSteering(rng)
         obs_out, fut_out, steer_out, rows = [], [], [], []
@@ -185,7 +206,7 @@ class ExplorationCollector:
                     egos.routes[b], egos.paths[b], egos.state[b], egos.progress_m[b] = route, path, st, s0
                     egos.phase_left[b] = cfg.recovery_steps[1]
                 tracker = ProgressTracker(egos.paths, window_m=window_m)
-                expert.share_tracker(tracker)
+                _share(expert, tracker)
                 infos = tuple(TrackInfo(p) for p in egos.paths)
                 proj = tracker.project(egos.state[:, :2], egos.progress_m)
                 egos.progress_m = proj.s_m
@@ -198,7 +219,6 @@ class ExplorationCollector:
                     egos.start_obs[b] = masks[j]
                     lane_i, pos = egos.routes[b].lane_at(np.array([proj.s_m[b]]))
                     lane_id = egos.routes[b].lane_ids[int(lane_i[0])]
-                    edge = lane_id.rsplit("_", 1)[0]
                     heading_err = math.remainder(egos.state[b, 2] - egos.paths[b].heading_rad[
                         min(int(proj.s_m[b] / egos.paths[b].spacing_m), len(egos.paths[b].s_m) - 1)], math.tau)
                     egos.start_meta[b] = dict(
@@ -206,8 +226,7 @@ class ExplorationCollector:
                         y=egos.state[b, 1], yaw=egos.state[b, 2], speed=egos.state[b, 3],
                         deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
                         heading_error_rad=heading_err, step=step_i,
-                        section=f"{edge}@{int(pos[0] // SECTION_LENGTH_M)}" if not edge.startswith(":")
-                        else f"junction{edge.split('_')[0]}")
+                        section=section_label(lane_id, float(pos[0])))
                 egos.exploring[idx] = True
                 egos.held[idx] = (steering_draws.take(len(idx)) if cfg.steering_sampler == "stratified"
                                   else rng.uniform(-1.0, 1.0, size=len(idx)))
@@ -254,21 +273,17 @@ class ExplorationCollector:
 
 
 def _code_revision() -> str:
-    from pml_sumo.models.checkpoint import code_revision
-
     return code_revision()
 
 
 _WORKER_COLLECTOR: dict[str, Any] = {}
 
 
-def _collect_worker(args: tuple[dict[str, Any], list[int], str]) -> list[int]:
-    from pml_sumo.data.shards import write_shard
-
-    cfg_dict, indices, out_dir = args
+def _collect_worker(args: tuple[dict[str, Any], ExpertFactory, list[int], str]) -> list[int]:
+    cfg_dict, expert, indices, out_dir = args
     cfg = CollectConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in cfg_dict.items()})
     if _WORKER_COLLECTOR.get("config") != cfg:  # build the town's raster once per worker process
-        _WORKER_COLLECTOR.update(config=cfg, collector=ExplorationCollector(cfg))
+        _WORKER_COLLECTOR.update(config=cfg, collector=ExplorationCollector(cfg, expert))
     collector = _WORKER_COLLECTOR["collector"]
     for i in indices:
         arrays, manifest = collector.collect_shard(i)
@@ -276,17 +291,20 @@ def _collect_worker(args: tuple[dict[str, Any], list[int], str]) -> list[int]:
     return indices
 
 
-def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bool = True) -> dict[str, Any]:
-    """Collect (or resume) a dataset into `out_dir` using `workers` processes (0: every core)."""
+def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers: int = 0,
+            progress: bool = True) -> dict[str, Any]:
+    """Collect (or resume) a dataset into `out_dir` using `workers` processes (0: every core).
+
+    expert: a picklable factory of the recovery policy (an `Agent`), e.g. the `mp` agent's class.
+    """
     import multiprocessing as mp
     import os
 
     from tqdm import tqdm
 
-    from pml_sumo.data.shards import finished_shards, read_meta, write_meta
 
     out_dir = Path(out_dir)
-    collector = ExplorationCollector(config)
+    collector = ExplorationCollector(config, expert)
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
         old = read_meta(out_dir)
@@ -304,8 +322,6 @@ def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bo
                unit="pair", desc=f"collect {config.town}", disable=not progress)
     cfg_dict = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(config).items()}
     if workers <= 1 or len(todo) <= 1:
-        from pml_sumo.data.shards import write_shard
-
         for i in todo:
             arrays, manifest = collector.collect_shard(i)
             write_shard(out_dir, i, arrays, manifest)
@@ -313,7 +329,7 @@ def collect(config: CollectConfig, out_dir: Path, workers: int = 0, progress: bo
     else:
         ctx = mp.get_context("spawn")
         with ctx.Pool(min(workers, len(todo))) as pool:
-            for done in pool.imap_unordered(_collect_worker, [(cfg_dict, [i], str(out_dir)) for i in todo]):
+            for done in pool.imap_unordered(_collect_worker, [(cfg_dict, expert, [i], str(out_dir)) for i in todo]):
                 bar.update(sum(config.shard_pairs(i) for i in done))
     bar.close()
     elapsed = time.time() - t0

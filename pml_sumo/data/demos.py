@@ -21,14 +21,22 @@ import math
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import pandas as pd
 
+from pml_sumo.data.shards import finished_shards, read_manifest, read_meta, write_meta, write_shard
+from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
+from pml_sumo.driving.interface import Agent, Observation, TrackInfo
+from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.errors import ConfigError
+from pml_sumo.models.loading import shipped_model_dir
+from pml_sumo.towns.lane_graph import LaneGraph
+from pml_sumo.towns.pieces import section_label
+from pml_sumo.towns.town import load_town
+from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 
-SECTION_LENGTH_M = 150.0
 DEMO, RECOVERY = "demo", "recovery"
 
 
@@ -105,13 +113,11 @@ DEMO_PRESETS: dict[str, dict[str, Any]] = {
 class DemoCollector:
     """Runs the expert over a town's lanes and writes demonstration / recovery shards."""
 
-    def __init__(self, config: DemoConfig, camera: dict[str, Any] | None = None) -> None:
-        from pml_sumo.dynamics import BicycleConfig
-        from pml_sumo.ego_view import EgoView, ego_view_from_description
-        from pml_sumo.towns.lane_graph import LaneGraph
-        from pml_sumo.towns.town import load_town
-
+    def __init__(self, config: DemoConfig, expert: Callable[[], Agent],
+                 camera: dict[str, Any] | None = None) -> None:
+        """expert: builds the demonstrating policy (e.g. `pml_sumo.agents.mp.PurePursuitAgent`)."""
         self.config = config
+        self.expert_factory = expert
         self.town = load_town(config.town)
         self.graph = LaneGraph(self.town.net)
         if not self.graph.lanes:
@@ -129,9 +135,6 @@ class DemoCollector:
     # -- spawning -----------------------------------------------------------------------------
     def _spawn(self, lane_id: str, rng: np.random.Generator, kind: str) -> tuple[Any, Any, np.ndarray, float]:
         """Route from `lane_id`, reference path, start state `(4,)` and start arc length."""
-        from pml_sumo.dynamics import make_state
-        from pml_sumo.reference import ReferencePath
-
         cfg = self.config
         lane_len = self.graph.net.getLane(lane_id).getLength()
         s0 = float(rng.uniform(0.0, max(lane_len - 2.0, 0.0)))
@@ -150,11 +153,6 @@ class DemoCollector:
 
     def collect_shard(self, index: int) -> tuple[dict[str, np.ndarray], pd.DataFrame]:
         """Collect shard `index`: `(arrays, manifest)` with exactly `shard_samples(index)` samples."""
-        from pml_sumo.agents.base import Observation, TrackInfo
-        from pml_sumo.agents.mp import PurePursuitAgent
-        from pml_sumo.dynamics import step
-        from pml_sumo.reference import ProgressTracker
-
         cfg = self.config
         kind = cfg.shard_kind(index)
         rng = np.random.default_rng([cfg.seed, index])
@@ -179,7 +177,7 @@ class DemoCollector:
         episode = np.arange(B)
         n_episodes = B
         tracker = ProgressTracker(paths, window_m=15.0)
-        expert = PurePursuitAgent()
+        expert = self.expert_factory()
         obs_out: list[np.ndarray] = []
         steer_out: list[float] = []
         rows: list[dict[str, Any]] = []
@@ -229,11 +227,9 @@ class DemoCollector:
         s = float(proj.s_m[b])
         lane_i, pos = route.lane_at(np.array([s]))
         lane_id = route.lane_ids[int(lane_i[0])]
-        edge = lane_id.rsplit("_", 1)[0]
         k = min(int(round(s / path.spacing_m)), len(path.s_m) - 1)
         heading_err = math.remainder(float(state[2]) - float(path.heading_rad[k]), math.tau)
-        section = (f"junction{edge.split('_')[0]}" if edge.startswith(":")
-                   else f"{edge}@{int(pos[0] // SECTION_LENGTH_M)}")
+        section = section_label(lane_id, float(pos[0]))
         return dict(kind=kind, town=self.config.town, lane=lane_id, lane_pos_m=float(pos[0]),
                     x=float(state[0]), y=float(state[1]), yaw=float(state[2]), speed=float(state[3]),
                     deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
@@ -255,9 +251,7 @@ def camera_from(path: str | Path | None) -> dict[str, Any] | None:
     import json
 
     if path is None:
-        from pml_sumo.agents.pml import default_model_dir
-
-        path = default_model_dir()
+        path = shipped_model_dir("forward")
         if not (path / "card.json").exists():
             return None
     path = Path(path)
@@ -271,29 +265,31 @@ def camera_from(path: str | Path | None) -> dict[str, Any] | None:
     raise ConfigError(f"{path} holds neither dataset.json nor card.json; pass a dataset or checkpoint folder")
 
 
-def _collect_worker(args: tuple[dict[str, Any], dict[str, Any] | None, list[int], str]) -> list[int]:
-    from pml_sumo.data.shards import write_shard
-
-    cfg_dict, camera, indices, out_dir = args
-    collector = DemoCollector(DemoConfig(**cfg_dict), camera)
+def _collect_worker(args: tuple[dict[str, Any], Callable[[], Agent], dict[str, Any] | None, list[int], str]
+                    ) -> list[int]:
+    cfg_dict, expert, camera, indices, out_dir = args
+    collector = DemoCollector(DemoConfig(**cfg_dict), expert, camera)
     for i in indices:
         arrays, manifest = collector.collect_shard(i)
         write_shard(Path(out_dir), i, arrays, manifest)
     return indices
 
 
-def collect_demos(config: DemoConfig, out_dir: Path, camera: dict[str, Any] | None = None, workers: int = 1,
+def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent],
+                  camera: dict[str, Any] | None = None, workers: int = 1,
                   progress: bool = True) -> dict[str, Any]:
-    """Collect (or resume) demonstrations into `out_dir` with `workers` processes (0: every core)."""
+    """Collect (or resume) demonstrations into `out_dir` with `workers` processes (0: every core).
+
+    expert: a picklable factory of the demonstrating policy, e.g. the `mp` agent's class.
+    """
     import multiprocessing as mp
     import os
 
     from tqdm import tqdm
 
-    from pml_sumo.data.shards import finished_shards, read_meta, write_meta, write_shard
 
     out_dir = Path(out_dir)
-    collector = DemoCollector(config, camera)
+    collector = DemoCollector(config, expert, camera)
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
         old = read_meta(out_dir)
@@ -317,7 +313,7 @@ def collect_demos(config: DemoConfig, out_dir: Path, camera: dict[str, Any] | No
             bar.update(config.shard_samples(i))
     else:
         ctx = mp.get_context("spawn")
-        jobs = [(config.to_dict(), camera, [i], str(out_dir)) for i in todo]
+        jobs = [(config.to_dict(), expert, camera, [i], str(out_dir)) for i in todo]
         with ctx.Pool(min(workers, len(todo))) as pool:
             for finished in pool.imap_unordered(_collect_worker, jobs):
                 bar.update(sum(config.shard_samples(i) for i in finished))
@@ -331,8 +327,6 @@ def collect_demos(config: DemoConfig, out_dir: Path, camera: dict[str, Any] | No
 
 def demo_stats(data_dir: Path, n_bins: int = 21) -> dict[str, Any]:
     """Counts by kind, lanes covered, steering histogram over `n_bins` bins (see `steering_bins`)."""
-    from pml_sumo.data.shards import read_manifest
-
     manifest = read_manifest(data_dir)
     if manifest.empty:
         raise ConfigError(f"dataset {data_dir} has no finished shards yet")

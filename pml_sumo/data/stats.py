@@ -8,6 +8,7 @@ import numpy as np
 
 from pml_sumo.data.shards import finished_shards, read_manifest, read_meta
 from pml_sumo.errors import ConfigError
+from pml_sumo.towns.pieces import base_edge_of
 
 
 def dataset_stats(data_dir: Path) -> dict[str, Any]:
@@ -39,7 +40,6 @@ def road_shares(lane_ids: Any) -> dict[str, float]:
     junction's internal lane count under `JUNCTIONS`."""
     import pandas as pd
 
-    from pml_sumo.towns.pieces import base_edge_of
 
     lanes = pd.Series(lane_ids, dtype=str)
     roads = lanes.str.rsplit("_", n=1).str[0].map(lambda e: JUNCTIONS if e.startswith(":") else base_edge_of(e))

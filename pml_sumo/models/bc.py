@@ -60,7 +60,7 @@ class BCConfig:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "BCConfig":
+    def from_dict(cls, d: dict[str, Any]) -> BCConfig:
         unknown = set(d) - set(cls.__dataclass_fields__)
         if unknown:
             raise ConfigError(f"unknown BC config keys {sorted(unknown)} (valid: {sorted(cls.__dataclass_fields__)})")

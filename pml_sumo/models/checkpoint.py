@@ -16,7 +16,7 @@ from typing import Any, Callable
 import torch
 from torch import nn
 
-from pml_sumo.errors import CheckpointError
+from pml_sumo.errors import CheckpointError, ConfigError
 
 WEIGHTS_FILE = "model.safetensors"
 CARD_FILE = "card.json"
@@ -172,8 +172,6 @@ def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
     Models are put in channels-last layout (faster convolutions on CPU). A checkpoint of another
     config is refused rather than overwritten.
     """
-    from pml_sumo.errors import ConfigError
-
     history: list[dict[str, Any]] = []
     if (Path(last_dir) / CARD_FILE).exists():
         model, card = load(Path(last_dir))

@@ -9,7 +9,7 @@ candidate steering.
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import torch
@@ -55,7 +55,7 @@ class ForwardModelConfig:
         return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> "ForwardModelConfig":
+    def from_dict(cls, d: dict[str, Any]) -> ForwardModelConfig:
         unknown = set(d) - set(cls.__dataclass_fields__)
         if unknown:
             raise ConfigError(f"unknown forward-model config keys {sorted(unknown)} "

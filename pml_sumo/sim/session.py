@@ -21,18 +21,22 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from pml_sumo.dynamics import YAW
 from pml_sumo.errors import ConfigError, SimulationError
-from pml_sumo.geometry import project_to_polyline
-from pml_sumo.sim.pose import (VehicleBody, offset_along_heading, rear_axle_to_front_bumper,
-                               sumo_angle_deg_to_yaw, yaw_to_sumo_angle_deg)
+from pml_sumo.sim.pose import (
+    VehicleBody,
+    offset_along_heading,
+    rear_axle_to_front_bumper,
+    sumo_angle_deg_to_yaw,
+    yaw_to_sumo_angle_deg,
+)
+from pml_sumo.utils.geometry import project_to_polyline
 
 EGO_TYPE_ID = "pml_ego"
 BACKGROUND_TYPE_ID = "pml_background"
 COLLISION_ACTIONS = ("warn", "none", "teleport", "remove")
 _MAX_START_OFFSET_M = 3.0  # an ego's front bumper must start this close to its start lane
 
-_open_session: "SumoSession | None" = None
+_open_session: SumoSession | None = None
 
 
 @dataclass(frozen=True)
@@ -162,7 +166,7 @@ class SumoSession:
         self._route_count = 0
 
     # -- lifecycle -------------------------------------------------------------------------------
-    def __enter__(self) -> "SumoSession":
+    def __enter__(self) -> SumoSession:
         self.start()
         return self
 
@@ -311,17 +315,21 @@ class SumoSession:
                                              tc.VAR_LANEPOSITION_LAT])
             self._egos.add(st.ego_id)
 
-    def move_egos(self, ego_ids: Sequence[str], states: np.ndarray) -> np.ndarray:
-        """Send bicycle states `(B, 4)` (rear axle) with moveToXY; applied at the next `step`.
+    def move_egos(self, ego_ids: Sequence[str], rear_axle_xy_m: np.ndarray,
+                  yaw_rad: np.ndarray) -> np.ndarray:
+        """Place egos by rear-axle position `(B, 2)` and heading `(B,)` with moveToXY; applied
+        at the next `step`.
 
         Returns `(B,)` bool: False where SUMO refused the move (the ego is then removed).
         """
         ls = self._require_open()
-        states = np.asarray(states, dtype=float)
-        if states.shape != (len(ego_ids), 4):
-            raise ConfigError(f"states must have shape ({len(ego_ids)}, 4), got {states.shape}")
-        front = rear_axle_to_front_bumper(states[:, :2], states[:, YAW], self.config.body)
-        angle = yaw_to_sumo_angle_deg(states[:, YAW])
+        rear = np.asarray(rear_axle_xy_m, dtype=float)
+        yaw = np.asarray(yaw_rad, dtype=float)
+        if rear.shape != (len(ego_ids), 2) or yaw.shape != (len(ego_ids),):
+            raise ConfigError(f"rear_axle_xy_m must have shape ({len(ego_ids)}, 2) and yaw_rad "
+                              f"({len(ego_ids)},), got {rear.shape} and {yaw.shape}")
+        front = rear_axle_to_front_bumper(rear, yaw, self.config.body)
+        angle = yaw_to_sumo_angle_deg(yaw)
         ok = np.ones(len(ego_ids), dtype=bool)
         move, thr = ls.vehicle.moveToXY, self.config.match_threshold_m
         for i, (ego, x, y, a) in enumerate(zip(ego_ids, front[:, 0].tolist(),

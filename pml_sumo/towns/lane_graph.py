@@ -6,8 +6,8 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.geometry import cumulative_length_m, remove_spikes
 from pml_sumo.towns.pieces import base_edge_of
+from pml_sumo.utils.geometry import cumulative_length_m, remove_spikes
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,9 @@ from pathlib import Path
 from typing import Any
 
 from pml_sumo.errors import NetworkBuildError, OsmImportError
-from pml_sumo.towns.town import BUILTIN_TOWNS, Town, load_town, user_towns_dir
+from pml_sumo.towns.build import run_netconvert
+from pml_sumo.towns.town import BUILTIN_TOWNS, Town, builtin_networks_dir, load_town, user_towns_dir
+from pml_sumo.towns.track_finder import find_tracks, read_net, write_tracks_file
 
 # The options SUMO's documentation recommends for importing OSM networks.
 OSM_RECOMMENDED_OPTIONS = ["--geometry.remove", "--ramps.guess", "--junctions.join",
@@ -90,8 +92,6 @@ EXAMPLE_OSM = "altmarkt.osm.xml"
 
 def example_osm_path() -> Path:
     """The made-up example town shipped with the package (`networks/osm_examples/`)."""
-    from pml_sumo.towns.town import builtin_networks_dir
-
     return builtin_networks_dir() / "osm_examples" / EXAMPLE_OSM
 
 
@@ -222,8 +222,6 @@ def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force
     """
     import sumolib
 
-    from pml_sumo.towns.build import run_netconvert
-    from pml_sumo.towns.track_finder import find_tracks, read_net, write_tracks_file
 
     osm_path = Path(osm_path)
     root = Path(towns_dir or user_towns_dir())

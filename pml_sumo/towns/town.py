@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+import pml_sumo.networks
 from pml_sumo.errors import NetworkFileError, UnknownTownError
 from pml_sumo.towns.tracks import Track, TrackVariant, load_tracks
 
@@ -17,8 +18,6 @@ BUILTIN_TOWNS = ("highway", "mountain", "bridges", "village")
 
 def builtin_networks_dir() -> Path:
     """Folder of the built-in towns (installed with the package)."""
-    import pml_sumo.networks
-
     return Path(pml_sumo.networks.__file__).resolve().parent
 
 

@@ -27,10 +27,16 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
-from pml_sumo.geometry import cumulative_length_m, unwrapped_headings_rad
 from pml_sumo.towns.tracks import (
-    MIN_STRAIGHT_LENGTH_M, TURN_MIN_DEG, Track, TrackVariant, build_variant, check_kind, load_tracks,
+    MIN_STRAIGHT_LENGTH_M,
+    TURN_MIN_DEG,
+    Track,
+    TrackVariant,
+    build_variant,
+    check_kind,
+    load_tracks,
 )
+from pml_sumo.utils.geometry import cumulative_length_m, unwrapped_headings_rad
 
 TRACK_IDS = ("A", "B", "C", "JB", "JC")
 KIND_OF_TRACK = {"A": "straight", "B": "one_turn", "C": "two_turns", "JB": "junction", "JC": "junction"}

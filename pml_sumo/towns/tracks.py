@@ -19,8 +19,12 @@ import numpy as np
 
 from pml_sumo.errors import TrackFileError
 from pml_sumo.towns.pieces import base_edge_of, is_piece_of
-from pml_sumo.geometry import (
-    cumulative_length_m, polyline_headings_rad, project_to_polyline, resample_polyline, spike_free_indices,
+from pml_sumo.utils.geometry import (
+    cumulative_length_m,
+    polyline_headings_rad,
+    project_to_polyline,
+    resample_polyline,
+    spike_free_indices,
     unwrapped_headings_rad,
 )
 

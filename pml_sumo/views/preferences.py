@@ -18,7 +18,9 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import ImageError
-from pml_sumo.geometry import wrap_angle_rad
+from pml_sumo.sim.pose import VehicleBody
+from pml_sumo.towns.tracks import lane_starts_m
+from pml_sumo.utils.geometry import wrap_angle_rad
 
 PREFERENCE_S_M = 20.0
 
@@ -65,8 +67,6 @@ def lane_plans(town: Any) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]
     """Which lane position each track variant drives where: arc lengths `(L,)` at which its normal
     lanes begin (the first at 0) and their SUMO lane indices `(L,)`. A route that turns from a
     two-lane carriageway into a one-lane street changes lane position (and preference) there."""
-    from pml_sumo.towns.tracks import lane_starts_m
-
     out = {}
     for track in town.tracks.values():
         for v in track.variants:
@@ -80,8 +80,6 @@ def centreline_poses(s_m: np.ndarray, xyz_m: np.ndarray, heading_rad: np.ndarray
     """Rear-axle states `(N, 4)` (speed 0) on a centreline (`s_m (M,)`, `xyz_m (M, 3)`,
     `heading_rad (M,)`) with the vehicle centre at arc lengths `centre_s_m (N,)`: the rear axle
     `body.rear_axle_to_centre_m` behind on the centreline, heading along it there."""
-    from pml_sumo.sim.pose import VehicleBody
-
     rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
                    0.0, float(s_m[-1]))
     i, w = _segment_weights(s_m, rear)

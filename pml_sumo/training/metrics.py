@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from pml_sumo.ssim import ssim_batch
+from pml_sumo.utils.ssim import ssim_batch
 
 DEFAULT_CANDIDATES = np.round(np.linspace(-1.0, 1.0, 21), 2)
 

@@ -11,16 +11,18 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from pml_sumo.data.pairs import load_pair_splits
+from pml_sumo.data.shards import dataset_fingerprint
 from pml_sumo.errors import ConfigError
-from pml_sumo.models.checkpoint import load_checkpoint, resume_or_start, save_checkpoint, save_optimizer_state
+from pml_sumo.models.checkpoint import resume_or_start, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
-from pml_sumo.models.metrics import forward_metrics
-from pml_sumo.ssim import ssim_batch
+from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
+from pml_sumo.models.loading import load_forward_model
+from pml_sumo.plots.training_curves import plot_forward_history as plot_history
+from pml_sumo.training.metrics import forward_metrics
+from pml_sumo.utils.ssim import ssim_batch
 
 LOSSES = ("bce", "mse", "bce+ssim")
-MODEL_TYPE = "pml_forward"
-
-
 @dataclass(frozen=True)
 class TrainConfig:
     """Optimiser and schedule; defaults are the paper's (Adam, lr 1e-4, batch 128)."""
@@ -54,23 +56,11 @@ def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch
     return bce + cfg.ssim_weight * (1.0 - ssim_batch(pred[:, 0], target[:, 0]).mean())
 
 
-def build_forward_model(config: dict[str, Any]) -> ForwardModel:
-    return ForwardModel(ForwardModelConfig.from_dict(config))
-
-
-def load_forward_model(ckpt_dir: str | Path) -> tuple[ForwardModel, dict[str, Any]]:
-    """Load a forward-model checkpoint folder (safetensors + card), checked against its card."""
-    model, card = load_checkpoint(ckpt_dir, MODEL_TYPE, build_forward_model)
-    return model, card  # type: ignore[return-value]
-
-
 def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
                   command: str = "", progress: bool = True) -> dict[str, Any]:
     """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve."""
     from tqdm import tqdm
 
-    from pml_sumo.data.pairs import load_pair_splits
-    from pml_sumo.data.shards import dataset_fingerprint
 
     out_dir = Path(out_dir)
     if cfg.threads:
@@ -134,26 +124,3 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
             save_checkpoint(model, out_dir / "best", MODEL_TYPE, model_cfg.to_dict(), dict(card))
     plot_history(history, out_dir / "training_curve.png")
     return {"history": history, "out_dir": str(out_dir)}
-
-
-def plot_history(history: list[dict[str, Any]], path: Path) -> None:
-    """Training curve PNG: losses and validation SSIM / identifiability per epoch."""
-    if not history:
-        return
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    ep = [h["epoch"] for h in history]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
-    a1.plot(ep, [h["train_loss"] for h in history], label="train")
-    a1.plot(ep, [h["val_loss"] for h in history], label="validation (held-out places)")
-    a1.set_xlabel("epoch"); a1.set_ylabel("loss"); a1.legend()
-    a2.plot(ep, [h["pred_ssim"] for h in history], label="prediction SSIM")
-    a2.plot(ep, [h["copy_ssim"] for h in history], "--", label="copy-current-frame SSIM")
-    a2.plot(ep, [h["identifiability"] for h in history], label="action identifiability")
-    a2.set_xlabel("epoch"); a2.set_ylim(0, 1); a2.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)

@@ -6,6 +6,8 @@ from typing import Any
 
 import numpy as np
 
+from pml_sumo.plots.town_plot import draw_town
+
 
 def save_trajectory_png(town: Any, centreline_xyz: np.ndarray, records: Any, title: str,
                         path: str | Path, dpi: int = 150) -> Path:
@@ -16,7 +18,6 @@ def save_trajectory_png(town: Any, centreline_xyz: np.ndarray, records: Any, tit
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from pml_sumo.town_plot import draw_town
 
     ref = np.asarray(centreline_xyz, dtype=float)
     x, y = records["x_m"].to_numpy(), records["y_m"].to_numpy()

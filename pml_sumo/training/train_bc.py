@@ -20,11 +20,15 @@ from typing import Any
 import numpy as np
 import torch
 
+from pml_sumo.data.demos import balance_indices, steering_bins
+from pml_sumo.data.shards import dataset_fingerprint, load_arrays, place_split, read_manifest, read_meta
 from pml_sumo.errors import ConfigError
-from pml_sumo.models.bc import BCConfig, BCNet, build_bc_model
-from pml_sumo.models.checkpoint import load_checkpoint, save_checkpoint
+from pml_sumo.models.bc import BCConfig, BCNet
+from pml_sumo.models.checkpoint import resume_or_start, save_checkpoint, save_optimizer_state
+from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
+from pml_sumo.models.loading import load_bc_model
+from pml_sumo.plots.training_curves import plot_bc_history
 
-MODEL_TYPE = "pml_bc"
 PAPER_KEEP_FRACTION = 47_313 / (61_000 + 32_000)   # share of the samples left after the paper's balancing
 
 
@@ -85,15 +89,12 @@ class BCData:
         a[m] = -a[m]
         return torch.from_numpy(o).float().div_(255.0)[:, None], torch.from_numpy(a.astype(np.float32))
 
-    def subset(self, idx: np.ndarray) -> "BCData":
+    def subset(self, idx: np.ndarray) -> BCData:
         return BCData(self.obs, self.steering, self.rows[idx], self.mirrored[idx])
 
 
 def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, dict[str, Any]]:
     """Place split, mirrored copies and bin balancing of a demonstration dataset."""
-    from pml_sumo.data.demos import balance_indices, steering_bins
-    from pml_sumo.data.shards import load_arrays, place_split, read_manifest, read_meta
-
     meta = read_meta(data_dir)
     if meta.get("kind") != "bc_demonstrations":
         raise ConfigError(f"{data_dir} holds {meta.get('kind')!r} data, not demonstrations; "
@@ -132,12 +133,6 @@ def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, di
     return train, val, info
 
 
-def load_bc_model(ckpt_dir: str | Path) -> tuple[BCNet, dict[str, Any]]:
-    """Load a BC checkpoint folder (safetensors + card), checked against its card."""
-    model, card = load_checkpoint(ckpt_dir, MODEL_TYPE, build_bc_model)
-    return model, card  # type: ignore[return-value]
-
-
 def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, batch: int = 512) -> dict[str, float]:
     """MSE, MAE and mean signed error of the steering on `data` (and MAE per sample kind)."""
     model.eval()
@@ -164,8 +159,6 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
     """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`."""
     from tqdm import tqdm
 
-    from pml_sumo.data.shards import dataset_fingerprint
-    from pml_sumo.models.checkpoint import resume_or_start, save_optimizer_state
 
     out_dir = Path(out_dir)
     if cfg.threads:
@@ -235,27 +228,3 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
     plot_bc_history(history, out_dir / "training_curve.png")
     return {"history": history, "out_dir": str(out_dir), "info": {k: v for k, v in info.items() if k != "val_kinds"},
             "seconds": time.time() - t_start, "best_val_mse": float(best)}
-
-
-def plot_bc_history(history: list[dict[str, Any]], path: Path) -> None:
-    """Training curve PNG: train / validation MSE and validation MAE per epoch."""
-    if not history:
-        return
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    ep = [h["epoch"] for h in history]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
-    a1.plot(ep, [h["train_mse"] for h in history], label="train (balanced, mirrored)")
-    a1.plot(ep, [h["val_mse"] for h in history], label="validation (held-out places)")
-    a1.set_xlabel("epoch"); a1.set_ylabel("steering MSE"); a1.set_yscale("log"); a1.legend(fontsize=7)
-    a2.plot(ep, [h["val_mae"] for h in history], label="validation MAE")
-    for key, label in (("val_mae_demo", "MAE on demonstrations"), ("val_mae_recovery", "MAE on recoveries")):
-        if key in history[0]:
-            a2.plot(ep, [h[key] for h in history], "--", label=label)
-    a2.set_xlabel("epoch"); a2.set_ylabel("steering MAE"); a2.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)

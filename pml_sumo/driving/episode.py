@@ -20,12 +20,14 @@ from typing import TYPE_CHECKING, Callable, Sequence
 
 import numpy as np
 
-from pml_sumo.agents.base import Agent, Observation, TrackInfo, check_steering
-from pml_sumo.dynamics import YAW, ActuatorState, BicycleConfig, make_state, step as bicycle_step
+from pml_sumo.driving.dynamics import YAW, ActuatorState, BicycleConfig, make_state
+from pml_sumo.driving.dynamics import step as bicycle_step
+from pml_sumo.driving.interface import Agent, Observation, TrackInfo, check_steering
+from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.errors import ConfigError
-from pml_sumo.reference import ProgressTracker, ReferencePath
-from pml_sumo.sim.pose import (VehicleBody, centre_to_rear_axle, rear_axle_to_centre)
+from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 from pml_sumo.sim.records import StepRecorder
+from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -162,7 +164,7 @@ class LoopTimings:
 @dataclass
 class RunResult:
     results: list[EpisodeResult]
-    records: "pd.DataFrame | None"
+    records: pd.DataFrame | None
     timings: LoopTimings = field(default_factory=LoopTimings)
 
     def summary(self):  # -> pandas.DataFrame
@@ -173,10 +175,10 @@ class RunResult:
 
 
 def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
-             bicycle: BicycleConfig | None = None, session_config: "SessionConfig | None" = None,
+             bicycle: BicycleConfig | None = None, session_config: SessionConfig | None = None,
              rules: OutcomeRules | None = None, renderer: MaskRenderer | None = None,
              record: bool = True, max_steps: int | None = None,
-             session: "SumoSession | None" = None,
+             session: SumoSession | None = None,
              clock: Callable[[], float] = time.perf_counter) -> RunResult:
     """Run one episode per task, all egos at once in one SUMO session, until every one has ended.
 
@@ -185,8 +187,6 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
     running are then judged `timeout`). clock: for `timings` (e.g. `time.process_time` to count
     only this process's CPU time on a shared machine).
     """
-    from pml_sumo.sim.session import SessionConfig, SumoSession
-
     bicycle = bicycle or BicycleConfig()
     rules = rules or OutcomeRules()
     if not tasks:
@@ -209,11 +209,9 @@ def run_egos(net_path, tasks: Sequence[EgoTask], agent: Agent, *,
             session.close()
 
 
-def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: BicycleConfig,
+def _drive(session: SumoSession, tasks: list[EgoTask], agent: Agent, bicycle: BicycleConfig,
            rules: OutcomeRules, renderer: MaskRenderer | None, record: bool,
            max_steps: int | None, clock: Callable[[], float]) -> RunResult:
-    from pml_sumo.sim.session import EgoStart
-
     t_start = clock()
     timings = LoopTimings()
     body: VehicleBody = session.config.body
@@ -317,7 +315,7 @@ def _drive(session: "SumoSession", tasks: list[EgoTask], agent: Agent, bicycle: 
         memory.pending[cont] = new_memory.pending
         cont_ids = ids_arr[cont].tolist()
         t_o = clock()
-        moved = session.move_egos(cont_ids, states[cont])
+        moved = session.move_egos(cont_ids, states[cont, :2], states[cont, YAW])
         t_s = clock()
         timings.override_s += t_s - t_o
         session.step()
@@ -362,7 +360,7 @@ def tasks_from_variants(variants: Sequence, speed_m_s: float = DEFAULT_SPEED_M_S
 
 def run_episodes(town, variants: Sequence, agent: Agent, *, speed_kmh: float = 30.0,
                  concurrent: bool = False, bicycle: BicycleConfig | None = None,
-                 session_config: "SessionConfig | None" = None, rules: OutcomeRules | None = None,
+                 session_config: SessionConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = True) -> RunResult:
     """Drive `agent` over track variants of `town` (a `Town`); one result per variant.
 

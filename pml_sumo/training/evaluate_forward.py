@@ -9,18 +9,17 @@ import numpy as np
 import pandas as pd
 import torch
 
-from pml_sumo.models.metrics import DEFAULT_CANDIDATES, forward_metrics
+from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
+from pml_sumo.driving.dynamics import BicycleConfig, step
+from pml_sumo.towns.town import load_town
+from pml_sumo.training.metrics import DEFAULT_CANDIDATES, forward_metrics
+from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.views.ego_view import ego_view_from_description
 
 
 def exact_identifiability(data_dir: Path, manifest: pd.DataFrame, future: np.ndarray,
                           candidates: np.ndarray = DEFAULT_CANDIDATES) -> float:
     """Identifiability with the exact simulator: re-simulate every candidate from the recorded pose."""
-    from pml_sumo.data.shards import read_meta
-    from pml_sumo.dynamics import BicycleConfig, step
-    from pml_sumo.ego_view import ego_view_from_description
-    from pml_sumo.ssim import ssim_batch
-    from pml_sumo.towns.town import load_town
-
     meta = read_meta(data_dir)
     town = load_town(meta["config"]["town"])
     view = ego_view_from_description(town, meta["camera"])
@@ -47,8 +46,6 @@ def exact_identifiability(data_dir: Path, manifest: pd.DataFrame, future: np.nda
 def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: list[Path],
                      max_pairs: int = 1000, seed: int = 0, ceiling: bool = True) -> pd.DataFrame:
     """One row per dataset: the training town is scored on its held-out places only."""
-    from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
-
     rows = []
     held = set((card.get("data") or {}).get("held_out_sections") or [])
     for d in data_dirs:
@@ -104,7 +101,6 @@ def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_r
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from pml_sumo.data.shards import load_arrays
 
     arrays = load_arrays(data_dir, ("obs", "future", "steering"))
     idx = np.random.default_rng(seed).choice(len(arrays["steering"]), size=n_rows, replace=False)

@@ -13,6 +13,10 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.renderers import mask_renderer
+from pml_sumo.renderers.camera import CameraConfig
+from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
+from pml_sumo.views.road_scene import road_scene_from_net
 
 DEFAULT_MOUNT_FORWARD_M = 1.4   # rear axle to windscreen camera of a mid-size sedan
 DEFAULT_MAX_RANGE_M = 150.0     # ground further ahead renders as off-road (the shipped model's camera)
@@ -23,9 +27,6 @@ class EgoView:
 
     def __init__(self, town: Any, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
                  vehicles: bool = False, mount_forward_m: float = DEFAULT_MOUNT_FORWARD_M) -> None:
-        from pml_sumo.renderers.camera import CameraConfig
-        from pml_sumo.road_scene import road_scene_from_net
-
         if not 8 <= image_size_px <= 1024:
             raise ConfigError(f"image_size_px={image_size_px} must be in 8..1024")
         cfg = camera or CameraConfig(width_px=image_size_px, height_px=image_size_px,
@@ -51,8 +52,6 @@ class EgoView:
 
 def ego_view_from_description(town: Any, description: dict[str, Any]) -> EgoView:
     """The ego view a dataset or model card describes (`EgoView.describe()` output)."""
-    from pml_sumo.renderers.camera import CameraConfig
-
     d = dict(description)
     markings = bool(d.pop("markings", False))
     d.pop("town", None)
@@ -72,16 +71,12 @@ def _scene_cache(town: Any, build: Any) -> Any:
 
 
 def _make_renderer(scene: Any, camera_config: Any, markings: bool) -> Any:
-    from pml_sumo.renderers import mask_renderer
-
     classes = ("road", "markings") if markings else ("road",)
     return mask_renderer.MaskRenderer(scene, camera_config, classes=classes)
 
 
 def episode_renderer(view: EgoView, body: Any | None = None) -> Any:
     """Adapter for the episode driver, which passes vehicle-centre `xyz (B, 3)` and `yaw (B,)`."""
-    from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
-
     body = body or VehicleBody()
 
     def render(xyz_m: np.ndarray, yaw_rad: np.ndarray) -> np.ndarray:

@@ -79,7 +79,7 @@ class ActuatorState:
 
     @classmethod
     def initial(cls, n: int, config: BicycleConfig, dt_s: float,
-                steering: float | np.ndarray = 0.0) -> "ActuatorState":
+                steering: float | np.ndarray = 0.0) -> ActuatorState:
         """Actuator at rest holding `steering` (also filling the delay line)."""
         if n < 0:
             raise ConfigError(f"batch size must be >= 0, got {n}")
@@ -88,7 +88,7 @@ class ActuatorState:
         return cls(angle_rad=config.steering_to_angle_rad(a),
                    pending=np.repeat(np.clip(a, -1.0, 1.0)[:, None], d, axis=1))
 
-    def select(self, rows: np.ndarray) -> "ActuatorState":
+    def select(self, rows: np.ndarray) -> ActuatorState:
         """The memory of a subset of the batch (`rows`: indices or boolean mask)."""
         return ActuatorState(self.angle_rad[rows], self.pending[rows])
 

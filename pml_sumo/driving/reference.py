@@ -4,7 +4,7 @@ A `ReferencePath` is a track's centreline with vertices at most `max_spacing_m` 
 `ProgressTracker` projects a batch of points, each onto its own path, searching only the segments
 within about `window_m` of a progress hint: where a track crosses or loops over itself the nearest
 point is never taken from the wrong pass. 2-D (x, y), numpy plus one numba kernel for the
-projection (`pml_sumo._projection_kernel`); z is carried along for records and plots.
+projection (`pml_sumo.driving._projection_kernel`); z is carried along for records and plots.
 """
 from __future__ import annotations
 
@@ -14,8 +14,9 @@ from typing import Sequence
 
 import numpy as np
 
+from pml_sumo.driving._projection_kernel import project_window
 from pml_sumo.errors import ConfigError
-from pml_sumo.geometry import cumulative_length_m, dedupe_polyline, resample_polyline
+from pml_sumo.utils.geometry import cumulative_length_m, dedupe_polyline, resample_polyline
 
 
 @dataclass(frozen=True, eq=False)
@@ -32,7 +33,7 @@ class ReferencePath:
     length_m: float
 
     @classmethod
-    def from_polyline(cls, points: np.ndarray, max_spacing_m: float = 0.5) -> "ReferencePath":
+    def from_polyline(cls, points: np.ndarray, max_spacing_m: float = 0.5) -> ReferencePath:
         """Build from `(N, 2)` or `(N, 3)` points, resampled only where vertices are farther
         apart than `max_spacing_m` (a town's 0.5 m centrelines are used as they are)."""
         pts = np.asarray(points, dtype=float)
@@ -149,7 +150,6 @@ class ProgressTracker:
         if xy_m.shape != (len(rows), 2):
             raise ConfigError(f"xy_m must have shape ({len(rows)}, 2), got {xy_m.shape}")
         centre = self._segment_at(hint_s_m, rows)
-        from pml_sumo._projection_kernel import project_window
 
         dev, s_m, offset = project_window(
             np.ascontiguousarray(xy_m[:, 0]), np.ascontiguousarray(xy_m[:, 1]), centre,

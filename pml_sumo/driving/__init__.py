@@ -1,0 +1,1 @@
+"""The driving core: vehicle dynamics, reference lines, the stepping core that drives egos, episodes."""

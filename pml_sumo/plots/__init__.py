@@ -1,0 +1,1 @@
+"""Figures and videos: town maps, trajectories, decision videos."""

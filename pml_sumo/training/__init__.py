@@ -1,0 +1,1 @@
+"""Training and offline evaluation of the models, from datasets the project collects."""

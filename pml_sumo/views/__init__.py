@@ -1,0 +1,1 @@
+"""What an ego sees: ego-view cameras over a town, road scenes, preference views."""
