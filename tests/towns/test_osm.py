@@ -6,16 +6,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support.paths import FIXTURES
 
 from pml_sumo.cli import main
 from pml_sumo.errors import OsmImportError, PmlSumoError
-from pml_sumo.towns import osm_import, track_finder
+from pml_sumo.towns import osm_import
 from pml_sumo.towns.osm_import import example_osm_path, import_osm
 from pml_sumo.towns.town import builtin_networks_dir, known_towns, load_town, user_towns_dir
 from pml_sumo.towns.track_finder import FinderConfig, find_tracks, read_net, turn_runs
 from pml_sumo.towns.tracks import TURN_MIN_DEG, load_tracks, measure_turns_deg
 
-OSM = Path(__file__).parent / "data" / "small_town.osm"
+OSM = FIXTURES / "small_town.osm"
 
 
 @pytest.fixture(scope="module")

@@ -2,9 +2,10 @@
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+from support.paths import REPO_ROOT
+
+sys.path.insert(0, str(REPO_ROOT / "tools"))
 import import_graph  # noqa: E402
 
 

@@ -208,11 +208,8 @@ def test_renderer_masks_reach_the_agent(net_path):
     assert len(seen) == 3 and seen[0][0].shape == (1, 8, 6) and (seen[0][0] == 200).all()
 
 
-def test_run_episodes_on_a_town():
-    town_mod = pytest.importorskip("pml_sumo.towns.town")
-    if "village" not in town_mod.known_towns():
-        pytest.skip("village town not built")
-    town = town_mod.load_town("village")
+def test_run_episodes_on_a_town(village):
+    town = village
     variant = town.variant("A", 0)
     run = run_episodes(town, [variant], make_agent("mp"), speed_kmh=36.0)
     (res,) = run.results
@@ -222,9 +219,6 @@ def test_run_episodes_on_a_town():
 
 
 def test_drive_command_prints_outcome_and_saves_plot(tmp_path, capsys):
-    town_mod = pytest.importorskip("pml_sumo.towns.town")
-    if "village" not in town_mod.known_towns():
-        pytest.skip("village town not built")
     import argparse
 
     from pml_sumo.commands import drive

@@ -9,12 +9,9 @@ from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, make_oracle,
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.driving.reference import ReferencePath
-from pml_sumo.models.loading import shipped_model_dir
 from pml_sumo.towns.town import load_town
 from pml_sumo.views.ego_view import EgoView, episode_renderer
 from pml_sumo.views.preferences import lane_preferences
-
-HAVE_MODEL = (shipped_model_dir("forward") / "card.json").exists()
 
 
 def _obs(n: int, shape=(16, 16)) -> Observation:
@@ -81,7 +78,6 @@ def test_oracle_keeps_every_lane_of_the_straight_tracks():
         assert max(r.mean_deviation_m for r in run.results) < 0.1
 
 
-@pytest.mark.skipif(not HAVE_MODEL, reason="no shipped forward model yet")
 def test_shipped_pml_completes_every_track_kind_in_an_unseen_town():
     town = load_town("village")
     agent = make_pml(town)
@@ -214,7 +210,6 @@ def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
     np.testing.assert_array_equal(agent.preference_for(obs), expected)
 
 
-@pytest.mark.skipif(not HAVE_MODEL, reason="no shipped forward model yet")
 @pytest.mark.parametrize("agent_name", ["pml-route", "pml-tuned"])
 def test_shipped_pml_route_and_tuned_keep_close_to_the_lane_centre_in_an_unseen_town(agent_name):
     """With a taught route, or with imagined lane preferences, fine candidates and the near-field

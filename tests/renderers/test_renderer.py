@@ -14,10 +14,10 @@ import shapely
 from pml_sumo.renderers import Camera, CameraConfig, GreyLevels, MarkingLine, MaskRenderer, RoadScene
 from pml_sumo.renderers.synthetic import grid_city_scene
 from pml_sumo.renderers.world_raster import WorldRaster, road_union
+from support.paths import GOLDEN
 
 from pml_sumo.errors import ConfigError
 
-GOLDEN = Path(__file__).parent / "golden"
 HALF_W = 3.5   # half width of the test road, m
 
 

@@ -8,10 +8,6 @@ from pml_sumo.cli import main
 
 def test_render_command_writes_video_and_strip(tmp_path, capsys):
     cv2 = pytest.importorskip("cv2")
-    from pml_sumo.towns.town import known_towns
-
-    if "village" not in known_towns():
-        pytest.skip("village town not built")
     out = tmp_path / "run.mp4"
     rc = main(["render", "--town", "village", "--track", "B", "--lane", "0", "-o", str(out),
                "--size", "32", "--strip-frames", "5", "--markings"])

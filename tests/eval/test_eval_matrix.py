@@ -14,6 +14,7 @@ from pml_sumo.eval.scenario import (
     matrix_from_dict,
     perturbation_from,
 )
+from support.paths import REPO_ROOT
 
 from pml_sumo.driving.interface import AgentBase
 from pml_sumo.errors import ConfigError, PmlSumoError
@@ -165,9 +166,8 @@ def test_cli_reports_a_bad_config_and_a_bad_perturbation(tmp_path, capsys):
 
 
 def test_the_example_config_parses():
-    from pathlib import Path
 
-    m = load_matrix_config(Path(__file__).resolve().parents[1] / "eval" / "matrix_example.yaml")
+    m = load_matrix_config(REPO_ROOT / "eval" / "matrix_example.yaml")
     assert m.corl2017 and m.lanes is None and len(m.perturbations) == 6
     assert dict(m.options_for("oracle-pml")) == {"horizon_steps": 4}
 

@@ -18,7 +18,7 @@ from pml_sumo.agents.base import (
 )
 from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
 from pml_sumo.driving.reference import ReferencePath
-from pml_sumo.errors import CheckpointError, ConfigError
+from pml_sumo.errors import ConfigError
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 
 BODY = VehicleBody()
@@ -52,10 +52,7 @@ def agent_name(request):
 
 def _build(name: str) -> Agent:
     entry = agent_entry(name)
-    try:
-        return make_agent(name, **(entry.contract_kwargs() if entry.contract_kwargs else {}))
-    except CheckpointError as exc:  # e.g. the shipped model is not built yet
-        pytest.skip(f"agent {name!r} has no model to load: {exc}")
+    return make_agent(name, **(entry.contract_kwargs() if entry.contract_kwargs else {}))
 
 
 def test_contract_every_registered_agent(agent_name):
