@@ -1,8 +1,8 @@
 """Agents for the evaluation: which are available, and how one is built for a town with its
 mask renderer (for agents that need masks).
 
-The renderer is an `EgoView` of the town at the agent's mask size, adapted to the episode
-driver's callback with `pml_sumo.views.ego_view.episode_renderer`; the oracle's own view is reused.
+The renderer is an `EgoView` of the town at the agent's mask size (its `render` takes the
+rear-axle states the episode driver holds); the oracle's own view is reused.
 """
 from __future__ import annotations
 

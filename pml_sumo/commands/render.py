@@ -8,9 +8,10 @@ from pml_sumo.agents.base import make_agent
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.renderers.camera import CameraConfig
+from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
 from pml_sumo.sim.session import SessionConfig
 from pml_sumo.towns.town import load_town
-from pml_sumo.views.ego_view import EgoView, episode_renderer
+from pml_sumo.views.ego_view import EgoView
 
 NAME = "render"
 HELP = "Drive a track variant (agent mp by default) and write a video and a PNG strip of the ego view."
@@ -68,9 +69,9 @@ def run(args: argparse.Namespace) -> int:
     camera = (CameraConfig(mode="bev", width_px=args.size, height_px=args.size) if args.bev
               else CameraConfig(width_px=args.size, height_px=args.size))
     view = EgoView(town, image_size_px=args.size, camera=camera, markings=args.markings)
-    render = episode_renderer(view)
-    xyz = rec[["x_m", "y_m", "z_m"]].to_numpy(float)
-    masks = render(xyz, rec["yaw_rad"].to_numpy(float))            # (T, H, W) uint8
+    yaw = rec["yaw_rad"].to_numpy(float)
+    rear = centre_to_rear_axle(rec[["x_m", "y_m"]].to_numpy(float), yaw, VehicleBody())  # records hold centres
+    masks = view.render(np.column_stack([rear, yaw]))              # (T, H, W) uint8
 
     scale = args.scale if args.scale is not None else max(1, -(-320 // args.size))
     if scale < 1:

@@ -20,9 +20,10 @@ import numpy as np
 import pandas as pd
 
 from pml_sumo.data.shards import finished_shards, read_meta, write_meta, write_shard
-from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
-from pml_sumo.driving.interface import Agent, Observation, TrackInfo
+from pml_sumo.driving.dynamics import BicycleConfig, make_state
+from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ProgressTracker, ReferencePath
+from pml_sumo.driving.stepper import EgoBatch
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import code_revision
 from pml_sumo.towns.lane_graph import LaneGraph, LaneRoute
@@ -127,13 +128,10 @@ class StratifiedSteering:
 
 
 @dataclass
-class _Egos:
-    """Mutable per-ego bookkeeping of one shard's collection."""
+class _Exploration:
+    """Per-ego exploration bookkeeping of one shard (the driving state is an `EgoBatch`)."""
 
     routes: list[LaneRoute]
-    paths: list[ReferencePath]
-    state: np.ndarray                      # (B, 4)
-    progress_m: np.ndarray                 # (B,)
     phase_left: np.ndarray                 # (B,) steps left in the current phase
     exploring: np.ndarray                  # (B,) bool
     held: np.ndarray                       # (B,) steering held while exploring
@@ -179,51 +177,53 @@ class ExplorationCollector:
         n_target = cfg.shard_pairs(index)
         B = min(cfg.egos, n_target)
         spawned = [self._spawn(rng) for _ in range(B)]
-        egos = _Egos(routes=[s[0] for s in spawned], paths=[s[1] for s in spawned],
-                     state=np.stack([s[2] for s in spawned]), progress_m=np.array([s[3] for s in spawned]),
+        dt, H = cfg.control_period_s, cfg.horizon_steps
+        batch = EgoBatch([s[1] for s in spawned], np.stack([s[2] for s in spawned]),
+                         np.array([s[3] for s in spawned]), bicycle=self.bicycle, dt_s=dt,
+                         window_m=EXPERT_WINDOW_M)
+        egos = _Exploration(routes=[s[0] for s in spawned],
                      phase_left=rng.integers(cfg.recovery_steps[0], cfg.recovery_steps[1] + 1, size=B),
                      exploring=np.zeros(B, bool), held=np.zeros(B))
         egos.start_obs = [None] * B
         egos.start_meta = [None] * B
         expert = self.expert_factory()
-        window_m = EXPERT_WINDOW_M
-        tracker = ProgressTracker(egos.paths, window_m=window_m)
-        _share(expert, tracker)
-        infos = tuple(TrackInfo(p) for p in egos.paths)  # rebuilt only when an ego respawns
+        _share(expert, batch.tracker)
+        infos = tuple(TrackInfo(p) for p in batch.paths)  # rebuilt only when an ego respawns
         steering_draws = StratifiedSteering(rng)
         obs_out, fut_out, steer_out, rows = [], [], [], []
-        dt, H = cfg.control_period_s, cfg.horizon_steps
         step_i = 0
         while len(steer_out) < n_target:
-            proj = tracker.project(egos.state[:, :2], egos.progress_m)
-            egos.progress_m = proj.s_m
+            proj = batch.project()
             # respawn egos at the end of their route or far off it (not mid-exploration)
-            done = (~egos.exploring) & ((proj.s_m > np.array([p.length_m for p in egos.paths]) - 25.0)
+            done = (~egos.exploring) & ((proj.s_m > np.array([p.length_m for p in batch.paths]) - 25.0)
                                         | (proj.deviation_m > cfg.respawn_deviation_m))
             if done.any():
-                for b in np.flatnonzero(done):
-                    route, path, st, s0 = self._spawn(rng)
-                    egos.routes[b], egos.paths[b], egos.state[b], egos.progress_m[b] = route, path, st, s0
+                rows_done = np.flatnonzero(done)
+                fresh = [self._spawn(rng) for _ in rows_done]
+                for b, (route, _, _, _) in zip(rows_done, fresh):
+                    egos.routes[b] = route
                     egos.phase_left[b] = cfg.recovery_steps[1]
-                tracker = ProgressTracker(egos.paths, window_m=window_m)
-                _share(expert, tracker)
-                infos = tuple(TrackInfo(p) for p in egos.paths)
-                proj = tracker.project(egos.state[:, :2], egos.progress_m)
-                egos.progress_m = proj.s_m
+                batch.respawn(rows_done, [f[1] for f in fresh], np.stack([f[2] for f in fresh]),
+                              [f[3] for f in fresh])
+                _share(expert, batch.tracker)
+                infos = tuple(TrackInfo(p) for p in batch.paths)
+                proj = batch.project()
             # egos whose recovery ended and that are close enough to the lane start exploring
             start = (~egos.exploring) & (egos.phase_left <= 0) & (proj.deviation_m < cfg.explore_max_deviation_m)
             if start.any():
                 idx = np.flatnonzero(start)
-                masks = self.ego_view.render(egos.state[idx])
+                masks = batch.render(self.ego_view.render, idx)
+                state = batch.states
                 for j, b in enumerate(idx):
                     egos.start_obs[b] = masks[j]
                     lane_i, pos = egos.routes[b].lane_at(np.array([proj.s_m[b]]))
                     lane_id = egos.routes[b].lane_ids[int(lane_i[0])]
-                    heading_err = math.remainder(egos.state[b, 2] - egos.paths[b].heading_rad[
-                        min(int(proj.s_m[b] / egos.paths[b].spacing_m), len(egos.paths[b].s_m) - 1)], math.tau)
+                    path = batch.paths[b]
+                    heading_err = math.remainder(state[b, 2] - path.heading_rad[
+                        min(int(proj.s_m[b] / path.spacing_m), len(path.s_m) - 1)], math.tau)
                     egos.start_meta[b] = dict(
-                        town=cfg.town, lane=lane_id, lane_pos_m=float(pos[0]), x=egos.state[b, 0],
-                        y=egos.state[b, 1], yaw=egos.state[b, 2], speed=egos.state[b, 3],
+                        town=cfg.town, lane=lane_id, lane_pos_m=float(pos[0]), x=state[b, 0],
+                        y=state[b, 1], yaw=state[b, 2], speed=state[b, 3],
                         deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
                         heading_error_rad=heading_err, step=step_i,
                         section=section_label(lane_id, float(pos[0])))
@@ -232,20 +232,17 @@ class ExplorationCollector:
                                   else rng.uniform(-1.0, 1.0, size=len(idx)))
                 egos.phase_left[idx] = H
             # steering: held value while exploring, noisy pure pursuit while recovering
-            obs = Observation(time_s=step_i * dt, dt_s=dt, states=egos.state, z_m=np.zeros(B),
-                              progress_m=egos.progress_m, deviation_m=proj.deviation_m,
-                              active=np.ones(B, bool), tracks=infos,
-                              bicycle=self.bicycle)
+            obs = batch.observation(step_i * dt, proj.deviation_m, infos)
             recover = np.clip(expert.act(obs) + rng.normal(0.0, cfg.recovery_noise, size=B), -1.0, 1.0)
             steering = np.where(egos.exploring, egos.held, recover)
-            egos.state, _ = step(egos.state, steering, self.bicycle, dt)
+            batch.advance(steering)
             egos.phase_left -= 1
             step_i += 1
             # egos that held their steering for H steps close a pair
             end = egos.exploring & (egos.phase_left <= 0)
             if end.any():
                 idx = np.flatnonzero(end)
-                masks = self.ego_view.render(egos.state[idx])
+                masks = batch.render(self.ego_view.render, idx)
                 for j, b in enumerate(idx):
                     if len(steer_out) < n_target:
                         obs_out.append(egos.start_obs[b])

@@ -27,9 +27,10 @@ import numpy as np
 import pandas as pd
 
 from pml_sumo.data.shards import finished_shards, read_manifest, read_meta, write_meta, write_shard
-from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
-from pml_sumo.driving.interface import Agent, Observation, TrackInfo
-from pml_sumo.driving.reference import ProgressTracker, ReferencePath
+from pml_sumo.driving.dynamics import BicycleConfig, make_state
+from pml_sumo.driving.interface import Agent, TrackInfo
+from pml_sumo.driving.reference import ReferencePath
+from pml_sumo.driving.stepper import EgoBatch
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.loading import shipped_model_dir
 from pml_sumo.towns.lane_graph import LaneGraph
@@ -169,51 +170,52 @@ class DemoCollector:
             if kind == DEMO else cfg.recovery_steps / cfg.record_every_steps
         B = int(max(1, min(cfg.egos, math.ceil(n_target / per_ego))))
         spawned = [self._spawn(next_lane(), rng, kind) for _ in range(B)]
-        routes, paths = [s[0] for s in spawned], [s[1] for s in spawned]
-        state = np.stack([s[2] for s in spawned])                          # (B, 4)
-        progress = np.array([s[3] for s in spawned])                       # (B,)
-        start_s = progress.copy()
+        routes = [s[0] for s in spawned]
+        dt = cfg.control_period_s
+        batch = EgoBatch([s[1] for s in spawned], np.stack([s[2] for s in spawned]),
+                         np.array([s[3] for s in spawned]), bicycle=self.bicycle, dt_s=dt, window_m=15.0)
+        start_s = batch.progress_m.copy()
         age = np.zeros(B, dtype=int)                                       # steps since spawn
         episode = np.arange(B)
         n_episodes = B
-        tracker = ProgressTracker(paths, window_m=15.0)
         expert = self.expert_factory()
         obs_out: list[np.ndarray] = []
         steer_out: list[float] = []
         rows: list[dict[str, Any]] = []
-        dt = cfg.control_period_s
         step_i = 0
         while len(steer_out) < n_target:
-            proj = tracker.project(state[:, :2], progress)
-            progress = proj.s_m
-            lengths = np.array([p.length_m for p in paths])
+            proj = batch.project()
+            progress = batch.progress_m
+            lengths = np.array([p.length_m for p in batch.paths])
             if kind == DEMO:
                 done = (progress - start_s > cfg.demo_drive_m) | (progress > lengths - 25.0)
             else:
                 done = (age >= cfg.recovery_steps) | (progress > lengths - 25.0)
             done |= proj.deviation_m > cfg.respawn_deviation_m
             if done.any():
-                for b in np.flatnonzero(done):
-                    routes[b], paths[b], state[b], progress[b] = self._spawn(next_lane(), rng, kind)
-                    start_s[b], age[b], episode[b] = progress[b], 0, n_episodes
+                rows_done = np.flatnonzero(done)
+                fresh = []
+                for b in rows_done:
+                    fresh.append(self._spawn(next_lane(), rng, kind))
+                    routes[b] = fresh[-1][0]
+                    start_s[b], age[b], episode[b] = fresh[-1][3], 0, n_episodes
                     n_episodes += 1
-                tracker = ProgressTracker(paths, window_m=15.0)
-                proj = tracker.project(state[:, :2], progress)
-                progress = proj.s_m
-            obs = Observation(time_s=step_i * dt, dt_s=dt, states=state, z_m=np.zeros(B), progress_m=progress,
-                              deviation_m=proj.deviation_m, active=np.ones(B, bool),
-                              tracks=tuple(TrackInfo(p) for p in paths), bicycle=self.bicycle)
+                batch.respawn(rows_done, [f[1] for f in fresh], np.stack([f[2] for f in fresh]),
+                              [f[3] for f in fresh])
+                proj = batch.project()
+                progress = batch.progress_m
+            obs = batch.observation(step_i * dt, proj.deviation_m, tuple(TrackInfo(p) for p in batch.paths))
             steering = np.clip(expert.act(obs), -1.0, 1.0)                 # (B,)
             record = (age % cfg.record_every_steps == 0) & (proj.deviation_m <= cfg.record_max_deviation_m)
             if record.any():
                 idx = np.flatnonzero(record)[: n_target - len(steer_out)]
-                masks = self.ego_view.render(state[idx])                   # (k, H, W)
+                masks = batch.render(self.ego_view.render, idx)            # (k, H, W)
                 for j, b in enumerate(idx):
                     obs_out.append(masks[j])
                     steer_out.append(float(steering[b]))
-                    rows.append(self._row(kind, routes[b], paths[b], state[b], proj, b, step_i,
+                    rows.append(self._row(kind, routes[b], batch.paths[b], batch.states[b], proj, b, step_i,
                                           int(episode[b]), float(steering[b])))
-            state, _ = step(state, steering, self.bicycle, dt)
+            batch.advance(steering)
             age += 1
             step_i += 1
         manifest = pd.DataFrame(rows)

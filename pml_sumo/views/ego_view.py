@@ -8,14 +8,13 @@ road's slope).
 from __future__ import annotations
 
 from dataclasses import asdict, replace
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers import mask_renderer
 from pml_sumo.renderers.camera import CameraConfig
-from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
 from pml_sumo.views.road_scene import road_scene_from_net
 
 DEFAULT_MOUNT_FORWARD_M = 1.4   # rear axle to windscreen camera of a mid-size sedan
@@ -75,12 +74,6 @@ def _make_renderer(scene: Any, camera_config: Any, markings: bool) -> Any:
     return mask_renderer.MaskRenderer(scene, camera_config, classes=classes)
 
 
-def episode_renderer(view: EgoView, body: Any | None = None) -> Any:
-    """Adapter for the episode driver, which passes vehicle-centre `xyz (B, 3)` and `yaw (B,)`."""
-    body = body or VehicleBody()
-
-    def render(xyz_m: np.ndarray, yaw_rad: np.ndarray) -> np.ndarray:
-        rear = centre_to_rear_axle(np.asarray(xyz_m)[:, :2], yaw_rad, body)
-        return view.render(np.column_stack([rear, yaw_rad]))
-
-    return render
+def episode_renderer(view: EgoView) -> Callable[[np.ndarray], np.ndarray]:
+    """The episode driver's renderer: rear-axle bicycle states `(K, 4)` -> masks `(K, H, W)`."""
+    return view.render

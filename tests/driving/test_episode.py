@@ -199,9 +199,9 @@ def test_renderer_masks_reach_the_agent(net_path):
             seen.append((observation.masks.copy(), observation.active.copy()))
             return np.zeros(observation.n_egos)
 
-    def renderer(xyz, yaw):
-        assert xyz.shape == (len(yaw), 3)
-        return np.full((len(yaw), 8, 6), 200, dtype=np.uint8)
+    def renderer(states):
+        assert states.ndim == 2 and states.shape[1] == 4  # rear-axle bicycle states
+        return np.full((len(states), 8, 6), 200, dtype=np.uint8)
 
     task = _task(net_path, "m", 0, start_m=5.0, length_m=30.0)
     run_egos(net_path, [task], MaskAgent(0.0), renderer=renderer, max_steps=3)

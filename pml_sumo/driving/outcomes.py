@@ -1,0 +1,140 @@
+"""What an episode is and how it ends: the task of one ego, the outcome rules (pure), its result.
+
+Outcome of an ego, checked every step in this order:
+1. `collision`: SUMO reports the ego in a collision;
+2. `off_track`: deviation from the reference centreline above `max_deviation_m` (2.0 m);
+3. `success`: vehicle centre within `goal_radius_m` (5 m) of the track's end, with progress
+   within `goal_radius_m + max_deviation_m` of the end (so a loop passing near its end early
+   does not count);
+4. `dropped`: SUMO no longer has the vehicle (e.g. it arrived off its route) or refused a move;
+5. `timeout`: elapsed time above the budget = length at 10 km/h + 10 s.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import Enum
+
+import numpy as np
+
+from pml_sumo.driving.reference import ReferencePath
+from pml_sumo.errors import ConfigError
+
+DEFAULT_SPEED_M_S = 30.0 / 3.6
+
+
+class Outcome(str, Enum):
+    ONGOING = ""
+    SUCCESS = "success"
+    COLLISION = "collision"
+    OFF_TRACK = "off_track"
+    DROPPED = "dropped"
+    TIMEOUT = "timeout"
+
+
+@dataclass(frozen=True)
+class OutcomeRules:
+    """Thresholds of the outcome rules; the time budget is length / budget_speed + margin."""
+
+    goal_radius_m: float = 5.0
+    max_deviation_m: float = 2.0
+    budget_speed_m_s: float = 10.0 / 3.6
+    budget_margin_s: float = 10.0
+
+    def __post_init__(self) -> None:
+        for name in ("goal_radius_m", "max_deviation_m", "budget_speed_m_s"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0.0):
+                raise ConfigError(f"{name} must be positive and finite, got {v!r}")
+        if not (math.isfinite(self.budget_margin_s) and self.budget_margin_s >= 0.0):
+            raise ConfigError(f"budget_margin_s must be >= 0, got {self.budget_margin_s!r}")
+
+    def time_budget_s(self, length_m: np.ndarray | float) -> np.ndarray:
+        return np.asarray(length_m, dtype=float) / self.budget_speed_m_s + self.budget_margin_s
+
+
+def judge_outcomes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_m: np.ndarray,
+                   deviation_m: np.ndarray, collided: np.ndarray, dropped: np.ndarray,
+                   elapsed_s: np.ndarray, rules: OutcomeRules) -> np.ndarray:
+    """Outcome of each ego `(B,)` (object array of `Outcome`; ONGOING where none applies)."""
+    out = outcome_array(np.shape(progress_m))
+    at_goal = ((np.asarray(dist_to_end_m) <= rules.goal_radius_m)
+               & (np.asarray(progress_m) >= np.asarray(length_m) - rules.goal_radius_m
+                  - rules.max_deviation_m))
+    conditions = [
+        (np.asarray(elapsed_s) > rules.time_budget_s(length_m), Outcome.TIMEOUT),
+        (np.asarray(dropped, dtype=bool), Outcome.DROPPED),
+        (at_goal, Outcome.SUCCESS),
+        (np.asarray(deviation_m) > rules.max_deviation_m, Outcome.OFF_TRACK),
+        (np.asarray(collided, dtype=bool), Outcome.COLLISION),
+    ]
+    for cond, outcome in conditions:  # lowest precedence first; later ones overwrite
+        out[cond] = outcome
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class EgoTask:
+    """One episode for one ego: its reference path, route, start lane and speed.
+
+    The vehicle centre starts at the path's first point, heading along it (or `start_yaw_rad`).
+    """
+
+    ego_id: str
+    path: ReferencePath
+    route_edges: tuple[str, ...]
+    start_lane_id: str
+    speed_m_s: float = DEFAULT_SPEED_M_S
+    track_id: str = ""
+    variant_index: int = 0
+    route_command: str | None = None
+    lane_ids: tuple[str, ...] = ()
+    start_yaw_rad: float | None = None
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.speed_m_s) and 0.0 < self.speed_m_s <= 70.0):
+            raise ConfigError(f"ego {self.ego_id!r}: speed_m_s must be in (0, 70], "
+                              f"got {self.speed_m_s!r}")
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """How one ego's episode ended; deviations are over all its recorded steps."""
+
+    ego_id: str
+    track_id: str
+    variant_index: int
+    outcome: str
+    reason: str
+    duration_s: float
+    n_steps: int
+    progress_m: float
+    length_m: float
+    mean_deviation_m: float
+    max_deviation_m: float
+    speed_m_s: float
+
+    @property
+    def success(self) -> bool:
+        return self.outcome == Outcome.SUCCESS.value
+
+
+def outcome_array(shape: tuple[int, ...]) -> np.ndarray:
+    out = np.empty(shape, dtype=object)
+    out.fill(Outcome.ONGOING)  # np.full would split the str-enum into characters
+    return out
+
+
+
+def outcome_reason(outcome: Outcome, deviation_m: float, elapsed_s: float, length_m: float,
+            rules: OutcomeRules) -> str:
+    if outcome is Outcome.SUCCESS:
+        return f"reached the end of the track at t={elapsed_s:.1f} s"
+    if outcome is Outcome.OFF_TRACK:
+        return (f"deviation {deviation_m:.2f} m exceeded {rules.max_deviation_m} m "
+                f"at t={elapsed_s:.1f} s")
+    if outcome is Outcome.COLLISION:
+        return f"collision reported by SUMO at t={elapsed_s:.1f} s"
+    if outcome is Outcome.DROPPED:
+        return f"SUMO dropped the vehicle (or refused to move it) at t={elapsed_s:.1f} s"
+    return f"time budget {float(rules.time_budget_s(length_m)):.1f} s used up at t={elapsed_s:.1f} s"
