@@ -38,7 +38,7 @@ def import_agent_modules(extra: Sequence[str] = ()) -> None:
             raise ConfigError(f"cannot import agent module {name!r}: {exc}") from exc
 
 
-def available_agents(requested: Sequence[str], town: Any, explicit: bool,
+def available_agents(requested: Sequence[str], town: Town, explicit: bool,
                      options: dict[str, dict[str, Any]] | None = None) -> list[str]:
     """The requested agents that are registered and can be built for `town`.
 
@@ -67,7 +67,7 @@ def available_agents(requested: Sequence[str], town: Any, explicit: bool,
     return out
 
 
-def build_agent(name: str, town: Any, options: dict[str, Any] | None = None
+def build_agent(name: str, town: Town, options: dict[str, Any] | None = None
                 ) -> tuple[Any, Callable | None]:
     """`(agent, renderer)` for `town`, cached per process; renderer is None without masks."""
     options = dict(options or {})

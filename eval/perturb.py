@@ -15,6 +15,7 @@ import hashlib
 from dataclasses import replace
 from typing import Any, Sequence
 
+import cv2
 import numpy as np
 
 from pml_sumo.driving.interface import Agent, Observation
@@ -31,8 +32,6 @@ def corrupt_mask(mask: np.ndarray, pert: Any, rng: np.random.Generator) -> np.nd
     """One `(H, W)` uint8 mask with the perturbation's blur, dropped rows and pixel flips."""
     out = mask
     if pert.mask_blur_sigma_px > 0.0:
-        import cv2
-
         out = cv2.GaussianBlur(out, (0, 0), sigmaX=pert.mask_blur_sigma_px,
                                borderType=cv2.BORDER_REPLICATE)
     if pert.mask_drop_rows_prob > 0.0:

@@ -9,9 +9,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
+import pandas as pd
 
 from pml_sumo.plots.town_plot import draw_town
+from pml_sumo.towns.town import Town
 
 AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-route": "tab:purple",
                  "oracle-pml-route": "tab:olive", "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
@@ -19,16 +25,11 @@ AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green",
 
 
 def _plt() -> Any:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     return plt
 
 
 def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
-    import pandas as pd
 
     rel = getattr(row, "trace", "") or ""
     path = Path(results_dir) / rel
@@ -37,7 +38,7 @@ def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
     return pd.read_csv(path)
 
 
-def trajectory_figure(town: Any, track_id: str, agent: str, rows: Any, results_dir: Path,
+def trajectory_figure(town: Town, track_id: str, agent: str, rows: Any, results_dir: Path,
                       path: Path, dpi: int = 90) -> Path:
     """Trajectories of `agent` over every lane variant in `rows` (one town and track)."""
     plt = _plt()

@@ -24,7 +24,7 @@ class RayBackend:
 
     def __init__(self, address: str | None = None, workers: int | None = None) -> None:
         try:
-            import ray
+            import ray  # lazy: Ray is an optional extra (pml-sumo[ray]) and slow to import
         except ImportError as exc:
             raise ConfigError("the ray backend needs Ray: pip install 'pml-sumo[ray]'") from exc
         self._ray = ray

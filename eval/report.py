@@ -13,6 +13,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+import yaml
 from pml_sumo.eval.plots import deviation_figure, trajectory_figure
 from pml_sumo.eval.results import ERROR, final_rows, read_results
 from pml_sumo.eval.scenario import perturbation_from
@@ -28,6 +29,7 @@ from pml_sumo.eval.tables import (
     robustness_table,
 )
 from pml_sumo.eval.towns import get_town
+from tqdm.auto import tqdm
 
 PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
               "the reference lane centre (m). Success: goal reached within 5 m before the "
@@ -95,7 +97,6 @@ def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
     path = results_dir / "perturbations.yaml"
     if not path.is_file():
         return {}
-    import yaml
 
 
     data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
@@ -109,8 +110,6 @@ def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
 
 
 def _figures(final: Any, results_dir: Path, report_dir: Path, progress: bool, dpi: int) -> str:
-    from tqdm.auto import tqdm
-
 
     base = final[(final["suite"] == "lane") & (final["perturbation"] == BASELINE)
                  & (final["outcome"] != ERROR)]

@@ -23,9 +23,12 @@ from __future__ import annotations
 import csv
 import io
 import os
+import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Iterable
+
+import pandas as pd
 
 from pml_sumo.errors import ConfigError
 
@@ -133,8 +136,6 @@ class ResultsStore:
 
 def read_results(path: str | os.PathLike[str]):  # -> pandas.DataFrame
     """Complete rows of a results CSV (a partial last line is ignored)."""
-    import pandas as pd
-
     path = Path(path)
     if not path.exists() or path.stat().st_size == 0:
         return pd.DataFrame({c: pd.Series(dtype=object) for c in COLUMNS})
@@ -193,7 +194,6 @@ def rows_from(records: Iterable[dict[str, Any]]):  # -> pandas.DataFrame
 
 
 def read_results_text(text: str):  # -> pandas.DataFrame
-    import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
         p = Path(tmp) / "results.csv"

@@ -14,6 +14,7 @@ from collections import deque
 from pathlib import Path
 from typing import Any, Callable
 
+import yaml
 from pml_sumo.eval.agents import available_agents, import_agent_modules
 from pml_sumo.eval.backends import make_backend
 from pml_sumo.eval.plan import plan_batches
@@ -21,6 +22,7 @@ from pml_sumo.eval.results import ResultsStore, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
 from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.worker import Batch, error_row
+from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
 
@@ -53,8 +55,6 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     agent modules). balance: shrink batches to give every worker at least two; False keeps
     `matrix.max_egos_per_session` egos per session wherever the scenarios allow.
     """
-    from tqdm.auto import tqdm
-
 
     if scenarios is None:
         agents = agents if agents is not None else resolve_agents(matrix)
@@ -136,8 +136,6 @@ def _summary(error: str) -> str:
 
 
 def _write_matrix(out: Path, matrix: Matrix, agents: list[str]) -> None:
-    import yaml
-
     data = matrix.to_dict()
     data["agents"] = list(agents)
     tmp = out / "matrix.yaml.tmp"

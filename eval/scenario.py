@@ -19,8 +19,10 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
+import yaml
+
 from pml_sumo.errors import ConfigError
-from pml_sumo.towns.town import load_town
+from pml_sumo.towns.town import Town, load_town
 
 SUITES = ("lane", "corl2017")
 DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
@@ -328,8 +330,6 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
 
 def load_matrix_config(path: str | Path) -> Matrix:
     """Read a YAML matrix config (see `matrix_from_dict`)."""
-    import yaml
-
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"matrix config {path} does not exist")
@@ -340,7 +340,7 @@ def load_matrix_config(path: str | Path) -> Matrix:
     return matrix_from_dict(data, str(path))
 
 
-def _track_of_kind(town: Any, kind: str) -> str:
+def _track_of_kind(town: Town, kind: str) -> str:
     for track_id, track in town.tracks.items():
         if track.kind == kind:
             return track_id

@@ -18,6 +18,7 @@ import math
 from typing import Any, Sequence
 
 import numpy as np
+import pandas as pd
 from pml_sumo.eval.results import ERROR, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, DEFAULT_TOWNS
 
@@ -47,8 +48,6 @@ def _stats(group: Any) -> dict[str, Any]:
 
 def paper_table(rows: Any, suite: str = "lane", baseline: str = BASELINE):
     """Town | agent | task | avg_deviation_m | success_pct | episodes | errors (with Overall rows)."""
-    import pandas as pd
-
     df = final_rows(rows)
     df = df[(df["suite"] == suite) & (df["perturbation"] == baseline)]
     out: list[dict[str, Any]] = []
@@ -83,8 +82,6 @@ def _mean_row(rows: list[dict[str, Any]], **keys: Any) -> dict[str, Any]:
 
 def corl_table(rows: Any):
     """Town | task | agent | success_pct | avg_deviation_m | episodes | errors (CoRL2017 suite)."""
-    import pandas as pd
-
     df = final_rows(rows)
     df = df[df["suite"] == "corl2017"]
     out = []
@@ -120,8 +117,6 @@ def _metric_stats(group: Any) -> dict[str, Any]:
 
 def robustness_table(rows: Any, suite: str = "lane", baseline: str = BASELINE):
     """Perturbation | agent | metrics | d_success_pp | d_deviation_m (against the baseline)."""
-    import pandas as pd
-
     df = final_rows(rows)
     df = df[df["suite"] == suite]
     out = []
@@ -144,8 +139,6 @@ def robustness_table(rows: Any, suite: str = "lane", baseline: str = BASELINE):
 
 def lane_width_table(rows: Any, suite: str = "lane"):
     """Agent | lane_width_m | metrics: every perturbation that leaves the rest at baseline."""
-    import pandas as pd
-
     df = final_rows(rows)
     df = df[(df["suite"] == suite) & (df["outcome"] != ERROR)]
     plain = ((df["speed_kmh"] == 30.0) & (df["steer_noise_std"] == 0) & (df["delay_s"] == 0)

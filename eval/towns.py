@@ -16,7 +16,7 @@ from typing import Any
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
-from pml_sumo.towns.town import load_town
+from pml_sumo.towns.town import Town, load_town
 
 _TOWNS: dict[tuple[str, float | None], Any] = {}
 _WIDTH_RE = re.compile(r'(<edge\b[^>]*?\swidth=")([^"]*)(")')
@@ -42,7 +42,7 @@ def copy_name(town_name: str, lane_width_m: float) -> str:
     return f"{town_name}_w{lane_width_m:g}".replace(".", "p")
 
 
-def build_lane_width_copy(town: Any, lane_width_m: float, folder: Path | None = None) -> Path:
+def build_lane_width_copy(town: Town, lane_width_m: float, folder: Path | None = None) -> Path:
     """Build (once) `town` with every lane `lane_width_m` wide; returns the copy's net path."""
     src = Path(town.net_path).parent
     nodes, edges = src / f"{town.name}.nod.xml", src / f"{town.name}.edg.xml"
@@ -72,7 +72,7 @@ def build_lane_width_copy(town: Any, lane_width_m: float, folder: Path | None = 
     return net
 
 
-def lane_width_of(town: Any, variant: Any) -> float:
+def lane_width_of(town: Town, variant: Any) -> float:
     """Mean width of the variant's normal (non-junction) lanes, in metres."""
     widths = [town.net.getLane(lid).getWidth() for lid in variant.lane_ids if not lid.startswith(":")]
     return float(sum(widths) / len(widths)) if widths else float("nan")

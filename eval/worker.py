@@ -15,9 +15,10 @@ import io
 import os
 import socket
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
+import torch
 from pml_sumo.eval.agents import build_agent, import_agent_modules
 from pml_sumo.eval.metrics import trace_metrics
 from pml_sumo.eval.perturb import PerturbedAgent
@@ -28,6 +29,7 @@ from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.episode import OutcomeRules, run_egos, tasks_from_variants
 from pml_sumo.errors import ConfigError, TrackFileError
 from pml_sumo.sim.session import FlowSpec, SessionConfig, SumoSession
+from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import trim_start
 
 TRAFFIC_BEGIN_S = 3.0   # background flows start after the egos are inserted
@@ -85,10 +87,8 @@ def worker_name() -> str:
     return f"{socket.gethostname()}:{os.getpid()}"
 
 
-def make_task(town: Any, sc: Scenario, ego_id: str) -> Any:
+def make_task(town: Town, sc: Scenario, ego_id: str) -> Any:
     """The `EgoTask` of a scenario: its variant, start offset along the track, and speed."""
-    from dataclasses import replace
-
 
     variant = town.variant(sc.track, sc.lane)
     if sc.start_offset_m > 0.0:
@@ -225,8 +225,6 @@ def _limit_threads() -> None:
     _threads_limited = True
     n = int(os.environ.get("PML_SUMO_WORKER_THREADS", os.environ.get("OMP_NUM_THREADS", "1")))
     try:
-        import torch
-
         torch.set_num_threads(max(n, 1))
     except ImportError:
         pass

@@ -16,6 +16,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import shapely
+from shapely.ops import substring
 
 from pml_sumo.errors import ConfigError
 
@@ -42,8 +44,6 @@ def ego_to_world(points_m: np.ndarray, pose: np.ndarray) -> np.ndarray:
 
 def _pieces(geometry, piece_m: float):
     """Cut a (multi)polygon into grid cells of `piece_m`, for cheap per-view clipping."""
-    import shapely
-
     if geometry.is_empty:
         return np.array([], dtype=object)
     xmin, ymin, xmax, ymax = geometry.bounds
@@ -60,8 +60,6 @@ def _pieces(geometry, piece_m: float):
 
 
 def _rings_of(geoms) -> list[np.ndarray]:
-    import shapely
-
     polys = shapely.get_parts(geoms)
     polys = polys[shapely.get_type_id(polys) == 3]
     if len(polys) == 0:
@@ -112,8 +110,6 @@ class VectorRasteriser:
     """Exact, per-pose polygon rasteriser of a `RoadScene` (road union, optional paint)."""
 
     def __init__(self, scene: RoadScene, markings: bool = False, piece_m: float = 64.0) -> None:
-        import shapely
-
         self.scene = scene
         self.road_pieces = _pieces(road_union(scene), piece_m)
         self.road_tree = shapely.STRtree(self.road_pieces)
@@ -126,8 +122,6 @@ class VectorRasteriser:
                 self.mark_tree = shapely.STRtree(self.mark_pieces)
 
     def _fill(self, tree, pieces, view_world, image_from_world: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
-        import shapely
-
         if tree is None:
             return np.zeros(shape, bool)
         hit = tree.query(view_world, predicate="intersects")
@@ -142,8 +136,6 @@ class VectorRasteriser:
 
     def render_classes(self, pose: np.ndarray, camera: Camera, markings: bool) -> tuple[np.ndarray, np.ndarray]:
         """Road and paint masks `(H, W)` bool for one pose `(x, y, yaw)`."""
-        import shapely
-
         view_world = shapely.Polygon(ego_to_world(camera.view_polygon_m, pose))
         m = camera.ground_to_image @ world_to_ego_matrix(pose)
         road = self._fill(self.road_tree, self.road_pieces, view_world, m, camera.shape)
@@ -156,9 +148,6 @@ class VectorRasteriser:
 
 def paint_polygons(scene: RoadScene):
     """Shapely polygons of all painted dashes and solid lines (flat ends, width `marking_width_m`)."""
-    import shapely
-    from shapely.ops import substring
-
     out = []
     hw = scene.marking_width_m / 2.0
     for line in scene.markings:

@@ -25,7 +25,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
+import shapely
+from shapely.geometry.polygon import orient
 
 from pml_sumo.errors import ConfigError
 
@@ -57,8 +60,6 @@ def road_union(scene: RoadScene):
     flip the signed distance there, so slits are closed (a 5 cm morphological closing) and holes
     under 1 m^2 dropped.
     """
-    import shapely
-
     polys = shapely.make_valid(np.array([shapely.Polygon(p) for p in scene.road_polygons], dtype=object))
     union = shapely.union_all(polys)
     union = shapely.buffer(shapely.buffer(union, CLOSE_GAPS_M, join_style="mitre"), -CLOSE_GAPS_M,
@@ -68,7 +69,6 @@ def road_union(scene: RoadScene):
         for p in shapely.get_parts(union) if p.geom_type == "Polygon"])
     if hasattr(shapely, "orient_polygons"):          # shapely >= 2.1
         return shapely.orient_polygons(union)
-    from shapely.geometry.polygon import orient
 
     parts = [orient(p, 1.0) for p in shapely.get_parts(union) if p.geom_type == "Polygon"]
     return shapely.multipolygons(parts) if parts else union
@@ -76,8 +76,6 @@ def road_union(scene: RoadScene):
 
 def union_rings(union) -> list[np.ndarray]:
     """All rings (exteriors and holes) of a (multi)polygon as closed `(N, 2)` arrays."""
-    import shapely
-
     polys = shapely.get_parts(union)
     rings: list[np.ndarray] = []
     for p in polys:
@@ -119,8 +117,6 @@ class _RingSet:
 
     def fill(self, shape: tuple[int, int], origin_xy: tuple[float, float], res_m: float) -> np.ndarray:
         """Even-odd fill on a node grid (node (i, j) at origin + (j, i) * res), within half a cell."""
-        import cv2
-
         shift = 8
         img = np.zeros(shape, np.uint8)
         ox, oy = origin_xy

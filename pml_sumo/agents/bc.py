@@ -10,6 +10,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
+import torch.nn.functional as F
 
 from pml_sumo.agents.base import AgentBase, Observation, register_agent
 from pml_sumo.errors import ConfigError
@@ -34,9 +36,6 @@ class BCAgent(AgentBase):
         """Nothing to forget: the policy is a function of the current mask."""
 
     def act(self, obs: Observation) -> np.ndarray:
-        import torch
-        import torch.nn.functional as F
-
         if obs.masks is None:
             raise ConfigError("the bc agent needs ego-view masks in the observation")
         masks = np.asarray(obs.masks)
@@ -51,7 +50,7 @@ class BCAgent(AgentBase):
         return np.clip(out.astype(float), -1.0, 1.0)
 
 
-def make_bc(town: Any = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
+def make_bc(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
     """The BC agent with a checkpoint (default: shipped); `town` (name or Town) sets its ego view."""
     card: dict[str, Any] = {}
     if model is None:

@@ -16,12 +16,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Protocol, runtime_checkable
 
+import cv2
 import numpy as np
+import torch
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
-from pml_sumo.driving.dynamics import step
+from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
@@ -125,7 +127,22 @@ class Decision:
     preferences: np.ndarray
 
 
-Imaginer = Callable[[Observation, np.ndarray], np.ndarray]  # (obs, candidates (K,)) -> (B, K, H, W) float [0,1]
+@runtime_checkable
+class Imaginer(Protocol):
+    """Imagines the view H steps ahead under each covert steering value.
+
+    exact: its futures are the simulator's own (an oracle); the planner then keeps preferences as
+    rendered instead of imagining them too.
+    """
+
+    exact: bool
+
+    def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
+        """Futures `(B, K, H, W)` float in [0, 1] of every ego for candidates `(K,)`."""
+
+    def future(self, masks: np.ndarray | None, states: np.ndarray | None, steering: np.ndarray,
+               bicycle: BicycleConfig | None) -> np.ndarray:
+        """One future `(N, H, W)` float per mask `(N, H, W)` uint8 and/or state `(N, 4)` and steering `(N,)`."""
 
 
 class CovertActionPlanner(AgentBase):
@@ -136,10 +153,12 @@ class CovertActionPlanner(AgentBase):
     def __init__(self, imaginer: Imaginer, lane_prefs: dict[int, np.ndarray],
                  command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None,
                  track_commands: dict[tuple[str, int], list[tuple[float, str]]] | None = None,
-                 ego_view: Any | None = None,
+                 ego_view: EgoView | None = None,
                  route_views: dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None,
                  horizon_s: float = 0.4,
                  lane_plans: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] | None = None) -> None:
+        if not isinstance(imaginer, Imaginer):
+            raise ConfigError(f"{type(imaginer).__name__} is not an Imaginer (needs exact, __call__ and future)")
         if not lane_prefs:
             raise ImageError("the planner needs at least one preference image")
         shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
@@ -240,8 +259,8 @@ class CovertActionPlanner(AgentBase):
 
     def _imagined_lane_prefs(self) -> None:
         """Replace each lane preference by the imaginer's future of it under zero steering (an
-        imaginer that is `exact`, or has no `future`, keeps them)."""
-        if getattr(self.imaginer, "exact", False) or not hasattr(self.imaginer, "future"):
+        imaginer that is `exact` keeps them)."""
+        if self.imaginer.exact:
             return
         keys = sorted(self.lane_prefs)
         masks = (np.stack([self.lane_prefs[k] for k in keys]) * 255).round().astype(np.uint8)
@@ -249,8 +268,6 @@ class CovertActionPlanner(AgentBase):
         self.lane_prefs = dict(zip(keys, futures))
 
     def act(self, obs: Observation) -> np.ndarray:
-        import torch
-
 
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
@@ -273,8 +290,6 @@ class CovertActionPlanner(AgentBase):
 
 def median_filtered(masks: np.ndarray, aperture_px: int) -> np.ndarray:
     """Masks `(B, H, W)` uint8, each median-filtered with an odd square aperture."""
-    import cv2
-
     return np.stack([cv2.medianBlur(np.ascontiguousarray(m), aperture_px) for m in masks])
 
 
@@ -323,9 +338,9 @@ class LearnedImaginer:
     keeps float32 (same outputs as the trained model up to rounding).
     """
 
-    def __init__(self, model: Any, precision: str = "bf16") -> None:
-        import torch
+    exact = False
 
+    def __init__(self, model: Any, precision: str = "bf16") -> None:
 
         if precision not in ("bf16", "fp32"):
             raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
@@ -333,8 +348,6 @@ class LearnedImaginer:
         self.model = InferenceForwardModel(model, torch.bfloat16 if precision == "bf16" else torch.float32)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
-        import torch
-
         with torch.inference_mode():
             x = torch.from_numpy(obs.masks).float().div_(255.0)[:, None]     # (B, 1, H, W)
             out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
@@ -344,8 +357,6 @@ class LearnedImaginer:
                bicycle: Any) -> np.ndarray:
         """The imagined future `(B, H, W)` float of masks `(B, H, W)` uint8, one steering per mask
         (`states` and `bicycle` are not needed: the model sees only the masks)."""
-        import torch
-
         with torch.inference_mode():
             x = torch.from_numpy(np.ascontiguousarray(masks)).float().div_(255.0)[:, None]
             out = self.model(x, torch.as_tensor(np.asarray(steering, dtype=np.float32)))
@@ -357,7 +368,7 @@ class ExactImaginer:
 
     exact = True
 
-    def __init__(self, view: Any, horizon_steps: int, control_period_s: float) -> None:
+    def __init__(self, view: EgoView, horizon_steps: int, control_period_s: float) -> None:
         self.view = view
         self.horizon_steps = horizon_steps
         self.control_period_s = control_period_s
@@ -377,7 +388,7 @@ class ExactImaginer:
 
 
 # -- factories ----------------------------------------------------------------------------------
-def _town_prefs(town: Any, view: Any) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray], dict, dict]:
+def _town_prefs(town: Town, view: EgoView) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray], dict, dict]:
     return (lane_preferences(town, view), command_preferences(town, view),
             route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M), lane_plans(town))
 
@@ -387,13 +398,13 @@ def _horizon_of(data: dict[str, Any]) -> tuple[int, float]:
     return int(data.get("horizon_steps") or 4), float(data.get("control_period_s") or 0.1)
 
 
-def track_commands_of(town: Any) -> dict[tuple[str, int], list[tuple[float, str]]]:
+def track_commands_of(town: Town) -> dict[tuple[str, int], list[tuple[float, str]]]:
     """Turning route commands (arc length, command) of every track variant of a town."""
     return {(v.track_id, v.index): [(c.s_m, c.command) for c in v.junction_commands if c.command != "straight"]
             for t in town.tracks.values() for v in t.variants}
 
 
-def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any = None,
+def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None,
              markings: bool = False, precision: str = "bf16", **planner_kwargs: Any) -> CovertActionPlanner:
     """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
     if town is None:
@@ -413,7 +424,7 @@ def make_pml(town: Any = None, model_dir: str | Path | None = None, model: Any =
                                views, steps * period_s, plans)
 
 
-def make_oracle(town: Any = None, image_size_px: int | None = None, horizon_steps: int | None = None,
+def make_oracle(town: Town | str | None = None, image_size_px: int | None = None, horizon_steps: int | None = None,
                 control_period_s: float | None = None, markings: bool = False,
                 **planner_kwargs: Any) -> CovertActionPlanner:
     """The oracle planner: the same decision rule, imagining with the exact simulator.
@@ -449,7 +460,7 @@ TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=
 def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str, Any]) -> Callable[..., CovertActionPlanner]:
     """A factory: `make` (`make_pml` or `make_oracle`) with `settings` as defaults that keyword
     arguments override (`pml-route` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
-    def factory(town: Any = None, **kwargs: Any) -> CovertActionPlanner:
+    def factory(town: Town | str | None = None, **kwargs: Any) -> CovertActionPlanner:
         return make(town, **{**settings, **kwargs})
     return factory
 

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import argparse
+import sys
+import warnings
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
@@ -70,14 +72,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _print_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    import sys
-
     print(f"pml-sumo evaluate: warning: {message}", file=sys.stderr)
 
 
 def run(args: argparse.Namespace) -> int:
-    import warnings
-
     with warnings.catch_warnings():
         warnings.showwarning = _print_warning
         return _run(args)

@@ -4,6 +4,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import cv2
+import numpy as np
+
 from pml_sumo.agents.base import make_agent
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.errors import ConfigError, ImageError
@@ -37,8 +40,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _frames_strip(masks, n: int):
-    import numpy as np
-
     idx = np.unique(np.linspace(0, len(masks) - 1, max(1, min(n, len(masks)))).round().astype(int))
     gap = np.full((masks.shape[1], 2), 128, np.uint8)
     parts = []
@@ -48,9 +49,6 @@ def _frames_strip(masks, n: int):
 
 
 def run(args: argparse.Namespace) -> int:
-    import cv2
-    import numpy as np
-
 
     if not 8 <= args.size <= 1024:
         raise ConfigError(f"--size {args.size} must be in 8..1024")

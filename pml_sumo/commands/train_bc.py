@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 from pathlib import Path
 
 from pml_sumo.models.bc import BC_PRESETS
@@ -44,8 +45,6 @@ def command_line(args: argparse.Namespace) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-
 
     model_cfg = BC_PRESETS[args.preset]
     if args.image_size is not None:

@@ -11,6 +11,8 @@ exactly. Shard k draws everything from `seed` and k alone, so a resumed run yiel
 from __future__ import annotations
 
 import math
+import multiprocessing as mp
+import os
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -18,6 +20,7 @@ from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
 
 import numpy as np
 import pandas as pd
+from tqdm import tqdm
 
 from pml_sumo.data.shards import finished_shards, read_meta, write_meta, write_shard
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
@@ -294,10 +297,6 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
 
     expert: a picklable factory of the recovery policy (an `Agent`), e.g. the `mp` agent's class.
     """
-    import multiprocessing as mp
-    import os
-
-    from tqdm import tqdm
 
 
     out_dir = Path(out_dir)

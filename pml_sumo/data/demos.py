@@ -17,7 +17,10 @@ from `(seed, k)` alone, so a resumed collection yields the same data.
 """
 from __future__ import annotations
 
+import json
 import math
+import multiprocessing as mp
+import os
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -25,6 +28,7 @@ from typing import Any, Callable
 
 import numpy as np
 import pandas as pd
+from tqdm import tqdm
 
 from pml_sumo.data.shards import finished_shards, read_manifest, read_meta, write_meta, write_shard
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
@@ -250,8 +254,6 @@ def camera_from(path: str | Path | None) -> dict[str, Any] | None:
 
     None: the shipped forward model's camera if it is installed, else None (the EgoView defaults).
     """
-    import json
-
     if path is None:
         path = shipped_model_dir("forward")
         if not (path / "card.json").exists():
@@ -284,10 +286,6 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
 
     expert: a picklable factory of the demonstrating policy, e.g. the `mp` agent's class.
     """
-    import multiprocessing as mp
-    import os
-
-    from tqdm import tqdm
 
 
     out_dir = Path(out_dir)

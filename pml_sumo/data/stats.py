@@ -4,7 +4,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
+import pandas as pd
 
 from pml_sumo.data.shards import finished_shards, read_manifest, read_meta
 from pml_sumo.errors import ConfigError
@@ -38,8 +43,6 @@ JUNCTIONS = "(junctions)"
 def road_shares(lane_ids: Any) -> dict[str, float]:
     """Share of pairs per road (an edge with all its pieces), largest first; pairs that start on a
     junction's internal lane count under `JUNCTIONS`."""
-    import pandas as pd
-
 
     lanes = pd.Series(lane_ids, dtype=str)
     roads = lanes.str.rsplit("_", n=1).str[0].map(lambda e: JUNCTIONS if e.startswith(":") else base_edge_of(e))
@@ -47,10 +50,6 @@ def road_shares(lane_ids: Any) -> dict[str, float]:
 
 
 def save_histogram_png(stats: dict[str, Any], path: Path) -> Path:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     edges = np.array(stats["bin_edges"])
     fig, ax = plt.subplots(figsize=(6, 3))

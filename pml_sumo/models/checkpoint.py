@@ -14,6 +14,8 @@ from pathlib import Path
 from typing import Any, Callable
 
 import torch
+from safetensors import SafetensorError, safe_open
+from safetensors.torch import load_file, save_file
 from torch import nn
 
 from pml_sumo.errors import CheckpointError, ConfigError
@@ -43,8 +45,6 @@ def file_sha256(path: Path) -> str:
 def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, config: dict[str, Any],
                     card: dict[str, Any]) -> Path:
     """Write `model.safetensors` and `card.json` into `out_dir` (atomically, file by file)."""
-    from safetensors.torch import save_file
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     state = {k: v.detach().cpu().contiguous() for k, v in model.state_dict().items()}
@@ -100,9 +100,6 @@ def update_card(ckpt_dir: str | Path, fields: dict[str, Any]) -> None:
 def load_checkpoint(ckpt_dir: str | Path, model_type: str,
                     build: Callable[[dict[str, Any]], nn.Module]) -> tuple[nn.Module, dict[str, Any]]:
     """Rebuild a model from its card and load its weights; refuse a mismatched or corrupted checkpoint."""
-    from safetensors import SafetensorError
-    from safetensors.torch import load_file
-
     ckpt = Path(ckpt_dir)
     card = read_card(ckpt)
     if card.get("model_type") != model_type:
@@ -134,8 +131,6 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
 
 def save_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
     """Optimizer moments as safetensors (tensors) plus JSON metadata (scalars such as step counts)."""
-    from safetensors.torch import save_file
-
     tensors, steps = {}, {}
     for i, st in opt.state_dict()["state"].items():
         for k, v in st.items():
@@ -148,8 +143,6 @@ def save_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
 
 def load_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
     """Restore what `save_optimizer_state` wrote into an optimizer over the same parameters."""
-    from safetensors import safe_open
-
     with safe_open(str(path), framework="pt") as f:
         scalars = json.loads(f.metadata()["scalars"])
         tensors = {k: f.get_tensor(k) for k in f.keys()}

@@ -4,6 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 
 from pml_sumo.agents.base import Observation
@@ -39,8 +40,6 @@ class DecisionRecorder:
 
 
 def _panel(mask: np.ndarray, size: int, title: str) -> np.ndarray:
-    import cv2
-
     img = cv2.resize(mask, (size, size), interpolation=cv2.INTER_NEAREST)
     img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
     cv2.putText(img, title, (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (0, 160, 255), 1, cv2.LINE_AA)
@@ -48,8 +47,6 @@ def _panel(mask: np.ndarray, size: int, title: str) -> np.ndarray:
 
 
 def _bars(scores: np.ndarray, candidates: np.ndarray, chosen: float, size: int) -> np.ndarray:
-    import cv2
-
     img = np.full((size, size, 3), 255, np.uint8)
     k = len(scores)
     w = (size - 20) / k
@@ -69,8 +66,6 @@ def _bars(scores: np.ndarray, candidates: np.ndarray, chosen: float, size: int) 
 def write_decision_video(frames: list[dict[str, Any]], path: str | Path, fps: float = 10.0,
                          panel_px: int = 192) -> Path:
     """MP4 (or GIF by extension) of the recorded decisions: view | preference | imagined | scores."""
-    import cv2
-
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     images = []
@@ -84,7 +79,7 @@ def write_decision_video(frames: list[dict[str, Any]], path: str | Path, fps: fl
     if not images:
         raise ValueError("no frames were recorded (did the agent see masks?)")
     if path.suffix.lower() == ".gif":
-        from PIL import Image
+        from PIL import Image  # lazy: GIF writing only (Pillow comes with matplotlib)
 
         pil = [Image.fromarray(cv2.cvtColor(im, cv2.COLOR_BGR2RGB)) for im in images]
         pil[0].save(path, save_all=True, append_images=pil[1:], duration=int(1000 / fps), loop=0)

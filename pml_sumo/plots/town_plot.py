@@ -4,7 +4,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Iterable
 
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
+from matplotlib.patches import Polygon as MplPolygon
+from shapely.geometry import LineString, Polygon
 
 from pml_sumo.towns.town import Town
 
@@ -13,8 +19,6 @@ BRIDGE_MIN_Z_M = 0.5
 
 
 def _lane_polygon(shape: np.ndarray, width_m: float) -> Any:
-    from shapely.geometry import LineString
-
     if len(shape) < 2:
         return None
     return LineString(shape[:, :2]).buffer(width_m / 2.0, cap_style="flat", join_style="round")
@@ -22,8 +26,6 @@ def _lane_polygon(shape: np.ndarray, width_m: float) -> Any:
 
 def draw_town(ax: Any, town: Town, tracks: Iterable[str] | None = (), label_tracks: bool = True) -> None:
     """Draw the road network of `town` on a matplotlib axis (equal aspect, metres)."""
-    from matplotlib.patches import Polygon as MplPolygon
-
     for _pid, ptype, pts in town.polygons:
         ax.add_patch(MplPolygon(pts, closed=True, facecolor="#9cc3e6" if ptype == "water" else "#dddddd",
                                 edgecolor="none", zorder=0))
@@ -68,8 +70,6 @@ def draw_town(ax: Any, town: Town, tracks: Iterable[str] | None = (), label_trac
 
 def bridge_decks(town: Town, shape: np.ndarray) -> list[np.ndarray]:
     """Pieces of a lane shape raised above its ends by more than 0.5 m that cross water."""
-    from shapely.geometry import LineString, Polygon
-
     ground = float(min(shape[0, 2], shape[-1, 2]))
     raised = shape[:, 2] - ground > BRIDGE_MIN_Z_M
     water = [Polygon(p) for _i, t, p in town.polygons if t == "water"]
@@ -87,10 +87,6 @@ def bridge_decks(town: Town, shape: np.ndarray) -> list[np.ndarray]:
 
 def save_town_png(town: Town, path: str | Path, tracks: Iterable[str] | None = None, dpi: int = 150) -> Path:
     """Write a PNG of the town with its tracks (all by default)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     xmin, ymin, xmax, ymax = town.bounds_xy()
     aspect = (ymax - ymin) / max(xmax - xmin, 1.0)

@@ -4,19 +4,20 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 
 from pml_sumo.plots.town_plot import draw_town
+from pml_sumo.towns.town import Town
 
 
-def save_trajectory_png(town: Any, centreline_xyz: np.ndarray, records: Any, title: str,
+def save_trajectory_png(town: Town, centreline_xyz: np.ndarray, records: Any, title: str,
                         path: str | Path, dpi: int = 150) -> Path:
     """Write a PNG: map around the reference (dashed) and trajectory (coloured by deviation),
     beside deviation over progress. `records`: one ego's rows of the per-step records table."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
 
     ref = np.asarray(centreline_xyz, dtype=float)

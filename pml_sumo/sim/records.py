@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import Sequence
 
 import numpy as np
+import pandas as pd
 
 COLUMNS = ("ego_id", "step", "time_s", "x_m", "y_m", "z_m", "yaw_rad", "steering", "speed_m_s",
            "lane_id", "lane_offset_m", "deviation_m", "progress_m")
@@ -58,8 +59,6 @@ class StepRecorder:
 
     def to_frame(self):  # -> pandas.DataFrame
         """All rows, sorted by ego then step."""
-        import pandas as pd
-
         if not self._rows:
             return pd.DataFrame({c: pd.Series(dtype=object if c in ("ego_id", "lane_id")
                                                else "int64" if c == "step" else float)

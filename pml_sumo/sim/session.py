@@ -19,7 +19,9 @@ from types import TracebackType
 from typing import Any, Sequence
 from xml.sax.saxutils import quoteattr
 
+import libsumo
 import numpy as np
+from libsumo import constants as tc
 
 from pml_sumo.errors import ConfigError, SimulationError
 from pml_sumo.sim.pose import (
@@ -189,7 +191,6 @@ class SumoSession:
                 "libsumo runs one simulation per process (close it or use worker processes)")
         if not self.net_path.is_file():
             raise SimulationError(f"network file {self.net_path} does not exist")
-        import libsumo
 
         self._tmp = tempfile.TemporaryDirectory(prefix="pml_sumo_")
         route_path = Path(self._tmp.name) / "session.rou.xml"
@@ -267,7 +268,6 @@ class SumoSession:
     def add_egos(self, starts: Sequence[EgoStart]) -> None:
         """Insert egos at their start poses (one SUMO step); SimulationError if any is refused."""
         ls = self._require_open()
-        from libsumo import constants as tc
 
         body = self.config.body
         for st in starts:
@@ -344,7 +344,6 @@ class SumoSession:
     def read_egos(self, ego_ids: Sequence[str]) -> Readback:
         """SUMO's view of the egos after the last step."""
         ls = self._require_open()
-        from libsumo import constants as tc
 
         results = ls.vehicle.getAllSubscriptionResults()
         n = len(ego_ids)

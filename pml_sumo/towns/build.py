@@ -7,6 +7,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
+import sumo  # the eclipse-sumo wheel
+
 from pml_sumo.errors import NetworkBuildError
 
 # Options shared by every built-in town: right-hand traffic, priority junctions, no U-turns,
@@ -28,8 +30,6 @@ def find_sumo_binary(name: str) -> str:
     if found:
         return found
     try:
-        import sumo  # the eclipse-sumo wheel
-
         candidate = Path(sumo.SUMO_HOME) / "bin" / name
         if candidate.exists():
             return str(candidate)

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import sumolib
+
 from pml_sumo.errors import NetworkBuildError, OsmImportError
 from pml_sumo.towns.build import run_netconvert
 from pml_sumo.towns.town import BUILTIN_TOWNS, Town, builtin_networks_dir, load_town, user_towns_dir
@@ -220,8 +222,6 @@ def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force
     replacing the default one. finder_config: a `track_finder.FinderConfig`.
     Raises OsmImportError for bad input; nothing is left under the town's name on failure.
     """
-    import sumolib
-
 
     osm_path = Path(osm_path)
     root = Path(towns_dir or user_towns_dir())

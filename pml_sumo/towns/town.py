@@ -2,12 +2,14 @@
 from __future__ import annotations
 
 import os
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import sumolib
 
 import pml_sumo.networks
 from pml_sumo.errors import NetworkFileError, UnknownTownError
@@ -50,8 +52,6 @@ class Town:
     @cached_property
     def net(self) -> Any:
         """The sumolib network, internal junction lanes included."""
-        import sumolib
-
         try:
             return sumolib.net.readNet(str(self.net_path), withInternal=True)
         except Exception as exc:  # sumolib raises plain SAX/Value errors on bad XML
@@ -84,7 +84,6 @@ class Town:
         """Display polygons (id, type, (N, 2) shape) from the town's additional file, e.g. rivers."""
         if not self.poly_path or not self.poly_path.exists():
             return []
-        import xml.etree.ElementTree as ET
 
         out = []
         for poly in ET.parse(self.poly_path).getroot().iter("poly"):

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import sumolib
 
 from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
 from pml_sumo.towns.tracks import (
@@ -603,8 +604,6 @@ def write_tracks_file(net: Any, search: TrackSearch, path: Path, town_name: str,
 
 def read_net(net_path: Path) -> Any:
     """A sumolib network with internal lanes, or NetworkFileError naming the file."""
-    import sumolib
-
     net_path = Path(net_path)
     if not net_path.is_file():
         raise NetworkFileError(f"network file {net_path} does not exist")

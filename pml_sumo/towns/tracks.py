@@ -11,11 +11,12 @@ variant's `edges` and `lane_ids` keep only the pieces between its start and end 
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from pml_sumo.errors import TrackFileError
 from pml_sumo.towns.pieces import base_edge_of, is_piece_of
@@ -301,8 +302,6 @@ def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant
     """The same variant starting `offset_m` further along: centreline, lanes (from the one under
     the new start's front bumper, or the next one when that lies in a junction), edges and
     junction commands follow."""
-    from dataclasses import replace
-
     if not 0.0 <= offset_m < variant.length_m - 5.0:
         raise TrackFileError(f"start offset {offset_m} m lies outside track {variant.name} "
                              f"({variant.length_m:.0f} m; at most {variant.length_m - 5.0:.0f} m)")
@@ -349,8 +348,6 @@ def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> N
 
 def load_tracks(net: Any, path: Path) -> dict[str, Track]:
     """Parse and validate a tracks file against a sumolib net (loaded with internal lanes)."""
-    import yaml
-
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text())

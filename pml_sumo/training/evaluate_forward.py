@@ -2,9 +2,14 @@
 same identifiability with the exact simulator (bicycle model + renderer) as the ceiling."""
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any
 
+import matplotlib
+
+matplotlib.use("Agg")  # files only, never a window
+import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
 import torch
@@ -72,8 +77,6 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
 
 def time_per_candidate_ms(model: torch.nn.Module, candidates: int = 21, repeats: int = 20) -> dict[str, Any]:
     """Median time of one decision's imagination (one ego, all candidates) per candidate, fp32 and bf16."""
-    import time
-
     n = model.config.image_size_px
     x = torch.rand(1, 1, n, n)
     c = torch.linspace(-1, 1, candidates)
@@ -96,10 +99,6 @@ def time_per_candidate_ms(model: torch.nn.Module, candidates: int = 21, repeats:
 def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_rows: int = 4,
                          steerings: tuple[float, ...] = (-0.5, -0.2, 0.0, 0.2, 0.5), seed: int = 0) -> Path:
     """PNG grid: current mask, true future (with its steering), predictions for several steering values."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
 
     arrays = load_arrays(data_dir, ("obs", "future", "steering"))

@@ -19,6 +19,7 @@ from typing import Any
 
 import numpy as np
 import torch
+from tqdm import tqdm
 
 from pml_sumo.data.demos import balance_indices, steering_bins
 from pml_sumo.data.shards import dataset_fingerprint, load_arrays, place_split, read_manifest, read_meta
@@ -157,8 +158,6 @@ def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, bat
 def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainConfig, command: str = "",
              progress: bool = True) -> dict[str, Any]:
     """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`."""
-    from tqdm import tqdm
-
 
     out_dir = Path(out_dir)
     if cfg.threads:

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import torch
 import torch.nn.functional as F
+from tqdm import tqdm
 
 from pml_sumo.data.pairs import load_pair_splits
 from pml_sumo.data.shards import dataset_fingerprint
@@ -59,8 +60,6 @@ def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch
 def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
                   command: str = "", progress: bool = True) -> dict[str, Any]:
     """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve."""
-    from tqdm import tqdm
-
 
     out_dir = Path(out_dir)
     if cfg.threads:

@@ -15,6 +15,7 @@ import numpy as np
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers import mask_renderer
 from pml_sumo.renderers.camera import CameraConfig
+from pml_sumo.towns.town import Town
 from pml_sumo.views.road_scene import road_scene_from_net
 
 DEFAULT_MOUNT_FORWARD_M = 1.4   # rear axle to windscreen camera of a mid-size sedan
@@ -24,7 +25,7 @@ DEFAULT_MAX_RANGE_M = 150.0     # ground further ahead renders as off-road (the 
 class EgoView:
     """Batched ego-view masks `(B, H, W)` uint8 of a town for bicycle states `(B, 4)`."""
 
-    def __init__(self, town: Any, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
+    def __init__(self, town: Town, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
                  vehicles: bool = False, mount_forward_m: float = DEFAULT_MOUNT_FORWARD_M) -> None:
         if not 8 <= image_size_px <= 1024:
             raise ConfigError(f"image_size_px={image_size_px} must be in 8..1024")
@@ -49,7 +50,7 @@ class EgoView:
         return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}
 
 
-def ego_view_from_description(town: Any, description: dict[str, Any]) -> EgoView:
+def ego_view_from_description(town: Town, description: dict[str, Any]) -> EgoView:
     """The ego view a dataset or model card describes (`EgoView.describe()` output)."""
     d = dict(description)
     markings = bool(d.pop("markings", False))
@@ -62,7 +63,7 @@ def ego_view_from_description(town: Any, description: dict[str, Any]) -> EgoView
 _SCENES: dict[str, Any] = {}
 
 
-def _scene_cache(town: Any, build: Any) -> Any:
+def _scene_cache(town: Town, build: Any) -> Any:
     key = str(town.net_path)
     if key not in _SCENES:
         _SCENES[key] = build(town.net)

@@ -15,12 +15,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
 
 from pml_sumo.errors import ImageError
 from pml_sumo.sim.pose import VehicleBody
+from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import lane_starts_m
 from pml_sumo.utils.geometry import wrap_angle_rad
+from pml_sumo.views.ego_view import EgoView
 
 PREFERENCE_S_M = 20.0
 
@@ -30,7 +33,7 @@ def lane_index_of(lane_id: str) -> int:
     return int(lane_id.rsplit("_", 1)[1])
 
 
-def lane_preferences(town: Any, view: Any, track_id: str = "A") -> dict[int, np.ndarray]:
+def lane_preferences(town: Town, view: EgoView, track_id: str = "A") -> dict[int, np.ndarray]:
     """Preference mask `(H, W)` uint8 per lane index, from the variants of a straight track."""
     out: dict[int, np.ndarray] = {}
     for v in town.track(track_id).variants:
@@ -44,7 +47,7 @@ def lane_preferences(town: Any, view: Any, track_id: str = "A") -> dict[int, np.
     return out
 
 
-def command_preferences(town: Any, view: Any, into_m: float = 6.0) -> dict[str, np.ndarray]:
+def command_preferences(town: Town, view: EgoView, into_m: float = 6.0) -> dict[str, np.ndarray]:
     """Preference per route command from the town's junction tracks: the view `into_m` into the turn."""
     out: dict[str, np.ndarray] = {}
     for track in town.tracks.values():
@@ -63,7 +66,7 @@ def command_preferences(town: Any, view: Any, into_m: float = 6.0) -> dict[str, 
 ROUTE_VIEW_STEP_M = 0.5
 
 
-def lane_plans(town: Any) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]]:
+def lane_plans(town: Town) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray]]:
     """Which lane position each track variant drives where: arc lengths `(L,)` at which its normal
     lanes begin (the first at 0) and their SUMO lane indices `(L,)`. A route that turns from a
     two-lane carriageway into a one-lane street changes lane position (and preference) there."""
@@ -120,7 +123,7 @@ def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarr
     return out
 
 
-def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_max_m: float = 10.0,
+def route_views(town: Town, view: EgoView, lead_m: float, hold_m: float, lookahead_max_m: float = 10.0,
                 body: Any = None) -> dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """Views along the route through the junctions of every junction-track variant.
 
@@ -147,8 +150,6 @@ def route_views(town: Any, view: Any, lead_m: float, hold_m: float, lookahead_ma
 
 def load_preference_png(path: str | Path, shape: tuple[int, int] | None = None) -> np.ndarray:
     """A preference mask from a grey PNG; resized (nearest) to `shape` if given."""
-    import cv2
-
     img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
     if img is None:
         raise ImageError(f"cannot read preference image {path} (expected a grey PNG)")
@@ -158,8 +159,6 @@ def load_preference_png(path: str | Path, shape: tuple[int, int] | None = None) 
 
 
 def save_preference_png(mask: np.ndarray, path: str | Path) -> Path:
-    import cv2
-
     mask = np.asarray(mask)
     if mask.ndim != 2 or mask.dtype != np.uint8:
         raise ImageError(f"a preference is a (H, W) uint8 mask, got {mask.dtype} {mask.shape}")

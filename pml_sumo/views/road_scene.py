@@ -16,6 +16,8 @@ import os
 from typing import Any
 
 import numpy as np
+import shapely
+import sumolib
 
 from pml_sumo.errors import NetworkFileError
 from pml_sumo.renderers.scene import MarkingLine, RoadScene
@@ -25,8 +27,6 @@ _SKIP_FUNCTIONS = ("crossing", "walkingarea")
 
 def _read_net(net_or_path: Any):
     if isinstance(net_or_path, (str, os.PathLike)):
-        import sumolib
-
         path = str(net_or_path)
         if not os.path.exists(path):
             raise NetworkFileError(f"network file {path} does not exist")
@@ -41,8 +41,6 @@ def _read_net(net_or_path: Any):
 
 def _offset(points: np.ndarray, distance_m: float) -> np.ndarray | None:
     """The polyline offset by `distance_m` to its left (negative: right); None if degenerate."""
-    import shapely
-
     if abs(distance_m) < 1e-9:
         return points
     line = shapely.LineString(points)
@@ -55,8 +53,6 @@ def _offset(points: np.ndarray, distance_m: float) -> np.ndarray | None:
 
 
 def _mean_distance_m(a: np.ndarray, b: np.ndarray) -> float:
-    import shapely
-
     lb = shapely.LineString(b)
     pts = shapely.points(a)
     return float(np.mean(shapely.distance(pts, lb)))
@@ -64,8 +60,6 @@ def _mean_distance_m(a: np.ndarray, b: np.ndarray) -> float:
 
 def _side_of(points: np.ndarray, other: np.ndarray) -> float:
     """Votes (+1 left, -1 right, at three probes) for the side of polyline `other` seen from `points`."""
-    import shapely
-
     line, target = shapely.LineString(points), shapely.LineString(other)
     frac = np.array([0.25, 0.5, 0.75])
     probe = shapely.get_coordinates(shapely.line_interpolate_point(line, frac, normalized=True))
@@ -101,8 +95,6 @@ def road_scene_from_net(net_or_path: Any, *, vclass: str = "passenger", markings
                         marking_width_m: float = 0.15, edge_line_inset_m: float = 0.1,
                         dash_length_m: float = 3.0, dash_gap_m: float = 6.0, name: str = "") -> RoadScene:
     """A `RoadScene` from a `.net.xml` path or a sumolib net (read with internal lanes)."""
-    import shapely
-
     net = _read_net(net_or_path)
     polygons: list[np.ndarray] = []
     car_lanes: dict[str, list] = {}

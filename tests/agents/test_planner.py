@@ -14,6 +14,20 @@ from pml_sumo.views.ego_view import EgoView, episode_renderer
 from pml_sumo.views.preferences import lane_preferences
 
 
+class FunctionImaginer:
+    """An imaginer from a plain function `(obs, candidates) -> (B, K, H, W)` (no single-mask futures)."""
+
+    exact = True  # keeps preferences as given
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, obs, candidates):
+        return self.fn(obs, candidates)
+
+    def future(self, masks, states, steering, bicycle):
+        raise NotImplementedError
+
 def _obs(n: int, shape=(16, 16)) -> Observation:
     path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
     return Observation(0.0, 0.1, make_state(np.zeros(n), np.zeros(n), np.zeros(n), 8.0), np.zeros(n),
@@ -35,7 +49,7 @@ def test_planner_picks_the_candidate_whose_future_matches_the_preference():
             out[b, k - 1] = np.clip(pref / 255.0 + 0.3 * rng.standard_normal((16, 16)), 0, 1)  # a near miss
         return out
 
-    planner = CovertActionPlanner(imaginer, {0: pref}, config=PlannerConfig(candidates=tuple(cands)))
+    planner = CovertActionPlanner(FunctionImaginer(imaginer), {0: pref}, config=PlannerConfig(candidates=tuple(cands)))
     steering = planner.act(_obs(2))
     np.testing.assert_allclose(steering, [cands[3], cands[17]])
     assert planner.last.scores.shape == (2, 21) and planner.last.imagined.shape == (2, 21, 16, 16)
@@ -48,7 +62,7 @@ def test_planner_rejects_bad_config_and_preferences():
     with pytest.raises(ConfigError):
         PlannerConfig(candidates=(0.0, 2.0))
     with pytest.raises(ImageError, match="differ in shape"):
-        CovertActionPlanner(lambda o, c: None, {0: np.zeros((8, 8), np.uint8), 1: np.zeros((9, 9), np.uint8)})
+        CovertActionPlanner(FunctionImaginer(lambda o, c: None), {0: np.zeros((8, 8), np.uint8), 1: np.zeros((9, 9), np.uint8)})
 
 
 def test_preference_of_a_centred_straight_is_symmetric(tmp_path):
@@ -95,7 +109,7 @@ def test_route_views_are_followed_in_step_with_progress():
     grid = np.arange(0.0, 60.0, 0.5)
     views = np.stack([np.full((16, 16), int(k), np.uint8) for k in range(len(grid))])  # view k shows k
     windows = np.array([[20.0, 40.0]])
-    planner = CovertActionPlanner(lambda o, c: None, {0: lane_pref}, ego_view=None,
+    planner = CovertActionPlanner(FunctionImaginer(lambda o, c: None), {0: lane_pref}, ego_view=None,
                                   route_views={("J", 0): (windows, grid, views)}, horizon_s=0.5)
     path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
     obs = Observation(0.0, 0.1, make_state(np.zeros(3), np.zeros(3), np.zeros(3), 8.0), np.zeros(3),
@@ -106,7 +120,7 @@ def test_route_views_are_followed_in_step_with_progress():
     assert np.all(prefs[0] == 0.0)                                      # before the window: lane view
     assert prefs[1, 0, 0] * 255 == pytest.approx(np.searchsorted(grid, 25.0 + 8.0 * 0.5))
     assert prefs[2, 0, 0] * 255 == pytest.approx(np.searchsorted(grid, 39.0 + 4.0))
-    off = CovertActionPlanner(lambda o, c: None, {0: lane_pref}, config=PlannerConfig(use_route_commands=False),
+    off = CovertActionPlanner(FunctionImaginer(lambda o, c: None), {0: lane_pref}, config=PlannerConfig(use_route_commands=False),
                               route_views={("J", 0): (windows, grid, views)})
     assert np.all(off.preference_for(obs) == 0.0)
     with pytest.raises(Exception, match="command_mode"):
@@ -142,6 +156,8 @@ def test_refined_steering_is_the_vertex_of_the_parabola_through_the_best_scores(
 class _BiasedShiftImaginer:
     """A stand-in forward model whose futures are the mask shifted by `gain * steering` columns
     plus a constant `bias` columns: a model with a systematic error."""
+
+    exact = False
 
     def __init__(self, gain: int = 10, bias: int = 2) -> None:
         self.gain, self.bias = gain, bias
@@ -245,13 +261,13 @@ def test_median_filter_option_removes_pixel_flips_before_imagining():
         return np.repeat(obs.masks[:, None].astype(np.float32) / 255.0, len(candidates), axis=1)
 
     obs = Observation(**{**_obs(1).__dict__, "masks": noisy[None]})
-    CovertActionPlanner(imaginer, {0: clean}, config=PlannerConfig(median_filter_px=3)).act(obs)
-    CovertActionPlanner(imaginer, {0: clean}).act(obs)
+    CovertActionPlanner(FunctionImaginer(imaginer), {0: clean}, config=PlannerConfig(median_filter_px=3)).act(obs)
+    CovertActionPlanner(FunctionImaginer(imaginer), {0: clean}).act(obs)
     assert np.array_equal(seen[0][0], clean) and np.array_equal(seen[1][0], noisy)
     with pytest.raises(ConfigError, match="median_filter_px=4"):
         PlannerConfig(median_filter_px=4)
     # the preference passes the same filter: a 1-px sliver the filter erases is gone on both sides
     sliver = clean.copy()
     sliver[2:6, 7] = 255
-    planner = CovertActionPlanner(imaginer, {0: sliver}, config=PlannerConfig(median_filter_px=3))
+    planner = CovertActionPlanner(FunctionImaginer(imaginer), {0: sliver}, config=PlannerConfig(median_filter_px=3))
     np.testing.assert_array_equal(planner.lane_prefs[0], clean / 255.0)
