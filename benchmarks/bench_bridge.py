@@ -16,7 +16,7 @@ towns are therefore written as pieces of at most 50 m with thinned shapes
 
 `--town testnet` uses the tiny test network instead (lanes with few shape points).
 
-Run: /work/venv/bin/python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
+Run: python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
      [--steps 200] [--repeat 3]
 """
 from __future__ import annotations

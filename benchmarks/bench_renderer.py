@@ -4,9 +4,9 @@ For every town (and a synthetic 5 x 5 km grid city) it prints the geometry prepa
 memory of the prepared geometry and masks/s at 64 x 64 and 160 x 160 for batches of poses on the
 lanes, road-only (the paper's observation) and with lane markings.
 
-    /work/venv/bin/python benchmarks/bench_renderer.py            # all towns + 5 km city
-    /work/venv/bin/python benchmarks/bench_renderer.py --quick    # smaller batches
-    /work/venv/bin/python benchmarks/bench_renderer.py --check    # exit 1 if a target is missed
+    python benchmarks/bench_renderer.py            # all towns + 5 km city
+    python benchmarks/bench_renderer.py --quick    # smaller batches
+    python benchmarks/bench_renderer.py --check    # exit 1 if a target is missed
 
 Targets: >= 10,000 masks/s at 64 x 64 and >= 5,000 masks/s at 160 x 160 (road-only, batched);
 prepared geometry < 50 MB for the 5 x 5 km city. The machine may be shared: each figure is the

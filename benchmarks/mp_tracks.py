@@ -1,6 +1,6 @@
 """Drive an agent (default `mp`) over every track variant of every town; print per-town results.
 
-Run: /work/venv/bin/python benchmarks/mp_tracks.py [--agent mp] [--speed-kmh 30] [--towns ...]
+Run: python benchmarks/mp_tracks.py [--agent mp] [--speed-kmh 30] [--towns ...]
      [--per-variant]
 Target for mp: every variant succeeds, mean deviation <= 0.15 m.
 """
