@@ -28,10 +28,10 @@ from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.driving.stepper import EgoBatch
 from pml_sumo.errors import ConfigError
-from pml_sumo.models.checkpoint import code_revision
 from pml_sumo.towns.lane_graph import LaneGraph, LaneRoute
 from pml_sumo.towns.pieces import section_label
 from pml_sumo.towns.town import load_town
+from pml_sumo.utils.provenance import code_revision
 from pml_sumo.views.ego_view import EgoView
 
 if TYPE_CHECKING:

@@ -5,10 +5,8 @@ Loading rebuilds the model from the card's config, then checks the card against 
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import os
-import subprocess
 import sys
 from pathlib import Path
 from typing import Any, Callable
@@ -19,27 +17,10 @@ from safetensors.torch import load_file, save_file
 from torch import nn
 
 from pml_sumo.errors import CheckpointError, ConfigError
+from pml_sumo.utils.provenance import code_revision, file_sha256  # noqa: F401  (re-exported)
 
 WEIGHTS_FILE = "model.safetensors"
 CARD_FILE = "card.json"
-
-
-def code_revision() -> str:
-    """The git commit of the running code, or 'unknown' outside a checkout."""
-    try:
-        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                             cwd=Path(__file__).resolve().parent, timeout=5)
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
-def file_sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, config: dict[str, Any],

@@ -7,7 +7,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pml_sumo.agents.base import Observation
+from pml_sumo.driving.interface import Observation
 
 
 class DecisionRecorder:
