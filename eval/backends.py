@@ -37,15 +37,23 @@ class Backend(Protocol):
     def close(self) -> None: ...
 
 
+def check_backend_args(name: str, workers: int | None = None, address: str | None = None) -> None:
+    """Refuse a backend name, worker count or address that `make_backend` would refuse (no side effects)."""
+    if name not in BACKENDS:
+        raise ConfigError(f"unknown backend {name!r}; valid: {', '.join(BACKENDS)}")
+    if name == "local" and address:
+        raise ConfigError("--address applies to the ray backend only")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
+                                or not 1 <= workers <= 512):
+        raise ConfigError(f"workers must be an int in 1..512, got {workers!r}")
+
+
 def make_backend(name: str, workers: int | None = None, address: str | None = None) -> Backend:
     """`local` (a process per core by default) or `ray` (on `address`, or a local instance)."""
+    check_backend_args(name, workers, address)
     if name == "local":
-        if address:
-            raise ConfigError("--address applies to the ray backend only")
         return LocalBackend(workers)
-    if name == "ray":
-        return RayBackend(address=address, workers=workers)
-    raise ConfigError(f"unknown backend {name!r}; valid: {', '.join(BACKENDS)}")
+    return RayBackend(address=address, workers=workers)
 
 
 def default_workers() -> int:

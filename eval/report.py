@@ -31,6 +31,8 @@ from pml_sumo.eval.tables import (
 from pml_sumo.eval.towns import get_town
 from tqdm.auto import tqdm
 
+from pml_sumo.errors import ConfigError
+
 PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
               "the reference lane centre (m). Success: goal reached within 5 m before the "
               "deviation exceeded 2.0 m or the time budget ran out. Overall = mean of the task "
@@ -45,7 +47,11 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     """Write the report of `results_dir` into `report_dir`; returns the index path."""
 
     results_dir, report_dir = Path(results_dir), Path(report_dir)
+    if not (results_dir / "results.csv").is_file():
+        raise ConfigError(f"{results_dir} holds no results.csv; run `pml-sumo evaluate --out {results_dir}` first")
     rows = read_results(results_dir / "results.csv")
+    if not len(rows):
+        raise ConfigError(f"{results_dir / 'results.csv'} holds no episodes yet; nothing to report")
     final = final_rows(rows)
     report_dir.mkdir(parents=True, exist_ok=True)
     sections: list[str] = [f"# Evaluation report\n\nResults: `{results_dir}` — {len(final)} "

@@ -30,7 +30,8 @@ from typing import Any, Iterable
 
 import pandas as pd
 
-from pml_sumo.errors import ConfigError
+from pml_sumo.driving.outcomes import Outcome
+from pml_sumo.errors import ConfigError, ResultsFileError
 
 ERROR = "error"
 SCENARIO_COLUMNS = (
@@ -142,12 +143,54 @@ def read_results(path: str | os.PathLike[str]):  # -> pandas.DataFrame
     raw = path.read_bytes()
     if not raw.endswith(b"\n"):
         raw = raw[: raw.rfind(b"\n") + 1]
-    df = pd.read_csv(io.BytesIO(raw), dtype=_DTYPES, keep_default_na=False,
-                     na_values={c: ["", "nan"] for c in COLUMNS if c not in _DTYPES})
+    try:
+        df = pd.read_csv(io.BytesIO(raw), dtype=str, keep_default_na=False)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise ResultsFileError(f"{path} cannot be parsed as a results table: "
+                               f"{str(exc).strip().splitlines()[-1]}") from None
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
         raise ConfigError(f"{path} is not a results table: it lacks columns {missing}")
-    df["success"] = df["success"].astype(str).str.lower().isin(("true", "1"))
+    return _checked(df, path)
+
+
+OUTCOMES = tuple(o.value for o in Outcome if o.value) + (ERROR,)
+_BOOL_TEXT = {"true": True, "false": False, "1": True, "0": False}
+
+
+def _checked(df, path: Path):  # (pandas.DataFrame of str, Path) -> pandas.DataFrame
+    """Typed columns; a row that is not a results row is named with its line (header = line 1)."""
+    import numpy as np
+    import pandas as pd
+
+    def fail(k: int, col: str, value: Any, valid: str) -> None:
+        raise ResultsFileError(f"{path} line {k + 2}: {col} {value!r} is not {valid}; the row is not a "
+                               "results row (remove it or use another folder)")
+
+    bad = np.flatnonzero(df["episode_id"].str.strip() == "")
+    if len(bad):
+        fail(int(bad[0]), "episode_id", df["episode_id"].iloc[bad[0]], "an episode id")
+    bad = np.flatnonzero(~df["outcome"].isin(OUTCOMES))
+    if len(bad):
+        fail(int(bad[0]), "outcome", df["outcome"].iloc[bad[0]], f"one of {list(OUTCOMES)}")
+    success = df["success"].str.lower()
+    bad = np.flatnonzero(~success.isin(list(_BOOL_TEXT)))
+    if len(bad):
+        fail(int(bad[0]), "success", df["success"].iloc[bad[0]], "True or False")
+    for col in COLUMNS:
+        if col in _DTYPES or col == "success":
+            continue
+        text = df[col]
+        values = pd.to_numeric(text.where(~text.isin(["", "nan", "NaN"])), errors="coerce")
+        bad = np.flatnonzero(values.isna().to_numpy() & ~text.isin(["", "nan", "NaN"]).to_numpy())
+        if len(bad):
+            fail(int(bad[0]), col, text.iloc[bad[0]], "a number")
+        df[col] = values
+    attempt = df["attempt"].to_numpy(float)
+    bad = np.flatnonzero(~(np.isfinite(attempt) & (attempt >= 1) & (attempt == np.round(attempt))))
+    if len(bad):
+        fail(int(bad[0]), "attempt", df["attempt"].iloc[bad[0]], "a whole number >= 1")
+    df["success"] = success.map(_BOOL_TEXT).astype(bool)
     return df
 
 

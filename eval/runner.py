@@ -16,7 +16,7 @@ from typing import Any, Callable
 
 import yaml
 from pml_sumo.eval.agents import available_agents, import_agent_modules
-from pml_sumo.eval.backends import make_backend
+from pml_sumo.eval.backends import check_backend_args, make_backend
 from pml_sumo.eval.plan import plan_batches
 from pml_sumo.eval.results import ResultsStore, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
@@ -35,6 +35,10 @@ def resolve_agents(matrix: Matrix) -> list[str]:
     explicit = bool(matrix.agents)
     requested = matrix.agents or DEFAULT_AGENTS
     town = get_town((matrix.towns if matrix.lane_suite else matrix.corl_towns)[0])
+    stray = [a for a, _ in matrix.agent_options if a not in requested]
+    if stray:
+        raise ConfigError(f"agent option(s) for {stray}, which the matrix does not run "
+                          f"(agents: {', '.join(requested)}); add the agent or drop the option")
     agents = available_agents(requested, town, explicit,
                               {a: dict(o) for a, o in matrix.agent_options})
     if not agents:
@@ -56,6 +60,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     `matrix.max_egos_per_session` egos per session wherever the scenarios allow.
     """
 
+    check_backend_args(backend, workers, address)   # before anything is written into out_dir
     if scenarios is None:
         agents = agents if agents is not None else resolve_agents(matrix)
         scenarios = matrix.scenarios(agents)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 from importlib import import_module
+from typing import NoReturn
 
 from pml_sumo.errors import PmlSumoError
 
@@ -35,9 +36,16 @@ def command_name(module_name: str) -> str:
     return module_name.rsplit(".", 1)[1].replace("_", "-")
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line (exit code 2, as argparse's)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see `{self.prog} --help`)\n")
+
+
 def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     """The parser of every subcommand, or of the subcommand `only` alone."""
-    parser = argparse.ArgumentParser(prog="pml-sumo", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="pml-sumo", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module_name in COMMAND_MODULES:
         if only is not None and command_name(module_name) != only:
@@ -57,8 +65,15 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args._run(args) or 0)
     except PmlSumoError as exc:
-        print(f"pml-sumo {args.command}: error: {exc}", file=sys.stderr)
+        print(f"pml-sumo {args.command}: error: {_one_line(str(exc))}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"pml-sumo {args.command}: interrupted; rerun the same command to resume", file=sys.stderr)
+        return 130
+
+
+def _one_line(text: str) -> str:
+    return " | ".join(line.strip() for line in text.strip().splitlines() if line.strip())
 
 
 if __name__ == "__main__":

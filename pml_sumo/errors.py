@@ -43,3 +43,24 @@ class ImageError(PmlSumoError, ValueError):
 
 class OsmImportError(PmlSumoError, ValueError):
     """An OpenStreetMap file cannot become a town: unreadable, no drivable road, or a name clash."""
+
+
+class DatasetError(PmlSumoError, ValueError):
+    """A dataset folder is incomplete or one of its files (dataset.json, a shard, a manifest) is malformed."""
+
+
+class ResultsFileError(PmlSumoError, ValueError):
+    """A results table (results.csv) holds a row or column that is not a results row."""
+
+
+class ResumeError(PmlSumoError, ValueError):
+    """A run would resume work started with other inputs or options (pass --force-resume or a new --out)."""
+
+
+class LockedError(PmlSumoError, RuntimeError):
+    """A results folder is held by another live run."""
+
+
+class WorkerError(PmlSumoError, RuntimeError):
+    """A worker process failed twice on the same task (its shard or batch is named)."""
+

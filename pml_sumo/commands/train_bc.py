@@ -30,6 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--precision", choices=["bf16", "fp32"], default="bf16",
                         help="training arithmetic: bf16 autocast (default) or fp32")
+    parser.add_argument("--force-resume", action="store_true",
+                        help="continue OUT/last even with other data or options, or without its optimizer state")
     parser.add_argument("--threads", type=int, default=0, help="torch threads (default: torch's choice)")
 
 
@@ -52,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = BCTrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
                         holdout_fraction=args.holdout, flip=not args.no_flip, n_bins=args.bins,
                         per_bin=args.per_bin, threads=args.threads, precision=args.precision)
-    result = train_bc(args.data, args.out, model_cfg, cfg, command=command_line(args))
+    result = train_bc(args.data, args.out, model_cfg, cfg, command=command_line(args), force_resume=args.force_resume)
     last = result["history"][-1]
     print(f"done: {len(result['history'])} epochs in {result['seconds']:.0f} s; last val MSE {last['val_mse']:.4f} "
           f"MAE {last['val_mae']:.4f}; best val MSE {result['best_val_mse']:.4f} -> {args.out}/best")

@@ -27,6 +27,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--precision", choices=["bf16", "fp32"], default="bf16",
                         help="training arithmetic: bf16 autocast (default; fast on AMX/AVX-512 CPUs) or fp32")
+    parser.add_argument("--force-resume", action="store_true",
+                        help="continue OUT/last even with other data or options, or without its optimizer state")
     parser.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
 
 
@@ -40,7 +42,8 @@ def run(args: argparse.Namespace) -> int:
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, loss=args.loss,
                       seed=args.seed, threads=args.threads,
                       precision=args.precision)
-    result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]))
+    result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]),
+                          force_resume=args.force_resume)
     last = result["history"][-1]
     print(f"done: {len(result['history'])} epochs; val identifiability {last['identifiability']:.3f}, "
           f"pred SSIM {last['pred_ssim']:.3f} vs copy {last['copy_ssim']:.3f} -> {args.out}")

@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from pml_sumo.data.shards import finished_shards, read_meta, write_meta, write_shard
+from pml_sumo.data.shards import check_workers, finished_shards, read_meta, write_meta, write_shard
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ProgressTracker, ReferencePath
@@ -299,6 +299,7 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
     """
 
 
+    check_workers(workers)   # before anything is written
     out_dir = Path(out_dir)
     collector = ExplorationCollector(config, expert)
     meta = collector.meta()

@@ -30,7 +30,14 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from pml_sumo.data.shards import finished_shards, read_manifest, read_meta, write_meta, write_shard
+from pml_sumo.data.shards import (
+    check_workers,
+    finished_shards,
+    read_manifest,
+    read_meta,
+    write_meta,
+    write_shard,
+)
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ReferencePath
@@ -288,6 +295,7 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
     """
 
 
+    check_workers(workers)   # before anything is written
     out_dir = Path(out_dir)
     collector = DemoCollector(config, expert, camera)
     meta = collector.meta()

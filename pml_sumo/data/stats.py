@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
 
-from pml_sumo.data.shards import finished_shards, read_manifest, read_meta
+from pml_sumo.data.shards import finished_shards, read_manifest, read_meta, verify_arrays
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.pieces import base_edge_of
 
@@ -19,6 +19,7 @@ from pml_sumo.towns.pieces import base_edge_of
 def dataset_stats(data_dir: Path) -> dict[str, Any]:
     meta = read_meta(data_dir)
     manifest = read_manifest(data_dir)
+    verify_arrays(data_dir)
     if manifest.empty:
         raise ConfigError(f"dataset {data_dir} has no finished shards yet")
     a = manifest["steering"].to_numpy()

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any, Callable
 
@@ -16,7 +17,7 @@ from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 from torch import nn
 
-from pml_sumo.errors import CheckpointError, ConfigError
+from pml_sumo.errors import CheckpointError, ConfigError, ResumeError
 from pml_sumo.utils.provenance import code_revision, file_sha256  # noqa: F401  (re-exported)
 
 WEIGHTS_FILE = "model.safetensors"
@@ -60,9 +61,21 @@ def read_card(ckpt_dir: str | Path) -> dict[str, Any]:
     if not path.exists():
         raise CheckpointError(f"no model card {path}; a checkpoint is a folder with {WEIGHTS_FILE} and {CARD_FILE}")
     try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise CheckpointError(f"model card {path} is not valid JSON: {exc}") from exc
+        card = json.loads(path.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise CheckpointError(f"model card {path} is not valid JSON: {exc}") from None
+    if not isinstance(card, dict):
+        raise CheckpointError(f"model card {path} must hold a JSON object, got {type(card).__name__}")
+    for key, kind in (("model_type", str), ("config", dict), ("weights_sha256", str)):
+        if key not in card:
+            raise CheckpointError(f"model card {path} lacks key {key!r} (a card has model_type, config, "
+                                  "tensors, weights_sha256)")
+        if not isinstance(card[key], kind):
+            raise CheckpointError(f"model card {path}: {key} {card[key]!r} must be a JSON {kind.__name__}")
+    if "history" in card and not (isinstance(card["history"], list)
+                                  and all(isinstance(h, dict) for h in card["history"])):
+        raise CheckpointError(f"model card {path}: history must be a list of per-epoch objects")
+    return card
 
 
 def update_card(ckpt_dir: str | Path, fields: dict[str, Any]) -> None:
@@ -89,14 +102,18 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
     if not weights.exists():
         raise CheckpointError(f"checkpoint {ckpt} has no {WEIGHTS_FILE}")
     digest = file_sha256(weights)
-    if card.get("weights_sha256") and digest != card["weights_sha256"]:
+    if digest != card["weights_sha256"]:
         raise CheckpointError(f"{weights} is corrupted or was replaced: sha256 {digest[:12]}... does not match "
                               f"the card's {str(card['weights_sha256'])[:12]}...")
     try:
         state = load_file(str(weights))
     except (SafetensorError, OSError, ValueError) as exc:
         raise CheckpointError(f"cannot read {weights}: {exc}") from exc
-    model = build(card["config"])
+    try:
+        model = build(card["config"])
+    except (TypeError, ValueError, KeyError) as exc:
+        raise CheckpointError(f"model card {ckpt / CARD_FILE}: config does not describe a {model_type!r} model "
+                              f"({type(exc).__name__}: {exc})") from None
     expected = {k: list(v.shape) for k, v in model.state_dict().items()}
     got = {k: list(v.shape) for k, v in state.items()}
     if expected != got:
@@ -138,25 +155,70 @@ def load_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:
     sd["state"] = state
     opt.load_state_dict(sd)
 
+OPTIMIZER_FILE = "optimizer.safetensors"
+
+
 def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
                     load: Callable[[Path], tuple[nn.Module, dict[str, Any]]], config: dict[str, Any],
-                    lr: float) -> tuple[nn.Module, torch.optim.Optimizer, list[dict[str, Any]]]:
-    """`(model, Adam, history)`: resumed from `last_dir` if it holds a checkpoint of this config, else fresh.
+                    lr: float, inputs: dict[str, Any] | None = None, force: bool = False,
+                    ) -> tuple[nn.Module, torch.optim.Optimizer, list[dict[str, Any]], dict[str, Any] | None]:
+    """`(model, Adam, history, previous card)`: resumed from `last_dir` if it holds a checkpoint, else fresh
+    (previous card None).
 
-    Models are put in channels-last layout (faster convolutions on CPU). A checkpoint of another
-    config is refused rather than overwritten.
+    A checkpoint of another model config is refused rather than overwritten. `inputs` (data
+    fingerprint, training options) must equal those the checkpoint recorded, and its optimizer state
+    must be there, unless `force`: a resumed run never silently continues on other data or with a
+    fresh Adam. Models are put in channels-last layout (faster convolutions on CPU).
     """
     history: list[dict[str, Any]] = []
+    previous = None
     if (Path(last_dir) / CARD_FILE).exists():
-        model, card = load(Path(last_dir))
-        if card["config"] != config:
-            raise ConfigError(f"{last_dir} was trained with config {card['config']}, not {config}; "
+        model, previous = load(Path(last_dir))
+        if previous["config"] != config:
+            raise ConfigError(f"{last_dir} was trained with config {previous['config']}, not {config}; "
                               "use another --out to start afresh")
-        history = card.get("history", [])
+        history = list(previous.get("history", []))
+        recorded = previous.get("inputs")
+        if recorded is None and "data" in previous:   # cards from before `inputs` was recorded
+            recorded = {"data_fingerprint": (previous.get("data") or {}).get("fingerprint")}
+        if inputs is not None and recorded is not None and not force:
+            diff = {k: (recorded.get(k), inputs.get(k)) for k in sorted(set(recorded) | set(inputs))
+                    if k in inputs and recorded.get(k) != inputs.get(k)}
+            if diff:
+                raise ResumeError(f"{last_dir} was trained with other inputs (recorded, now): {_short(diff)}; "
+                                  "pass --force-resume to continue it anyway, or choose a new --out")
+        if history and not (Path(last_dir) / OPTIMIZER_FILE).exists() and not force:
+            raise ResumeError(f"{last_dir} has {len(history)} epoch(s) but no {OPTIMIZER_FILE}; resuming would "
+                              "restart Adam from scratch: pass --force-resume to accept that, or choose a new --out")
     else:
         model = build()
     model = model.to(memory_format=torch.channels_last)
     opt = torch.optim.Adam(model.parameters(), lr=lr)
-    if history and (Path(last_dir) / "optimizer.safetensors").exists():
-        load_optimizer_state(opt, Path(last_dir) / "optimizer.safetensors")
-    return model, opt, history
+    if history and (Path(last_dir) / OPTIMIZER_FILE).exists():
+        try:
+            load_optimizer_state(opt, Path(last_dir) / OPTIMIZER_FILE)
+        except Exception as exc:  # any failure to restore means the file does not fit this model
+            raise CheckpointError(f"cannot restore {Path(last_dir) / OPTIMIZER_FILE}: {type(exc).__name__}: "
+                                  f"{str(exc).splitlines()[0] if str(exc) else ''}") from None
+    return model, opt, history, previous
+
+
+def resume_inputs(fingerprint: str, cfg: Any) -> dict[str, Any]:
+    """What a resumed run must share with the run it continues: the data and the training options
+    (all but `epochs`, which a resume may extend, and `threads`)."""
+    return {"data_fingerprint": fingerprint,
+            "train": {k: v for k, v in asdict(cfg).items() if k not in ("epochs", "threads")}}
+
+
+def resumed_inputs_log(previous: dict[str, Any] | None, inputs: dict[str, Any], epoch: int) -> list[dict[str, Any]]:
+    """The card's `resumed_with` list: earlier entries plus one when a forced resume changed the inputs."""
+    log = list((previous or {}).get("resumed_with", []))
+    if previous is not None and previous.get("inputs", inputs) != inputs:
+        log.append({"at_epoch": epoch, "previous_inputs": previous.get("inputs"),
+                    "previous_data": previous.get("data")})
+    return log
+
+
+def _short(diff: dict[str, Any], limit: int = 400) -> str:
+    text = ", ".join(f"{k}: {a!r} -> {b!r}" for k, (a, b) in diff.items())
+    return text if len(text) <= limit else text[:limit] + " ..."

@@ -216,6 +216,29 @@ def _junction_commands(net: Any, taken: list[tuple[str, Any]], lane_ids: list[st
     return out
 
 
+def _int_value(value: Any, key: str, where: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TrackFileError(f"{where}: {key} {value!r} must be an integer lane index (0 = rightmost)")
+    return value
+
+
+def _int_list(value: Any, key: str, where: str) -> list[int]:
+    if not isinstance(value, list):
+        raise TrackFileError(f"{where}: {key!r} must be a list of lane indices, got {value!r}")
+    return [_int_value(v, f"{key} entry", where) for v in value]
+
+
+def _edge_list(value: Any, where: str) -> list[str]:
+    """Edge ids from a YAML list (ids may be numbers, as in OSM imports); a bare string is an error."""
+    if not isinstance(value, list):
+        raise TrackFileError(f"{where}: 'edges' must be a list of edge ids, got {value!r} "
+                             f"(write [{value!r}] for one edge)")
+    for e in value:
+        if isinstance(e, bool) or not isinstance(e, (str, int)) or str(e) == "":
+            raise TrackFileError(f"{where}: edge id {e!r} must be a non-empty string or integer")
+    return [str(e) for e in value]
+
+
 def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -> TrackVariant:
     """Validate one variant spec against the network and compute its centreline."""
     unknown = set(spec) - VARIANT_KEYS
@@ -224,16 +247,16 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
     for key in ("edges", "start", "end"):
         if key not in spec:
             raise TrackFileError(f"{where}: missing key {key!r}")
-    edges = [str(e) for e in spec["edges"]]
+    edges = _edge_list(spec["edges"], where)
     if not edges:
         raise TrackFileError(f"{where}: 'edges' is empty")
-    lanes = [int(v) for v in spec["lanes"]] if "lanes" in spec else None
+    lanes = _int_list(spec["lanes"], "lanes", where) if "lanes" in spec else None
     if lanes and len(lanes) > len(edges):
         raise TrackFileError(f"{where}: 'lanes' has {len(lanes)} entries for {len(edges)} edges")
     edges, source = expand_split_edges(net, edges, where)
     if lanes:
         lanes = [lanes[k] for k in source if k < len(lanes)]
-    lane_ids, taken = _lane_sequence(net, edges, lanes, int(spec.get("lane", 0)), where)
+    lane_ids, taken = _lane_sequence(net, edges, lanes, _int_value(spec.get("lane", 0), "lane", where), where)
     pieces, first_vertex, n_vertices = [], {}, 0
     for lid in lane_ids:
         shape = np.asarray(net.getLane(lid).getShape3D(), dtype=float)
@@ -370,6 +393,9 @@ def load_tracks(net: Any, path: Path) -> dict[str, Track]:
         if kind not in TRACK_KINDS:
             raise TrackFileError(f"{where}: kind {kind!r} is not one of {list(TRACK_KINDS)}")
         variants = []
+        if not isinstance(tspec.get("variants") or [], list):
+            raise TrackFileError(f"{where}: 'variants' must be a list of variant mappings, "
+                                 f"got {tspec.get('variants')!r}")
         for i, vspec in enumerate(tspec.get("variants") or []):
             vwhere = f"{where}, variant {i}"
             if not isinstance(vspec, dict):

@@ -16,6 +16,7 @@ import torch
 
 from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
 from pml_sumo.driving.dynamics import BicycleConfig, step
+from pml_sumo.errors import ConfigError
 from pml_sumo.towns.town import load_town
 from pml_sumo.training.metrics import DEFAULT_CANDIDATES, forward_metrics
 from pml_sumo.utils.ssim import ssim_batch
@@ -51,11 +52,20 @@ def exact_identifiability(data_dir: Path, manifest: pd.DataFrame, future: np.nda
 def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: list[Path],
                      max_pairs: int = 1000, seed: int = 0, ceiling: bool = True) -> pd.DataFrame:
     """One row per dataset: the training town is scored on its held-out places only."""
+    if isinstance(max_pairs, bool) or not isinstance(max_pairs, int) or max_pairs < 1:
+        raise ConfigError(f"max_pairs={max_pairs!r} must be a positive integer")
+    size = int(model.config.image_size_px)
+    metas = {}
+    for d in data_dirs:  # check every dataset before scoring any
+        metas[str(d)] = read_meta(Path(d))
+        if metas[str(d)]["image_size_px"] != size:
+            raise ConfigError(f"dataset {d} holds {metas[str(d)]['image_size_px']} px masks but the model "
+                              f"expects {size} px; collect it with --image-size {size}")
     rows = []
     held = set((card.get("data") or {}).get("held_out_sections") or [])
     for d in data_dirs:
         d = Path(d)
-        meta = read_meta(d)
+        meta = metas[str(d)]
         arrays = load_arrays(d, ("obs", "future", "steering"))
         manifest = read_manifest(d)
         same_data = str(Path((card.get("data") or {}).get("dir", ""))) == str(d)
@@ -63,6 +73,9 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
         idx = np.flatnonzero(mask)
         idx = np.random.default_rng(seed).permutation(idx)[:max_pairs]
         idx.sort()
+        if not len(idx):
+            raise ConfigError(f"dataset {d} has no pairs to score (held-out places of the training data: "
+                              f"{len(held)})")
         to = lambda x: torch.from_numpy(x[idx].astype(np.float32) / 255.0)[:, None]  # noqa: E731
         m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"][idx]),
                             to(arrays["future"]))

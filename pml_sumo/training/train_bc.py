@@ -25,7 +25,7 @@ from pml_sumo.data.demos import balance_indices, steering_bins
 from pml_sumo.data.shards import dataset_fingerprint, load_arrays, place_split, read_manifest, read_meta
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.bc import BCConfig, BCNet
-from pml_sumo.models.checkpoint import resume_or_start, save_checkpoint, save_optimizer_state
+from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_bc_model
 from pml_sumo.plots.training_curves import plot_bc_history
@@ -156,7 +156,7 @@ def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, bat
 
 
 def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainConfig, command: str = "",
-             progress: bool = True) -> dict[str, Any]:
+             progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
     """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`."""
 
     out_dir = Path(out_dir)
@@ -175,12 +175,17 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
               f"({info['per_bin']} per bin, {info['unique_train_items']} distinct); "
               f"validation {info['n_val']} from {len(info['held_out_sections'])} held-out sections", flush=True)
     last = out_dir / "last"
-    model, opt, history = resume_or_start(last, lambda: BCNet(model_cfg), load_bc_model, model_cfg.to_dict(), cfg.lr)
+    fingerprint = dataset_fingerprint(Path(data_dir))
+    inputs = resume_inputs(fingerprint, cfg)
+    model, opt, history, previous = resume_or_start(last, lambda: BCNet(model_cfg), load_bc_model,
+                                                    model_cfg.to_dict(), cfg.lr, inputs, force_resume)
     start_epoch = len(history)
+    if previous is not None and progress:
+        print(f"resuming {out_dir} after epoch {start_epoch} of {cfg.epochs}", flush=True)
+    resumed_with = resumed_inputs_log(previous, inputs, start_epoch)
     rng = np.random.default_rng(cfg.seed)
     for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
         rng.permutation(len(train))
-    fingerprint = dataset_fingerprint(Path(data_dir))
     best = min((h["val_mse"] for h in history), default=np.inf)
     data_card = {"dir": str(data_dir), "fingerprint": fingerprint, "town": info["meta"]["config"].get("town"),
                  "n_samples": info["n_samples"], "by_kind": info["by_kind"], "n_train_raw": info["n_train_raw"],
@@ -217,7 +222,8 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
             print(json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in entry.items()}), flush=True)
         card = {"command": command, "train": asdict(cfg), "history": history, "data": data_card,
                 "image_size_px": model_cfg.image_size_px, "metrics": metrics,
-                "train_time_s": sum(h["epoch_time_s"] for h in history)}
+                "train_time_s": sum(h["epoch_time_s"] for h in history), "inputs": inputs,
+                **({"resumed_with": resumed_with} if resumed_with else {})}
         save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
         save_optimizer_state(opt, last / "optimizer.safetensors")
         if metrics["val_mse"] <= best:

@@ -15,7 +15,7 @@ from tqdm import tqdm
 from pml_sumo.data.pairs import load_pair_splits
 from pml_sumo.data.shards import dataset_fingerprint
 from pml_sumo.errors import ConfigError
-from pml_sumo.models.checkpoint import resume_or_start, save_checkpoint, save_optimizer_state
+from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_forward_model
@@ -58,8 +58,11 @@ def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch
 
 
 def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
-                  command: str = "", progress: bool = True) -> dict[str, Any]:
-    """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve."""
+                  command: str = "", progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
+    """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve.
+
+    A resume refuses other data or training options, or a missing optimizer state, unless `force_resume`.
+    """
 
     out_dir = Path(out_dir)
     if cfg.threads:
@@ -71,16 +74,20 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
         raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
                           f"pass --image-size {size}")
     last = out_dir / "last"
-    model, opt, history = resume_or_start(last, lambda: ForwardModel(model_cfg), load_forward_model,
-                                          model_cfg.to_dict(), cfg.lr)
+    fingerprint = dataset_fingerprint(data_dir)
+    inputs = resume_inputs(fingerprint, cfg)
+    model, opt, history, previous = resume_or_start(last, lambda: ForwardModel(model_cfg), load_forward_model,
+                                                    model_cfg.to_dict(), cfg.lr, inputs, force_resume)
     start_epoch = len(history)
+    if previous is not None and progress:
+        print(f"resuming {out_dir} after epoch {start_epoch} of {cfg.epochs}", flush=True)
+    resumed_with = resumed_inputs_log(previous, inputs, start_epoch)
     rng = np.random.default_rng(cfg.seed)
     for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
         rng.permutation(len(train))
     n_val = min(len(val), cfg.val_pairs_max)
     val_idx = np.random.default_rng(cfg.seed + 1).permutation(len(val))[:n_val]
     vo, va, vf = val.batch(val_idx)
-    fingerprint = dataset_fingerprint(data_dir)
     best = min((h["val_loss"] for h in history), default=np.inf)
     for epoch in range(start_epoch, cfg.epochs):
         model.train()
@@ -115,7 +122,8 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
                          "horizon_steps": info["meta"].get("horizon_steps"),
                          "control_period_s": info["meta"].get("control_period_s"),
                          "camera": info["meta"].get("camera")},
-                 "image_size_px": model_cfg.image_size_px, "metrics": metrics}
+                 "image_size_px": model_cfg.image_size_px, "metrics": metrics, "inputs": inputs,
+                **({"resumed_with": resumed_with} if resumed_with else {})}
         save_checkpoint(model, last, MODEL_TYPE, model_cfg.to_dict(), dict(card))
         save_optimizer_state(opt, last / "optimizer.safetensors")
         if val_loss <= best:

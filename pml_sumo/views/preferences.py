@@ -150,9 +150,14 @@ def route_views(town: Town, view: EgoView, lead_m: float, hold_m: float, lookahe
 
 def load_preference_png(path: str | Path, shape: tuple[int, int] | None = None) -> np.ndarray:
     """A preference mask from a grey PNG; resized (nearest) to `shape` if given."""
-    img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise ImageError(f"cannot read preference image {path} (expected a grey PNG)")
+    if img.ndim != 2:
+        raise ImageError(f"preference image {path} has {img.shape[2]} colour channels; expected a single-channel "
+                         "grey PNG (road 255, elsewhere 0), e.g. one written by save_preference_png")
+    if img.dtype != np.uint8:
+        raise ImageError(f"preference image {path} has {img.dtype} pixels; expected an 8-bit grey PNG")
     if shape is not None and img.shape != tuple(shape):
         img = cv2.resize(img, (shape[1], shape[0]), interpolation=cv2.INTER_NEAREST)
     return img.astype(np.uint8)
