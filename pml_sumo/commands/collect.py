@@ -6,6 +6,7 @@ from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
 from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
+from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "collect"
 HELP = "Collect exploration pairs (o_t, a, o_{t+H}) with a zigzag policy; resumes an interrupted run."
@@ -37,6 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output_dir(args.out, "--out")
     options = dict(COLLECT_PRESETS[args.preset])
     for key, value in (("pairs", args.pairs), ("image_size_px", args.image_size), ("egos", args.egos),
                        ("shard_size", args.shard_size)):

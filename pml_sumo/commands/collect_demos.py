@@ -6,6 +6,7 @@ from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
 from pml_sumo.data.demos import DEMO_PRESETS, DemoConfig, camera_from, collect_demos, demo_stats
+from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "collect-demos"
 HELP = ("Record expert (mp) demonstrations over every lane of a town plus recovery manoeuvres, "
@@ -34,6 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output_dir(args.out, "--out")
     options = dict(DEMO_PRESETS[args.preset])
     for key, value in (("demos", args.demos), ("recovery", args.recovery), ("image_size_px", args.image_size),
                        ("egos", args.egos), ("shard_size", args.shard_size)):

@@ -5,6 +5,7 @@ import argparse
 from pathlib import Path
 
 from pml_sumo.data.stats import dataset_stats, save_histogram_png
+from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "dataset-stats"
 HELP = ("Print a dataset's size, steering histogram (0.1 bins), deviation spread and pairs per road; "
@@ -18,6 +19,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.output:
+        check_output_file(args.output, (".png",), "-o/--output")
     stats = dataset_stats(args.data)
     print(f"{args.data}: {stats['pairs']} pairs ({stats['pairs'] * 2} with flips), {stats['shards']} shards, "
           f"{stats['image_size_px']} px, H={stats['horizon_steps']} x {stats['control_period_s']} s")

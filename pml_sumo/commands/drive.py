@@ -4,11 +4,13 @@ from __future__ import annotations
 import argparse
 
 from pml_sumo.driving.episode import run_episodes
+from pml_sumo.errors import ConfigError
 from pml_sumo.eval.agents import build_agent
 from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
 from pml_sumo.plots.trajectory_plot import save_trajectory_png
 from pml_sumo.sim.session import SessionConfig
 from pml_sumo.towns.town import load_town
+from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "drive"
 HELP = "Drive one track variant of a town with an agent; print the outcome and deviation."
@@ -46,10 +48,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # output paths and formats first: nothing is driven for an output that cannot be written
+    if args.video:
+        check_output_file(args.video, (".mp4", ".gif"), "--video")
+    if args.records:
+        check_output_file(args.records, (".csv",), "--records")
+    if args.plot:
+        check_output_file(args.plot, (".png",), "--plot")
     town = load_town(args.town)
     variant = town.variant(args.track, args.lane)
     # agents that need masks (pml, oracle-pml) get the town's ego-view renderer with them
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
+    if args.video and not agent.needs_masks:
+        raise ConfigError(f"--video shows an agent's masks and decisions, but agent {args.agent!r} sees no masks; "
+                          "use a mask agent (pml, oracle-pml, pml-route, bc, ...)")
     if args.video:
         agent = DecisionRecorder(agent)
     run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh, renderer=renderer,

@@ -5,9 +5,11 @@ import argparse
 import sys
 from pathlib import Path
 
+from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import update_card
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.training.evaluate_forward import evaluate_forward, save_prediction_grid, time_per_candidate_ms
+from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "eval-forward"
 HELP = ("Report prediction SSIM, the copy-current-frame baseline and action identifiability (with the exact "
@@ -26,6 +28,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.max_pairs < 1:
+        raise ConfigError(f"--max-pairs {args.max_pairs} must be a positive number of pairs")
+    if args.grid:
+        check_output_file(args.grid, (".png",), "--grid")
+    if args.csv:
+        check_output_file(args.csv, (".csv",), "--csv")
     model_dir = args.model or shipped_model_dir("forward")
     model, card = load_forward_model(model_dir)
     table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=not args.no_ceiling)

@@ -10,6 +10,7 @@ from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "evaluate"
 HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
@@ -83,6 +84,9 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     progress = not args.no_progress
+    check_output_dir(args.out, "--out")
+    if args.report:
+        check_output_dir(args.report, "--report")
     if args.report_only:
         if not args.report:
             raise ConfigError("--report-only needs --report DIR")

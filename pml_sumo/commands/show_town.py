@@ -5,6 +5,7 @@ import argparse
 
 from pml_sumo.plots.town_plot import save_town_png
 from pml_sumo.towns.town import load_town
+from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "show-town"
 HELP = "Draw a town (map, river and bridges, tracks with their ids) to a PNG file."
@@ -17,6 +18,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.output:
+        check_output_file(args.output, (".png",), "-o/--output")
     town = load_town(args.town)
     out = save_town_png(town, args.output or f"{town.name}.png", args.tracks)
     lanes = sum(len(e.getLanes()) for e in town.net.getEdges(withInternal=False))

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from pml_sumo.models.bc import BC_PRESETS
 from pml_sumo.training.train_bc import BCTrainConfig, train_bc
+from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "train-bc"
 HELP = ("Train the BC network (the paper's CNN) on demonstrations with flips and steering-bin balancing; "
@@ -47,6 +48,7 @@ def command_line(args: argparse.Namespace) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output_dir(args.out, "--out")
 
     model_cfg = BC_PRESETS[args.preset]
     if args.image_size is not None:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 from pml_sumo.models.forward import PRESETS
 from pml_sumo.training.train_forward import TrainConfig, train_forward
+from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "train-forward"
 HELP = "Train the forward transition model on a dataset; resumes from OUT/last; writes OUT/best and a curve."
@@ -33,6 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    check_output_dir(args.out, "--out")
 
     model_cfg = PRESETS[args.preset]
     if args.image_size is not None:
