@@ -2,13 +2,18 @@
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from pml_sumo.eval.backends import check_backend_args
 from pml_sumo.eval.report import write_report
+from pml_sumo.eval.results import ERROR
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import Matrix, load_matrix_config, matrix_from_dict, perturbation_from
+
+from pml_sumo.errors import EvaluationError
 
 
 def build_matrix(config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | None = None,
@@ -51,8 +56,11 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
     """Run the matrix and return its episodes' final rows (`pandas.DataFrame`, columns
     `pml_sumo.eval.results.COLUMNS`).
 
-    Results go to `out_dir` (default: a new temporary folder, kept; its path is in
-    `df.attrs["results_dir"]`); a rerun into the same folder skips finished episodes.
+    Results go to `out_dir` (default: a new temporary folder, kept after a successful run; its
+    path is in `df.attrs["results_dir"]`; removed if the run fails); a rerun into the same folder
+    skips finished episodes. Raises `EvaluationError` when every episode failed. Safe to call from
+    a script without an `if __name__ == "__main__":` guard: workers do not re-run the script
+    (agents defined in the script must live in a module named in `agent_modules`).
     report_dir: also write the report there. backend: `local` (process pool, `workers`
     processes, default every core) or `ray` (`address` of a cluster, default a local instance).
     """
@@ -61,11 +69,22 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
                           lane_suite=lane_suite, agent_options=agent_options,
                           agent_modules=agent_modules,
                           max_egos_per_session=max_egos_per_session)
-    out = Path(out_dir) if out_dir is not None else Path(tempfile.mkdtemp(prefix="pml_sumo_eval_"))
-    df = run_matrix(matrix, out, backend=backend, workers=workers, address=address,
-                    progress=progress)
-    if report_dir is not None:
-        write_report(out, report_dir, progress=progress)
+    check_backend_args(backend, workers, address)
+    temporary = out_dir is None
+    out = Path(tempfile.mkdtemp(prefix="pml_sumo_eval_")) if temporary else Path(out_dir)
+    try:
+        df = run_matrix(matrix, out, backend=backend, workers=workers, address=address,
+                        progress=progress)
+        if len(df) and bool((df["outcome"] == ERROR).all()):
+            first = df["reason"].iloc[0]
+            where = "" if temporary else f"; tracebacks in {out / 'errors'}"
+            raise EvaluationError(f"all {len(df)} episodes failed (first: {first}){where}")
+        if report_dir is not None:
+            write_report(out, report_dir, progress=progress)
+    except BaseException:
+        if temporary:   # nothing worth keeping: a failed run leaves no temporary folder behind
+            shutil.rmtree(out, ignore_errors=True)
+        raise
     df.attrs["results_dir"] = str(out)
     return df
 

@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import os
+import shutil
 import signal
 import socket
+import tempfile
 import traceback
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait as wait_ready
@@ -20,6 +22,7 @@ from pml_sumo.eval.ray_backend import RayBackend
 from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.utils.worker_processes import enable_fault_log, fault_log_tail, main_module_hidden
 
 BACKENDS = ("local", "ray")
 
@@ -65,9 +68,10 @@ def default_workers() -> int:
 
 
 # -- local pool ------------------------------------------------------------------------------------
-def _worker_main(conn: Any) -> None:
+def _worker_main(conn: Any, fault_log: str | None = None) -> None:
     """Loop of a local worker: receive a batch, run it, send ("ok"|"error", batch_id, payload)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # the driver decides when workers stop
+    enable_fault_log(fault_log)
     while True:
         try:
             batch = conn.recv()
@@ -89,6 +93,7 @@ class _Worker:
     conn: Any
     batch: Batch | None = None
     name: str = field(default="")
+    log: str = ""
 
 
 class LocalBackend:
@@ -100,16 +105,21 @@ class LocalBackend:
             raise ConfigError(f"workers must be an int in 1..512, got {workers!r}")
         self.slots = n
         self._ctx = mp.get_context("spawn")
+        self._log_dir = tempfile.mkdtemp(prefix="pml_sumo_eval_workers_")
+        self._n_spawned = 0
         self._workers = [self._spawn() for _ in range(n)]
         self.replaced = 0
 
     def _spawn(self) -> _Worker:
         parent, child = self._ctx.Pipe(duplex=True)
-        proc = self._ctx.Process(target=_worker_main, args=(child,), daemon=True,
+        log = os.path.join(self._log_dir, f"worker{self._n_spawned}.log")
+        self._n_spawned += 1
+        proc = self._ctx.Process(target=_worker_main, args=(child, log), daemon=True,
                                  name="pml-sumo-eval-worker")
-        proc.start()
+        with main_module_hidden():   # workers never re-run the caller's script
+            proc.start()
         child.close()
-        return _Worker(proc, parent, name=f"{socket.gethostname()}:{proc.pid}")
+        return _Worker(proc, parent, name=f"{socket.gethostname()}:{proc.pid}", log=log)
 
     @property
     def in_flight(self) -> int:
@@ -160,9 +170,10 @@ class LocalBackend:
             code = w.process.exitcode
             how = (f"killed by signal {-code}" if code is not None and code < 0
                    else f"exit code {code}")
-            done.append(Completion(batch, error=f"worker {w.name} died ({how}) while running "
-                                   f"{len(batch.scenarios)} episode(s)", worker=w.name,
-                                   worker_died=True))
+            tail = fault_log_tail(w.log)
+            text = (f"worker {w.name} died ({how}) while running {len(batch.scenarios)} episode(s)"
+                    + (f"\nthe worker's traceback (faulthandler):\n{tail}" if tail else ""))
+            done.append(Completion(batch, error=text, worker=w.name, worker_died=True))
             w.conn.close()
             self._workers[self._workers.index(w)] = self._spawn()
             self.replaced += 1
@@ -184,3 +195,4 @@ class LocalBackend:
                 w.process.join(timeout=5.0)
             w.conn.close()
         self._workers = []
+        shutil.rmtree(self._log_dir, ignore_errors=True)

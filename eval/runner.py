@@ -9,6 +9,7 @@ stopped.
 from __future__ import annotations
 
 import os
+import sys
 import warnings
 from collections import deque
 from pathlib import Path
@@ -25,6 +26,7 @@ from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.utils.run_lock import RunLock
 
 RowHook = Callable[[dict[str, Any]], None]
 
@@ -67,7 +69,12 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     else:
         agents = sorted({s.agent for s in scenarios})
     out = Path(out_dir)
-    store = ResultsStore(out).open()
+    lock = RunLock(out).acquire()      # one run per results folder
+    try:
+        store = ResultsStore(out).open()
+    except BaseException:
+        lock.release()
+        raise
     try:
         _write_matrix(out, matrix, agents)
         finished = store.finished_ids()
@@ -75,6 +82,9 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         todo = [(sc, attempts.get(sc.episode_id, 0) + 1) for sc in scenarios
                 if sc.episode_id not in finished]
         retry_from = {sc.episode_id: a for sc, a in todo}   # first attempt of this run
+        n_done = len(scenarios) - len(todo)
+        if n_done and progress:
+            print(f"resuming {out}: {n_done} of {len(scenarios)} episodes already finished", file=sys.stderr)
         bar = tqdm(total=len(scenarios), initial=len(scenarios) - len(todo), unit="ep",
                    desc="evaluate", disable=not progress, dynamic_ncols=True)
         n_ok = n_err = 0
@@ -102,7 +112,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                             if on_row:
                                 on_row(row)
                         continue
-                    summary = _summary(done.error)
+                    summary = (done.error.splitlines()[0] if done.worker_died
+                               else _summary(done.error))
                     size = len(done.batch.scenarios)
                     for sc, attempt in zip(done.batch.scenarios, done.batch.attempts):
                         reason = summary if size == 1 else f"{summary} (session of {size} egos)"
@@ -127,6 +138,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         return _final(final_rows, store, scenarios)
     finally:
         store.close()
+        lock.release()
 
 
 def _final(final_rows: Callable, store: Any, scenarios: list[Scenario]):

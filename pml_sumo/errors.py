@@ -53,7 +53,7 @@ class ResultsFileError(PmlSumoError, ValueError):
     """A results table (results.csv) holds a row or column that is not a results row."""
 
 
-class ResumeError(PmlSumoError, ValueError):
+class ResumeError(ConfigError):
     """A run would resume work started with other inputs or options (pass --force-resume or a new --out)."""
 
 
@@ -64,3 +64,7 @@ class LockedError(PmlSumoError, RuntimeError):
 class WorkerError(PmlSumoError, RuntimeError):
     """A worker process failed twice on the same task (its shard or batch is named)."""
 
+
+
+class EvaluationError(PmlSumoError, RuntimeError):
+    """An evaluation produced no result: every episode failed (their tracebacks are under errors/)."""

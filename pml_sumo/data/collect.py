@@ -11,8 +11,8 @@ exactly. Shard k draws everything from `seed` and k alone, so a resumed run yiel
 from __future__ import annotations
 
 import math
-import multiprocessing as mp
 import os
+import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -22,16 +22,25 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from pml_sumo.data.shards import check_workers, finished_shards, read_meta, write_meta, write_shard
+from pml_sumo.data.shards import (
+    check_workers,
+    finished_shards,
+    read_meta,
+    shard_stem,
+    write_meta,
+    write_shard,
+)
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.driving.stepper import EgoBatch
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import ConfigError, ResumeError
 from pml_sumo.towns.lane_graph import LaneGraph, LaneRoute
 from pml_sumo.towns.pieces import section_label
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.provenance import code_revision
+from pml_sumo.utils.run_lock import RunLock
+from pml_sumo.utils.worker_processes import run_tasks
 from pml_sumo.views.ego_view import EgoView
 
 if TYPE_CHECKING:
@@ -296,11 +305,16 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
     """Collect (or resume) a dataset into `out_dir` using `workers` processes (0: every core).
 
     expert: a picklable factory of the recovery policy (an `Agent`), e.g. the `mp` agent's class.
+    `out_dir` is locked while the run owns it; a dead worker's shard is re-run once (see
+    `pml_sumo.utils.worker_processes.run_tasks`), a second failure names the shard.
     """
-
-
     check_workers(workers)   # before anything is written
-    out_dir = Path(out_dir)
+    with RunLock(out_dir):
+        return _collect_locked(config, Path(out_dir), expert, workers, progress)
+
+
+def _collect_locked(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers: int,
+                    progress: bool) -> dict[str, Any]:
     collector = ExplorationCollector(config, expert)
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
@@ -309,10 +323,13 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
         old_cfg = {"steering_sampler": "uniform", "markings": False, "road_share": 0.0, **old.get("config", {})}
         if old_cfg != meta["config"]:
             diff = {k: (old_cfg.get(k), v) for k, v in meta["config"].items() if old_cfg.get(k) != v}
-            raise ConfigError(f"{out_dir} holds a dataset collected with other options {diff}; "
+            raise ResumeError(f"{out_dir} holds a dataset collected with other options {diff}; "
                               "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
-    todo = [i for i in range(config.n_shards) if i not in set(finished_shards(out_dir))]
+    done = set(finished_shards(out_dir))
+    todo = [i for i in range(config.n_shards) if i not in done]
+    if done and progress:
+        print(f"resuming {out_dir}: {len(done)} of {config.n_shards} shards already collected", file=sys.stderr)
     workers = workers or (os.cpu_count() or 1)
     t0 = time.time()
     bar = tqdm(total=config.pairs, initial=config.pairs - sum(config.shard_pairs(i) for i in todo),
@@ -324,10 +341,11 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
             write_shard(out_dir, i, arrays, manifest)
             bar.update(config.shard_pairs(i))
     else:
-        ctx = mp.get_context("spawn")
-        with ctx.Pool(min(workers, len(todo))) as pool:
-            for done in pool.imap_unordered(_collect_worker, [(cfg_dict, expert, [i], str(out_dir)) for i in todo]):
-                bar.update(sum(config.shard_pairs(i) for i in done))
+        run_tasks(_collect_worker, [(cfg_dict, expert, [i], str(out_dir)) for i in todo], workers,
+                  describe=lambda task: f"{shard_stem(task[2][0])} of {out_dir}",
+                  on_done=lambda task, indices: bar.update(sum(config.shard_pairs(i) for i in indices)),
+                  on_retry=lambda task, reason: print(f"{reason} while collecting {shard_stem(task[2][0])}; "
+                                                      "re-running it", file=sys.stderr))
     bar.close()
     elapsed = time.time() - t0
     n_new = sum(config.shard_pairs(i) for i in todo)

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import json
 import math
-import multiprocessing as mp
 import os
+import sys
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -35,6 +35,7 @@ from pml_sumo.data.shards import (
     finished_shards,
     read_manifest,
     read_meta,
+    shard_stem,
     write_meta,
     write_shard,
 )
@@ -42,11 +43,13 @@ from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.interface import Agent, TrackInfo
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.driving.stepper import EgoBatch
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import ConfigError, ResumeError
 from pml_sumo.models.loading import shipped_model_dir
 from pml_sumo.towns.lane_graph import LaneGraph
 from pml_sumo.towns.pieces import section_label
 from pml_sumo.towns.town import load_town
+from pml_sumo.utils.run_lock import RunLock
+from pml_sumo.utils.worker_processes import run_tasks
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 
 DEMO, RECOVERY = "demo", "recovery"
@@ -292,11 +295,16 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
     """Collect (or resume) demonstrations into `out_dir` with `workers` processes (0: every core).
 
     expert: a picklable factory of the demonstrating policy, e.g. the `mp` agent's class.
+    `out_dir` is locked while the run owns it; a dead worker's shard is re-run once, a second
+    failure names the shard.
     """
-
-
     check_workers(workers)   # before anything is written
-    out_dir = Path(out_dir)
+    with RunLock(out_dir):
+        return _collect_demos_locked(config, Path(out_dir), expert, camera, workers, progress)
+
+
+def _collect_demos_locked(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent],
+                          camera: dict[str, Any] | None, workers: int, progress: bool) -> dict[str, Any]:
     collector = DemoCollector(config, expert, camera)
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
@@ -304,11 +312,13 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
         for key in ("config", "camera"):
             if old.get(key) != meta[key]:
                 diff = {k: (old.get(key, {}).get(k), v) for k, v in meta[key].items() if old.get(key, {}).get(k) != v}
-                raise ConfigError(f"{out_dir} holds demonstrations collected with another {key} {diff}; "
+                raise ResumeError(f"{out_dir} holds demonstrations collected with another {key} {diff}; "
                                   "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
     done = set(finished_shards(out_dir))
     todo = [i for i in range(config.n_shards) if i not in done]
+    if done and progress:
+        print(f"resuming {out_dir}: {len(done)} of {config.n_shards} shards already collected", file=sys.stderr)
     total = config.demos + config.recovery
     workers = workers or (os.cpu_count() or 1)
     t0 = time.time()
@@ -320,11 +330,12 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
             write_shard(out_dir, i, arrays, manifest)
             bar.update(config.shard_samples(i))
     else:
-        ctx = mp.get_context("spawn")
         jobs = [(config.to_dict(), expert, camera, [i], str(out_dir)) for i in todo]
-        with ctx.Pool(min(workers, len(todo))) as pool:
-            for finished in pool.imap_unordered(_collect_worker, jobs):
-                bar.update(sum(config.shard_samples(i) for i in finished))
+        run_tasks(_collect_worker, jobs, workers,
+                  describe=lambda job: f"{shard_stem(job[3][0])} of {out_dir}",
+                  on_done=lambda job, finished: bar.update(sum(config.shard_samples(i) for i in finished)),
+                  on_retry=lambda job, reason: print(f"{reason} while collecting {shard_stem(job[3][0])}; "
+                                                     "re-running it", file=sys.stderr))
     bar.close()
     elapsed = time.time() - t0
     n_new = sum(config.shard_samples(i) for i in todo)

@@ -29,6 +29,7 @@ from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_i
 from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_bc_model
 from pml_sumo.plots.training_curves import plot_bc_history
+from pml_sumo.utils.run_lock import RunLock
 
 PAPER_KEEP_FRACTION = 47_313 / (61_000 + 32_000)   # share of the samples left after the paper's balancing
 
@@ -156,6 +157,17 @@ def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, bat
 
 
 def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainConfig, command: str = "",
+             progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
+    """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`.
+
+    A resume refuses other data or options, or a missing optimizer state, unless `force_resume`;
+    `out_dir` is locked while the run owns it.
+    """
+    with RunLock(out_dir):
+        return _train_bc_locked(data_dir, out_dir, model_cfg, cfg, command, progress, force_resume)
+
+
+def _train_bc_locked(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainConfig, command: str = "",
              progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
     """Train (or resume) the BC network; writes `out_dir/{last,best}` and `training_curve.png`."""
 

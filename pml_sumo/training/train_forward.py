@@ -21,6 +21,7 @@ from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_forward_model
 from pml_sumo.plots.training_curves import plot_forward_history as plot_history
 from pml_sumo.training.metrics import forward_metrics
+from pml_sumo.utils.run_lock import RunLock
 from pml_sumo.utils.ssim import ssim_batch
 
 LOSSES = ("bce", "mse", "bce+ssim")
@@ -58,6 +59,17 @@ def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch
 
 
 def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
+                  command: str = "", progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
+    """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve.
+
+    A resume refuses other data or training options, or a missing optimizer state, unless `force_resume`.
+    `out_dir` is locked (`pml_sumo.utils.run_lock`) while the run owns it.
+    """
+    with RunLock(out_dir):
+        return _train_forward_locked(data_dir, out_dir, model_cfg, cfg, command, progress, force_resume)
+
+
+def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, cfg: TrainConfig,
                   command: str = "", progress: bool = True, force_resume: bool = False) -> dict[str, Any]:
     """Train (or resume) a forward model on a pair dataset; writes `out_dir/{last,best}` and a curve.
 
