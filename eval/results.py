@@ -167,6 +167,7 @@ def _checked(df, path: Path):  # (pandas.DataFrame of str, Path) -> pandas.DataF
         raise ResultsFileError(f"{path} line {k + 2}: {col} {value!r} is not {valid}; the row is not a "
                                "results row (remove it or use another folder)")
 
+    raw_attempt = df["attempt"].copy()
     bad = np.flatnonzero(df["episode_id"].str.strip() == "")
     if len(bad):
         fail(int(bad[0]), "episode_id", df["episode_id"].iloc[bad[0]], "an episode id")
@@ -189,7 +190,7 @@ def _checked(df, path: Path):  # (pandas.DataFrame of str, Path) -> pandas.DataF
     attempt = df["attempt"].to_numpy(float)
     bad = np.flatnonzero(~(np.isfinite(attempt) & (attempt >= 1) & (attempt == np.round(attempt))))
     if len(bad):
-        fail(int(bad[0]), "attempt", df["attempt"].iloc[bad[0]], "a whole number >= 1")
+        fail(int(bad[0]), "attempt", raw_attempt.iloc[bad[0]], "a whole number >= 1")
     df["success"] = success.map(_BOOL_TEXT).astype(bool)
     return df
 

@@ -76,9 +76,9 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         lock.release()
         raise
     try:
-        _write_matrix(out, matrix, agents)
-        finished = store.finished_ids()
+        finished = store.finished_ids()     # reads (and checks) results.csv before anything is written
         attempts = store.attempts()
+        _write_matrix(out, matrix, agents)
         todo = [(sc, attempts.get(sc.episode_id, 0) + 1) for sc in scenarios
                 if sc.episode_id not in finished]
         retry_from = {sc.episode_id: a for sc, a in todo}   # first attempt of this run

@@ -376,8 +376,9 @@ def load_tracks(net: Any, path: Path) -> dict[str, Track]:
         data = yaml.safe_load(path.read_text())
     except FileNotFoundError as exc:
         raise TrackFileError(f"tracks file {path} not found") from exc
-    except yaml.YAMLError as exc:
-        raise TrackFileError(f"tracks file {path} is not valid YAML: {exc}") from exc
+    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise TrackFileError(f"tracks file {path} is not valid YAML: {first}") from None
     if not isinstance(data, dict) or not isinstance(data.get("tracks"), dict):
         raise TrackFileError(f"tracks file {path} must hold a mapping 'tracks: {{ID: {{...}}}}'")
     tracks = {}

@@ -29,12 +29,14 @@ def _alive(pid: int) -> bool:
 
 
 class RunLock:
-    """Context manager holding `folder/.lock` for this process (the folder is created)."""
+    """Context manager holding `folder/.lock` for this process (the folder is created, and removed
+    again on release if this lock created it and nothing else was written into it)."""
 
     def __init__(self, folder: str | os.PathLike[str]) -> None:
         self.folder = Path(folder)
         self.path = self.folder / LOCK_FILE
         self.held = False
+        self.created = False
 
     def _record(self) -> dict[str, Any]:
         return {"pid": os.getpid(), "host": socket.gethostname(),
@@ -52,6 +54,7 @@ class RunLock:
         return data if isinstance(data, dict) else {}
 
     def acquire(self) -> RunLock:
+        self.created = not self.folder.exists()
         self.folder.mkdir(parents=True, exist_ok=True)
         for _ in range(3):
             try:
@@ -88,6 +91,8 @@ class RunLock:
             if held and held.get("pid") == os.getpid():
                 self.path.unlink(missing_ok=True)
             self.held = False
+            if self.created and not any(self.folder.iterdir()):
+                self.folder.rmdir()   # a run that failed before writing anything leaves no folder
 
     def __enter__(self) -> RunLock:
         return self.acquire()
