@@ -83,7 +83,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                 if sc.episode_id not in finished]
         retry_from = {sc.episode_id: a for sc, a in todo}   # first attempt of this run
         n_done = len(scenarios) - len(todo)
-        if n_done and progress:
+        if n_done:   # said even without progress bars
             print(f"resuming {out}: {n_done} of {len(scenarios)} episodes already finished", file=sys.stderr)
         bar = tqdm(total=len(scenarios), initial=len(scenarios) - len(todo), unit="ep",
                    desc="evaluate", disable=not progress, dynamic_ncols=True)

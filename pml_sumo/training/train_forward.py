@@ -116,7 +116,7 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
-            losses.append(float(loss))
+            losses.append(float(loss.detach()))
             bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
         model.eval()
         with torch.no_grad():

@@ -8,10 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support.cli_checks import run_cli
+from support.cli_checks import TINY_COLLECT, run_cli
 
-TINY_COLLECT = ("--preset", "tiny", "--pairs", "160", "--shard-size", "80", "--image-size", "32",
-                "--egos", "16", "--workers", "1", "--seed", "5")
 IMAGE_PX = 32
 
 

@@ -13,6 +13,10 @@ from pathlib import Path
 
 from pml_sumo.cli import main
 
+# `pml-sumo collect` options of the reliability tests' dataset: 160 pairs in two shards of 32 px masks
+TINY_COLLECT = ("--preset", "tiny", "--pairs", "160", "--shard-size", "80", "--image-size", "32",
+                "--egos", "16", "--workers", "1", "--seed", "5")
+
 
 @dataclass
 class CliResult:
