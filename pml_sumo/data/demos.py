@@ -31,6 +31,7 @@ import pandas as pd
 from tqdm import tqdm
 
 from pml_sumo.data.shards import (
+    broken_shards,
     check_workers,
     finished_shards,
     read_manifest,
@@ -49,7 +50,7 @@ from pml_sumo.towns.lane_graph import LaneGraph
 from pml_sumo.towns.pieces import section_label
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.run_lock import RunLock
-from pml_sumo.utils.worker_processes import run_tasks
+from pml_sumo.utils.worker_processes import check_importable, run_tasks
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 
 DEMO, RECOVERY = "demo", "recovery"
@@ -299,6 +300,7 @@ def collect_demos(config: DemoConfig, out_dir: Path, expert: Callable[[], Agent]
     failure names the shard.
     """
     check_workers(workers)   # before anything is written
+    check_importable(expert, workers)
     with RunLock(out_dir):
         return _collect_demos_locked(config, Path(out_dir), expert, camera, workers, progress)
 
@@ -316,6 +318,9 @@ def _collect_demos_locked(config: DemoConfig, out_dir: Path, expert: Callable[[]
                                   "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
     done = set(finished_shards(out_dir))
+    for i, why in broken_shards(out_dir, meta).items():
+        print(f"{why.split(';')[0]}; collecting {shard_stem(i)} again", file=sys.stderr)
+        done.discard(i)
     todo = [i for i in range(config.n_shards) if i not in done]
     if done and progress:
         print(f"resuming {out_dir}: {len(done)} of {config.n_shards} shards already collected", file=sys.stderr)

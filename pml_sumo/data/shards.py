@@ -221,14 +221,35 @@ def check_workers(workers: int) -> int:
     return workers
 
 
+def _shard_keys(meta: dict[str, Any]) -> tuple[str, ...]:
+    return ("obs", "future", "steering") if meta["kind"] == "exploration_pairs" else ("obs", "steering")
+
+
+def broken_shards(data_dir: Path, meta: dict[str, Any]) -> dict[int, str]:
+    """Finished shards (both files present) that do not read back as `meta` declares: index -> why.
+
+    A resumed collection collects these again instead of skipping them.
+    """
+    data_dir = Path(data_dir)
+    declared = declared_shards(meta)
+    out = {}
+    for i in finished_shards(data_dir):
+        if i not in declared:
+            continue
+        try:
+            _read_shard_csv(data_dir / f"{shard_stem(i)}.csv", declared[i])
+            _load_shard(data_dir / f"{shard_stem(i)}.npz", _shard_keys(meta), declared[i], int(meta["image_size_px"]))
+        except DatasetError as exc:
+            out[i] = str(exc)
+    return out
+
+
 def verify_arrays(data_dir: Path) -> None:
     """Open every declared shard's arrays and check them against dataset.json (see `load_arrays`)."""
     data_dir = Path(data_dir)
     meta = read_meta(data_dir)
     for i, n in check_complete(data_dir, meta).items():
-        path = data_dir / f"{shard_stem(i)}.npz"
-        keys = ("obs", "future", "steering") if meta["kind"] == "exploration_pairs" else ("obs", "steering")
-        _load_shard(path, keys, n, int(meta["image_size_px"]))
+        _load_shard(data_dir / f"{shard_stem(i)}.npz", _shard_keys(meta), n, int(meta["image_size_px"]))
 
 
 def dataset_fingerprint(data_dir: Path) -> str:

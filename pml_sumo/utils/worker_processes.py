@@ -29,7 +29,7 @@ from multiprocessing.connection import wait as wait_ready
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
-from pml_sumo.errors import WorkerError
+from pml_sumo.errors import ConfigError, WorkerError
 
 
 @contextmanager
@@ -42,6 +42,14 @@ def main_module_hidden() -> Iterator[None]:
     finally:
         if main is not None:
             sys.modules["__main__"] = main
+
+
+def check_importable(obj: Any, workers: int) -> None:
+    """Refuse, before any work, an object worker processes would have to import from the caller's script."""
+    if workers != 1 and getattr(obj, "__module__", None) == "__main__":
+        name = getattr(obj, "__qualname__", repr(obj))
+        raise ConfigError(f"{name} is defined in the running script (__main__), which worker processes do not "
+                          "import; move it into a module of its own and import it from there, or use workers=1")
 
 
 def enable_fault_log(path: str | None) -> Any:

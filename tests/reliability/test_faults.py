@@ -243,6 +243,13 @@ def test_collect_resume_says_so_and_refuses_other_options(tiny_dataset, tmp_path
     (out / "shard_00001.npz").unlink()
     resumed = run_cli("collect", "--out", out, *TINY_COLLECT)
     assert resumed.code == 0 and f"resuming {out}: 1 of 2 shards already collected" in resumed.stderr
+    npz = out / "shard_00000.npz"
+    npz.write_bytes(npz.read_bytes()[:3000])           # a shard cut short: collected again, not skipped
+    again = run_cli("collect", "--out", out, *TINY_COLLECT)
+    assert again.code == 0 and "collecting shard_00000 again" in again.stderr, again.stderr
+    from pml_sumo.data.shards import load_arrays
+
+    assert np.array_equal(load_arrays(out, ("obs",))["obs"], load_arrays(tiny_dataset, ("obs",))["obs"])
     before = snapshot(out)
     other = run_cli("collect", "--out", out, *TINY_COLLECT[:-2], "--seed", "6")
     assert_one_line_error(other, "collect", "other options", "'seed': (5, 6)")
