@@ -11,6 +11,7 @@ import hashlib
 import json
 import os
 import re
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -170,8 +171,6 @@ _ARRAY_DTYPES = {"obs": np.uint8, "future": np.uint8, "steering": np.float32}
 
 
 def _load_shard(path: Path, keys: tuple[str, ...], rows: int, size_px: int) -> dict[str, np.ndarray]:
-    import zipfile
-
     try:
         with np.load(path, allow_pickle=False) as z:
             missing = [k for k in keys if k not in z.files]
