@@ -65,6 +65,11 @@ def preference_png(tmp_path_factory) -> Path:
     return save_preference_png(mask, tmp_path_factory.mktemp("rel") / "pref.png")
 
 
-def copy_tree(src: Path, dst: Path) -> Path:
-    shutil.copytree(src, dst)
-    return dst
+@pytest.fixture(autouse=True)
+def _keep_torch_threads():
+    """In-process `train-forward --threads N` must not change the thread count of later tests."""
+    import torch
+
+    n = torch.get_num_threads()
+    yield
+    torch.set_num_threads(n)

@@ -120,7 +120,7 @@ DATASET_CORRUPTIONS: dict[str, tuple[Callable[[Path], None], tuple[str, ...]]] =
 DATASET_COMMANDS = {
     "dataset-stats": lambda d, tmp, ckpt: ("dataset-stats", d, "-o", tmp / "hist.png"),
     "train-forward": lambda d, tmp, ckpt: ("train-forward", "--data", d, "--out", tmp / "run", "--image-size", "32",
-                                           "--width", "0.1", "--epochs", "1", "--threads", "1"),
+                                           "--width", "0.1", "--epochs", "1"),
     "eval-forward": lambda d, tmp, ckpt: ("eval-forward", "--model", ckpt, "--data", d, "--no-ceiling",
                                           "--grid", tmp / "grid.png"),
 }
