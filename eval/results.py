@@ -28,6 +28,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Iterable
 
+import numpy as np
 import pandas as pd
 
 from pml_sumo.driving.outcomes import Outcome
@@ -160,9 +161,6 @@ _BOOL_TEXT = {"true": True, "false": False, "1": True, "0": False}
 
 def _checked(df, path: Path):  # (pandas.DataFrame of str, Path) -> pandas.DataFrame
     """Typed columns; a row that is not a results row is named with its line (header = line 1)."""
-    import numpy as np
-    import pandas as pd
-
     def fail(k: int, col: str, value: Any, valid: str) -> None:
         raise ResultsFileError(f"{path} line {k + 2}: {col} {value!r} is not {valid}; the row is not a "
                                "results row (remove it or use another folder)")
