@@ -2,8 +2,13 @@
 from __future__ import annotations
 
 import argparse
+import math
 
 from pml_sumo.driving.episode import run_episodes
+from pml_sumo.driving.motion import DYNAMICS, DynamicsConfig
+from pml_sumo.driving.single_track import DEFAULT_VEHICLE, VEHICLES
+from pml_sumo.driving.speed_profile import SPEED_PROFILES, SpeedProfileConfig
+from pml_sumo.driving.starts import START_MODES, StartSpread, start_errors
 from pml_sumo.eval.agents import build_agent
 from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
 from pml_sumo.plots.trajectory_plot import save_trajectory_png
@@ -35,7 +40,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         metavar="KEY=VALUE", help="keyword argument for the agent (repeatable)")
     parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed (30)")
     parser.add_argument("--step-length", type=float, default=0.1, help="SUMO step in s (0.1)")
-    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (0)")
+    parser.add_argument("--seed", type=int, default=0, help="SUMO seed and start draw (0)")
+    parser.add_argument("--dynamics", choices=DYNAMICS, default="kinematic",
+                        help="what moves the ego: the kinematic bicycle (default) or the dynamic "
+                             "single-track model with tyre slip (agents still imagine kinematically)")
+    parser.add_argument("--vehicle", choices=tuple(VEHICLES), default=DEFAULT_VEHICLE,
+                        help=f"single-track parameter set (default {DEFAULT_VEHICLE})")
+    parser.add_argument("--speed-profile", choices=SPEED_PROFILES, default="constant",
+                        help="constant speed (default) or slowed by the track's curvature "
+                             "(lateral acceleration <= 3 m/s^2)")
+    parser.add_argument("--start", choices=START_MODES, default="random",
+                        help="random (default): offset within +-0.5 m and heading within +-3 deg, "
+                             "drawn from --seed; ideal: on the centreline, heading along it")
     parser.add_argument("--plot", default=None, metavar="PNG",
                         help="save the trajectory over the map to this PNG file")
     parser.add_argument("--records", default=None, metavar="CSV",
@@ -52,13 +68,17 @@ def run(args: argparse.Namespace) -> int:
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
     if args.video:
         agent = DecisionRecorder(agent)
+    start = start_errors(args.seed, f"{town.name}/{args.track}/{args.lane}", StartSpread(), args.start)
     run_ = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh, renderer=renderer,
                         session_config=SessionConfig(step_length_s=args.step_length,
-                                                     seed=args.seed))
+                                                     seed=args.seed),
+                        dynamics=DynamicsConfig(args.dynamics, vehicle=args.vehicle),
+                        speed_profile=SpeedProfileConfig(args.speed_profile), start_errors=[start])
     (res,) = run_.results
     kind = town.track(args.track).kind
     print(f"{town.name} {variant.name} ({kind}, {res.length_m:.1f} m) agent {args.agent} at "
-          f"{args.speed_kmh:g} km/h: {res.outcome} - {res.reason}")
+          f"{args.speed_kmh:g} km/h ({args.dynamics}, {args.speed_profile} speed, start offset "
+          f"{start[0]:+.2f} m, heading {math.degrees(start[1]):+.1f} deg): {res.outcome} - {res.reason}")
     steer = run_.records["steering"].dropna().to_numpy()
     smooth = float(abs(steer[1:] - steer[:-1]).mean()) if len(steer) > 1 else 0.0
     print(f"  mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m, "

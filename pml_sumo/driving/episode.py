@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable, Sequence
 
@@ -16,8 +16,10 @@ import pandas as pd
 
 from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.interface import Agent, check_steering
+from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.outcomes import DEFAULT_SPEED_M_S, EgoTask, EpisodeResult, Outcome, OutcomeRules, judge_outcomes
 from pml_sumo.driving.reference import ReferencePath
+from pml_sumo.driving.speed_profile import SpeedProfileConfig, speed_limits_m_s
 from pml_sumo.driving.stepper import EgoFleet, LoopTimings, MaskRenderer
 from pml_sumo.errors import ConfigError
 from pml_sumo.sim.session import SessionConfig, SumoSession
@@ -25,7 +27,8 @@ from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import TrackVariant
 
 __all__ = ["DEFAULT_SPEED_M_S", "EgoTask", "EpisodeResult", "LoopTimings", "MaskRenderer", "Outcome",
-           "OutcomeRules", "RunResult", "judge_outcomes", "run_egos", "run_episodes", "tasks_from_variants"]
+           "OutcomeRules", "RunResult", "judge_outcomes", "run_egos", "run_episodes", "tasks_from_variants",
+           "with_speed_profile"]
 
 
 @dataclass
@@ -44,14 +47,16 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
              rules: OutcomeRules | None = None, renderer: MaskRenderer | None = None,
              record: bool = True, max_steps: int | None = None,
              session: SumoSession | None = None,
-             clock: Callable[[], float] = time.perf_counter) -> RunResult:
+             clock: Callable[[], float] = time.perf_counter,
+             dynamics: DynamicsConfig | None = None) -> RunResult:
     """Run one episode per task, all egos at once in one SUMO session, until every one has ended.
 
     session: an already open session to use (its config wins); otherwise one is opened for
     `net_path` with `session_config` and closed at the end. renderer: rear-axle states `(K, 4)`
     -> masks `(K, H, W)` uint8 (e.g. `EgoView.render`), needed by agents with `needs_masks`.
     max_steps: a hard cap (the egos still running are then judged `timeout`). clock: for
-    `timings` (e.g. `time.process_time` to count only this process's CPU time).
+    `timings` (e.g. `time.process_time` to count only this process's CPU time). dynamics: the
+    model moving the egos (`pml_sumo.driving.motion`; default the kinematic bicycle).
     """
     if not tasks:
         raise ConfigError("run_egos needs at least one task")
@@ -63,7 +68,8 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
         session.start()
     assert session is not None
     try:
-        return _drive(session, list(tasks), agent, bicycle, rules, renderer, record, max_steps, clock)
+        return _drive(session, list(tasks), agent, bicycle, rules, renderer, record, max_steps, clock,
+                      dynamics)
     finally:
         if own_session:
             session.close()
@@ -71,10 +77,11 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
 
 def _drive(session: SumoSession, tasks: list[EgoTask], agent: Agent, bicycle: BicycleConfig | None,
            rules: OutcomeRules | None, renderer: MaskRenderer | None, record: bool,
-           max_steps: int | None, clock: Callable[[], float]) -> RunResult:
+           max_steps: int | None, clock: Callable[[], float],
+           dynamics: DynamicsConfig | None) -> RunResult:
     t_start = clock()
     fleet = EgoFleet(session, tasks, bicycle=bicycle, rules=rules, renderer=renderer, record=record,
-                     max_steps=max_steps, clock=clock)
+                     max_steps=max_steps, clock=clock, dynamics=dynamics)
     agent.reset(len(tasks))
     name = type(agent).__name__
     while True:
@@ -113,20 +120,39 @@ def tasks_from_variants(variants: Sequence[TrackVariant], speed_m_s: float = DEF
     return tasks
 
 
+def with_speed_profile(task: EgoTask, profile: SpeedProfileConfig) -> EgoTask:
+    """The task with the profile's speed limits along its path (constant: unchanged)."""
+    if profile.kind == "constant":
+        return task
+    return replace(task, speed_limits_m_s=speed_limits_m_s(task.path, task.speed_m_s, profile))
+
+
 def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, speed_kmh: float = 30.0,
                  concurrent: bool = False, bicycle: BicycleConfig | None = None,
                  session_config: SessionConfig | None = None, rules: OutcomeRules | None = None,
-                 renderer: MaskRenderer | None = None, record: bool = True) -> RunResult:
+                 renderer: MaskRenderer | None = None, record: bool = True,
+                 dynamics: DynamicsConfig | None = None,
+                 speed_profile: SpeedProfileConfig | None = None,
+                 start_errors: Sequence[tuple[float, float]] | None = None) -> RunResult:
     """Drive `agent` over track variants of `town` (a `Town`); one result per variant.
 
     concurrent: all variants in one SUMO session at once (they then share the road and may
     collide); otherwise one session per variant, one after another (results in order).
+    dynamics, speed_profile: see `pml_sumo.driving.motion` and `.speed_profile`. start_errors:
+    `(lateral_offset_m, heading_error_rad)` per variant (`pml_sumo.driving.starts`); None: ideal.
     """
     if not (math.isfinite(speed_kmh) and 0.0 < speed_kmh <= 250.0):
         raise ConfigError(f"speed_kmh must be in (0, 250], got {speed_kmh!r}")
     tasks = tasks_from_variants(variants, speed_kmh / 3.6)
+    if start_errors is not None:
+        if len(start_errors) != len(tasks):
+            raise ConfigError(f"start_errors needs one pair per variant ({len(tasks)}), got {len(start_errors)}")
+        tasks = [replace(t, start_lateral_offset_m=o, start_heading_error_rad=h)
+                 for t, (o, h) in zip(tasks, start_errors)]
+    if speed_profile is not None:
+        tasks = [with_speed_profile(t, speed_profile) for t in tasks]
     kwargs = dict(bicycle=bicycle, session_config=session_config, rules=rules,
-                  renderer=renderer, record=record)
+                  renderer=renderer, record=record, dynamics=dynamics)
     if concurrent:
         return run_egos(town.net_path, tasks, agent, **kwargs)
     runs = [run_egos(town.net_path, [t], agent, **kwargs) for t in tasks]

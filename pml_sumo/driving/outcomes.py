@@ -77,7 +77,10 @@ def judge_outcomes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_
 class EgoTask:
     """One episode for one ego: its reference path, route, start lane and speed.
 
-    The vehicle centre starts at the path's first point, heading along it (or `start_yaw_rad`).
+    The vehicle centre starts at the path's first point, heading along it (or `start_yaw_rad`),
+    then moved `start_lateral_offset_m` to the left (negative: right) and turned by
+    `start_heading_error_rad` (counter-clockwise): an imperfect start. speed_limits_m_s: the
+    requested speed `(N,)` at each path vertex (a speed profile); None: `speed_m_s` throughout.
     """
 
     ego_id: str
@@ -90,11 +93,38 @@ class EgoTask:
     route_command: str | None = None
     lane_ids: tuple[str, ...] = ()
     start_yaw_rad: float | None = None
+    start_lateral_offset_m: float = 0.0
+    start_heading_error_rad: float = 0.0
+    speed_limits_m_s: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.speed_m_s) and 0.0 < self.speed_m_s <= 70.0):
             raise ConfigError(f"ego {self.ego_id!r}: speed_m_s must be in (0, 70], "
                               f"got {self.speed_m_s!r}")
+        if not (math.isfinite(self.start_lateral_offset_m) and abs(self.start_lateral_offset_m) <= 5.0):
+            raise ConfigError(f"ego {self.ego_id!r}: start_lateral_offset_m must be within +-5 m, "
+                              f"got {self.start_lateral_offset_m!r}")
+        if not (math.isfinite(self.start_heading_error_rad) and abs(self.start_heading_error_rad) <= 0.5):
+            raise ConfigError(f"ego {self.ego_id!r}: start_heading_error_rad must be within "
+                              f"+-0.5 rad, got {self.start_heading_error_rad!r}")
+        lim = self.speed_limits_m_s
+        if lim is not None and (np.shape(lim) != self.path.s_m.shape or not np.all(np.isfinite(lim))
+                                or np.any(np.asarray(lim) <= 0.0)):
+            raise ConfigError(f"ego {self.ego_id!r}: speed_limits_m_s must be positive, one per "
+                              f"path vertex {self.path.s_m.shape}, got shape {np.shape(lim)}")
+
+    def start_pose(self) -> tuple[np.ndarray, float]:
+        """Vehicle centre `(2,)` and yaw at the start, with the start errors applied."""
+        yaw = float(self.path.heading_rad[0] if self.start_yaw_rad is None else self.start_yaw_rad)
+        left = np.array([-math.sin(yaw), math.cos(yaw)])
+        centre = self.path.xyz_m[0, :2] + self.start_lateral_offset_m * left
+        return centre, yaw + self.start_heading_error_rad
+
+    def speed_at(self, progress_m: float) -> float:
+        """The requested speed at arc length `progress_m`."""
+        if self.speed_limits_m_s is None:
+            return self.speed_m_s
+        return float(np.interp(progress_m, self.path.s_m, self.speed_limits_m_s))
 
 
 @dataclass(frozen=True)

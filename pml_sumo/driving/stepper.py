@@ -19,9 +19,11 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from pml_sumo.driving import motion
 from pml_sumo.driving.dynamics import YAW, ActuatorState, BicycleConfig, make_state
 from pml_sumo.driving.dynamics import step as bicycle_step
 from pml_sumo.driving.interface import Observation, TrackInfo
+from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.outcomes import EgoTask, EpisodeResult, Outcome, OutcomeRules, judge_outcomes, outcome_array, outcome_reason
 from pml_sumo.driving.reference import ProgressTracker, Projection, ReferencePath
 from pml_sumo.errors import ConfigError
@@ -41,12 +43,14 @@ class EgoBatch:
     arc length along each path. body: project the vehicle centre (episodes); None projects the
     rear axle (data collection). actuator: keep actuator memory (rate limit, delay) across steps;
     without it every step starts from straight wheels at rest, as exploration pairs assume.
+    dynamics: what moves the egos (`pml_sumo.driving.motion`; default the kinematic bicycle); the
+    single-track model keeps its own state `model_states (B, 7)` beside the poses.
     """
 
     def __init__(self, paths: Sequence[ReferencePath], states: np.ndarray,
                  progress_m: np.ndarray | None = None, *, bicycle: BicycleConfig, dt_s: float,
                  window_m: float | None = None, body: VehicleBody | None = None,
-                 actuator: bool = False) -> None:
+                 actuator: bool = False, dynamics: DynamicsConfig | None = None) -> None:
         self.paths = list(paths)
         self.states = np.array(states, dtype=float)  # (B, 4)
         if self.states.shape != (len(self.paths), 4):
@@ -58,6 +62,8 @@ class EgoBatch:
         self.window_m = window_m
         self.body = body
         self.memory = ActuatorState.initial(len(self.paths), bicycle, dt_s) if actuator else None
+        self.dynamics = dynamics or DynamicsConfig()
+        self.model_states = self.dynamics.initial(self.states)
         self.tracker = self._new_tracker()
 
     @property
@@ -91,13 +97,19 @@ class EgoBatch:
         """Give `rows` new paths, states `(K, 4)` and progress; the tracker is rebuilt."""
         for k, b in enumerate(rows):
             self.paths[b] = paths[k]
-            self.states[b] = states[k]
             self.progress_m[b] = progress_m[k]
-            if self.memory is not None:
-                fresh = ActuatorState.initial(1, self.bicycle, self.dt_s)
-                self.memory.angle_rad[b] = fresh.angle_rad[0]
-                self.memory.pending[b] = fresh.pending[0]
+        self.place(np.asarray(rows, dtype=np.int64), states)
         self.tracker = self._new_tracker()
+
+    def place(self, rows: np.ndarray, states: np.ndarray) -> None:
+        """Put `rows` at rear-axle states `(K, 4)`, wheels straight and actuator at rest."""
+        self.states[rows] = states
+        if self.model_states is not None:
+            self.model_states[rows] = self.dynamics.initial(np.asarray(states, dtype=float).reshape(-1, 4))
+        if self.memory is not None:
+            fresh = ActuatorState.initial(len(rows), self.bicycle, self.dt_s)
+            self.memory.angle_rad[rows] = fresh.angle_rad
+            self.memory.pending[rows] = fresh.pending
 
     def observation(self, time_s: float, deviation_m: np.ndarray, tracks: tuple[TrackInfo, ...],
                     *, z_m: np.ndarray | None = None, active: np.ndarray | None = None,
@@ -121,8 +133,24 @@ class EgoBatch:
                               f"expected uint8 ({len(rows)}, H, W)")
         return masks
 
-    def advance(self, steering: np.ndarray, rows: np.ndarray | None = None) -> None:
-        """One dynamics step of `rows` (default all) with steering `(K,)` (or `(B,)` for all)."""
+    def advance(self, steering: np.ndarray, rows: np.ndarray | None = None,
+                speed_m_s: np.ndarray | None = None) -> None:
+        """One dynamics step of `rows` (default all) with steering `(K,)` (or `(B,)` for all);
+        speed_m_s: requested speeds `(K,)` (None: as they are)."""
+        if not self.dynamics.is_kinematic or speed_m_s is not None:
+            rows = np.arange(self.n_egos) if rows is None else np.asarray(rows)
+            mem = None if self.memory is None else self.memory.select(rows)
+            poses, model, new_memory = motion.advance(
+                self.dynamics, self.states[rows], None if self.model_states is None else self.model_states[rows],
+                steering, speed_m_s, self.bicycle, self.dt_s, mem)
+            self.states[rows] = poses
+            if model is not None:
+                self.model_states[rows] = model
+            if self.memory is not None:
+                self.memory = ActuatorState(self.memory.angle_rad.copy(), self.memory.pending.copy())
+                self.memory.angle_rad[rows] = new_memory.angle_rad
+                self.memory.pending[rows] = new_memory.pending
+            return
         if rows is None:
             self.states, memory = bicycle_step(self.states, steering, self.bicycle, self.dt_s, self.memory)
             if self.memory is not None:
@@ -213,7 +241,8 @@ class EgoFleet:
     def __init__(self, session: SumoSession, tasks: Sequence[EgoTask], *,
                  bicycle: BicycleConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = False,
-                 max_steps: int | None = None, clock: Callable[[], float] = time.perf_counter) -> None:
+                 max_steps: int | None = None, clock: Callable[[], float] = time.perf_counter,
+                 dynamics: DynamicsConfig | None = None) -> None:
         if not tasks:
             raise ConfigError("an ego fleet needs at least one task")
         ids = [t.ego_id for t in tasks]
@@ -229,12 +258,14 @@ class EgoFleet:
         self.timings = LoopTimings()
         self.body: VehicleBody = session.config.body
         self.body.check_wheelbase(self.bicycle.wheelbase_m)
+        if dynamics is not None:
+            self.body.check_wheelbase(dynamics.wheelbase_m(self.bicycle))
         self.ids = ids
         self.recorder = StepRecorder(ids) if record else None
         n = len(tasks)
         paths = [t.path for t in tasks]
         self.batch = EgoBatch(paths, np.zeros((n, 4)), bicycle=self.bicycle, dt_s=session.step_length_s,
-                              body=self.body, actuator=True)
+                              body=self.body, actuator=True, dynamics=dynamics)
         self.tracks = tuple(_track_info(t) for t in tasks)
         self.lengths_m = self.batch.tracker.lengths_m
         self.end_xy_m = np.stack([p.end_xy_m for p in paths])  # (B, 2)
@@ -248,13 +279,15 @@ class EgoFleet:
     def _place(self, rows: np.ndarray) -> None:
         """Put the rows' egos at their tasks' starts (state, SUMO insertion, first read-back)."""
         tasks = [self.tasks[b] for b in rows]
-        yaw0 = np.array([t.path.heading_rad[0] if t.start_yaw_rad is None else t.start_yaw_rad for t in tasks])
-        centre0 = np.stack([t.path.xyz_m[0, :2] for t in tasks])
+        starts = [t.start_pose() for t in tasks]   # with the tasks' start offsets and heading errors
+        yaw0 = np.array([y for _, y in starts])
+        centre0 = np.stack([c for c, _ in starts])
         rear0 = centre_to_rear_axle(centre0, yaw0, self.body)
-        self.batch.states[rows] = make_state(rear0[:, 0], rear0[:, 1], yaw0, [t.speed_m_s for t in tasks])
+        speed0 = [t.speed_at(0.0) for t in tasks]
+        self.batch.place(rows, make_state(rear0[:, 0], rear0[:, 1], yaw0, speed0))
         t_sumo = self.clock()
         self.session.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]), float(c[1]),
-                                        float(y), t.speed_m_s) for t, c, y in zip(tasks, centre0, yaw0)])
+                                        float(y), v) for t, c, y, v in zip(tasks, centre0, yaw0, speed0)])
         self.timings.sumo_step_s += self.clock() - t_sumo
         self._read_back(rows, at_start=True)
         self.tally.collided[rows] = False
@@ -371,7 +404,11 @@ class EgoFleet:
         if len(cont) == 0:
             return
         b = self.batch
-        b.advance(np.asarray(steering)[cont], cont)
+        profiled = [i for i in cont if self.tasks[i].speed_limits_m_s is not None]
+        speeds = None
+        if profiled or not b.dynamics.is_kinematic:
+            speeds = np.array([self.tasks[i].speed_at(b.progress_m[i]) for i in cont])
+        b.advance(np.asarray(steering)[cont], cont, speeds)
         cont_ids = [self.ids[i] for i in cont]
         t_o = self.clock()
         moved = self.session.move_egos(cont_ids, b.states[cont, :2], b.states[cont, YAW])
