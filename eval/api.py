@@ -45,6 +45,8 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
              agent_options: Mapping[str, Mapping[str, Any]] | None = None,
              agent_modules: Sequence[str] | None = None,
              max_egos_per_session: int | None = None,
+             dynamics: Sequence[str] | None = None, speed_profile: str | None = None,
+             start: str | None = None,
              out_dir: str | os.PathLike[str] | None = None,
              report_dir: str | os.PathLike[str] | None = None, backend: str = "local",
              workers: int | None = None, address: str | None = None, progress: bool = True):
@@ -55,12 +57,16 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
     `df.attrs["results_dir"]`); a rerun into the same folder skips finished episodes.
     report_dir: also write the report there. backend: `local` (process pool, `workers`
     processes, default every core) or `ray` (`address` of a cluster, default a local instance).
+    dynamics ("kinematic" | "single-track", or a list of both), speed_profile ("constant" |
+    "curvature-limited"), start ("random" | "ideal"): see docs/evaluation.md.
     """
     matrix = build_matrix(config, towns=towns, tracks=tracks, lanes=lanes, agents=agents,
                           seeds=seeds, perturbations=perturbations, corl2017=corl2017,
                           lane_suite=lane_suite, agent_options=agent_options,
                           agent_modules=agent_modules,
-                          max_egos_per_session=max_egos_per_session)
+                          max_egos_per_session=max_egos_per_session,
+                          dynamics=[dynamics] if isinstance(dynamics, str) else dynamics,
+                          speed_profile=speed_profile, start=start)
     out = Path(out_dir) if out_dir is not None else Path(tempfile.mkdtemp(prefix="pml_sumo_eval_"))
     df = run_matrix(matrix, out, backend=backend, workers=workers, address=address,
                     progress=progress)

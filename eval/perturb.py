@@ -20,6 +20,8 @@ import numpy as np
 
 from pml_sumo.driving.interface import Agent, Observation
 
+BLOB_RADIUS_FRACTION = 0.08   # occluding blob radius, as a fraction of the mask width
+
 
 def noise_generators(seed: int, episode_id: str) -> tuple[np.random.Generator, np.random.Generator]:
     """Two independent generators (mask, steering) for one episode."""
@@ -29,7 +31,9 @@ def noise_generators(seed: int, episode_id: str) -> tuple[np.random.Generator, n
 
 
 def corrupt_mask(mask: np.ndarray, pert: Any, rng: np.random.Generator) -> np.ndarray:
-    """One `(H, W)` uint8 mask with the perturbation's blur, dropped rows and pixel flips."""
+    """One `(H, W)` uint8 mask with the perturbation's blur, dropped rows, pixel flips and
+    occluding blobs (discs of road hidden, each drawn after the previous one: for one generator
+    state, n + 1 blobs cover the n blobs' pixels and more)."""
     out = mask
     if pert.mask_blur_sigma_px > 0.0:
         out = cv2.GaussianBlur(out, (0, 0), sigmaX=pert.mask_blur_sigma_px,
@@ -42,6 +46,16 @@ def corrupt_mask(mask: np.ndarray, pert: Any, rng: np.random.Generator) -> np.nd
     if pert.mask_flip_prob > 0.0:
         flip = rng.random(out.shape) < pert.mask_flip_prob
         out = np.where(flip, 255 - out, out).astype(np.uint8)
+    n_blobs = int(getattr(pert, "mask_blobs", 0))
+    if n_blobs > 0:
+        h, w = out.shape
+        radius = BLOB_RADIUS_FRACTION * w
+        rows, cols = np.mgrid[0:h, 0:w]
+        hidden = np.zeros((h, w), dtype=bool)
+        for _ in range(n_blobs):
+            cy, cx = rng.uniform(0, h), rng.uniform(0, w)
+            hidden |= (rows - cy) ** 2 + (cols - cx) ** 2 <= radius ** 2
+        out = np.where(hidden, 0, out).astype(np.uint8)
     return out
 
 

@@ -37,7 +37,14 @@ SCENARIO_COLUMNS = (
     "episode_id", "suite", "town", "track", "track_kind", "lane", "agent", "seed", "perturbation",
     "speed_kmh", "steer_noise_std", "delay_s", "mask_flip_prob", "mask_blur_sigma_px",
     "mask_drop_rows_prob", "traffic_veh_h", "lane_width_m", "start_offset_m", "step_length_s",
+    "dynamics", "speed_profile", "start", "start_lateral_offset_m", "start_heading_error_deg",
+    "mask_blobs", "camera_height_delta_m", "camera_pitch_delta_deg", "family", "severity",
 )
+# values of the columns added later, for reading tables written before them
+LEGACY_DEFAULTS = {"dynamics": "kinematic", "speed_profile": "constant", "start": "ideal",
+                   "start_lateral_offset_m": 0.0, "start_heading_error_deg": 0.0, "mask_blobs": 0.0,
+                   "camera_height_delta_m": 0.0, "camera_pitch_delta_deg": 0.0, "family": "",
+                   "severity": 0}
 OUTCOME_COLUMNS = (
     "outcome", "reason", "success", "mean_deviation_m", "max_deviation_m", "lane_departure_s",
     "steering_change_mean", "steering_change_max", "steps", "duration_s", "progress_m",
@@ -47,7 +54,8 @@ RUN_COLUMNS = ("wall_s", "session_egos", "attempt", "worker", "trace", "finished
 COLUMNS = SCENARIO_COLUMNS + OUTCOME_COLUMNS + RUN_COLUMNS
 _DTYPES = {"episode_id": str, "suite": str, "town": str, "track": str, "track_kind": str,
            "agent": str, "perturbation": str, "outcome": str, "reason": str, "worker": str,
-           "trace": str, "finished_at": str}
+           "trace": str, "finished_at": str, "dynamics": str, "speed_profile": str, "start": str,
+           "family": str}
 
 
 class ResultsStore:
@@ -144,6 +152,9 @@ def read_results(path: str | os.PathLike[str]):  # -> pandas.DataFrame
         raw = raw[: raw.rfind(b"\n") + 1]
     df = pd.read_csv(io.BytesIO(raw), dtype=_DTYPES, keep_default_na=False,
                      na_values={c: ["", "nan"] for c in COLUMNS if c not in _DTYPES})
+    for c, v in LEGACY_DEFAULTS.items():
+        if c not in df.columns:
+            df[c] = v
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
         raise ConfigError(f"{path} is not a results table: it lacks columns {missing}")

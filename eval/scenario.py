@@ -21,10 +21,14 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import yaml
 
+from pml_sumo.driving.motion import DYNAMICS
+from pml_sumo.driving.speed_profile import SPEED_PROFILES
+from pml_sumo.driving.starts import DEFAULT_HEADING_MAX_DEG, DEFAULT_LATERAL_MAX_M, START_MODES, StartSpread, start_errors
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.town import Town, load_town
 
 SUITES = ("lane", "corl2017")
+MATRIX_SUITES = ("lane", "corl2017", "robustness")
 DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
 DEFAULT_TRACKS = ("A", "B", "C")
 DEFAULT_AGENTS = ("mp", "pml", "oracle-pml", "pml-route", "oracle-pml-route", "bc")
@@ -55,6 +59,12 @@ class Perturbation:
     Gaussian blur of the mask. mask_drop_rows_prob: per-row probability of blanking a mask row.
     traffic_veh_h: SUMO background traffic along the ego's route (vehicles per hour).
     lane_width_m: drive a copy of the town rebuilt with this lane width (None: as built).
+    mask_blobs: occluding blobs (road hidden) per mask, each `BLOB_RADIUS_FRACTION` of the width.
+    camera_height_delta_m / camera_pitch_delta_deg: the masks come from a camera moved from the
+    agent's training camera by this much (higher, pitched further down).
+    start_lateral_max_m / start_heading_max_deg: half-widths of the random start distribution
+    (`pml_sumo.driving.starts`; a scenario with `start="ideal"` ignores them).
+    family / severity: the robustness family and level (1..5) this condition belongs to, if any.
     """
 
     name: str = "none"
@@ -66,6 +76,13 @@ class Perturbation:
     mask_drop_rows_prob: float = 0.0
     traffic_veh_h: float = 0.0
     lane_width_m: float | None = None
+    mask_blobs: float = 0.0
+    camera_height_delta_m: float = 0.0
+    camera_pitch_delta_deg: float = 0.0
+    start_lateral_max_m: float = DEFAULT_LATERAL_MAX_M
+    start_heading_max_deg: float = DEFAULT_HEADING_MAX_DEG
+    family: str = ""
+    severity: int = 0
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not _NAME_RE.match(self.name):
@@ -80,15 +97,36 @@ class Perturbation:
         _check_range(self, "traffic_veh_h", 0.0, 5000.0)
         if self.lane_width_m is not None:
             _check_range(self, "lane_width_m", 2.0, 6.0)
+        _check_range(self, "mask_blobs", 0.0, 20.0)
+        if self.mask_blobs != int(self.mask_blobs):
+            raise ConfigError(f"perturbation {self.name!r}: mask_blobs must be a whole number, got {self.mask_blobs!r}")
+        _check_range(self, "camera_height_delta_m", -1.0, 2.0)
+        _check_range(self, "camera_pitch_delta_deg", -10.0, 10.0)
+        _check_range(self, "start_lateral_max_m", 0.0, 3.0)
+        _check_range(self, "start_heading_max_deg", 0.0, 25.0)
+        if not isinstance(self.family, str) or not (self.family == "" or _NAME_RE.match(self.family)):
+            raise ConfigError(f"perturbation {self.name!r}: family {self.family!r} must be a name")
+        if isinstance(self.severity, bool) or not isinstance(self.severity, int) or not 0 <= self.severity <= 10:
+            raise ConfigError(f"perturbation {self.name!r}: severity must be an int in 0..10, got {self.severity!r}")
 
     @property
     def has_mask_noise(self) -> bool:
-        return bool(self.mask_flip_prob or self.mask_blur_sigma_px or self.mask_drop_rows_prob)
+        return bool(self.mask_flip_prob or self.mask_blur_sigma_px or self.mask_drop_rows_prob
+                    or self.mask_blobs)
+
+    @property
+    def moves_camera(self) -> bool:
+        return bool(self.camera_height_delta_m or self.camera_pitch_delta_deg)
+
+    @property
+    def start_spread(self) -> StartSpread:
+        return StartSpread(self.start_lateral_max_m, self.start_heading_max_deg)
 
     def params(self) -> dict[str, Any]:
-        """Every field but the name."""
+        """Every field but the name (and the family labels)."""
         d = asdict(self)
-        d.pop("name")
+        for k in ("name", "family", "severity"):
+            d.pop(k)
         return d
 
     def describe(self) -> str:
@@ -114,6 +152,51 @@ PRESET_PERTURBATIONS: dict[str, Perturbation] = {p.name: p for p in (
     Perturbation("lanes-4.5m", lane_width_m=4.5),
 )}
 ROBUSTNESS_SET = tuple(PRESET_PERTURBATIONS)
+
+# The graded robustness suite: each family changes one field, at five severities (1 = mildest).
+ROBUSTNESS_FAMILIES: dict[str, tuple[str, tuple[float, ...]]] = {
+    "mask-flip": ("mask_flip_prob", (0.01, 0.02, 0.05, 0.1, 0.2)),
+    "mask-blur": ("mask_blur_sigma_px", (0.5, 1.0, 2.0, 3.0, 4.0)),
+    "mask-drop": ("mask_drop_rows_prob", (0.05, 0.1, 0.2, 0.3, 0.5)),
+    "mask-blobs": ("mask_blobs", (1, 2, 3, 4, 6)),
+    "steer-noise": ("steer_noise_std", (0.05, 0.1, 0.2, 0.3, 0.5)),
+    "delay": ("delay_s", (0.1, 0.2, 0.3, 0.4, 0.5)),
+    "speed": ("speed_kmh", (40.0, 50.0, 60.0, 70.0, 90.0)),
+    "lane-width": ("lane_width_m", (3.25, 3.0, 2.75, 2.5, 2.25)),
+    "camera-height": ("camera_height_delta_m", (0.1, 0.2, 0.3, 0.4, 0.5)),
+    "camera-pitch": ("camera_pitch_delta_deg", (1.0, 2.0, 3.0, 4.0, 5.0)),
+    "start-offset": ("start_lateral_max_m", (0.75, 1.0, 1.25, 1.5, 2.0)),
+    "traffic": ("traffic_veh_h", (200.0, 400.0, 600.0, 900.0, 1200.0)),
+}
+ROBUSTNESS_TOWNS = ("village", "bridges")
+ROBUSTNESS_TRACKS = ("B",)
+ROBUSTNESS_SEEDS = (0, 1)          # x 4 lanes x 2 towns = 16 episodes per agent and condition
+
+
+def robustness_perturbations(families: Sequence[str] | None = None) -> tuple[Perturbation, ...]:
+    """The baseline and every family at its five severities, named `<family>-<severity>`."""
+    names = list(ROBUSTNESS_FAMILIES) if families is None else list(families)
+    unknown = [f for f in names if f not in ROBUSTNESS_FAMILIES]
+    if unknown:
+        raise ConfigError(f"unknown robustness families {unknown}; valid: {', '.join(ROBUSTNESS_FAMILIES)}")
+    out = [Perturbation("none")]
+    for fam in names:
+        field_name, levels = ROBUSTNESS_FAMILIES[fam]
+        for k, value in enumerate(levels, start=1):
+            out.append(Perturbation(f"{fam}-{k}", family=fam, severity=k, **{field_name: value}))
+    return tuple(out)
+
+
+def suite_defaults(suite: str) -> dict[str, Any]:
+    """Matrix keys a named suite sets (`pml-sumo evaluate --suite`); the caller's keys win."""
+    if suite not in MATRIX_SUITES:
+        raise ConfigError(f"suite {suite!r} is not one of {MATRIX_SUITES}")
+    if suite == "robustness":
+        return {"towns": list(ROBUSTNESS_TOWNS), "tracks": list(ROBUSTNESS_TRACKS),
+                "seeds": list(ROBUSTNESS_SEEDS), "perturbations": list(robustness_perturbations())}
+    if suite == "corl2017":
+        return {"corl2017": True, "lane_suite": False}
+    return {}
 
 
 def perturbation_from(spec: str | Mapping[str, Any] | Perturbation) -> Perturbation:
@@ -154,10 +237,19 @@ class Scenario:
     start_offset_m: float = 0.0
     agent_options: tuple[tuple[str, Any], ...] = ()
     step_length_s: float = 0.1
+    dynamics: str = "kinematic"
+    speed_profile: str = "constant"
+    start: str = "random"
 
     def __post_init__(self) -> None:
         if self.suite not in SUITES:
             raise ConfigError(f"suite {self.suite!r} is not one of {SUITES}")
+        if self.dynamics not in DYNAMICS:
+            raise ConfigError(f"dynamics {self.dynamics!r} is not one of {DYNAMICS}")
+        if self.speed_profile not in SPEED_PROFILES:
+            raise ConfigError(f"speed_profile {self.speed_profile!r} is not one of {SPEED_PROFILES}")
+        if self.start not in START_MODES:
+            raise ConfigError(f"start {self.start!r} is not one of {START_MODES}")
         if not (isinstance(self.lane, int) and self.lane >= 0):
             raise ConfigError(f"lane must be an int >= 0, got {self.lane!r}")
         if not (isinstance(self.seed, int) and 0 <= self.seed < 2**31):
@@ -174,14 +266,23 @@ class Scenario:
         d["agent_options"] = [list(kv) for kv in self.agent_options]
         return d
 
+    def start_errors(self) -> tuple[float, float]:
+        """`(lateral_offset_m, heading_error_rad)` of this episode's start: drawn from the seed
+        and the start's place (not the agent), zeros for `start="ideal"`."""
+        key = f"{self.suite}/{self.town}/{self.track}/{self.lane}/{self.start_offset_m:g}"
+        return start_errors(self.seed, key, self.perturbation.start_spread, self.start)
+
     @property
     def episode_id(self) -> str:
         """Stable, file-name safe id: readable prefix and a hash of every field."""
         digest = hashlib.sha1(json.dumps(self.key(), sort_keys=True, default=str).encode()
                               ).hexdigest()[:10]
         offset = f"-o{self.start_offset_m:g}" if self.start_offset_m else ""
+        extra = "".join(tag for tag, on in (("-st", self.dynamics == "single-track"),
+                                            ("-curv", self.speed_profile != "constant"),
+                                            ("-ideal", self.start == "ideal")) if on)
         prefix = (f"{self.suite}-{self.town}-{self.track}{self.lane}-{self.agent}-s{self.seed}-"
-                  f"{self.perturbation.name}{offset}")
+                  f"{self.perturbation.name}{offset}{extra}")
         return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix) + "-" + digest
 
     @property
@@ -209,10 +310,13 @@ class Matrix:
     agent_modules: tuple[str, ...] = ()
     step_length_s: float = 0.1
     max_egos_per_session: int = 16
+    dynamics: tuple[str, ...] = ("kinematic",)
+    speed_profile: str = "constant"
+    start: str = "random"
 
     def __post_init__(self) -> None:
         for name in ("towns", "tracks", "seeds", "perturbations", "agents", "corl_towns",
-                     "agent_modules"):
+                     "agent_modules", "dynamics"):
             if not isinstance(getattr(self, name), tuple):
                 raise ConfigError(f"Matrix.{name} must be a tuple, got {getattr(self, name)!r}")
         if self.lane_suite and not (self.towns and self.tracks):
@@ -231,6 +335,13 @@ class Matrix:
                               f"got {self.max_egos_per_session}")
         if not (self.lane_suite or self.corl2017):
             raise ConfigError("nothing to run: enable the lane suite or corl2017")
+        if not self.dynamics or len(set(self.dynamics)) != len(self.dynamics) or \
+                any(d not in DYNAMICS for d in self.dynamics):
+            raise ConfigError(f"dynamics must list distinct values of {DYNAMICS}, got {self.dynamics}")
+        if self.speed_profile not in SPEED_PROFILES:
+            raise ConfigError(f"speed_profile {self.speed_profile!r} is not one of {SPEED_PROFILES}")
+        if self.start not in START_MODES:
+            raise ConfigError(f"start {self.start!r} is not one of {START_MODES}")
 
     def options_for(self, agent: str) -> tuple[tuple[str, Any], ...]:
         return dict(self.agent_options).get(agent, ())
@@ -252,10 +363,12 @@ class Matrix:
                         for agent in agents:
                             for seed in self.seeds:
                                 for pert in self.perturbations:
-                                    out.append(Scenario(
-                                        town_name, track_id, lane, agent, seed, pert, "lane",
-                                        agent_options=self.options_for(agent),
-                                        step_length_s=self.step_length_s))
+                                    for dyn in self.dynamics:
+                                        out.append(Scenario(
+                                            town_name, track_id, lane, agent, seed, pert, "lane",
+                                            agent_options=self.options_for(agent),
+                                            step_length_s=self.step_length_s, dynamics=dyn,
+                                            speed_profile=self.speed_profile, start=self.start))
         if self.corl2017:
             for town_name in self.corl_towns:
                 town = towns[town_name]
@@ -264,11 +377,13 @@ class Matrix:
                     n = len(town.track(track_id).variants)
                     for i in range(self.corl_episodes):
                         for agent in agents:
-                            out.append(Scenario(
-                                town_name, track_id, i % n, agent, seed=i,
-                                suite="corl2017", start_offset_m=(i // n) * CORL_OFFSET_STEP_M,
-                                agent_options=self.options_for(agent),
-                                step_length_s=self.step_length_s))
+                            for dyn in self.dynamics:
+                                out.append(Scenario(
+                                    town_name, track_id, i % n, agent, seed=i,
+                                    suite="corl2017", start_offset_m=(i // n) * CORL_OFFSET_STEP_M,
+                                    agent_options=self.options_for(agent),
+                                    step_length_s=self.step_length_s, dynamics=dyn,
+                                    speed_profile=self.speed_profile, start=self.start))
         ids = [s.episode_id for s in out]
         if len(set(ids)) != len(ids):
             raise ConfigError("the matrix repeats an episode (duplicate towns, tracks, lanes, "
@@ -287,6 +402,7 @@ class Matrix:
             "agent_options": {a: dict(o) for a, o in self.agent_options},
             "agent_modules": list(self.agent_modules), "step_length_s": self.step_length_s,
             "max_egos_per_session": self.max_egos_per_session,
+            "dynamics": list(self.dynamics), "speed_profile": self.speed_profile, "start": self.start,
         }
 
 
@@ -302,7 +418,7 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
         raise ConfigError(f"{source}: unknown key(s) {unknown}; valid keys: {sorted(MATRIX_KEYS)}")
     kw: dict[str, Any] = {}
     for key, value in data.items():
-        if key in ("towns", "tracks", "agents", "corl_towns", "agent_modules"):
+        if key in ("towns", "tracks", "agents", "corl_towns", "agent_modules", "dynamics"):
             kw[key] = tuple(str(v) for v in _as_list(value, key, source))
         elif key == "seeds":
             kw[key] = tuple(_as_int(v, key, source) for v in _as_list(value, key, source))
@@ -325,6 +441,8 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
             kw[key] = _as_int(value, key, source)
         elif key == "step_length_s":
             kw[key] = float(value)
+        elif key in ("speed_profile", "start"):
+            kw[key] = str(value)
     return Matrix(**kw)
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import gzip
 import io
+import math
 import os
 import socket
 import time
@@ -19,14 +20,16 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import torch
-from pml_sumo.eval.agents import build_agent, import_agent_modules
+from pml_sumo.eval.agents import build_agent, camera_moved_renderer, import_agent_modules
 from pml_sumo.eval.metrics import trace_metrics
 from pml_sumo.eval.perturb import PerturbedAgent
 from pml_sumo.eval.scenario import CORL_GOAL_RADIUS_M, Scenario
 from pml_sumo.eval.towns import get_town, lane_width_of
 
 from pml_sumo.driving.dynamics import BicycleConfig
-from pml_sumo.driving.episode import OutcomeRules, run_egos, tasks_from_variants
+from pml_sumo.driving.episode import OutcomeRules, run_egos, tasks_from_variants, with_speed_profile
+from pml_sumo.driving.motion import DynamicsConfig
+from pml_sumo.driving.speed_profile import SpeedProfileConfig
 from pml_sumo.errors import ConfigError, TrackFileError
 from pml_sumo.sim.session import FlowSpec, SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
@@ -76,7 +79,7 @@ def session_key(sc: Scenario) -> tuple[Any, ...]:
     p = sc.perturbation
     traffic_seed = sc.seed if p.traffic_veh_h > 0 else 0
     return (sc.town_key, sc.agent, sc.agent_options, sc.suite, sc.step_length_s, p.delay_s,
-            p.traffic_veh_h, traffic_seed)
+            p.traffic_veh_h, traffic_seed, sc.dynamics, p.camera_height_delta_m, p.camera_pitch_delta_deg)
 
 
 def rules_for(suite: str) -> Any:
@@ -88,7 +91,8 @@ def worker_name() -> str:
 
 
 def make_task(town: Town, sc: Scenario, ego_id: str) -> Any:
-    """The `EgoTask` of a scenario: its variant, start offset along the track, and speed."""
+    """The `EgoTask` of a scenario: its variant, start offset along the track, start errors,
+    speed and speed profile."""
 
     variant = town.variant(sc.track, sc.lane)
     if sc.start_offset_m > 0.0:
@@ -97,7 +101,9 @@ def make_task(town: Town, sc: Scenario, ego_id: str) -> Any:
         except TrackFileError as exc:
             raise ConfigError(f"start_offset_m={sc.start_offset_m} in {town.name}: {exc}") from None
     (task,) = tasks_from_variants([variant], sc.perturbation.speed_kmh / 3.6)
-    return replace(task, ego_id=ego_id)
+    lateral_m, heading_rad = sc.start_errors()
+    task = replace(task, ego_id=ego_id, start_lateral_offset_m=lateral_m, start_heading_error_rad=heading_rad)
+    return with_speed_profile(task, SpeedProfileConfig(sc.speed_profile))
 
 
 def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
@@ -126,6 +132,7 @@ def eval_session_class() -> type:
 
 def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict[str, Any]:
     p = sc.perturbation
+    start = sc.start_errors()
     return {
         "episode_id": sc.episode_id, "suite": sc.suite, "town": sc.town, "track": sc.track,
         "track_kind": track_kind, "lane": sc.lane, "agent": sc.agent, "seed": sc.seed,
@@ -134,6 +141,10 @@ def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict
         "mask_blur_sigma_px": p.mask_blur_sigma_px, "mask_drop_rows_prob": p.mask_drop_rows_prob,
         "traffic_veh_h": p.traffic_veh_h, "lane_width_m": lane_width_m,
         "start_offset_m": sc.start_offset_m, "step_length_s": sc.step_length_s,
+        "dynamics": sc.dynamics, "speed_profile": sc.speed_profile, "start": sc.start,
+        "start_lateral_offset_m": start[0], "start_heading_error_deg": math.degrees(start[1]),
+        "mask_blobs": p.mask_blobs, "camera_height_delta_m": p.camera_height_delta_m,
+        "camera_pitch_delta_deg": p.camera_pitch_delta_deg, "family": p.family, "severity": p.severity,
     }
 
 
@@ -163,6 +174,8 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
     pert = first.perturbation
     town = get_town(first.town, pert.lane_width_m)
     agent, renderer = build_agent(first.agent, town, dict(first.agent_options))
+    if renderer is not None and pert.moves_camera:
+        renderer = camera_moved_renderer(agent, town, pert.camera_height_delta_m, pert.camera_pitch_delta_deg)
     ids = [f"ego{k}" for k in range(len(batch.scenarios))]
     tasks = [make_task(town, sc, ego) for sc, ego in zip(batch.scenarios, ids)]
     wrapped = PerturbedAgent(agent, [s.perturbation for s in batch.scenarios],
@@ -181,7 +194,8 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
     try:
         run = run_egos(town.net_path, tasks, agent if wrapped.is_identity else wrapped,
                        bicycle=BicycleConfig(delay_s=pert.delay_s), rules=rules,
-                       renderer=renderer, record=True, session=session)
+                       renderer=renderer, record=True, session=session,
+                       dynamics=DynamicsConfig(first.dynamics))
     finally:
         session.close()
     wall_s = time.perf_counter() - t0

@@ -5,11 +5,14 @@ import argparse
 import sys
 import warnings
 
+from pml_sumo.driving.motion import DYNAMICS
+from pml_sumo.driving.speed_profile import SPEED_PROFILES
+from pml_sumo.driving.starts import START_MODES
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import run_matrix
-from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+from pml_sumo.eval.scenario import MATRIX_SUITES, PRESET_PERTURBATIONS, ROBUSTNESS_FAMILIES, suite_defaults
 
 NAME = "evaluate"
 HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
@@ -32,6 +35,18 @@ def _option(text: str) -> tuple[str, str, object]:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     m = parser.add_argument_group("matrix (overrides --config)")
     m.add_argument("--config", metavar="YAML", help="matrix config file (unknown keys are errors)")
+    m.add_argument("--suite", choices=MATRIX_SUITES, default=None,
+                   help="a named suite: lane (the paper's table, default), corl2017, or robustness "
+                        f"({len(ROBUSTNESS_FAMILIES)} perturbation families x 5 severities on village and "
+                        "bridges track B, 2 seeds: 16 episodes per agent and condition)")
+    m.add_argument("--dynamics", action="append", choices=DYNAMICS, default=None,
+                   help="what moves the egos (repeatable: both give a side-by-side; default kinematic); "
+                        "agents still imagine with the kinematic model")
+    m.add_argument("--speed-profile", choices=SPEED_PROFILES, default=None,
+                   help="constant speed (default) or slowed by the track's curvature (<= 3 m/s^2 lateral)")
+    m.add_argument("--start", choices=START_MODES, default=None,
+                   help="random (default): seeded offset within +-0.5 m and heading within +-3 deg per "
+                        "episode; ideal: the paper's start on the centreline")
     m.add_argument("--town", action="append", dest="towns", metavar="NAME",
                    help="town (repeatable; default: highway mountain bridges village)")
     m.add_argument("--track", action="append", dest="tracks", metavar="ID",
@@ -95,12 +110,17 @@ def _run(args: argparse.Namespace) -> int:
     options: dict[str, dict[str, object]] = {}
     for agent, key, value in args.agent_option:
         options.setdefault(agent, {})[key] = value
-    matrix = build_matrix(args.config, towns=args.towns, tracks=args.tracks, lanes=args.lanes,
-                          agents=args.agents, seeds=args.seeds, perturbations=perts or None,
-                          corl2017=True if args.corl else None,
-                          lane_suite=False if args.no_lane_suite else None,
-                          agent_options=options or None, agent_modules=args.agent_modules,
-                          max_egos_per_session=args.max_egos)
+    given = dict(towns=args.towns, tracks=args.tracks, lanes=args.lanes,
+                 agents=args.agents, seeds=args.seeds, perturbations=perts or None,
+                 corl2017=True if args.corl else None,
+                 lane_suite=False if args.no_lane_suite else None,
+                 agent_options=options or None, agent_modules=args.agent_modules,
+                 max_egos_per_session=args.max_egos, dynamics=args.dynamics,
+                 speed_profile=args.speed_profile, start=args.start)
+    for key, value in (suite_defaults(args.suite) if args.suite else {}).items():
+        if given.get(key) is None:
+            given[key] = value
+    matrix = build_matrix(args.config, **given)
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
                     address=args.address, progress=progress)
     n_err = int((df["outcome"] == "error").sum())
