@@ -3,6 +3,8 @@
 - `trajectory_figure`: one agent on one track: the town map around the track, each lane
   variant's reference (dashed) and driven trajectory (coloured by deviation), failures marked.
 - `deviation_figure`: deviation along the track, one panel per lane variant, one line per agent.
+- `robustness_curve_figure`: one perturbation family: success and deviation (95 % intervals)
+  against severity, one line per agent.
 """
 from __future__ import annotations
 
@@ -97,6 +99,32 @@ def deviation_figure(town_name: str, track_id: str, rows: Any, results_dir: Path
         ax.legend(fontsize=6, loc="upper right")
     axes[-1, 0].set_xlabel("progress along the track [m]")
     fig.suptitle(f"{town_name} track {track_id}: deviation from the lane centre", fontsize=10)
+    return _save(fig, path, dpi)
+
+
+def robustness_curve_figure(curves: Any, family: str, path: Path, title: str = "", dpi: int = 90) -> Path:
+    """Success and average deviation against severity for one family (rows of
+    `eval.tables.robustness_curves` of one dynamics), one line per agent, 95 % intervals shaded."""
+    plt = _plt()
+    fig, (ax_s, ax_d) = plt.subplots(1, 2, figsize=(9.0, 3.4))
+    g = curves[curves["family"] == family]
+    for agent, ga in g.groupby("agent", sort=False):
+        ga = ga.sort_values("severity")
+        x = ga["severity"].to_numpy()
+        colour = AGENT_COLOURS.get(agent)
+        ax_s.plot(x, ga["success_pct"], "o-", color=colour, label=agent, lw=1.2, ms=3)
+        ax_s.fill_between(x, ga["success_lo_pct"], ga["success_hi_pct"], color=colour, alpha=0.15)
+        ax_d.plot(x, ga["avg_deviation_m"], "o-", color=colour, label=agent, lw=1.2, ms=3)
+        ax_d.fill_between(x, ga["deviation_lo_m"], ga["deviation_hi_m"], color=colour, alpha=0.15)
+    ax_s.set_ylim(-3, 103)
+    ax_s.set_ylabel("success [%]")
+    ax_d.set_ylabel("average deviation [m]")
+    for ax in (ax_s, ax_d):
+        ax.set_xlabel("severity (0 = baseline)")
+        ax.set_xticks(range(0, 6))
+        ax.grid(alpha=0.3)
+    ax_s.legend(fontsize=7, loc="lower left")
+    fig.suptitle(title or f"robustness: {family}", fontsize=10)
     return _save(fig, path, dpi)
 
 

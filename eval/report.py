@@ -5,7 +5,12 @@
     corl2017.md / .csv      CoRL2017-style success rates (if the results hold that suite)
     robustness.md / .csv    per perturbation and agent (if there is more than the baseline)
     lane_width.md / .csv    per lane width and agent (if there are several widths)
+    speed.md / .csv         per agent, dynamics and speed (if there are several speeds or dynamics)
+    robustness_curves.md / .csv, robustness_summary.md / .csv   the graded suite (if run)
+    plots/robustness_<family>[_<dynamics>].png   one curve figure per family
     plots/trajectory_<town>_<track>_<agent>.png, plots/deviation_<town>_<track>.png
+
+Every success rate and average deviation carries its 95 % interval (see `eval.tables`).
 """
 from __future__ import annotations
 
@@ -14,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import yaml
-from pml_sumo.eval.plots import deviation_figure, trajectory_figure
+from pml_sumo.eval.plots import deviation_figure, robustness_curve_figure, trajectory_figure
 from pml_sumo.eval.results import ERROR, final_rows, read_results
 from pml_sumo.eval.scenario import perturbation_from
 from pml_sumo.eval.tables import (
@@ -26,7 +31,11 @@ from pml_sumo.eval.tables import (
     lane_width_table,
     markdown,
     paper_table,
+    robustness_curves,
+    robustness_summary,
     robustness_table,
+    speed_table,
+    with_ci_text,
 )
 from pml_sumo.eval.towns import get_town
 from tqdm.auto import tqdm
@@ -56,13 +65,13 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     if len(paper):
         _write(report_dir, "paper_table", paper, PAPER_FLOATS)
         sections.append(f"## Lane keeping (paper Table 1)\n\n{PAPER_NOTE}\n\n"
-                        f"{markdown(paper, PAPER_FLOATS)}\n"
+                        f"{markdown(with_ci_text(paper, '{:.2f}', '{:.4f}'), PAPER_FLOATS)}\n"
                         "[Markdown](paper_table.md) · [CSV](paper_table.csv)\n")
     corl = corl_table(rows)
     if len(corl):
         _write(report_dir, "corl2017", corl, PCT_FLOATS)
         pivot = corl_pivot(corl)
-        sections.append(f"## CoRL2017-style benchmark\n\n{CORL_NOTE}\n\n"
+        sections.append(f"## CoRL2017-style benchmark\n\n{CORL_NOTE} Brackets: 95 % Wilson interval.\n\n"
                         f"{markdown(pivot, default_float='{:.0f}')}\n"
                         "[Markdown](corl2017.md) · [CSV](corl2017.csv)\n")
     robust = robustness_table(rows)
@@ -74,13 +83,23 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
         sections.append(f"## Robustness per perturbation\n\nChanges are against `{BASELINE}`. "
                         "Mask noise reaches only agents that read their masks (pml, bc): mp "
                         "steers on the reference and oracle-pml imagines from the exact state."
-                        f"\n\n{legend}\n{markdown(robust, PCT_FLOATS)}\n"
+                        f"\n\n{legend}\n{markdown(with_ci_text(robust), PCT_FLOATS)}\n"
                         "[Markdown](robustness.md) · [CSV](robustness.csv)\n")
     widths = lane_width_table(rows)
     if len(widths) and widths["lane_width_m"].nunique() > 1:
         _write(report_dir, "lane_width", widths, PCT_FLOATS)
-        sections.append(f"## Lane width\n\n{markdown(widths, PCT_FLOATS)}\n"
+        sections.append(f"## Lane width\n\n{markdown(with_ci_text(widths), PCT_FLOATS)}\n"
                         "[Markdown](lane_width.md) · [CSV](lane_width.csv)\n")
+    speeds = speed_table(rows)
+    if len(speeds) and (speeds["speed_kmh"].nunique() > 1 or speeds["dynamics"].nunique() > 1):
+        _write(report_dir, "speed", speeds, PCT_FLOATS)
+        sections.append("## Speed and dynamics\n\nEvery agent imagines with the kinematic bicycle; "
+                        "`single-track` moves the egos with tyre slip and a rate-limited steering actuator."
+                        f"\n\n{markdown(with_ci_text(speeds), PCT_FLOATS)}\n"
+                        "[Markdown](speed.md) · [CSV](speed.csv)\n")
+    curves = robustness_curves(rows)
+    if len(curves) and (curves["severity"] >= 1).any():
+        sections.append(_robustness_section(curves, report_dir, plots, dpi))
     if plots:
         sections.append(_figures(final, results_dir, report_dir, progress, dpi))
     index = report_dir / "index.md"
@@ -90,7 +109,32 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
 
 def _write(report_dir: Path, name: str, table: Any, floats: dict[str, str]) -> None:
     table.to_csv(report_dir / f"{name}.csv", index=False)
-    (report_dir / f"{name}.md").write_text(markdown(table, floats), encoding="utf-8")
+    (report_dir / f"{name}.md").write_text(markdown(with_ci_text(table), floats), encoding="utf-8")
+
+
+SUMMARY_NOTE = ("Over severities 1..5 of every family: mean success and deviation; `rel_error` = mean "
+                "over families of the summed failure rate relative to `mp`'s (ImageNet-C mCE style; "
+                "only families where `mp` fails at all, counted in `rel_error_families`); "
+                "`rel_deviation` = the same ratio for the average deviation (below 1: closer to the "
+                "centre than `mp`).")
+
+
+def _robustness_section(curves: Any, report_dir: Path, plots: bool, dpi: int) -> str:
+    summary = robustness_summary(curves)
+    _write(report_dir, "robustness_curves", curves, PCT_FLOATS)
+    _write(report_dir, "robustness_summary", summary, {"mean_success_pct": "{:.1f}"})
+    lines = [f"## Graded robustness\n\n{SUMMARY_NOTE}\n\n{markdown(summary, {'mean_success_pct': '{:.1f}'})}",
+             "[summary CSV](robustness_summary.csv) · [curves Markdown](robustness_curves.md) · "
+             "[curves CSV](robustness_curves.csv)\n"]
+    if plots:
+        groups = [(None, curves)] if "dynamics" not in curves.columns else list(curves.groupby("dynamics"))
+        for dyn, g in groups:
+            for fam in dict.fromkeys(g["family"]):
+                tag = "" if dyn is None else f"_{dyn}"
+                png = robustness_curve_figure(g, fam, report_dir / "plots" / f"robustness_{fam}{tag}.png",
+                                              title=f"{fam}" + ("" if dyn is None else f" ({dyn})"), dpi=dpi)
+                lines.append(f"![{fam}]({png.relative_to(report_dir)})")
+    return "\n".join(lines) + "\n"
 
 
 def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
