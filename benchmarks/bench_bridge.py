@@ -15,9 +15,11 @@ towns are therefore written as pieces of at most 50 m with thinned shapes
 (`tools/generate_town_sources.py --max-edge-m`, which also lets one try other lengths).
 
 `--town testnet` uses the tiny test network instead (lanes with few shape points).
+`--dynamics` picks the model moving the egos; `both` (default) runs the kinematic bicycle and the
+dynamic single-track model side by side.
 
 Run: python benchmarks/bench_bridge.py [--town highway --track C] [--egos 64]
-     [--steps 200] [--repeat 3]
+     [--steps 200] [--repeat 3] [--dynamics both|kinematic|single-track]
 """
 from __future__ import annotations
 
@@ -29,8 +31,10 @@ from pathlib import Path
 import numpy as np
 
 from pml_sumo.agents.base import make_agent
+from pml_sumo.driving import single_track
 from pml_sumo.driving.dynamics import ActuatorState, BicycleConfig, make_state, step
 from pml_sumo.driving.episode import EgoTask, run_egos, tasks_from_variants
+from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.reference import ProgressTracker, ReferencePath
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle
 from pml_sumo.sim.session import EgoStart, SessionConfig, SumoSession
@@ -97,6 +101,14 @@ def time_parts(net_path, tasks: list[EgoTask], repeats: int) -> dict[str, float]
     for _ in range(repeats):
         step(states, steer, cfg, 0.1, memory)
     out["bicycle model"] = time.process_time() - t0
+    st_cfg = DynamicsConfig("single-track").single_track
+    st_state = single_track.from_pose(states[:, :2], states[:, 2], states[:, 3], st_cfg)
+    target = np.zeros(n)
+    single_track.step(st_state, target, st_cfg, 0.1)   # compile
+    t0 = time.process_time()
+    for _ in range(repeats):
+        single_track.step(st_state, target, st_cfg, 0.1)
+    out["single-track model"] = time.process_time() - t0
     t0 = time.process_time()
     for _ in range(repeats):
         tracker.project(centre, hint)
@@ -147,9 +159,21 @@ def plain_sumo_steps_per_s(net_path, tasks: list[EgoTask], steps: int) -> float:
     return rate
 
 
-def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int) -> None:
+def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int, dynamics: str = "both") -> None:
+    for kind in (("kinematic", "single-track") if dynamics == "both" else (dynamics,)):
+        print(f" dynamics {kind}:")
+        bench_loop(net_path, tasks, steps, repeat, DynamicsConfig(kind))
+    print("  parts, timed alone (us per ego-step):")
+    for name, us in time_parts(net_path, tasks, 100).items():
+        print(f"    {name:22s} {us:7.2f}")
+    rate = plain_sumo_steps_per_s(net_path, tasks, steps)
+    print(f"  plain SUMO, {len(tasks)} SUMO-driven cars: {rate:.0f} steps/s "
+          f"({1e6 / rate / len(tasks):.1f} us per vehicle-step)")
+
+
+def bench_loop(net_path, tasks: list[EgoTask], steps: int, repeat: int, dynamics: DynamicsConfig) -> None:
     runs = [run_egos(net_path, tasks, make_agent("mp"), session_config=SessionConfig(),
-                     max_steps=steps, clock=time.process_time) for _ in range(repeat)]
+                     max_steps=steps, clock=time.process_time, dynamics=dynamics) for _ in range(repeat)]
     run = min(runs, key=lambda r: r.timings.bridge_s)  # best of `repeat`: the machine is shared
     tm = run.timings
     outcomes = {o: sum(r.outcome == o for r in run.results) for o in {r.outcome for r in run.results}}
@@ -166,12 +190,6 @@ def bench(net_path, tasks: list[EgoTask], steps: int, repeat: int) -> None:
     print(f"  agent (mp): {per * tm.agent_s:.1f} us per ego-step")
     print(f"  SUMO steps inside the loop: {tm.n_steps / tm.sumo_step_s:.0f} steps/s "
           f"({per * tm.sumo_step_s:.1f} us per ego-step)")
-    print("  parts, timed alone (us per ego-step):")
-    for name, us in time_parts(net_path, tasks, 100).items():
-        print(f"    {name:22s} {us:7.2f}")
-    rate = plain_sumo_steps_per_s(net_path, tasks, steps)
-    print(f"  plain SUMO, {len(tasks)} SUMO-driven cars: {rate:.0f} steps/s "
-          f"({1e6 / rate / len(tasks):.1f} us per vehicle-step)")
 
 
 def main() -> None:
@@ -182,18 +200,19 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--spacing-m", type=float, default=30.0)
     parser.add_argument("--repeat", type=int, default=3, help="runs per network; best is shown")
+    parser.add_argument("--dynamics", choices=("both", "kinematic", "single-track"), default="both")
     args = parser.parse_args()
 
     if args.town == "testnet":
         with tempfile.TemporaryDirectory() as tmp:
             net_path, tasks = testnet_tasks(Path(tmp), args.egos, min(args.spacing_m, 15.0))
             print(f"{args.egos} egos on the tiny test network, {args.steps} steps of 0.1 s, mp")
-            bench(net_path, tasks, args.steps, args.repeat)
+            bench(net_path, tasks, args.steps, args.repeat, args.dynamics)
         return
     town = load_town(args.town)
     tasks = staggered_tasks(town, args.track, args.egos, args.spacing_m)
     print(f"{args.egos} egos on {args.town} track {args.track}, {args.steps} steps of 0.1 s, mp")
-    bench(town.net_path, tasks, args.steps, args.repeat)
+    bench(town.net_path, tasks, args.steps, args.repeat, args.dynamics)
 
 
 if __name__ == "__main__":

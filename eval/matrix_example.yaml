@@ -17,3 +17,6 @@ corl_towns: [village, bridges]
 agent_options:                     # keyword arguments per agent
   oracle-pml: {horizon_steps: 4}
 max_egos_per_session: 16
+dynamics: [kinematic, single-track]  # what moves the egos (agents still imagine kinematically)
+speed_profile: constant            # or curvature-limited (slows for turns, <= 3 m/s^2 lateral)
+start: random                      # seeded offset within +-0.5 m, heading within +-3 deg; or ideal
