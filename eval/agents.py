@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import inspect
 import warnings
+from dataclasses import replace
 from importlib import import_module
 from typing import Any, Callable, Sequence
 
@@ -95,8 +96,6 @@ def mask_renderer_for(agent: Agent, town: Town) -> Callable:
 def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float, pitch_delta_deg: float) -> Callable:
     """The agent's renderer with its camera raised by `height_delta_m` and pitched further down by
     `pitch_delta_deg` (the agent itself keeps its training camera: a camera-mismatch perturbation)."""
-    from dataclasses import replace
-
     view = agent.ego_view
     if view is None or str(view.town.net_path) != str(town.net_path):
         view = EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from pml_sumo.eval.agents import camera_moved_renderer, mask_renderer_for
 from pml_sumo.eval.intervals import bootstrap_group_mean_interval, bootstrap_mean_interval, wilson_interval
@@ -168,7 +169,7 @@ def _row(i, agent, pert, success, dev):
 
 
 def test_curves_and_summary_from_rows():
-    import pandas as pd
+
 
     rows, i = [], 0
     flips = [Perturbation("none")] + family("mask-flip")
