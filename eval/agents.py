@@ -93,16 +93,18 @@ def mask_renderer_for(agent: Agent, town: Town) -> Callable:
     return episode_renderer(view)
 
 
-def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float, pitch_delta_deg: float) -> Callable:
+def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float = 0.0, pitch_delta_deg: float = 0.0,
+                          vehicles: bool = False) -> Callable:
     """The agent's renderer with its camera raised by `height_delta_m` and pitched further down by
-    `pitch_delta_deg` (the agent itself keeps its training camera: a camera-mismatch perturbation)."""
+    `pitch_delta_deg` (the agent itself keeps its training camera: a camera-mismatch perturbation);
+    vehicles: it also draws the traffic boxes it is given (`EgoView(vehicles=True)`)."""
     view = agent.ego_view
     if view is None or str(view.town.net_path) != str(town.net_path):
         view = EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)
     cam = view.camera_config
     moved = replace(cam, height_m=cam.height_m + height_delta_m, pitch_deg=cam.pitch_deg + pitch_delta_deg)
     return episode_renderer(EgoView(town, image_size_px=cam.width_px, camera=moved, markings=view.markings,
-                                    mount_forward_m=cam.forward_offset_m))
+                                    vehicles=vehicles, mount_forward_m=cam.forward_offset_m))
 
 
 def _accepts(factory: Callable, param: str) -> bool:

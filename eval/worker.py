@@ -174,8 +174,10 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
     pert = first.perturbation
     town = get_town(first.town, pert.lane_width_m)
     agent, renderer = build_agent(first.agent, town, dict(first.agent_options))
-    if renderer is not None and pert.moves_camera:
-        renderer = camera_moved_renderer(agent, town, pert.camera_height_delta_m, pert.camera_pitch_delta_deg)
+    draw_traffic = renderer is not None and pert.traffic_veh_h > 0   # traffic shows in the masks
+    if renderer is not None and (pert.moves_camera or draw_traffic):
+        renderer = camera_moved_renderer(agent, town, pert.camera_height_delta_m, pert.camera_pitch_delta_deg,
+                                         vehicles=draw_traffic)
     ids = [f"ego{k}" for k in range(len(batch.scenarios))]
     tasks = [make_task(town, sc, ego) for sc, ego in zip(batch.scenarios, ids)]
     wrapped = PerturbedAgent(agent, [s.perturbation for s in batch.scenarios],
@@ -195,7 +197,7 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
         run = run_egos(town.net_path, tasks, agent if wrapped.is_identity else wrapped,
                        bicycle=BicycleConfig(delay_s=pert.delay_s), rules=rules,
                        renderer=renderer, record=True, session=session,
-                       dynamics=DynamicsConfig(first.dynamics))
+                       dynamics=DynamicsConfig(first.dynamics), draw_traffic=draw_traffic)
     finally:
         session.close()
     wall_s = time.perf_counter() - t0

@@ -48,7 +48,7 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
              record: bool = True, max_steps: int | None = None,
              session: SumoSession | None = None,
              clock: Callable[[], float] = time.perf_counter,
-             dynamics: DynamicsConfig | None = None) -> RunResult:
+             dynamics: DynamicsConfig | None = None, draw_traffic: bool = False) -> RunResult:
     """Run one episode per task, all egos at once in one SUMO session, until every one has ended.
 
     session: an already open session to use (its config wins); otherwise one is opened for
@@ -57,6 +57,8 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
     max_steps: a hard cap (the egos still running are then judged `timeout`). clock: for
     `timings` (e.g. `time.process_time` to count only this process's CPU time). dynamics: the
     model moving the egos (`pml_sumo.driving.motion`; default the kinematic bicycle).
+    draw_traffic: draw SUMO's other vehicles into the masks (the renderer must take them, e.g.
+    `EgoView(town, vehicles=True).render`).
     """
     if not tasks:
         raise ConfigError("run_egos needs at least one task")
@@ -69,7 +71,7 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
     assert session is not None
     try:
         return _drive(session, list(tasks), agent, bicycle, rules, renderer, record, max_steps, clock,
-                      dynamics)
+                      dynamics, draw_traffic)
     finally:
         if own_session:
             session.close()
@@ -78,10 +80,10 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
 def _drive(session: SumoSession, tasks: list[EgoTask], agent: Agent, bicycle: BicycleConfig | None,
            rules: OutcomeRules | None, renderer: MaskRenderer | None, record: bool,
            max_steps: int | None, clock: Callable[[], float],
-           dynamics: DynamicsConfig | None) -> RunResult:
+           dynamics: DynamicsConfig | None, draw_traffic: bool = False) -> RunResult:
     t_start = clock()
     fleet = EgoFleet(session, tasks, bicycle=bicycle, rules=rules, renderer=renderer, record=record,
-                     max_steps=max_steps, clock=clock, dynamics=dynamics)
+                     max_steps=max_steps, clock=clock, dynamics=dynamics, draw_traffic=draw_traffic)
     agent.reset(len(tasks))
     name = type(agent).__name__
     while True:

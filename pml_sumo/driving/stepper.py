@@ -125,9 +125,11 @@ class EgoBatch:
             deviation_m=deviation_m, active=np.ones(n, bool) if active is None else active,
             tracks=tracks, bicycle=self.bicycle)
 
-    def render(self, renderer: MaskRenderer, rows: np.ndarray) -> np.ndarray:
-        """Ego-view masks `(K, H, W)` uint8 of `rows`, checked."""
-        masks = np.asarray(renderer(self.states[rows]))
+    def render(self, renderer: MaskRenderer, rows: np.ndarray, vehicles: np.ndarray | None = None) -> np.ndarray:
+        """Ego-view masks `(K, H, W)` uint8 of `rows`, checked; vehicles: `(V, 5)` boxes drawn in
+        every view (the renderer must take them: `EgoView(vehicles=True).render`)."""
+        states = self.states[rows]
+        masks = np.asarray(renderer(states) if vehicles is None else renderer(states, vehicles))
         if masks.ndim != 3 or masks.shape[0] != len(rows) or masks.dtype != np.uint8:
             raise ConfigError(f"the renderer returned {masks.dtype} {masks.shape}; "
                               f"expected uint8 ({len(rows)}, H, W)")
@@ -242,9 +244,10 @@ class EgoFleet:
                  bicycle: BicycleConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = False,
                  max_steps: int | None = None, clock: Callable[[], float] = time.perf_counter,
-                 dynamics: DynamicsConfig | None = None) -> None:
+                 dynamics: DynamicsConfig | None = None, draw_traffic: bool = False) -> None:
         if not tasks:
             raise ConfigError("an ego fleet needs at least one task")
+        self.draw_traffic = draw_traffic   # draw SUMO's other vehicles into the masks
         ids = [t.ego_id for t in tasks]
         if len(set(ids)) != len(ids):
             raise ConfigError(f"ego ids must be unique, got {ids}")
@@ -369,7 +372,8 @@ class EgoFleet:
             if self.renderer is None:
                 raise ConfigError("masks were asked for but the fleet has no renderer")
             t_r = self.clock()
-            rendered = self.batch.render(self.renderer, rows)
+            rendered = self.batch.render(self.renderer, rows,
+                                         self.session.traffic_boxes() if self.draw_traffic else None)
             full = np.zeros((self.batch.n_egos,) + rendered.shape[1:], dtype=np.uint8)
             full[rows] = rendered
             obs = replace(obs, masks=full)

@@ -397,3 +397,39 @@ class SumoSession:
     def ego_ids(self) -> tuple[str, ...]:
         """Egos this session still simulates."""
         return tuple(sorted(self._egos))
+
+    # -- background traffic ----------------------------------------------------------------------
+    def traffic_boxes(self) -> np.ndarray:
+        """Every vehicle but the egos as `(V, 5)` rows `[x_m, y_m, yaw_rad, length_m, width_m]`
+        (vehicle centres, world frame): what an ego's camera can see of the traffic."""
+        ls = self._require_open()
+        ids = [v for v in ls.vehicle.getIDList() if v not in self._egos]
+        if not ids:
+            return np.zeros((0, 5))
+        out = np.empty((len(ids), 5))
+        for k, v in enumerate(ids):
+            x, y = ls.vehicle.getPosition(v)          # front bumper centre
+            yaw = float(sumo_angle_deg_to_yaw(ls.vehicle.getAngle(v)))
+            length = float(ls.vehicle.getLength(v))
+            out[k] = (x - 0.5 * length * math.cos(yaw), y - 0.5 * length * math.sin(yaw), yaw, length,
+                      float(ls.vehicle.getWidth(v)))
+        return out
+
+    def add_stopped_vehicle(self, vehicle_id: str, route_edges: Sequence[str], lane_index: int,
+                            position_m: float) -> None:
+        """A background car standing still at `position_m` along the first route edge's lane
+        `lane_index` (an obstacle; SUMO keeps it there); one SUMO step inserts it."""
+        ls = self._require_open()
+        if vehicle_id in self._egos or vehicle_id in ls.vehicle.getIDList():
+            raise ConfigError(f"vehicle id {vehicle_id!r} is already in use")
+        route_id = f"pml_route_{self._route_count}"
+        self._route_count += 1
+        ls.route.add(route_id, list(route_edges))
+        ls.vehicle.add(vehicle_id, route_id, typeID=BACKGROUND_TYPE_ID, depart="now",
+                       departLane=str(int(lane_index)), departPos=f"{position_m:.3f}", departSpeed="0")
+        ls.vehicle.setSpeedMode(vehicle_id, 0)
+        ls.vehicle.setSpeed(vehicle_id, 0.0)
+        self.step()   # inserted at the next step
+        if vehicle_id not in ls.vehicle.getIDList():
+            raise SimulationError(f"SUMO did not insert {vehicle_id!r} at {position_m} m on lane "
+                                  f"{lane_index} of {route_edges[0]!r}")

@@ -34,8 +34,9 @@ class EgoView:
         self.camera_config = replace(cfg, forward_offset_m=mount_forward_m)
         self.town = town
         self.markings = markings
+        self.vehicles = vehicles
         self.scene = _scene_cache(town, road_scene_from_net)
-        self.renderer = _make_renderer(self.scene, self.camera_config, markings)
+        self.renderer = _make_renderer(self.scene, self.camera_config, markings, vehicles)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -70,8 +71,10 @@ def _scene_cache(town: Town, build: Any) -> Any:
     return _SCENES[key]
 
 
-def _make_renderer(scene: Any, camera_config: Any, markings: bool) -> Any:
+def _make_renderer(scene: Any, camera_config: Any, markings: bool, vehicles: bool = False) -> Any:
     classes = ("road", "markings") if markings else ("road",)
+    if vehicles:
+        classes = classes + ("vehicles",)
     return mask_renderer.MaskRenderer(scene, camera_config, classes=classes)
 
 
