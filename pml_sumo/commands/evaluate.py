@@ -12,7 +12,13 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import run_matrix
-from pml_sumo.eval.scenario import MATRIX_SUITES, PRESET_PERTURBATIONS, ROBUSTNESS_FAMILIES, suite_defaults
+from pml_sumo.eval.scenario import (
+    MATRIX_SUITES,
+    PRESET_PERTURBATIONS,
+    ROBUSTNESS_FAMILIES,
+    robustness_perturbations,
+    suite_defaults,
+)
 
 NAME = "evaluate"
 HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
@@ -39,6 +45,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="a named suite: lane (the paper's table, default), corl2017, or robustness "
                         f"({len(ROBUSTNESS_FAMILIES)} perturbation families x 5 severities on village and "
                         "bridges track B, 2 seeds: 16 episodes per agent and condition)")
+    m.add_argument("--family", action="append", dest="families", choices=tuple(ROBUSTNESS_FAMILIES),
+                   metavar="NAME", help="with --suite robustness: only these families (repeatable; "
+                                        f"default all: {', '.join(ROBUSTNESS_FAMILIES)})")
     m.add_argument("--dynamics", action="append", choices=DYNAMICS, default=None,
                    help="what moves the egos (repeatable: both give a side-by-side; default kinematic); "
                         "agents still imagine with the kinematic model")
@@ -117,7 +126,12 @@ def _run(args: argparse.Namespace) -> int:
                  agent_options=options or None, agent_modules=args.agent_modules,
                  max_egos_per_session=args.max_egos, dynamics=args.dynamics,
                  speed_profile=args.speed_profile, start=args.start)
-    for key, value in (suite_defaults(args.suite) if args.suite else {}).items():
+    if args.families and args.suite != "robustness":
+        raise ConfigError("--family needs --suite robustness")
+    defaults = suite_defaults(args.suite) if args.suite else {}
+    if args.families:
+        defaults["perturbations"] = list(robustness_perturbations(args.families))
+    for key, value in defaults.items():
         if given.get(key) is None:
             given[key] = value
     matrix = build_matrix(args.config, **given)
