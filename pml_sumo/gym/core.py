@@ -1,0 +1,233 @@
+"""The driving core of the environments: one SUMO session and one `EgoFleet` of `B` rows.
+
+Both environments step egos through `pml_sumo.driving.stepper.EgoFleet` (the same core as
+`run_egos` and the evaluation): `advance` (dynamics, `moveToXY`, one SUMO step), `sense`
+(projection, outcome rules), `observation` (masks), `restart` (a new episode in a finished row).
+This module adds what a learner needs on top: episodes drawn from a generator, the reward, the
+per-row step output and perturbations (steering and mask noise). SUMO runs with
+`--insertion-checks none`, so an ego starts even where another one drives.
+
+Egos of one session never collide with each other (`eval.worker.eval_session_class`), so rows
+are independent episodes; SUMO background traffic (single environment only) does collide.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pml_sumo.agents.policy import command_index
+from pml_sumo.driving.dynamics import BicycleConfig
+from pml_sumo.driving.interface import Observation
+from pml_sumo.driving.outcomes import Outcome
+from pml_sumo.driving.stepper import EgoFleet
+from pml_sumo.errors import ConfigError, SimulationError
+from pml_sumo.eval.perturb import corrupt_mask
+from pml_sumo.eval.worker import eval_session_class, traffic_flows
+from pml_sumo.gym.config import LaneKeepingConfig
+from pml_sumo.gym.reward import step_reward
+from pml_sumo.gym.tasks import Episode, TaskSampler
+from pml_sumo.sim.session import SessionConfig
+from pml_sumo.views.ego_view import EgoView
+
+TERMINAL = (Outcome.SUCCESS, Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPPED)
+# egos may start on (or just behind) another: SUMO's insertion checks would refuse them
+INSERTION_ARGS = ("--insertion-checks", "none")
+
+_holder: LaneKeepingCore | None = None  # the core whose SUMO session is open in this process
+
+
+@dataclass
+class StepOutput:
+    """One step of every row: masks `(B, H, W)` uint8 and `(B,)` arrays; `ended`: rows that ended."""
+
+    masks: np.ndarray
+    reward: np.ndarray
+    terminated: np.ndarray
+    truncated: np.ndarray
+    ended: np.ndarray
+
+
+class LaneKeepingCore:
+    """`n_rows` egos of one configuration in one SUMO session (one town at a time)."""
+
+    def __init__(self, config: LaneKeepingConfig, n_rows: int = 1) -> None:
+        if not (isinstance(n_rows, int) and 1 <= n_rows <= 4096):
+            raise ConfigError(f"the number of egos must be an int in 1..4096, got {n_rows!r}")
+        if config.perturbation.traffic_veh_h > 0 and n_rows > 1:
+            raise ConfigError("background traffic (traffic_veh_h > 0) needs the single environment: "
+                              "the vector env's egos share one session")
+        self.config = config
+        self.n = n_rows
+        self.sampler = TaskSampler(config)
+        self.bicycle = BicycleConfig(delay_s=config.perturbation.delay_s)
+        self.bicycle.delay_steps(config.step_length_s)  # a delay that is no whole number of steps fails now
+        self.session: Any = None
+        self._session_key: tuple[Any, ...] | None = None
+        self._views: dict[str, EgoView] = {}
+        self.fleet: EgoFleet | None = None
+        self.taken_over = False
+        self.town: str | None = None
+        self.episodes: list[Episode | None] = [None] * n_rows
+        h = w = config.observation.image_size_px
+        self.masks = np.zeros((n_rows, h, w), dtype=np.uint8)
+        self.last_steering = np.zeros(n_rows)
+        self.deviation_m = np.zeros(n_rows)
+        self.step_progress_m = np.zeros(n_rows)
+
+    # -- views and session -----------------------------------------------------------------------
+    def view(self, town: str | None = None) -> EgoView:
+        """The observation format's ego view of `town` (default: the current one), built once."""
+        name = town or self.town
+        if name is None:
+            raise ConfigError("no town yet: reset the environment first")
+        if name not in self._views:
+            self._views[name] = self.config.observation.make_view(self.sampler.towns[name])
+        return self._views[name]
+
+    def _open(self, town: str, episode: Episode, rng: np.random.Generator) -> None:
+        """Have a session of `town` open (a new one with traffic: its flows follow the episode)."""
+        p = self.config.perturbation
+        flows = traffic_flows(episode.variant, p.traffic_veh_h) if p.traffic_veh_h > 0 else ()
+        seed = int(rng.integers(2**31 - 1)) if flows else 0
+        key = (town, flows, seed)
+        if self.session is not None and key == self._session_key:
+            return
+        self.close()
+        global _holder
+        other = _holder
+        if other is not None and other is not self:
+            other.close()  # libsumo runs one simulation per process: the latest reset takes it over
+            other.taken_over = True
+        sc = SessionConfig(step_length_s=self.config.step_length_s, seed=seed, flows=flows,
+                           extra_sumo_args=INSERTION_ARGS)
+        session = eval_session_class()(self.sampler.towns[town].net_path, sc)
+        session.start()
+        self.session, self._session_key, self.town = session, key, town
+        self.taken_over = False
+        _holder = self
+
+    def close(self) -> None:
+        global _holder
+        if self.session is not None:
+            self.session.close()
+        if _holder is self:
+            _holder = None
+        self.session, self._session_key, self.fleet = None, None, None
+
+    # -- episodes ---------------------------------------------------------------------------------
+    def reset_all(self, rng: np.random.Generator) -> np.ndarray:
+        """Every row starts a new episode (one town drawn for all); returns masks `(B, H, W)`."""
+        town = self.sampler.draw_town(rng)
+        episodes = [self.sampler.draw(rng, town) for _ in range(self.n)]
+        if self.fleet is not None and self.session is not None:
+            for ego, active in zip(self.fleet.ids, self.fleet.active):
+                if active:
+                    self.session.remove_ego(ego)
+        self._open(town, episodes[0], rng)
+        self.fleet = EgoFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
+                              rules=self.config.rules, renderer=self.view().render)
+        self.episodes = list(episodes)
+        self.fleet.sense()
+        obs = self.fleet.observation(masks=True)
+        self.deviation_m = np.nan_to_num(obs.deviation_m)
+        self.step_progress_m[:] = 0.0
+        self.last_steering[:] = 0.0
+        self.masks = self._perturbed(obs.masks, rng)
+        return self.masks
+
+    def restart(self, rows: np.ndarray, rng: np.random.Generator) -> None:
+        """Finished `rows` start new episodes in the same session (their masks are updated)."""
+        fleet = self._fleet()
+        for row in rows:
+            ep = self.sampler.draw(rng, self.town)
+            fleet.restart(int(row), ep.task)
+            self.episodes[row] = ep
+        if len(rows):
+            rows = np.asarray(rows)
+            self.masks[rows] = self._perturbed(self.view().render(fleet.batch.states[rows]), rng)
+            self.deviation_m[rows] = 0.0
+            self.step_progress_m[rows] = 0.0
+            self.last_steering[rows] = 0.0
+
+    def _fleet(self) -> EgoFleet:
+        if self.taken_over:
+            raise SimulationError("another pml_sumo environment in this process has reset since and taken over "
+                                  "its SUMO session (libsumo runs one simulation per process): reset this one "
+                                  "again, or run environments in separate processes (AsyncVectorEnv)")
+        if self.fleet is None:
+            raise ConfigError("the environment must be reset before it is stepped")
+        return self.fleet
+
+    def _perturbed(self, masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Masks `(K, H, W)` with the perturbation's mask noise (drawn from `rng`)."""
+        p = self.config.perturbation
+        if not p.has_mask_noise or len(masks) == 0:
+            return masks
+        return np.stack([corrupt_mask(m, p, rng) for m in masks])
+
+    # -- one step ---------------------------------------------------------------------------------
+    def step(self, steering: np.ndarray, rng: np.random.Generator) -> StepOutput:
+        """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left."""
+        fleet = self._fleet()
+        steering = np.clip(np.asarray(steering, dtype=float).reshape(self.n), -1.0, 1.0)
+        if not np.all(np.isfinite(steering)):
+            raise ConfigError(f"actions must be finite, got {steering}")
+        was_active = fleet.active.copy()
+        p = self.config.perturbation
+        applied = steering.copy()
+        if p.steer_noise_std > 0.0:
+            applied = np.clip(applied + rng.normal(0.0, p.steer_noise_std, self.n), -1.0, 1.0)
+        before_m = fleet.batch.progress_m.copy()
+        fleet.advance(applied)
+        ended = fleet.sense()
+        obs = fleet.observation(masks=True)
+        live = np.flatnonzero(obs.active)
+        if len(live):
+            self.masks[live] = self._perturbed(obs.masks[live], rng)
+        if len(ended):
+            self.masks[ended] = self._perturbed(self.view().render(fleet.batch.states[ended]), rng)
+        moved = np.flatnonzero(was_active)
+        self.step_progress_m[:] = 0.0
+        self.step_progress_m[moved] = fleet.batch.progress_m[moved] - before_m[moved]
+        self.deviation_m[moved] = obs.deviation_m[moved]
+        outcome = np.where(was_active, fleet.tally.outcome, Outcome.ONGOING)
+        change = np.where(was_active, np.abs(steering - self.last_steering), 0.0)
+        self.last_steering = np.where(was_active, steering, self.last_steering)
+        reward = step_reward(self.step_progress_m, self.deviation_m, change, outcome,
+                             speed_m_s=self.config.speed_m_s, dt_s=self.config.step_length_s,
+                             max_deviation_m=self.config.rules.max_deviation_m, config=self.config.reward)
+        reward[~was_active] = 0.0
+        ended_mask = np.zeros(self.n, dtype=bool)
+        ended_mask[ended] = True
+        terminated = ended_mask & np.fromiter((o in TERMINAL for o in outcome), bool, self.n)
+        truncated = ended_mask & ~terminated
+        fleet.finish_ended()
+        return StepOutput(masks=self.masks, reward=reward, terminated=terminated, truncated=truncated,
+                          ended=ended)
+
+    # -- what the rows report ---------------------------------------------------------------------
+    def row_info(self, row: int) -> dict[str, Any]:
+        """The info of one row: deviation, progress, outcome and where it drives."""
+        fleet, ep = self._fleet(), self.episodes[row]
+        assert ep is not None
+        outcome = fleet.tally.outcome[row]
+        return {"deviation_m": float(self.deviation_m[row]), "progress_m": float(fleet.batch.progress_m[row]),
+                "outcome": outcome.value, "is_success": outcome == Outcome.SUCCESS,
+                "reason": fleet.tally.reason[row], "elapsed_s": float(fleet.elapsed_s[row]),
+                "length_m": float(fleet.lengths_m[row]), "town": ep.town, "track": ep.track, "lane": ep.lane,
+                "start_offset_m": ep.start_offset_m}
+
+    def speeds_m_s(self) -> np.ndarray:
+        return self._fleet().batch.states[:, 3].copy()
+
+    def commands(self) -> np.ndarray:
+        return np.array([command_index(ep.task.route_command if ep else None) for ep in self.episodes])
+
+    def agent_observation(self) -> Observation:
+        """The driver's `Observation` of every row now (no masks): what an `Agent` acts on."""
+        fleet = self._fleet()
+        return fleet.batch.observation(float(fleet.step_index * fleet.batch.dt_s), self.deviation_m.copy(),
+                                       fleet.tracks, z_m=fleet.tally.z_m.copy(), active=fleet.active.copy(),
+                                       snapshot=True)
