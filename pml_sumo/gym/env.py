@@ -53,6 +53,8 @@ class LaneKeepingEnv(gymnasium.Env):
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
         steering = np.asarray(action, dtype=float).reshape(1)
+        if not self.core._fleet().active[0]:
+            raise ConfigError(f"the episode is over ({self.core.row_info(0)['outcome']}): call reset() first")
         out = self.core.step(steering, self.np_random)
         return (self._observation(), float(out.reward[0]), bool(out.terminated[0]), bool(out.truncated[0]),
                 self.core.row_info(0))
