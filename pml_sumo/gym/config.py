@@ -49,8 +49,8 @@ class LaneKeepingConfig:
     (None: every track of each town). lane: the lane variant (None: drawn per reset).
     perturbation: the evaluation's `Perturbation` (speed, steering noise, actuation delay, mask
     noise, background traffic, lane width). start_offset_max_m: each episode starts a uniformly
-    drawn distance in [0, start_offset_max_m] along its track (capped at the track length - 50 m;
-    the vector env spreads its egos this way). rules: the episode outcome rules.
+    drawn multiple of 5 m in [0, start_offset_max_m] along its track (capped at the track length
+    - 50 m; the vector env spreads its egos this way). rules: the episode outcome rules.
     """
 
     towns: tuple[str, ...] = ("village",)

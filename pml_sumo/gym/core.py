@@ -21,7 +21,7 @@ from pml_sumo.agents.policy import command_index
 from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.interface import Observation
 from pml_sumo.driving.outcomes import Outcome
-from pml_sumo.driving.stepper import EgoFleet
+from pml_sumo.driving.stepper import EgoFleet, _track_info
 from pml_sumo.errors import ConfigError, SimulationError
 from pml_sumo.eval.perturb import corrupt_mask
 from pml_sumo.eval.worker import eval_session_class, traffic_flows
@@ -36,6 +36,31 @@ TERMINAL = (Outcome.SUCCESS, Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPP
 INSERTION_ARGS = ("--insertion-checks", "none")
 
 _holder: LaneKeepingCore | None = None  # the core whose SUMO session is open in this process
+
+
+class GymFleet(EgoFleet):
+    """An `EgoFleet` that restarts several finished rows at once."""
+
+    def restart_rows(self, rows: np.ndarray, tasks: list[Any]) -> None:
+        """`EgoFleet.restart` for many rows: one tracker rebuild and one SUMO insertion step
+        instead of one each (autoreset of a 64-ego batch ends several rows in most steps)."""
+        rows = np.asarray(rows, dtype=np.intp)
+        if len(rows) == 1:
+            self.restart(int(rows[0]), tasks[0])
+            return
+        for row, task in zip(rows, tasks):
+            if self.active[row]:
+                raise ConfigError(f"row {row} (ego {self.ids[row]!r}) is still driving; only a finished row restarts")
+            self.tasks[row] = task
+            self.ids[row] = task.ego_id
+            self.end_xy_m[row] = task.path.end_xy_m
+            self.tally.clear(row)
+        self.tracks = tuple(_track_info(t) for t in self.tasks)
+        self.batch.respawn(rows, [t.path for t in tasks], np.zeros((len(rows), 4)), np.zeros(len(rows)))
+        self.lengths_m = self.batch.tracker.lengths_m
+        self.tally.start_step[rows] = self.step_index
+        self.active[rows] = True
+        self._place(rows)
 
 
 @dataclass
@@ -66,7 +91,7 @@ class LaneKeepingCore:
         self.session: Any = None
         self._session_key: tuple[Any, ...] | None = None
         self._views: dict[str, EgoView] = {}
-        self.fleet: EgoFleet | None = None
+        self.fleet: GymFleet | None = None
         self.taken_over = False
         self.town: str | None = None
         self.episodes: list[Episode | None] = [None] * n_rows
@@ -126,7 +151,7 @@ class LaneKeepingCore:
                 if active:
                     self.session.remove_ego(ego)
         self._open(town, episodes[0], rng)
-        self.fleet = EgoFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
+        self.fleet = GymFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
                               rules=self.config.rules, renderer=self.view().render)
         self.episodes = list(episodes)
         self.fleet.sense()
@@ -140,18 +165,18 @@ class LaneKeepingCore:
     def restart(self, rows: np.ndarray, rng: np.random.Generator) -> None:
         """Finished `rows` start new episodes in the same session (their masks are updated)."""
         fleet = self._fleet()
-        for row in rows:
-            ep = self.sampler.draw(rng, self.town)
-            fleet.restart(int(row), ep.task)
-            self.episodes[row] = ep
         if len(rows):
             rows = np.asarray(rows)
+            episodes = [self.sampler.draw(rng, self.town) for _ in rows]
+            fleet.restart_rows(rows, [e.task for e in episodes])
+            for row, ep in zip(rows, episodes):
+                self.episodes[row] = ep
             self.masks[rows] = self._perturbed(self.view().render(fleet.batch.states[rows]), rng)
             self.deviation_m[rows] = 0.0
             self.step_progress_m[rows] = 0.0
             self.last_steering[rows] = 0.0
 
-    def _fleet(self) -> EgoFleet:
+    def _fleet(self) -> GymFleet:
         if self.taken_over:
             raise SimulationError("another pml_sumo environment in this process has reset since and taken over "
                                   "its SUMO session (libsumo runs one simulation per process): reset this one "
@@ -218,6 +243,20 @@ class LaneKeepingCore:
                 "reason": fleet.tally.reason[row], "elapsed_s": float(fleet.elapsed_s[row]),
                 "length_m": float(fleet.lengths_m[row]), "town": ep.town, "track": ep.track, "lane": ep.lane,
                 "start_offset_m": ep.start_offset_m}
+
+    def info_arrays(self) -> dict[str, np.ndarray]:
+        """`row_info` of every row as `(B,)` arrays."""
+        fleet = self._fleet()
+        eps = self.episodes
+        outcome = np.array([o.value for o in fleet.tally.outcome], dtype=object)
+        return {"deviation_m": self.deviation_m.copy(), "progress_m": fleet.batch.progress_m.copy(),
+                "outcome": outcome, "is_success": outcome == Outcome.SUCCESS.value,
+                "reason": np.array(fleet.tally.reason, dtype=object), "elapsed_s": fleet.elapsed_s.astype(float),
+                "length_m": np.asarray(fleet.lengths_m, dtype=float).copy(),
+                "town": np.array([e.town for e in eps], dtype=object),
+                "track": np.array([e.track for e in eps], dtype=object),
+                "lane": np.array([e.lane for e in eps], dtype=np.int64),
+                "start_offset_m": np.array([e.start_offset_m for e in eps], dtype=float)}
 
     def speeds_m_s(self) -> np.ndarray:
         return self._fleet().batch.states[:, 3].copy()

@@ -19,6 +19,7 @@ from pml_sumo.towns.tracks import trim_start
 from pml_sumo.utils.geometry import project_to_polyline
 
 MIN_EPISODE_M = 50.0   # a drawn start offset leaves at least this much of the track
+OFFSET_STEP_M = 5.0    # start offsets are drawn on this grid (so their tasks are built once)
 DRAW_TRIES = 32
 MAX_START_OFF_LANE_M = 2.0  # SUMO inserts an ego only with its front bumper near its start lane
 
@@ -60,6 +61,8 @@ class TaskSampler:
                 pairs += [(tid, config.lane)] if config.lane is not None else [(tid, k) for k in range(n)]
             self.choices[name] = pairs
         self._count = 0
+        self._tasks: dict[tuple[str, str, int, float], tuple[Any, Any]] = {}
+        self._on_lane: dict[tuple[str, str, int, float], bool] = {}
 
     def draw_town(self, rng: np.random.Generator) -> str:
         names = list(self.config.towns)
@@ -72,7 +75,10 @@ class TaskSampler:
         a junction) is drawn again."""
         for _ in range(DRAW_TRIES):
             ep = self._draw(rng, town)
-            if ep.start_offset_m == 0.0 or self._starts_on_lane(town, ep.task):
+            key = (town, ep.track, ep.lane, ep.start_offset_m)
+            if key not in self._on_lane:
+                self._on_lane[key] = ep.start_offset_m == 0.0 or self._starts_on_lane(town, ep.task)
+            if self._on_lane[key]:
                 return ep
         raise ConfigError(f"no valid start found in {DRAW_TRIES} draws in {town!r}; "
                           f"try start_offset_max_m=0 (now {self.config.start_offset_max_m:g})")
@@ -89,16 +95,23 @@ class TaskSampler:
     def _draw(self, rng: np.random.Generator, town: str) -> Episode:
         pairs = self.choices[town]
         track, lane = pairs[int(rng.integers(len(pairs)))]
-        variant = self.towns[town].variant(track, lane)
-        offset = 0.0
-        room = min(self.config.start_offset_max_m, variant.length_m - MIN_EPISODE_M)
-        if room > 0.0:
-            offset = float(np.round(rng.uniform(0.0, room), 1))
-        if offset > 0.0:
-            try:
-                variant = trim_start(self.towns[town].net, variant, offset)
-            except TrackFileError as exc:
-                raise ConfigError(f"start offset {offset} m in {town} {track}{lane}: {exc}") from None
-        (task,) = tasks_from_variants([variant], self.config.speed_m_s)
+        length_m = self.towns[town].variant(track, lane).length_m
+        room = min(self.config.start_offset_max_m, length_m - MIN_EPISODE_M)
+        offset = float(OFFSET_STEP_M * rng.integers(int(room // OFFSET_STEP_M) + 1)) if room > 0.0 else 0.0
+        variant, task = self._task(town, track, lane, offset)
         self._count += 1
         return Episode(town, track, lane, offset, variant, replace(task, ego_id=f"gym{self._count}_{track}{lane}"))
+
+    def _task(self, town: str, track: str, lane: int, offset_m: float) -> tuple[Any, Any]:
+        """The (trimmed) variant and its task, built once per start (their paths are then shared)."""
+        key = (town, track, lane, offset_m)
+        if key not in self._tasks:
+            variant = self.towns[town].variant(track, lane)
+            if offset_m > 0.0:
+                try:
+                    variant = trim_start(self.towns[town].net, variant, offset_m)
+                except TrackFileError as exc:
+                    raise ConfigError(f"start offset {offset_m} m in {town} {track}{lane}: {exc}") from None
+            (task,) = tasks_from_variants([variant], self.config.speed_m_s)
+            self._tasks[key] = (variant, task)
+        return self._tasks[key]

@@ -117,9 +117,12 @@ class LaneKeepingVectorEnv(VectorEnv):
 
     def _infos(self, rows: np.ndarray) -> dict[str, Any]:
         """Info arrays over all rows (`_key` masks set for `rows`), as Gymnasium's vector envs give."""
+        mask = np.zeros(self.num_envs, dtype=bool)
+        mask[rows] = True
         infos: dict[str, Any] = {}
-        for i in rows:
-            infos = self._add_info(infos, self.core.row_info(int(i)), int(i))
+        for key, values in self.core.info_arrays().items():
+            infos[key] = values
+            infos[f"_{key}"] = mask.copy()
         return infos
 
 

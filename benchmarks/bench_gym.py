@@ -1,0 +1,104 @@
+"""Environment steps per second: `pml_sumo/LaneKeeping-v0`, `pml_sumo/LaneKeepingVector-v0` with 64
+egos, and highway-env's `lane-keeping-v0` with a grayscale observation of the same image size.
+
+    python benchmarks/bench_gym.py [--size 64] [--steps 2000] [--egos 64] [--rounds 3]
+
+Every environment steps with uniformly random steering (episodes end and reset as they would in
+RL training; resets are counted in the time) and is measured `--rounds` times, interleaved, so
+a changing load on a shared machine hits all of them alike; the best round is printed, as wall
+time and as this process's CPU time (the fairer figure when other jobs share the cores). A
+vector env step counts `num_envs` environment steps. highway-env is skipped if not installed.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any, Callable
+
+import gymnasium
+import numpy as np
+
+import pml_sumo.gym  # noqa: F401  (registers the environments)
+from pml_sumo.gym import ENV_ID, VECTOR_ENV_ID
+
+
+def _time_single(env: Any, steps: int, seed: int) -> tuple[float, float]:
+    env.action_space.seed(seed)
+    env.reset(seed=seed)
+    for _ in range(20):  # warm-up (compilation, caches)
+        if any(env.step(env.action_space.sample())[2:4]):
+            env.reset()
+    t, c = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        if terminated or truncated:
+            env.reset()
+    return steps / (time.perf_counter() - t), steps / (time.process_time() - c)
+
+
+def _time_vector(env: Any, steps: int, seed: int) -> tuple[float, float]:
+    env.action_space.seed(seed)
+    env.reset(seed=seed)
+    for _ in range(30):  # warm-up: also builds the tasks of the starts drawn most (cached per start)
+        env.step(env.action_space.sample())
+    n = env.num_envs
+    t, c = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        env.step(env.action_space.sample())  # autoreset restarts finished rows
+    return steps * n / (time.perf_counter() - t), steps * n / (time.process_time() - c)
+
+
+def _highway(size: int) -> Any | None:
+    try:
+        import highway_env  # noqa: F401  (optional: registers highway-env's ids)
+    except ImportError:
+        return None
+    obs = {"type": "GrayscaleObservation", "observation_shape": (size, size), "stack_size": 1,
+           "weights": [0.2989, 0.5870, 0.1140], "scaling": 1.75}
+    return gymnasium.make("lane-keeping-v0", config={"observation": obs, "offscreen_rendering": True})
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--size", type=int, default=64, help="observation side in pixels (64)")
+    ap.add_argument("--steps", type=int, default=2000, help="steps per round, single envs (2000)")
+    ap.add_argument("--vector-steps", type=int, default=100, help="vector steps per round (100)")
+    ap.add_argument("--egos", type=int, default=64, help="egos of the vector env (64)")
+    ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (3)")
+    ap.add_argument("--town", default="village")
+    args = ap.parse_args(argv)
+
+    runs: dict[str, Callable[[int], tuple[float, float]]] = {}
+    single = gymnasium.make(ENV_ID, town=args.town, image_size_px=args.size)
+    runs[f"pml_sumo LaneKeeping-v0 ({args.town}, {args.size} px)"] = lambda r: _time_single(single, args.steps, r)
+    vector = gymnasium.make_vec(VECTOR_ENV_ID, num_envs=args.egos, town=args.town, image_size_px=args.size)
+    runs[f"pml_sumo LaneKeepingVector-v0 ({args.egos} egos, one session)"] = \
+        lambda r: _time_vector(vector, args.vector_steps, r)
+    highway = _highway(args.size)
+    if highway is not None:
+        shape = highway.observation_space.shape
+        runs[f"highway-env lane-keeping-v0 (grayscale {shape[-2]}x{shape[-1]})"] = \
+            lambda r: _time_single(highway, args.steps, r)
+    else:
+        print("highway-env is not installed: benchmarking pml_sumo alone")
+    best: dict[str, tuple[float, float]] = {k: (0.0, 0.0) for k in runs}
+    try:
+        for r in range(args.rounds):
+            for name, run in runs.items():
+                wall, cpu = run(r)
+                best[name] = (max(best[name][0], wall), max(best[name][1], cpu))
+    finally:
+        single.close()
+        vector.close()
+        if highway is not None:
+            highway.close()
+    ref = next((v for k, v in best.items() if k.startswith("highway")), None)
+    print(f"{'environment':<58} {'steps/s (wall)':>15} {'steps/s (CPU)':>14}" + ("  vs highway-env (CPU)" if ref else ""))
+    for name, (wall, cpu) in best.items():
+        rel = f"  {cpu / ref[1]:.1f}x" if ref else ""
+        print(f"{name:<58} {wall:>15,.0f} {cpu:>14,.0f}{rel}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
