@@ -16,7 +16,6 @@ import time
 from typing import Any, Callable
 
 import gymnasium
-import numpy as np
 
 import pml_sumo.gym  # noqa: F401  (registers the environments)
 from pml_sumo.gym import ENV_ID, VECTOR_ENV_ID
