@@ -32,7 +32,7 @@ def test_a_policy_sees_in_evaluation_what_it_saw_in_the_env(tmp_path):
         env.close()
     df = evaluate(towns=["village"], tracks=["A"], lanes=[0], agents=["policy"],
                   agent_options={"policy": {"callable": "pml_sumo.agents.policy:zero_steering"}},
-                  out_dir=tmp_path / "eval", workers=1, progress=False)
+                  start="ideal", out_dir=tmp_path / "eval", workers=1, progress=False)  # the env starts ideal
     (row,) = df.to_dict("records")
     assert row["outcome"] == info["outcome"]
     assert row["steps"] == steps + 1  # the evaluation also counts the judging step at the start
