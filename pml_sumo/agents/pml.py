@@ -7,6 +7,9 @@ the ego's preference, and apply the argmin. `pml` imagines with the learned forw
 encoder runs once per ego, its decoder once per candidate, all egos batched); `oracle-pml`
 imagines with the exact simulator (bicycle model + renderer), the ceiling that separates planner
 limits from model limits. The last decision's scores and imagined masks are kept for inspection.
+Lane preferences come from the road's cross-section at the ego (`CrossSectionPreferences`: valid
+on any lane of any network, following the route's lanes), or from hand-picked PNG images chosen by
+the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
 `pml-route` and `pml-tuned` are the same planner with the settings `ROUTE_PLANNER` (taught route,
 imagined preferences, fine candidates) and `TUNED_PLANNER` (imagined lane preferences, fine
@@ -30,12 +33,15 @@ from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.towns.town import Town, load_town
 from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 from pml_sumo.views.preferences import (
+    CrossSectionPreferences,
     command_preferences,
     lane_index_of,
     lane_plans,
     lane_preferences,
+    load_preference_png,
     route_curvature_1_m,
     route_poses,
     route_views,
@@ -150,22 +156,30 @@ class CovertActionPlanner(AgentBase):
 
     needs_masks = True
 
-    def __init__(self, imaginer: Imaginer, lane_prefs: dict[int, np.ndarray],
+    def __init__(self, imaginer: Imaginer, lane_prefs: dict[Any, np.ndarray] | None = None,
                  command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None,
                  track_commands: dict[tuple[str, int], list[tuple[float, str]]] | None = None,
                  ego_view: EgoView | None = None,
                  route_views: dict[tuple[str, int], tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None,
                  horizon_s: float = 0.4,
-                 lane_plans: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] | None = None) -> None:
+                 lane_plans: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] | None = None,
+                 library: CrossSectionPreferences | None = None,
+                 library_sections: list[CrossSection] | None = None) -> None:
         if not isinstance(imaginer, Imaginer):
             raise ConfigError(f"{type(imaginer).__name__} is not an Imaginer (needs exact, __call__ and future)")
-        if not lane_prefs:
-            raise ImageError("the planner needs at least one preference image")
+        lane_prefs = lane_prefs or {}
+        if not lane_prefs and library is None:
+            raise ImageError("the planner needs at least one preference image or a cross-section library")
         shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
+        if library is not None:
+            shapes.add(tuple(library.view.shape))
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
         self.imaginer = imaginer
+        # keys: lane positions (hand-picked images, with a library) or SUMO lane indices (without one)
         self.lane_prefs = {int(k): _as_float(v) for k, v in lane_prefs.items()}
+        self.library = library      # cross-section preferences, rendered for every section met
+        self.section_prefs: dict[CrossSection, np.ndarray] = {}
         self.command_prefs = {k: _as_float(v) for k, v in (command_prefs or {}).items()}
         self.config = config or PlannerConfig()
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
@@ -175,12 +189,14 @@ class CovertActionPlanner(AgentBase):
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
         self.lookahead_s = self.config.lookahead_s if self.config.lookahead_s > 0 else float(horizon_s)
         self.lane_plans = lane_plans or {}  # (track, variant) -> (arc length where each lane begins, lane index)
-        self.mask_size_px = int(next(iter(self.lane_prefs.values())).shape[0])
+        self.mask_size_px = int(next(iter(shapes))[0])
         self.markings = bool(ego_view.markings) if ego_view is not None else False
         if self.config.median_filter_px:
             self._median_filter_views()
         if self.config.imagined_preference and self.config.preference == "lane":
             self._imagined_lane_prefs()
+        if library is not None and not self.lane_prefs and library_sections:
+            self._add_sections(library_sections)
 
     def reset(self, n_egos: int) -> None:
         self.last = None
@@ -192,16 +208,9 @@ class CovertActionPlanner(AgentBase):
             return self._route_preference(obs)
 
         prefs, on_route_view = [], []
-        default = self.lane_prefs[min(self.lane_prefs)]
         for b, info in enumerate(obs.tracks):
             key = (info.track_id, info.variant_index)
-            lane = lane_index_of(info.lane_ids[0]) if info.lane_ids else min(self.lane_prefs)
-            if key in self.lane_plans:  # the lane position the route is in at the ego's progress
-                starts, indices = self.lane_plans[key]
-                lane = int(indices[max(int(np.searchsorted(starts, obs.progress_m[b], side="right")) - 1, 0)])
-            if self.config.preference_lane >= 0:
-                lane = self.config.preference_lane
-            pref = self.lane_prefs.get(lane, default)
+            pref = self._lane_preference(obs, b)
             commands = self.track_commands.get(key, [])
             if self.config.use_route_commands and self.config.command_mode == "route_views":
                 if key in self.route_views:
@@ -223,6 +232,52 @@ class CovertActionPlanner(AgentBase):
             rows = np.array(on_route_view)
             prefs[rows] = self._route_preference(obs, rows)
         return prefs
+
+    def _lane_preference(self, obs: Observation, b: int) -> np.ndarray:
+        """Ego b's straight-road preference: that of its cross-section (with a library: rendered
+        for that section, or the hand-picked image of its lane position), else of its SUMO lane
+        index. A preference that does not exist is an error, never another lane's."""
+        info = obs.tracks[b]
+        if self.library is not None:
+            section = self.library.section_for(info, float(obs.progress_m[b]), obs.states[b])
+            if self.config.preference_lane >= 0:
+                section = _at_position(section, self.config.preference_lane)
+            if self.lane_prefs:
+                return self._known(section.position, f"lane position {section.position} ({section.label()})")
+            if section not in self.section_prefs:
+                self._add_sections([section])
+            return self.section_prefs[section]
+        key = (info.track_id, info.variant_index)
+        if self.config.preference_lane >= 0:
+            lane = self.config.preference_lane
+        elif key in self.lane_plans:  # the lane the route is in at the ego's progress
+            starts, indices = self.lane_plans[key]
+            lane = int(indices[max(int(np.searchsorted(starts, obs.progress_m[b], side="right")) - 1, 0)])
+        elif info.lane_ids:
+            lane = lane_index_of(info.lane_ids[0])
+        else:
+            raise ConfigError("the planner needs the ego's lane (TrackInfo.lane_ids) or a cross-section library")
+        return self._known(lane, f"lane index {lane}")
+
+    def _known(self, key: int, what: str) -> np.ndarray:
+        if key not in self.lane_prefs:
+            raise ImageError(f"no preference image for {what}; the planner has {sorted(self.lane_prefs)}")
+        return self.lane_prefs[key]
+
+    def _add_sections(self, sections: list[CrossSection]) -> None:
+        """Render the library's preferences of `sections`, through the median filter and the
+        imagined future (as configured) as the given preferences are."""
+        new = [s for s in dict.fromkeys(sections) if s not in self.section_prefs]
+        if not new:
+            return
+        masks = np.stack([self.library.image(s) for s in new])            # (N, H, W) uint8
+        if self.config.median_filter_px:
+            masks = median_filtered(masks, self.config.median_filter_px)
+        out = _as_float_stack(masks)
+        if (self.config.imagined_preference and self.config.preference == "lane"
+                and not self.imaginer.exact):
+            out = self.imaginer.future(masks, None, np.zeros(len(new)), None)
+        self.section_prefs.update(zip(new, out))
 
     def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
         """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
@@ -260,7 +315,7 @@ class CovertActionPlanner(AgentBase):
     def _imagined_lane_prefs(self) -> None:
         """Replace each lane preference by the imaginer's future of it under zero steering (an
         imaginer that is `exact` keeps them)."""
-        if self.imaginer.exact:
+        if not self.lane_prefs or self.imaginer.exact:
             return
         keys = sorted(self.lane_prefs)
         masks = (np.stack([self.lane_prefs[k] for k in keys]) * 255).round().astype(np.uint8)
@@ -286,6 +341,15 @@ class CovertActionPlanner(AgentBase):
         self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
                              chosen, (prefs * 255).astype(np.uint8))
         return chosen
+
+
+def _at_position(section: CrossSection, position: int) -> CrossSection:
+    """The same road seen from lane `position` (0 = rightmost) of the ego's direction."""
+    own = section.own_lanes
+    if not 0 <= position < len(own):
+        raise ConfigError(f"preference_lane={position} is not a lane position of {section.label()} "
+                          f"(valid: 0..{len(own) - 1})")
+    return replace(section, ego=own[position])
 
 
 def median_filtered(masks: np.ndarray, aperture_px: int) -> np.ndarray:
@@ -388,9 +452,34 @@ class ExactImaginer:
 
 
 # -- factories ----------------------------------------------------------------------------------
-def _town_prefs(town: Town, view: EgoView) -> tuple[dict[int, np.ndarray], dict[str, np.ndarray], dict, dict]:
-    return (lane_preferences(town, view), command_preferences(town, view),
-            route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M), lane_plans(town))
+LANE_PREFERENCE_SOURCES = ("cross_section", "track")
+
+
+def _town_prefs(town: Town, view: EgoView, source: str = "cross_section",
+                images: list[str | Path] | tuple[str | Path, ...] | None = None) -> dict[str, Any]:
+    """The planner's preference arguments for a town.
+
+    source 'cross_section' (default): the library of the road's cross-sections, valid on any lane
+    of any network; with `images` (PNG files, one per lane position from the right, as the paper
+    hand-picks them) those images, chosen by the lane position of the ego's cross-section.
+    source 'track': the views on the town's straight track `A`, by SUMO lane index (the first
+    implementation; needs an `A` track and knows only its lane indices).
+    """
+    if source not in LANE_PREFERENCE_SOURCES:
+        raise ConfigError(f"preference source {source!r} is not one of {list(LANE_PREFERENCE_SOURCES)}")
+    out: dict[str, Any] = {"command_prefs": command_preferences(town, view),
+                           "route_views": route_views(town, view, COMMAND_LEAD_M, ROUTE_VIEW_HOLD_M)}
+    if source == "track":
+        if images:
+            raise ConfigError("preference_images go with preference_source='cross_section'")
+        return {**out, "lane_prefs": lane_preferences(town, view), "lane_plans": lane_plans(town)}
+    library = CrossSectionPreferences(town.net, view)
+    if images:
+        if isinstance(images, (str, Path)):   # one path, or several comma-separated (--agent-option)
+            images = [p for p in str(images).split(",") if p]
+        lane_prefs = {k: load_preference_png(p, view.shape) for k, p in enumerate(images)}
+        return {**out, "lane_prefs": lane_prefs, "library": library}
+    return {**out, "library": library, "library_sections": list(library.library(town.tracks))}
 
 
 def _horizon_of(data: dict[str, Any]) -> tuple[int, float]:
@@ -405,8 +494,13 @@ def track_commands_of(town: Town) -> dict[tuple[str, int], list[tuple[float, str
 
 
 def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None,
-             markings: bool = False, precision: str = "bf16", **planner_kwargs: Any) -> CovertActionPlanner:
-    """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped)."""
+             markings: bool = False, precision: str = "bf16", preference_source: str = "cross_section",
+             preference_images: list[str | Path] | None = None, **planner_kwargs: Any) -> CovertActionPlanner:
+    """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped).
+
+    Preferences: the road's cross-section library, or hand-picked `preference_images` (grey PNG
+    files, one per lane position from the right), or `preference_source='track'` (see `_town_prefs`).
+    """
     if town is None:
         raise ConfigError("agent 'pml' needs town=... (preferences are generated from the town)")
     town = town if isinstance(town, Town) else load_town(town)
@@ -416,16 +510,17 @@ def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None
     camera = (card.get("data") or {}).get("camera")
     view = (ego_view_from_description(town, camera) if camera
             else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
-    lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
-
+    prefs = _town_prefs(town, view, preference_source, preference_images)
     steps, period_s = _horizon_of(card.get("data") or {})
-    return CovertActionPlanner(LearnedImaginer(model, precision), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view,
-                               views, steps * period_s, plans)
+    return CovertActionPlanner(LearnedImaginer(model, precision),
+                               config=config_from_kwargs(PlannerConfig, planner_kwargs),
+                               track_commands=track_commands_of(town), ego_view=view,
+                               horizon_s=steps * period_s, **prefs)
 
 
 def make_oracle(town: Town | str | None = None, image_size_px: int | None = None, horizon_steps: int | None = None,
                 control_period_s: float | None = None, markings: bool = False,
+                preference_source: str = "cross_section", preference_images: list[str | Path] | None = None,
                 **planner_kwargs: Any) -> CovertActionPlanner:
     """The oracle planner: the same decision rule, imagining with the exact simulator.
 
@@ -445,10 +540,11 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
         view = ego_view_from_description(town, data["camera"])
     else:
         view = EgoView(town, image_size_px=image_size_px or 64, markings=markings)
-    lane_prefs, cmd_prefs, views, plans = _town_prefs(town, view)
-    return CovertActionPlanner(ExactImaginer(view, horizon_steps, control_period_s), lane_prefs, cmd_prefs,
-                               config_from_kwargs(PlannerConfig, planner_kwargs), track_commands_of(town), view,
-                               views, horizon_steps * control_period_s, plans)
+    prefs = _town_prefs(town, view, preference_source, preference_images)
+    return CovertActionPlanner(ExactImaginer(view, horizon_steps, control_period_s),
+                               config=config_from_kwargs(PlannerConfig, planner_kwargs),
+                               track_commands=track_commands_of(town), ego_view=view,
+                               horizon_s=horizon_steps * control_period_s, **prefs)
 
 
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")

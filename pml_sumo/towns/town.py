@@ -1,7 +1,15 @@
-"""Towns: a SUMO network with its tracks and display polygons, found by name or path."""
+"""Towns: a SUMO network with its tracks and display polygons, found by name or path.
+
+Tracks come from the town's tracks file (`<stem>.tracks.yaml` beside the net), from a file given
+with `load_town(..., tracks=FILE)` (any folder, any net file name, a read-only network folder), or,
+where neither exists, from the track finder on first use: found once per network and cached in
+`$PML_SUMO_CACHE/found_tracks` (default `~/.cache/pml_sumo/found_tracks`), with a printed note.
+"""
 from __future__ import annotations
 
+import hashlib
 import os
+import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -12,7 +20,8 @@ import numpy as np
 import sumolib
 
 import pml_sumo.networks
-from pml_sumo.errors import NetworkFileError, UnknownTownError
+from pml_sumo.errors import NetworkFileError, TrackFileError, UnknownTownError
+from pml_sumo.towns.track_finder import find_tracks, write_tracks_file
 from pml_sumo.towns.tracks import Track, TrackVariant, load_tracks
 
 BUILTIN_TOWNS = ("highway", "mountain", "bridges", "village")
@@ -48,6 +57,7 @@ class Town:
     tracks_path: Path | None = None
     poly_path: Path | None = None
     _tracks: dict[str, Track] | None = field(default=None, repr=False)
+    find_missing_tracks: bool = True   # no tracks file: find tracks on first use (cached on disk)
 
     @cached_property
     def net(self) -> Any:
@@ -59,10 +69,16 @@ class Town:
 
     @property
     def tracks(self) -> dict[str, Track]:
-        """Tracks by id (validated on first access); empty if the town has no tracks file."""
+        """Tracks by id (validated on first access): from the tracks file, else found on the fly
+        (unless `find_missing_tracks` is off: then none)."""
         if self._tracks is None:
-            self._tracks = (load_tracks(self.net, self.tracks_path)
-                            if self.tracks_path and self.tracks_path.exists() else {})
+            if self.tracks_path and self.tracks_path.exists():
+                self._tracks = load_tracks(self.net, self.tracks_path)
+            elif self.find_missing_tracks:
+                self.tracks_path = found_tracks_file(self)
+                self._tracks = load_tracks(self.net, self.tracks_path)
+            else:
+                self._tracks = {}
         return self._tracks
 
     def track(self, track_id: str) -> Track:
@@ -96,18 +112,65 @@ class Town:
         return float(xmin), float(ymin), float(xmax), float(ymax)
 
 
+def found_tracks_dir() -> Path:
+    env = os.environ.get("PML_SUMO_CACHE")
+    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "found_tracks"
+
+
+def found_tracks_file(town: Town) -> Path:
+    """The tracks file of a network without one: found by the track finder once per network
+    content and kept in `found_tracks_dir()`; says so on stderr."""
+    digest = hashlib.sha1(Path(town.net_path).read_bytes()).hexdigest()[:12]
+    path = found_tracks_dir() / f"{town.name}-{digest}.tracks.yaml"
+    if path.is_file():
+        print(f"pml-sumo: {town.name} has no tracks file; using the tracks found before in {path}", file=sys.stderr)
+        return path
+    search = find_tracks(town.net)
+    write_tracks_file(town.net, search, path, town.name,
+                      [f"Tracks of {Path(town.net_path).name}, found on the fly (no tracks file given)."])
+    print(f"pml-sumo: {town.name} has no tracks file; found {len(search.tracks)} tracks "
+          f"({', '.join(search.tracks) or 'none'}) on the fly -> {path} "
+          f"(pass --tracks FILE, or write one with `pml-sumo find-tracks NET -o FILE`)", file=sys.stderr)
+    return path
+
+
 def _town_in(folder: Path, name: str) -> Town:
     return Town(name, folder / f"{name}.net.xml", folder / f"{name}.tracks.yaml", folder / f"{name}.poly.xml")
 
 
-def load_town(name_or_path: str | os.PathLike) -> Town:
-    """A town by name (built-in or imported) or from any `.net.xml` path (tracks file beside it)."""
+def _net_stem(path: Path) -> str:
+    """'x' for x.net.xml, x.net.xml.gz or x.xml; 'osm' for osm.net.xml."""
+    name = path.name
+    for suffix in (".net.xml.gz", ".net.xml", ".xml"):
+        if name.endswith(suffix):
+            return name[:-len(suffix)]
+    return path.stem
+
+
+def load_town(name_or_path: str | os.PathLike, tracks: str | os.PathLike | None = None) -> Town:
+    """A town by name (built-in or imported) or from any `.net.xml` path (tracks file beside it).
+
+    tracks: a tracks file to use instead of the one beside the net (it may lie anywhere, so a
+    read-only network folder, or a net called `osm.net.xml`, needs no file beside it)."""
+    town = _find_town(name_or_path)
+    if tracks is not None:
+        path = Path(tracks)
+        if not path.is_file():
+            raise TrackFileError(f"tracks file {path} does not exist (give a YAML tracks file; "
+                                 "`pml-sumo find-tracks NET -o FILE` writes one)")
+        town.tracks_path = path
+    return town
+
+
+def _find_town(name_or_path: str | os.PathLike) -> Town:
     text = str(name_or_path)
     if text.endswith(".net.xml") or os.sep in text or Path(text).suffix == ".xml":
         path = Path(text)
         if not path.exists():
             raise NetworkFileError(f"network file {path} does not exist")
-        stem = path.name[:-len(".net.xml")] if path.name.endswith(".net.xml") else path.stem
+        stem = _net_stem(path)
+        if stem == "osm" and path.parent.name:   # an OSM extract's usual file name: name it by its folder
+            return Town(path.parent.name, path, path.parent / "osm.tracks.yaml", path.parent / "osm.poly.xml")
         return _town_in(path.parent, stem) if (path.parent / f"{stem}.net.xml") == path else Town(stem, path)
     if text in BUILTIN_TOWNS and (builtin_networks_dir() / text / f"{text}.net.xml").exists():
         return _town_in(builtin_networks_dir() / text, text)

@@ -12,7 +12,11 @@ junction with several exits. Strict walks give the tracks the paper uses:
 Walks that turn off at a junction with other exits (a choice, which needs a route command) give
 kind `junction` tracks: `JB` with one such turn, `JC` with two turns of which at least one is a
 choice. Each track gets up to four variants on distinct lane sequences, spread over the town.
-Every variant is checked with the same validation `load_tracks` applies, so the written file loads.
+Every variant is checked with the same validation `load_tracks` applies, so the written file loads,
+and must be drivable (`tracks.drivability_problems`: no kink, no curvature above what the ego's
+bicycle can follow at the evaluation speed with margin); the tracks file says why a kind has fewer
+variants. Variants of one track lie at distinct places: no two share more than half of a lane
+sequence's length (other lanes of the same road are distinct places, as in the paper).
 """
 from __future__ import annotations
 
@@ -31,10 +35,12 @@ from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFi
 from pml_sumo.towns.tracks import (
     MIN_STRAIGHT_LENGTH_M,
     TURN_MIN_DEG,
+    DrivableLimits,
     Track,
     TrackVariant,
     build_variant,
     check_kind,
+    drivability_problems,
     load_tracks,
 )
 from pml_sumo.utils.geometry import cumulative_length_m, unwrapped_headings_rad
@@ -64,6 +70,8 @@ class FinderConfig:
     max_walks_per_lane: int = 40
     enough_candidates: int = 40          # per track id: stop looking once every id has this many
     seed: int = 0
+    limits: DrivableLimits = field(default_factory=DrivableLimits)  # what the ego can follow
+    max_shared_fraction: float = 0.5     # variants share at most this fraction of a lane sequence's length
 
     def __post_init__(self) -> None:
         if not 1 <= self.max_variants <= 16:
@@ -177,6 +185,8 @@ class TrackSearch:
     specs: dict[str, dict[str, Any]] = field(default_factory=dict)
     tracks: dict[str, Track] = field(default_factory=dict)
     missing: dict[str, str] = field(default_factory=dict)   # track id -> why none was found
+    rejected: dict[str, dict[str, int]] = field(default_factory=dict)  # track id -> reason -> count
+    config: FinderConfig | None = None
     n_walks: int = 0
     n_start_lanes: int = 0
 
@@ -457,15 +467,19 @@ def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig, seen: set[tuple]) ->
     return out
 
 
-def _validated(net: Any, cand: _Candidate, index: int) -> TrackVariant | None:
+def _validated(net: Any, cand: _Candidate, index: int, limits: DrivableLimits) -> TrackVariant | str:
+    """The candidate's validated variant, or why it was rejected (a short reason)."""
     spec = _variant_spec(cand)
     try:
         variant = build_variant(net, cand.track_id, index, spec, f"candidate {cand.track_id}{index}")
         check_kind(cand.track_id, KIND_OF_TRACK[cand.track_id], variant, "candidate")
     except TrackFileError:
-        return None
+        return "failed validation"
     if abs(variant.length_m - cand.length_m) > 2.0:  # the start or end snapped elsewhere
-        return None
+        return "failed validation"
+    problems = drivability_problems(variant.centreline_xyz, limits)
+    if problems:
+        return "heading jump (kink)" if problems[0].startswith("heading jump") else "too tight to follow"
     return variant
 
 
@@ -474,14 +488,30 @@ def _variant_spec(cand: _Candidate) -> dict[str, Any]:
             "end": list(cand.end_xy)}
 
 
-def _select(net: Any, cands: list[_Candidate], cfg: FinderConfig) -> list[tuple[_Candidate, TrackVariant]]:
-    """Best-scoring candidates on distinct lane sequences, spread out (little lane overlap first)."""
+def _select(net: Any, cands: list[_Candidate], cfg: FinderConfig,
+            reasons: dict[str, int] | None = None) -> list[tuple[_Candidate, TrackVariant]]:
+    """Best-scoring drivable candidates at distinct places, spread out (little overlap first).
+
+    `reasons` counts why candidates were rejected."""
     chosen: list[tuple[_Candidate, TrackVariant]] = []
     rejected: set[int] = set()
+    reasons = {} if reasons is None else reasons
+    length: dict[str, float] = {}
+
+    def lane_length(lid: str) -> float:
+        if lid not in length:
+            length[lid] = float(net.getLane(lid).getLength())
+        return length[lid]
+
     def overlap(a: frozenset[str], b: frozenset[str]) -> float:
         return len(a & b) / len(a | b)
 
-    # first other streets, then other lanes of the same streets, then anything on other lanes
+    def shared(a: frozenset[str], b: frozenset[str]) -> float:
+        """The fraction of the shorter lane sequence's length that both drive."""
+        both = sum(lane_length(x) for x in a & b)
+        return both / max(min(sum(lane_length(x) for x in a), sum(lane_length(x) for x in b)), 1e-6)
+
+    # first other streets, then other lanes of the same streets, then anything at another place
     for by_edges, max_overlap in ((True, 0.34), (False, 0.34), (False, 0.67), (False, 0.999)):
         for k, cand in enumerate(cands):
             if len(chosen) >= cfg.max_variants:
@@ -491,11 +521,13 @@ def _select(net: Any, cands: list[_Candidate], cfg: FinderConfig) -> list[tuple[
             if any(cand.normal_lanes == c.normal_lanes
                    or (overlap(cand.normal_edges, c.normal_edges) if by_edges
                        else overlap(cand.normal_lanes, c.normal_lanes)) > max_overlap
+                   or shared(cand.normal_lanes, c.normal_lanes) > cfg.max_shared_fraction
                    for c, _ in chosen):
                 continue
-            variant = _validated(net, cand, len(chosen))
-            if variant is None:
+            variant = _validated(net, cand, len(chosen), cfg.limits)
+            if isinstance(variant, str):
                 rejected.add(k)
+                reasons[variant] = reasons.get(variant, 0) + 1
                 continue
             if any(v.lane_ids == variant.lane_ids for _, v in chosen):
                 rejected.add(k)
@@ -509,7 +541,7 @@ def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
     cfg = config or FinderConfig()
     graph = _Graph(net, cfg.vclass)
     lanes = graph.lanes()
-    search = TrackSearch()
+    search = TrackSearch(config=cfg)
     if not lanes:
         search.missing = {tid: f"the network has no lane allowing {cfg.vclass!r}" for tid in TRACK_IDS}
         return search
@@ -532,10 +564,13 @@ def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
             break
     for tid in TRACK_IDS:
         cands = sorted(by_id[tid].values(), key=lambda c: (c.score, c.edges, c.start_xy))
-        chosen = _select(net, cands, cfg)
+        reasons: dict[str, int] = {}
+        chosen = _select(net, cands, cfg, reasons)
+        if reasons:
+            search.rejected[tid] = reasons
         if not chosen:
             search.missing[tid] = ("no lane sequence with this geometry" if not cands
-                                   else f"{len(cands)} candidates, none passed validation")
+                                   else f"{len(cands)} candidates, none drivable and valid ({_reason_text(reasons)})")
             continue
         variants = tuple(v for _, v in chosen)
         description = chosen[0][0].description if len(chosen) == 1 else _track_description(tid)
@@ -544,6 +579,24 @@ def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
                              "_notes": [c.description for c, _ in chosen]}
         search.tracks[tid] = Track(tid, KIND_OF_TRACK[tid], description, variants)
     return search
+
+
+def _reason_text(reasons: dict[str, int]) -> str:
+    return ", ".join(f"{n} {why}" for why, n in sorted(reasons.items(), key=lambda kv: -kv[1])) or "none rejected"
+
+
+def fewer_variants_note(search: TrackSearch, tid: str) -> str | None:
+    """Why track `tid` has fewer than the wanted variants (None if it has them all)."""
+    cfg = search.config or FinderConfig()
+    have = len(search.tracks[tid].variants) if tid in search.tracks else 0
+    if have >= cfg.max_variants:
+        return None
+    lim = cfg.limits
+    why = _reason_text(search.rejected.get(tid, {}))
+    return (f"{tid}: {have} of {cfg.max_variants} variants; candidates rejected: {why}; the rest share most "
+            f"of their road with a chosen variant or do not exist (limits: curvature <= "
+            f"{lim.curvature_max_1_m:.3f} 1/m, radius >= {1 / lim.curvature_max_1_m:.1f} m, at {lim.speed_kmh:g} km/h; "
+            f"no heading jump of {lim.kink_max_deg:g} deg within {lim.kink_window_m:g} m)")
 
 
 def _track_description(tid: str) -> str:
@@ -560,7 +613,9 @@ def tracks_yaml(search: TrackSearch, town_name: str, header: list[str] | None = 
     lines += ["# Tracks found automatically by pml_sumo.towns.track_finder; edit freely (the file is",
               "# validated on load). Kinds: A straight, B one turn, C two turns (turns the road makes);",
               "# JB / JC turn at junctions with other exits (kind 'junction', needs route commands).",
-              f"town: {json.dumps(town_name, ensure_ascii=False)}"]
+              "# Only drivable candidates are kept (no kink, curvature the ego's bicycle can follow)."]
+    lines += [f"# {note}" for tid in TRACK_IDS if (note := fewer_variants_note(search, tid)) is not None]
+    lines += [f"town: {json.dumps(town_name, ensure_ascii=False)}"]
     if not search.specs:
         lines.append("tracks: {}")
         return "\n".join(lines) + "\n"

@@ -11,6 +11,7 @@ variant's `edges` and `lane_ids` keep only the pieces between its start and end 
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -324,6 +325,73 @@ def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant
                    heading_rad=polyline_headings_rad(centre), turns_deg=tuple(turns), junction_commands=commands)
 
 
+@dataclass(frozen=True)
+class DrivableLimits:
+    """What the ego's kinematic bicycle can follow at the evaluation speed, with margin.
+
+    The bicycle's tightest curvature is tan(max_steer) / wheelbase (tan 35 deg / 2.8 m = 0.25 1/m,
+    radius 4.0 m); a centreline may use `1 / curvature_margin` of it. At `speed_kmh` the lateral
+    acceleration v^2 * curvature stays within `lateral_accel_max_m_s2` (12 m/s^2: looser than dry
+    tyre friction, about 8 m/s^2, because the ego is a kinematic bicycle without tyre slip; lower it
+    for a tyre model). A heading change of `kink_max_deg` or more within `kink_window_m` is a kink (a
+    junction whose lane shapes meet at an angle), undrivable at any speed.
+    """
+
+    wheelbase_m: float = 2.8
+    max_steer_deg: float = 35.0
+    curvature_margin: float = 1.15
+    speed_kmh: float = 30.0
+    lateral_accel_max_m_s2: float = 12.0
+    window_m: float = 4.0
+    kink_max_deg: float = 60.0
+    kink_window_m: float = 2.0
+
+    def __post_init__(self) -> None:
+        for name in ("wheelbase_m", "speed_kmh", "lateral_accel_max_m_s2", "window_m", "kink_window_m"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0.0):
+                raise TrackFileError(f"DrivableLimits {name} must be positive, got {value!r}")
+        if not 1.0 <= self.curvature_margin <= 10.0 or not 1.0 <= self.max_steer_deg < 80.0:
+            raise TrackFileError(f"DrivableLimits curvature_margin {self.curvature_margin!r} must be in 1..10 "
+                                 f"and max_steer_deg {self.max_steer_deg!r} in 1..80")
+
+    @property
+    def curvature_max_1_m(self) -> float:
+        """The largest curvature allowed (1/m): the tighter of the steering and friction limits."""
+        steer = np.tan(np.radians(self.max_steer_deg)) / self.wheelbase_m / self.curvature_margin
+        v = self.speed_kmh / 3.6
+        return float(min(steer, self.lateral_accel_max_m_s2 / v ** 2))
+
+
+def drivability_problems(centreline_xy: np.ndarray, limits: DrivableLimits | None = None) -> list[str]:
+    """Why a centreline `(N, 2+)` cannot be driven (empty if it can): a kink, or a curvature
+    (heading change over `limits.window_m`) above `limits.curvature_max_1_m`."""
+    lim = limits or DrivableLimits()
+    pts = resample_polyline(np.asarray(centreline_xy, dtype=float)[:, :2], CENTRELINE_STEP_M)
+    if len(pts) < 3:
+        return []
+    h = unwrapped_headings_rad(pts)
+    s = cumulative_length_m(pts)
+    out = []
+    for window, what in ((lim.kink_window_m, "kink"), (lim.window_m, "curvature")):
+        j = np.searchsorted(s, s + window)
+        ok = j < len(s)
+        if not np.any(ok):
+            continue
+        i = np.flatnonzero(ok)
+        turn = np.abs(h[j[ok]] - h[i])                                   # rad over `window`
+        k = int(np.argmax(turn))
+        if what == "kink" and np.degrees(turn[k]) >= lim.kink_max_deg:
+            out.append(f"heading jump of {np.degrees(turn[k]):.0f} deg within {window:g} m at s = {s[i[k]]:.0f} m")
+            break
+        kappa = turn[k] / max(float(s[j[ok]][k] - s[i[k]]), window)
+        if what == "curvature" and kappa > lim.curvature_max_1_m:
+            out.append(f"curvature {kappa:.3f} 1/m (radius {1 / kappa:.1f} m) at s = {s[i[k]]:.0f} m above "
+                       f"{lim.curvature_max_1_m:.3f} 1/m (radius {1 / lim.curvature_max_1_m:.1f} m) at "
+                       f"{lim.speed_kmh:g} km/h")
+    return out
+
+
 def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> None:
     """Raise TrackFileError unless the measured geometry matches the track's kind."""
     turns, total = measure_turns_deg(variant.centreline_xyz)
@@ -346,8 +414,15 @@ def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> N
             raise TrackFileError(f"{where}: kind 'junction' needs a turn at a junction with other exits")
 
 
-def load_tracks(net: Any, path: Path) -> dict[str, Track]:
-    """Parse and validate a tracks file against a sumolib net (loaded with internal lanes)."""
+class UndrivableTrackWarning(UserWarning):
+    """A hand-written track that the track finder would reject as undrivable."""
+
+
+def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> dict[str, Track]:
+    """Parse and validate a tracks file against a sumolib net (loaded with internal lanes).
+
+    Variants that the bicycle cannot follow (`drivability_problems` under `limits`) load with an
+    `UndrivableTrackWarning`: the file's author decides."""
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text())
@@ -376,6 +451,9 @@ def load_tracks(net: Any, path: Path) -> dict[str, Track]:
                 raise TrackFileError(f"{vwhere}: must be a mapping with keys {sorted(VARIANT_KEYS)}")
             variant = build_variant(net, track_id, i, vspec, vwhere)
             check_kind(track_id, kind, variant, vwhere)
+            for problem in drivability_problems(variant.centreline_xyz, limits):
+                warnings.warn(f"{vwhere}: {problem} (the track finder would reject it)",
+                              UndrivableTrackWarning, stacklevel=2)
             variants.append(variant)
         if not variants:
             raise TrackFileError(f"{where}: has no variants")

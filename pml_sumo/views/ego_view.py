@@ -46,6 +46,12 @@ class EgoView:
         return self.renderer.render(states[:, :3], vehicles=vehicles) if vehicles is not None \
             else self.renderer.render(states[:, :3])
 
+    def render_scene(self, scene: Any, states: np.ndarray) -> np.ndarray:
+        """Masks `(B, H, W)` uint8 of another `RoadScene` (a synthetic road) seen with this view's
+        camera and classes, for rear-axle states `(B, 3 or 4)` in that scene's frame."""
+        states = np.atleast_2d(np.asarray(states, dtype=float))
+        return _make_renderer(scene, self.camera_config, self.markings).render(states[:, :3])
+
     def describe(self) -> dict[str, Any]:
         return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}
 

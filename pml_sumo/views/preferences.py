@@ -1,9 +1,13 @@
 """Preference images: the ego view from a lane centre heading along a straight stretch.
 
-Generated from the town itself: for every lane position found on the town's straight track `A`,
-the view from that lane's centre; paper-style, two-lane towns get one preference and multi-lane
-roads one per lane position. Route commands on junction tracks come two ways: route views (the
-default), the views along the track's route through each junction where the lane has other
+The default library (`CrossSectionPreferences`): per distinct road cross-section (lanes in the
+ego's direction, its lane's position among them, lane widths, oncoming lanes, median, kerb; see
+`pml_sumo.views.cross_section`), the view from the lane centre on a synthetic straight road of
+that cross-section, rendered once and cached. It needs no straight track and holds for any lane
+of any network; along a route the cross-section changes where the route enters a lane with
+another one (a lane added or dropped, a turn into a narrower street). The older library
+(`lane_preferences`) takes the view on the town's straight track `A`, keyed by SUMO lane index.
+Route commands on junction tracks come two ways: route views (the default), the views along the track's route through each junction where the lane has other
 exits, which the planner follows in step with its progress, like a taught route; or one turn view
 per command (left / right / straight), the view a short way into a junction lane of the town's
 `J` track turning that way. Beyond the paper, route preferences are the view from any route's
@@ -18,14 +22,114 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pml_sumo.errors import ImageError
+from pml_sumo.errors import ConfigError, ImageError
+from pml_sumo.renderers.scene import MarkingLine, RoadScene
 from pml_sumo.sim.pose import VehicleBody
 from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import lane_starts_m
-from pml_sumo.utils.geometry import wrap_angle_rad
+from pml_sumo.utils.geometry import project_to_polyline, wrap_angle_rad
+from pml_sumo.views.cross_section import CrossSection, CrossSections
 from pml_sumo.views.ego_view import EgoView
 
 PREFERENCE_S_M = 20.0
+SYNTHETIC_AHEAD_M = 400.0     # the synthetic road runs this far ahead of the camera (beyond its range)
+SYNTHETIC_BEHIND_M = 60.0
+
+
+def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
+                        edge_line_inset_m: float = 0.1) -> RoadScene:
+    """A straight road along +x with `section`'s lanes, the ego lane's centre on y = 0.
+
+    Markings as `road_scene_from_net` paints them: dashed between touching lanes of one
+    direction, a solid centre line between touching lanes of opposite directions, and a solid
+    line `edge_line_inset_m` inside every outer edge (kerb or median side)."""
+    x0, x1 = -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M
+    centres = section.centre_offsets_m()
+    polys, lines = [], []
+    inset = marking_width_m / 2.0 + edge_line_inset_m
+
+    def line(y: float, kind: str) -> None:
+        lines.append(MarkingLine(np.array([[x0, y], [x1, y]]), kind))
+
+    n = len(section.widths_m)
+    for k in range(n):
+        lo, hi = centres[k] - section.widths_m[k] / 2.0, centres[k] + section.widths_m[k] / 2.0
+        polys.append(np.array([[x0, lo], [x1, lo], [x1, hi], [x0, hi]]))
+        touches_right = k > 0 and section.gaps_m[k] == 0.0
+        if not touches_right:
+            line(lo + inset, "solid")
+        else:
+            line(lo, "dashed" if section.directions[k] == section.directions[k - 1] else "solid")
+        if k == n - 1 or section.gaps_m[k + 1] > 0.0:
+            line(hi - inset, "solid")
+    return RoadScene(tuple(polys), tuple(lines), marking_width_m=marking_width_m, name="cross-section")
+
+
+_SECTION_VIEWS: dict[tuple, np.ndarray] = {}
+
+
+def cross_section_view(view: Any, section: CrossSection) -> np.ndarray:
+    """The preference `(H, W)` uint8 of a cross-section: `view`'s camera at the ego lane's centre
+    on the synthetic straight road (cached per camera, classes and cross-section)."""
+    key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section)
+    if key not in _SECTION_VIEWS:
+        _SECTION_VIEWS[key] = view.render_scene(cross_section_scene(section), np.zeros((1, 3)))[0]
+    return _SECTION_VIEWS[key]
+
+
+class CrossSectionPreferences:
+    """The preference library of one network and ego view, keyed by cross-section.
+
+    `section_for(info, progress_m, state)`: the cross-section an ego is in (from its track's lanes
+    at its progress, or, with no lanes known, from the car lane under it); `image(section)`: the
+    preference. Sections are measured once per lane and images rendered once per section.
+    """
+
+    def __init__(self, net: Any, view: Any, vclass: str = "passenger") -> None:
+        self.sections = CrossSections(net, vclass)
+        self.view = view
+        self._plans: dict[tuple, tuple[np.ndarray, list[CrossSection]]] = {}
+
+    def image(self, section: CrossSection) -> np.ndarray:
+        return cross_section_view(self.view, section)
+
+    def of_lane(self, lane_id: str) -> CrossSection:
+        return self.sections.of_lane(lane_id)
+
+    def plan(self, lane_ids: tuple[str, ...], path: Any) -> tuple[np.ndarray, list[CrossSection]]:
+        """Where along `path` (a `ReferencePath`) each normal lane of `lane_ids` begins `(L,)`, and
+        its cross-section (a junction's internal lanes keep the lane before them)."""
+        key = (lane_ids, float(path.length_m), float(path.xyz_m[0, 0]), float(path.xyz_m[0, 1]))
+        if key not in self._plans:
+            normal = [lid for lid in lane_ids if not lid.startswith(":")]
+            if not normal:
+                raise ConfigError(f"track lanes {list(lane_ids)[:4]} hold no normal lane")
+            net = self.sections.net
+            firsts = np.array([net.getLane(lid).getShape()[0][:2] for lid in normal], dtype=float)
+            _, s, _ = project_to_polyline(firsts, path.xyz_m[:, :2], path.s_m)
+            s = np.maximum.accumulate(np.clip(s, 0.0, None))
+            s[0] = 0.0
+            self._plans[key] = (s, [self.of_lane(lid) for lid in normal])
+        return self._plans[key]
+
+    def section_for(self, info: Any, progress_m: float, state: np.ndarray) -> CrossSection:
+        if info.lane_ids:
+            starts, sections = self.plan(tuple(info.lane_ids), info.path)
+            return sections[max(int(np.searchsorted(starts, progress_m, side="right")) - 1, 0)]
+        x, y, yaw = (float(v) for v in np.asarray(state)[:3])
+        return self.of_lane(self.sections.lane_at(x, y, yaw))
+
+    def library(self, tracks: dict[str, Any]) -> dict[CrossSection, list[str]]:
+        """The cross-sections the tracks' variants drive through, each with the variants (names)."""
+        out: dict[CrossSection, list[str]] = {}
+        for t in tracks.values():
+            for v in t.variants:
+                for lid in v.lane_ids:
+                    if not lid.startswith(":"):
+                        names = out.setdefault(self.of_lane(lid), [])
+                        if v.name not in names:
+                            names.append(v.name)
+        return out
 
 
 def lane_index_of(lane_id: str) -> int:
