@@ -15,14 +15,16 @@ import hashlib
 import json
 import math
 import re
+import warnings
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 import yaml
+from pml_sumo.eval.towns import can_change_lane_width, get_town
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.towns.town import Town, load_town
+from pml_sumo.towns.town import Town
 
 SUITES = ("lane", "corl2017")
 DEFAULT_TOWNS = ("highway", "mountain", "bridges", "village")
@@ -239,19 +241,25 @@ class Matrix:
         """Every episode, in a stable order; `agents` overrides the matrix's agent list."""
         agents = tuple(agents if agents is not None else (self.agents or DEFAULT_AGENTS))
         out: list[Scenario] = []
-        towns = {t: load_town(t) for t in dict.fromkeys(
+        towns = {t: get_town(t) for t in dict.fromkeys(
             (self.towns if self.lane_suite else ()) + (self.corl_towns if self.corl2017 else ()))}
         if self.lane_suite:
+            _check_track_ids(self.tracks, [towns[t] for t in self.towns])
             for town_name in self.towns:
                 town = towns[town_name]
                 for track_id in self.tracks:
+                    if track_id not in town.tracks:
+                        warnings.warn(f"skipping {town_name} track {track_id}: the town has no such track "
+                                      f"(it has {', '.join(sorted(town.tracks)) or 'none'})", stacklevel=2)
+                        continue
                     n = len(town.track(track_id).variants)
                     lanes = range(n) if self.lanes is None else self.lanes
+                    perts = [p for p in self.perturbations if _town_takes(town, p)]
                     for lane in lanes:
                         town.variant(track_id, lane)   # validates the lane index
                         for agent in agents:
                             for seed in self.seeds:
-                                for pert in self.perturbations:
+                                for pert in perts:
                                     out.append(Scenario(
                                         town_name, track_id, lane, agent, seed, pert, "lane",
                                         agent_options=self.options_for(agent),
@@ -338,6 +346,34 @@ def load_matrix_config(path: str | Path) -> Matrix:
     except yaml.YAMLError as exc:
         raise ConfigError(f"matrix config {path} is not valid YAML: {exc}") from exc
     return matrix_from_dict(data, str(path))
+
+
+KNOWN_TRACK_IDS = ("A", "B", "C", "J", "JB", "JC")   # the built-in towns' and the track finder's ids
+
+
+def _check_track_ids(track_ids: Sequence[str], towns: Sequence[Town]) -> None:
+    """A track id that no town of the matrix has and that is no usual id is a typo: an error."""
+    have = set().union(*(t.tracks for t in towns)) if towns else set()
+    bad = [t for t in track_ids if t not in have and t not in KNOWN_TRACK_IDS]
+    if bad:
+        raise ConfigError(f"unknown track id(s) {bad}: no town of the matrix has them "
+                          f"(they have {sorted(have)}; usual ids {list(KNOWN_TRACK_IDS)})")
+
+
+_SKIPPED_WIDTHS: set[tuple[str, str]] = set()
+
+
+def _town_takes(town: Town, pert: Perturbation) -> bool:
+    """Whether the town can be driven under `pert` (a lane-width change needs the town's plain-XML
+    sources); says once per town and perturbation when it cannot."""
+    if pert.lane_width_m is None or can_change_lane_width(town):
+        return True
+    if (town.name, pert.name) not in _SKIPPED_WIDTHS:
+        _SKIPPED_WIDTHS.add((town.name, pert.name))
+        warnings.warn(f"skipping {town.name} under perturbation {pert.name!r}: a lane width of "
+                      f"{pert.lane_width_m:g} m needs the town's plain-XML sources ({town.name}.nod.xml, "
+                      f"{town.name}.edg.xml beside its net), which it has not", stacklevel=3)
+    return False
 
 
 def _track_of_kind(town: Town, kind: str) -> str:

@@ -4,9 +4,13 @@ A lane-width copy is an imported town built from the original's plain-XML source
 edge's `width` replaced, its tracks and polygons copied; it lives in a cache folder
 (`$PML_SUMO_CACHE/lane_width_towns`, default `~/.cache/pml_sumo/lane_width_towns`) and is built
 once per machine (atomically, so parallel workers may race safely).
+
+Tracks files given for a town (`pml-sumo evaluate --tracks`) travel to the worker processes in
+the environment variable `PML_SUMO_TRACKS_FILES` (JSON: town -> file), set by `use_tracks_files`.
 """
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -27,11 +31,36 @@ def cache_dir() -> Path:
     return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "lane_width_towns"
 
 
+TRACKS_FILES_ENV = "PML_SUMO_TRACKS_FILES"
+
+
+def use_tracks_files(files: dict[str, str]) -> None:
+    """Evaluate town `t` with tracks file `files[t]` (here and in worker processes started later)."""
+    for town, path in files.items():
+        if not Path(path).is_file():
+            raise ConfigError(f"tracks file {path} for town {town!r} does not exist")
+    merged = {**tracks_files(), **{t: str(Path(p).resolve()) for t, p in files.items()}}
+    os.environ[TRACKS_FILES_ENV] = json.dumps(merged)
+    for key in [k for k in _TOWNS if k[0] in files]:
+        del _TOWNS[key]
+
+
+def tracks_files() -> dict[str, str]:
+    text = os.environ.get(TRACKS_FILES_ENV, "")
+    return json.loads(text) if text else {}
+
+
+def can_change_lane_width(town: Any) -> bool:
+    """Whether a lane-width copy can be built: the town has its plain-XML sources beside its net."""
+    src = Path(town.net_path).parent
+    return (src / f"{town.name}.nod.xml").is_file() and (src / f"{town.name}.edg.xml").is_file()
+
+
 def get_town(name: str, lane_width_m: float | None = None) -> Any:
     """The `Town` called `name`, or its copy with `lane_width_m` lanes (cached per process)."""
     key = (name, lane_width_m)
     if key not in _TOWNS:
-        town = load_town(name)
+        town = load_town(name, tracks=tracks_files().get(name))
         if lane_width_m is not None:
             town = load_town(build_lane_width_copy(town, lane_width_m))
         _TOWNS[key] = town

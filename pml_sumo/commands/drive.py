@@ -29,6 +29,8 @@ def _option(text: str) -> tuple[str, object]:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--town", required=True, help="town name or path to a .net.xml")
     parser.add_argument("--track", required=True, help="track id, e.g. A")
+    parser.add_argument("--tracks", default=None, metavar="FILE",
+                        help="tracks file (default: the one beside the net, else tracks found on the fly)")
     parser.add_argument("--lane", type=int, default=0, help="lane variant of the track (default 0)")
     parser.add_argument("--agent", default="mp", help="registered agent name (default mp)")
     parser.add_argument("--agent-option", action="append", type=_option, default=[],
@@ -46,7 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    town = load_town(args.town)
+    town = load_town(args.town, tracks=args.tracks)
     variant = town.variant(args.track, args.lane)
     # agents that need masks (pml, oracle-pml) get the town's ego-view renderer with them
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
@@ -59,6 +61,9 @@ def run(args: argparse.Namespace) -> int:
     kind = town.track(args.track).kind
     print(f"{town.name} {variant.name} ({kind}, {res.length_m:.1f} m) agent {args.agent} at "
           f"{args.speed_kmh:g} km/h: {res.outcome} - {res.reason}")
+    if variant.junction_commands:
+        print("  route: " + ", ".join(f"{c.command} at junction {c.junction_id} ({c.s_m:.0f} m)"
+                                      for c in variant.junction_commands))
     steer = run_.records["steering"].dropna().to_numpy()
     smooth = float(abs(steer[1:] - steer[:-1]).mean()) if len(steer) > 1 else 0.0
     print(f"  mean deviation {res.mean_deviation_m:.3f} m, max {res.max_deviation_m:.3f} m, "

@@ -10,6 +10,7 @@ from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
+from pml_sumo.eval.towns import use_tracks_files
 
 NAME = "evaluate"
 HELP = ("Batch lane-robustness evaluation: towns x tracks x lanes x agents x seeds x "
@@ -35,7 +36,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--town", action="append", dest="towns", metavar="NAME",
                    help="town (repeatable; default: highway mountain bridges village)")
     m.add_argument("--track", action="append", dest="tracks", metavar="ID",
-                   help="track id (repeatable; default A B C)")
+                   help="track id (repeatable; default A B C); towns without it skip it, with a line each")
+    m.add_argument("--tracks", action="append", dest="tracks_files", default=[], metavar="[TOWN=]FILE",
+                   help="tracks file of a town (repeatable; FILE alone: of the only --town); towns without "
+                        "a tracks file get tracks found on the fly")
+    m.add_argument("--suite", choices=("generalisation",), default=None,
+                   help="generalisation: the procedural networks of pml_sumo.towns.procedural (mp and the "
+                        "agents on the tracks mp completes)")
     m.add_argument("--lane", action="append", dest="lanes", type=int, metavar="N",
                    help="lane variant (repeatable; default: all)")
     m.add_argument("--agent", action="append", dest="agents", metavar="NAME",
@@ -71,6 +78,22 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
 
 
+def _tracks_files(specs: list[str], towns: list[str]) -> dict[str, str]:
+    """`--tracks` values as {town: file}; a bare FILE belongs to the only --town."""
+    out: dict[str, str] = {}
+    for spec in specs:
+        town, eq, path = spec.partition("=")
+        if not eq:
+            if len(towns) != 1:
+                raise ConfigError(f"--tracks {spec}: name the town (--tracks TOWN=FILE) when there is not "
+                                  f"exactly one --town (got {towns or 'none'})")
+            town, path = towns[0], spec
+        if towns and town not in towns:
+            raise ConfigError(f"--tracks {spec}: town {town!r} is not one of the --town values {towns}")
+        out[town] = path
+    return out
+
+
 def _print_warning(message, category, filename, lineno, file=None, line=None) -> None:
     print(f"pml-sumo evaluate: warning: {message}", file=sys.stderr)
 
@@ -89,6 +112,12 @@ def _run(args: argparse.Namespace) -> int:
         index = write_report(args.out, args.report, plots=not args.no_plots, progress=progress)
         print(f"report -> {index}")
         return 0
+    if args.tracks_files:
+        use_tracks_files(_tracks_files(args.tracks_files, args.towns or []))
+    if args.suite == "generalisation":
+        from pml_sumo.eval.generalisation import run_generalisation  # builds networks: only for this suite
+
+        return run_generalisation(args)
     perts = list(args.perturbations or [])
     if args.robustness:
         perts = list(dict.fromkeys(["none", *perts, *PRESET_PERTURBATIONS]))

@@ -23,6 +23,8 @@ HELP = "Drive a track variant (agent mp by default) and write a video and a PNG 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--town", required=True, help="town name or path to a .net.xml")
     parser.add_argument("--track", required=True, help="track id, e.g. B")
+    parser.add_argument("--tracks", default=None, metavar="FILE",
+                        help="tracks file (default: the one beside the net, else tracks found on the fly)")
     parser.add_argument("--lane", type=int, default=0, help="lane variant of the track (default 0)")
     parser.add_argument("-o", "--output", required=True, help="video file to write (.mp4)")
     parser.add_argument("--agent", default="mp", help="registered agent name (default mp)")
@@ -57,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.output)
     if out.suffix.lower() != ".mp4":
         raise ConfigError(f"--output {out} must end in .mp4")
-    town = load_town(args.town)
+    town = load_town(args.town, tracks=args.tracks)
     variant = town.variant(args.track, args.lane)
     agent = make_agent(args.agent)
     result = run_episodes(town, [variant], agent, speed_kmh=args.speed_kmh,

@@ -13,12 +13,15 @@ HELP = "Draw a town (map, river and bridges, tracks with their ids) to a PNG fil
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("town", help="town name (see `pml-sumo show-town --list`) or path to a .net.xml")
     parser.add_argument("-o", "--output", default=None, help="PNG file to write (default: TOWN.png)")
-    parser.add_argument("--tracks", nargs="*", default=None, help="track ids to draw (default: all)")
+    parser.add_argument("--tracks", default=None, metavar="FILE",
+                        help="tracks file (default: the one beside the net, else tracks found on the fly)")
+    parser.add_argument("--track", action="append", dest="track_ids", metavar="ID",
+                        help="track id to draw (repeatable; default: all)")
 
 
 def run(args: argparse.Namespace) -> int:
-    town = load_town(args.town)
-    out = save_town_png(town, args.output or f"{town.name}.png", args.tracks)
+    town = load_town(args.town, tracks=args.tracks)
+    out = save_town_png(town, args.output or f"{town.name}.png", args.track_ids)
     lanes = sum(len(e.getLanes()) for e in town.net.getEdges(withInternal=False))
     km = sum(e.getLength() for e in town.net.getEdges(withInternal=False)) / 1000.0
     print(f"{town.name}: {km:.2f} km of edges, {lanes} lanes, {len(town.net.getNodes())} junctions, "

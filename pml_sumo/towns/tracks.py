@@ -331,9 +331,10 @@ class DrivableLimits:
 
     The bicycle's tightest curvature is tan(max_steer) / wheelbase (tan 35 deg / 2.8 m = 0.25 1/m,
     radius 4.0 m); a centreline may use `1 / curvature_margin` of it. At `speed_kmh` the lateral
-    acceleration v^2 * curvature stays within `lateral_accel_max_m_s2` (12 m/s^2: looser than dry
-    tyre friction, about 8 m/s^2, because the ego is a kinematic bicycle without tyre slip; lower it
-    for a tyre model). A heading change of `kink_max_deg` or more within `kink_window_m` is a kink (a
+    acceleration v^2 * curvature stays within `lateral_accel_max_m_s2` (15 m/s^2, so that at 30 km/h
+    the steering limit decides: far looser than dry tyre friction, about 8 m/s^2, because the ego is
+    a kinematic bicycle without tyre slip; lower it for a tyre model; it binds at higher speeds,
+    radius >= 18.5 m at 60 km/h). A heading change of `kink_max_deg` or more within `kink_window_m` is a kink (a
     junction whose lane shapes meet at an angle), undrivable at any speed.
     """
 
@@ -341,7 +342,7 @@ class DrivableLimits:
     max_steer_deg: float = 35.0
     curvature_margin: float = 1.15
     speed_kmh: float = 30.0
-    lateral_accel_max_m_s2: float = 12.0
+    lateral_accel_max_m_s2: float = 15.0
     window_m: float = 4.0
     kink_max_deg: float = 60.0
     kink_window_m: float = 2.0
