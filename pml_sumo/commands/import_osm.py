@@ -5,7 +5,7 @@ import argparse
 from pathlib import Path
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.towns.osm_import import example_osm_path, import_osm
+from pml_sumo.towns.osm_import import EXTRA_CAR_ROAD_TYPES, example_osm_path, import_osm
 from pml_sumo.towns.track_finder import FinderConfig
 
 NAME = "import-osm"
@@ -23,6 +23,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--force", action="store_true", help="replace an imported town of that name")
     parser.add_argument("--type-files", type=Path, nargs="+", default=None, metavar="TYP_XML",
                         help="netconvert type maps replacing SUMO's default OSM typemap")
+    parser.add_argument("--road-types", default=",".join(EXTRA_CAR_ROAD_TYPES), metavar="T1,T2|none",
+                        help="way types SUMO's type map closes to cars that cars drive, opened to cars when "
+                             f"connected (default {','.join(EXTRA_CAR_ROAD_TYPES)}; also: track; 'none' keeps "
+                             "SUMO's map as it is)")
     parser.add_argument("--max-variants", type=int, default=4, help="lane variants per track (4)")
 
 
@@ -34,6 +38,8 @@ def run(args: argparse.Namespace) -> int:
     osm = example_osm_path() if args.example else args.osm
     result = import_osm(osm, args.name, lefthand=args.lefthand, force=args.force,
                         type_files=args.type_files,
+                        road_types=() if args.road_types.strip() in ("", "none")
+                        else tuple(t.strip() for t in args.road_types.split(",") if t.strip()),
                         finder_config=FinderConfig(max_variants=args.max_variants))
     print("\n".join(result.report_lines()))
     return 0

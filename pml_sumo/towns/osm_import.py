@@ -2,7 +2,8 @@
 
 `import_osm(path, name)` checks the file (OSM XML, not truncated, some road cars may use), builds
 `NAME.net.xml` with the netconvert options SUMO recommends for OSM plus: keep only edges cars may
-use, drop isolated edges, keep the largest connected part. It then finds tracks (see
+use (raceways and service roads opened to cars unless `road_types` says otherwise),
+keep the largest connected part. It then finds tracks (see
 `track_finder`) and writes `NAME.tracks.yaml` and `NAME.import.json` (provenance). Everything is
 built in a hidden temporary folder of `user_towns_dir()` and moved into place at the end, so a
 failed import leaves nothing under the town's name.
@@ -30,9 +31,9 @@ from pml_sumo.towns.track_finder import find_tracks, read_net, write_tracks_file
 # The options SUMO's documentation recommends for importing OSM networks.
 OSM_RECOMMENDED_OPTIONS = ["--geometry.remove", "--ramps.guess", "--junctions.join",
                            "--tls.guess-signals", "--tls.discard-simple", "--tls.join"]
-# Keep what cars can drive on, connected: passenger edges, no isolated ones, the largest component.
-CAR_NETWORK_OPTIONS = ["--keep-edges.by-vclass", "passenger", "--remove-edges.isolated",
-                       "--keep-edges.components", "1"]
+# Keep what cars can drive on, connected: passenger edges, the largest connected component (not
+# `--remove-edges.isolated`: it drops a closed circuit that nothing else joins, a race track).
+CAR_NETWORK_OPTIONS = ["--keep-edges.by-vclass", "passenger", "--keep-edges.components", "1"]
 # As for the built-in towns: no U-turn connections, street names kept for track descriptions.
 TOWN_OPTIONS = ["--no-turnarounds", "true", "--output.street-names", "true", "--write-license", "false"]
 
@@ -42,6 +43,14 @@ CAR_HIGHWAYS = frozenset({
     "primary_link", "secondary_link", "tertiary_link", "unclassified", "residential",
     "living_street", "unsurfaced", "road",
 })
+# Ways cars can physically drive that SUMO's default typemap closes to passenger cars: kept by
+# default (when connected to the rest), through an extra type map that opens them to cars.
+EXTRA_CAR_ROAD_TYPES = ("raceway", "service")
+_OPEN_TO_CARS = ("rail rail_urban rail_electric rail_fast tram drone aircraft scooter container wheelchair "
+                 "subway cable_car ship")
+_EXTRA_TYPE_ATTRS = {"raceway": 'numLanes="2" speed="83.33" priority="15" oneway="false"',
+                     "service": 'numLanes="1" speed="5.56" priority="1" oneway="false"',
+                     "track": 'numLanes="1" speed="5.56" priority="1" oneway="false"'}
 TOWN_NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 
 
@@ -79,6 +88,7 @@ class ImportResult:
     summary: NetworkSummary
     contents: OsmContents
     track_lines: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)    # e.g. way types dropped, and how to keep them
 
     def report_lines(self) -> list[str]:
         return [f"imported town {self.town.name!r} -> {self.town.net_path.parent}",
@@ -86,7 +96,8 @@ class ImportResult:
                 f"{self.contents.n_car_ways} car roads",
                 f"  network: {self.summary.line()}",
                 f"  tracks ({self.town.tracks_path.name if self.town.tracks_path else '-'}):",
-                *[f"    {line}" for line in self.track_lines]]
+                *[f"    {line}" for line in self.track_lines],
+                *[f"  note: {n}" for n in self.notes]]
 
 
 EXAMPLE_OSM = "altmarkt.osm.xml"
@@ -118,7 +129,8 @@ def _open_maybe_gzip(path: Path):
     return gzip.open(path, "rb") if magic == b"\x1f\x8b" else open(path, "rb")
 
 
-def check_osm_file(path: Path, require_car_roads: bool = True) -> OsmContents:
+def check_osm_file(path: Path, require_car_roads: bool = True,
+                   extra_car_types: tuple[str, ...] = EXTRA_CAR_ROAD_TYPES) -> OsmContents:
     """Stream through an OSM XML file (optionally gzipped); OsmImportError if it cannot be used."""
     path = Path(path)
     if not path.is_file():
@@ -149,7 +161,7 @@ def check_osm_file(path: Path, require_car_roads: bool = True) -> OsmContents:
                     hw = tags.get("highway")
                     if hw:
                         highways[hw] = highways.get(hw, 0) + 1
-                        if hw in CAR_HIGHWAYS and len(elem.findall("nd")) >= 2:
+                        if (hw in CAR_HIGHWAYS or hw in extra_car_types) and len(elem.findall("nd")) >= 2:
                             n_car += 1
                 if elem.tag in ("node", "way", "relation"):
                     elem.clear()
@@ -164,9 +176,50 @@ def check_osm_file(path: Path, require_car_roads: bool = True) -> OsmContents:
     contents = OsmContents(n_nodes, n_ways, n_car, dict(sorted(highways.items())))
     if require_car_roads and n_car == 0:
         found = ", ".join(f"{k}: {v}" for k, v in contents.highway_counts.items()) or "none"
+        closed = [t for t in contents.highway_counts if t in _EXTRA_TYPE_ATTRS and t not in extra_car_types]
+        hint = (f"; {', '.join(closed)} ways are closed to passenger cars in SUMO's type map: "
+                f"--road-types {','.join(closed)} opens them" if closed else "")
         raise OsmImportError(f"{path} has no road cars may use: {n_nodes} nodes, {n_ways} ways, highway "
-                             f"tags found: {found} (drivable: {', '.join(sorted(CAR_HIGHWAYS))})")
+                             f"tags found: {found} (drivable: {', '.join(sorted(CAR_HIGHWAYS))}, "
+                             f"and {', '.join(extra_car_types) or 'no other types'} by --road-types){hint}")
     return contents
+
+
+def check_road_types(road_types: tuple[str, ...] | list[str]) -> tuple[str, ...]:
+    """Validated extra road types (highway=* values to open to cars)."""
+    bad = [t for t in road_types if t not in _EXTRA_TYPE_ATTRS]
+    if bad:
+        raise OsmImportError(f"road type(s) {bad} cannot be opened to cars; valid: "
+                             f"{', '.join(_EXTRA_TYPE_ATTRS)} (or 'none')")
+    return tuple(dict.fromkeys(road_types))
+
+
+def default_typemap() -> Path:
+    """SUMO's default OSM type map (in the eclipse-sumo wheel or $SUMO_HOME)."""
+    import os
+
+    homes = [os.environ.get("SUMO_HOME", "")]
+    try:
+        import sumo  # the eclipse-sumo wheel
+
+        homes.append(sumo.SUMO_HOME)
+    except ImportError:
+        pass
+    for home in filter(None, homes):
+        path = Path(home) / "data" / "typemap" / "osmNetconvert.typ.xml"
+        if path.is_file():
+            return path
+    raise OsmImportError("SUMO's default OSM type map (data/typemap/osmNetconvert.typ.xml) was not found; "
+                         "set SUMO_HOME or install eclipse-sumo")
+
+
+def write_extra_typemap(road_types: tuple[str, ...], folder: Path) -> Path:
+    """A type map that opens `road_types` to passenger cars (read after SUMO's default one)."""
+    lines = ['<types>'] + [f'    <type id="highway.{t}" {_EXTRA_TYPE_ATTRS[t]} disallow="{_OPEN_TO_CARS}"/>'
+                           for t in road_types] + ['</types>']
+    path = Path(folder) / "car_roads.typ.xml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
 
 
 def netconvert_osm_args(osm_path: Path, lefthand: bool = False,
@@ -213,13 +266,26 @@ def _sha256(path: Path) -> str:
     return h.hexdigest()
 
 
+def dropped_ways_note(contents: OsmContents, road_types: tuple[str, ...]) -> str | None:
+    """Which way types the import drops for vehicle-class permissions, and the option that keeps them."""
+    closed = {t: n for t, n in contents.highway_counts.items() if t in _EXTRA_TYPE_ATTRS and t not in road_types}
+    if not closed:
+        return None
+    kept = ",".join(list(road_types) + list(closed))
+    return (f"dropped for vehicle-class permissions (not open to passenger cars in SUMO's type map): "
+            f"{', '.join(f'{n} {t} ways' for t, n in closed.items())}; --road-types {kept} keeps them")
+
+
 def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force: bool = False,
                type_files: list[Path] | None = None, finder_config: Any = None,
-               towns_dir: Path | None = None) -> ImportResult:
+               towns_dir: Path | None = None,
+               road_types: tuple[str, ...] | list[str] = EXTRA_CAR_ROAD_TYPES) -> ImportResult:
     """Build town `name` from an OSM file into `towns_dir` (default `user_towns_dir()`).
 
     force: replace an existing imported town of that name. type_files: netconvert type maps
-    replacing the default one. finder_config: a `track_finder.FinderConfig`.
+    replacing the default one. finder_config: a `track_finder.FinderConfig`. road_types: way types
+    that SUMO's type map closes to cars but cars drive (raceway, service, track), opened to cars
+    (default raceway and service; () keeps SUMO's map as it is; ignored with `type_files`).
     Raises OsmImportError for bad input; nothing is left under the town's name on failure.
     """
 
@@ -229,27 +295,32 @@ def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force
     for p in type_files or []:
         if not Path(p).is_file():
             raise OsmImportError(f"type file {p} does not exist")
-    contents = check_osm_file(osm_path, require_car_roads=not type_files)
+    road_types = () if type_files else check_road_types(road_types)
+    contents = check_osm_file(osm_path, require_car_roads=not type_files, extra_car_types=road_types)
+    note = dropped_ways_note(contents, road_types) if not type_files else None
     root.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{name}.importing-", dir=root))
     try:
         net_path = work / f"{name}.net.xml"
+        if road_types:
+            type_files = [default_typemap(), write_extra_typemap(road_types, work)]
         args = netconvert_osm_args(osm_path, lefthand, type_files)
         try:
             run_netconvert(args, net_path)
         except NetworkBuildError as exc:
-            raise OsmImportError(f"netconvert could not build a car network from {osm_path}: {exc}") from exc
+            raise OsmImportError(f"netconvert could not build a car network from {osm_path}: {exc}"
+                                 + (f" ({note})" if note else "")) from exc
         net = read_net(net_path)
         if not any(lane.allows("passenger") for e in net.getEdges(withInternal=False) for lane in e.getLanes()):
             raise OsmImportError(f"{osm_path} gave no road cars may use after netconvert kept only "
-                                 "connected, non-isolated edges open to passenger cars "
-                                 f"({contents.n_car_ways} car ways in the file)")
+                                 "the largest connected part of the edges open to passenger cars "
+                                 f"({contents.n_car_ways} car ways in the file)" + (f"; {note}" if note else ""))
         summary = summarize_network(net)
         search = find_tracks(net, finder_config)
         header = [f"Town {name}, imported from {osm_path.name} by `pml-sumo import-osm`."]
         write_tracks_file(net, search, work / f"{name}.tracks.yaml", name, header)
         provenance = {"source": str(osm_path.resolve()), "sha256": _sha256(osm_path),
-                      "netconvert_args": args, "lefthand": lefthand,
+                      "netconvert_args": args, "lefthand": lefthand, "road_types": list(road_types),
                       "sumolib": getattr(sumolib, "__version__", ""),
                       "summary": summary.__dict__, "tracks": sorted(search.tracks)}
         (work / f"{name}.import.json").write_text(json.dumps(provenance, indent=2, ensure_ascii=False) + "\n")
@@ -260,7 +331,7 @@ def import_osm(osm_path: str | Path, name: str, *, lefthand: bool = False, force
         raise
     town = load_town(name) if root == user_towns_dir() else Town(
         name, final / f"{name}.net.xml", final / f"{name}.tracks.yaml", final / f"{name}.poly.xml")
-    return ImportResult(town, summary, contents, search.summary_lines())
+    return ImportResult(town, summary, contents, search.summary_lines(), [note] if note else [])
 
 
 def _move_into_place(work: Path, final: Path, force: bool) -> None:
