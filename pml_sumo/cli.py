@@ -28,6 +28,7 @@ COMMAND_MODULES = [
     "pml_sumo.commands.import_osm",
     "pml_sumo.commands.find_tracks",
     "pml_sumo.commands.preferences",
+    "pml_sumo.commands.make_networks",
     "pml_sumo.commands.evaluate",
 ]
 

@@ -1,0 +1,81 @@
+"""The generalisation suite: a small fixed set of procedural networks (`pml_sumo.towns.procedural`)
+that no agent was tuned on, evaluated like any matrix. The report names, per network, how many
+found track variants `mp` completes (the feasible ones) and how every other agent does on those.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+from typing import Any
+
+from pml_sumo.eval.api import build_matrix
+from pml_sumo.eval.runner import run_matrix
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.towns.procedural import make_networks
+
+# (family, count, seed): the fixed set; networks are rebuilt identically from it on any machine
+SUITE_NETWORKS = (("grid", 2, 0), ("spider", 1, 0), ("random", 2, 0))
+SUITE_TRACKS = ("A", "B", "C", "JB", "JC")
+REFERENCE_AGENT = "mp"
+
+
+def suite_dir() -> Path:
+    env = os.environ.get("PML_SUMO_CACHE")
+    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "generalisation_networks"
+
+
+def suite_networks(folder: Path | None = None) -> list[Path]:
+    """The suite's net files (built once into `folder`, default `suite_dir()`)."""
+    out = []
+    for family, count, seed in SUITE_NETWORKS:
+        out += [net for _, net, _ in make_networks(family, count, seed, folder or suite_dir())]
+    return out
+
+
+def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]:
+    """Per network: variants, how many `reference` completes, and each agent on those."""
+    ok = df[df["outcome"] != "error"]
+    lines = []
+    agents = sorted(a for a in ok["agent"].unique() if a != reference)
+    totals: dict[str, list[int]] = {a: [0, 0] for a in agents}
+    for town, g in ok.groupby("town", sort=True):
+        ref = g[g["agent"] == reference]
+        feasible = {(r.track, r.lane) for r in ref.itertuples() if r.success}
+        name = Path(str(town)).name.removesuffix(".net.xml")
+        parts = [f"{name}: {reference} completes {len(feasible)} of {len(ref)} track variants"]
+        for a in agents:
+            mine = g[g["agent"] == a]
+            rows = mine[[(t, ln) in feasible for t, ln in zip(mine["track"], mine["lane"])]]
+            n_ok = int(rows["success"].sum())
+            totals[a][0] += n_ok
+            totals[a][1] += len(rows)
+            dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
+            parts.append(f"{a} {n_ok}/{len(rows)} on those, mean deviation {dev:.3f} m")
+        lines.append("; ".join(parts))
+    ref_all = ok[ok["agent"] == reference]
+    lines.append(f"all networks: {reference} completes {int(ref_all['success'].sum())} of {len(ref_all)} "
+                 f"track variants; " + "; ".join(f"{a} {s}/{n} of the feasible ones" for a, (s, n) in totals.items()))
+    return lines
+
+
+def run_generalisation(args: argparse.Namespace) -> int:
+    """`pml-sumo evaluate --suite generalisation`: build the networks, run the matrix, report."""
+    agents = list(args.agents or [REFERENCE_AGENT, "pml"])
+    if REFERENCE_AGENT not in agents:
+        raise ConfigError(f"the generalisation suite needs agent {REFERENCE_AGENT!r} (it decides which "
+                          f"tracks are feasible); got {agents}")
+    if args.towns:
+        raise ConfigError("--suite generalisation brings its own networks; drop --town")
+    nets = suite_networks()
+    matrix = build_matrix(args.config, towns=[str(p) for p in nets], tracks=args.tracks or list(SUITE_TRACKS),
+                          lanes=args.lanes, agents=agents, seeds=args.seeds, max_egos_per_session=args.max_egos)
+    df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers, address=args.address,
+                    progress=not args.no_progress)
+    lines = generalisation_lines(df)
+    text = "# Generalisation suite\n\n" + "\n".join(f"- {line}" for line in lines) + "\n"
+    (Path(args.out) / "generalisation.md").write_text(text)
+    print("\n".join(lines))
+    print(f"report -> {Path(args.out) / 'generalisation.md'}")
+    return 0 if int((df["outcome"] == "error").sum()) == 0 else 1

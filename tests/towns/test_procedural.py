@@ -1,0 +1,43 @@
+"""Procedural networks: netgenerate families, seeded and deterministic, lanes and widths in range,
+each with a tracks file that loads; the generalisation report counts feasible tracks per network."""
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+from pml_sumo.eval.generalisation import generalisation_lines
+
+from pml_sumo.cli import main
+from pml_sumo.errors import ConfigError
+from pml_sumo.towns.procedural import NetworkSpec, make_networks, network_specs
+from pml_sumo.towns.town import load_town
+
+
+def test_specs_are_seeded_and_in_range():
+    a, b = network_specs("random", 6, seed=3), network_specs("random", 6, seed=3)
+    assert a == b and a != network_specs("random", 6, seed=4)
+    assert all(1 <= s.lanes <= 4 and 2.75 <= s.lane_width_m <= 4.0 for s in a)
+    with pytest.raises(ConfigError, match="lane_width_m=5"):
+        NetworkSpec("grid", 0, 0, 2, 5.0)
+    with pytest.raises(ConfigError, match="family 'hex'"):
+        network_specs("hex", 1)
+
+
+def test_grid_networks_are_deterministic_and_have_loadable_tracks(tmp_path, capsys):
+    assert main(["make-networks", "--family", "grid", "--count", "1", "--seed", "5", "--out", str(tmp_path / "a")]) == 0
+    assert "lanes of" in capsys.readouterr().out
+    ((spec, net_a, _),) = make_networks("grid", 1, 5, tmp_path / "a")     # reused, not rebuilt
+    ((_, net_b, _),) = make_networks("grid", 1, 5, tmp_path / "b")
+    assert net_a.read_bytes() == net_b.read_bytes()
+    town = load_town(net_a)
+    assert town.tracks and "A" in town.tracks
+    widths = {round(ln.getWidth(), 2) for e in town.net.getEdges() for ln in e.getLanes()}
+    assert widths == {spec.lane_width_m}
+
+
+def test_generalisation_report_scores_agents_on_the_tracks_mp_completes():
+    rows = [("n1.net.xml", "A", 0, "mp", True, 0.0), ("n1.net.xml", "B", 0, "mp", False, 0.0),
+            ("n1.net.xml", "A", 0, "pml", True, 0.1), ("n1.net.xml", "B", 0, "pml", False, 0.9)]
+    df = pd.DataFrame(rows, columns=["town", "track", "lane", "agent", "success", "mean_deviation_m"])
+    df["outcome"] = "done"
+    lines = generalisation_lines(df)
+    assert lines[0] == "n1: mp completes 1 of 2 track variants; pml 1/1 on those, mean deviation 0.100 m"
