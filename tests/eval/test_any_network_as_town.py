@@ -70,3 +70,20 @@ def test_drive_prints_the_route_of_a_junction_track(capsys):
     assert main(["drive", "--town", "village", "--track", "J", "--lane", "0", "--agent", "mp"]) == 0
     out = capsys.readouterr().out
     assert "route: " in out and ("left at junction" in out or "right at junction" in out), out
+
+
+def test_evaluate_tracks_option_reaches_get_town(readonly_net, tmp_path, monkeypatch):
+    from pml_sumo.commands.evaluate import _tracks_files
+    from pml_sumo.eval.towns import TRACKS_FILES_ENV, get_town, use_tracks_files
+
+    monkeypatch.delenv(TRACKS_FILES_ENV, raising=False)
+    tracks = tmp_path / "t.yaml"
+    tracks.write_text("tracks:\n  A:\n    kind: straight\n    variants:\n"
+                      "      - {edges: [e], start: [20, -1.6], end: [380, -1.6]}\n")
+    files = _tracks_files([str(tracks)], [str(readonly_net)])
+    assert files == {str(readonly_net): str(tracks)}
+    with pytest.raises(ConfigError, match="name the town"):
+        _tracks_files([str(tracks)], ["village", str(readonly_net)])
+    use_tracks_files(files)
+    assert get_town(str(readonly_net)).tracks_path == tracks.resolve()
+    monkeypatch.delenv(TRACKS_FILES_ENV)
