@@ -7,6 +7,7 @@ import warnings
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
+from pml_sumo.eval.generalisation import run_generalisation
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import PRESET_PERTURBATIONS
@@ -115,8 +116,6 @@ def _run(args: argparse.Namespace) -> int:
     if args.tracks_files:
         use_tracks_files(_tracks_files(args.tracks_files, args.towns or []))
     if args.suite == "generalisation":
-        from pml_sumo.eval.generalisation import run_generalisation  # builds networks: only for this suite
-
         return run_generalisation(args)
     perts = list(args.perturbations or [])
     if args.robustness:

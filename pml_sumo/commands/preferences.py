@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from pml_sumo.models.checkpoint import read_card
@@ -35,8 +36,6 @@ def _view(town, model_dir: str | None, size: int | None) -> EgoView:
 
 
 def _tile(mask: np.ndarray, lines: list[str]) -> np.ndarray:
-    import cv2
-
     img = cv2.resize(mask, (mask.shape[1] * TILE_SCALE, mask.shape[0] * TILE_SCALE),
                      interpolation=cv2.INTER_NEAREST)
     w = max(img.shape[1], 330)
@@ -48,8 +47,6 @@ def _tile(mask: np.ndarray, lines: list[str]) -> np.ndarray:
 
 
 def run(args: argparse.Namespace) -> int:
-    import cv2
-
     town = load_town(args.town, tracks=args.tracks)
     view = _view(town, args.model_dir, args.size)
     lib = CrossSectionPreferences(town.net, view)

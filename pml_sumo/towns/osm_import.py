@@ -13,6 +13,7 @@ from __future__ import annotations
 import gzip
 import hashlib
 import json
+import os
 import re
 import shutil
 import tempfile
@@ -196,8 +197,6 @@ def check_road_types(road_types: tuple[str, ...] | list[str]) -> tuple[str, ...]
 
 def default_typemap() -> Path:
     """SUMO's default OSM type map (in the eclipse-sumo wheel or $SUMO_HOME)."""
-    import os
-
     homes = [os.environ.get("SUMO_HOME", "")]
     try:
         import sumo  # the eclipse-sumo wheel

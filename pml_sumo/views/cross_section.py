@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import shapely
 
 from pml_sumo.errors import ConfigError, NetworkFileError
 
@@ -112,8 +113,6 @@ class CrossSections:
     """Cross-sections of the car lanes of one sumolib network (read with internal lanes), cached."""
 
     def __init__(self, net: Any, vclass: str = "passenger") -> None:
-        import shapely
-
         self.net = net
         self.vclass = vclass
         self._lanes = [ln for e in net.getEdges(withInternal=False) for ln in e.getLanes() if ln.allows(vclass)]
@@ -134,8 +133,6 @@ class CrossSections:
 
     def lane_at(self, x_m: float, y_m: float, yaw_rad: float, radius_m: float = 6.0) -> str:
         """The normal car lane nearest to a point whose direction is within 25 degrees of `yaw_rad`."""
-        import shapely
-
         p = shapely.Point(x_m, y_m)
         best, best_d = None, radius_m
         for i in self._tree.query(p.buffer(radius_m)):
@@ -157,8 +154,6 @@ class CrossSections:
         return d / max(float(np.linalg.norm(d)), 1e-9)
 
     def _measure(self, i: int) -> CrossSection:
-        import shapely
-
         line = self._lines[i]
         mid = line.interpolate(0.5, normalized=True)
         p = np.asarray(mid.coords[0])
