@@ -16,13 +16,14 @@ Preferences load from and save to PNG files too.
 """
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Any
 
 import cv2
 import numpy as np
 
-from pml_sumo.errors import ConfigError, ImageError
+from pml_sumo.errors import ConfigError, ImageError, NetworkFileError
 from pml_sumo.renderers.scene import MarkingLine, RoadScene
 from pml_sumo.sim.pose import VehicleBody
 from pml_sumo.towns.town import Town
@@ -89,6 +90,8 @@ class CrossSectionPreferences:
         self.sections = CrossSections(net, vclass)
         self.view = view
         self._plans: dict[tuple, tuple[np.ndarray, list[CrossSection]]] = {}
+        self.off_road: CrossSection | None = None   # for egos on no lane (set by `library`)
+        self._warned_off_road = False
 
     def image(self, section: CrossSection) -> np.ndarray:
         return cross_section_view(self.view, section)
@@ -117,10 +120,21 @@ class CrossSectionPreferences:
             starts, sections = self.plan(tuple(info.lane_ids), info.path)
             return sections[max(int(np.searchsorted(starts, progress_m, side="right")) - 1, 0)]
         x, y, yaw = (float(v) for v in np.asarray(state)[:3])
-        return self.of_lane(self.sections.lane_at(x, y, yaw))
+        try:
+            return self.of_lane(self.sections.lane_at(x, y, yaw))
+        except NetworkFileError:
+            if self.off_road is None:
+                raise
+            if not self._warned_off_road:   # said once per library, never silent
+                self._warned_off_road = True
+                warnings.warn(f"an ego at ({x:.1f}, {y:.1f}) is on no car lane and its track names none; "
+                              f"it gets the town's most common cross-section ({self.off_road.label()})",
+                              stacklevel=2)
+            return self.off_road
 
     def library(self, tracks: dict[str, Any]) -> dict[CrossSection, list[str]]:
-        """The cross-sections the tracks' variants drive through, each with the variants (names)."""
+        """The cross-sections the tracks' variants drive through, each with the variants (names); the
+        most common one becomes the section of egos on no lane (`off_road`, with a warning)."""
         out: dict[CrossSection, list[str]] = {}
         for t in tracks.values():
             for v in t.variants:
@@ -129,6 +143,8 @@ class CrossSectionPreferences:
                         names = out.setdefault(self.of_lane(lid), [])
                         if v.name not in names:
                             names.append(v.name)
+        if out:
+            self.off_road = max(out, key=lambda sec: len(out[sec]))
         return out
 
 
