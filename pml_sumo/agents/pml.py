@@ -176,10 +176,11 @@ class CovertActionPlanner(AgentBase):
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
         self.imaginer = imaginer
-        # keys: lane positions (hand-picked images, with a library) or SUMO lane indices (without one)
-        self.lane_prefs = {int(k): _as_float(v) for k, v in lane_prefs.items()}
-        self.library = library      # cross-section preferences, rendered for every section met
-        self.section_prefs: dict[CrossSection, np.ndarray] = {}
+        # keys: cross-sections (a library's, rendered for every section met), lane positions
+        # (hand-picked images, with a library) or SUMO lane indices (without a library)
+        self.lane_prefs: dict[Any, np.ndarray] = {int(k): _as_float(v) for k, v in lane_prefs.items()}
+        self.library = library
+        self.hand_picked = bool(lane_prefs) and library is not None
         self.command_prefs = {k: _as_float(v) for k, v in (command_prefs or {}).items()}
         self.config = config or PlannerConfig()
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
@@ -195,7 +196,7 @@ class CovertActionPlanner(AgentBase):
             self._median_filter_views()
         if self.config.imagined_preference and self.config.preference == "lane":
             self._imagined_lane_prefs()
-        if library is not None and not self.lane_prefs and library_sections:
+        if library is not None and not self.hand_picked and library_sections:
             self._add_sections(library_sections)
 
     def reset(self, n_egos: int) -> None:
@@ -242,11 +243,11 @@ class CovertActionPlanner(AgentBase):
             section = self.library.section_for(info, float(obs.progress_m[b]), obs.states[b])
             if self.config.preference_lane >= 0:
                 section = _at_position(section, self.config.preference_lane)
-            if self.lane_prefs:
+            if self.hand_picked:
                 return self._known(section.position, f"lane position {section.position} ({section.label()})")
-            if section not in self.section_prefs:
+            if section not in self.lane_prefs:
                 self._add_sections([section])
-            return self.section_prefs[section]
+            return self.lane_prefs[section]
         key = (info.track_id, info.variant_index)
         if self.config.preference_lane >= 0:
             lane = self.config.preference_lane
@@ -267,7 +268,7 @@ class CovertActionPlanner(AgentBase):
     def _add_sections(self, sections: list[CrossSection]) -> None:
         """Render the library's preferences of `sections`, through the median filter and the
         imagined future (as configured) as the given preferences are."""
-        new = [s for s in dict.fromkeys(sections) if s not in self.section_prefs]
+        new = [s for s in dict.fromkeys(sections) if s not in self.lane_prefs]
         if not new:
             return
         masks = np.stack([self.library.image(s) for s in new])            # (N, H, W) uint8
@@ -277,7 +278,7 @@ class CovertActionPlanner(AgentBase):
         if (self.config.imagined_preference and self.config.preference == "lane"
                 and not self.imaginer.exact):
             out = self.imaginer.future(masks, None, np.zeros(len(new)), None)
-        self.section_prefs.update(zip(new, out))
+        self.lane_prefs.update(zip(new, out))
 
     def _route_preference(self, obs: Observation, rows: np.ndarray | None = None) -> np.ndarray:
         """The taught-route preference `(R, H, W)` float of egos `rows` (default all; see
