@@ -44,10 +44,12 @@ def _option(text: str) -> tuple[str, str, object]:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     m = parser.add_argument_group("matrix (overrides --config)")
     m.add_argument("--config", metavar="YAML", help="matrix config file (unknown keys are errors)")
-    m.add_argument("--suite", choices=MATRIX_SUITES, default=None,
-                   help="a named suite: lane (the paper's table, default), corl2017, or robustness "
+    m.add_argument("--suite", choices=MATRIX_SUITES + ("generalisation",), default=None,
+                   help="a named suite: lane (the paper's table, default), corl2017, robustness "
                         f"({len(ROBUSTNESS_FAMILIES)} perturbation families x 5 severities on village and "
-                        "bridges track B, 2 seeds: 16 episodes per agent and condition)")
+                        "bridges track B, 2 seeds: 16 episodes per agent and condition), or generalisation "
+                        "(the procedural networks of pml_sumo.towns.procedural: mp and the agents on the "
+                        "tracks mp completes)")
     m.add_argument("--family", action="append", dest="families", choices=tuple(ROBUSTNESS_FAMILIES),
                    metavar="NAME", help="with --suite robustness: only these families (repeatable; "
                                         f"default all: {', '.join(ROBUSTNESS_FAMILIES)})")
@@ -66,9 +68,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--tracks", action="append", dest="tracks_files", default=[], metavar="[TOWN=]FILE",
                    help="tracks file of a town (repeatable; FILE alone: of the only --town); towns without "
                         "a tracks file get tracks found on the fly")
-    m.add_argument("--suite", choices=("generalisation",), default=None,
-                   help="generalisation: the procedural networks of pml_sumo.towns.procedural (mp and the "
-                        "agents on the tracks mp completes)")
     m.add_argument("--lane", action="append", dest="lanes", type=int, metavar="N",
                    help="lane variant (repeatable; default: all)")
     m.add_argument("--agent", action="append", dest="agents", metavar="NAME",

@@ -85,9 +85,9 @@ def test_a_task_that_kills_its_worker_twice_fails_naming_it():
 def test_a_task_that_raises_twice_fails_with_its_error():
     done = []
     with pytest.raises(WorkerError, match="task 'x' failed 2 times; last: ValueError: invalid literal"):
-        run_tasks(int, ["7", "x"], workers=2, describe=lambda t: f"task {t!r}",
+        run_tasks(int, ["7", "x"], workers=1, describe=lambda t: f"task {t!r}",
                   on_done=lambda t, r: done.append(r))
-    assert done == [7]
+    assert done == [7]   # one worker runs the tasks in order: the good one was reported first
 
 
 # -- locks ----------------------------------------------------------------------------------------------
