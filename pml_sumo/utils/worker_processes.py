@@ -141,7 +141,10 @@ def run_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], workers: int, *,
             for s in slots:
                 if not s.busy and queue:
                     s.task, s.busy = queue.popleft(), True
-                    s.conn.send(tasks[s.task])
+                    try:
+                        s.conn.send(tasks[s.task])
+                    except (BrokenPipeError, OSError):
+                        pass  # the worker died before taking it: its sentinel reports the death below
             busy = [s for s in slots if s.busy]
             ready = set(wait_ready([s.conn for s in busy] + [s.process.sentinel for s in busy], timeout=poll_s))
             for k, s in enumerate(slots):
