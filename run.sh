@@ -24,7 +24,11 @@ setup() {
 
 case "${1:-demo}" in
   setup) setup ;;
-  test) setup; shift || true; exec "$VENV/bin/pytest" -p no:cacheprovider "$@" ;;
+  test)  # from inside tests/, so that no process (pytest, its subprocesses, Ray workers) imports the
+          # source folder pml_sumo/ in place of the installed package; paths may start with tests/
+    setup; shift || true
+    args=(); for a in "$@"; do args+=("${a#tests/}"); done
+    cd tests && exec "../$VENV/bin/pytest" -p no:cacheprovider ${args[@]+"${args[@]}"} ;;
   demo) setup; shift || true; exec "$VENV/bin/pml-sumo" demo "$@" ;;
   *) echo "usage: ./run.sh [demo|test|setup]" >&2; exit 2 ;;
 esac
