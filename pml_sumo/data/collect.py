@@ -23,11 +23,10 @@ import pandas as pd
 from tqdm import tqdm
 
 from pml_sumo.data.shards import (
-    broken_shards,
     check_workers,
-    finished_shards,
     read_meta,
     shard_stem,
+    shards_to_collect,
     write_meta,
     write_shard,
 )
@@ -328,13 +327,7 @@ def _collect_locked(config: CollectConfig, out_dir: Path, expert: ExpertFactory,
             raise ResumeError(f"{out_dir} holds a dataset collected with other options {diff}; "
                               "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
-    done = set(finished_shards(out_dir))
-    for i, why in broken_shards(out_dir, meta).items():
-        print(f"{why.split(';')[0]}; collecting {shard_stem(i)} again", file=sys.stderr)
-        done.discard(i)
-    todo = [i for i in range(config.n_shards) if i not in done]
-    if done and progress:
-        print(f"resuming {out_dir}: {len(done)} of {config.n_shards} shards already collected", file=sys.stderr)
+    todo = shards_to_collect(out_dir, meta, config.n_shards, progress)
     workers = workers or (os.cpu_count() or 1)
     t0 = time.time()
     bar = tqdm(total=config.pairs, initial=config.pairs - sum(config.shard_pairs(i) for i in todo),

@@ -31,12 +31,11 @@ import pandas as pd
 from tqdm import tqdm
 
 from pml_sumo.data.shards import (
-    broken_shards,
     check_workers,
-    finished_shards,
     read_manifest,
     read_meta,
     shard_stem,
+    shards_to_collect,
     write_meta,
     write_shard,
 )
@@ -317,13 +316,7 @@ def _collect_demos_locked(config: DemoConfig, out_dir: Path, expert: Callable[[]
                 raise ResumeError(f"{out_dir} holds demonstrations collected with another {key} {diff}; "
                                   "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
-    done = set(finished_shards(out_dir))
-    for i, why in broken_shards(out_dir, meta).items():
-        print(f"{why.split(';')[0]}; collecting {shard_stem(i)} again", file=sys.stderr)
-        done.discard(i)
-    todo = [i for i in range(config.n_shards) if i not in done]
-    if done and progress:
-        print(f"resuming {out_dir}: {len(done)} of {config.n_shards} shards already collected", file=sys.stderr)
+    todo = shards_to_collect(out_dir, meta, config.n_shards, progress)
     total = config.demos + config.recovery
     workers = workers or (os.cpu_count() or 1)
     t0 = time.time()

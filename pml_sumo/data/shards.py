@@ -11,6 +11,7 @@ import hashlib
 import json
 import os
 import re
+import sys
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -270,3 +271,15 @@ def place_split(sections: np.ndarray, holdout_fraction: float, seed: int) -> np.
     n_hold = int(round(holdout_fraction * len(uniq)))
     held = set(rng.choice(uniq, size=n_hold, replace=False).tolist()) if n_hold else set()
     return np.array([s in held for s in sections.astype(str)])
+
+
+def shards_to_collect(out_dir: Path, meta: dict, n_shards: int, progress: bool = True) -> list[int]:
+    """Indices of the shards a (resumed) collection still has to write: missing ones and finished
+    ones that no longer read back (re-collected, with one line each on stderr)."""
+    done = set(finished_shards(out_dir))
+    for i, why in broken_shards(out_dir, meta).items():
+        print(f"{why.split(';')[0]}; collecting {shard_stem(i)} again", file=sys.stderr)
+        done.discard(i)
+    if done and progress:
+        print(f"resuming {out_dir}: {len(done)} of {n_shards} shards already collected", file=sys.stderr)
+    return [i for i in range(n_shards) if i not in done]
