@@ -2,10 +2,13 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.commands.corpus_options import add_corpus_arguments, corpus_members, single_town
 from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
+from pml_sumo.data.town_sets import collect_corpus, parse_weights
 from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "collect"
@@ -14,7 +17,10 @@ HELP = "Collect exploration pairs (o_t, a, o_{t+H}) with a zigzag policy; resume
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--town", default="highway", help="town to explore (default: highway, the training town)")
+    parser.add_argument("--town", action="append", default=None,
+                        help="town to explore (default: highway, the training town); repeat it, or add --town-set, "
+                             "for a corpus with one dataset per town" )
+    add_corpus_arguments(parser)
     parser.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
     parser.add_argument("--preset", choices=["cpu", "paper", "tiny"], default="cpu",
                         help="size preset: cpu (24,000 pairs, 64 px), paper (36,000 pairs, 160 px), tiny")
@@ -44,10 +50,18 @@ def run(args: argparse.Namespace) -> int:
                        ("shard_size", args.shard_size)):
         if value is not None:
             options[key] = value
-    cfg = CollectConfig(town=args.town, horizon_steps=args.horizon, control_period_s=args.control_period,
+    cfg = CollectConfig(town=single_town(args), horizon_steps=args.horizon, control_period_s=args.control_period,
                         speed_kmh=args.speed_kmh, seed=args.seed, preset=args.preset,
                         steering_sampler=args.steering_sampler, markings=args.markings,
                         road_share=args.road_share, **options)
+    members = corpus_members(args)
+    if members is not None:
+        result = collect_corpus(cfg, members, args.out, PurePursuitAgent, parse_weights(args.town_weight),
+                                workers=args.workers, command="pml-sumo " + " ".join(sys.argv[1:]))
+        print(f"{args.out}: corpus of {result['towns']} towns, {result['pairs']} pairs; {result['new_pairs']} new "
+              f"in {result['seconds']:.1f} s ({result['pairs_per_s']:.0f} pairs/s); `pml-sumo dataset-stats "
+              f"{args.out}` shows the spread")
+        return 0
     result = collect(cfg, args.out, PurePursuitAgent, workers=args.workers)
     print(f"{args.out}: {result['pairs']} pairs in {result['shards']} shards; "
           f"{result['new_pairs']} new in {result['seconds']:.1f} s ({result['pairs_per_s']:.0f} pairs/s)")

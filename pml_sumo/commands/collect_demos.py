@@ -2,10 +2,13 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.commands.corpus_options import add_corpus_arguments, corpus_members, single_town
 from pml_sumo.data.demos import DEMO_PRESETS, DemoConfig, camera_from, collect_demos, demo_stats
+from pml_sumo.data.town_sets import collect_demo_corpus, parse_weights
 from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "collect-demos"
@@ -15,7 +18,10 @@ HELP = ("Record expert (mp) demonstrations over every lane of a town plus recove
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--town", default="highway", help="town to drive (default: highway, the training town)")
+    parser.add_argument("--town", action="append", default=None,
+                        help="town to drive (default: highway, the training town); repeat it, or add --town-set, "
+                             "for a corpus with one dataset per town" )
+    add_corpus_arguments(parser)
     parser.add_argument("--out", type=Path, required=True, help="dataset folder (created; resumed if it exists)")
     parser.add_argument("--preset", choices=["cpu", "paper", "tiny"], default="cpu",
                         help="size preset: cpu (24,000 demos + 12,000 recovery, 64 px), "
@@ -44,8 +50,16 @@ def run(args: argparse.Namespace) -> int:
     camera = camera_from(args.camera_from)
     if camera is not None and args.image_size is None:
         options["image_size_px"] = int(camera["width_px"])
-    cfg = DemoConfig(town=args.town, speed_kmh=args.speed_kmh, control_period_s=args.control_period,
+    cfg = DemoConfig(town=single_town(args), speed_kmh=args.speed_kmh, control_period_s=args.control_period,
                      seed=args.seed, preset=args.preset, **options)
+    members = corpus_members(args)
+    if members is not None:
+        result = collect_demo_corpus(cfg, members, args.out, PurePursuitAgent, camera=camera,
+                                     weights=parse_weights(args.town_weight), workers=args.workers,
+                                     command="pml-sumo " + " ".join(sys.argv[1:]))
+        print(f"{args.out}: corpus of {result['towns']} towns, {result['samples']} samples; "
+              f"{result['new_samples']} new in {result['seconds']:.1f} s ({result['samples_per_s']:.0f} samples/s)")
+        return 0
     result = collect_demos(cfg, args.out, PurePursuitAgent, camera=camera, workers=args.workers)
     stats = demo_stats(args.out)
     print(f"{args.out}: {result['samples']} samples ({result['demos']} demonstrations + {result['recovery']} "

@@ -31,7 +31,19 @@ def run(args: argparse.Namespace) -> int:
     d = stats["deviation_m"]
     print(f"deviation at o_t [m]: mean {d['mean']:.3f}, p50 {d['p50']:.3f}, p90 {d['p90']:.3f}, max {d['max']:.3f}")
     print(f"sections (places): {stats['sections']}, lanes: {stats['lanes']}")
-    print("pairs per road: " + ", ".join(f"{road} {100 * share:.1f} %" for road, share in stats["road_shares"].items()))
+    roads = list(stats["road_shares"].items())
+    print("pairs per road: " + ", ".join(f"{road} {100 * share:.1f} %" for road, share in roads[:12])
+          + (f" (and {len(roads) - 12} more roads)" if len(roads) > 12 else ""))
+    if stats["towns"] > 1:
+        print(f"towns: {stats['towns']}; pairs by role: " + _line(stats["by_role"]))
+        print("pairs by family: " + _line(stats["by_family"]))
+    if stats["by_lane_width_m"]:
+        print("pairs by lane width: " + _line(stats["by_lane_width_m"]))
+        print("pairs by curvature: " + _line(stats["by_curvature_1pm"]))
     out = save_histogram_png(stats, args.output or args.data / "steering_histogram.png")
     print(f"histogram -> {out}")
     return 0
+
+
+def _line(shares: dict[str, float]) -> str:
+    return ", ".join(f"{k} {100 * v:.1f} %" for k, v in shares.items())

@@ -234,7 +234,9 @@ class ExplorationCollector:
                     heading_err = math.remainder(state[b, 2] - path.heading_rad[
                         min(int(proj.s_m[b] / path.spacing_m), len(path.s_m) - 1)], math.tau)
                     egos.start_meta[b] = dict(
-                        town=cfg.town, lane=lane_id, lane_pos_m=float(pos[0]), x=state[b, 0],
+                        town=self.town.name, lane=lane_id,
+                        lane_width_m=float(self.town.net.getLane(lane_id).getWidth()),
+                        curvature_1pm=path.curvature_1pm(float(proj.s_m[b])), lane_pos_m=float(pos[0]), x=state[b, 0],
                         y=state[b, 1], yaw=state[b, 2], speed=state[b, 3],
                         deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
                         heading_error_rad=heading_err, step=step_i,

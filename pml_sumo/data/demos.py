@@ -246,7 +246,9 @@ class DemoCollector:
         k = min(int(round(s / path.spacing_m)), len(path.s_m) - 1)
         heading_err = math.remainder(float(state[2]) - float(path.heading_rad[k]), math.tau)
         section = section_label(lane_id, float(pos[0]))
-        return dict(kind=kind, town=self.config.town, lane=lane_id, lane_pos_m=float(pos[0]),
+        return dict(kind=kind, town=self.town.name, lane=lane_id, lane_pos_m=float(pos[0]),
+                    lane_width_m=float(self.town.net.getLane(lane_id).getWidth()),
+                    curvature_1pm=path.curvature_1pm(s),
                     x=float(state[0]), y=float(state[1]), yaw=float(state[2]), speed=float(state[3]),
                     deviation_m=float(proj.deviation_m[b]), offset_m=float(proj.offset_m[b]),
                     heading_error_rad=heading_err, step=step_i, episode=episode, section=section,

@@ -7,7 +7,7 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset
 
-from pml_sumo.data.shards import load_arrays, place_split, read_manifest, read_meta
+from pml_sumo.data.corpus import held_out_rows, load_dataset_arrays, read_dataset_manifest, read_dataset_meta
 
 
 class PairDataset(Dataset):
@@ -48,13 +48,15 @@ class PairDataset(Dataset):
 
 def load_pair_splits(data_dir: Path, holdout_fraction: float = 0.15, seed: int = 0,
                      flip: bool = True) -> tuple[PairDataset, PairDataset, dict]:
-    """Train/validation datasets split by place (road sections); the validation set is not flipped."""
-    meta = read_meta(data_dir)
-    arrays = load_arrays(data_dir, ("obs", "future", "steering"))
-    manifest = read_manifest(data_dir)
-    held = place_split(manifest["section"].to_numpy(), holdout_fraction, seed)
+    """Train/validation datasets of a dataset or corpus (`pml_sumo.data.corpus.held_out_rows`: a
+    corpus' validation networks, else whole places); the validation set is not flipped."""
+    meta = read_dataset_meta(data_dir)
+    arrays = load_dataset_arrays(data_dir, ("obs", "future", "steering"))
+    manifest = read_dataset_manifest(data_dir)
+    held = held_out_rows(manifest, holdout_fraction, seed)
     train = PairDataset(arrays["obs"][~held], arrays["future"][~held], arrays["steering"][~held], flip=flip)
     val = PairDataset(arrays["obs"][held], arrays["future"][held], arrays["steering"][held], flip=False)
     info = {"meta": meta, "n_train": len(train), "n_val": len(val),
-            "held_out_sections": sorted(set(manifest["section"].astype(str)[held]))}
+            "held_out_sections": sorted(set(manifest["section"].astype(str)[held])),
+            "held_out_towns": sorted(set(manifest["town"].astype(str)[held]))}
     return train, val, info

@@ -65,6 +65,16 @@ class ReferencePath:
         """Last vertex `(2,)`."""
         return self.xyz_m[-1, :2]
 
+    def curvature_1pm(self, s_m: float, ahead_m: float = 10.0) -> float:
+        """Mean signed curvature (1/m, positive = left) over the `ahead_m` after arc length `s_m`."""
+        n = len(self.s_m)
+        i = min(max(int(round(s_m / self.spacing_m)), 0), n - 1)
+        j = min(i + max(int(round(ahead_m / self.spacing_m)), 1), n - 1)
+        if j <= i:
+            return 0.0
+        turn = math.remainder(float(self.heading_rad[j] - self.heading_rad[i]), math.tau)
+        return turn / float(self.s_m[j] - self.s_m[i])
+
 
 @dataclass(frozen=True)
 class Projection:

@@ -21,8 +21,15 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from pml_sumo.data.corpus import (
+    corpus_summary,
+    dataset_fingerprint,
+    held_out_rows,
+    load_dataset_arrays,
+    read_dataset_manifest,
+    read_dataset_meta,
+)
 from pml_sumo.data.demos import balance_indices, steering_bins
-from pml_sumo.data.shards import dataset_fingerprint, load_arrays, place_split, read_manifest, read_meta
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.bc import BCConfig, BCNet
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
@@ -97,15 +104,15 @@ class BCData:
 
 def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, dict[str, Any]]:
     """Place split, mirrored copies and bin balancing of a demonstration dataset."""
-    meta = read_meta(data_dir)
+    meta = read_dataset_meta(data_dir)
     if meta.get("kind") != "bc_demonstrations":
         raise ConfigError(f"{data_dir} holds {meta.get('kind')!r} data, not demonstrations; "
                           "collect them with `pml-sumo collect-demos`")
-    arrays = load_arrays(data_dir, ("obs", "steering"))
-    manifest = read_manifest(data_dir)
+    arrays = load_dataset_arrays(data_dir, ("obs", "steering"))
+    manifest = read_dataset_manifest(data_dir)
     if len(manifest) != len(arrays["steering"]):
         raise ConfigError(f"{data_dir}: manifest has {len(manifest)} rows but the arrays {len(arrays['steering'])}")
-    held = place_split(manifest["section"].to_numpy(), cfg.holdout_fraction, cfg.seed)
+    held = held_out_rows(manifest, cfg.holdout_fraction, cfg.seed)
     if held.all():
         raise ConfigError(f"holdout_fraction={cfg.holdout_fraction} leaves no training sample")
     train_rows = np.flatnonzero(~held)
@@ -131,7 +138,8 @@ def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, di
             "unique_train_items": int(len(np.unique(keep))),
             "bin_counts_before": before.tolist(), "bin_counts_after": after.tolist(),
             "n_val": int(len(val)), "val_kinds": kinds[val_rows],
-            "held_out_sections": sorted(set(manifest["section"].astype(str)[held]))}
+            "held_out_sections": sorted(set(manifest["section"].astype(str)[held])),
+            "held_out_towns": sorted(set(manifest["town"].astype(str)[held]))}
     return train, val, info
 
 
@@ -205,7 +213,8 @@ def _train_bc_locked(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BC
                  "per_bin": info["per_bin"], "unique_train_items": info["unique_train_items"],
                  "bin_centres": np.linspace(-1, 1, cfg.n_bins).round(3).tolist(),
                  "bin_counts_before": info["bin_counts_before"], "bin_counts_after": info["bin_counts_after"],
-                 "n_val": info["n_val"], "held_out_sections": info["held_out_sections"],
+                 "n_val": info["n_val"], "held_out_sections": info["held_out_sections"][:50],
+                 "held_out_towns": info["held_out_towns"], **corpus_summary(Path(data_dir)),
                  "control_period_s": info["meta"].get("control_period_s"),
                  "speed_kmh": info["meta"].get("speed_kmh"), "camera": info["meta"].get("camera")}
     for epoch in range(start_epoch, cfg.epochs):

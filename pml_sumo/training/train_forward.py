@@ -12,8 +12,8 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
+from pml_sumo.data.corpus import corpus_summary, dataset_fingerprint
 from pml_sumo.data.pairs import load_pair_splits
-from pml_sumo.data.shards import dataset_fingerprint
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
@@ -130,7 +130,8 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
             print(json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in entry.items()}), flush=True)
         card = {"command": command, "train": asdict(cfg), "history": history,
                 "data": {"dir": str(data_dir), "fingerprint": fingerprint, "n_train": info["n_train"],
-                         "n_val": info["n_val"], "held_out_sections": info["held_out_sections"],
+                         "n_val": info["n_val"], "held_out_sections": info["held_out_sections"][:50],
+                         "held_out_towns": info["held_out_towns"], **corpus_summary(data_dir),
                          "horizon_steps": info["meta"].get("horizon_steps"),
                          "control_period_s": info["meta"].get("control_period_s"),
                          "camera": info["meta"].get("camera")},
