@@ -64,5 +64,12 @@ def make_bc(town: Town | str | None = None, model_dir: str | Path | None = None,
     return BCAgent(model, view, card)
 
 
-register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN), trained in highway",
+def make_bc_paper(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
+    """The BC agent trained in highway alone, as the paper does (`model_dir` overrides it)."""
+    return make_bc(town, model_dir or shipped_model_dir("bc-highway"), model)
+
+
+register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN), the generalist trained "
+               "on procedural networks and highway", contract_kwargs=lambda: {"town": "village"})
+register_agent("bc-paper", make_bc_paper, "behavioural cloning trained in highway alone, as the paper does",
                contract_kwargs=lambda: {"town": "village"})

@@ -562,7 +562,11 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
     return factory
 
 
-register_agent("pml", make_pml, "PML planner: learned forward model, covert actions scored by 1 - SSIM",
+register_agent("pml", make_pml, "PML planner: learned forward model (the generalist, trained on procedural "
+               "networks and highway), covert actions scored by 1 - SSIM",
+               contract_kwargs=lambda: {"town": "village"})
+register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_model_dir("forward-highway")}),
+               "pml with the forward model trained in highway alone, as the paper does",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
                contract_kwargs=lambda: {"town": "village"})

@@ -5,10 +5,18 @@ import argparse
 import sys
 from pathlib import Path
 
+import pandas as pd
+
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import update_card
-from pml_sumo.models.loading import load_forward_model, shipped_model_dir
-from pml_sumo.training.evaluate_forward import evaluate_forward, save_prediction_grid, time_per_candidate_ms
+from pml_sumo.models.loading import SHIPPED_KINDS, load_forward_model, shipped_model_dir
+from pml_sumo.training.evaluate_forward import (
+    evaluate_forward,
+    expand_datasets,
+    family_table,
+    save_prediction_grid,
+    time_per_candidate_ms,
+)
 from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "eval-forward"
@@ -17,8 +25,11 @@ HELP = ("Report prediction SSIM, the copy-current-frame baseline and action iden
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", type=Path, default=None, help="checkpoint folder (default: the shipped model)")
-    parser.add_argument("--data", type=Path, nargs="+", required=True, help="dataset folders (any towns)")
+    parser.add_argument("--model", type=Path, action="append", default=None,
+                        help="checkpoint folder, or a shipped model's name (forward, forward-highway); repeat it "
+                             "to compare models side by side (default: the shipped generalist)")
+    parser.add_argument("--data", type=Path, nargs="+", required=True,
+                        help="dataset or corpus folders (a corpus is scored per member network)")
     parser.add_argument("--max-pairs", type=int, default=1000, help="pairs scored per dataset")
     parser.add_argument("--no-ceiling", action="store_true", help="skip the exact-simulator ceiling")
     parser.add_argument("--grid", type=Path, default=None, help="PNG grid file (default: MODEL/predictions.png)")
@@ -34,20 +45,47 @@ def run(args: argparse.Namespace) -> int:
         check_output_file(args.grid, (".png",), "--grid")
     if args.csv:
         check_output_file(args.csv, (".csv",), "--csv")
-    model_dir = args.model or shipped_model_dir("forward")
-    model, card = load_forward_model(model_dir)
-    table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=not args.no_ceiling)
-    cols = [c for c in ("town", "split", "n_pairs", "pred_ssim", "copy_ssim", "identifiability",
+    model_dirs = [_model_dir(m) for m in (args.model or [Path("forward")])]
+    tables = []
+    for model_dir in model_dirs:
+        model, card = load_forward_model(model_dir)
+        table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=not args.no_ceiling)
+        table.insert(0, "model", f"{model_dir.parent.name}/{model_dir.name}" if model_dir.name in ("best", "last")
+                     else model_dir.name)
+        tables.append((model_dir, model, table))
+    table = pd.concat([t for _, _, t in tables], ignore_index=True)
+    cols = [c for c in ("model", "family", "town", "split", "n_pairs", "pred_ssim", "copy_ssim", "identifiability",
                         "identifiability_exact_sim", "steering_abs_err") if c in table]
     print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print("\nper family (pair-weighted means):")
+    print(family_table(table).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     if args.csv:
         table.to_csv(args.csv, index=False)
-    if args.write_card:
-        timing = time_per_candidate_ms(model)
-        update_card(model_dir, {"evaluation": {"command": "pml-sumo " + " ".join(sys.argv[1:]),
-                                               "table": table.to_dict(orient="records")},
-                                "timing": timing})
-        print(f"forward pass per candidate: {timing}")
-    grid = save_prediction_grid(model, args.data[0], args.grid or Path(model_dir) / "predictions.png")
-    print(f"prediction grid -> {grid}")
+    for model_dir, model, own in tables:
+        if args.write_card:
+            timing = time_per_candidate_ms(model)
+            update_card(model_dir, {"evaluation": {"command": "pml-sumo " + " ".join(sys.argv[1:]),
+                                                   "table": own.to_dict(orient="records")},
+                                    "timing": timing})
+            print(f"{model_dir.name}: forward pass per candidate: {timing}")
+        grid = save_prediction_grid(model, next(iter(expand_datasets(args.data))), _grid_path(args.grid, model_dir,
+                                                                                           len(tables)))
+        print(f"prediction grid -> {grid}")
     return 0
+
+
+def _model_dir(value: Path) -> Path:
+    """A checkpoint folder, or the folder of the shipped model named `value`."""
+    if str(value) in SHIPPED_KINDS:
+        return shipped_model_dir(str(value))
+    if not (value / "card.json").is_file():
+        raise ConfigError(f"--model {value} is neither a checkpoint folder (with card.json) nor a shipped model "
+                          f"({', '.join(k for k in SHIPPED_KINDS if k.startswith('forward'))})")
+    return value
+
+
+def _grid_path(grid: Path | None, model_dir: Path, n_models: int) -> Path:
+    """--grid (with the model's name added when several models are compared), else MODEL/predictions.png."""
+    if grid is None:
+        return Path(model_dir) / "predictions.png"
+    return grid if n_models == 1 else grid.with_name(f"{grid.stem}_{model_dir.name}{grid.suffix}")

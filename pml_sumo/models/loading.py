@@ -16,11 +16,13 @@ from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 FORWARD_MODEL_TYPE = "pml_forward"
 BC_MODEL_TYPE = "pml_bc"
 SHIPPED_ROOT = Path(__file__).resolve().parent / "shipped"
-SHIPPED_KINDS = ("forward", "bc")
+# `forward` and `bc`: the generalists (procedural corpus plus highway), the defaults of `pml` and `bc`;
+# `forward-highway` and `bc-highway`: trained in highway alone as the paper does (`pml-paper`, `bc-paper`)
+SHIPPED_KINDS = ("forward", "bc", "forward-highway", "bc-highway")
 
 
 def shipped_model_dir(kind: str = "forward") -> Path:
-    """The folder of a model shipped inside the package (`forward` or `bc`)."""
+    """The folder of a model shipped inside the package (one of `SHIPPED_KINDS`)."""
     if kind not in SHIPPED_KINDS:
         raise ConfigError(f"unknown shipped model {kind!r}; shipped: {', '.join(SHIPPED_KINDS)}")
     return SHIPPED_ROOT / kind

@@ -14,10 +14,11 @@ import numpy as np
 import pandas as pd
 import torch
 
+from pml_sumo.data.corpus import is_corpus, member_dirs
 from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.errors import ConfigError
-from pml_sumo.towns.town import load_town
+from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 from pml_sumo.training.metrics import DEFAULT_CANDIDATES, forward_metrics
 from pml_sumo.utils.ssim import ssim_batch
 from pml_sumo.views.ego_view import ego_view_from_description
@@ -49,12 +50,41 @@ def exact_identifiability(data_dir: Path, manifest: pd.DataFrame, future: np.nda
     return float(np.concatenate(hits).mean())
 
 
+def expand_datasets(data_dirs: list[Path]) -> dict[Path, str]:
+    """Dataset folders (a corpus stands for its members) -> network family (`builtin` for the built-in
+    towns, `town` for others without a family)."""
+    out: dict[Path, str] = {}
+    for d in map(Path, data_dirs):
+        if is_corpus(d):
+            out.update({folder: m.family for m, folder in member_dirs(d)})
+        else:
+            town = str(read_meta(d)["config"].get("town"))
+            out[d] = "builtin" if town in BUILTIN_TOWNS else "town"
+    return out
+
+
+def family_table(table: pd.DataFrame) -> pd.DataFrame:
+    """Mean metrics per network family (and per model, if the table has a `model` column), weighting
+    every dataset by its scored pairs."""
+    keys = [k for k in ("model", "family") if k in table.columns]
+    metrics = [c for c in ("pred_ssim", "copy_ssim", "identifiability", "identifiability_exact_sim",
+                           "steering_abs_err") if c in table.columns]
+    rows = []
+    for key, g in table.groupby(keys, sort=True):
+        w = g["n_pairs"].to_numpy(float)
+        rows.append({**dict(zip(keys, key if isinstance(key, tuple) else (key,))), "networks": len(g),
+                     "n_pairs": int(w.sum()), **{m: float(np.average(g[m], weights=w)) for m in metrics}})
+    return pd.DataFrame(rows)
+
+
 def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: list[Path],
                      max_pairs: int = 1000, seed: int = 0, ceiling: bool = True) -> pd.DataFrame:
     """One row per dataset: the training town is scored on its held-out places only."""
     if isinstance(max_pairs, bool) or not isinstance(max_pairs, int) or max_pairs < 1:
         raise ConfigError(f"max_pairs={max_pairs!r} must be a positive integer")
     size = int(model.config.image_size_px)
+    families = expand_datasets(data_dirs)
+    data_dirs = list(families)
     metas = {}
     for d in data_dirs:  # check every dataset before scoring any
         metas[str(d)] = read_meta(Path(d))
@@ -79,7 +109,7 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
         to = lambda x: torch.from_numpy(x[idx].astype(np.float32) / 255.0)[:, None]  # noqa: E731
         m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"][idx]),
                             to(arrays["future"]))
-        row = {"dataset": d.name, "town": meta["config"]["town"],
+        row = {"dataset": d.name, "town": load_town(meta["config"]["town"]).name, "family": families[d],
                "split": "held-out places" if same_data else "all (unseen town)" if meta["config"]["town"] !=
                (card.get("data") or {}).get("town", "highway") else "all", **m}
         if ceiling:

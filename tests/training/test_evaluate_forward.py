@@ -27,3 +27,22 @@ def test_identifiability_of_the_shipped_model_on_an_unseen_town(village_pairs, t
     assert 0.6 <= row["identifiability"] <= row["identifiability_exact_sim"] + 0.02
     assert row["pred_ssim"] > row["copy_ssim"]          # better than copying the current frame
     assert grid.stat().st_size > 1000
+
+
+def test_both_shipped_models_side_by_side_per_family_on_a_corpus(tmp_path, capsys):
+    nets = tmp_path / "nets"
+    assert main(["make-networks", "--family", "spider", "--count", "1", "--seed", "9", "--out", str(nets)]) == 0
+    corpus = tmp_path / "corpus"
+    assert main(["collect", "--town", "village", "--town-set", str(nets), "--out", str(corpus), "--preset", "tiny",
+                 "--pairs", "160", "--workers", "1"]) == 0
+    csv = tmp_path / "table.csv"
+    assert main(["eval-forward", "--model", "forward", "--model", "forward-highway", "--data", str(corpus),
+                 "--max-pairs", "40", "--no-ceiling", "--csv", str(csv), "--grid", str(tmp_path / "g.png")]) == 0
+    table = pd.read_csv(csv)
+    assert sorted(table["model"].unique()) == ["forward", "forward-highway"]
+    assert sorted(table["family"].unique()) == ["builtin", "spider"]          # one row per member network
+    assert set(table["n_pairs"]) == {40}
+    out = capsys.readouterr().out
+    assert "per family" in out and (tmp_path / "g_forward-highway.png").is_file()
+    assert main(["eval-forward", "--model", str(tmp_path), "--data", str(corpus)]) != 0
+    assert "neither a checkpoint folder" in capsys.readouterr().err
