@@ -8,8 +8,10 @@ stopped.
 """
 from __future__ import annotations
 
+import json
 import os
 import sys
+import time
 import warnings
 from collections import deque
 from pathlib import Path
@@ -92,6 +94,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
             bar.close()
             return _final(final_rows, store, scenarios)
         be = make_backend(backend, workers, address)
+        profile: dict[str, float] = {}
+        t_run = time.perf_counter()
         try:
             queue = deque(plan_batches(todo, matrix.max_egos_per_session,
                                        be.slots if balance else None, matrix.agent_modules))
@@ -103,6 +107,9 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                     if done.error is None:
                         assert done.outputs is not None
                         for output in done.outputs:
+                            if output.profile:
+                                for key, value in output.profile.items():
+                                    profile[key] = profile.get(key, 0.0) + value
                             row = dict(output.row)
                             row["worker"] = f"{backend}:{row['worker']}"
                             row["trace"] = store.write_trace(row["episode_id"], output.trace_csv_gz)
@@ -133,12 +140,43 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         finally:
             be.close()
             bar.close()
+            if profile:
+                write_profile(out, profile, time.perf_counter() - t_run, be.slots, backend)
         if n_err:
             warnings.warn(f"{n_err} episode(s) failed twice; see {out / 'errors'}", stacklevel=2)
         return _final(final_rows, store, scenarios)
     finally:
         store.close()
         lock.release()
+
+
+PROFILE_FILE = "profile.json"
+
+
+def write_profile(out: Path, profile: dict[str, float], wall_s: float, slots: int, backend: str) -> None:
+    """`OUT/profile.json`: this run's seconds by part summed over its batches, its wall time and slots."""
+    body = {"backend": backend, "slots": slots, "wall_s": wall_s, "parts_s": profile}
+    tmp = out / (PROFILE_FILE + ".tmp")
+    tmp.write_text(json.dumps(body, indent=2) + "\n")
+    os.replace(tmp, out / PROFILE_FILE)
+
+
+def profile_lines(out: Path) -> list[str]:
+    """Where the last run's time went: each part's share of the workers' time and per ego-step."""
+    path = Path(out) / PROFILE_FILE
+    if not path.is_file():
+        return [f"no profile in {out} (written by runs that finished at least one batch)"]
+    body = json.loads(path.read_text())
+    parts = dict(body["parts_s"])
+    steps = max(parts.pop("ego_steps", 0.0), 1.0)
+    busy = sum(v for k, v in parts.items() if not k.startswith("agent."))
+    lines = [f"profile of the last run ({body['backend']}, {body['slots']} workers, {body['wall_s']:.1f} s wall, "
+             f"{int(steps)} ego-steps: {steps / max(body['wall_s'], 1e-9):.0f} ego-decisions/s)"]
+    for key, value in parts.items():
+        name = f"  {key.removesuffix('_s')}" if key.startswith("agent.") else key.removesuffix("_s")
+        lines.append(f"  {name:24s} {value:9.2f} s  {100 * value / max(busy, 1e-9):5.1f} %  "
+                     f"{1e3 * value / steps:8.3f} ms per ego-step")
+    return lines
 
 
 def _final(final_rows: Callable, store: Any, scenarios: list[Scenario]):

@@ -61,6 +61,7 @@ class EpisodeOutput:
 
     row: dict[str, Any]
     trace_csv_gz: bytes = field(repr=False)
+    profile: dict[str, float] | None = None   # where the batch's time went (on its first episode only)
 
 
 @dataclass
@@ -193,6 +194,8 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
                            seed=first.seed if flows else 0, flows=flows)
     session = eval_session_class()(town.net_path, config)
     session.start()
+    agent_before = dict(getattr(agent, "timings", None) or {})
+    t_setup = time.perf_counter() - t0
     try:
         run = run_egos(town.net_path, tasks, agent if wrapped.is_identity else wrapped,
                        bicycle=BicycleConfig(delay_s=pert.delay_s), rules=rules,
@@ -221,7 +224,22 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
                    wall_s=wall_s * res.n_steps / total_steps, session_egos=len(batch.scenarios),
                    attempt=batch.attempts[k], worker=me, trace="", finished_at="")
         outputs.append(EpisodeOutput(row, _gz_csv(trace)))
+    outputs[0].profile = batch_profile(run.timings, t_setup, wall_s, agent_before,
+                                       dict(getattr(agent, "timings", None) or {}))
     return outputs
+
+
+def batch_profile(timings: Any, setup_s: float, wall_s: float, agent_before: dict[str, float],
+                  agent_after: dict[str, float]) -> dict[str, float]:
+    """Seconds of one batch by part: setup (town, agent, SUMO start), SUMO steps, rendering, the agent
+    (and the parts it reports in its `timings`), the bridge, and the rest (traces, metrics)."""
+    loop = timings.sumo_step_s + timings.render_s + timings.agent_s + timings.bridge_s
+    out = {"setup_s": setup_s, "sumo_s": timings.sumo_step_s, "render_s": timings.render_s,
+           "agent_s": timings.agent_s, "bridge_s": timings.bridge_s,
+           "other_s": max(wall_s - setup_s - loop, 0.0), "ego_steps": float(timings.n_ego_steps)}
+    out.update({f"agent.{k}": v - agent_before.get(k, 0.0) for k, v in agent_after.items()
+                if isinstance(v, (int, float))})
+    return out
 
 
 def _gz_csv(frame: Any) -> bytes:

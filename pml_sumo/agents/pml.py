@@ -17,6 +17,7 @@ candidates, near-field SSIM).
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Callable, Protocol, runtime_checkable
@@ -101,6 +102,7 @@ class PlannerConfig:
     command_mode: str = "route_views"
     lookahead_s: float = 0.0
     refine: bool = False
+    chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // K)
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -118,19 +120,37 @@ class PlannerConfig:
             raise ConfigError("refine=True needs candidates in ascending order")
         if self.median_filter_px and (self.median_filter_px < 3 or self.median_filter_px % 2 == 0):
             raise ConfigError(f"median_filter_px={self.median_filter_px} must be 0 (off) or an odd size >= 3")
+        if self.chunk_images < 1:
+            raise ConfigError(f"chunk_images={self.chunk_images} must be a positive number of futures")
         if self.command_mode not in COMMAND_MODES:
             raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
 
 
-@dataclass
 class Decision:
-    """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM), imagined `(B, K, H, W)` uint8."""
+    """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM), chosen `(B,)`, and, built
+    only when read, imagined `(B, K, H, W)` and preferences `(B, H, W)` as uint8."""
 
-    candidates: np.ndarray
-    scores: np.ndarray
-    imagined: np.ndarray
-    chosen: np.ndarray
-    preferences: np.ndarray
+    def __init__(self, candidates: np.ndarray, scores: np.ndarray, chosen: np.ndarray,
+                 imagined_chunks: list[np.ndarray], preferences: np.ndarray) -> None:
+        self.candidates, self.scores, self.chosen = candidates, scores, chosen
+        self._chunks, self._prefs = imagined_chunks, preferences
+        self._imagined: np.ndarray | None = None
+
+    @property
+    def imagined(self) -> np.ndarray:
+        if self._imagined is None:
+            futures = self._chunks[0] if len(self._chunks) == 1 else np.concatenate(self._chunks)
+            self._imagined = _to_uint8(futures)
+            self._chunks = []
+        return self._imagined
+
+    @property
+    def preferences(self) -> np.ndarray:
+        return _to_uint8(self._prefs)
+
+
+def _to_uint8(images: np.ndarray) -> np.ndarray:
+    return (np.clip(images, 0.0, 1.0) * 255).astype(np.uint8)
 
 
 @runtime_checkable
@@ -185,6 +205,8 @@ class CovertActionPlanner(AgentBase):
         self.config = config or PlannerConfig()
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
+        # seconds spent choosing preferences, imagining and scoring, summed over every decision
+        self.timings = {"preferences_s": 0.0, "imagine_s": 0.0, "score_s": 0.0}
         self.track_commands = track_commands or {}
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
@@ -324,24 +346,48 @@ class CovertActionPlanner(AgentBase):
         self.lane_prefs = dict(zip(keys, futures))
 
     def act(self, obs: Observation) -> np.ndarray:
-
+        """Imagine and score the candidates of `chunk_egos` egos at a time (so that one chunk's
+        futures stay in cache), against each ego's preference; apply the best."""
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
         if self.config.median_filter_px:
             obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
-        imagined = self.imaginer(obs, self.candidates)                     # (B, K, H, W) float
+        t0 = time.perf_counter()
         prefs = self.preference_for(obs)                                   # (B, H, W)
-        top = int(round(self.config.crop_top_frac * imagined.shape[-2]))
-        sim = ssim_batch(torch.as_tensor(imagined[..., top:, :]),
-                         torch.as_tensor(prefs[:, None, top:, :])).numpy()  # (B, K)
-        scores = 1.0 - sim
+        t1 = time.perf_counter()
+        t_score = 0.0
+        B, K = obs.n_egos, len(self.candidates)
+        top = int(round(self.config.crop_top_frac * prefs.shape[-2]))
+        chunk = max(1, self.config.chunk_images // K)
+        scores = np.empty((B, K), np.float32)
+        chunks = []
+        for lo in range(0, B, chunk):
+            rows = np.arange(lo, min(lo + chunk, B))
+            imagined = self.imaginer(obs if len(rows) == B else observation_rows(obs, rows), self.candidates)
+            t_s = time.perf_counter()
+            sim = ssim_batch(torch.as_tensor(imagined[..., top:, :]),
+                             torch.as_tensor(prefs[rows, None, top:, :]))    # (C, K)
+            scores[rows] = 1.0 - sim.numpy()
+            t_score += time.perf_counter() - t_s
+            chunks.append(imagined)
+        t2 = time.perf_counter()
+        self.timings["preferences_s"] += t1 - t0
+        self.timings["imagine_s"] += t2 - t1 - t_score
+        self.timings["score_s"] += t_score
         best = scores.argmin(axis=1)
         chosen = self.candidates[best].astype(float)
         if self.config.refine:
             chosen = refine_minimum(self.candidates.astype(float), scores, best)
-        self.last = Decision(self.candidates, scores, (np.clip(imagined, 0, 1) * 255).astype(np.uint8),
-                             chosen, (prefs * 255).astype(np.uint8))
+        self.last = Decision(self.candidates, scores, chosen, chunks, prefs)
         return chosen
+
+
+def observation_rows(obs: Observation, rows: np.ndarray) -> Observation:
+    """The observation of egos `rows` alone."""
+    return replace(obs, states=obs.states[rows], z_m=obs.z_m[rows], progress_m=obs.progress_m[rows],
+                   deviation_m=obs.deviation_m[rows], active=obs.active[rows],
+                   tracks=tuple(obs.tracks[i] for i in rows),
+                   masks=None if obs.masks is None else obs.masks[rows])
 
 
 def _at_position(section: CrossSection, position: int) -> CrossSection:

@@ -4,15 +4,17 @@ from __future__ import annotations
 import argparse
 import sys
 import warnings
+from pathlib import Path
 
 from pml_sumo.driving.motion import DYNAMICS
 from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import START_MODES
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
+from pml_sumo.eval.backends import default_workers
 from pml_sumo.eval.generalisation import run_generalisation
 from pml_sumo.eval.report import write_report
-from pml_sumo.eval.runner import run_matrix
+from pml_sumo.eval.runner import profile_lines, run_matrix
 from pml_sumo.eval.scenario import (
     MATRIX_SUITES,
     PRESET_PERTURBATIONS,
@@ -101,6 +103,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="only (re)write the report from the results in --out")
     r.add_argument("--no-plots", action="store_true", help="report tables without figures")
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
+    r.add_argument("--profile", action="store_true",
+                   help="print where the run's time went (setup, SUMO, rendering, agent and its parts, bridge; "
+                        "also kept in OUT/profile.json)")
 
 
 def _tracks_files(specs: list[str], towns: list[str]) -> dict[str, str]:
@@ -166,8 +171,16 @@ def _run(args: argparse.Namespace) -> int:
         if given.get(key) is None:
             given[key] = value
     matrix = build_matrix(args.config, **given)
+    if args.backend == "local":
+        workers = args.workers or default_workers()
+        print(f"running on {workers} worker process{'es' if workers != 1 else ''} "
+              f"({'--workers' if args.workers else 'every core this process may use'}), up to "
+              f"{matrix.max_egos_per_session} egos per SUMO session "
+              f"({'--max-egos' if args.max_egos else 'the default'})", file=sys.stderr)
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
                     address=args.address, progress=progress)
+    if args.profile:
+        print("\n".join(profile_lines(Path(args.out))))
     n_err = int((df["outcome"] == "error").sum())
     ok = df[df["outcome"] != "error"]
     print(f"{len(df)} episodes in {args.out}/results.csv: {int(ok['success'].sum())} success, "
