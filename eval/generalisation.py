@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -54,9 +55,35 @@ def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]
             dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
             parts.append(f"{a} {n_ok}/{len(rows)} on those, mean deviation {dev:.3f} m")
         lines.append("; ".join(parts))
+    lines += family_lines(ok, reference)
     ref_all = ok[ok["agent"] == reference]
     lines.append(f"all networks: {reference} completes {int(ref_all['success'].sum())} of {len(ref_all)} "
                  f"track variants; " + "; ".join(f"{a} {s}/{n} of the feasible ones" for a, (s, n) in totals.items()))
+    return lines
+
+
+def family_of(town: str) -> str:
+    """A procedural network's family from its name (`grid00_s0` -> `grid`); other towns: their name."""
+    name = Path(str(town)).name.removesuffix(".net.xml")
+    match = re.fullmatch(r"([a-z]+)\d+_s\d+", name)
+    return match.group(1) if match else name
+
+
+def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
+    """Per network family: each agent's success on the variants `reference` completes, and its mean deviation."""
+    lines = []
+    families = ok["town"].map(family_of)
+    for family in sorted(families.unique()):
+        g = ok[families == family]
+        ref = g[g["agent"] == reference]
+        feasible = {(r.town, r.track, r.lane) for r in ref.itertuples() if r.success}
+        parts = []
+        for a in sorted(x for x in g["agent"].unique() if x != reference):
+            mine = g[g["agent"] == a]
+            rows = mine[[(t, k, ln) in feasible for t, k, ln in zip(mine["town"], mine["track"], mine["lane"])]]
+            dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
+            parts.append(f"{a} {int(rows['success'].sum())}/{len(rows)} ({dev:.3f} m)")
+        lines.append(f"family {family}: {reference} completes {len(feasible)} of {len(ref)}; " + ", ".join(parts))
     return lines
 
 

@@ -49,7 +49,14 @@ def run(args: argparse.Namespace) -> int:
     tables = []
     for model_dir in model_dirs:
         model, card = load_forward_model(model_dir)
-        table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=not args.no_ceiling)
+        # the exact simulator's ceiling does not depend on the model: computed once per set of scored pairs
+        first = tables[0][2] if tables else None
+        table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=False)
+        if not args.no_ceiling:
+            if first is not None and list(first["split"]) == list(table["split"]):
+                table["identifiability_exact_sim"] = first["identifiability_exact_sim"].to_numpy()
+            else:
+                table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=True)
         table.insert(0, "model", f"{model_dir.parent.name}/{model_dir.name}" if model_dir.name in ("best", "last")
                      else model_dir.name)
         tables.append((model_dir, model, table))

@@ -26,3 +26,24 @@ def test_pml_keeps_an_inner_lane_of_the_four_lane_highway(highway, shipped_forwa
     result = _drive(highway, agent, "B", 1)
     assert result.success, result.reason
     assert result.mean_deviation_m < 0.35
+
+
+def test_paper_models_stay_shipped_and_drive(village):
+    for name in ("pml-paper", "bc-paper"):
+        agent = make_agent(name, town=village)
+        result = _drive(village, agent, "A", 0)
+        assert result.success, (name, result.reason)
+        assert result.mean_deviation_m < 0.3, name
+
+
+def test_the_shipped_models_are_the_generalist_and_the_highway_one():
+    from pml_sumo.models.checkpoint import read_card
+    from pml_sumo.models.loading import shipped_model_dir
+
+    for kind in ("forward", "bc"):
+        general = read_card(shipped_model_dir(kind))["data"]
+        paper = read_card(shipped_model_dir(f"{kind}-highway"))["data"]
+        assert {"builtin", "grid", "spider", "random"} <= set(general["families"]), kind
+        assert general["networks"]["val"] and "highway" in general["networks"]["train"], kind
+        assert not set(general["networks"]["val"]) & set(general["networks"]["train"]), kind
+        assert paper.get("town", "highway") == "highway" and "families" not in paper, kind

@@ -41,3 +41,15 @@ def test_generalisation_report_scores_agents_on_the_tracks_mp_completes():
     df["outcome"] = "done"
     lines = generalisation_lines(df)
     assert lines[0] == "n1: mp completes 1 of 2 track variants; pml 1/1 on those, mean deviation 0.100 m"
+
+
+def test_generalisation_report_groups_networks_by_family():
+    from pml_sumo.eval.generalisation import family_lines, family_of
+
+    assert family_of("/x/grid01_s1/grid01_s1.net.xml") == "grid" and family_of("village") == "village"
+    rows = [("a/grid00_s0.net.xml", "A", 0, "mp", True, 0.0), ("b/grid01_s1.net.xml", "A", 0, "mp", True, 0.0),
+            ("a/grid00_s0.net.xml", "A", 0, "pml", True, 0.1), ("b/grid01_s1.net.xml", "A", 0, "pml", False, 0.5),
+            ("c/spider00_s0.net.xml", "A", 0, "mp", False, 0.0), ("c/spider00_s0.net.xml", "A", 0, "pml", True, 0.2)]
+    df = pd.DataFrame(rows, columns=["town", "track", "lane", "agent", "success", "mean_deviation_m"])
+    assert family_lines(df) == ["family grid: mp completes 2 of 2; pml 1/2 (0.300 m)",
+                                "family spider: mp completes 0 of 1; pml 0/0 (nan m)"]
