@@ -47,8 +47,8 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
             for s in range(n_sessions) for t, lane, off in starts[:per_session]]
 
 
-def run_once(backend: str, scenarios: list, workers: int) -> dict:
-    from pml_sumo.eval.runner import run_matrix
+def run_once(backend: str, scenarios: list, workers: int, show_profile: bool = False) -> dict:
+    from pml_sumo.eval.runner import profile_lines, run_matrix
     from pml_sumo.eval.scenario import Matrix
 
     per_session = len(scenarios) // workers
@@ -59,11 +59,12 @@ def run_once(backend: str, scenarios: list, workers: int) -> dict:
         df = run_matrix(matrix, Path(tmp), backend=backend, workers=workers, progress=False,
                         scenarios=scenarios, balance=False)
         wall = time.perf_counter() - t0
+        profile = profile_lines(Path(tmp)) if show_profile else []
     steps = int(df["steps"].sum())
     return {"backend": backend, "episodes": len(df), "errors": int((df["outcome"] == "error").sum()),
             "egos_per_session": int(df["session_egos"].max()), "wall_s": wall,
             "episodes_per_hour": 3600.0 * len(df) / wall, "ego_decisions_per_s": steps / wall,
-            "ego_steps": steps, "success": int(df["success"].sum())}
+            "ego_steps": steps, "success": int(df["success"].sum()), "profile": profile}
 
 
 def main() -> None:
@@ -75,17 +76,20 @@ def main() -> None:
     p.add_argument("--egos", type=int, default=256)
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--backend", choices=("local", "ray", "both"), default="both")
+    p.add_argument("--profile", action="store_true", help="print where the workers' time went")
     args = p.parse_args()
     scenarios = bench_scenarios(args.town, args.egos, args.workers, args.agent)
     print(f"{len(scenarios)} egos ({args.agent}) in {args.town}: {args.workers} workers x "
           f"{len(scenarios) // args.workers} egos per SUMO session, all concurrent")
     backends = ("local", "ray") if args.backend == "both" else (args.backend,)
     for backend in backends:
-        r = run_once(backend, scenarios, args.workers)
+        r = run_once(backend, scenarios, args.workers, args.profile)
         print(f"{backend:>5}: {r['episodes']} episodes ({r['errors']} errors, {r['success']} "
               f"success), {r['egos_per_session']} egos/session, {r['ego_steps']} ego-steps in "
               f"{r['wall_s']:.1f} s -> {r['episodes_per_hour']:.0f} episodes/h, "
               f"{r['ego_decisions_per_s']:.0f} ego-decisions/s")
+        for line in r["profile"]:
+            print("   ", line)
 
 
 if __name__ == "__main__":

@@ -132,9 +132,27 @@ class Decision:
 
     def __init__(self, candidates: np.ndarray, scores: np.ndarray, chosen: np.ndarray,
                  imagined_chunks: list[np.ndarray], preferences: np.ndarray) -> None:
-        self.candidates, self.scores, self.chosen = candidates, scores, chosen
+        self.candidates, self._scores, self._chosen = candidates, scores, chosen
         self._chunks, self._prefs = imagined_chunks, preferences
         self._imagined: np.ndarray | None = None
+        # the egos decided for, among n_egos (inactive egos: nan scores, zero images)
+        self.rows: np.ndarray | None = None
+        self.n_egos = len(scores)
+
+    def _full(self, decided: np.ndarray, fill: float) -> np.ndarray:
+        if self.rows is None:
+            return decided
+        out = np.full((self.n_egos,) + decided.shape[1:], fill, dtype=decided.dtype)
+        out[self.rows] = decided
+        return out
+
+    @property
+    def scores(self) -> np.ndarray:
+        return self._full(self._scores, np.nan)
+
+    @property
+    def chosen(self) -> np.ndarray:
+        return self._full(self._chosen, 0.0)
 
     @property
     def imagined(self) -> np.ndarray:
@@ -142,11 +160,11 @@ class Decision:
             futures = self._chunks[0] if len(self._chunks) == 1 else np.concatenate(self._chunks)
             self._imagined = _to_uint8(futures)
             self._chunks = []
-        return self._imagined
+        return self._full(self._imagined, 0)
 
     @property
     def preferences(self) -> np.ndarray:
-        return _to_uint8(self._prefs)
+        return self._full(_to_uint8(self._prefs), 0)
 
 
 def _to_uint8(images: np.ndarray) -> np.ndarray:
@@ -346,10 +364,22 @@ class CovertActionPlanner(AgentBase):
         self.lane_prefs = dict(zip(keys, futures))
 
     def act(self, obs: Observation) -> np.ndarray:
-        """Imagine and score the candidates of `chunk_egos` egos at a time (so that one chunk's
-        futures stay in cache), against each ego's preference; apply the best."""
+        """Decide for the active egos (the others get 0 and cost nothing); see `_decide`."""
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
+        rows = np.flatnonzero(obs.active)
+        if len(rows) == obs.n_egos:
+            return self._decide(obs)
+        steering = np.zeros(obs.n_egos)
+        if len(rows):
+            steering[rows] = self._decide(observation_rows(obs, rows))
+            assert self.last is not None
+            self.last.rows, self.last.n_egos = rows, obs.n_egos
+        return steering
+
+    def _decide(self, obs: Observation) -> np.ndarray:
+        """Imagine and score the candidates of `chunk_images // K` egos at a time (so that one
+        chunk's futures stay in cache), against each ego's preference; apply the best."""
         if self.config.median_filter_px:
             obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
         t0 = time.perf_counter()
