@@ -18,6 +18,7 @@ import argparse
 import shutil
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -28,7 +29,8 @@ COMPARED = ("episode_id", "outcome", "success", "steps", "mean_deviation_m", "ma
 
 
 def ray_cli() -> str:
-    path = shutil.which("ray")
+    beside = Path(sys.executable).parent / "ray"      # the environment's own, even when not on PATH
+    path = str(beside) if beside.is_file() else shutil.which("ray")
     if path is None:
         raise SystemExit("the ray command is not installed: pip install 'pml-sumo[ray]'")
     return path
