@@ -14,6 +14,7 @@ import math
 import os
 import sys
 import time
+from contextlib import ExitStack
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Protocol, runtime_checkable
@@ -310,14 +311,23 @@ def collect(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers
     `out_dir` is locked while the run owns it; a dead worker's shard is re-run once (see
     `pml_sumo.utils.worker_processes.run_tasks`), a second failure names the shard.
     """
+    return collect_many([(config, Path(out_dir))], expert, workers, progress, desc=f"collect {config.town}")
+
+
+def collect_many(jobs: list[tuple[CollectConfig, Path]], expert: ExpertFactory, workers: int = 0,
+                 progress: bool = True, desc: str = "collect") -> dict[str, Any]:
+    """Collect (or resume) several datasets `(config, out_dir)` with one pool of `workers` processes
+    (a corpus: one dataset per town, all towns' shards in the same pool). Each folder is locked."""
     check_workers(workers)   # before anything is written
     check_importable(expert, workers)
-    with RunLock(out_dir):
-        return _collect_locked(config, Path(out_dir), expert, workers, progress)
+    with ExitStack() as locks:
+        for _, out_dir in jobs:
+            locks.enter_context(RunLock(out_dir))
+        return _collect_locked(jobs, expert, workers, progress, desc)
 
 
-def _collect_locked(config: CollectConfig, out_dir: Path, expert: ExpertFactory, workers: int,
-                    progress: bool) -> dict[str, Any]:
+def _prepare(config: CollectConfig, out_dir: Path, expert: ExpertFactory, progress: bool) -> list[int]:
+    """Write (or check, on a resume) `out_dir`'s dataset.json; the shards still to collect."""
     collector = ExplorationCollector(config, expert)
     meta = collector.meta()
     if (out_dir / "dataset.json").exists():
@@ -329,25 +339,38 @@ def _collect_locked(config: CollectConfig, out_dir: Path, expert: ExpertFactory,
             raise ResumeError(f"{out_dir} holds a dataset collected with other options {diff}; "
                               "resume with the same options or choose another --out")
     write_meta(out_dir, meta)
-    todo = shards_to_collect(out_dir, meta, config.n_shards, progress)
+    return shards_to_collect(out_dir, meta, config.n_shards, progress)
+
+
+def _collect_locked(jobs: list[tuple[CollectConfig, Path]], expert: ExpertFactory, workers: int,
+                    progress: bool, desc: str) -> dict[str, Any]:
+    t0 = time.time()     # preparing (every town's raster, dataset.json) counts too
+    todo = [(config, Path(out_dir), i) for config, out_dir in jobs
+            for i in _prepare(config, Path(out_dir), expert, progress)]
     workers = workers or (os.cpu_count() or 1)
-    t0 = time.time()
-    bar = tqdm(total=config.pairs, initial=config.pairs - sum(config.shard_pairs(i) for i in todo),
-               unit="pair", desc=f"collect {config.town}", disable=not progress)
-    cfg_dict = {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(config).items()}
+    total = sum(config.pairs for config, _ in jobs)
+    n_new = sum(config.shard_pairs(i) for config, _, i in todo)
+    bar = tqdm(total=total, initial=total - n_new, unit="pair", desc=desc, disable=not progress)
     if workers <= 1 or len(todo) <= 1:
-        for i in todo:
-            arrays, manifest = collector.collect_shard(i)
+        collectors: dict[CollectConfig, ExplorationCollector] = {}
+        for config, out_dir, i in todo:
+            if config not in collectors:
+                collectors.clear()
+                collectors[config] = ExplorationCollector(config, expert)
+            arrays, manifest = collectors[config].collect_shard(i)
             write_shard(out_dir, i, arrays, manifest)
             bar.update(config.shard_pairs(i))
     else:
-        run_tasks(_collect_worker, [(cfg_dict, expert, [i], str(out_dir)) for i in todo], workers,
-                  describe=lambda task: f"{shard_stem(task[2][0])} of {out_dir}",
-                  on_done=lambda task, indices: bar.update(sum(config.shard_pairs(i) for i in indices)),
-                  on_retry=lambda task, reason: print(f"{reason} while collecting {shard_stem(task[2][0])}; "
-                                                      "re-running it", file=sys.stderr))
+        tasks = [({k: list(v) if isinstance(v, tuple) else v for k, v in asdict(config).items()}, expert, [i],
+                  str(out_dir)) for config, out_dir, i in todo]
+        pairs = {id(task): config.shard_pairs(i) for task, (config, _, i) in zip(tasks, todo)}
+        run_tasks(_collect_worker, tasks, workers,
+                  describe=lambda task: f"{shard_stem(task[2][0])} of {task[3]}",
+                  on_done=lambda task, indices: bar.update(pairs[id(task)]),
+                  on_retry=lambda task, reason: print(f"{reason} while collecting {shard_stem(task[2][0])} of "
+                                                      f"{task[3]}; re-running it", file=sys.stderr))
     bar.close()
     elapsed = time.time() - t0
-    n_new = sum(config.shard_pairs(i) for i in todo)
-    return {"pairs": config.pairs, "new_pairs": n_new, "seconds": elapsed,
-            "pairs_per_s": n_new / elapsed if elapsed > 0 else float("nan"), "shards": config.n_shards}
+    n_shards = sum(config.n_shards for config, _ in jobs)
+    return {"pairs": total, "new_pairs": n_new, "seconds": elapsed,
+            "pairs_per_s": n_new / elapsed if elapsed > 0 else float("nan"), "shards": n_shards}

@@ -15,7 +15,7 @@ from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any, Callable
 
-from pml_sumo.data.collect import CollectConfig, collect
+from pml_sumo.data.collect import CollectConfig, collect_many
 from pml_sumo.data.corpus import CORPUS_FILE, CorpusMember, read_corpus, write_corpus
 from pml_sumo.data.demos import DemoConfig, collect_demos
 from pml_sumo.driving.interface import Agent
@@ -96,20 +96,21 @@ def collect_corpus(base: CollectConfig, members: list[CorpusMember], out_dir: Pa
     out_dir = Path(out_dir)
     counts = split_budget(base.pairs, members, weights or {})
     _start_corpus(out_dir, "exploration_pairs", members, command)
-    total_new, seconds = 0, 0.0
+    jobs = []
     for m, n in zip(members, counts):
         if n == 0:
             continue
         # two shards at least, so both workers of a two-core machine have one (independent of --workers)
         cfg = replace(base, town=m.town, pairs=n, shard_size=min(base.shard_size, max(1, math.ceil(n / 2))),
                       egos=min(base.egos, max(1, math.ceil(n / 2))))
-        if progress:
-            print(f"[{m.role}] {m.name} ({m.family}): {n} pairs", file=sys.stderr, flush=True)
-        r = collect(cfg, out_dir / m.name, expert, workers=workers, progress=progress)
-        total_new += r["new_pairs"]
-        seconds += r["seconds"]
-    return {"pairs": sum(counts), "new_pairs": total_new, "seconds": seconds, "towns": len(members),
-            "pairs_per_s": total_new / seconds if seconds > 0 else float("nan")}
+        jobs.append((cfg, out_dir / m.name))
+    if progress:
+        print(f"{len(jobs)} towns: " + ", ".join(f"{m.name} ({m.role}, {n} pairs)"
+                                                 for m, n in zip(members, counts) if n),
+              file=sys.stderr, flush=True)
+    r = collect_many(jobs, expert, workers=workers, progress=progress, desc=f"collect {len(jobs)} towns")
+    return {"pairs": sum(counts), "new_pairs": r["new_pairs"], "seconds": r["seconds"], "towns": len(members),
+            "pairs_per_s": r["pairs_per_s"]}
 
 
 def collect_demo_corpus(base: DemoConfig, members: list[CorpusMember], out_dir: Path, expert: Callable[[], Agent],
