@@ -94,6 +94,10 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
             bar.close()
             return _final(final_rows, store, scenarios)
         be = make_backend(backend, workers, address)
+        # said even without progress bars: what the run chose from the machine
+        print(f"running {len(todo)} episodes on {be.slots} {backend} worker{'s' if be.slots != 1 else ''} "
+              f"({'as asked' if workers else 'every core this process may use' if backend == 'local' else 'the cluster'}"
+              f"), up to {matrix.max_egos_per_session} egos per SUMO session", file=sys.stderr)
         profile: dict[str, float] = {}
         t_run = time.perf_counter()
         try:

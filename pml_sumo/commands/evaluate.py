@@ -11,7 +11,6 @@ from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import START_MODES
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
-from pml_sumo.eval.backends import default_workers
 from pml_sumo.eval.generalisation import run_generalisation
 from pml_sumo.eval.report import write_report
 from pml_sumo.eval.runner import profile_lines, run_matrix
@@ -171,12 +170,6 @@ def _run(args: argparse.Namespace) -> int:
         if given.get(key) is None:
             given[key] = value
     matrix = build_matrix(args.config, **given)
-    if args.backend == "local":
-        workers = args.workers or default_workers()
-        print(f"running on {workers} worker process{'es' if workers != 1 else ''} "
-              f"({'--workers' if args.workers else 'every core this process may use'}), up to "
-              f"{matrix.max_egos_per_session} egos per SUMO session "
-              f"({'--max-egos' if args.max_egos else 'the default'})", file=sys.stderr)
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
                     address=args.address, progress=progress)
     if args.profile:
