@@ -35,25 +35,33 @@ def suite_networks(folder: Path | None = None) -> list[Path]:
     return out
 
 
+def _on_feasible(g: Any, reference: str, place: tuple[str, ...]) -> tuple[int, int, dict[str, tuple[int, int, float]]]:
+    """Episodes `g`: how many `reference` ran and completed (the feasible variants, keyed by the
+    columns `place`), and per other agent (completed, episodes, mean deviation) on those."""
+    ref = g[g["agent"] == reference]
+    feasible = {key for key, ok in zip(ref[list(place)].itertuples(index=False, name=None), ref["success"]) if ok}
+    out = {}
+    for a in sorted(x for x in g["agent"].unique() if x != reference):
+        mine = g[g["agent"] == a]
+        rows = mine[[key in feasible for key in mine[list(place)].itertuples(index=False, name=None)]]
+        dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
+        out[a] = (int(rows["success"].sum()), len(rows), dev)
+    return len(ref), len(feasible), out
+
+
 def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]:
-    """Per network: variants, how many `reference` completes, and each agent on those."""
+    """Per network: variants, how many `reference` completes, and each agent on those; then per family."""
     ok = df[df["outcome"] != "error"]
     lines = []
-    agents = sorted(a for a in ok["agent"].unique() if a != reference)
-    totals: dict[str, list[int]] = {a: [0, 0] for a in agents}
+    totals: dict[str, list[int]] = {a: [0, 0] for a in sorted(a for a in ok["agent"].unique() if a != reference)}
     for town, g in ok.groupby("town", sort=True):
-        ref = g[g["agent"] == reference]
-        feasible = {(r.track, r.lane) for r in ref.itertuples() if r.success}
+        n_ref, n_feasible, agents = _on_feasible(g, reference, ("track", "lane"))
         name = Path(str(town)).name.removesuffix(".net.xml")
-        parts = [f"{name}: {reference} completes {len(feasible)} of {len(ref)} track variants"]
-        for a in agents:
-            mine = g[g["agent"] == a]
-            rows = mine[[(t, ln) in feasible for t, ln in zip(mine["track"], mine["lane"])]]
-            n_ok = int(rows["success"].sum())
+        parts = [f"{name}: {reference} completes {n_feasible} of {n_ref} track variants"]
+        for a, (n_ok, n, dev) in agents.items():
             totals[a][0] += n_ok
-            totals[a][1] += len(rows)
-            dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
-            parts.append(f"{a} {n_ok}/{len(rows)} on those, mean deviation {dev:.3f} m")
+            totals[a][1] += n
+            parts.append(f"{a} {n_ok}/{n} on those, mean deviation {dev:.3f} m")
         lines.append("; ".join(parts))
     lines += family_lines(ok, reference)
     ref_all = ok[ok["agent"] == reference]
@@ -74,16 +82,9 @@ def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
     lines = []
     families = ok["town"].map(family_of)
     for family in sorted(families.unique()):
-        g = ok[families == family]
-        ref = g[g["agent"] == reference]
-        feasible = {(r.town, r.track, r.lane) for r in ref.itertuples() if r.success}
-        parts = []
-        for a in sorted(x for x in g["agent"].unique() if x != reference):
-            mine = g[g["agent"] == a]
-            rows = mine[[(t, k, ln) in feasible for t, k, ln in zip(mine["town"], mine["track"], mine["lane"])]]
-            dev = rows["mean_deviation_m"].mean() if len(rows) else float("nan")
-            parts.append(f"{a} {int(rows['success'].sum())}/{len(rows)} ({dev:.3f} m)")
-        lines.append(f"family {family}: {reference} completes {len(feasible)} of {len(ref)}; " + ", ".join(parts))
+        n_ref, n_feasible, agents = _on_feasible(ok[families == family], reference, ("town", "track", "lane"))
+        lines.append(f"family {family}: {reference} completes {n_feasible} of {n_ref}; "
+                     + ", ".join(f"{a} {n_ok}/{n} ({dev:.3f} m)" for a, (n_ok, n, dev) in agents.items()))
     return lines
 
 

@@ -20,12 +20,7 @@ def _run_remote(batch: Batch) -> tuple[str, list[Any]]:
 
     # several nodes may share one host name: rows name the Ray node too
     name = f"node-{ray.get_runtime_context().get_node_id()[:8]}:{worker_name()}"
-    outputs = run_batch(batch)
-    for output in outputs:
-        if isinstance(getattr(output, "row", None), dict) and "worker" in output.row:
-            output.row["worker"] = name
-    return name, outputs
-
+    return name, run_batch(batch, worker=name)
 
 class RayBackend:
     """Batches as Ray tasks; `slots` = the cluster's CPUs (or `workers`)."""

@@ -166,8 +166,9 @@ def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict
     return row
 
 
-def run_batch(batch: Batch) -> list[EpisodeOutput]:
-    """Drive every episode of `batch` in one SUMO session; one output per scenario, in order."""
+def run_batch(batch: Batch, worker: str | None = None) -> list[EpisodeOutput]:
+    """Drive every episode of `batch` in one SUMO session; one output per scenario, in order.
+    worker: the name the rows give their worker (default `worker_name()`)."""
     _limit_threads()
     import_agent_modules(batch.agent_modules)
     t0 = time.perf_counter()
@@ -208,7 +209,7 @@ def run_batch(batch: Batch) -> list[EpisodeOutput]:
     records = run.records
     by_ego = {e: g for e, g in records.groupby("ego_id", sort=False)}
     width_body_m = config.body.width_m
-    me = worker_name()
+    me = worker or worker_name()
     outputs = []
     for k, (sc, res) in enumerate(zip(batch.scenarios, run.results)):
         variant = town.variant(sc.track, sc.lane)

@@ -128,16 +128,16 @@ class PlannerConfig:
 
 class Decision:
     """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM), chosen `(B,)`, and, built
-    only when read, imagined `(B, K, H, W)` and preferences `(B, H, W)` as uint8."""
+    only when read, imagined `(B, K, H, W)` and preferences `(B, H, W)` as uint8. `rows`: the egos
+    decided for among `n_egos` (None: all); the others read as nan scores and zero images."""
 
     def __init__(self, candidates: np.ndarray, scores: np.ndarray, chosen: np.ndarray,
-                 imagined_chunks: list[np.ndarray], preferences: np.ndarray) -> None:
+                 imagined_chunks: list[np.ndarray], preferences: np.ndarray,
+                 rows: np.ndarray | None = None, n_egos: int | None = None) -> None:
         self.candidates, self._scores, self._chosen = candidates, scores, chosen
         self._chunks, self._prefs = imagined_chunks, preferences
         self._imagined: np.ndarray | None = None
-        # the egos decided for, among n_egos (inactive egos: nan scores, zero images)
-        self.rows: np.ndarray | None = None
-        self.n_egos = len(scores)
+        self.rows, self.n_egos = rows, len(scores) if n_egos is None else n_egos
 
     def _full(self, decided: np.ndarray, fill: float) -> np.ndarray:
         if self.rows is None:
@@ -157,8 +157,7 @@ class Decision:
     @property
     def imagined(self) -> np.ndarray:
         if self._imagined is None:
-            futures = self._chunks[0] if len(self._chunks) == 1 else np.concatenate(self._chunks)
-            self._imagined = _to_uint8(futures)
+            self._imagined = _to_uint8(np.concatenate(self._chunks) if len(self._chunks) > 1 else self._chunks[0])
             self._chunks = []
         return self._full(self._imagined, 0)
 
@@ -372,14 +371,13 @@ class CovertActionPlanner(AgentBase):
             return self._decide(obs)
         steering = np.zeros(obs.n_egos)
         if len(rows):
-            steering[rows] = self._decide(observation_rows(obs, rows))
-            assert self.last is not None
-            self.last.rows, self.last.n_egos = rows, obs.n_egos
+            steering[rows] = self._decide(obs.select(rows), rows, obs.n_egos)
         return steering
 
-    def _decide(self, obs: Observation) -> np.ndarray:
+    def _decide(self, obs: Observation, rows: np.ndarray | None = None, n_egos: int | None = None) -> np.ndarray:
         """Imagine and score the candidates of `chunk_images // K` egos at a time (so that one
-        chunk's futures stay in cache), against each ego's preference; apply the best."""
+        chunk's futures stay in cache), against each ego's preference; apply the best. `rows`,
+        `n_egos`: where these egos stand in the whole batch (kept in the decision)."""
         if self.config.median_filter_px:
             obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
         t0 = time.perf_counter()
@@ -392,12 +390,12 @@ class CovertActionPlanner(AgentBase):
         scores = np.empty((B, K), np.float32)
         chunks = []
         for lo in range(0, B, chunk):
-            rows = np.arange(lo, min(lo + chunk, B))
-            imagined = self.imaginer(obs if len(rows) == B else observation_rows(obs, rows), self.candidates)
+            part = slice(lo, min(lo + chunk, B))
+            imagined = self.imaginer(obs if chunk >= B else obs.select(part), self.candidates)
             t_s = time.perf_counter()
             sim = ssim_batch(torch.as_tensor(imagined[..., top:, :]),
-                             torch.as_tensor(prefs[rows, None, top:, :]))    # (C, K)
-            scores[rows] = 1.0 - sim.numpy()
+                             torch.as_tensor(prefs[part, None, top:, :]))    # (C, K)
+            scores[part] = 1.0 - sim.numpy()
             t_score += time.perf_counter() - t_s
             chunks.append(imagined)
         t2 = time.perf_counter()
@@ -408,16 +406,8 @@ class CovertActionPlanner(AgentBase):
         chosen = self.candidates[best].astype(float)
         if self.config.refine:
             chosen = refine_minimum(self.candidates.astype(float), scores, best)
-        self.last = Decision(self.candidates, scores, chosen, chunks, prefs)
+        self.last = Decision(self.candidates, scores, chosen, chunks, prefs, rows, n_egos)
         return chosen
-
-
-def observation_rows(obs: Observation, rows: np.ndarray) -> Observation:
-    """The observation of egos `rows` alone."""
-    return replace(obs, states=obs.states[rows], z_m=obs.z_m[rows], progress_m=obs.progress_m[rows],
-                   deviation_m=obs.deviation_m[rows], active=obs.active[rows],
-                   tracks=tuple(obs.tracks[i] for i in rows),
-                   masks=None if obs.masks is None else obs.masks[rows])
 
 
 def _at_position(section: CrossSection, position: int) -> CrossSection:

@@ -352,12 +352,11 @@ def _collect_locked(jobs: list[tuple[CollectConfig, Path]], expert: ExpertFactor
     n_new = sum(config.shard_pairs(i) for config, _, i in todo)
     bar = tqdm(total=total, initial=total - n_new, unit="pair", desc=desc, disable=not progress)
     if workers <= 1 or len(todo) <= 1:
-        collectors: dict[CollectConfig, ExplorationCollector] = {}
+        collector: ExplorationCollector | None = None
         for config, out_dir, i in todo:
-            if config not in collectors:
-                collectors.clear()
-                collectors[config] = ExplorationCollector(config, expert)
-            arrays, manifest = collectors[config].collect_shard(i)
+            if collector is None or collector.config != config:   # one town's raster at a time
+                collector = ExplorationCollector(config, expert)
+            arrays, manifest = collector.collect_shard(i)
             write_shard(out_dir, i, arrays, manifest)
             bar.update(config.shard_pairs(i))
     else:

@@ -7,7 +7,7 @@ flag is False belong to egos whose episode is over: their steering is ignored.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import numpy as np
@@ -57,6 +57,13 @@ class Observation:
     @property
     def n_egos(self) -> int:
         return int(self.states.shape[0])
+
+    def select(self, rows: slice | np.ndarray) -> Observation:
+        """The observation of egos `rows` alone (a slice keeps the arrays as views)."""
+        tracks = self.tracks[rows] if isinstance(rows, slice) else tuple(self.tracks[i] for i in rows)
+        return replace(self, states=self.states[rows], z_m=self.z_m[rows], progress_m=self.progress_m[rows],
+                       deviation_m=self.deviation_m[rows], active=self.active[rows], tracks=tracks,
+                       masks=None if self.masks is None else self.masks[rows])
 
 
 @runtime_checkable
