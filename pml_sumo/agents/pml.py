@@ -43,6 +43,7 @@ from pml_sumo.views.preferences import (
     lane_plans,
     lane_preferences,
     load_preference_png,
+    quantise_curvature_1pm,
     route_curvature_1_m,
     route_poses,
     route_views,
@@ -90,6 +91,10 @@ class PlannerConfig:
     command). lookahead_s <= 0 takes it from the forward model's horizon. refine: apply the
     vertex of the parabola through the best score and its neighbours instead of the best
     candidate (needs ascending candidates; `studies/curve_bias.py` finds it drives worse).
+    bend_ahead_m: with a cross-section library, the lane preference is the view on a road of the
+    ego's cross-section that bends as its lane does: the mean curvature of its track from one
+    look-ahead ahead of it over this distance (keyed on a 10 % radius grid; a lane bending less than
+    1/500 m is straight); 0 = the paper's straight road everywhere.
     """
 
     candidates: tuple[float, ...] | str = SYMMETRIC_CANDIDATES
@@ -103,6 +108,7 @@ class PlannerConfig:
     lookahead_s: float = 0.0
     refine: bool = False
     chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // K)
+    bend_ahead_m: float = 0.0  # > 0: lane preferences bend as the ego's lane does over this distance
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -124,6 +130,8 @@ class PlannerConfig:
             raise ConfigError(f"chunk_images={self.chunk_images} must be a positive number of futures")
         if self.command_mode not in COMMAND_MODES:
             raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
+        if not 0.0 <= self.bend_ahead_m <= 200.0:
+            raise ConfigError(f"bend_ahead_m={self.bend_ahead_m} must lie in 0..200 m (0 = straight preferences)")
 
 
 class Decision:
@@ -248,9 +256,10 @@ class CovertActionPlanner(AgentBase):
             return self._route_preference(obs)
 
         prefs, on_route_view = [], []
+        bends = self._bends_1pm(obs)
         for b, info in enumerate(obs.tracks):
             key = (info.track_id, info.variant_index)
-            pref = self._lane_preference(obs, b)
+            pref = self._lane_preference(obs, b, float(bends[b]))
             commands = self.track_commands.get(key, [])
             if self.config.use_route_commands and self.config.command_mode == "route_views":
                 if key in self.route_views:
@@ -273,10 +282,20 @@ class CovertActionPlanner(AgentBase):
             prefs[rows] = self._route_preference(obs, rows)
         return prefs
 
-    def _lane_preference(self, obs: Observation, b: int) -> np.ndarray:
-        """Ego b's straight-road preference: that of its cross-section (with a library: rendered
-        for that section, or the hand-picked image of its lane position), else of its SUMO lane
-        index. A preference that does not exist is an error, never another lane's."""
+    def _bends_1pm(self, obs: Observation) -> np.ndarray:
+        """Per ego, the curvature key `(B,)` of its lane preference: 0 (straight) unless
+        `bend_ahead_m` is set and a cross-section library renders them."""
+        if self.config.bend_ahead_m <= 0 or self.library is None or self.hand_picked:
+            return np.zeros(obs.n_egos)
+        start = obs.progress_m + obs.states[:, 3] * self.lookahead_s
+        mean = route_curvature_1_m([t.path for t in obs.tracks], start, start + self.config.bend_ahead_m)
+        return np.array([quantise_curvature_1pm(k) for k in mean])
+
+    def _lane_preference(self, obs: Observation, b: int, bend_1pm: float = 0.0) -> np.ndarray:
+        """Ego b's lane preference: that of its cross-section (with a library: rendered for that
+        section, bent by `bend_1pm` (a key of `quantise_curvature_1pm`), or the hand-picked image of
+        its lane position), else of its SUMO lane index. A preference that does not exist is an
+        error, never another lane's."""
         info = obs.tracks[b]
         if self.library is not None:
             section = self.library.section_for(info, float(obs.progress_m[b]), obs.states[b])
@@ -284,9 +303,10 @@ class CovertActionPlanner(AgentBase):
                 section = _at_position(section, self.config.preference_lane)
             if self.hand_picked:
                 return self._known(section.position, f"lane position {section.position} ({section.label()})")
-            if section not in self.lane_prefs:
-                self._add_sections([section])
-            return self.lane_prefs[section]
+            key = section if bend_1pm == 0.0 else (section, bend_1pm)
+            if key not in self.lane_prefs:
+                self._add_sections([key])
+            return self.lane_prefs[key]
         key = (info.track_id, info.variant_index)
         if self.config.preference_lane >= 0:
             lane = self.config.preference_lane
@@ -304,13 +324,14 @@ class CovertActionPlanner(AgentBase):
             raise ImageError(f"no preference image for {what}; the planner has {sorted(self.lane_prefs)}")
         return self.lane_prefs[key]
 
-    def _add_sections(self, sections: list[CrossSection]) -> None:
-        """Render the library's preferences of `sections`, through the median filter and the
-        imagined future (as configured) as the given preferences are."""
+    def _add_sections(self, sections: list[CrossSection | tuple[CrossSection, float]]) -> None:
+        """Render the library's preferences of `sections` (each a section, straight, or a pair of
+        section and curvature key), through the median filter and the imagined future (as
+        configured) as the given preferences are."""
         new = [s for s in dict.fromkeys(sections) if s not in self.lane_prefs]
         if not new:
             return
-        masks = np.stack([self.library.image(s) for s in new])            # (N, H, W) uint8
+        masks = np.stack([self.library.image(*(s if isinstance(s, tuple) else (s,))) for s in new])  # (N, H, W)
         if self.config.median_filter_px:
             masks = median_filtered(masks, self.config.median_filter_px)
         out = _as_float_stack(masks)

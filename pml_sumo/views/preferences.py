@@ -37,44 +37,111 @@ SYNTHETIC_AHEAD_M = 400.0     # the synthetic road runs this far ahead of the ca
 SYNTHETIC_BEHIND_M = 60.0
 
 
-def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
-                        edge_line_inset_m: float = 0.1) -> RoadScene:
-    """A straight road along +x with `section`'s lanes, the ego lane's centre on y = 0.
+BEND_MAX_TURN_RAD = 2.6       # a bent synthetic road turns at most this much, then runs straight on
+BEND_STEP_RAD = 0.03          # vertex spacing along a bend (angle)
+BEND_INNER_MARGIN_M = 1.0     # a bend is never sharper than its innermost road border allows, less this
 
-    Markings as `road_scene_from_net` paints them: dashed between touching lanes of one
-    direction, a solid centre line between touching lanes of opposite directions, and a solid
-    line `edge_line_inset_m` inside every outer edge (kerb or median side)."""
+
+def _bent(points: np.ndarray, curvature_1pm: float, arc_end_m: float) -> np.ndarray:
+    """Points `(N, 2)` of a straight road's frame (x along the road, y left) on a road that runs
+    straight behind x = 0, bends with `curvature_1pm` (counter-clockwise positive) up to
+    `arc_end_m` and runs straight on along its tangent there."""
+    if curvature_1pm == 0.0:
+        return points
+    x, y = points[:, 0], points[:, 1]
+    r = 1.0 / curvature_1pm
+    s = np.clip(x, 0.0, arc_end_m)
+    theta = s / r
+    bx = (r - y) * np.sin(theta)
+    by = r - (r - y) * np.cos(theta)
+    beyond = np.maximum(x - arc_end_m, 0.0)
+    bx = np.where(x < 0.0, x, bx + beyond * np.cos(theta))
+    by = np.where(x < 0.0, y, by + beyond * np.sin(theta))
+    return np.column_stack([bx, by])
+
+
+def _samples_m(x0: float, x1: float, curvature_1pm: float, arc_end_m: float) -> np.ndarray:
+    """Arc lengths at which a (bent) road's borders get a vertex: its ends, the bend's ends and
+    every `BEND_STEP_RAD` of turn along the bend."""
+    if curvature_1pm == 0.0:
+        return np.array([x0, x1])
+    n = max(int(np.ceil(arc_end_m * abs(curvature_1pm) / BEND_STEP_RAD)), 1)
+    return np.unique(np.concatenate([[x0], np.linspace(0.0, arc_end_m, n + 1), [x1]]))
+
+
+def bend_limit_1pm(section: CrossSection) -> float:
+    """The sharpest curvature a synthetic road of `section` can take: its inner border on either
+    side stays `BEND_INNER_MARGIN_M` short of the bend's centre."""
+    centres = section.centre_offsets_m()
+    half = np.asarray(section.widths_m) / 2.0
+    reach = max(float(np.max(centres + half)), float(np.max(half - centres)))
+    return 1.0 / (reach + BEND_INNER_MARGIN_M)
+
+
+def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
+                        edge_line_inset_m: float = 0.1, curvature_1pm: float = 0.0) -> RoadScene:
+    """A road along +x with `section`'s lanes, the ego lane's centre on y = 0 at x = 0.
+
+    Straight by default; with `curvature_1pm` (1/m, left positive) it bends from x = 0 on, as a
+    lane ahead of the ego bends (for at most `BEND_MAX_TURN_RAD`, then straight on), never sharper
+    than `bend_limit_1pm(section)`. Markings as `road_scene_from_net` paints them: dashed between
+    touching lanes of one direction, a solid centre line between touching lanes of opposite
+    directions, and a solid line `edge_line_inset_m` inside every outer edge (kerb or median side)."""
     x0, x1 = -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M
+    limit = bend_limit_1pm(section)
+    k = float(np.clip(curvature_1pm, -limit, limit))
+    arc_end = min(x1, BEND_MAX_TURN_RAD / abs(k)) if k else 0.0
+    xs = _samples_m(x0, x1, k, arc_end)
     centres = section.centre_offsets_m()
     polys, lines = [], []
     inset = marking_width_m / 2.0 + edge_line_inset_m
 
+    def along(y: float) -> np.ndarray:
+        return _bent(np.column_stack([xs, np.full_like(xs, y)]), k, arc_end)
+
     def line(y: float, kind: str) -> None:
-        lines.append(MarkingLine(np.array([[x0, y], [x1, y]]), kind))
+        lines.append(MarkingLine(along(y), kind))
 
     n = len(section.widths_m)
-    for k in range(n):
-        lo, hi = centres[k] - section.widths_m[k] / 2.0, centres[k] + section.widths_m[k] / 2.0
-        polys.append(np.array([[x0, lo], [x1, lo], [x1, hi], [x0, hi]]))
-        touches_right = k > 0 and section.gaps_m[k] == 0.0
+    for i in range(n):
+        lo, hi = centres[i] - section.widths_m[i] / 2.0, centres[i] + section.widths_m[i] / 2.0
+        polys.append(np.concatenate([along(lo), along(hi)[::-1]]))
+        touches_right = i > 0 and section.gaps_m[i] == 0.0
         if not touches_right:
             line(lo + inset, "solid")
         else:
-            line(lo, "dashed" if section.directions[k] == section.directions[k - 1] else "solid")
-        if k == n - 1 or section.gaps_m[k + 1] > 0.0:
+            line(lo, "dashed" if section.directions[i] == section.directions[i - 1] else "solid")
+        if i == n - 1 or section.gaps_m[i + 1] > 0.0:
             line(hi - inset, "solid")
     return RoadScene(tuple(polys), tuple(lines), marking_width_m=marking_width_m, name="cross-section")
 
 
 _SECTION_VIEWS: dict[tuple, np.ndarray] = {}
 
+CURVATURE_STRAIGHT_1PM = 0.002   # a lane bending less than this (radius over 500 m) counts as straight
+CURVATURE_STEP = 0.1             # bends are keyed by radius in steps of about 10 %
 
-def cross_section_view(view: Any, section: CrossSection) -> np.ndarray:
+
+def quantise_curvature_1pm(curvature_1pm: float) -> float:
+    """The key of a bend: 0 below `CURVATURE_STRAIGHT_1PM`, else the curvature rounded on a
+    logarithmic grid (steps of `CURVATURE_STEP` in log radius), sign kept."""
+    k = float(curvature_1pm)
+    if abs(k) < CURVATURE_STRAIGHT_1PM:
+        return 0.0
+    step = np.log1p(CURVATURE_STEP)
+    q = np.exp(np.round(np.log(abs(k) / CURVATURE_STRAIGHT_1PM) / step) * step) * CURVATURE_STRAIGHT_1PM
+    return float(np.copysign(round(float(q), 6), k))
+
+
+def cross_section_view(view: Any, section: CrossSection, curvature_1pm: float = 0.0) -> np.ndarray:
     """The preference `(H, W)` uint8 of a cross-section: `view`'s camera at the ego lane's centre
-    on the synthetic straight road (cached per camera, classes and cross-section)."""
-    key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section)
+    on the synthetic road, straight or bent with `curvature_1pm` (cached per camera, classes,
+    cross-section and curvature)."""
+    key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section,
+           float(curvature_1pm))
     if key not in _SECTION_VIEWS:
-        _SECTION_VIEWS[key] = view.render_scene(cross_section_scene(section), np.zeros((1, 3)))[0]
+        scene = cross_section_scene(section, curvature_1pm=curvature_1pm)
+        _SECTION_VIEWS[key] = view.render_scene(scene, np.zeros((1, 3)))[0]
     return _SECTION_VIEWS[key]
 
 
@@ -93,8 +160,8 @@ class CrossSectionPreferences:
         self.off_road: CrossSection | None = None   # for egos on no lane (set by `library`)
         self._warned_off_road = False
 
-    def image(self, section: CrossSection) -> np.ndarray:
-        return cross_section_view(self.view, section)
+    def image(self, section: CrossSection, curvature_1pm: float = 0.0) -> np.ndarray:
+        return cross_section_view(self.view, section, curvature_1pm)
 
     def of_lane(self, lane_id: str) -> CrossSection:
         return self.sections.of_lane(lane_id)

@@ -90,3 +90,65 @@ def test_planner_uses_the_egos_cross_section_never_another_lanes(three_lanes, tm
     picked = CovertActionPlanner(_Unused(), {0: load_preference_png(tmp_path / "p0.png")}, library=lib)
     with pytest.raises(ImageError, match="lane position 2"):
         picked.preference_for(_obs_on("e_2", y2, True))
+
+
+@pytest.fixture(scope="module")
+def tight_bend(tmp_path_factory):
+    """A one-way road of two 3.25 m lanes: 60 m straight, then a half circle of radius 30 m to the left."""
+    d = tmp_path_factory.mktemp("bend")
+    arc = " ".join(f"{60 + 30 * np.sin(a):.3f},{30 - 30 * np.cos(a):.3f}" for a in np.linspace(0, np.pi, 61))
+    (d / "t.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="60" y="0"/>'
+                                 '<node id="c" x="60" y="60"/></nodes>')
+    (d / "t.edg.xml").write_text('<edges><edge id="s" from="a" to="b" numLanes="2" width="3.25"/>'
+                                 f'<edge id="k" from="b" to="c" numLanes="2" width="3.25" shape="{arc}"/></edges>')
+    run_netconvert(["--node-files", str(d / "t.nod.xml"), "--edge-files", str(d / "t.edg.xml")], d / "t.net.xml")
+    town = load_town(str(d / "t.net.xml"))
+    town.find_missing_tracks = False
+    return town
+
+
+def test_a_bent_preference_is_the_view_in_a_bend_of_that_radius(tight_bend):
+    """The cross-section bent to the lane's curvature is what a camera on the lane centre inside a
+    real bend of that radius sees (and a straight road is not); a right bend mirrors a left one."""
+    view = EgoView(tight_bend, image_size_px=64)
+    lib = CrossSectionPreferences(tight_bend.net, view)
+    section = lib.of_lane("k_0")
+    assert section.n_lanes == 2 and section.position == 0
+    lane = np.asarray(tight_bend.net.getLane("k_0").getShape())[:, :2]
+    radius = float(np.median(np.hypot(lane[:, 0] - 60.0, lane[:, 1] - 30.0)))
+    a = 0.3                                        # rear axle on the lane centre, 0.3 rad into the bend
+    state = np.array([[60 + radius * np.sin(a), 30 - radius * np.cos(a), a, 0.0]])
+    in_bend = view.render(state)[0]
+    bent, straight = lib.image(section, 1.0 / radius), lib.image(section)
+    assert np.mean(bent != in_bend) < 0.02 < np.mean(straight != in_bend)
+    one_lane = CrossSection.simple((3.5,), 0)
+    left, right = lib.image(one_lane, 0.02), lib.image(one_lane, -0.02)
+    assert not np.array_equal(left, right) and np.mean(left != right[:, ::-1]) < 0.01
+
+
+def test_bends_are_keyed_on_a_coarse_radius_grid():
+    from pml_sumo.views.preferences import quantise_curvature_1pm as q
+
+    assert q(0.001) == 0.0 and q(-0.0019) == 0.0             # flatter than 1/500 m: straight
+    assert q(0.0333) == q(0.0334) and q(-0.0333) == -q(0.0333)
+    assert abs(q(0.0333) / 0.0333 - 1.0) < 0.05 and q(0.05) != q(0.0333)
+
+
+def test_the_planner_bends_its_lane_preference_only_when_asked(tight_bend):
+    view = EgoView(tight_bend, image_size_px=64)
+    lib = CrossSectionPreferences(tight_bend.net, view)
+    lane = np.asarray(tight_bend.net.getLane("k_0").getShape())[:, :2]
+    path = ReferencePath.from_polyline(lane)
+    obs = Observation(0.0, 0.1, make_state(lane[10:11, 0], lane[10:11, 1], np.array([0.5]), 8.0), np.zeros(1),
+                      np.array([float(path.s_m[20])]), np.zeros(1), np.ones(1, bool),
+                      (TrackInfo(path, "B", 0, None, ("k_0",)),), BicycleConfig(),
+                      masks=np.zeros((1, 64, 64), np.uint8))
+    from pml_sumo.agents.pml import PlannerConfig
+
+    straight = CovertActionPlanner(_Unused(), library=lib, ego_view=view).preference_for(obs)[0]
+    bent = CovertActionPlanner(_Unused(), library=lib, ego_view=view,
+                               config=PlannerConfig(bend_ahead_m=10.0)).preference_for(obs)[0]
+    np.testing.assert_array_equal(straight, lib.image(lib.of_lane("k_0")) / 255.0)
+    assert np.mean(np.abs(bent - straight)) > 0.02
+    with pytest.raises(Exception, match="bend_ahead_m"):
+        PlannerConfig(bend_ahead_m=-1.0)

@@ -1,0 +1,18 @@
+"""Planner variants for tuning bent lane preferences on validation networks (`--agent-module`).
+
+`pml-bend-<N>`: `pml` with `bend_ahead_m=N`; `pml-tuned-bend-<N>`: `pml-tuned` with it;
+`oracle-pml-bend-<N>`: the exact imaginer with it (the ceiling of the rule).
+Tune on networks generated for validation (make-networks seed 2), never on the suite's.
+"""
+from __future__ import annotations
+
+from pml_sumo.agents.base import register_agent
+from pml_sumo.agents.pml import TUNED_PLANNER, make_oracle, make_pml, planner_variant
+
+for _m in (5, 7, 10, 15, 20, 30):
+    register_agent(f"pml-bend-{_m}", planner_variant(make_pml, {"bend_ahead_m": float(_m)}),
+                   f"pml, lane preferences bent over {_m} m", contract_kwargs=lambda: {"town": "village"})
+    register_agent(f"pml-tuned-bend-{_m}", planner_variant(make_pml, {**TUNED_PLANNER, "bend_ahead_m": float(_m)}),
+                   f"pml-tuned, lane preferences bent over {_m} m", contract_kwargs=lambda: {"town": "village"})
+    register_agent(f"oracle-pml-bend-{_m}", planner_variant(make_oracle, {"bend_ahead_m": float(_m)}),
+                   f"oracle-pml, lane preferences bent over {_m} m", contract_kwargs=lambda: {"town": "village"})
