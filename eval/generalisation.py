@@ -17,7 +17,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.towns.procedural import make_networks
 
 # (family, count, seed): the fixed set; networks are rebuilt identically from it on any machine
-SUITE_NETWORKS = (("grid", 2, 0), ("spider", 1, 0), ("random", 2, 0))
+SUITE_NETWORKS = (("grid", 2, 0), ("spider", 1, 0), ("random", 2, 0), ("ramps", 2, 0))
 SUITE_TRACKS = ("A", "B", "C", "JB", "JC")
 REFERENCE_AGENT = "mp"
 

@@ -26,7 +26,7 @@ from pml_sumo.eval.towns import can_change_lane_width, get_town
 from pml_sumo.driving.motion import DYNAMICS
 from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import DEFAULT_HEADING_MAX_DEG, DEFAULT_LATERAL_MAX_M, START_MODES, StartSpread, start_errors
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import ConfigError, UnknownTownError
 from pml_sumo.towns.town import Town
 
 SUITES = ("lane", "corl2017")
@@ -356,6 +356,7 @@ class Matrix:
             (self.towns if self.lane_suite else ()) + (self.corl_towns if self.corl2017 else ()))}
         if self.lane_suite:
             _check_track_ids(self.tracks, [towns[t] for t in self.towns])
+            lanes_met: set[int] = set()
             for town_name in self.towns:
                 town = towns[town_name]
                 for track_id in self.tracks:
@@ -367,7 +368,12 @@ class Matrix:
                     lanes = range(n) if self.lanes is None else self.lanes
                     perts = [p for p in self.perturbations if _town_takes(town, p)]
                     for lane in lanes:
+                        if self.lanes is not None and not 0 <= lane < n:
+                            warnings.warn(f"skipping {town_name} track {track_id} lane {lane}: the track has "
+                                          f"lane variants 0..{n - 1}", stacklevel=2)
+                            continue
                         town.variant(track_id, lane)   # validates the lane index
+                        lanes_met.add(lane)
                         for agent in agents:
                             for seed in self.seeds:
                                 for pert in perts:
@@ -377,6 +383,10 @@ class Matrix:
                                             agent_options=self.options_for(agent),
                                             step_length_s=self.step_length_s, dynamics=dyn,
                                             speed_profile=self.speed_profile, start=self.start))
+            unmet = sorted(set(self.lanes or ()) - lanes_met)
+            if unmet:   # no town's track has it: a typo, not a cell to skip
+                raise UnknownTownError(f"lane variant(s) {unmet} exist on none of the matrix's tracks "
+                                       f"(tracks {list(self.tracks)} of {list(self.towns)})")
         if self.corl2017:
             for town_name in self.corl_towns:
                 town = towns[town_name]

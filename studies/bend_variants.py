@@ -16,3 +16,7 @@ for _m in (5, 7, 10, 15, 20, 30):
                    f"pml-tuned, lane preferences bent over {_m} m", contract_kwargs=lambda: {"town": "village"})
     register_agent(f"oracle-pml-bend-{_m}", planner_variant(make_oracle, {"bend_ahead_m": float(_m)}),
                    f"oracle-pml, lane preferences bent over {_m} m", contract_kwargs=lambda: {"town": "village"})
+
+for _name, _extra in (("fine", {"candidates": "fine"}), ("refine", {"refine": True})):
+    register_agent(f"pml-{_name}-bend-10", planner_variant(make_pml, {**_extra, "bend_ahead_m": 10.0}),
+                   f"pml-bend-10 with {_extra}", contract_kwargs=lambda: {"town": "village"})

@@ -1,4 +1,4 @@
-"""`pml-sumo make-networks`: procedural SUMO networks (netgenerate) with found tracks."""
+"""`pml-sumo make-networks`: procedural SUMO networks (netgenerate, or OSM extracts we write) with found tracks."""
 from __future__ import annotations
 
 import argparse
@@ -7,7 +7,8 @@ from pathlib import Path
 from pml_sumo.towns.procedural import FAMILIES, make_networks
 
 NAME = "make-networks"
-HELP = ("Write procedural networks (SUMO netgenerate grid, spider or random; 1-4 lanes, 2.75-4.0 m lanes), "
+HELP = ("Write procedural networks (SUMO netgenerate grid, spider or random, or ramps: an interchange with "
+        "ramps, a lane drop and a roundabout written as an OSM extract; 1-4 lanes, 2.75-4.0 m lanes), "
         "each in its own folder with found tracks; deterministic in --seed.")
 
 

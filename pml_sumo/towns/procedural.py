@@ -1,5 +1,7 @@
 """Procedural networks unlike the built-in towns: SUMO's `netgenerate` grid, spider and random
-networks with one to four lanes and lane widths of 2.75 to 4.0 m, each with found tracks.
+networks, and interchanges with ramps, a lane drop and a roundabout written as OSM extracts
+(`pml_sumo.towns.osm_extracts`, imported with netconvert's OSM options), with one to four lanes
+and lane widths of 2.75 to 4.0 m, each with found tracks.
 
 `network_specs(family, count, seed)` draws the specs (deterministic in the seed); `build_network`
 writes `<name>.net.xml`, `<name>.tracks.yaml` (the track finder's) and `<name>.spec.json` into a
@@ -18,10 +20,12 @@ from pathlib import Path
 import numpy as np
 
 from pml_sumo.errors import ConfigError, NetworkBuildError
-from pml_sumo.towns.build import find_sumo_binary
+from pml_sumo.towns.build import find_sumo_binary, run_netconvert
+from pml_sumo.towns.osm_extracts import RampsLayout, ramps_osm
+from pml_sumo.towns.osm_import import default_typemap, netconvert_osm_args
 from pml_sumo.towns.track_finder import FinderConfig, TrackSearch, find_tracks, read_net, write_tracks_file
 
-FAMILIES = ("grid", "spider", "random")
+FAMILIES = ("grid", "spider", "random", "ramps")
 LANES_RANGE = (1, 4)
 LANE_WIDTH_RANGE_M = (2.75, 4.0)
 
@@ -38,6 +42,8 @@ class NetworkSpec:
     junctions: int = 4          # grid: junctions per side; spider: arms; random: iterations / 25
     spacing_m: float = 150.0    # grid: street length; spider: circle spacing; random: max edge length
     junction_radius_m: float = 8.0
+    ramp_radius_m: float = 0.0        # ramps: radius of the ramps' bends
+    roundabout_radius_m: float = 0.0  # ramps: radius of the roundabout
 
     def __post_init__(self) -> None:
         if self.family not in FAMILIES:
@@ -83,8 +89,13 @@ def network_specs(family: str, count: int, seed: int = 0) -> list[NetworkSpec]:
         width = round(float(rng.uniform(*LANE_WIDTH_RANGE_M)) / 0.05) * 0.05
         junctions = int(rng.integers(3, 6))
         spacing = float(rng.choice([120.0, 150.0, 200.0, 250.0]))
+        radius = float(rng.choice([6.0, 8.0, 12.0]))
+        extra = {}
+        if family == "ramps":   # drawn after the others, so the other families' specs stay as they were
+            extra = {"ramp_radius_m": float(rng.choice([30.0, 40.0, 50.0, 60.0])),
+                     "roundabout_radius_m": float(rng.choice([12.0, 16.0, 20.0, 25.0]))}
         out.append(NetworkSpec(family, k, int(seed * 1000 + k), lanes, round(min(width, 4.0), 2), junctions,
-                               spacing, float(rng.choice([6.0, 8.0, 12.0]))))
+                               spacing, radius, **extra))
     return out
 
 
@@ -99,11 +110,14 @@ def build_network(spec: NetworkSpec, out_dir: str | Path, finder: FinderConfig |
     net_path = folder / f"{spec.name}.net.xml"
     with tempfile.TemporaryDirectory(prefix="pml_sumo_netgen_") as tmp:
         raw = Path(tmp) / "net.xml"
-        cmd = [find_sumo_binary("netgenerate"), *spec.netgenerate_args(), "--output-file", str(raw)]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0 or not raw.is_file():
-            raise NetworkBuildError(f"netgenerate failed for {spec.name} (exit {proc.returncode}): "
-                                    f"{(proc.stderr or proc.stdout).strip()}")
+        if spec.family == "ramps":
+            _build_extract(spec, folder, raw)
+        else:
+            cmd = [find_sumo_binary("netgenerate"), *spec.netgenerate_args(), "--output-file", str(raw)]
+            proc = subprocess.run(cmd, capture_output=True, text=True)
+            if proc.returncode != 0 or not raw.is_file():
+                raise NetworkBuildError(f"netgenerate failed for {spec.name} (exit {proc.returncode}): "
+                                        f"{(proc.stderr or proc.stdout).strip()}")
         # the header (date, temporary output path) is all that differs between two runs: drop it
         net_path.write_text(_DATE_COMMENT.sub("", raw.read_text(encoding="utf-8"), count=1), encoding="utf-8")
     net = read_net(net_path)
@@ -113,6 +127,19 @@ def build_network(spec: NetworkSpec, out_dir: str | Path, finder: FinderConfig |
                        f"{spec.lane_width_m:.2f} m lanes), `pml-sumo make-networks`."])
     (folder / f"{spec.name}.spec.json").write_text(json.dumps(asdict(spec), indent=2) + "\n")
     return net_path, search
+
+
+def _build_extract(spec: NetworkSpec, folder: Path, net_path: Path) -> None:
+    """A ramps network: its OSM extract written to `folder/<name>.osm` (the source, kept), then
+    imported with the OSM options of `import-osm` and the spec's lane width."""
+    layout = RampsLayout(lanes=spec.lanes, ramp_radius_m=spec.ramp_radius_m,
+                         roundabout_radius_m=spec.roundabout_radius_m)
+    osm = folder / f"{spec.name}.osm"
+    osm.write_text(ramps_osm(layout, spec.lane_width_m), encoding="utf-8")
+    type_files = [default_typemap()]
+    run_netconvert([*netconvert_osm_args(osm, type_files=type_files), "--default.lanewidth",
+                    f"{spec.lane_width_m:.2f}", "--default.junctions.radius", f"{spec.junction_radius_m:g}"],
+                   net_path)
 
 
 def make_networks(family: str, count: int, seed: int, out_dir: str | Path,

@@ -70,12 +70,9 @@ def _samples_m(x0: float, x1: float, curvature_1pm: float, arc_end_m: float) -> 
 
 
 def bend_limit_1pm(section: CrossSection) -> float:
-    """The sharpest curvature a synthetic road of `section` can take: its inner border on either
-    side stays `BEND_INNER_MARGIN_M` short of the bend's centre."""
-    centres = section.centre_offsets_m()
-    half = np.asarray(section.widths_m) / 2.0
-    reach = max(float(np.max(centres + half)), float(np.max(half - centres)))
-    return 1.0 / (reach + BEND_INNER_MARGIN_M)
+    """The sharpest curvature a synthetic road of `section` can take: the ego lane's inner border
+    stays `BEND_INNER_MARGIN_M` short of the bend's centre (lanes further in are cut there)."""
+    return 1.0 / (section.widths_m[section.ego] / 2.0 + BEND_INNER_MARGIN_M)
 
 
 def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
@@ -84,27 +81,37 @@ def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
 
     Straight by default; with `curvature_1pm` (1/m, left positive) it bends from x = 0 on, as a
     lane ahead of the ego bends (for at most `BEND_MAX_TURN_RAD`, then straight on), never sharper
-    than `bend_limit_1pm(section)`. Markings as `road_scene_from_net` paints them: dashed between
+    than `bend_limit_1pm(section)`; lanes inside the bend end short of its centre. Markings as `road_scene_from_net` paints them: dashed between
     touching lanes of one direction, a solid centre line between touching lanes of opposite
     directions, and a solid line `edge_line_inset_m` inside every outer edge (kerb or median side)."""
     x0, x1 = -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M
     limit = bend_limit_1pm(section)
     k = float(np.clip(curvature_1pm, -limit, limit))
     arc_end = min(x1, BEND_MAX_TURN_RAD / abs(k)) if k else 0.0
+    # lanes on the inside of a bend end short of its centre (a sharp junction turn of a wide road)
+    inner = (1.0 / k - np.sign(k) * BEND_INNER_MARGIN_M) if k else None
     xs = _samples_m(x0, x1, k, arc_end)
     centres = section.centre_offsets_m()
     polys, lines = [], []
     inset = marking_width_m / 2.0 + edge_line_inset_m
 
+    def cut(y: float) -> float:
+        if inner is None:
+            return y
+        return min(y, inner) if k > 0 else max(y, inner)
+
     def along(y: float) -> np.ndarray:
-        return _bent(np.column_stack([xs, np.full_like(xs, y)]), k, arc_end)
+        return _bent(np.column_stack([xs, np.full_like(xs, cut(y))]), k, arc_end)
 
     def line(y: float, kind: str) -> None:
-        lines.append(MarkingLine(along(y), kind))
+        if cut(y) == y:
+            lines.append(MarkingLine(along(y), kind))
 
     n = len(section.widths_m)
     for i in range(n):
         lo, hi = centres[i] - section.widths_m[i] / 2.0, centres[i] + section.widths_m[i] / 2.0
+        if cut(lo) == cut(hi):
+            continue                                   # wholly beyond the bend's centre
         polys.append(np.concatenate([along(lo), along(hi)[::-1]]))
         touches_right = i > 0 and section.gaps_m[i] == 0.0
         if not touches_right:

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from pml_sumo.eval.perturb import PerturbedAgent, corrupt_mask, noise_generators
 from pml_sumo.eval.plan import MIN_START_GAP_M, plan_batches, start_xy
+from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.scenario import (
     PRESET_PERTURBATIONS,
     Matrix,
@@ -41,8 +42,15 @@ def test_config_file_expands_and_rejects_unknown_keys(tmp_path):
     hash(first)      # option values are hashable, so scenarios can be grouped into sessions
     with pytest.raises(ConfigError, match="unknown perturbation key"):
         matrix_from_dict({"perturbations": [{"name": "x", "speed": 3}]})
-    with pytest.raises(PmlSumoError, match="no lane variant 7"):
+    with pytest.raises(PmlSumoError, match=r"lane variant\(s\) \[7\] exist on none"):
         Matrix(towns=("village",), tracks=("A",), lanes=(7,), agents=("mp",)).scenarios()
+    # a lane one town's track lacks but another's has: that cell is skipped, with a line
+    lanes = {t: len(get_town(t).track("J").variants) for t in ("mountain", "highway")}
+    assert lanes["highway"] > lanes["mountain"]
+    extra = lanes["mountain"]
+    with pytest.warns(UserWarning, match=f"skipping mountain track J lane {extra}"):
+        mixed = Matrix(towns=("mountain", "highway"), tracks=("J",), lanes=(0, extra), agents=("mp",)).scenarios()
+    assert sorted((s.town, s.lane) for s in mixed) == [("highway", 0), ("highway", extra), ("mountain", 0)]
 
 
 def test_perturbation_specs_validate():

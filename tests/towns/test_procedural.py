@@ -53,3 +53,25 @@ def test_generalisation_report_groups_networks_by_family():
     df = pd.DataFrame(rows, columns=["town", "track", "lane", "agent", "success", "mean_deviation_m"])
     assert family_lines(df) == ["family grid: mp completes 2 of 2; pml 1/2 (0.300 m)",
                                 "family spider: mp completes 0 of 1; pml 0/0 (nan m)"]
+
+
+def test_ramps_networks_are_osm_extracts_with_ramps_a_lane_drop_and_a_roundabout(tmp_path):
+    """The `ramps` family: an OSM extract the project writes (kept beside the net), imported with
+    the OSM options; deterministic in the seed, lane widths as drawn, and it holds what the
+    built-in towns lack: motorway links, a carriageway that gains and drops a lane, a roundabout."""
+    import sumolib
+
+    ((spec, net_a, _),) = make_networks("ramps", 1, 7, tmp_path / "a")
+    ((_, net_b, _),) = make_networks("ramps", 1, 7, tmp_path / "b")
+    assert net_a.read_bytes() == net_b.read_bytes()
+    assert (net_a.parent / f"{spec.name}.osm").read_text().lstrip().startswith("<?xml")
+    assert spec.ramp_radius_m > 0 and spec.roundabout_radius_m > 0
+    net = sumolib.net.readNet(str(net_a))
+    edges = list(net.getEdges(withInternal=False))
+    assert {round(ln.getWidth(), 2) for e in edges for ln in e.getLanes()} == {spec.lane_width_m}
+    assert any(e.getType() == "highway.motorway_link" for e in edges)
+    motorway = {e.getLaneNumber() for e in edges if e.getType() == "highway.motorway"}
+    assert {spec.lanes, spec.lanes + 1} <= motorway                  # a lane added at the merge, then dropped
+    assert net.getRoundabouts(), "the extract's roundabout is a SUMO roundabout"
+    town = load_town(net_a)
+    assert {"A", "B"} <= set(town.tracks)
