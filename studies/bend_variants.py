@@ -20,3 +20,11 @@ for _m in (5, 7, 10, 15, 20, 30):
 for _name, _extra in (("fine", {"candidates": "fine"}), ("refine", {"refine": True})):
     register_agent(f"pml-{_name}-bend-10", planner_variant(make_pml, {**_extra, "bend_ahead_m": 10.0}),
                    f"pml-bend-10 with {_extra}", contract_kwargs=lambda: {"town": "village"})
+
+for _name, _edges in (("w5", (0.0, 5.0, 10.0, 20.0)), ("w3", (0.0, 3.0, 6.0, 10.0, 15.0, 25.0))):
+    register_agent(f"pml-bend-{_name}", planner_variant(make_pml, {"bend_windows_m": _edges}),
+                   f"pml, preferences bent piece by piece over windows {_edges}",
+                   contract_kwargs=lambda: {"town": "village"})
+    register_agent(f"pml-fine-bend-{_name}", planner_variant(make_pml, {"bend_windows_m": _edges, "candidates": "fine"}),
+                   f"pml-fine, preferences bent piece by piece over windows {_edges}",
+                   contract_kwargs=lambda: {"town": "village"})

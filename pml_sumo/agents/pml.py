@@ -95,6 +95,8 @@ class PlannerConfig:
     ego's cross-section that bends as its lane does: the mean curvature of its track from one
     look-ahead ahead of it over this distance (keyed on a 10 % radius grid; a lane bending less than
     1/500 m is straight); 0 = the paper's straight road everywhere.
+    bend_windows_m: instead, the road bends piece by piece: between each two edges (metres from
+    the look-ahead point) as the track does there on average, the last piece's bend holding on.
     """
 
     candidates: tuple[float, ...] | str = SYMMETRIC_CANDIDATES
@@ -109,6 +111,7 @@ class PlannerConfig:
     refine: bool = False
     chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // K)
     bend_ahead_m: float = 0.0  # > 0: lane preferences bend as the ego's lane does over this distance
+    bend_windows_m: tuple[float, ...] = ()   # or piece by piece: edges of windows ahead (e.g. 0, 5, 10, 20)
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -132,6 +135,11 @@ class PlannerConfig:
             raise ConfigError(f"command_mode {self.command_mode!r} is not one of {list(COMMAND_MODES)}")
         if not 0.0 <= self.bend_ahead_m <= 200.0:
             raise ConfigError(f"bend_ahead_m={self.bend_ahead_m} must lie in 0..200 m (0 = straight preferences)")
+        edges = np.asarray(self.bend_windows_m, dtype=float)
+        if len(edges) and (len(edges) < 2 or edges[0] < 0 or np.any(np.diff(edges) <= 0) or edges[-1] > 200):
+            raise ConfigError(f"bend_windows_m={self.bend_windows_m} must be >= 2 ascending edges in 0..200 m "
+                              "(or empty)")
+        object.__setattr__(self, "bend_windows_m", tuple(float(e) for e in edges))
 
 
 class Decision:
@@ -259,7 +267,7 @@ class CovertActionPlanner(AgentBase):
         bends = self._bends_1pm(obs)
         for b, info in enumerate(obs.tracks):
             key = (info.track_id, info.variant_index)
-            pref = self._lane_preference(obs, b, float(bends[b]))
+            pref = self._lane_preference(obs, b, bends[b])
             commands = self.track_commands.get(key, [])
             if self.config.use_route_commands and self.config.command_mode == "route_views":
                 if key in self.route_views:
@@ -282,16 +290,26 @@ class CovertActionPlanner(AgentBase):
             prefs[rows] = self._route_preference(obs, rows)
         return prefs
 
-    def _bends_1pm(self, obs: Observation) -> np.ndarray:
-        """Per ego, the curvature key `(B,)` of its lane preference: 0 (straight) unless
-        `bend_ahead_m` is set and a cross-section library renders them."""
-        if self.config.bend_ahead_m <= 0 or self.library is None or self.hand_picked:
-            return np.zeros(obs.n_egos)
+    def _bends_1pm(self, obs: Observation) -> list[Any]:
+        """Per ego, the bend key of its lane preference: 0.0 (straight) unless `bend_ahead_m` or
+        `bend_windows_m` is set and a cross-section library renders them; else one curvature or
+        pieces `((from_m, curvature_1pm), ...)`, each on the grid of `quantise_curvature_1pm`."""
+        cfg = self.config
+        if (cfg.bend_ahead_m <= 0 and not cfg.bend_windows_m) or self.library is None or self.hand_picked:
+            return [0.0] * obs.n_egos
+        paths = [t.path for t in obs.tracks]
         start = obs.progress_m + obs.states[:, 3] * self.lookahead_s
-        mean = route_curvature_1_m([t.path for t in obs.tracks], start, start + self.config.bend_ahead_m)
-        return np.array([quantise_curvature_1pm(k) for k in mean])
+        if not cfg.bend_windows_m:
+            return [quantise_curvature_1pm(k) for k in route_curvature_1_m(paths, start, start + cfg.bend_ahead_m)]
+        edges = cfg.bend_windows_m
+        pieces = np.column_stack([route_curvature_1_m(paths, start + a, start + b) for a, b in zip(edges, edges[1:])])
+        out: list[Any] = []
+        for row in pieces:
+            q = tuple((edges[i], quantise_curvature_1pm(k)) for i, k in enumerate(row))
+            out.append(q if any(k for _, k in q) else 0.0)
+        return out
 
-    def _lane_preference(self, obs: Observation, b: int, bend_1pm: float = 0.0) -> np.ndarray:
+    def _lane_preference(self, obs: Observation, b: int, bend_1pm: Any = 0.0) -> np.ndarray:
         """Ego b's lane preference: that of its cross-section (with a library: rendered for that
         section, bent by `bend_1pm` (a key of `quantise_curvature_1pm`), or the hand-picked image of
         its lane position), else of its SUMO lane index. A preference that does not exist is an
@@ -303,7 +321,7 @@ class CovertActionPlanner(AgentBase):
                 section = _at_position(section, self.config.preference_lane)
             if self.hand_picked:
                 return self._known(section.position, f"lane position {section.position} ({section.label()})")
-            key = section if bend_1pm == 0.0 else (section, bend_1pm)
+            key = section if isinstance(bend_1pm, float) and bend_1pm == 0.0 else (section, bend_1pm)
             if key not in self.lane_prefs:
                 self._add_sections([key])
             return self.lane_prefs[key]
@@ -635,6 +653,10 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
                                horizon_s=horizon_steps * control_period_s, **prefs)
 
 
+# the default `pml` and `oracle-pml`: preferences bent as the ego's lane bends ahead, piece by
+# piece, and fine candidates (chosen on validation networks, `studies/bend_variants.py`); `make_pml`
+# called directly keeps the paper's rule (straight-road preferences, candidates -1 .. 1 by 0.1)
+ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0, 25.0))
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
 # on the near field (the bottom 55 % of the image)
@@ -649,14 +671,17 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
     return factory
 
 
-register_agent("pml", make_pml, "PML planner: learned forward model (the generalist, trained on procedural "
-               "networks and highway), covert actions scored by 1 - SSIM",
+register_agent("pml", planner_variant(make_pml, ROAD_PLANNER),
+               "PML planner: learned forward model (the generalist, trained on procedural networks and "
+               "highway), covert actions scored by 1 - SSIM against the view of the ego's road bending as its lane does",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_model_dir("forward-highway")}),
-               "pml with the forward model trained in highway alone, as the paper does",
-               contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml", make_oracle, "PML planner imagining with the exact simulator (ceiling)",
-               contract_kwargs=lambda: {"town": "village"})
+               "the paper's PML: forward model trained in highway alone, straight-road preferences, "
+               "candidates -1 .. 1 by 0.1", contract_kwargs=lambda: {"town": "village"})
+register_agent("pml-straight", make_pml, "pml's generalist model with the paper's rule (straight-road preferences, "
+               "candidates -1 .. 1 by 0.1)", contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml", planner_variant(make_oracle, ROAD_PLANNER),
+               "pml imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
         ("pml-route", make_pml, ROUTE_PLANNER, "PML with a taught route: the route's view ahead as preference, "
                                                "imagined by the model too; fine steering candidates"),

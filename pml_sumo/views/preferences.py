@@ -38,35 +38,19 @@ SYNTHETIC_BEHIND_M = 60.0
 
 
 BEND_MAX_TURN_RAD = 2.6       # a bent synthetic road turns at most this much, then runs straight on
-BEND_STEP_RAD = 0.03          # vertex spacing along a bend (angle)
+BEND_STEP_M = 1.0             # vertex spacing along a bend (finer where it is sharp: BEND_STEP_RAD)
+BEND_STEP_RAD = 0.03
 BEND_INNER_MARGIN_M = 1.0     # a bend is never sharper than its innermost road border allows, less this
 
-
-def _bent(points: np.ndarray, curvature_1pm: float, arc_end_m: float) -> np.ndarray:
-    """Points `(N, 2)` of a straight road's frame (x along the road, y left) on a road that runs
-    straight behind x = 0, bends with `curvature_1pm` (counter-clockwise positive) up to
-    `arc_end_m` and runs straight on along its tangent there."""
-    if curvature_1pm == 0.0:
-        return points
-    x, y = points[:, 0], points[:, 1]
-    r = 1.0 / curvature_1pm
-    s = np.clip(x, 0.0, arc_end_m)
-    theta = s / r
-    bx = (r - y) * np.sin(theta)
-    by = r - (r - y) * np.cos(theta)
-    beyond = np.maximum(x - arc_end_m, 0.0)
-    bx = np.where(x < 0.0, x, bx + beyond * np.cos(theta))
-    by = np.where(x < 0.0, y, by + beyond * np.sin(theta))
-    return np.column_stack([bx, by])
+Bends = tuple[tuple[float, float], ...]   # (from_m, curvature_1pm) pieces along the road ahead
 
 
-def _samples_m(x0: float, x1: float, curvature_1pm: float, arc_end_m: float) -> np.ndarray:
-    """Arc lengths at which a (bent) road's borders get a vertex: its ends, the bend's ends and
-    every `BEND_STEP_RAD` of turn along the bend."""
-    if curvature_1pm == 0.0:
-        return np.array([x0, x1])
-    n = max(int(np.ceil(arc_end_m * abs(curvature_1pm) / BEND_STEP_RAD)), 1)
-    return np.unique(np.concatenate([[x0], np.linspace(0.0, arc_end_m, n + 1), [x1]]))
+def as_bends(curvature_1pm: float | Bends) -> Bends:
+    """A bend description: one curvature (1/m, left positive) from x = 0 on, or pieces
+    `((from_m, curvature_1pm), ...)`, each holding until the next (straight before the first)."""
+    if isinstance(curvature_1pm, (int, float, np.floating)):
+        return ((0.0, float(curvature_1pm)),) if curvature_1pm else ()
+    return tuple((float(a), float(k)) for a, k in curvature_1pm)
 
 
 def bend_limit_1pm(section: CrossSection) -> float:
@@ -75,43 +59,60 @@ def bend_limit_1pm(section: CrossSection) -> float:
     return 1.0 / (section.widths_m[section.ego] / 2.0 + BEND_INNER_MARGIN_M)
 
 
+def _centreline(bends: Bends, limit_1pm: float, x0: float, x1: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Vertices `(N, 2)`, headings `(N,)` and curvatures `(N,)` of a road centreline from arc
+    length x0 (straight behind 0) to x1, bending as `bends` say, for at most `BEND_MAX_TURN_RAD`."""
+    sharpest = max([abs(k) for _, k in bends] + [1e-9])
+    ds = min(BEND_STEP_M, BEND_STEP_RAD / min(sharpest, limit_1pm))
+    s = np.arange(0.0, x1 + ds / 2.0, ds)
+    kappa = np.zeros_like(s)
+    for start, k in bends:
+        kappa[s >= start] = float(np.clip(k, -limit_1pm, limit_1pm))
+    theta = np.concatenate([[0.0], np.cumsum(kappa[:-1] * ds)])
+    over = np.abs(theta) >= BEND_MAX_TURN_RAD
+    if over.any():      # stop turning there, straight on
+        first = int(np.argmax(over))
+        theta[first:], kappa[first:] = theta[first], 0.0
+    mid = theta[:-1] + 0.5 * np.diff(theta)
+    xy = np.vstack([[0.0, 0.0], np.cumsum(np.column_stack([np.cos(mid), np.sin(mid)]) * ds, axis=0)])
+    keep = np.ones(len(s), bool)    # drop the vertices inside straight runs
+    keep[1:-1] = (kappa[1:-1] != 0) | (kappa[:-2] != 0) | (kappa[2:] != 0)
+    xy, theta, kappa = xy[keep], theta[keep], kappa[keep]
+    return (np.vstack([[x0, 0.0], xy]), np.concatenate([[0.0], theta]), np.concatenate([[0.0], kappa]))
+
+
 def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
-                        edge_line_inset_m: float = 0.1, curvature_1pm: float = 0.0) -> RoadScene:
+                        edge_line_inset_m: float = 0.1, curvature_1pm: float | Bends = 0.0) -> RoadScene:
     """A road along +x with `section`'s lanes, the ego lane's centre on y = 0 at x = 0.
 
-    Straight by default; with `curvature_1pm` (1/m, left positive) it bends from x = 0 on, as a
-    lane ahead of the ego bends (for at most `BEND_MAX_TURN_RAD`, then straight on), never sharper
-    than `bend_limit_1pm(section)`; lanes inside the bend end short of its centre. Markings as `road_scene_from_net` paints them: dashed between
-    touching lanes of one direction, a solid centre line between touching lanes of opposite
-    directions, and a solid line `edge_line_inset_m` inside every outer edge (kerb or median side)."""
-    x0, x1 = -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M
-    limit = bend_limit_1pm(section)
-    k = float(np.clip(curvature_1pm, -limit, limit))
-    arc_end = min(x1, BEND_MAX_TURN_RAD / abs(k)) if k else 0.0
-    # lanes on the inside of a bend end short of its centre (a sharp junction turn of a wide road)
-    inner = (1.0 / k - np.sign(k) * BEND_INNER_MARGIN_M) if k else None
-    xs = _samples_m(x0, x1, k, arc_end)
+    Straight by default; with `curvature_1pm` (one curvature from x = 0 on, or `Bends` pieces,
+    1/m, left positive) it bends as a lane ahead of the ego bends (for at most
+    `BEND_MAX_TURN_RAD`, then straight on), never sharper than `bend_limit_1pm(section)`; lanes
+    inside a bend end short of its centre. Markings as `road_scene_from_net` paints them: dashed
+    between touching lanes of one direction, a solid centre line between touching lanes of
+    opposite directions, and a solid line `edge_line_inset_m` inside every outer edge (kerb or
+    median side)."""
+    xy, theta, kappa = _centreline(as_bends(curvature_1pm), bend_limit_1pm(section),
+                                   -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M)
+    normal = np.column_stack([-np.sin(theta), np.cos(theta)])
+    with np.errstate(divide="ignore"):
+        radius = np.where(kappa != 0, 1.0 / np.where(kappa != 0, kappa, 1.0), np.inf)
+    inner = radius - np.sign(kappa) * BEND_INNER_MARGIN_M   # lanes inside a bend end here
     centres = section.centre_offsets_m()
     polys, lines = [], []
     inset = marking_width_m / 2.0 + edge_line_inset_m
 
-    def cut(y: float) -> float:
-        if inner is None:
-            return y
-        return min(y, inner) if k > 0 else max(y, inner)
-
     def along(y: float) -> np.ndarray:
-        return _bent(np.column_stack([xs, np.full_like(xs, cut(y))]), k, arc_end)
+        offset = np.where(kappa > 0, np.minimum(y, inner), np.where(kappa < 0, np.maximum(y, inner), y))
+        return xy + offset[:, None] * normal
 
     def line(y: float, kind: str) -> None:
-        if cut(y) == y:
-            lines.append(MarkingLine(along(y), kind))
+        lines.append(MarkingLine(along(y), kind))
 
     n = len(section.widths_m)
     for i in range(n):
         lo, hi = centres[i] - section.widths_m[i] / 2.0, centres[i] + section.widths_m[i] / 2.0
-        if cut(lo) == cut(hi):
-            continue                                   # wholly beyond the bend's centre
         polys.append(np.concatenate([along(lo), along(hi)[::-1]]))
         touches_right = i > 0 and section.gaps_m[i] == 0.0
         if not touches_right:
@@ -140,12 +141,12 @@ def quantise_curvature_1pm(curvature_1pm: float) -> float:
     return float(np.copysign(round(float(q), 6), k))
 
 
-def cross_section_view(view: Any, section: CrossSection, curvature_1pm: float = 0.0) -> np.ndarray:
+def cross_section_view(view: Any, section: CrossSection, curvature_1pm: float | Bends = 0.0) -> np.ndarray:
     """The preference `(H, W)` uint8 of a cross-section: `view`'s camera at the ego lane's centre
-    on the synthetic road, straight or bent with `curvature_1pm` (cached per camera, classes,
-    cross-section and curvature)."""
+    on the synthetic road, straight or bent with `curvature_1pm` (see `cross_section_scene`;
+    cached per camera, classes, cross-section and bends)."""
     key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section,
-           float(curvature_1pm))
+           as_bends(curvature_1pm))
     if key not in _SECTION_VIEWS:
         scene = cross_section_scene(section, curvature_1pm=curvature_1pm)
         _SECTION_VIEWS[key] = view.render_scene(scene, np.zeros((1, 3)))[0]
@@ -167,7 +168,7 @@ class CrossSectionPreferences:
         self.off_road: CrossSection | None = None   # for egos on no lane (set by `library`)
         self._warned_off_road = False
 
-    def image(self, section: CrossSection, curvature_1pm: float = 0.0) -> np.ndarray:
+    def image(self, section: CrossSection, curvature_1pm: float | Bends = 0.0) -> np.ndarray:
         return cross_section_view(self.view, section, curvature_1pm)
 
     def of_lane(self, lane_id: str) -> CrossSection:
