@@ -47,3 +47,13 @@ def test_the_shipped_models_are_the_generalist_and_the_highway_one():
         assert general["networks"]["val"] and "highway" in general["networks"]["train"], kind
         assert not set(general["networks"]["val"]) & set(general["networks"]["train"]), kind
         assert paper.get("town", "highway") == "highway" and "families" not in paper, kind
+
+
+def test_pml_bends_its_preferences_and_the_paper_agents_keep_the_papers_rule(village):
+    from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
+
+    pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
+    assert pml.config == oracle.config and pml.config.bend_windows_m and pml.config.candidates == FINE_CANDIDATES
+    for name in ("pml-paper", "pml-straight"):
+        cfg = make_agent(name, town=village).config
+        assert not cfg.bend_windows_m and cfg.bend_ahead_m == 0 and cfg.candidates == SYMMETRIC_CANDIDATES
