@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 from pml_sumo.eval.perturb import PerturbedAgent, corrupt_mask, noise_generators
 from pml_sumo.eval.plan import MIN_START_GAP_M, plan_batches, start_xy
-from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.scenario import (
     PRESET_PERTURBATIONS,
     Matrix,
@@ -15,6 +14,7 @@ from pml_sumo.eval.scenario import (
     matrix_from_dict,
     perturbation_from,
 )
+from pml_sumo.eval.towns import get_town
 from support.paths import REPO_ROOT
 
 from pml_sumo.driving.interface import AgentBase
