@@ -372,7 +372,6 @@ class Matrix:
                             warnings.warn(f"skipping {town_name} track {track_id} lane {lane}: the track has "
                                           f"lane variants 0..{n - 1}", stacklevel=2)
                             continue
-                        town.variant(track_id, lane)   # validates the lane index
                         lanes_met.add(lane)
                         for agent in agents:
                             for seed in self.seeds:

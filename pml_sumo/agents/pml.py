@@ -37,6 +37,7 @@ from pml_sumo.utils.ssim import ssim_batch
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 from pml_sumo.views.preferences import (
+    Bends,
     CrossSectionPreferences,
     command_preferences,
     lane_index_of,
@@ -47,6 +48,7 @@ from pml_sumo.views.preferences import (
     route_curvature_1_m,
     route_poses,
     route_views,
+    route_window_curvatures_1_m,
 )
 
 SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 21), 2))
@@ -264,7 +266,7 @@ class CovertActionPlanner(AgentBase):
             return self._route_preference(obs)
 
         prefs, on_route_view = [], []
-        bends = self._bends_1pm(obs)
+        bends = self._bends(obs)
         for b, info in enumerate(obs.tracks):
             key = (info.track_id, info.variant_index)
             pref = self._lane_preference(obs, b, bends[b])
@@ -290,30 +292,27 @@ class CovertActionPlanner(AgentBase):
             prefs[rows] = self._route_preference(obs, rows)
         return prefs
 
-    def _bends_1pm(self, obs: Observation) -> list[Any]:
-        """Per ego, the bend key of its lane preference: 0.0 (straight) unless `bend_ahead_m` or
-        `bend_windows_m` is set and a cross-section library renders them; else one curvature or
-        pieces `((from_m, curvature_1pm), ...)`, each on the grid of `quantise_curvature_1pm`."""
+    def _bends(self, obs: Observation) -> list[Bends]:
+        """Per ego, the bends of its lane preference: pieces `((from_m, curvature_1pm), ...)` on the
+        grid of `quantise_curvature_1pm`, one per window of `bend_windows_m` (`bend_ahead_m`: the
+        one window 0..bend_ahead_m); () (straight) without windows, without a cross-section
+        library, with hand-picked images, or where the lane runs straight throughout."""
         cfg = self.config
-        if (cfg.bend_ahead_m <= 0 and not cfg.bend_windows_m) or self.library is None or self.hand_picked:
-            return [0.0] * obs.n_egos
-        paths = [t.path for t in obs.tracks]
+        edges = cfg.bend_windows_m or ((0.0, cfg.bend_ahead_m) if cfg.bend_ahead_m > 0 else ())
+        if not edges or self.library is None or self.hand_picked:
+            return [()] * obs.n_egos
         start = obs.progress_m + obs.states[:, 3] * self.lookahead_s
-        if not cfg.bend_windows_m:
-            return [quantise_curvature_1pm(k) for k in route_curvature_1_m(paths, start, start + cfg.bend_ahead_m)]
-        edges = cfg.bend_windows_m
-        pieces = np.column_stack([route_curvature_1_m(paths, start + a, start + b) for a, b in zip(edges, edges[1:])])
-        out: list[Any] = []
-        for row in pieces:
-            q = tuple((edges[i], quantise_curvature_1pm(k)) for i, k in enumerate(row))
-            out.append(q if any(k for _, k in q) else 0.0)
+        means = route_window_curvatures_1_m([t.path for t in obs.tracks], start[:, None] + np.asarray(edges))
+        out: list[Bends] = []
+        for row in means:
+            pieces = tuple((a, quantise_curvature_1pm(k)) for a, k in zip(edges, row))
+            out.append(pieces if any(k for _, k in pieces) else ())
         return out
 
-    def _lane_preference(self, obs: Observation, b: int, bend_1pm: Any = 0.0) -> np.ndarray:
+    def _lane_preference(self, obs: Observation, b: int, bends: Bends = ()) -> np.ndarray:
         """Ego b's lane preference: that of its cross-section (with a library: rendered for that
-        section, bent by `bend_1pm` (a key of `quantise_curvature_1pm`), or the hand-picked image of
-        its lane position), else of its SUMO lane index. A preference that does not exist is an
-        error, never another lane's."""
+        section, bent by `bends`, or the hand-picked image of its lane position), else of its SUMO
+        lane index. A preference that does not exist is an error, never another lane's."""
         info = obs.tracks[b]
         if self.library is not None:
             section = self.library.section_for(info, float(obs.progress_m[b]), obs.states[b])
@@ -321,7 +320,7 @@ class CovertActionPlanner(AgentBase):
                 section = _at_position(section, self.config.preference_lane)
             if self.hand_picked:
                 return self._known(section.position, f"lane position {section.position} ({section.label()})")
-            key = section if isinstance(bend_1pm, float) and bend_1pm == 0.0 else (section, bend_1pm)
+            key = (section, bends) if bends else section
             if key not in self.lane_prefs:
                 self._add_sections([key])
             return self.lane_prefs[key]
@@ -342,10 +341,10 @@ class CovertActionPlanner(AgentBase):
             raise ImageError(f"no preference image for {what}; the planner has {sorted(self.lane_prefs)}")
         return self.lane_prefs[key]
 
-    def _add_sections(self, sections: list[CrossSection | tuple[CrossSection, float]]) -> None:
+    def _add_sections(self, sections: list[CrossSection | tuple[CrossSection, Bends]]) -> None:
         """Render the library's preferences of `sections` (each a section, straight, or a pair of
-        section and curvature key), through the median filter and the imagined future (as
-        configured) as the given preferences are."""
+        section and bends), through the median filter and the imagined future (as configured) as
+        the given preferences are."""
         new = [s for s in dict.fromkeys(sections) if s not in self.lane_prefs]
         if not new:
             return

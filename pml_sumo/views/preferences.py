@@ -96,8 +96,7 @@ def cross_section_scene(section: CrossSection, marking_width_m: float = 0.15,
     xy, theta, kappa = _centreline(as_bends(curvature_1pm), bend_limit_1pm(section),
                                    -SYNTHETIC_BEHIND_M, SYNTHETIC_AHEAD_M)
     normal = np.column_stack([-np.sin(theta), np.cos(theta)])
-    with np.errstate(divide="ignore"):
-        radius = np.where(kappa != 0, 1.0 / np.where(kappa != 0, kappa, 1.0), np.inf)
+    radius = np.divide(1.0, kappa, out=np.full_like(kappa, np.inf), where=kappa != 0)
     inner = radius - np.sign(kappa) * BEND_INNER_MARGIN_M   # lanes inside a bend end here
     centres = section.centre_offsets_m()
     polys, lines = [], []
@@ -308,13 +307,21 @@ def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> n
 def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:
     """Per ego, the mean curvature `(B,)` (1/m, counter-clockwise positive) of its route between
     two arc lengths: the heading change over the distance."""
-    out = np.zeros(len(paths))
+    return route_window_curvatures_1_m(paths, np.column_stack([from_s_m, to_s_m]))[:, 0]
+
+
+def route_window_curvatures_1_m(paths: list[Any], edges_s_m: np.ndarray) -> np.ndarray:
+    """Per ego, the mean curvature `(B, E - 1)` (1/m, counter-clockwise positive) of its route in
+    each window between consecutive arc lengths of `edges_s_m[b]` `(B, E)` ascending: the heading
+    change over the distance (0 for a window the route's end leaves empty)."""
+    edges_s_m = np.asarray(edges_s_m, dtype=float)
+    out = np.zeros((len(paths), edges_s_m.shape[1] - 1))
     for b, p in enumerate(paths):
-        ends = np.clip([from_s_m[b], to_s_m[b]], 0.0, p.length_m)
-        if ends[1] - ends[0] < 1e-6:
-            continue
+        ends = np.clip(edges_s_m[b], 0.0, p.length_m)
+        length = np.diff(ends)
         h = _heading_at(p.heading_rad, *_segment_weights(p.s_m, ends))
-        out[b] = wrap_angle_rad(h[1] - h[0]) / (ends[1] - ends[0])  # a look-ahead never turns half round
+        ok = length >= 1e-6
+        out[b, ok] = wrap_angle_rad(np.diff(h))[ok] / length[ok]  # a look-ahead never turns half round
     return out
 
 
