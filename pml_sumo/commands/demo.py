@@ -1,7 +1,7 @@
 """`pml-sumo demo`: the main job on the shipped default.
 
 Draws the four towns, then drives the shipped PML agent (the generalist forward model, which never saw `village`),
-paper-style (`pml`) and with a taught route (`pml-route`), over tracks A, B and C of the unseen
+with preferences from the road ahead (`pml`) and with a taught route (`pml-route`), over tracks A, B and C of the unseen
 town `village`, beside the privileged `mp` controller, and writes decision videos and trajectory
 plots.
 """
