@@ -18,8 +18,8 @@ from pml_sumo.plots.trajectory_plot import save_trajectory_png
 from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 
 NAME = "demo"
-HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (paper-style and "
-        "with a taught route) on an unseen town's tracks beside mp, write decision videos and trajectory plots "
+HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (preferences from the "
+        "road ahead, and with a taught route) on an unseen town's tracks beside mp, write decision videos and trajectory plots "
         "(to --out).")
 
 
