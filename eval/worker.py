@@ -19,6 +19,7 @@ import time
 from dataclasses import dataclass, field, replace
 from typing import Any
 
+import cv2
 import torch
 from pml_sumo.eval.agents import build_agent, camera_moved_renderer, import_agent_modules
 from pml_sumo.eval.metrics import trace_metrics
@@ -263,4 +264,5 @@ def _limit_threads() -> None:
         torch.set_num_threads(max(n, 1))
     except ImportError:
         pass
+    cv2.setNumThreads(max(n, 1))
 

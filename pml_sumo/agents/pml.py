@@ -33,7 +33,7 @@ from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.towns.town import Town, load_town
-from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.utils.ssim import ssim_to_references
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 from pml_sumo.views.preferences import (
@@ -431,9 +431,8 @@ class CovertActionPlanner(AgentBase):
             part = slice(lo, min(lo + chunk, B))
             imagined = self.imaginer(obs if chunk >= B else obs.select(part), self.candidates)
             t_s = time.perf_counter()
-            sim = ssim_batch(torch.as_tensor(imagined[..., top:, :]),
-                             torch.as_tensor(prefs[part, None, top:, :]))    # (C, K)
-            scores[part] = 1.0 - sim.numpy()
+            sim = ssim_to_references(imagined[..., top:, :], prefs[part, top:, :])   # (C, K)
+            scores[part] = 1.0 - sim
             t_score += time.perf_counter() - t_s
             chunks.append(imagined)
         t2 = time.perf_counter()

@@ -4,15 +4,17 @@ Same function as `ForwardModel` (eval mode), fewer and cheaper operations:
 - every BatchNorm folded into the convolution before it;
 - stride-1 transposed convolutions rewritten as ordinary convolutions (flipped, transposed
   kernels), which oneDNN runs faster;
-- each up block's nearest-neighbour upsampling done once, after the sum of body and residual,
-  with the residual 1x1 convolution applied before upsampling (4x fewer multiply-adds; nearest
-  upsampling commutes with 1x1 convolutions);
-- the last upsampling and the 3x3 output convolution replaced by one sub-pixel convolution at
-  the lower resolution (four output phases, then a pixel shuffle), so the largest feature map is
-  never built;
-- optionally bfloat16 weights in channels-last layout, so no autocast casts per call.
+- the first up block's convolutions split into a part on the encoder features (once per ego) and
+  a part on the action map (once per candidate set, cached: the planner's candidates are fixed);
+- no upsampled feature map is ever built: each later up block's first convolution reads the
+  previous block's output through its sub-pixel form (a 3x3 convolution with 4 output phases at
+  the lower resolution; ReLU applied while the phases are interleaved), its 1x1 residual runs
+  before upsampling (nearest upsampling commutes with 1x1 convolutions), and the output
+  convolution of the last block's residual is a 16-phase convolution at a quarter of the output
+  resolution;
+- channels-last layout, optionally bfloat16 weights (no autocast casts per call); outputs float32.
 
-`benchmarks/bench_planner.py` times it beside the plain model; `tests/test_forward.py` checks that
+`benchmarks/bench_planner.py` times it beside the plain model; `tests/training/test_forward_model.py` checks that
 its outputs match the plain model's.
 """
 from __future__ import annotations
@@ -65,42 +67,121 @@ class _FastDown(nn.Module):
         return self.pool(y) + self.residual(x)
 
 
-def _subpixel_head(head: nn.Conv2d) -> nn.Conv2d:
-    """conv3x3(upsample2x_nearest(z)) as a conv3x3 on z with 4 phases per output channel.
-
-    Output pixel (2i+a, 2j+b) reads upsampled rows 2i+a-1 .. 2i+a+1, i.e. low-resolution rows
-    {i-1, i} for a = 0 (taps -1 | 0+1) and {i, i+1} for a = 1 (taps -1+0 | +1); same for columns.
-    Channel c*4 + a*2 + b of the result feeds `pixel_shuffle(.., 2)` at (c, 2i+a, 2j+b).
-    """
-    if head.kernel_size != (3, 3) or head.padding != (1, 1) or head.stride != (1, 1):
-        raise ValueError("the sub-pixel rewrite needs a 3x3, stride-1, padding-1 output convolution")
-    w = head.weight                                         # (C_out, C_in, 3, 3)
-    fold = torch.tensor([[[1., 0., 0.], [0., 1., 1.], [0., 0., 0.]],    # a = 0: low rows i-1, i
-                         [[0., 0., 0.], [1., 1., 0.], [0., 0., 1.]]],   # a = 1: low rows i, i+1
-                        dtype=w.dtype)                       # fold[a, low_row, tap]
-    phases = torch.einsum("apy,bqx,oiyx->oabipq", fold, fold, w)  # (C_out, 2, 2, C_in, 3, 3)
-    c_out, c_in = w.shape[:2]
-    bias = head.bias.repeat_interleave(4)
-    return _conv(phases.reshape(c_out * 4, c_in, 3, 3), bias, padding=1)
+def _fold_matrix(scale: int) -> torch.Tensor:
+    """fold[a, r, tap]: which low-resolution row r (0: i-1, 1: i, 2: i+1) tap `tap` of a 3x3
+    convolution reads for output row `scale*i + a` of an image upsampled `scale` times (nearest)."""
+    fold = torch.zeros(scale, 3, 3)
+    for a in range(scale):
+        for tap in range(3):
+            fold[a, (a + tap - 1) // scale + 1, tap] = 1.0
+    return fold
 
 
-class _FastUp(nn.Module):
-    def __init__(self, block: UpBlock, upsample: bool = True) -> None:
+def _subpixel_convs(weight: torch.Tensor, bias: torch.Tensor | None, scale: int,
+                    split_rows: bool = True) -> nn.ModuleList:
+    """conv3x3(upsample_nearest(z, scale)) as 3x3 convolutions on z: with `split_rows`, one per
+    output row phase a, each with `scale` column phases b per output channel c (channel b*C + c
+    is output (c, scale*i + a, scale*j + b)), so that in channels-last memory each output is a
+    block of whole output rows; else one convolution of all phases (channel (a*scale + b)*C + c).
+    Needs a 3x3, stride-1, padding-1 convolution."""
+    fold = _fold_matrix(scale).to(weight.dtype)
+    phases = torch.einsum("apy,bqx,oiyx->aboipq", fold, fold, weight)  # (s, s, C_out, C_in, 3, 3)
+    c_out, c_in = weight.shape[:2]
+    bias = torch.zeros(c_out, dtype=weight.dtype) if bias is None else bias
+    if not split_rows:
+        return nn.ModuleList([_conv(phases.reshape(scale * scale * c_out, c_in, 3, 3), bias.repeat(scale * scale),
+                                    padding=1)])
+    return nn.ModuleList([_conv(phases[a].reshape(scale * c_out, c_in, 3, 3), bias.repeat(scale), padding=1)
+                          for a in range(scale)])
+
+
+def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
+    if tuple(conv_weight.shape[-2:]) != (3, 3) or padding != 1:
+        raise ValueError(f"the sub-pixel rewrite needs a 3x3, padding-1 {what}")
+
+
+def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) -> torch.Tensor:
+    """ReLU of the image `(N, C, s*h, s*w)` (channels-last memory) that the row-phase sub-pixel
+    convolutions `convs` (s of them, from `_subpixel_convs`) compute from z `(N, C_in, h, w)`:
+    each row phase is written as whole rows, with its ReLU, in one pass."""
+    n, _, h, w = z.shape
+    s = len(convs)
+    out = torch.empty((n, h * s, w * s, channels), dtype=z.dtype)
+    rows = out.view(n, h, s, w * s * channels)
+    for a, conv in enumerate(convs):
+        torch.clamp_min(conv(z).permute(0, 2, 3, 1).reshape(n, h, w * s * channels), 0, out=rows[:, :, a])
+    return out.permute(0, 3, 1, 2)
+
+
+def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor, add: bool) -> None:
+    """Write (or add) the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
+    convolution `conv` computes from z `(N, C_in, h, w)` into `out`."""
+    n, _, h, w = z.shape
+    phases = conv(z).permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
+    rows = out.view(n, h, scale, w, scale)
+    if add:
+        rows.add_(phases)
+    else:
+        rows.copy_(phases)
+
+
+class _FirstUp(nn.Module):
+    """The first up block, its input the concatenation of encoder features and the action map,
+    split in two: every convolution of the concatenation is the sum of one on the features (per
+    ego) and one on the action map (per candidate steering, the same for every ego)."""
+
+    def __init__(self, block: UpBlock, feature_channels: int) -> None:
         super().__init__()
         ct1, bn1, ct2, bn2 = block.body[1], block.body[2], block.body[4], block.body[5]
-        self.conv1 = _conv(*_folded(*_transposed_as_conv(ct1), bn1), padding=ct1.kernel_size[0] - 1 - ct1.padding[0])
+        w1, b1 = _folded(*_transposed_as_conv(ct1), bn1)
+        p1 = ct1.kernel_size[0] - 1 - ct1.padding[0]
+        res = block.residual[1]
+        f = feature_channels
+        self.conv1_features = _conv(w1[:, :f], b1, padding=p1)
+        self.conv1_action = _conv(w1[:, f:], torch.zeros_like(b1), padding=p1)
+        self.residual_features = _conv(res.weight[:, :f], res.bias, padding=0)
+        self.residual_action = _conv(res.weight[:, f:], torch.zeros_like(res.bias), padding=0)
         self.conv2 = _conv(*_folded(*_transposed_as_conv(ct2), bn2), padding=ct2.kernel_size[0] - 1 - ct2.padding[0])
-        self.residual = copy.deepcopy(block.residual[1])  # the 1x1 conv, applied before upsampling
-        self.upsample = upsample
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        y = self.conv2(self.conv1(F.relu(x)).relu_())
-        y = y.add_(self.residual(x))
-        return F.interpolate(y, scale_factor=2, mode="nearest") if self.upsample else y
+    def feature_terms(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.conv1_features(F.relu(features)), self.residual_features(features)
+
+    def action_terms(self, action_map: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.conv1_action(F.relu(action_map)), self.residual_action(action_map)
+
+    def forward(self, body: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
+        """Block output before its upsampling, from the summed terms (body before its ReLU)."""
+        return self.conv2(body.relu_()).add_(residual)
+
+
+class _SubpixelUp(nn.Module):
+    """A later up block, given the previous block's output before its 2x upsampling (y): the
+    first convolution reads up2(relu(y)) through its sub-pixel form, the 1x1 residual runs on y
+    (it commutes with nearest upsampling) and is returned apart, to be added upsampled."""
+
+    def __init__(self, block: UpBlock) -> None:
+        super().__init__()
+        ct1, bn1, ct2, bn2 = block.body[1], block.body[2], block.body[4], block.body[5]
+        w1, b1 = _folded(*_transposed_as_conv(ct1), bn1)
+        _check_3x3(w1, ct1.kernel_size[0] - 1 - ct1.padding[0], "first convolution of an up block")
+        self.conv1 = _subpixel_convs(w1, b1, 2)
+        self.conv2 = _conv(*_folded(*_transposed_as_conv(ct2), bn2), padding=ct2.kernel_size[0] - 1 - ct2.padding[0])
+        self.residual = copy.deepcopy(block.residual[1])
+        self.channels = ct1.out_channels
+
+    def forward(self, y: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(body at twice y's resolution, residual at y's resolution)."""
+        body = _relu_phases_as_image(self.conv1, F.relu(y), self.channels)
+        return self.conv2(body), self.residual(y)
+
+
+def _add_upsampled_(big: torch.Tensor, small: torch.Tensor) -> torch.Tensor:
+    return big.add_(F.interpolate(small, scale_factor=2, mode="nearest"))
 
 
 class InferenceForwardModel(nn.Module):
-    """`ForwardModel` rearranged for inference; `encode`, `decode`, `imagine` as the original."""
+    """`ForwardModel` rearranged for inference; `encode`, `decode`, `imagine` as the original
+    (outputs float32 in [0, 1])."""
 
     def __init__(self, model: ForwardModel, dtype: torch.dtype = torch.float32) -> None:
         super().__init__()
@@ -113,35 +194,67 @@ class InferenceForwardModel(nn.Module):
         self.action_mlp = copy.deepcopy(model.action_mlp)
         self.action_channels = model.action_channels
         blocks = list(model.up)
-        self.up = nn.Sequential(*[_FastUp(b, upsample=k < len(blocks) - 1) for k, b in enumerate(blocks)])
-        self.head = _subpixel_head(model.head)   # includes the last block's upsampling
+        if len(blocks) < 2:
+            raise ValueError("the inference model needs at least two up blocks")
+        self.first_up = _FirstUp(blocks[0], blocks[0].body[1].in_channels - model.action_channels)
+        self.up = nn.ModuleList([_SubpixelUp(b) for b in blocks[1:]])
+        _check_3x3(model.head.weight, model.head.padding[0], "output convolution")
+        # the output convolution reads up2(last block's output) = up2(body) + up4(residual)
+        self.head_body = _subpixel_convs(model.head.weight, model.head.bias, 2, split_rows=False)[0]
+        self.head_residual = _subpixel_convs(model.head.weight, None, 4, split_rows=False)[0]
+        self._action_cache: dict[bytes, tuple[torch.Tensor, torch.Tensor]] = {}
         self.requires_grad_(False)
         self.eval()
         if dtype != torch.float32:
             self.to(dtype)
-        if dtype == torch.bfloat16:
-            self.to(memory_format=torch.channels_last)
+        self.to(memory_format=torch.channels_last)
 
     def _prepare(self, x: torch.Tensor) -> torch.Tensor:
-        x = x.to(self.dtype)
-        return x.contiguous(memory_format=torch.channels_last) if self.dtype == torch.bfloat16 else x
+        return x.to(self.dtype).contiguous(memory_format=torch.channels_last)
 
     def encode(self, obs: torch.Tensor) -> torch.Tensor:
         return self.down(F.relu(self.entry(self._prepare(obs))))
 
-    def decode(self, features: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:
+    def _action_terms(self, steering: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         b = self.config.bottleneck_px
         a = self.action_mlp(steering.reshape(-1, 1).to(self.dtype))
-        a = a.reshape(-1, self.action_channels, b, b)
-        x = self._prepare(torch.cat([features.to(self.dtype), a], dim=1))
-        return torch.sigmoid(F.pixel_shuffle(self.head(self.up(x)), 2))
+        return self.first_up.action_terms(self._prepare(a.reshape(-1, self.action_channels, b, b)))
+
+    def _candidate_terms(self, candidates: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The action terms of a candidate set, computed once per set (the planner's is fixed)."""
+        key = candidates.detach().to(torch.float32).numpy().tobytes()
+        if key not in self._action_cache:
+            if len(self._action_cache) > 16:
+                self._action_cache.clear()
+            self._action_cache[key] = self._action_terms(candidates)
+        return self._action_cache[key]
+
+    def _decode_terms(self, body: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
+        """Futures `(N, 1, H, W)` float32 from the first up block's summed terms."""
+        y = self.first_up(self._prepare(body), self._prepare(residual))
+        for block in self.up[:-1]:
+            body, res = block(y)
+            y = _add_upsampled_(body, res)
+        body, res = self.up[-1](y)
+        n, h, w = body.shape[0], 2 * body.shape[2], 2 * body.shape[3]
+        logits = torch.empty((n, h, w), dtype=torch.float32)
+        _write_image_phases(self.head_body, body, 2, logits, add=False)
+        _write_image_phases(self.head_residual, res, 4, logits, add=True)
+        return logits.sigmoid_()[:, None]
+
+    def decode(self, features: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:
+        body_f, res_f = self.first_up.feature_terms(features.to(self.dtype))
+        body_a, res_a = self._action_terms(steering)
+        return self._decode_terms(body_f + body_a, res_f + res_a)
 
     def forward(self, obs: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:
         return self.decode(self.encode(obs), steering)
 
     def imagine(self, obs: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
         """Futures `(B, K, H, W)` for masks `(B, 1, H, W)` and candidates `(K,)`."""
-        feats = self.encode(obs)
-        B, K = feats.shape[0], candidates.shape[0]
-        out = self.decode(feats.repeat_interleave(K, dim=0), candidates.repeat(B))
+        body_f, res_f = self.first_up.feature_terms(self.encode(obs))   # (B, C, b, b)
+        body_a, res_a = self._candidate_terms(candidates)               # (K, C, b, b)
+        B, K = body_f.shape[0], body_a.shape[0]
+        out = self._decode_terms((body_f[:, None] + body_a[None]).flatten(0, 1),
+                                 (res_f[:, None] + res_a[None]).flatten(0, 1))
         return out.reshape(B, K, *out.shape[-2:])

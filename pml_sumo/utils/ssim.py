@@ -6,9 +6,16 @@ lies inside the image, which is exactly a 'valid' 7x7 mean filter, so the batche
 reproduces it to float precision (checked against scikit-image in the tests). The window means
 come from running sums (two cumsums), several times faster than a 7x7 average pool on the CPU,
 and the statistics of a broadcast image (one preference for K candidates) are computed once.
+
+`ssim_to_references` is the planner's NumPy version for K candidates against one reference per
+ego: OpenCV's box filter gives the window means (a 'valid' mean is the centred mean at least 3
+pixels from every edge), the formula runs in place on whole images, and only the valid pixels
+are averaged; several times faster than `ssim_batch` on the CPU (`benchmarks/bench_ssim.py`).
 """
 from __future__ import annotations
 
+import cv2
+import numpy as np
 import torch
 import torch.nn.functional as F
 
@@ -39,3 +46,41 @@ def ssim_batch(x: torch.Tensor, y: torch.Tensor, data_range: float = 1.0) -> tor
     c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
     s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
     return s.mean(dim=(-1, -2)).expand(lead).contiguous()
+
+
+def _box_means(images: np.ndarray) -> np.ndarray:
+    """Centred WIN x WIN means of every image `(..., H, W)` float32; valid at least WIN // 2
+    pixels from each edge (the images are stacked, so rows near an edge mix neighbours)."""
+    w = images.shape[-1]
+    flat = np.ascontiguousarray(images).reshape(-1, w)
+    return cv2.blur(flat, (WIN, WIN), borderType=cv2.BORDER_REFLECT).reshape(images.shape)
+
+
+def ssim_to_references(x: np.ndarray, y: np.ndarray, data_range: float = 1.0) -> np.ndarray:
+    """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` -> `(B, K)`,
+    float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float rounding."""
+    if x.ndim != 4 or y.ndim != 3 or x.shape[0] != y.shape[0] or x.shape[-2:] != y.shape[-2:]:
+        raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
+                         f"got {x.shape} and {y.shape}")
+    h, w = x.shape[-2:]
+    if min(h, w) < WIN:
+        raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
+    x = np.ascontiguousarray(x, dtype=np.float32)
+    y = np.ascontiguousarray(y, dtype=np.float32)
+    cov_norm = WIN * WIN / (WIN * WIN - 1.0)
+    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
+    ux, uxx, uxy = _box_means(x), _box_means(x * x), _box_means(x * y[:, None])
+    uy, uyy = _box_means(y)[:, None], _box_means(y * y)[:, None]
+    luminance_den_y = uy * uy + c1                       # per reference, broadcast over K
+    contrast_den_y = cov_norm * (uyy - uy * uy) + c2
+    uxuy = ux * uy
+    uxy -= uxuy; uxy *= 2 * cov_norm; uxy += c2          # 2 cov(x, y) + c2
+    uxuy *= 2; uxuy += c1                                # 2 ux uy + c1
+    uxuy *= uxy
+    np.multiply(ux, ux, out=ux)
+    uxx -= ux; uxx *= cov_norm; uxx += contrast_den_y    # var x + var y + c2
+    ux += luminance_den_y                                # ux^2 + uy^2 + c1
+    ux *= uxx
+    uxuy /= ux
+    r = WIN // 2
+    return uxuy[..., r:h - r, r:w - r].mean(axis=(-1, -2), dtype=np.float64).astype(np.float32)

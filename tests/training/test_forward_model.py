@@ -164,3 +164,27 @@ def test_ssim_broadcasts_one_reference_over_candidates():
     assert torch.allclose(ssim_batch(x, y), pairwise, atol=1e-6)
     with pytest.raises(ValueError, match="at least 7"):
         ssim_batch(torch.zeros(5, 5), torch.zeros(5, 5))
+
+
+@pytest.mark.parametrize("rows_px", [64, 35, 7])
+def test_planner_ssim_equals_scikit_image_and_the_torch_version(rows_px):
+    """The planner's OpenCV SSIM (candidates against one reference per ego) is scikit-image's
+    SSIM, also for images cropped from the top (as `crop_top_frac` does) down to the window."""
+    from skimage.metrics import structural_similarity
+
+    from pml_sumo.utils.ssim import ssim_to_references
+
+    rng = np.random.default_rng(3)
+    x = rng.random((3, 5, 64, 48)).astype(np.float32)
+    y = rng.random((3, 64, 48)).astype(np.float32)
+    x[0, 0] = y[0]                                  # one identical pair: SSIM 1
+    x[1, 2] = (x[1, 2] > 0.5) * 1.0                 # and a binary mask, as the models' masks are
+    x, y = x[..., -rows_px:, :], y[..., -rows_px:, :]
+    ours = ssim_to_references(x, y)
+    ref = np.array([[structural_similarity(x[b, k], y[b], data_range=1.0) for k in range(5)] for b in range(3)])
+    assert ours.shape == (3, 5)
+    assert np.allclose(ours, ref, atol=1e-5)
+    assert ours[0, 0] == pytest.approx(1.0, abs=1e-6)
+    assert np.allclose(ours, ssim_batch(torch.from_numpy(x), torch.from_numpy(y[:, None])).numpy(), atol=1e-5)
+    with pytest.raises(ValueError, match="references"):
+        ssim_to_references(x, y[:2])
