@@ -17,7 +17,8 @@ import torch
 
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
-from pml_sumo.utils.ssim import ssim_batch
+from pml_sumo.utils.allocator import keep_freed_memory
+from pml_sumo.utils.ssim import ssim_to_references
 
 
 def main() -> None:
@@ -26,12 +27,13 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     torch.set_num_threads(1)
+    keep_freed_memory()  # as evaluation workers do
     model, _ = load_forward_model(shipped_model_dir("forward"))
     fast = InferenceForwardModel(model, torch.bfloat16)
     cands = torch.linspace(-1, 1, 21)
     n = model.config.image_size_px
     x = (torch.rand(args.egos, 1, n, n) > 0.5).float()
-    pref = torch.rand(args.egos, 1, n, n)
+    pref = torch.rand(args.egos, n, n).numpy()
 
     def run(chunk: int) -> tuple[float, float]:
         t_img = t_ssim = 0.0
@@ -40,7 +42,7 @@ def main() -> None:
                 t0 = time.perf_counter()
                 out = fast.imagine(x[lo:lo + chunk], cands).float().numpy()
                 t1 = time.perf_counter()
-                ssim_batch(torch.as_tensor(out), pref[lo:lo + chunk])
+                ssim_to_references(out, pref[lo:lo + chunk])
                 t_img, t_ssim = t_img + t1 - t0, t_ssim + time.perf_counter() - t1
         return t_img, t_ssim
 

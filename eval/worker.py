@@ -35,6 +35,7 @@ from pml_sumo.errors import ConfigError, TrackFileError
 from pml_sumo.sim.session import FlowSpec, SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import trim_start
+from pml_sumo.utils.allocator import keep_freed_memory
 
 TRAFFIC_BEGIN_S = 3.0   # background flows start after the egos are inserted
 TRACE_FLOAT_FORMAT = "%.7g"
@@ -254,11 +255,13 @@ _threads_limited = False
 
 
 def _limit_threads() -> None:
-    """One intra-op thread per worker process unless the user asked for more (OMP_NUM_THREADS)."""
+    """One intra-op thread per worker process unless the user asked for more (OMP_NUM_THREADS);
+    freed memory kept in the process (`keep_freed_memory`)."""
     global _threads_limited
     if _threads_limited:
         return
     _threads_limited = True
+    keep_freed_memory()
     n = int(os.environ.get("PML_SUMO_WORKER_THREADS", os.environ.get("OMP_NUM_THREADS", "1")))
     try:
         torch.set_num_threads(max(n, 1))
