@@ -23,10 +23,32 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+# sub-packages that live outside pml_sumo/ (pyproject's package-dir); without a link in the old
+# checkout the editable install would import them from this checkout
+MAPPED_SUBPACKAGES = {"eval": "eval", "renderers": "renderers", "networks": "networks"}
+
+
+def link_mapped_subpackages(root: Path) -> None:
+    """Make `pml_sumo.<name>` of the checkout at `root` its own folder."""
+    for name, folder in MAPPED_SUBPACKAGES.items():
+        link, target = root / "pml_sumo" / name, root / folder
+        if target.is_dir() and not link.exists():
+            link.symlink_to(target, target_is_directory=True)
+
+
+def check_imports(root: Path, env: dict[str, str]) -> None:
+    """Fail unless every pml_sumo sub-package the checkout has is imported from it."""
+    names = ["pml_sumo"] + [f"pml_sumo.{n}" for n, f in MAPPED_SUBPACKAGES.items() if (root / f).is_dir()]
+    code = "import importlib, sys; print('\\n'.join(importlib.import_module(n).__path__[0] for n in sys.argv[1:]))"
+    out = subprocess.run([sys.executable, "-c", code, *names], cwd=root, env=env, capture_output=True, text=True, check=True)
+    stray = [p for p in out.stdout.split() if not Path(p).resolve().is_relative_to(root.resolve())]
+    if stray:
+        raise SystemExit(f"code of {root} would come from elsewhere: {stray}")
 
 
 def run(root: Path, script: str, args: list[str], grep: list[str]) -> None:
     env = dict(os.environ, PYTHONPATH=f"{root}{os.pathsep}{os.environ.get('PYTHONPATH', '')}")
+    check_imports(root, env)
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, script, *args], cwd=root, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
@@ -48,6 +70,7 @@ def main() -> None:
         old = Path(tmp) / "old"
         subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "-q", str(old), args.commit],
                        check=True)
+        link_mapped_subpackages(old)
         try:
             print(f"commit {args.commit}:")
             run(old, args.script, rest, args.grep)
