@@ -1,8 +1,9 @@
-"""SSIM scoring of one decision: running-sum window means (`pml_sumo.utils.ssim`) vs a 7x7 average pool.
+"""SSIM scoring of one decision: the planner's OpenCV box means, running-sum window means and a 7x7 average pool.
 
-Scores K = 21 imagined masks against one preference at 64 and 160 px, times both formulations
-side by side (median of 20 calls) and prints their largest difference from scikit-image's
-`structural_similarity` on a few random pairs.
+Scores K = 21 imagined masks against one preference at 64 and 160 px, times the three
+formulations side by side (median of 20 calls; `ssim_to_references`, the planner's, on NumPy
+arrays; `ssim_batch` and the average pool on torch tensors) and prints each one's largest
+difference from scikit-image's `structural_similarity` on a few random pairs.
 
     python benchmarks/bench_ssim.py
 """
@@ -13,7 +14,7 @@ import torch
 import torch.nn.functional as F
 from _timing import median_ms  # benchmarks/ is on the path when run as a script
 
-from pml_sumo.utils.ssim import K1, K2, WIN, ssim_batch
+from pml_sumo.utils.ssim import K1, K2, WIN, ssim_batch, ssim_to_references
 
 
 def ssim_avg_pool(x: torch.Tensor, y: torch.Tensor) -> torch.Tensor:
@@ -37,6 +38,8 @@ def main() -> None:
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, 21 candidates, one preference")
     for n in (64, 160):
         x, y = torch.rand(1, 21, n, n), (torch.rand(1, 1, n, n) > 0.5).float()
+        xn, yn = x.numpy(), y[:, 0].numpy()
+        t_cv = median_ms(lambda: ssim_to_references(xn, yn))
         t_new = median_ms(lambda: ssim_batch(x, y))
         t_old = median_ms(lambda: ssim_avg_pool(x, y))
         rng = np.random.default_rng(1)
@@ -44,8 +47,10 @@ def main() -> None:
         b = np.clip(a + 0.4 * rng.standard_normal(a.shape), 0, 1).astype(np.float32)
         ref = np.array([structural_similarity(a[i], b[i], data_range=1.0) for i in range(5)])
         err = np.abs(ssim_batch(torch.from_numpy(a), torch.from_numpy(b)).numpy() - ref).max()
-        print(f"{n:4d} px: running sums {t_new:.2f} ms, average pool {t_old:.2f} ms (x{t_old / t_new:.1f}); "
-              f"max |difference| from scikit-image {err:.1e}")
+        err_cv = np.abs(ssim_to_references(a[:, None], b)[:, 0] - ref).max()
+        print(f"{n:4d} px: OpenCV box means {t_cv:.2f} ms, running sums {t_new:.2f} ms (x{t_new / t_cv:.1f}), "
+              f"average pool {t_old:.2f} ms (x{t_old / t_cv:.1f}); max |difference| from scikit-image "
+              f"{err_cv:.1e} (OpenCV), {err:.1e} (running sums)")
 
 
 if __name__ == "__main__":

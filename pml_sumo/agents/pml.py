@@ -17,6 +17,7 @@ candidates, near-field SSIM).
 """
 from __future__ import annotations
 
+import inspect
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -508,27 +509,44 @@ class LearnedImaginer:
 
     exact = False
 
-    def __init__(self, model: Any, precision: str = "bf16") -> None:
-
+    def __init__(self, model: Any, precision: str = "bf16", device: str = "cpu") -> None:
         if precision not in ("bf16", "fp32"):
             raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
         self.precision = precision
+        self.device = planner_device(device)
         self.model = InferenceForwardModel(model, torch.bfloat16 if precision == "bf16" else torch.float32)
+        self.model.to(self.device)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
         with torch.inference_mode():
-            x = torch.from_numpy(obs.masks).float().div_(255.0)[:, None]     # (B, 1, H, W)
-            out = self.model.imagine(x, torch.from_numpy(candidates))         # (B, K, H, W)
-        return out.float().numpy()
+            x = torch.from_numpy(obs.masks).to(self.device).float().div_(255.0)[:, None]   # (B, 1, H, W)
+            out = self.model.imagine(x, torch.from_numpy(candidates).to(self.device))      # (B, K, H, W)
+        return out.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
                bicycle: Any) -> np.ndarray:
         """The imagined future `(B, H, W)` float of masks `(B, H, W)` uint8, one steering per mask
         (`states` and `bicycle` are not needed: the model sees only the masks)."""
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(masks)).float().div_(255.0)[:, None]
-            out = self.model(x, torch.as_tensor(np.asarray(steering, dtype=np.float32)))
-        return out.float().numpy()[:, 0]
+            x = torch.from_numpy(np.ascontiguousarray(masks)).to(self.device).float().div_(255.0)[:, None]
+            out = self.model(x, torch.as_tensor(np.asarray(steering, dtype=np.float32), device=self.device))
+        return out.float().cpu().numpy()[:, 0]
+
+
+def planner_device(name: str) -> torch.device:
+    """The torch device the learned imaginer runs on: 'cpu' or an available 'cuda[:N]'."""
+    try:
+        device = torch.device(name)
+    except (RuntimeError, TypeError) as exc:
+        raise ConfigError(f"device {name!r} is not a torch device (valid: 'cpu', 'cuda', 'cuda:N')") from exc
+    if device.type not in ("cpu", "cuda"):
+        raise ConfigError(f"device {name!r} is not supported (valid: 'cpu', 'cuda', 'cuda:N')")
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise ConfigError(f"device {name!r} asked for, but torch sees no CUDA GPU here "
+                          f"(torch {torch.__version__}; valid here: 'cpu')")
+    if device.type == "cuda" and (device.index or 0) >= torch.cuda.device_count():
+        raise ConfigError(f"device {name!r}: only {torch.cuda.device_count()} CUDA device(s) here")
+    return device
 
 
 class ExactImaginer:
@@ -599,8 +617,10 @@ def track_commands_of(town: Town) -> dict[tuple[str, int], list[tuple[float, str
 
 def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None,
              markings: bool = False, precision: str = "bf16", preference_source: str = "cross_section",
-             preference_images: list[str | Path] | None = None, **planner_kwargs: Any) -> CovertActionPlanner:
-    """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped).
+             preference_images: list[str | Path] | None = None, device: str = "cpu",
+             **planner_kwargs: Any) -> CovertActionPlanner:
+    """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped),
+    imagining on `device` ('cpu', or 'cuda' where torch sees a GPU; the same decisions up to rounding).
 
     Preferences: the road's cross-section library, or hand-picked `preference_images` (grey PNG
     files, one per lane position from the right), or `preference_source='track'` (see `_town_prefs`).
@@ -616,7 +636,7 @@ def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None
             else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
     prefs = _town_prefs(town, view, preference_source, preference_images)
     steps, period_s = _horizon_of(card.get("data") or {})
-    return CovertActionPlanner(LearnedImaginer(model, precision),
+    return CovertActionPlanner(LearnedImaginer(model, precision, device),
                                config=config_from_kwargs(PlannerConfig, planner_kwargs),
                                track_commands=track_commands_of(town), ego_view=view,
                                horizon_s=steps * period_s, **prefs)
@@ -666,6 +686,7 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
     arguments override (`pml-route` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
     def factory(town: Town | str | None = None, **kwargs: Any) -> CovertActionPlanner:
         return make(town, **{**settings, **kwargs})
+    factory.__signature__ = inspect.signature(make)  # type: ignore[attr-defined]  # its keywords, for callers that look
     return factory
 
 

@@ -102,9 +102,30 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="only (re)write the report from the results in --out")
     r.add_argument("--no-plots", action="store_true", help="report tables without figures")
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
+    r.add_argument("--device", default="cpu", metavar="DEVICE",
+                   help="where the learned planners imagine: cpu (default) or cuda / cuda:N where torch sees a "
+                        "GPU (passed as the device option to every agent that takes one)")
     r.add_argument("--profile", action="store_true",
                    help="print where the run's time went (setup, SUMO, rendering, agent and its parts, bridge; "
                         "also kept in OUT/profile.json)")
+
+
+def _with_device(matrix: object, options: dict[str, dict[str, object]], device: str) -> dict[str, dict[str, object]]:
+    """Agent options with `device` for every agent of the matrix whose factory takes one (the
+    learned planners); an error when none does, or the device is not usable here."""
+    from pml_sumo.agents.base import agent_entry
+    from pml_sumo.agents.pml import planner_device
+    from pml_sumo.eval.agents import _accepts, import_agent_modules
+
+    planner_device(device)
+    import_agent_modules(getattr(matrix, "agent_modules", ()) or ())
+    takers = [a for a in matrix.agents if _accepts(agent_entry(a).factory, "device")]
+    if not takers:
+        raise ConfigError(f"--device {device}: none of the agents {list(matrix.agents)} imagines with a model")
+    out = {a: dict(o) for a, o in options.items()}
+    for agent in takers:
+        out.setdefault(agent, {}).setdefault("device", device)
+    return out
 
 
 def _tracks_files(specs: list[str], towns: list[str]) -> dict[str, str]:
@@ -170,6 +191,8 @@ def _run(args: argparse.Namespace) -> int:
         if given.get(key) is None:
             given[key] = value
     matrix = build_matrix(args.config, **given)
+    if args.device != "cpu":
+        matrix = build_matrix(args.config, **{**given, "agent_options": _with_device(matrix, options, args.device)})
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
                     address=args.address, progress=progress)
     if args.profile:

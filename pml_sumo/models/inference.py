@@ -106,7 +106,7 @@ def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) 
     each row phase is written as whole rows, with its ReLU, in one pass."""
     n, _, h, w = z.shape
     s = len(convs)
-    out = torch.empty((n, h * s, w * s, channels), dtype=z.dtype)
+    out = torch.empty((n, h * s, w * s, channels), dtype=z.dtype, device=z.device)
     rows = out.view(n, h, s, w * s * channels)
     for a, conv in enumerate(convs):
         torch.clamp_min(conv(z).permute(0, 2, 3, 1).reshape(n, h, w * s * channels), 0, out=rows[:, :, a])
@@ -222,7 +222,7 @@ class InferenceForwardModel(nn.Module):
 
     def _candidate_terms(self, candidates: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """The action terms of a candidate set, computed once per set (the planner's is fixed)."""
-        key = candidates.detach().to(torch.float32).numpy().tobytes()
+        key = candidates.detach().to("cpu", torch.float32).numpy().tobytes()
         if key not in self._action_cache:
             if len(self._action_cache) > 16:
                 self._action_cache.clear()
@@ -237,7 +237,7 @@ class InferenceForwardModel(nn.Module):
             y = _add_upsampled_(body, res)
         body, res = self.up[-1](y)
         n, h, w = body.shape[0], 2 * body.shape[2], 2 * body.shape[3]
-        logits = torch.empty((n, h, w), dtype=torch.float32)
+        logits = torch.empty((n, h, w), dtype=torch.float32, device=body.device)
         _write_image_phases(self.head_body, body, 2, logits, add=False)
         _write_image_phases(self.head_residual, res, 4, logits, add=True)
         return logits.sigmoid_()[:, None]
