@@ -20,7 +20,7 @@ import numpy as np
 
 
 def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
-                    offset_step_m: float = 8.0) -> list:
+                    offset_step_m: float = 8.0, device: str = "cpu") -> list:
     """`n_egos` scenarios: `n_sessions` copies (seeds) of `n_egos / n_sessions` distinct starts."""
     from pml_sumo.eval.plan import MIN_START_GAP_M
     from pml_sumo.eval.scenario import Scenario
@@ -43,7 +43,8 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
     if len(starts) < per_session:
         raise SystemExit(f"{town_name} offers only {len(starts)} distinct starts; need "
                          f"{per_session} per session (use more workers or another town)")
-    return [Scenario(town_name, t, lane, agent, seed=s, start_offset_m=off)
+    options = (("device", device),) if device != "cpu" else ()
+    return [Scenario(town_name, t, lane, agent, seed=s, start_offset_m=off, agent_options=options)
             for s in range(n_sessions) for t, lane, off in starts[:per_session]]
 
 
@@ -77,8 +78,9 @@ def main() -> None:
     p.add_argument("--workers", type=int, default=default_workers())
     p.add_argument("--backend", choices=("local", "ray", "both"), default="both")
     p.add_argument("--profile", action="store_true", help="print where the workers' time went")
+    p.add_argument("--device", default="cpu", help="where a learned planner imagines (cuda where torch sees a GPU)")
     args = p.parse_args()
-    scenarios = bench_scenarios(args.town, args.egos, args.workers, args.agent)
+    scenarios = bench_scenarios(args.town, args.egos, args.workers, args.agent, device=args.device)
     print(f"{len(scenarios)} egos ({args.agent}) in {args.town}: {args.workers} workers x "
           f"{len(scenarios) // args.workers} egos per SUMO session, all concurrent")
     backends = ("local", "ray") if args.backend == "both" else (args.backend,)

@@ -40,6 +40,7 @@ from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 from pml_sumo.views.preferences import (
     Bends,
     CrossSectionPreferences,
+    as_bends,
     command_preferences,
     lane_index_of,
     lane_plans,
@@ -304,11 +305,7 @@ class CovertActionPlanner(AgentBase):
             return [()] * obs.n_egos
         start = obs.progress_m + obs.states[:, 3] * self.lookahead_s
         means = route_window_curvatures_1_m([t.path for t in obs.tracks], start[:, None] + np.asarray(edges))
-        out: list[Bends] = []
-        for row in means:
-            pieces = tuple((a, quantise_curvature_1pm(k)) for a, k in zip(edges, row))
-            out.append(pieces if any(k for _, k in pieces) else ())
-        return out
+        return [as_bends([(a, quantise_curvature_1pm(k)) for a, k in zip(edges, row)]) for row in means]
 
     def _lane_preference(self, obs: Observation, b: int, bends: Bends = ()) -> np.ndarray:
         """Ego b's lane preference: that of its cross-section (with a library: rendered for that

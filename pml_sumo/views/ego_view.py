@@ -51,7 +51,9 @@ class EgoView:
         """Masks `(B, H, W)` uint8 of another `RoadScene` (a synthetic road) seen with this view's
         camera and classes, for rear-axle states `(B, 3 or 4)` in that scene's frame."""
         states = np.atleast_2d(np.asarray(states, dtype=float))
-        return _make_renderer(scene, self.camera_config, self.markings).render(states[:, :3])
+        classes = tuple(c for c in self.renderer.classes if c != "vehicles")
+        # this view's camera (its per-pixel ground points are computed once, not per scene)
+        return mask_renderer.MaskRenderer(scene, self.renderer.camera, classes=classes).render(states[:, :3])
 
     def describe(self) -> dict[str, Any]:
         return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}

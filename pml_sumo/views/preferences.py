@@ -47,10 +47,16 @@ Bends = tuple[tuple[float, float], ...]   # (from_m, curvature_1pm) pieces along
 
 def as_bends(curvature_1pm: float | Bends) -> Bends:
     """A bend description: one curvature (1/m, left positive) from x = 0 on, or pieces
-    `((from_m, curvature_1pm), ...)`, each holding until the next (straight before the first)."""
+    `((from_m, curvature_1pm), ...)`, each holding until the next (straight before the first).
+    Canonical, so that one road has one key: a piece that does not change the curvature (a
+    leading straight one, or one equal to the piece before) is dropped."""
     if isinstance(curvature_1pm, (int, float, np.floating)):
         return ((0.0, float(curvature_1pm)),) if curvature_1pm else ()
-    return tuple((float(a), float(k)) for a, k in curvature_1pm)
+    out: list[tuple[float, float]] = []
+    for a, k in curvature_1pm:
+        if float(k) != (out[-1][1] if out else 0.0):
+            out.append((float(a), float(k)))
+    return tuple(out)
 
 
 def bend_limit_1pm(section: CrossSection) -> float:
