@@ -7,7 +7,7 @@ Tune on networks generated for validation (make-networks seed 2), never on the s
 from __future__ import annotations
 
 from pml_sumo.agents.base import register_agent
-from pml_sumo.agents.pml import TUNED_PLANNER, make_oracle, make_pml, planner_variant
+from pml_sumo.agents.pml import ROAD_PLANNER, TUNED_PLANNER, make_oracle, make_pml, planner_variant
 
 for _m in (5, 7, 10, 15, 20, 30):
     register_agent(f"pml-bend-{_m}", planner_variant(make_pml, {"bend_ahead_m": float(_m)}),
@@ -28,3 +28,12 @@ for _name, _edges in (("w5", (0.0, 5.0, 10.0, 20.0)), ("w3", (0.0, 3.0, 6.0, 10.
     register_agent(f"pml-fine-bend-{_name}", planner_variant(make_pml, {"bend_windows_m": _edges, "candidates": "fine"}),
                    f"pml-fine, preferences bent piece by piece over windows {_edges}",
                    contract_kwargs=lambda: {"town": "village"})
+
+# round 2 (session 7): the default rule (ROAD_PLANNER) with the SSIM on the near field, or bends
+# seen less far ahead; chosen on the validation networks of seeds 2 and 3
+for _name, _extra in (("near30", {"crop_top_frac": 0.3}), ("near45", {"crop_top_frac": 0.45}),
+                      ("w15", {"bend_windows_m": (0.0, 3.0, 6.0, 10.0, 15.0)})):
+    register_agent(f"pml-road-{_name}", planner_variant(make_pml, {**ROAD_PLANNER, **_extra}),
+                   f"pml with {_extra}", contract_kwargs=lambda: {"town": "village"})
+    register_agent(f"oracle-pml-road-{_name}", planner_variant(make_oracle, {**ROAD_PLANNER, **_extra}),
+                   f"oracle-pml with {_extra}", contract_kwargs=lambda: {"town": "village"})

@@ -134,6 +134,18 @@ def test_bends_are_keyed_on_a_coarse_radius_grid():
     assert abs(q(0.0333) / 0.0333 - 1.0) < 0.05 and q(0.05) != q(0.0333)
 
 
+def test_one_road_has_one_bend_key_and_the_same_view():
+    """Pieces that do not change the curvature are dropped, and the road drawn is the same."""
+    from pml_sumo.views.preferences import as_bends, cross_section_scene
+
+    pieces = ((0.0, 0.0), (3.0, 0.05), (6.0, 0.05), (10.0, -0.02), (15.0, -0.02), (25.0, 0.0))
+    assert as_bends(pieces) == ((3.0, 0.05), (10.0, -0.02), (25.0, 0.0))
+    assert as_bends(((0.0, 0.0), (3.0, 0.0))) == () and as_bends(0.0) == ()
+    section = CrossSection.simple((3.5, 3.5), 1)
+    full, short = cross_section_scene(section, curvature_1pm=pieces), cross_section_scene(section, curvature_1pm=as_bends(pieces))
+    assert all(np.array_equal(a, b) for a, b in zip(full.road_polygons, short.road_polygons))
+
+
 def test_the_planner_bends_its_lane_preference_only_when_asked(tight_bend):
     view = EgoView(tight_bend, image_size_px=64)
     lib = CrossSectionPreferences(tight_bend.net, view)
