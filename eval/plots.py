@@ -21,8 +21,9 @@ import pandas as pd
 from pml_sumo.plots.town_plot import draw_town
 from pml_sumo.towns.town import Town
 
-AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-route": "tab:purple",
-                 "oracle-pml-route": "tab:olive", "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
+AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-road": "tab:purple",
+                 "oracle-pml-road": "tab:olive", "pml-route": "tab:brown", "oracle-pml-route": "tab:olive",
+                 "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
                  "bc": "tab:red"}
 
 

@@ -1,5 +1,5 @@
-"""`pml` and `oracle-pml` (and their `-route` and `-tuned` variants): covert-action selection
-against preference images.
+"""`pml` and `oracle-pml` (and their `-road`, `-paper`, `-straight` and `-tuned` variants):
+covert-action selection against preference images.
 
 Per decision and ego: imagine the mask H control steps ahead for each of K covert steering values,
 score each by 1 - SSIM (scikit-image's definition, optionally on the bottom rows only) against
@@ -11,9 +11,10 @@ Lane preferences come from the road's cross-section at the ego (`CrossSectionPre
 on any lane of any network, following the route's lanes), or from hand-picked PNG images chosen by
 the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
-`pml-route` and `pml-tuned` are the same planner with the settings `ROUTE_PLANNER` (taught route,
-imagined preferences, fine candidates) and `TUNED_PLANNER` (imagined lane preferences, fine
-candidates, near-field SSIM).
+The registered agents are the same planner with settings: `pml` with `ROUTE_PLANNER` (the road's
+own view along the route, imagined; fine candidates; `pml-route` is its earlier name), `pml-road`
+with `ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
+`TUNED_PLANNER` (imagined lane preferences, fine candidates, near-field SSIM).
 """
 from __future__ import annotations
 
@@ -668,10 +669,13 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
                                horizon_s=horizon_steps * control_period_s, **prefs)
 
 
-# the default `pml` and `oracle-pml`: preferences bent as the ego's lane bends ahead, piece by
-# piece, and fine candidates (chosen on validation networks, `studies/bend_variants.py`); `make_pml`
-# called directly keeps the paper's rule (straight-road preferences, candidates -1 .. 1 by 0.1)
+# `pml-road`: preferences on a synthetic road of the ego's cross-section, bent as its lane bends
+# ahead, piece by piece, and fine candidates (`studies/bend_variants.py`)
 ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0, 25.0))
+# the default `pml` and `oracle-pml` (chosen on validation networks of seeds 2 and 3 against
+# ROAD_PLANNER; docs/generalisation.md): the road's own view one look-ahead along the route, as
+# the imaginer predicts it from the on-route pose; `make_pml` called directly keeps the paper's
+# rule (straight-road preferences, candidates -1 .. 1 by 0.1)
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
 # on the near field (the bottom 55 % of the image)
@@ -680,28 +684,33 @@ TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=
 
 def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str, Any]) -> Callable[..., CovertActionPlanner]:
     """A factory: `make` (`make_pml` or `make_oracle`) with `settings` as defaults that keyword
-    arguments override (`pml-route` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
+    arguments override (`pml` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
     def factory(town: Town | str | None = None, **kwargs: Any) -> CovertActionPlanner:
         return make(town, **{**settings, **kwargs})
     factory.__signature__ = inspect.signature(make)  # type: ignore[attr-defined]  # its keywords, for callers that look
     return factory
 
 
-register_agent("pml", planner_variant(make_pml, ROAD_PLANNER),
+register_agent("pml", planner_variant(make_pml, ROUTE_PLANNER),
                "PML planner: learned forward model (the generalist, trained on procedural networks and "
-               "highway), covert actions scored by 1 - SSIM against the view of the ego's road bending as its lane does",
-               contract_kwargs=lambda: {"town": "village"})
+               "highway), covert actions scored by 1 - SSIM against the road's own view one look-ahead "
+               "along the ego's route, as the model imagines it", contract_kwargs=lambda: {"town": "village"})
+register_agent("pml-road", planner_variant(make_pml, ROAD_PLANNER),
+               "PML against a synthetic road of the ego's cross-section, bending as its lane does ahead "
+               "(no view of the network itself)", contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_model_dir("forward-highway")}),
                "the paper's PML: forward model trained in highway alone, straight-road preferences, "
                "candidates -1 .. 1 by 0.1", contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-straight", make_pml, "pml's generalist model with the paper's rule (straight-road preferences, "
                "candidates -1 .. 1 by 0.1)", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml", planner_variant(make_oracle, ROAD_PLANNER),
+register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
                "pml imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
+               "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
-        ("pml-route", make_pml, ROUTE_PLANNER, "PML with a taught route: the route's view ahead as preference, "
-                                               "imagined by the model too; fine steering candidates"),
-        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "pml-route imagining with the exact simulator (ceiling)"),
+        ("pml-route", make_pml, ROUTE_PLANNER, "pml's earlier name (the same settings: the route's view ahead "
+                                               "as preference, imagined by the model too; fine candidates)"),
+        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "oracle-pml's earlier name (the same settings)"),
         ("pml-tuned", make_pml, TUNED_PLANNER, "PML with the paper's lane preferences imagined by the model, "
                                                "fine candidates, near-field SSIM"),
         ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, "pml-tuned imagining with the exact simulator (ceiling)")):

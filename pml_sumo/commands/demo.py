@@ -1,7 +1,8 @@
 """`pml-sumo demo`: the main job on the shipped default.
 
 Draws the four towns, then drives the shipped PML agent (the generalist forward model, which never saw `village`),
-with preferences from the road ahead (`pml`) and with a taught route (`pml-route`), over tracks A, B and C of the unseen
+with preferences from the road's own view along the route (`pml`) and from a synthetic road of the ego's
+cross-section bending as its lane does (`pml-road`), over tracks A, B and C of the unseen
 town `village`, beside the privileged `mp` controller, and writes decision videos and trajectory
 plots.
 """
@@ -19,8 +20,8 @@ from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 
 NAME = "demo"
 HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (preferences from the "
-        "road ahead, and with a taught route) on an unseen town's tracks beside mp, write decision videos and trajectory plots "
-        "(to --out).")
+        "road's own view along the route, and from a synthetic road bending as the lane does) on an unseen town's "
+        "tracks beside mp, write decision videos and trajectory plots (to --out).")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -36,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"map of {name} -> {save_town_png(load_town(name), args.out / f'town_{name}.png')}")
     town = load_town(args.town)
     failures = 0
-    for agent_name in ("mp", "pml", "pml-route"):
+    for agent_name in ("mp", "pml", "pml-road"):
         agent, renderer = build_agent(agent_name, town, {})
         for track_id in args.tracks:
             variant = town.variant(track_id, args.lane)

@@ -61,7 +61,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--records", default=None, metavar="CSV",
                         help="save the per-step records to this CSV file")
     parser.add_argument("--video", default=None, metavar="MP4",
-                        help="for planner agents (pml, oracle-pml, pml-route, pml-tuned, ...): a video of ego view, preference, "
+                        help="for planner agents (pml, oracle-pml, pml-road, pml-tuned, ...): a video of ego view, preference, "
                              "chosen imagined mask and the candidates' scores (.mp4 or .gif)")
 
 
@@ -79,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
     agent, renderer = build_agent(args.agent, town, dict(args.agent_option))
     if args.video and not agent.needs_masks:
         raise ConfigError(f"--video shows an agent's masks and decisions, but agent {args.agent!r} sees no masks; "
-                          "use a mask agent (pml, oracle-pml, pml-route, bc, ...)")
+                          "use a mask agent (pml, oracle-pml, pml-road, bc, ...)")
     if args.video:
         agent = DecisionRecorder(agent)
     start = start_errors(args.seed, f"{town.name}/{args.track}/{args.lane}", StartSpread(), args.start)

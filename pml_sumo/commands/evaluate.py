@@ -72,7 +72,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--lane", action="append", dest="lanes", type=int, metavar="N",
                    help="lane variant (repeatable; default: all)")
     m.add_argument("--agent", action="append", dest="agents", metavar="NAME",
-                   help="agent (repeatable; default mp pml oracle-pml pml-route oracle-pml-route bc, skipping unavailable)")
+                   help="agent (repeatable; default mp pml oracle-pml pml-road oracle-pml-road bc, skipping unavailable)")
     m.add_argument("--agent-option", action="append", type=_option, default=[],
                    metavar="AGENT:KEY=VALUE", help="keyword argument for one agent (repeatable)")
     m.add_argument("--agent-module", action="append", dest="agent_modules", metavar="MODULE",

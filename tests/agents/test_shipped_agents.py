@@ -49,11 +49,16 @@ def test_the_shipped_models_are_the_generalist_and_the_highway_one():
         assert paper.get("town", "highway") == "highway" and "families" not in paper, kind
 
 
-def test_pml_bends_its_preferences_and_the_paper_agents_keep_the_papers_rule(village):
+def test_pml_prefers_the_roads_view_pml_road_bends_and_the_paper_agents_keep_the_papers_rule(village):
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
     pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
-    assert pml.config == oracle.config and pml.config.bend_windows_m and pml.config.candidates == FINE_CANDIDATES
+    assert pml.config == oracle.config == make_agent("pml-route", town=village).config
+    assert pml.config.preference == "route" and pml.config.imagined_preference
+    assert pml.config.candidates == FINE_CANDIDATES
+    road, road_oracle = make_agent("pml-road", town=village), make_agent("oracle-pml-road", town=village)
+    assert road.config == road_oracle.config and road.config.preference == "lane"
+    assert road.config.bend_windows_m and road.config.candidates == FINE_CANDIDATES
     for name in ("pml-paper", "pml-straight"):
         cfg = make_agent(name, town=village).config
         assert not cfg.bend_windows_m and cfg.bend_ahead_m == 0 and cfg.candidates == SYMMETRIC_CANDIDATES
