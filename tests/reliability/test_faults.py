@@ -261,8 +261,8 @@ def test_ctrl_c_prints_one_line_and_exits_130_then_resumes(tmp_path):
     out = tmp_path / "results"
     argv = ("evaluate", "--out", out, *EVAL_ONE, *[x for s in range(6) for x in ("--seed", str(s))], "--workers", "1")
     proc = _spawn_cli(*argv)
-    try:
-        _wait_for(lambda: (out / "results.csv").exists())
+    try:   # interrupt while a worker runs (not while the pool is still starting, which a loaded machine stretches)
+        _wait_for(lambda: (out / "results.csv").exists() and _children(proc.pid))
         time.sleep(1.0)
         proc.send_signal(signal.SIGINT)
         _, stderr = proc.communicate(timeout=120)
