@@ -259,11 +259,18 @@ def test_collect_resume_says_so_and_refuses_other_options(tiny_dataset, tmp_path
 # -- Ctrl-C ---------------------------------------------------------------------------------------------
 def test_ctrl_c_prints_one_line_and_exits_130_then_resumes(tmp_path):
     out = tmp_path / "results"
-    argv = ("evaluate", "--out", out, *EVAL_ONE, *[x for s in range(6) for x in ("--seed", str(s))], "--workers", "1")
+    # one episode per SUMO session, so that the run lasts several seconds and the interrupt lands in it
+    argv = ("evaluate", "--out", out, *EVAL_ONE, *[x for s in range(12) for x in ("--seed", str(s))], "--workers", "1",
+            "--max-egos", "1")
     proc = _spawn_cli(*argv)
-    try:   # interrupt while a worker runs (not while the pool is still starting, which a loaded machine stretches)
-        _wait_for(lambda: (out / "results.csv").exists() and _children(proc.pid))
-        time.sleep(1.0)
+    def rows_written() -> int:
+        try:
+            return max(len((out / "results.csv").read_text().splitlines()) - 1, 0)
+        except OSError:
+            return 0
+
+    try:   # interrupt once the first episode is written: eleven sessions are still to run
+        _wait_for(rows_written, poll_s=0.01)
         proc.send_signal(signal.SIGINT)
         _, stderr = proc.communicate(timeout=120)
     finally:
@@ -277,4 +284,4 @@ def test_ctrl_c_prints_one_line_and_exits_130_then_resumes(tmp_path):
     assert again.code == 0, again.stderr
     from pml_sumo.eval.results import final_rows, read_results
 
-    assert len(final_rows(read_results(out / "results.csv"))) == 6
+    assert len(final_rows(read_results(out / "results.csv"))) == 12
