@@ -38,9 +38,17 @@ def _cmdline(pid: int) -> str:
         return ""
 
 
+def _default_sigint() -> None:
+    """In the child before exec: SIGINT back to its default. An ignored SIGINT is inherited across
+    exec, and Python then installs no KeyboardInterrupt handler; something earlier in a full test
+    run (Ray's driver, for one) can leave this process ignoring it."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _spawn_cli(*argv: object, env: dict[str, str] | None = None) -> subprocess.Popen:
     return subprocess.Popen([sys.executable, "-m", "pml_sumo.cli", *map(str, argv)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env={**os.environ, **(env or {})})
+                            stderr=subprocess.PIPE, text=True, env={**os.environ, **(env or {})},
+                            preexec_fn=_default_sigint)
 
 
 def _wait_for(predicate, timeout_s: float = 120.0, poll_s: float = 0.05):
