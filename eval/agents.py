@@ -107,6 +107,11 @@ def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float = 0.0,
                                     vehicles=vehicles, mount_forward_m=cam.forward_offset_m))
 
 
+def agent_takes(name: str, param: str) -> bool:
+    """Whether the registered agent `name`'s factory takes the keyword `param` (e.g. 'device')."""
+    return _accepts(agent_entry(name).factory, param)
+
+
 def _accepts(factory: Callable, param: str) -> bool:
     try:
         return param in inspect.signature(factory).parameters

@@ -171,7 +171,7 @@ def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict
 def run_batch(batch: Batch, worker: str | None = None) -> list[EpisodeOutput]:
     """Drive every episode of `batch` in one SUMO session; one output per scenario, in order.
     worker: the name the rows give their worker (default `worker_name()`)."""
-    _limit_threads()
+    _prepare_worker_process()
     import_agent_modules(batch.agent_modules)
     t0 = time.perf_counter()
     first = batch.scenarios[0]
@@ -251,16 +251,16 @@ def _gz_csv(frame: Any) -> bytes:
     return gzip.compress(buf.getvalue().encode("utf-8"), compresslevel=5)
 
 
-_threads_limited = False
+_worker_prepared = False
 
 
-def _limit_threads() -> None:
+def _prepare_worker_process() -> None:
     """One intra-op thread per worker process unless the user asked for more (OMP_NUM_THREADS);
     freed memory kept in the process (`keep_freed_memory`)."""
-    global _threads_limited
-    if _threads_limited:
+    global _worker_prepared
+    if _worker_prepared:
         return
-    _threads_limited = True
+    _worker_prepared = True
     keep_freed_memory()
     n = int(os.environ.get("PML_SUMO_WORKER_THREADS", os.environ.get("OMP_NUM_THREADS", "1")))
     try:

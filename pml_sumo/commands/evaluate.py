@@ -18,6 +18,7 @@ from pml_sumo.eval.scenario import (
     MATRIX_SUITES,
     PRESET_PERTURBATIONS,
     ROBUSTNESS_FAMILIES,
+    Matrix,
     robustness_perturbations,
     suite_defaults,
 )
@@ -110,16 +111,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         "also kept in OUT/profile.json)")
 
 
-def _with_device(matrix: object, options: dict[str, dict[str, object]], device: str) -> dict[str, dict[str, object]]:
+def _with_device(matrix: Matrix, options: dict[str, dict[str, object]], device: str) -> dict[str, dict[str, object]]:
     """Agent options with `device` for every agent of the matrix whose factory takes one (the
     learned planners); an error when none does, or the device is not usable here."""
-    from pml_sumo.agents.base import agent_entry
     from pml_sumo.agents.pml import planner_device
-    from pml_sumo.eval.agents import _accepts, import_agent_modules
+    from pml_sumo.eval.agents import agent_takes, import_agent_modules
 
     planner_device(device)
-    import_agent_modules(getattr(matrix, "agent_modules", ()) or ())
-    takers = [a for a in matrix.agents if _accepts(agent_entry(a).factory, "device")]
+    import_agent_modules(matrix.agent_modules)
+    takers = [a for a in matrix.agents if agent_takes(a, "device")]
     if not takers:
         raise ConfigError(f"--device {device}: none of the agents {list(matrix.agents)} imagines with a model")
     out = {a: dict(o) for a, o in options.items()}

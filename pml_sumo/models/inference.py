@@ -77,22 +77,29 @@ def _fold_matrix(scale: int) -> torch.Tensor:
     return fold
 
 
-def _subpixel_convs(weight: torch.Tensor, bias: torch.Tensor | None, scale: int,
-                    split_rows: bool = True) -> nn.ModuleList:
-    """conv3x3(upsample_nearest(z, scale)) as 3x3 convolutions on z: with `split_rows`, one per
-    output row phase a, each with `scale` column phases b per output channel c (channel b*C + c
-    is output (c, scale*i + a, scale*j + b)), so that in channels-last memory each output is a
-    block of whole output rows; else one convolution of all phases (channel (a*scale + b)*C + c).
-    Needs a 3x3, stride-1, padding-1 convolution."""
+def _subpixel_phases(weight: torch.Tensor, scale: int) -> torch.Tensor:
+    """conv3x3(upsample_nearest(z, scale)) as 3x3 kernels on z: `(s, s, C_out, C_in, 3, 3)`, one
+    per output row phase a and column phase b (output (c, scale*i + a, scale*j + b)). Needs a
+    3x3, stride-1, padding-1 convolution."""
     fold = _fold_matrix(scale).to(weight.dtype)
-    phases = torch.einsum("apy,bqx,oiyx->aboipq", fold, fold, weight)  # (s, s, C_out, C_in, 3, 3)
+    return torch.einsum("apy,bqx,oiyx->aboipq", fold, fold, weight)
+
+
+def _subpixel_row_convs(weight: torch.Tensor, bias: torch.Tensor, scale: int) -> nn.ModuleList:
+    """The sub-pixel form as one convolution per output row phase a, channel b*C + c for column
+    phase b: in channels-last memory each output is then a block of whole output rows."""
+    phases = _subpixel_phases(weight, scale)
     c_out, c_in = weight.shape[:2]
-    bias = torch.zeros(c_out, dtype=weight.dtype) if bias is None else bias
-    if not split_rows:
-        return nn.ModuleList([_conv(phases.reshape(scale * scale * c_out, c_in, 3, 3), bias.repeat(scale * scale),
-                                    padding=1)])
     return nn.ModuleList([_conv(phases[a].reshape(scale * c_out, c_in, 3, 3), bias.repeat(scale), padding=1)
                           for a in range(scale)])
+
+
+def _subpixel_conv(weight: torch.Tensor, bias: torch.Tensor | None, scale: int) -> nn.Conv2d:
+    """The sub-pixel form as one convolution of all phases, channel (a*scale + b)*C + c."""
+    phases = _subpixel_phases(weight, scale)
+    c_out, c_in = weight.shape[:2]
+    bias = torch.zeros(c_out, dtype=weight.dtype) if bias is None else bias
+    return _conv(phases.reshape(scale * scale * c_out, c_in, 3, 3), bias.repeat(scale * scale), padding=1)
 
 
 def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
@@ -102,7 +109,7 @@ def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
 
 def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) -> torch.Tensor:
     """ReLU of the image `(N, C, s*h, s*w)` (channels-last memory) that the row-phase sub-pixel
-    convolutions `convs` (s of them, from `_subpixel_convs`) compute from z `(N, C_in, h, w)`:
+    convolutions `convs` (s of them, from `_subpixel_row_convs`) compute from z `(N, C_in, h, w)`:
     each row phase is written as whole rows, with its ReLU, in one pass."""
     n, _, h, w = z.shape
     s = len(convs)
@@ -115,7 +122,7 @@ def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) 
 
 def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor, add: bool) -> None:
     """Write (or add) the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
-    convolution `conv` computes from z `(N, C_in, h, w)` into `out`."""
+    convolution `conv` (`_subpixel_conv`) computes from z `(N, C_in, h, w)` into `out`."""
     n, _, h, w = z.shape
     phases = conv(z).permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
     rows = out.view(n, h, scale, w, scale)
@@ -164,7 +171,7 @@ class _SubpixelUp(nn.Module):
         ct1, bn1, ct2, bn2 = block.body[1], block.body[2], block.body[4], block.body[5]
         w1, b1 = _folded(*_transposed_as_conv(ct1), bn1)
         _check_3x3(w1, ct1.kernel_size[0] - 1 - ct1.padding[0], "first convolution of an up block")
-        self.conv1 = _subpixel_convs(w1, b1, 2)
+        self.conv1 = _subpixel_row_convs(w1, b1, 2)
         self.conv2 = _conv(*_folded(*_transposed_as_conv(ct2), bn2), padding=ct2.kernel_size[0] - 1 - ct2.padding[0])
         self.residual = copy.deepcopy(block.residual[1])
         self.channels = ct1.out_channels
@@ -200,8 +207,8 @@ class InferenceForwardModel(nn.Module):
         self.up = nn.ModuleList([_SubpixelUp(b) for b in blocks[1:]])
         _check_3x3(model.head.weight, model.head.padding[0], "output convolution")
         # the output convolution reads up2(last block's output) = up2(body) + up4(residual)
-        self.head_body = _subpixel_convs(model.head.weight, model.head.bias, 2, split_rows=False)[0]
-        self.head_residual = _subpixel_convs(model.head.weight, None, 4, split_rows=False)[0]
+        self.head_body = _subpixel_conv(model.head.weight, model.head.bias, 2)
+        self.head_residual = _subpixel_conv(model.head.weight, None, 4)
         self._action_cache: dict[bytes, tuple[torch.Tensor, torch.Tensor]] = {}
         self.requires_grad_(False)
         self.eval()
