@@ -3,8 +3,8 @@
 glibc hands allocations above a (dynamic) threshold to `mmap` and returns freed heap tops to the
 system; a planner that allocates and frees megabytes of feature maps per decision then pays a
 page fault per 4 KiB on every step. Raising the thresholds once per worker keeps that memory
-(the PML planner's imagining took about a sixth less time with it, alternating runs on the
-development machine).
+(part of the planner speed-up that
+`benchmarks/compare_with_commit.py 8cb3089 benchmarks/bench_eval.py --agent pml ...` measures).
 """
 from __future__ import annotations
 
