@@ -26,6 +26,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--lr", type=float, default=1e-4)
     parser.add_argument("--loss", choices=["bce", "mse", "bce+ssim"], default="bce")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--lr-schedule", choices=["constant", "cosine"], default="constant",
+                        help="learning rate: constant (default) or a half cosine over --epochs down to 5%% of --lr "
+                             "(a resume that extends --epochs stretches the rest of it)")
     parser.add_argument("--precision", choices=["bf16", "fp32"], default="bf16",
                         help="training arithmetic: bf16 autocast (default; fast on AMX/AVX-512 CPUs) or fp32")
     parser.add_argument("--force-resume", action="store_true",
@@ -43,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
         model_cfg = replace(model_cfg, width=args.width)
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, loss=args.loss,
                       seed=args.seed, threads=args.threads,
-                      precision=args.precision)
+                      precision=args.precision, lr_schedule=args.lr_schedule)
     result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]),
                           force_resume=args.force_resume)
     last = result["history"][-1]

@@ -203,11 +203,17 @@ def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
     return model, opt, history, previous
 
 
+# training options added after cards were first written: left out of a run's inputs at these
+# values, so that runs from before them still resume
+LATER_OPTION_DEFAULTS = {"lr_schedule": "constant"}
+
+
 def resume_inputs(fingerprint: str, cfg: Any) -> dict[str, Any]:
     """What a resumed run must share with the run it continues: the data and the training options
     (all but `epochs`, which a resume may extend, and `threads`)."""
     return {"data_fingerprint": fingerprint,
-            "train": {k: v for k, v in asdict(cfg).items() if k not in ("epochs", "threads")}}
+            "train": {k: v for k, v in asdict(cfg).items() if k not in ("epochs", "threads")
+                      and not (k in LATER_OPTION_DEFAULTS and v == LATER_OPTION_DEFAULTS[k])}}
 
 
 def resumed_inputs_log(previous: dict[str, Any] | None, inputs: dict[str, Any], epoch: int) -> list[dict[str, Any]]:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import math
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -25,6 +26,19 @@ from pml_sumo.utils.run_lock import RunLock
 from pml_sumo.utils.ssim import ssim_batch
 
 LOSSES = ("bce", "mse", "bce+ssim")
+LR_SCHEDULES = ("constant", "cosine")
+COSINE_FLOOR = 0.05  # the cosine schedule ends at this fraction of `lr`
+
+
+def scheduled_lr(cfg: TrainConfig, step: int, total_steps: int) -> float:
+    """The learning rate of batch `step` of `total_steps`: `lr` throughout ('constant'), or a
+    half cosine from `lr` down to `COSINE_FLOOR * lr` at the last batch ('cosine')."""
+    if cfg.lr_schedule == "constant" or total_steps <= 1:
+        return cfg.lr
+    frac = 0.5 * (1.0 + math.cos(math.pi * min(step, total_steps - 1) / (total_steps - 1)))
+    return cfg.lr * (COSINE_FLOOR + (1.0 - COSINE_FLOOR) * frac)
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """Optimiser and schedule; defaults are the paper's (Adam, lr 1e-4, batch 128)."""
@@ -39,8 +53,11 @@ class TrainConfig:
     val_pairs_max: int = 600
     threads: int = 0  # 0: all cores
     precision: str = "bf16"  # bf16 autocast (fast on CPUs with AMX / AVX-512 BF16) or fp32
+    lr_schedule: str = "constant"  # or "cosine" over `epochs` (see `scheduled_lr`)
 
     def __post_init__(self) -> None:
+        if self.lr_schedule not in LR_SCHEDULES:
+            raise ConfigError(f"lr_schedule {self.lr_schedule!r} is not one of {list(LR_SCHEDULES)}")
         if self.precision not in ("bf16", "fp32"):
             raise ConfigError(f"precision {self.precision!r} is not one of ['bf16', 'fp32']")
         if self.loss not in LOSSES:
@@ -107,7 +124,10 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
         t0, losses = time.time(), []
         bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}",
                    disable=not progress, unit="batch")
-        for i in bar:
+        n_batches = len(bar)
+        for j, i in enumerate(bar):
+            for group in opt.param_groups:
+                group["lr"] = scheduled_lr(cfg, epoch * n_batches + j, cfg.epochs * n_batches)
             o, a, f = train.batch(order[i:i + cfg.batch_size])
             o = o.contiguous(memory_format=torch.channels_last)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):

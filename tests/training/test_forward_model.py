@@ -188,3 +188,26 @@ def test_planner_ssim_equals_scikit_image_and_the_torch_version(rows_px):
     assert np.allclose(ours, ssim_batch(torch.from_numpy(x), torch.from_numpy(y[:, None])).numpy(), atol=1e-5)
     with pytest.raises(ValueError, match="references"):
         ssim_to_references(x, y[:2])
+
+
+def test_cosine_schedule_falls_from_lr_to_its_floor_and_constant_stays():
+    from pml_sumo.training.train_forward import COSINE_FLOOR, TrainConfig, scheduled_lr
+
+    cosine = TrainConfig(lr=1e-3, lr_schedule="cosine")
+    rates = [scheduled_lr(cosine, s, 50) for s in range(50)]
+    assert rates[0] == pytest.approx(1e-3) and rates[-1] == pytest.approx(COSINE_FLOOR * 1e-3)
+    assert all(a > b for a, b in zip(rates, rates[1:]))               # strictly falling
+    assert rates[25] == pytest.approx(1e-3 * (COSINE_FLOOR + (1 - COSINE_FLOOR) * 0.5), rel=0.05)
+    assert {scheduled_lr(TrainConfig(lr=1e-3), s, 50) for s in range(50)} == {1e-3}
+    with pytest.raises(ConfigError, match="lr_schedule 'step'"):
+        TrainConfig(lr_schedule="step")
+
+
+def test_runs_from_before_the_schedule_option_still_resume():
+    """A constant-schedule run's inputs carry no `lr_schedule` (as cards written before it), a
+    cosine one's do (so a resume across schedules is refused)."""
+    from pml_sumo.models.checkpoint import resume_inputs
+    from pml_sumo.training.train_forward import TrainConfig
+
+    assert "lr_schedule" not in resume_inputs("f", TrainConfig())["train"]
+    assert resume_inputs("f", TrainConfig(lr_schedule="cosine"))["train"]["lr_schedule"] == "cosine"
