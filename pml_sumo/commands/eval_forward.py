@@ -32,7 +32,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="dataset or corpus folders (a corpus is scored per member network)")
     parser.add_argument("--max-pairs", type=int, default=1000, help="pairs scored per dataset")
     parser.add_argument("--no-ceiling", action="store_true", help="skip the exact-simulator ceiling")
-    parser.add_argument("--grid", type=Path, default=None, help="PNG grid file (default: MODEL/predictions.png)")
+    parser.add_argument("--grid", type=Path, default=None,
+                        help="PNG grid file (default: predictions_MODEL.png in the current folder; never written "
+                             "into a model's folder unless named)")
     parser.add_argument("--csv", type=Path, default=None, help="also write the table as CSV")
     parser.add_argument("--write-card", action="store_true",
                         help="record the table and the forward-pass time per candidate in the model's card")
@@ -51,12 +53,14 @@ def run(args: argparse.Namespace) -> int:
         model, card = load_forward_model(model_dir)
         # the exact simulator's ceiling does not depend on the model: computed once per set of scored pairs
         first = tables[0][2] if tables else None
-        table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=False)
-        if not args.no_ceiling:
-            if first is not None and list(first["split"]) == list(table["split"]):
+        reuse = first is not None and not args.no_ceiling
+        table = evaluate_forward(model, card, args.data, args.max_pairs,
+                                 ceiling=not args.no_ceiling and not reuse, progress=True)
+        if reuse:
+            if list(first["split"]) == list(table["split"]):
                 table["identifiability_exact_sim"] = first["identifiability_exact_sim"].to_numpy()
-            else:
-                table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=True)
+            else:  # other pairs scored (another model's own held-out places): its own ceiling
+                table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=True, progress=True)
         table.insert(0, "model", f"{model_dir.parent.name}/{model_dir.name}" if model_dir.name in ("best", "last")
                      else model_dir.name)
         tables.append((model_dir, model, table))
@@ -92,7 +96,9 @@ def _model_dir(value: Path) -> Path:
 
 
 def _grid_path(grid: Path | None, model_dir: Path, n_models: int) -> Path:
-    """--grid (with the model's name added when several models are compared), else MODEL/predictions.png."""
+    """--grid (with the model's name added when several models are compared), else
+    predictions_MODEL.png in the current folder (a model's own folder, shipped ones included, is left as it is)."""
     if grid is None:
-        return Path(model_dir) / "predictions.png"
+        name = f"{model_dir.parent.name}_{model_dir.name}" if model_dir.name in ("best", "last") else model_dir.name
+        return Path(f"predictions_{name}.png")
     return grid if n_models == 1 else grid.with_name(f"{grid.stem}_{model_dir.name}{grid.suffix}")

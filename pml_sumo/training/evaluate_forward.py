@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
 import torch
+from tqdm import tqdm
 
 from pml_sumo.data.corpus import is_corpus, member_dirs
 from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
@@ -78,8 +79,10 @@ def family_table(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: list[Path],
-                     max_pairs: int = 1000, seed: int = 0, ceiling: bool = True) -> pd.DataFrame:
-    """One row per dataset: the training town is scored on its held-out places only."""
+                     max_pairs: int = 1000, seed: int = 0, ceiling: bool = True,
+                     progress: bool = False) -> pd.DataFrame:
+    """One row per dataset: the training town is scored on its held-out places only (`progress`: a
+    bar over the datasets on stderr)."""
     if isinstance(max_pairs, bool) or not isinstance(max_pairs, int) or max_pairs < 1:
         raise ConfigError(f"max_pairs={max_pairs!r} must be a positive integer")
     size = int(model.config.image_size_px)
@@ -93,7 +96,7 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
                               f"expects {size} px; collect it with --image-size {size}")
     rows = []
     held = set((card.get("data") or {}).get("held_out_sections") or [])
-    for d in data_dirs:
+    for d in tqdm(data_dirs, desc=f"eval-forward {model_name(card)}", unit="dataset", disable=not progress):
         d = Path(d)
         meta = metas[str(d)]
         arrays = load_arrays(d, ("obs", "future", "steering"))
@@ -116,6 +119,12 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
             row["identifiability_exact_sim"] = exact_identifiability(d, manifest.iloc[idx], arrays["future"][idx])
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def model_name(card: dict[str, Any]) -> str:
+    """A short name for progress lines: the training command's --out, else the model type."""
+    command = str(card.get("command", "")).split()
+    return command[command.index("--out") + 1] if "--out" in command[:-1] else str(card.get("model_type", "model"))
 
 
 def time_per_candidate_ms(model: torch.nn.Module, candidates: int = 21, repeats: int = 20) -> dict[str, Any]:

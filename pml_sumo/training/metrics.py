@@ -4,6 +4,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from pml_sumo.models.forward import ForwardModel
+from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.utils.ssim import ssim_batch
 
 DEFAULT_CANDIDATES = np.round(np.linspace(-1.0, 1.0, 21), 2)
@@ -16,9 +18,12 @@ def forward_metrics(model: torch.nn.Module, obs: torch.Tensor, steering: torch.T
     """SSIM of predictions and of the copy baseline against the true future, and identifiability.
 
     Identifiability: the fraction of pairs whose best-matching candidate (by SSIM of its prediction
-    to the true future) lies within one grid step of the true steering.
+    to the true future) lies within one grid step of the true steering. A `ForwardModel` is scored
+    through its fp32 inference form (the planner's; equal within 1e-5, several times faster).
     """
     model.eval()
+    if isinstance(model, ForwardModel):
+        model = InferenceForwardModel(model)
     cands = torch.as_tensor(candidates, dtype=torch.float32)
     step = float(np.min(np.diff(np.sort(candidates)))) + 1e-6
     crop = crop_rows or slice(None)
