@@ -29,6 +29,7 @@ import numpy as np
 import torch
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
+from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
@@ -100,6 +101,9 @@ class PlannerConfig:
     ego's cross-section that bends as its lane does: the mean curvature of its track from one
     look-ahead ahead of it over this distance (keyed on a 10 % radius grid; a lane bending less than
     1/500 m is straight); 0 = the paper's straight road everywhere.
+    search: 'all' imagines every candidate; 'ladder' a coarse-to-fine subset (every
+    `search_stride`-th, then halving strides around the best; `candidate_search`): 11 of 21
+    with stride 4, the others' scores +inf in the decision.
     bend_windows_m: instead, the road bends piece by piece: between each two edges (metres from
     the look-ahead point) as the track does there on average, the last piece's bend holding on.
     """
@@ -117,6 +121,8 @@ class PlannerConfig:
     chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // K)
     bend_ahead_m: float = 0.0  # > 0: lane preferences bend as the ego's lane does over this distance
     bend_windows_m: tuple[float, ...] = ()   # or piece by piece: edges of windows ahead (e.g. 0, 5, 10, 20)
+    search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
+    search_stride: int = 4   # the ladder's first stride (a power of two)
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -132,6 +138,12 @@ class PlannerConfig:
             raise ConfigError(f"crop_top_frac={self.crop_top_frac} must lie in [0, 0.9)")
         if self.refine and np.any(np.diff(c) <= 0):
             raise ConfigError("refine=True needs candidates in ascending order")
+        if self.search not in SEARCHES:
+            raise ConfigError(f"search {self.search!r} is not one of {list(SEARCHES)}")
+        if self.search == "ladder":
+            check_stride(self.search_stride)
+            if np.any(np.diff(c) <= 0):
+                raise ConfigError("search='ladder' needs candidates in ascending order")
         if self.median_filter_px and (self.median_filter_px < 3 or self.median_filter_px % 2 == 0):
             raise ConfigError(f"median_filter_px={self.median_filter_px} must be 0 (off) or an odd size >= 3")
         if self.chunk_images < 1:
@@ -148,8 +160,9 @@ class PlannerConfig:
 
 
 class Decision:
-    """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM), chosen `(B,)`, and, built
-    only when read, imagined `(B, K, H, W)` and preferences `(B, H, W)` as uint8. `rows`: the egos
+    """The last decision: candidates `(K,)`, scores `(B, K)` (1 - SSIM; +inf for candidates a
+    ladder search did not imagine), chosen `(B,)`, and, built only when read, imagined
+    `(B, K, H, W)` (zero where not imagined) and preferences `(B, H, W)` as uint8. `rows`: the egos
     decided for among `n_egos` (None: all); the others read as nan scores and zero images."""
 
     def __init__(self, candidates: np.ndarray, scores: np.ndarray, chosen: np.ndarray,
@@ -178,13 +191,27 @@ class Decision:
     @property
     def imagined(self) -> np.ndarray:
         if self._imagined is None:
-            self._imagined = _to_uint8(np.concatenate(self._chunks) if len(self._chunks) > 1 else self._chunks[0])
+            full = [_assembled(parts, len(self.candidates)) for parts in self._chunks]
+            self._imagined = full[0] if len(full) == 1 else np.concatenate(full)
             self._chunks = []
         return self._full(self._imagined, 0)
 
     @property
     def preferences(self) -> np.ndarray:
         return self._full(_to_uint8(self._prefs), 0)
+
+
+def _assembled(parts: list[tuple[np.ndarray | None, np.ndarray]], n_candidates: int) -> np.ndarray:
+    """One chunk's futures `(C, K, H, W)` uint8 from what was imagined: all candidates (index None),
+    or per-ego candidate indices `(C, M)` with their futures `(C, M, H, W)` (zero where none was)."""
+    if len(parts) == 1 and parts[0][0] is None:
+        return _to_uint8(parts[0][1])
+    first = parts[0][1]
+    out = np.zeros((first.shape[0], n_candidates, *first.shape[2:]), np.uint8)
+    rows = np.arange(first.shape[0])[:, None]
+    for index, futures in parts:
+        out[rows, index] = _to_uint8(futures)
+    return out
 
 
 def _to_uint8(images: np.ndarray) -> np.ndarray:
@@ -196,7 +223,8 @@ class Imaginer(Protocol):
     """Imagines the view H steps ahead under each covert steering value.
 
     exact: its futures are the simulator's own (an oracle); the planner then keeps preferences as
-    rendered instead of imagining them too.
+    rendered instead of imagining them too. The planner's ladder search also needs
+    `encode(obs)` and `imagine_encoded(encoded, candidates, index)` (both imaginers here have them).
     """
 
     exact: bool
@@ -233,6 +261,9 @@ class CovertActionPlanner(AgentBase):
             shapes.add(tuple(library.view.shape))
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
+        if (config or PlannerConfig()).search != "all" and not callable(getattr(imaginer, "imagine_encoded", None)):
+            raise ConfigError(f"search={config.search!r} needs an imaginer with encode() and imagine_encoded() "
+                              f"({type(imaginer).__name__} has not; valid: search='all')")
         self.imaginer = imaginer
         # keys: cross-sections (a library's, rendered for every section met), lane positions
         # (hand-picked images, with a library) or SUMO lane indices (without a library)
@@ -428,12 +459,27 @@ class CovertActionPlanner(AgentBase):
         chunks = []
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
-            imagined = self.imaginer(obs if chunk >= B else obs.select(part), self.candidates)
-            t_s = time.perf_counter()
-            sim = ssim_to_references(imagined[..., top:, :], prefs[part, top:, :])   # (C, K)
-            scores[part] = 1.0 - sim
-            t_score += time.perf_counter() - t_s
-            chunks.append(imagined)
+            part_obs = obs if chunk >= B else obs.select(part)
+            parts: list[tuple[np.ndarray | None, np.ndarray]] = []   # (candidate indices or None: all, futures)
+            if self.config.search == "all":
+                parts.append((None, self.imaginer(part_obs, self.candidates)))
+                t_s = time.perf_counter()
+                scores[part] = 1.0 - ssim_to_references(parts[0][1][..., top:, :], prefs[part, top:, :])
+                t_score += time.perf_counter() - t_s
+            else:
+                encoded = self.imaginer.encode(part_obs)
+
+                def score(index: np.ndarray) -> np.ndarray:
+                    nonlocal t_score
+                    futures = self.imaginer.imagine_encoded(encoded, self.candidates, index)
+                    parts.append((index, futures))
+                    t_s = time.perf_counter()
+                    out = 1.0 - ssim_to_references(futures[..., top:, :], prefs[part, top:, :])
+                    t_score += time.perf_counter() - t_s
+                    return out
+
+                scores[part] = ladder_scores(score, part_obs.n_egos, K, self.config.search_stride)
+            chunks.append(parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0
         self.timings["imagine_s"] += t2 - t1 - t_score
@@ -516,9 +562,20 @@ class LearnedImaginer:
         self.model.to(self.device)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
+        return self.imagine_encoded(self.encode(obs), candidates)
+
+    def encode(self, obs: Observation) -> tuple[torch.Tensor, torch.Tensor]:
+        """What every candidate's future of these egos shares: the encoder's terms."""
         with torch.inference_mode():
             x = torch.from_numpy(obs.masks).to(self.device).float().div_(255.0)[:, None]   # (B, 1, H, W)
-            out = self.model.imagine(x, torch.from_numpy(candidates).to(self.device))      # (B, K, H, W)
+            return self.model.feature_terms(x)
+
+    def imagine_encoded(self, encoded: tuple[torch.Tensor, torch.Tensor], candidates: np.ndarray,
+                        index: np.ndarray | None = None) -> np.ndarray:
+        """Futures `(B, M, H, W)` of `encode`d egos: all candidates `(K,)`, or `index (B, M)` into them."""
+        with torch.inference_mode():
+            idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
+            out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device), idx)
         return out.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
@@ -558,10 +615,20 @@ class ExactImaginer:
         self.control_period_s = control_period_s
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
-        B, K = obs.n_egos, len(candidates)
-        futures = self.future(None, np.repeat(obs.states, K, axis=0),        # (B*K, H, W)
-                              np.tile(candidates.astype(float), B), obs.bicycle)
-        return futures.reshape(B, K, *futures.shape[1:])
+        return self.imagine_encoded(self.encode(obs), candidates)
+
+    def encode(self, obs: Observation) -> Observation:
+        """The exact simulator needs the egos' states: the observation itself."""
+        return obs
+
+    def imagine_encoded(self, obs: Observation, candidates: np.ndarray, index: np.ndarray | None = None) -> np.ndarray:
+        """Futures `(B, M, H, W)`: all candidates `(K,)`, or `index (B, M)` into them."""
+        B = obs.n_egos
+        steering = (np.broadcast_to(candidates, (B, len(candidates))) if index is None
+                    else np.asarray(candidates)[np.asarray(index)]).astype(float)
+        M = steering.shape[1]
+        futures = self.future(None, np.repeat(obs.states, M, axis=0), steering.reshape(-1), obs.bicycle)
+        return futures.reshape(B, M, *futures.shape[1:])
 
     def future(self, masks: np.ndarray | None, states: np.ndarray, steering: np.ndarray, bicycle: Any) -> np.ndarray:
         """The exact future `(B, H, W)` float of poses `states (B, 4)` under one steering each."""

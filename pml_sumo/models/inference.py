@@ -257,11 +257,25 @@ class InferenceForwardModel(nn.Module):
     def forward(self, obs: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:
         return self.decode(self.encode(obs), steering)
 
+    def feature_terms(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The per-ego part of the first up block `(B, C, b, b)` x 2 for masks `(B, 1, H, W)`:
+        computed once per decision, whichever candidates are then decoded."""
+        return self.first_up.feature_terms(self.encode(obs))
+
+    def decode_candidates(self, terms: tuple[torch.Tensor, torch.Tensor], candidates: torch.Tensor,
+                          index: torch.Tensor | None = None) -> torch.Tensor:
+        """Futures `(B, M, H, W)` from `feature_terms`: every candidate `(K,)` for every ego (M = K),
+        or each ego's own candidates `index (B, M)` into them."""
+        body_f, res_f = terms                                           # (B, C, b, b)
+        body_a, res_a = self._candidate_terms(candidates)               # (K, C, b, b)
+        if index is None:
+            body, res = body_f[:, None] + body_a[None], res_f[:, None] + res_a[None]
+        else:
+            body, res = body_f[:, None] + body_a[index], res_f[:, None] + res_a[index]
+        B, M = body.shape[:2]
+        out = self._decode_terms(body.flatten(0, 1), res.flatten(0, 1))
+        return out.reshape(B, M, *out.shape[-2:])
+
     def imagine(self, obs: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
         """Futures `(B, K, H, W)` for masks `(B, 1, H, W)` and candidates `(K,)`."""
-        body_f, res_f = self.first_up.feature_terms(self.encode(obs))   # (B, C, b, b)
-        body_a, res_a = self._candidate_terms(candidates)               # (K, C, b, b)
-        B, K = body_f.shape[0], body_a.shape[0]
-        out = self._decode_terms((body_f[:, None] + body_a[None]).flatten(0, 1),
-                                 (res_f[:, None] + res_a[None]).flatten(0, 1))
-        return out.reshape(B, K, *out.shape[-2:])
+        return self.decode_candidates(self.feature_terms(obs), candidates)

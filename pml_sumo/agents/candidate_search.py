@@ -1,0 +1,48 @@
+"""Which covert actions the planner imagines: all of them, or a ladder search over their sorted list.
+
+The ladder search scores every `stride`-th candidate (counted from the middle one, plus both ends),
+then, halving the stride each time, the two candidates `stride` places either side of each ego's
+best so far, down to the immediate neighbours. With 21 candidates and stride 4 it imagines 11
+futures per ego instead of 21; it finds the same best candidate wherever the score falls and rises
+once between coarse candidates, and is a different rule where it does not (which is why the
+default is chosen by driving, `docs/generalisation.md`).
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from pml_sumo.errors import ConfigError
+
+SEARCHES = ("all", "ladder")
+
+
+def check_stride(stride: int) -> None:
+    """A ladder stride is a power of two >= 2."""
+    if isinstance(stride, bool) or not isinstance(stride, int) or stride < 2 or stride & (stride - 1):
+        raise ConfigError(f"search_stride={stride!r} must be a power of two >= 2 (2, 4, 8, ...)")
+
+
+def coarse_indices(n_candidates: int, stride: int) -> np.ndarray:
+    """Indices of the first rung: every `stride`-th counted from the middle one, and both ends."""
+    mid = (n_candidates - 1) // 2
+    return np.array(sorted(set(range(mid % stride, n_candidates, stride)) | {0, n_candidates - 1}))
+
+
+def ladder_scores(score: Callable[[np.ndarray], np.ndarray], n_egos: int, n_candidates: int,
+                  stride: int) -> np.ndarray:
+    """Scores `(B, K)` (lower is better; +inf where not imagined) from `score(index (B, M)) -> (B, M)`,
+    called once per rung with each ego's candidate indices."""
+    check_stride(stride)
+    rows = np.arange(n_egos)[:, None]
+    scores = np.full((n_egos, n_candidates), np.inf, np.float32)
+    index = np.broadcast_to(coarse_indices(n_candidates, stride), (n_egos, len(coarse_indices(n_candidates, stride))))
+    scores[rows, index] = score(np.ascontiguousarray(index))
+    step = stride
+    while step > 1:
+        step //= 2
+        best = scores.argmin(axis=1)
+        index = np.clip(np.stack([best - step, best + step], axis=1), 0, n_candidates - 1)
+        scores[rows, index] = score(index)
+    return scores
