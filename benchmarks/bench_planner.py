@@ -8,7 +8,9 @@ each including the SSIM scoring, as milliseconds and as ratios to the naive loop
 decisions through the planner itself (`CovertActionPlanner.act`, one ego on village B): the
 paper-style lane preference, the `pml-tuned` settings (imagined lane preferences, fine
 candidates, near-field SSIM) and the `pml-route` settings (route view rendered, and imagined by
-the model once more, every decision). Untrained weights: speed does not depend on them.
+the model once more, every decision; today's default `pml`), each with every candidate imagined
+and with the ladder search (`PlannerConfig.search`). Untrained weights: speed does not depend on
+them.
 
     python benchmarks/bench_planner.py [--threads N] [--repeats R]
 """
@@ -86,7 +88,9 @@ def main() -> None:
     town = load_town("village")
     variant = town.variant("B", 0)
     path = ReferencePath.from_polyline(variant.centreline_xyz)
-    print(f"{'model':8s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml-route':>10s}   (whole act(), village B, one ego)")
+    print(f"{'model':8s} {'search':7s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml':>10s}   "
+          "(whole act(), village B, one ego; pml: the route's view ahead, imagined, as pml-route)")
+    styles = {"paper-style": {}, "pml-tuned": TUNED_PLANNER, "pml": ROUTE_PLANNER}
     for name, (model, n) in planners.items():
         view = EgoView(town, image_size_px=n)
         i = int(60.0 / path.spacing_m)
@@ -95,14 +99,18 @@ def main() -> None:
                           (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(),
                           masks=view.render(state))
         imaginer = LearnedImaginer(model)
-        lane = CovertActionPlanner(imaginer, {0: obs.masks[0]}, ego_view=view)
-        tuned = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=PlannerConfig(**TUNED_PLANNER), ego_view=view)
-        route = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=PlannerConfig(**ROUTE_PLANNER), ego_view=view)
         r = max(3, args.repeats // (4 if n > 100 else 1))
-        t_lane, t_tuned, t_route = (median_ms(lambda p=p: p.act(obs), r) for p in (lane, tuned, route))
-        print(f"{name + ' ' + str(n):8s} {t_lane:10.1f}ms {t_tuned:8.1f}ms {t_route:8.1f}ms   "
-              f"x{t_tuned / t_lane:.2f}, x{t_route / t_lane:.2f} vs paper-style")
-
+        times = {}
+        for search in ("all", "ladder"):
+            for style, settings in styles.items():
+                cfg = PlannerConfig(**{**settings, "search": search})
+                planner = CovertActionPlanner(imaginer, {0: obs.masks[0]}, config=cfg, ego_view=view)
+                times[search, style] = median_ms(lambda p=planner: p.act(obs), r)
+            t = [times[search, s] for s in styles]
+            print(f"{name + ' ' + str(n):8s} {search:7s} {t[0]:10.1f}ms {t[1]:8.1f}ms {t[2]:8.1f}ms   "
+                  f"x{t[1] / t[0]:.2f}, x{t[2] / t[0]:.2f} vs paper-style"
+                  + ("" if search == "all" else "; vs search 'all': " + ", ".join(
+                      f"x{times['all', s] / times['ladder', s]:.2f}" for s in styles)))
 
 if __name__ == "__main__":
     main()
