@@ -37,8 +37,8 @@ def ladder_scores(score: Callable[[np.ndarray], np.ndarray], n_egos: int, n_cand
     check_stride(stride)
     rows = np.arange(n_egos)[:, None]
     scores = np.full((n_egos, n_candidates), np.inf, np.float32)
-    index = np.broadcast_to(coarse_indices(n_candidates, stride), (n_egos, len(coarse_indices(n_candidates, stride))))
-    scores[rows, index] = score(np.ascontiguousarray(index))
+    index = np.tile(coarse_indices(n_candidates, stride), (n_egos, 1))
+    scores[rows, index] = score(index)
     step = stride
     while step > 1:
         step //= 2
