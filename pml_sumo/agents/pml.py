@@ -12,7 +12,8 @@ on any lane of any network, following the route's lanes), or from hand-picked PN
 the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
 The registered agents are the same planner with settings: `pml` with `ROUTE_PLANNER` (the road's
-own view along the route, imagined; fine candidates; `pml-route` is its earlier name), `pml-road`
+own view along the route, imagined; a ladder search over 21 fine candidates; `pml-all` imagines
+every one, as `pml-route`, its session-7 name, did), `pml-road`
 with `ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
 `TUNED_PLANNER` (imagined lane preferences, fine candidates, near-field SSIM).
 """
@@ -742,8 +743,11 @@ ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0
 # the default `pml` and `oracle-pml` (chosen on validation networks of seeds 2 and 3 against
 # ROAD_PLANNER; docs/generalisation.md): the road's own view one look-ahead along the route, as
 # the imaginer predicts it from the on-route pose; `make_pml` called directly keeps the paper's
-# rule (straight-road preferences, candidates -1 .. 1 by 0.1)
-ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
+# rule (straight-road preferences, candidates -1 .. 1 by 0.1). Since session 8 it imagines a ladder
+# of 11 of the 21 candidates (`candidate_search`; one validation variant fewer than every candidate,
+# about twice as fast); `pml-all` (earlier `pml-route`) imagines every one
+ROUTE_PLANNER_ALL = dict(preference="route", imagined_preference=True, candidates="fine")
+ROUTE_PLANNER = dict(ROUTE_PLANNER_ALL, search="ladder", search_stride=4)
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
 # on the near field (the bottom 55 % of the image)
 TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
@@ -761,7 +765,8 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
 register_agent("pml", planner_variant(make_pml, ROUTE_PLANNER),
                "PML planner: learned forward model (the generalist, trained on procedural networks and "
                "highway), covert actions scored by 1 - SSIM against the road's own view one look-ahead "
-               "along the ego's route, as the model imagines it", contract_kwargs=lambda: {"town": "village"})
+               "along the ego's route, as the model imagines it; a ladder of 11 of 21 candidates imagined",
+               contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-road", planner_variant(make_pml, ROAD_PLANNER),
                "PML against a synthetic road of the ego's cross-section, bending as its lane does ahead "
                "(no view of the network itself)", contract_kwargs=lambda: {"town": "village"})
@@ -775,9 +780,12 @@ register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
 register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
                "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
-        ("pml-route", make_pml, ROUTE_PLANNER, "pml's earlier name (the same settings: the route's view ahead "
-                                               "as preference, imagined by the model too; fine candidates)"),
-        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "oracle-pml's earlier name (the same settings)"),
+        ("pml-all", make_pml, ROUTE_PLANNER_ALL, "pml imagining every one of its 21 candidates (pml imagines a "
+                                                 "ladder of 11)"),
+        ("oracle-pml-all", make_oracle, ROUTE_PLANNER_ALL, "pml-all imagining with the exact simulator (ceiling)"),
+        ("pml-route", make_pml, ROUTE_PLANNER_ALL, "pml's name in session 7 (the settings of then: the route's view "
+                                                   "ahead, imagined; every fine candidate; = pml-all)"),
+        ("oracle-pml-route", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml's name in session 7 (= oracle-pml-all)"),
         ("pml-tuned", make_pml, TUNED_PLANNER, "PML with the paper's lane preferences imagined by the model, "
                                                "fine candidates, near-field SSIM"),
         ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, "pml-tuned imagining with the exact simulator (ceiling)")):

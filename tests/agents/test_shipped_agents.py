@@ -1,6 +1,8 @@
 """The shipped models drive: BC on a short village track, the paper-style PML on a multi-lane highway lane."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 from pml_sumo.agents.base import make_agent
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.views.ego_view import episode_renderer
@@ -53,7 +55,10 @@ def test_pml_prefers_the_roads_view_pml_road_bends_and_the_paper_agents_keep_the
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
     pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
-    assert pml.config == oracle.config == make_agent("pml-route", town=village).config
+    assert pml.config == oracle.config and pml.config.search == "ladder"
+    every = make_agent("pml-all", town=village).config
+    assert every == make_agent("pml-route", town=village).config and every.search == "all"
+    assert replace(every, search="ladder") == pml.config                # the search is all that differs
     assert pml.config.preference == "route" and pml.config.imagined_preference
     assert pml.config.candidates == FINE_CANDIDATES
     road, road_oracle = make_agent("pml-road", town=village), make_agent("oracle-pml-road", town=village)
