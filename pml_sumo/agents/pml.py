@@ -745,7 +745,9 @@ ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0
 # the imaginer predicts it from the on-route pose; `make_pml` called directly keeps the paper's
 # rule (straight-road preferences, candidates -1 .. 1 by 0.1). Since session 8 it imagines a ladder
 # of 11 of the 21 candidates (`candidate_search`; one validation variant fewer than every candidate,
-# about twice as fast); `pml-all` (earlier `pml-route`) imagines every one
+# about twice as fast); `pml-all` (earlier `pml-route`) imagines every one, as `oracle-pml` does
+# (with the exact simulator's crisper scores the ladder completed 108 of 115 validation variants,
+# every candidate 111)
 ROUTE_PLANNER_ALL = dict(preference="route", imagined_preference=True, candidates="fine")
 ROUTE_PLANNER = dict(ROUTE_PLANNER_ALL, search="ladder", search_stride=4)
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
@@ -775,14 +777,18 @@ register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_mode
                "candidates -1 .. 1 by 0.1", contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-straight", make_pml, "pml's generalist model with the paper's rule (straight-road preferences, "
                "candidates -1 .. 1 by 0.1)", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
-               "pml imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER_ALL),
+               "pml imagining with the exact simulator, every candidate (ceiling; the ladder misses "
+               "narrow dips of the exact scores)", contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
                "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
         ("pml-all", make_pml, ROUTE_PLANNER_ALL, "pml imagining every one of its 21 candidates (pml imagines a "
                                                  "ladder of 11)"),
-        ("oracle-pml-all", make_oracle, ROUTE_PLANNER_ALL, "pml-all imagining with the exact simulator (ceiling)"),
+        ("oracle-pml-all", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml (every candidate; its name in session 8's "
+                                                           "first suite run)"),
+        ("oracle-pml-ladder", make_oracle, ROUTE_PLANNER, "pml's exact rule: the ladder search with the exact "
+                                                          "simulator"),
         ("pml-route", make_pml, ROUTE_PLANNER_ALL, "pml's name in session 7 (the settings of then: the route's view "
                                                    "ahead, imagined; every fine candidate; = pml-all)"),
         ("oracle-pml-route", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml's name in session 7 (= oracle-pml-all)"),

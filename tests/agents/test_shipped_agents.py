@@ -55,9 +55,9 @@ def test_pml_prefers_the_roads_view_pml_road_bends_and_the_paper_agents_keep_the
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
     pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
-    assert pml.config == oracle.config and pml.config.search == "ladder"
+    assert pml.config.search == "ladder" and oracle.config.search == "all"
     every = make_agent("pml-all", town=village).config
-    assert every == make_agent("pml-route", town=village).config and every.search == "all"
+    assert every == make_agent("pml-route", town=village).config == oracle.config
     assert replace(every, search="ladder") == pml.config                # the search is all that differs
     assert pml.config.preference == "route" and pml.config.imagined_preference
     assert pml.config.candidates == FINE_CANDIDATES
