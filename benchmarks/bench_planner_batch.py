@@ -27,6 +27,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--egos", type=int, default=48)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--stride", type=int, default=4, help="the ladder's first stride")
     ap.add_argument("--search", choices=("all", "ladder", "both"), default="both",
                     help="imagine every candidate, a ladder of them (stride 4: 11 of 21), or each in turn")
     args = ap.parse_args()
@@ -61,7 +62,7 @@ def main() -> None:
                 if search == "all":
                     score(None)
                 else:
-                    ladder_scores(score, len(refs), len(cands), 4)
+                    ladder_scores(score, len(refs), len(cands), args.stride)
         return t["img"], t["ssim"]
 
     print(f"torch {torch.__version__}, 1 thread, {args.egos} egos, 21 candidates, {n} px")

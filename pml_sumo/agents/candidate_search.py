@@ -30,6 +30,11 @@ def coarse_indices(n_candidates: int, stride: int) -> np.ndarray:
     return np.array(sorted(set(range(mid % stride, n_candidates, stride)) | {0, n_candidates - 1}))
 
 
+def ladder_size(n_candidates: int, stride: int) -> int:
+    """Futures the ladder imagines per ego (at most; clipped rungs at the ends repeat some)."""
+    return len(coarse_indices(n_candidates, stride)) + 2 * (stride.bit_length() - 1)
+
+
 def ladder_scores(score: Callable[[np.ndarray], np.ndarray], n_egos: int, n_candidates: int,
                   stride: int) -> np.ndarray:
     """Scores `(B, K)` (lower is better; +inf where not imagined) from `score(index (B, M)) -> (B, M)`,

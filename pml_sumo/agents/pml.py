@@ -30,7 +30,7 @@ import numpy as np
 import torch
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
-from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores
+from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores, ladder_size
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
@@ -119,7 +119,7 @@ class PlannerConfig:
     command_mode: str = "route_views"
     lookahead_s: float = 0.0
     refine: bool = False
-    chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // K)
+    chunk_images: int = 256   # futures imagined and scored together (egos per chunk: chunk_images // futures per ego)
     bend_ahead_m: float = 0.0  # > 0: lane preferences bend as the ego's lane does over this distance
     bend_windows_m: tuple[float, ...] = ()   # or piece by piece: edges of windows ahead (e.g. 0, 5, 10, 20)
     search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
@@ -294,6 +294,12 @@ class CovertActionPlanner(AgentBase):
     def reset(self, n_egos: int) -> None:
         self.last = None
 
+    @property
+    def _futures_per_ego(self) -> int:
+        """Futures one decision imagines per ego: every candidate, or the ladder's rungs."""
+        K = len(self.candidates)
+        return K if self.config.search == "all" else min(K, ladder_size(K, self.config.search_stride))
+
     def preference_for(self, obs: Observation) -> np.ndarray:
         """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view;
         with `preference='route'` the view from its route one look-ahead ahead."""
@@ -455,7 +461,7 @@ class CovertActionPlanner(AgentBase):
         t_score = 0.0
         B, K = obs.n_egos, len(self.candidates)
         top = int(round(self.config.crop_top_frac * prefs.shape[-2]))
-        chunk = max(1, self.config.chunk_images // K)
+        chunk = max(1, self.config.chunk_images // self._futures_per_ego)
         scores = np.empty((B, K), np.float32)
         chunks = []
         for lo in range(0, B, chunk):

@@ -82,3 +82,9 @@ def test_learned_ladder_decision_scores_its_futures_as_the_full_search_does(k):
     np.testing.assert_allclose(ladder.last.scores[seen], full.last.scores[seen], atol=1e-5)
     assert (ladder.last.imagined[~seen] == 0).all()
     assert np.abs(ladder.last.imagined[seen].astype(int) - full.last.imagined[seen]).max() <= 1
+
+
+def test_ladder_size_counts_the_futures_of_every_rung():
+    from pml_sumo.agents.candidate_search import ladder_size
+
+    assert ladder_size(21, 4) == 11 and ladder_size(21, 2) == 13 and ladder_size(21, 8) == 11
