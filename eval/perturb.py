@@ -23,9 +23,9 @@ from pml_sumo.driving.interface import Agent, Observation
 BLOB_RADIUS_FRACTION = 0.08   # occluding blob radius, as a fraction of the mask width
 
 
-def noise_generators(seed: int, episode_id: str) -> tuple[np.random.Generator, np.random.Generator]:
-    """Two independent generators (mask, steering) for one episode."""
-    tag = int.from_bytes(hashlib.sha1(episode_id.encode()).digest()[:8], "little")
+def noise_generators(seed: int, episode_key: str) -> tuple[np.random.Generator, np.random.Generator]:
+    """Two independent generators (mask, steering) for one episode (`Scenario.noise_key`)."""
+    tag = int.from_bytes(hashlib.sha1(episode_key.encode()).digest()[:8], "little")
     mask_ss, steer_ss = np.random.SeedSequence([int(seed), tag]).spawn(2)
     return np.random.default_rng(mask_ss), np.random.default_rng(steer_ss)
 
@@ -63,16 +63,16 @@ class PerturbedAgent:
     """An agent whose masks and steering are perturbed per ego (rows follow the tasks)."""
 
     def __init__(self, inner: Agent, perturbations: Sequence[Any], seeds: Sequence[int],
-                 episode_ids: Sequence[str]) -> None:
-        if not (len(perturbations) == len(seeds) == len(episode_ids)):
-            raise ValueError("one perturbation, seed and episode id per ego")
+                 episode_keys: Sequence[str]) -> None:
+        if not (len(perturbations) == len(seeds) == len(episode_keys)):
+            raise ValueError("one perturbation, seed and episode key per ego")
         self.inner = inner
         self.needs_masks = inner.needs_masks
         self.ego_view = inner.ego_view
         self.mask_size_px = inner.mask_size_px
         self.markings = inner.markings
         self.perturbations = list(perturbations)
-        gens = [noise_generators(s, e) for s, e in zip(seeds, episode_ids)]
+        gens = [noise_generators(s, e) for s, e in zip(seeds, episode_keys)]
         self._mask_rng = [g[0] for g in gens]
         self._steer_rng = [g[1] for g in gens]
         self._mask_rows = [i for i, p in enumerate(perturbations) if p.has_mask_noise]

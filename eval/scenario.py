@@ -270,9 +270,17 @@ class Scenario:
 
     def start_errors(self) -> tuple[float, float]:
         """`(lateral_offset_m, heading_error_rad)` of this episode's start: drawn from the seed
-        and the start's place (not the agent), zeros for `start="ideal"`."""
-        key = f"{self.suite}/{self.town}/{self.track}/{self.lane}/{self.start_offset_m:g}"
+        and the start's place (not the agent; a network file by its name, wherever it lies),
+        zeros for `start="ideal"`."""
+        key = f"{self.suite}/{town_label(self.town)}/{self.track}/{self.lane}/{self.start_offset_m:g}"
         return start_errors(self.seed, key, self.perturbation.start_spread, self.start)
+
+    @property
+    def noise_key(self) -> str:
+        """What this episode's perturbation noise is drawn from: its id with a network file named
+        by its file name, so that the same network in another folder draws the same noise."""
+        key = dict(self.key(), town=town_label(self.town))
+        return json.dumps(key, sort_keys=True, default=str)
 
     @property
     def episode_id(self) -> str:
@@ -292,6 +300,12 @@ class Scenario:
         """The town actually driven (a lane-width copy is a different network)."""
         w = self.perturbation.lane_width_m
         return self.town if w is None else f"{self.town}@{w:g}m"
+
+
+def town_label(town: str) -> str:
+    """A town as seeds see it: a built-in name as it is, a network file by its file name (so a
+    network's random starts and noise do not depend on the folder it was given from)."""
+    return Path(town).name if ("/" in town or "\\" in town or town.endswith((".xml", ".osm"))) else town
 
 
 @dataclass(frozen=True)

@@ -186,7 +186,7 @@ def run_batch(batch: Batch, worker: str | None = None) -> list[EpisodeOutput]:
     tasks = [make_task(town, sc, ego) for sc, ego in zip(batch.scenarios, ids)]
     wrapped = PerturbedAgent(agent, [s.perturbation for s in batch.scenarios],
                              [s.seed for s in batch.scenarios],
-                             [s.episode_id for s in batch.scenarios])
+                             [s.noise_key for s in batch.scenarios])
     rules = rules_for(first.suite)
     flows = ()
     if pert.traffic_veh_h > 0:

@@ -189,3 +189,15 @@ def test_curves_and_summary_from_rows():
     assert summary.loc["mp", "mean_success_pct"] == 75.0 and summary.loc["pml", "mean_success_pct"] == 50.0
     assert summary.loc["pml", "rel_error"] == pytest.approx(2.0) and summary.loc["mp", "rel_error"] == pytest.approx(1.0)
     assert summary.loc["pml", "rel_deviation"] == pytest.approx(2.0)
+
+
+def test_a_network_draws_the_same_starts_and_noise_from_any_folder():
+    """The suite's networks lie under each user's cache folder: their random starts and noise
+    must not depend on it (the episode id, which names result files, still may)."""
+    here = Scenario("/home/a/.cache/nets/random00_s0/random00_s0.net.xml", "B", 1, "mp", seed=3)
+    there = Scenario("nets/random00_s0/random00_s0.net.xml", "B", 1, "mp", seed=3)
+    other = Scenario("nets/random01_s1/random01_s1.net.xml", "B", 1, "mp", seed=3)
+    assert here.start_errors() == there.start_errors() != other.start_errors()
+    assert here.noise_key == there.noise_key != other.noise_key
+    assert here.episode_id != there.episode_id
+    assert Scenario("village", "B", 1, "mp", seed=3).noise_key != here.noise_key
