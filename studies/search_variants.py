@@ -2,7 +2,8 @@
 
 `pml-ladder-<S>`: the default `pml` (ROUTE_PLANNER) imagining a ladder of candidates with first
 stride S (`pml_sumo.agents.candidate_search`) instead of all 21; `oracle-pml-ladder-<S>`: the
-exact imaginer with it. Chosen on the validation networks (seeds 2 and 3), never on the suite's.
+exact imaginer with it; `pml-ladder-<S>-inner`: its first rung without the end candidates (+-1).
+Chosen on the validation networks (seeds 2 and 3), never on the suite's.
 """
 from __future__ import annotations
 
@@ -16,4 +17,7 @@ for _stride in (2, 4, 8):
                    contract_kwargs=lambda: {"town": "village"})
     register_agent(f"oracle-pml-ladder-{_stride}", planner_variant(make_oracle, _extra),
                    f"oracle-pml imagining a ladder of candidates (first stride {_stride})",
+                   contract_kwargs=lambda: {"town": "village"})
+    register_agent(f"pml-ladder-{_stride}-inner", planner_variant(make_pml, {**_extra, "search_ends": False}),
+                   f"pml-ladder-{_stride} without the end candidates in its first rung",
                    contract_kwargs=lambda: {"town": "village"})

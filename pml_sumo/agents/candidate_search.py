@@ -24,25 +24,26 @@ def check_stride(stride: int) -> None:
         raise ConfigError(f"search_stride={stride!r} must be a power of two >= 2 (2, 4, 8, ...)")
 
 
-def coarse_indices(n_candidates: int, stride: int) -> np.ndarray:
-    """Indices of the first rung: every `stride`-th counted from the middle one, and both ends."""
+def coarse_indices(n_candidates: int, stride: int, ends: bool = True) -> np.ndarray:
+    """Indices of the first rung: every `stride`-th counted from the middle one, and both ends
+    (`ends`; without them the ends are reached by the later rungs, when a coarse neighbour is best)."""
     mid = (n_candidates - 1) // 2
-    return np.array(sorted(set(range(mid % stride, n_candidates, stride)) | {0, n_candidates - 1}))
+    return np.array(sorted(set(range(mid % stride, n_candidates, stride)) | ({0, n_candidates - 1} if ends else set())))
 
 
-def ladder_size(n_candidates: int, stride: int) -> int:
+def ladder_size(n_candidates: int, stride: int, ends: bool = True) -> int:
     """Futures the ladder imagines per ego (at most; clipped rungs at the ends repeat some)."""
-    return len(coarse_indices(n_candidates, stride)) + 2 * (stride.bit_length() - 1)
+    return len(coarse_indices(n_candidates, stride, ends)) + 2 * (stride.bit_length() - 1)
 
 
 def ladder_scores(score: Callable[[np.ndarray], np.ndarray], n_egos: int, n_candidates: int,
-                  stride: int) -> np.ndarray:
+                  stride: int, ends: bool = True) -> np.ndarray:
     """Scores `(B, K)` (lower is better; +inf where not imagined) from `score(index (B, M)) -> (B, M)`,
     called once per rung with each ego's candidate indices."""
     check_stride(stride)
     rows = np.arange(n_egos)[:, None]
     scores = np.full((n_egos, n_candidates), np.inf, np.float32)
-    index = np.tile(coarse_indices(n_candidates, stride), (n_egos, 1))
+    index = np.tile(coarse_indices(n_candidates, stride, ends), (n_egos, 1))
     scores[rows, index] = score(index)
     step = stride
     while step > 1:

@@ -124,6 +124,7 @@ class PlannerConfig:
     bend_windows_m: tuple[float, ...] = ()   # or piece by piece: edges of windows ahead (e.g. 0, 5, 10, 20)
     search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
     search_stride: int = 4   # the ladder's first stride (a power of two)
+    search_ends: bool = True  # the ladder's first rung holds both end candidates too
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -298,7 +299,8 @@ class CovertActionPlanner(AgentBase):
     def _futures_per_ego(self) -> int:
         """Futures one decision imagines per ego: every candidate, or the ladder's rungs."""
         K = len(self.candidates)
-        return K if self.config.search == "all" else min(K, ladder_size(K, self.config.search_stride))
+        cfg = self.config
+        return K if cfg.search == "all" else min(K, ladder_size(K, cfg.search_stride, cfg.search_ends))
 
     def preference_for(self, obs: Observation) -> np.ndarray:
         """Preference `(B, H, W)` float for every ego: its lane position, or a route-command view;
@@ -485,7 +487,8 @@ class CovertActionPlanner(AgentBase):
                     t_score += time.perf_counter() - t_s
                     return out
 
-                scores[part] = ladder_scores(score, part_obs.n_egos, K, self.config.search_stride)
+                scores[part] = ladder_scores(score, part_obs.n_egos, K, self.config.search_stride,
+                                             self.config.search_ends)
             chunks.append(parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0

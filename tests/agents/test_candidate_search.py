@@ -88,3 +88,13 @@ def test_ladder_size_counts_the_futures_of_every_rung():
     from pml_sumo.agents.candidate_search import ladder_size
 
     assert ladder_size(21, 4) == 11 and ladder_size(21, 2) == 13 and ladder_size(21, 8) == 11
+
+
+def test_a_ladder_without_ends_still_reaches_them_from_a_coarse_neighbour():
+    from pml_sumo.agents.candidate_search import ladder_size
+
+    assert coarse_indices(21, 4, ends=False).tolist() == [2, 6, 10, 14, 18] and ladder_size(21, 4, False) == 9
+    for end in (0, 20):
+        truth = np.abs(np.arange(21) - end)[None].astype(np.float32)
+        scores = ladder_scores(lambda idx, t=truth: t[np.zeros_like(idx), idx], 1, 21, 4, ends=False)
+        assert scores.argmin() == end and np.isfinite(scores).sum() <= 9
