@@ -520,7 +520,8 @@ def refine_minimum(candidates: np.ndarray, scores: np.ndarray, best: np.ndarray)
     """Steering at the vertex of the parabola through the best score and its two neighbours.
 
     candidates `(K,)` sorted, scores `(B, K)`, best `(B,)` argmin. Where the best lies at an end of
-    the set, or the three scores are not convex, the best candidate itself.
+    the set, a neighbour was not imagined (+inf, a ladder search) or the three scores are not
+    convex, the best candidate itself.
     """
     out = candidates[best].copy()
     inner = (best > 0) & (best < len(candidates) - 1)
@@ -531,9 +532,11 @@ def refine_minimum(candidates: np.ndarray, scores: np.ndarray, best: np.ndarray)
     x0, x1, x2 = candidates[k - 1], candidates[k], candidates[k + 1]
     y0, y1, y2 = scores[rows, k - 1], scores[rows, k], scores[rows, k + 1]
     # vertex of the parabola through three points with uneven spacing
+    known = np.isfinite(y0) & np.isfinite(y2)
+    y0, y2 = np.where(known, y0, y1), np.where(known, y2, y1)
     num = (x1 - x0) ** 2 * (y1 - y2) - (x1 - x2) ** 2 * (y1 - y0)
     den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0)
-    ok = np.abs(den) > 1e-12
+    ok = known & (np.abs(den) > 1e-12)
     vertex = np.where(ok, x1 - 0.5 * num / np.where(ok, den, 1.0), x1)
     out[rows] = np.clip(vertex, x0, x2)
     return out

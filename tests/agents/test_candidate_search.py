@@ -98,3 +98,12 @@ def test_a_ladder_without_ends_still_reaches_them_from_a_coarse_neighbour():
         truth = np.abs(np.arange(21) - end)[None].astype(np.float32)
         scores = ladder_scores(lambda idx, t=truth: t[np.zeros_like(idx), idx], 1, 21, 4, ends=False)
         assert scores.argmin() == end and np.isfinite(scores).sum() <= 9
+
+
+def test_refining_keeps_the_best_candidate_where_a_neighbour_was_not_imagined():
+    from pml_sumo.agents.pml import refine_minimum
+
+    cands = np.linspace(-1, 1, 5)
+    scores = np.array([[np.inf, 0.5, 0.1, np.inf, 0.9], [0.9, 0.5, 0.1, 0.2, 0.9]], np.float32)
+    out = refine_minimum(cands, scores, scores.argmin(axis=1))
+    assert out[0] == cands[2] and np.isfinite(out).all() and cands[2] < out[1] < cands[3]
