@@ -28,6 +28,8 @@ def main() -> None:
     ap.add_argument("--egos", type=int, default=48)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--stride", type=int, default=4, help="the ladder's first stride")
+    ap.add_argument("--inner", action="store_true", help="the ladder's first rung without the end candidates "
+                                                         "(pml's: 9 of 21)")
     ap.add_argument("--search", choices=("all", "ladder", "both"), default="both",
                     help="imagine every candidate, a ladder of them (stride 4: 11 of 21), or each in turn")
     args = ap.parse_args()
@@ -62,7 +64,7 @@ def main() -> None:
                 if search == "all":
                     score(None)
                 else:
-                    ladder_scores(score, len(refs), len(cands), args.stride)
+                    ladder_scores(score, len(refs), len(cands), args.stride, not args.inner)
         return t["img"], t["ssim"]
 
     print(f"torch {torch.__version__}, 1 thread, {args.egos} egos, 21 candidates, {n} px")

@@ -12,7 +12,7 @@ on any lane of any network, following the route's lanes), or from hand-picked PN
 the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
 The registered agents are the same planner with settings: `pml` with `ROUTE_PLANNER` (the road's
-own view along the route, imagined; a ladder search over 21 fine candidates; `pml-all` imagines
+own view along the route, imagined; a ladder search over 21 fine candidates (9 imagined); `pml-all` imagines
 every one, as `pml-route`, its session-7 name, did), `pml-road`
 with `ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
 `TUNED_PLANNER` (imagined lane preferences, fine candidates, near-field SSIM).
@@ -104,7 +104,8 @@ class PlannerConfig:
     1/500 m is straight); 0 = the paper's straight road everywhere.
     search: 'all' imagines every candidate; 'ladder' a coarse-to-fine subset (every
     `search_stride`-th, then halving strides around the best; `candidate_search`): 11 of 21
-    with stride 4, the others' scores +inf in the decision.
+    with stride 4, 9 without the ends in the first rung (`search_ends=False`, `pml`'s), the
+    others' scores +inf in the decision.
     bend_windows_m: instead, the road bends piece by piece: between each two edges (metres from
     the look-ahead point) as the track does there on average, the last piece's bend holding on.
     """
@@ -756,12 +757,13 @@ ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0
 # ROAD_PLANNER; docs/generalisation.md): the road's own view one look-ahead along the route, as
 # the imaginer predicts it from the on-route pose; `make_pml` called directly keeps the paper's
 # rule (straight-road preferences, candidates -1 .. 1 by 0.1). Since session 8 it imagines a ladder
-# of 11 of the 21 candidates (`candidate_search`; one validation variant fewer than every candidate,
-# about twice as fast); `pml-all` (earlier `pml-route`) imagines every one, as `oracle-pml` does
+# of 9 of the 21 candidates (`candidate_search`, stride 4 without the ends in its first rung; one
+# validation variant fewer than every candidate, 113 vs 114 of 115); `pml-all` (earlier
+# `pml-route`) imagines every one, as `oracle-pml` does
 # (with the exact simulator's crisper scores the ladder completed 108 of 115 validation variants,
 # every candidate 111)
 ROUTE_PLANNER_ALL = dict(preference="route", imagined_preference=True, candidates="fine")
-ROUTE_PLANNER = dict(ROUTE_PLANNER_ALL, search="ladder", search_stride=4)
+ROUTE_PLANNER = dict(ROUTE_PLANNER_ALL, search="ladder", search_stride=4, search_ends=False)
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
 # on the near field (the bottom 55 % of the image)
 TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
@@ -779,7 +781,7 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
 register_agent("pml", planner_variant(make_pml, ROUTE_PLANNER),
                "PML planner: learned forward model (the generalist, trained on procedural networks and "
                "highway), covert actions scored by 1 - SSIM against the road's own view one look-ahead "
-               "along the ego's route, as the model imagines it; a ladder of 11 of 21 candidates imagined",
+               "along the ego's route, as the model imagines it; a ladder of 9 of 21 candidates imagined",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-road", planner_variant(make_pml, ROAD_PLANNER),
                "PML against a synthetic road of the ego's cross-section, bending as its lane does ahead "
@@ -796,7 +798,7 @@ register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
                "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
         ("pml-all", make_pml, ROUTE_PLANNER_ALL, "pml imagining every one of its 21 candidates (pml imagines a "
-                                                 "ladder of 11)"),
+                                                 "ladder of 9)"),
         ("oracle-pml-all", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml (every candidate; its name in session 8's "
                                                            "first suite run)"),
         ("oracle-pml-ladder", make_oracle, ROUTE_PLANNER, "pml's exact rule: the ladder search with the exact "
