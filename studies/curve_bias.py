@@ -26,7 +26,7 @@ import numpy as np
 import torch
 
 import pml_sumo
-from pml_sumo.agents.pml import ROUTE_PLANNER_ALL, make_oracle, make_pml
+from pml_sumo.agents.pml import ROUTE_PLANNER, make_oracle, make_pml
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.utils.ssim import ssim_batch
 from pml_sumo.views.ego_view import episode_renderer
@@ -75,7 +75,7 @@ def main() -> None:
     settings = {"default": {}, "crop 0.45": {"crop_top_frac": 0.45}, "refine": {"refine": True},
                 "curve views": {}, "fine candidates": {"candidates": "fine"},
                 "imagined preference": {"imagined_preference": True}, "route preference": {"preference": "route"},
-                "pml-route": dict(ROUTE_PLANNER_ALL)}
+                "pml-route": dict(ROUTE_PLANNER)}
     makers = {"pml": lambda t, **kw: make_pml(t, model_dir=args.model_dir, **kw), "oracle-pml": make_oracle}
     chosen = {k: v for k, v in settings.items() if args.settings is None or k in args.settings}
     for label in args.agents:

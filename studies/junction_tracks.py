@@ -4,7 +4,7 @@
   step with the ego's progress, looking one model horizon ahead;
 - turn view: one preference per command (the view 6 m into a turn of the town's J track);
 - none: lane preferences only;
-- taught route: `pml-route`'s settings (`ROUTE_PLANNER_ALL`: the views along the whole route, not just
+- taught route: `pml-route`'s settings (`ROUTE_PLANNER`: the views along the whole route, not just
   near junctions, imagined preferences, fine candidates, median filter);
 - tuned: route views near junctions, elsewhere `pml-tuned`'s settings (`TUNED_PLANNER`).
 
@@ -16,13 +16,13 @@ import argparse
 import torch
 
 import pml_sumo
-from pml_sumo.agents.pml import ROUTE_PLANNER_ALL, TUNED_PLANNER, make_oracle, make_pml
+from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, make_oracle, make_pml
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.views.ego_view import episode_renderer
 
 MODES = {"route views": dict(command_mode="route_views"), "turn view": dict(command_mode="turn_view"),
          "none": dict(use_route_commands=False),
-         "taught route": dict(ROUTE_PLANNER_ALL), "tuned": dict(TUNED_PLANNER)}
+         "taught route": dict(ROUTE_PLANNER), "tuned": dict(TUNED_PLANNER)}
 
 
 def main() -> None:

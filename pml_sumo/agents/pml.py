@@ -12,8 +12,8 @@ on any lane of any network, following the route's lanes), or from hand-picked PN
 the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
 The registered agents are the same planner with settings: `pml` with `ROUTE_PLANNER` (the road's
-own view along the route, imagined; a ladder search over 21 fine candidates (9 imagined); `pml-all` imagines
-every one, as `pml-route`, its session-7 name, did), `pml-road`
+own view along the route, imagined; fine candidates; `pml-route` is its earlier name, `pml-fast`
+the same with a ladder search over the candidates), `pml-road`
 with `ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
 `TUNED_PLANNER` (imagined lane preferences, fine candidates, near-field SSIM).
 """
@@ -755,15 +755,13 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
 ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0, 25.0))
 # the default `pml` and `oracle-pml` (chosen on validation networks of seeds 2 and 3 against
 # ROAD_PLANNER; docs/generalisation.md): the road's own view one look-ahead along the route, as
-# the imaginer predicts it from the on-route pose; `make_pml` called directly keeps the paper's
-# rule (straight-road preferences, candidates -1 .. 1 by 0.1). Since session 8 it imagines a ladder
-# of 9 of the 21 candidates (`candidate_search`, stride 4 without the ends in its first rung; one
-# validation variant fewer than every candidate, 113 vs 114 of 115); `pml-all` (earlier
-# `pml-route`) imagines every one, as `oracle-pml` does
-# (with the exact simulator's crisper scores the ladder completed 108 of 115 validation variants,
-# every candidate 111)
-ROUTE_PLANNER_ALL = dict(preference="route", imagined_preference=True, candidates="fine")
-ROUTE_PLANNER = dict(ROUTE_PLANNER_ALL, search="ladder", search_stride=4, search_ends=False)
+# the imaginer predicts it from the on-route pose, every fine candidate imagined; `make_pml`
+# called directly keeps the paper's rule (straight-road preferences, candidates -1 .. 1 by 0.1)
+ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
+# `pml-fast`: the same imagining a ladder of 11 of the 21 candidates (`candidate_search`, stride 4),
+# x1.55 the ego-decisions per second at scale; on validation one or two variants of 115 fewer than
+# every candidate, with the exact simulator three fewer (docs/generalisation.md)
+FAST_PLANNER = dict(ROUTE_PLANNER, search="ladder", search_stride=4)
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
 # on the near field (the bottom 55 % of the image)
 TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
@@ -781,7 +779,7 @@ def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str
 register_agent("pml", planner_variant(make_pml, ROUTE_PLANNER),
                "PML planner: learned forward model (the generalist, trained on procedural networks and "
                "highway), covert actions scored by 1 - SSIM against the road's own view one look-ahead "
-               "along the ego's route, as the model imagines it; a ladder of 9 of 21 candidates imagined",
+               "along the ego's route, as the model imagines it",
                contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-road", planner_variant(make_pml, ROAD_PLANNER),
                "PML against a synthetic road of the ego's cross-section, bending as its lane does ahead "
@@ -791,21 +789,19 @@ register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_mode
                "candidates -1 .. 1 by 0.1", contract_kwargs=lambda: {"town": "village"})
 register_agent("pml-straight", make_pml, "pml's generalist model with the paper's rule (straight-road preferences, "
                "candidates -1 .. 1 by 0.1)", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER_ALL),
-               "pml imagining with the exact simulator, every candidate (ceiling; the ladder misses "
-               "narrow dips of the exact scores)", contract_kwargs=lambda: {"town": "village"})
+register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
+               "pml imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
                "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
-        ("pml-all", make_pml, ROUTE_PLANNER_ALL, "pml imagining every one of its 21 candidates (pml imagines a "
-                                                 "ladder of 9)"),
-        ("oracle-pml-all", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml (every candidate; its name in session 8's "
-                                                           "first suite run)"),
-        ("oracle-pml-ladder", make_oracle, ROUTE_PLANNER, "pml's exact rule: the ladder search with the exact "
-                                                          "simulator"),
-        ("pml-route", make_pml, ROUTE_PLANNER_ALL, "pml's name in session 7 (the settings of then: the route's view "
+        ("pml-fast", make_pml, FAST_PLANNER, "pml imagining a ladder of 11 of its 21 candidates (x1.55 at scale; "
+                                             "a variant or two fewer of 115 on validation)"),
+        ("oracle-pml-fast", make_oracle, FAST_PLANNER, "pml-fast imagining with the exact simulator"),
+        ("pml-all", make_pml, ROUTE_PLANNER, "= pml (every candidate; its name in session 8's suite runs)"),
+        ("oracle-pml-all", make_oracle, ROUTE_PLANNER, "= oracle-pml (its name in session 8's first suite run)"),
+        ("pml-route", make_pml, ROUTE_PLANNER, "pml's name in session 7 (the same settings: the route's view "
                                                    "ahead, imagined; every fine candidate; = pml-all)"),
-        ("oracle-pml-route", make_oracle, ROUTE_PLANNER_ALL, "oracle-pml's name in session 7 (= oracle-pml-all)"),
+        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "oracle-pml's name in session 7 (the same settings)"),
         ("pml-tuned", make_pml, TUNED_PLANNER, "PML with the paper's lane preferences imagined by the model, "
                                                "fine candidates, near-field SSIM"),
         ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, "pml-tuned imagining with the exact simulator (ceiling)")):

@@ -55,10 +55,10 @@ def test_pml_prefers_the_roads_view_pml_road_bends_and_the_paper_agents_keep_the
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
     pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
-    assert pml.config.search == "ladder" and oracle.config.search == "all"
-    every = make_agent("pml-all", town=village).config
-    assert every == make_agent("pml-route", town=village).config == oracle.config
-    assert replace(every, search="ladder", search_ends=False) == pml.config   # the search is all that differs
+    assert pml.config == oracle.config == make_agent("pml-route", town=village).config
+    assert pml.config.search == "all"
+    fast = make_agent("pml-fast", town=village).config
+    assert replace(pml.config, search="ladder") == fast                    # the search is all that differs
     assert pml.config.preference == "route" and pml.config.imagined_preference
     assert pml.config.candidates == FINE_CANDIDATES
     road, road_oracle = make_agent("pml-road", town=village), make_agent("oracle-pml-road", town=village)
