@@ -7,11 +7,13 @@ from __future__ import annotations
 import argparse
 import os
 import re
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.runner import run_matrix
+from pml_sumo.eval.scenario import Matrix
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.procedural import make_networks
@@ -88,8 +90,11 @@ def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
     return lines
 
 
-def run_generalisation(args: argparse.Namespace) -> int:
-    """`pml-sumo evaluate --suite generalisation`: build the networks, run the matrix, report."""
+def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] | None = None,
+                       adjust: Callable[[Matrix], Matrix] | None = None) -> int:
+    """`pml-sumo evaluate --suite generalisation`: build the networks, run the matrix, report.
+    `matrix_options`: the command's other matrix keys (agent options and modules, perturbations,
+    dynamics, ...); `adjust`: a last change to the matrix (the command's `--device`)."""
     agents = list(args.agents or [REFERENCE_AGENT, "pml"])
     if REFERENCE_AGENT not in agents:
         raise ConfigError(f"the generalisation suite needs agent {REFERENCE_AGENT!r} (it decides which "
@@ -98,7 +103,10 @@ def run_generalisation(args: argparse.Namespace) -> int:
         raise ConfigError("--suite generalisation brings its own networks; drop --town")
     nets = suite_networks()
     matrix = build_matrix(args.config, towns=[str(p) for p in nets], tracks=args.tracks or list(SUITE_TRACKS),
-                          lanes=args.lanes, agents=agents, seeds=args.seeds, max_egos_per_session=args.max_egos)
+                          lanes=args.lanes, agents=agents, seeds=args.seeds, max_egos_per_session=args.max_egos,
+                          **(matrix_options or {}))
+    if adjust is not None:
+        matrix = adjust(matrix)
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers, address=args.address,
                     progress=not args.no_progress)
     lines = generalisation_lines(df)

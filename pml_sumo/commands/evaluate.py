@@ -167,14 +167,19 @@ def _run(args: argparse.Namespace) -> int:
         return 0
     if args.tracks_files:
         use_tracks_files(_tracks_files(args.tracks_files, args.towns or []))
-    if args.suite == "generalisation":
-        return run_generalisation(args)
     perts = list(args.perturbations or [])
     if args.robustness:
         perts = list(dict.fromkeys(["none", *perts, *PRESET_PERTURBATIONS]))
     options: dict[str, dict[str, object]] = {}
     for agent, key, value in args.agent_option:
         options.setdefault(agent, {})[key] = value
+    if args.suite == "generalisation":  # its own networks and tracks; every agent and episode option applies
+        extra = dict(agent_options=options or None, agent_modules=args.agent_modules,
+                     perturbations=perts or None, dynamics=args.dynamics, speed_profile=args.speed_profile,
+                     start=args.start)
+        with_device = (None if args.device == "cpu" else
+                       lambda m: build_matrix(m, agent_options=_with_device(m, options, args.device)))
+        return run_generalisation(args, extra, with_device)
     given = dict(towns=args.towns, tracks=args.tracks, lanes=args.lanes,
                  agents=args.agents, seeds=args.seeds, perturbations=perts or None,
                  corl2017=True if args.corl else None,

@@ -2,6 +2,8 @@
 each with a tracks file that loads; the generalisation report counts feasible tracks per network."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
 import pytest
 from pml_sumo.eval.generalisation import generalisation_lines
@@ -75,3 +77,26 @@ def test_ramps_networks_are_osm_extracts_with_ramps_a_lane_drop_and_a_roundabout
     assert net.getRoundabouts(), "the extract's roundabout is a SUMO roundabout"
     town = load_town(net_a)
     assert {"A", "B"} <= set(town.tracks)
+
+
+def test_the_generalisation_suite_passes_agent_options_and_episode_options_on(monkeypatch, tmp_path):
+    """`--agent-option`, `--agent-module`, `--start` ... reach the suite's matrix (they were dropped)."""
+    import pml_sumo.eval.generalisation as gen
+
+    seen = {}
+
+    def fake_run_matrix(matrix, out, **kwargs):
+        seen["matrix"] = matrix
+        Path(out).mkdir(parents=True, exist_ok=True)
+        rows = [(matrix.towns[0], "A", 0, a, True, 0.0) for a in matrix.agents]
+        df = pd.DataFrame(rows, columns=["town", "track", "lane", "agent", "success", "mean_deviation_m"])
+        df["outcome"] = "done"
+        return df
+
+    monkeypatch.setattr(gen, "suite_networks", lambda: [tmp_path / "grid00_s0.net.xml"])
+    monkeypatch.setattr(gen, "run_matrix", fake_run_matrix)
+    assert main(["evaluate", "--suite", "generalisation", "--agent", "mp", "--agent", "bc", "--track", "A",
+                 "--agent-option", "bc:model_dir=somewhere", "--start", "ideal", "--out", str(tmp_path / "o")]) == 0
+    m = seen["matrix"]
+    assert m.agent_options == (("bc", (("model_dir", "somewhere"),)),)
+    assert m.start == "ideal" and m.tracks == ("A",)
