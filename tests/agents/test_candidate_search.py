@@ -4,12 +4,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from support.planner_fixtures import FunctionImaginer
+from support.planner_fixtures import straight_obs as _obs
 
 from pml_sumo.agents.candidate_search import coarse_indices, ladder_scores
 from pml_sumo.agents.pml import FINE_CANDIDATES, CovertActionPlanner, LearnedImaginer, PlannerConfig
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
-from tests.agents.test_planner import FunctionImaginer, _obs
 
 
 def test_coarse_rung_is_symmetric_about_the_middle_and_keeps_both_ends():

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from support.planner_fixtures import FunctionImaginer
+from support.planner_fixtures import straight_obs as _obs
 
 from pml_sumo.agents.base import Observation, TrackInfo
 from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, make_oracle, make_pml
@@ -12,28 +14,6 @@ from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.towns.town import load_town
 from pml_sumo.views.ego_view import EgoView, episode_renderer
 from pml_sumo.views.preferences import lane_preferences
-
-
-class FunctionImaginer:
-    """An imaginer from a plain function `(obs, candidates) -> (B, K, H, W)` (no single-mask futures)."""
-
-    exact = True  # keeps preferences as given
-
-    def __init__(self, fn):
-        self.fn = fn
-
-    def __call__(self, obs, candidates):
-        return self.fn(obs, candidates)
-
-    def future(self, masks, states, steering, bicycle):
-        raise NotImplementedError
-
-def _obs(n: int, shape=(16, 16)) -> Observation:
-    path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
-    return Observation(0.0, 0.1, make_state(np.zeros(n), np.zeros(n), np.zeros(n), 8.0), np.zeros(n),
-                       np.zeros(n), np.zeros(n), np.ones(n, bool),
-                       tuple(TrackInfo(path, "A", 0, None, ("e_0",)) for _ in range(n)), BicycleConfig(),
-                       masks=np.zeros((n,) + shape, np.uint8))
 
 
 def test_planner_picks_the_candidate_whose_future_matches_the_preference():
