@@ -88,37 +88,40 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
     size = int(model.config.image_size_px)
     families = expand_datasets(data_dirs)
     data_dirs = list(families)
-    metas = {}
-    for d in data_dirs:  # check every dataset before scoring any
-        metas[str(d)] = read_meta(Path(d))
-        if metas[str(d)]["image_size_px"] != size:
-            raise ConfigError(f"dataset {d} holds {metas[str(d)]['image_size_px']} px masks but the model "
-                              f"expects {size} px; collect it with --image-size {size}")
-    rows = []
     held = set((card.get("data") or {}).get("held_out_sections") or [])
-    for d in tqdm(data_dirs, desc=f"eval-forward {model_name(card)}", unit="dataset", disable=not progress):
-        d = Path(d)
-        meta = metas[str(d)]
-        arrays = load_arrays(d, ("obs", "future", "steering"))
-        manifest = read_manifest(d)
-        same_data = str(Path((card.get("data") or {}).get("dir", ""))) == str(d)
-        mask = manifest["section"].astype(str).isin(held).to_numpy() if same_data else np.ones(len(manifest), bool)
-        idx = np.flatnonzero(mask)
-        idx = np.random.default_rng(seed).permutation(idx)[:max_pairs]
-        idx.sort()
-        if not len(idx):
-            raise ConfigError(f"dataset {d} has no pairs to score (held-out places of the training data: "
-                              f"{len(held)})")
-        to = lambda x: torch.from_numpy(x[idx].astype(np.float32) / 255.0)[:, None]  # noqa: E731
-        m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"][idx]),
-                            to(arrays["future"]))
+    # read and check every dataset before scoring any (a bad file fails before the progress bar):
+    # the scored pairs of each, at most `max_pairs`
+    scored = [_scored_pairs(Path(d), size, card, held, max_pairs, seed) for d in data_dirs]
+    rows = []
+    for d, meta, manifest, arrays, same_data in tqdm(scored, desc=f"eval-forward {model_name(card)}",
+                                                     unit="dataset", disable=not progress):
+        to = lambda x: torch.from_numpy(x.astype(np.float32) / 255.0)[:, None]  # noqa: E731
+        m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"]), to(arrays["future"]))
         row = {"dataset": d.name, "town": load_town(meta["config"]["town"]).name, "family": families[d],
                "split": "held-out places" if same_data else "all (unseen town)" if meta["config"]["town"] !=
                (card.get("data") or {}).get("town", "highway") else "all", **m}
         if ceiling:
-            row["identifiability_exact_sim"] = exact_identifiability(d, manifest.iloc[idx], arrays["future"][idx])
+            row["identifiability_exact_sim"] = exact_identifiability(d, manifest, arrays["future"])
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _scored_pairs(d: Path, size: int, card: dict[str, Any], held: set[str], max_pairs: int,
+                  seed: int) -> tuple[Path, dict[str, Any], pd.DataFrame, dict[str, np.ndarray], bool]:
+    """A dataset's pairs to score (its held-out places if it is the model's training data), read
+    and checked: `(folder, meta, manifest rows, arrays, same_data)`."""
+    meta = read_meta(d)
+    if meta["image_size_px"] != size:
+        raise ConfigError(f"dataset {d} holds {meta['image_size_px']} px masks but the model "
+                          f"expects {size} px; collect it with --image-size {size}")
+    arrays = load_arrays(d, ("obs", "future", "steering"))
+    manifest = read_manifest(d)
+    same_data = str(Path((card.get("data") or {}).get("dir", ""))) == str(d)
+    mask = manifest["section"].astype(str).isin(held).to_numpy() if same_data else np.ones(len(manifest), bool)
+    idx = np.sort(np.random.default_rng(seed).permutation(np.flatnonzero(mask))[:max_pairs])
+    if not len(idx):
+        raise ConfigError(f"dataset {d} has no pairs to score (held-out places of the training data: {len(held)})")
+    return d, meta, manifest.iloc[idx], {k: v[idx] for k, v in arrays.items()}, same_data
 
 
 def model_name(card: dict[str, Any]) -> str:
