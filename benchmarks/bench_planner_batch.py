@@ -20,7 +20,7 @@ from pml_sumo.agents.candidate_search import ladder_scores
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.utils.allocator import keep_freed_memory
-from pml_sumo.utils.ssim import ssim_to_references
+from pml_sumo.utils.ssim import References, references, ssim_to_references
 
 
 def main() -> None:
@@ -49,9 +49,11 @@ def main() -> None:
                 t0 = time.perf_counter()
                 terms = fast.feature_terms(x[lo:lo + chunk])
                 t["img"] += time.perf_counter() - t0
-                refs = pref[lo:lo + chunk]
+                t0 = time.perf_counter()
+                refs = references(pref[lo:lo + chunk])            # once per chunk, as the planner does
+                t["ssim"] += time.perf_counter() - t0
 
-                def score(index: np.ndarray | None, refs: np.ndarray = refs, terms=terms) -> np.ndarray:
+                def score(index: np.ndarray | None, refs: References = refs, terms=terms) -> np.ndarray:
                     t0 = time.perf_counter()
                     idx = None if index is None else torch.from_numpy(index)
                     out = fast.decode_candidates(terms, cands, idx).float().numpy()
@@ -64,7 +66,7 @@ def main() -> None:
                 if search == "all":
                     score(None)
                 else:
-                    ladder_scores(score, len(refs), len(cands), args.stride, not args.inner)
+                    ladder_scores(score, len(refs.images), len(cands), args.stride, not args.inner)
         return t["img"], t["ssim"]
 
     print(f"torch {torch.__version__}, 1 thread, {args.egos} egos, 21 candidates, {n} px")

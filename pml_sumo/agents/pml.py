@@ -37,7 +37,7 @@ from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.towns.town import Town, load_town
-from pml_sumo.utils.ssim import ssim_to_references
+from pml_sumo.utils.ssim import references, ssim_to_references
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 from pml_sumo.views.preferences import (
@@ -104,7 +104,7 @@ class PlannerConfig:
     1/500 m is straight); 0 = the paper's straight road everywhere.
     search: 'all' imagines every candidate; 'ladder' a coarse-to-fine subset (every
     `search_stride`-th, then halving strides around the best; `candidate_search`): 11 of 21
-    with stride 4, 9 without the ends in the first rung (`search_ends=False`, `pml`'s), the
+    with stride 4 (`pml-fast`), 9 without the ends in the first rung (`search_ends=False`), the
     others' scores +inf in the decision.
     bend_windows_m: instead, the road bends piece by piece: between each two edges (metres from
     the look-ahead point) as the track does there on average, the last piece's bend holding on.
@@ -264,7 +264,8 @@ class CovertActionPlanner(AgentBase):
             shapes.add(tuple(library.view.shape))
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
-        if (config or PlannerConfig()).search != "all" and not callable(getattr(imaginer, "imagine_encoded", None)):
+        config = config or PlannerConfig()
+        if config.search != "all" and not callable(getattr(imaginer, "imagine_encoded", None)):
             raise ConfigError(f"search={config.search!r} needs an imaginer with encode() and imagine_encoded() "
                               f"({type(imaginer).__name__} has not; valid: search='all')")
         self.imaginer = imaginer
@@ -274,7 +275,7 @@ class CovertActionPlanner(AgentBase):
         self.library = library
         self.hand_picked = bool(lane_prefs) and library is not None
         self.command_prefs = {k: _as_float(v) for k, v in (command_prefs or {}).items()}
-        self.config = config or PlannerConfig()
+        self.config = config
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
         # seconds spent choosing preferences, imagining and scoring, summed over every decision
@@ -470,26 +471,26 @@ class CovertActionPlanner(AgentBase):
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
             part_obs = obs if chunk >= B else obs.select(part)
+            t_s = time.perf_counter()
+            refs = references(prefs[part, top:, :])                       # once for every round
+            t_score += time.perf_counter() - t_s
+            encoded = None if self.config.search == "all" else self.imaginer.encode(part_obs)
             parts: list[tuple[np.ndarray | None, np.ndarray]] = []   # (candidate indices or None: all, futures)
-            if self.config.search == "all":
-                parts.append((None, self.imaginer(part_obs, self.candidates)))
+
+            def score(index: np.ndarray | None) -> np.ndarray:
+                """1 - SSIM of the futures of every candidate (index None) or of `index (C, M)`."""
+                nonlocal t_score
+                futures = (self.imaginer(part_obs, self.candidates) if index is None
+                           else self.imaginer.imagine_encoded(encoded, self.candidates, index))
+                parts.append((index, futures))
                 t_s = time.perf_counter()
-                scores[part] = 1.0 - ssim_to_references(parts[0][1][..., top:, :], prefs[part, top:, :])
+                out = 1.0 - ssim_to_references(futures[..., top:, :], refs)
                 t_score += time.perf_counter() - t_s
-            else:
-                encoded = self.imaginer.encode(part_obs)
+                return out
 
-                def score(index: np.ndarray) -> np.ndarray:
-                    nonlocal t_score
-                    futures = self.imaginer.imagine_encoded(encoded, self.candidates, index)
-                    parts.append((index, futures))
-                    t_s = time.perf_counter()
-                    out = 1.0 - ssim_to_references(futures[..., top:, :], prefs[part, top:, :])
-                    t_score += time.perf_counter() - t_s
-                    return out
-
-                scores[part] = ladder_scores(score, part_obs.n_egos, K, self.config.search_stride,
-                                             self.config.search_ends)
+            scores[part] = (score(None) if encoded is None else
+                            ladder_scores(score, part_obs.n_egos, K, self.config.search_stride,
+                                          self.config.search_ends))
             chunks.append(parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0

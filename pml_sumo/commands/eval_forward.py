@@ -61,8 +61,7 @@ def run(args: argparse.Namespace) -> int:
                 table["identifiability_exact_sim"] = first["identifiability_exact_sim"].to_numpy()
             else:  # other pairs scored (another model's own held-out places): its own ceiling
                 table = evaluate_forward(model, card, args.data, args.max_pairs, ceiling=True, progress=True)
-        table.insert(0, "model", f"{model_dir.parent.name}/{model_dir.name}" if model_dir.name in ("best", "last")
-                     else model_dir.name)
+        table.insert(0, "model", _model_label(model_dir, "/"))
         tables.append((model_dir, model, table))
     table = pd.concat([t for _, _, t in tables], ignore_index=True)
     cols = [c for c in ("model", "family", "town", "split", "n_pairs", "pred_ssim", "copy_ssim", "identifiability",
@@ -95,10 +94,14 @@ def _model_dir(value: Path) -> Path:
     return value
 
 
+def _model_label(model_dir: Path, sep: str) -> str:
+    """A model's name in tables and file names: its folder, with the run's for `best` / `last`."""
+    return f"{model_dir.parent.name}{sep}{model_dir.name}" if model_dir.name in ("best", "last") else model_dir.name
+
+
 def _grid_path(grid: Path | None, model_dir: Path, n_models: int) -> Path:
     """--grid (with the model's name added when several models are compared), else
     predictions_MODEL.png in the current folder (a model's own folder, shipped ones included, is left as it is)."""
     if grid is None:
-        name = f"{model_dir.parent.name}_{model_dir.name}" if model_dir.name in ("best", "last") else model_dir.name
-        return Path(f"predictions_{name}.png")
+        return Path(f"predictions_{_model_label(model_dir, '_')}.png")
     return grid if n_models == 1 else grid.with_name(f"{grid.stem}_{model_dir.name}{grid.suffix}")

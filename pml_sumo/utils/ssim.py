@@ -11,8 +11,12 @@ and the statistics of a broadcast image (one preference for K candidates) are co
 ego: OpenCV's box filter gives the window means (a 'valid' mean is the centred mean at least 3
 pixels from every edge), the formula runs in place on whole images, and only the valid pixels
 are averaged; several times faster than `ssim_batch` on the CPU (`benchmarks/bench_ssim.py`).
+`references` computes the reference side once, for a planner that scores several rounds of
+candidates against the same preferences.
 """
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -56,30 +60,51 @@ def _box_means(images: np.ndarray) -> np.ndarray:
     return cv2.blur(flat, (WIN, WIN), borderType=cv2.BORDER_REFLECT).reshape(images.shape)
 
 
-def ssim_to_references(x: np.ndarray, y: np.ndarray, data_range: float = 1.0) -> np.ndarray:
-    """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` -> `(B, K)`,
-    float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float rounding."""
-    if x.ndim != 4 or y.ndim != 3 or x.shape[0] != y.shape[0] or x.shape[-2:] != y.shape[-2:]:
+class References(NamedTuple):
+    """The reference side of `ssim_to_references`, computed once for any number of candidate sets:
+    images `(B, H, W)` float32, their window means `(B, 1, H, W)` and SSIM's two reference terms."""
+
+    images: np.ndarray
+    means: np.ndarray
+    luminance_den: np.ndarray   # uy^2 + c1
+    contrast_den: np.ndarray    # var y + c2
+
+
+def references(y: np.ndarray, data_range: float = 1.0) -> References:
+    """Reference terms `(B, H, W)` for `ssim_to_references` (a planner scores several rounds of
+    candidates against the same preferences)."""
+    if y.ndim != 3:
+        raise ValueError(f"need references (B, H, W), got {y.shape}")
+    y = np.ascontiguousarray(y, dtype=np.float32)
+    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
+    cov_norm = WIN * WIN / (WIN * WIN - 1.0)
+    uy, uyy = _box_means(y)[:, None], _box_means(y * y)[:, None]
+    return References(y, uy, uy * uy + c1, cov_norm * (uyy - uy * uy) + c2)
+
+
+def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: float = 1.0) -> np.ndarray:
+    """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` (or their
+    `references(y)`) -> `(B, K)`, float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float
+    rounding."""
+    ref = y if isinstance(y, References) else references(np.asarray(y), data_range)
+    if x.ndim != 4 or x.shape[0] != ref.images.shape[0] or x.shape[-2:] != ref.images.shape[-2:]:
         raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
-                         f"got {x.shape} and {y.shape}")
+                         f"got {x.shape} and {ref.images.shape}")
     h, w = x.shape[-2:]
     if min(h, w) < WIN:
         raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
     x = np.ascontiguousarray(x, dtype=np.float32)
-    y = np.ascontiguousarray(y, dtype=np.float32)
     cov_norm = WIN * WIN / (WIN * WIN - 1.0)
     c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
-    ux, uxx, uxy = _box_means(x), _box_means(x * x), _box_means(x * y[:, None])
-    uy, uyy = _box_means(y)[:, None], _box_means(y * y)[:, None]
-    luminance_den_y = uy * uy + c1                       # per reference, broadcast over K
-    contrast_den_y = cov_norm * (uyy - uy * uy) + c2
+    ux, uxx, uxy = _box_means(x), _box_means(x * x), _box_means(x * ref.images[:, None])
+    uy = ref.means
     uxuy = ux * uy
     uxy -= uxuy; uxy *= 2 * cov_norm; uxy += c2          # 2 cov(x, y) + c2
     uxuy *= 2; uxuy += c1                                # 2 ux uy + c1
     uxuy *= uxy
     np.multiply(ux, ux, out=ux)
-    uxx -= ux; uxx *= cov_norm; uxx += contrast_den_y    # var x + var y + c2
-    ux += luminance_den_y                                # ux^2 + uy^2 + c1
+    uxx -= ux; uxx *= cov_norm; uxx += ref.contrast_den  # var x + var y + c2
+    ux += ref.luminance_den                              # ux^2 + uy^2 + c1
     ux *= uxx
     uxuy /= ux
     r = WIN // 2

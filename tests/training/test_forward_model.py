@@ -211,3 +211,13 @@ def test_runs_from_before_the_schedule_option_still_resume():
 
     assert "lr_schedule" not in resume_inputs("f", TrainConfig())["train"]
     assert resume_inputs("f", TrainConfig(lr_schedule="cosine"))["train"]["lr_schedule"] == "cosine"
+
+
+def test_ssim_reference_terms_computed_once_score_as_the_references_themselves():
+    from pml_sumo.utils.ssim import references, ssim_to_references
+
+    rng = np.random.default_rng(5)
+    x, y = rng.random((3, 4, 20, 20), dtype=np.float32), rng.random((3, 20, 20), dtype=np.float32)
+    refs = references(y)
+    assert np.array_equal(ssim_to_references(x, refs), ssim_to_references(x, y))
+    assert np.array_equal(ssim_to_references(x[:, :2], refs), ssim_to_references(x, y)[:, :2])
