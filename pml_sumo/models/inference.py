@@ -10,8 +10,9 @@ Same function as `ForwardModel` (eval mode), fewer and cheaper operations:
   previous block's output through its sub-pixel form (a 3x3 convolution with 4 output phases at
   the lower resolution; ReLU applied while the phases are interleaved), its 1x1 residual runs
   before upsampling (nearest upsampling commutes with 1x1 convolutions), and the output
-  convolution of the last block's residual is a 16-phase convolution at a quarter of the output
-  resolution;
+  convolution reads the last block's output through its sub-pixel form too;
+- on the CPU, ReLUs and residual sums run inside the convolutions before them (oneDNN post-ops,
+  `torch.ops.mkldnn`): no extra pass over a feature map for them; elsewhere plain operations;
 - channels-last layout, optionally bfloat16 weights (no autocast casts per call); outputs float32.
 
 `benchmarks/bench_planner.py` times it beside the plain model; `tests/training/test_forward_model.py` checks that
@@ -26,6 +27,31 @@ import torch.nn.functional as F
 from torch import nn
 
 from pml_sumo.models.forward import DownBlock, ForwardModel, SeparableConv2d, UpBlock
+
+
+def _fusable(x: torch.Tensor) -> bool:
+    """Whether oneDNN can run a convolution on x with its ReLU or sum fused (CPU, fp32 / bf16)."""
+    return x.device.type == "cpu" and x.dtype in (torch.float32, torch.bfloat16) and _MKLDNN
+
+
+_MKLDNN = torch.backends.mkldnn.is_available() and hasattr(torch.ops.mkldnn, "_convolution_pointwise")
+
+
+def conv_relu(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
+    """relu(conv(x)), the ReLU inside the convolution where oneDNN runs it."""
+    if not _fusable(x):
+        return F.relu(conv(x))
+    return torch.ops.mkldnn._convolution_pointwise(x, conv.weight, conv.bias, list(conv.padding), list(conv.stride),
+                                                   list(conv.dilation), conv.groups, "relu", [], "")
+
+
+def conv_add_(out: torch.Tensor, conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
+    """out += conv(x) in place (a sum post-op where oneDNN runs it); out has conv(x)'s shape."""
+    if not _fusable(x) or out.dtype != x.dtype or not out.is_contiguous(memory_format=torch.channels_last):
+        return out.add_(conv(x))
+    return torch.ops.mkldnn._convolution_pointwise_.binary(
+        out, x, conv.weight, conv.bias, list(conv.padding), list(conv.stride), list(conv.dilation), conv.groups,
+        "add", None, None, [], None)
 
 
 def _folded(weight: torch.Tensor, bias: torch.Tensor | None, bn: nn.BatchNorm2d) -> tuple[torch.Tensor, torch.Tensor]:
@@ -62,9 +88,9 @@ class _FastDown(nn.Module):
         self.residual = copy.deepcopy(block.residual)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        y = self.pw1(self.dw1(F.relu(x)))
-        y = self.pw2(self.dw2(F.relu(y)))
-        return self.pool(y) + self.residual(x)
+        y = conv_relu(self.pw1, self.dw1(F.relu(x)))
+        y = self.pw2(self.dw2(y))
+        return conv_add_(self.pool(y), self.residual, x)
 
 
 def _fold_matrix(scale: int) -> torch.Tensor:
@@ -120,16 +146,12 @@ def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) 
     return out.permute(0, 3, 1, 2)
 
 
-def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor, add: bool) -> None:
-    """Write (or add) the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
+def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor) -> None:
+    """Write the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
     convolution `conv` (`_subpixel_conv`) computes from z `(N, C_in, h, w)` into `out`."""
     n, _, h, w = z.shape
     phases = conv(z).permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
-    rows = out.view(n, h, scale, w, scale)
-    if add:
-        rows.add_(phases)
-    else:
-        rows.copy_(phases)
+    out.view(n, h, scale, w, scale).copy_(phases)
 
 
 class _FirstUp(nn.Module):
@@ -157,14 +179,16 @@ class _FirstUp(nn.Module):
         return self.conv1_action(F.relu(action_map)), self.residual_action(action_map)
 
     def forward(self, body: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
-        """Block output before its upsampling, from the summed terms (body before its ReLU)."""
-        return self.conv2(body.relu_()).add_(residual)
+        """Block output before its upsampling, from the summed terms (body before its ReLU);
+        both are temporaries, overwritten."""
+        return conv_add_(residual, self.conv2, body.relu_())
 
 
 class _SubpixelUp(nn.Module):
     """A later up block, given the previous block's output before its 2x upsampling (y): the
     first convolution reads up2(relu(y)) through its sub-pixel form, the 1x1 residual runs on y
-    (it commutes with nearest upsampling) and is returned apart, to be added upsampled."""
+    (it commutes with nearest upsampling) and the second convolution is summed into its
+    upsampled result."""
 
     def __init__(self, block: UpBlock) -> None:
         super().__init__()
@@ -176,14 +200,11 @@ class _SubpixelUp(nn.Module):
         self.residual = copy.deepcopy(block.residual[1])
         self.channels = ct1.out_channels
 
-    def forward(self, y: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(body at twice y's resolution, residual at y's resolution)."""
+    def forward(self, y: torch.Tensor) -> torch.Tensor:
+        """The block's output before its own upsampling, at twice y's resolution."""
         body = _relu_phases_as_image(self.conv1, F.relu(y), self.channels)
-        return self.conv2(body), self.residual(y)
-
-
-def _add_upsampled_(big: torch.Tensor, small: torch.Tensor) -> torch.Tensor:
-    return big.add_(F.interpolate(small, scale_factor=2, mode="nearest"))
+        residual = F.interpolate(self.residual(y), scale_factor=2, mode="nearest")
+        return conv_add_(residual.contiguous(memory_format=torch.channels_last), self.conv2, body)
 
 
 class InferenceForwardModel(nn.Module):
@@ -206,9 +227,8 @@ class InferenceForwardModel(nn.Module):
         self.first_up = _FirstUp(blocks[0], blocks[0].body[1].in_channels - model.action_channels)
         self.up = nn.ModuleList([_SubpixelUp(b) for b in blocks[1:]])
         _check_3x3(model.head.weight, model.head.padding[0], "output convolution")
-        # the output convolution reads up2(last block's output) = up2(body) + up4(residual)
-        self.head_body = _subpixel_conv(model.head.weight, model.head.bias, 2)
-        self.head_residual = _subpixel_conv(model.head.weight, None, 4)
+        # the output convolution reads up2(last block's output before its upsampling)
+        self.head = _subpixel_conv(model.head.weight, model.head.bias, 2)
         self._action_cache: dict[bytes, tuple[torch.Tensor, torch.Tensor]] = {}
         self.requires_grad_(False)
         self.eval()
@@ -239,14 +259,11 @@ class InferenceForwardModel(nn.Module):
     def _decode_terms(self, body: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
         """Futures `(N, 1, H, W)` float32 from the first up block's summed terms."""
         y = self.first_up(self._prepare(body), self._prepare(residual))
-        for block in self.up[:-1]:
-            body, res = block(y)
-            y = _add_upsampled_(body, res)
-        body, res = self.up[-1](y)
-        n, h, w = body.shape[0], 2 * body.shape[2], 2 * body.shape[3]
-        logits = torch.empty((n, h, w), dtype=torch.float32, device=body.device)
-        _write_image_phases(self.head_body, body, 2, logits, add=False)
-        _write_image_phases(self.head_residual, res, 4, logits, add=True)
+        for block in self.up:
+            y = block(y)
+        n, h, w = y.shape[0], 2 * y.shape[2], 2 * y.shape[3]
+        logits = torch.empty((n, h, w), dtype=torch.float32, device=y.device)
+        _write_image_phases(self.head, y, 2, logits)
         return logits.sigmoid_()[:, None]
 
     def decode(self, features: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:

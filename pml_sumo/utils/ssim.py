@@ -9,8 +9,9 @@ and the statistics of a broadcast image (one preference for K candidates) are co
 
 `ssim_to_references` is the planner's NumPy version for K candidates against one reference per
 ego: OpenCV's box filter gives the window means (a 'valid' mean is the centred mean at least 3
-pixels from every edge), the formula runs in place on whole images, and only the valid pixels
-are averaged; several times faster than `ssim_batch` on the CPU (`benchmarks/bench_ssim.py`).
+pixels from every edge), the formula runs in place on whole images, a block of egos at a time
+(so that its arrays stay in cache), and only the valid pixels are averaged; several times faster than `ssim_batch` on the CPU
+(`benchmarks/bench_ssim.py`).
 `references` computes the reference side once, for a planner that scores several rounds of
 candidates against the same preferences.
 """
@@ -60,6 +61,11 @@ def _box_means(images: np.ndarray) -> np.ndarray:
     return cv2.blur(flat, (WIN, WIN), borderType=cv2.BORDER_REFLECT).reshape(images.shape)
 
 
+# candidate images scored together: one block's arrays stay in a core's cache (a chunk of ~250
+# futures at once ran at 0.6x the speed; `benchmarks/bench_ssim.py`)
+BLOCK_IMAGES = 32
+
+
 class References(NamedTuple):
     """The reference side of `ssim_to_references`, computed once for any number of candidate sets:
     images `(B, H, W)` float32, their window means `(B, 1, H, W)` and SSIM's two reference terms."""
@@ -82,23 +88,14 @@ def references(y: np.ndarray, data_range: float = 1.0) -> References:
     return References(y, uy, uy * uy + c1, cov_norm * (uyy - uy * uy) + c2)
 
 
-def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: float = 1.0) -> np.ndarray:
-    """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` (or their
-    `references(y)`) -> `(B, K)`, float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float
-    rounding."""
-    ref = y if isinstance(y, References) else references(np.asarray(y), data_range)
-    if x.ndim != 4 or x.shape[0] != ref.images.shape[0] or x.shape[-2:] != ref.images.shape[-2:]:
-        raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
-                         f"got {x.shape} and {ref.images.shape}")
+def _ssim_block(x: np.ndarray, ref: References, data_range: float) -> np.ndarray:
+    """Mean SSIM `(b, K)` of one block of candidates `(b, K, H, W)` against `ref` (b egos): the
+    formula in place on whole images, the valid pixels averaged."""
     h, w = x.shape[-2:]
-    if min(h, w) < WIN:
-        raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
-    x = np.ascontiguousarray(x, dtype=np.float32)
     cov_norm = WIN * WIN / (WIN * WIN - 1.0)
     c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
     ux, uxx, uxy = _box_means(x), _box_means(x * x), _box_means(x * ref.images[:, None])
-    uy = ref.means
-    uxuy = ux * uy
+    uxuy = ux * ref.means
     uxy -= uxuy; uxy *= 2 * cov_norm; uxy += c2          # 2 cov(x, y) + c2
     uxuy *= 2; uxuy += c1                                # 2 ux uy + c1
     uxuy *= uxy
@@ -109,3 +106,24 @@ def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: fl
     uxuy /= ux
     r = WIN // 2
     return uxuy[..., r:h - r, r:w - r].mean(axis=(-1, -2), dtype=np.float64).astype(np.float32)
+
+
+def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: float = 1.0) -> np.ndarray:
+    """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` (or their
+    `references(y)`) -> `(B, K)`, float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float
+    rounding. Scored in blocks of about `BLOCK_IMAGES` candidate images (whole egos)."""
+    ref = y if isinstance(y, References) else references(np.asarray(y), data_range)
+    if x.ndim != 4 or x.shape[0] != ref.images.shape[0] or x.shape[-2:] != ref.images.shape[-2:]:
+        raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
+                         f"got {x.shape} and {ref.images.shape}")
+    h, w = x.shape[-2:]
+    if min(h, w) < WIN:
+        raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
+    B, K = x.shape[:2]
+    x = np.ascontiguousarray(x, dtype=np.float32)
+    out = np.empty((B, K), np.float32)
+    per_block = max(1, BLOCK_IMAGES // max(K, 1))
+    for lo in range(0, B, per_block):
+        part = slice(lo, min(lo + per_block, B))
+        out[part] = _ssim_block(x[part], References(*(a[part] for a in ref)), data_range)
+    return out
