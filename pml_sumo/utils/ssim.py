@@ -7,13 +7,12 @@ reproduces it to float precision (checked against scikit-image in the tests). Th
 come from running sums (two cumsums), several times faster than a 7x7 average pool on the CPU,
 and the statistics of a broadcast image (one preference for K candidates) are computed once.
 
-`ssim_to_references` is the planner's NumPy version for K candidates against one reference per
-ego: OpenCV's box filter gives the window means (a 'valid' mean is the centred mean at least 3
-pixels from every edge), the formula runs in place on whole images, a block of egos at a time
-(so that its arrays stay in cache), and only the valid pixels are averaged; several times faster than `ssim_batch` on the CPU
-(`benchmarks/bench_ssim.py`).
-`references` computes the reference side once, for a planner that scores several rounds of
-candidates against the same preferences.
+`ssim_to_references` is the planner's version for K candidates against one reference per ego:
+a numba kernel (`_ssim_kernel`) slides the window over each candidate and averages the formula
+over the valid pixels in one pass; the reference side (OpenCV's box filter: a 'valid' mean is the
+centred mean at least 3 pixels from every edge) is computed once by `references`, for a planner
+that scores several rounds of candidates against the same preferences. Several times faster
+than `ssim_batch` on the CPU (`benchmarks/bench_ssim.py`).
 """
 from __future__ import annotations
 
@@ -61,14 +60,10 @@ def _box_means(images: np.ndarray) -> np.ndarray:
     return cv2.blur(flat, (WIN, WIN), borderType=cv2.BORDER_REFLECT).reshape(images.shape)
 
 
-# candidate images scored together: one block's arrays stay in a core's cache (a chunk of ~250
-# futures at once ran at 0.6x the speed; `benchmarks/bench_ssim.py`)
-BLOCK_IMAGES = 32
-
-
 class References(NamedTuple):
     """The reference side of `ssim_to_references`, computed once for any number of candidate sets:
-    images `(B, H, W)` float32, their window means `(B, 1, H, W)` and SSIM's two reference terms."""
+    images `(B, H, W)` float32 and, over the valid pixels (whose window lies inside the image),
+    their window means and SSIM's two reference terms `(B, H - 6, W - 6)`."""
 
     images: np.ndarray
     means: np.ndarray
@@ -81,49 +76,30 @@ def references(y: np.ndarray, data_range: float = 1.0) -> References:
     candidates against the same preferences)."""
     if y.ndim != 3:
         raise ValueError(f"need references (B, H, W), got {y.shape}")
+    h, w = y.shape[-2:]
+    if min(h, w) < WIN:
+        raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
     y = np.ascontiguousarray(y, dtype=np.float32)
     c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
     cov_norm = WIN * WIN / (WIN * WIN - 1.0)
-    uy, uyy = _box_means(y)[:, None], _box_means(y * y)[:, None]
-    return References(y, uy, uy * uy + c1, cov_norm * (uyy - uy * uy) + c2)
-
-
-def _ssim_block(x: np.ndarray, ref: References, data_range: float) -> np.ndarray:
-    """Mean SSIM `(b, K)` of one block of candidates `(b, K, H, W)` against `ref` (b egos): the
-    formula in place on whole images, the valid pixels averaged."""
-    h, w = x.shape[-2:]
-    cov_norm = WIN * WIN / (WIN * WIN - 1.0)
-    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
-    ux, uxx, uxy = _box_means(x), _box_means(x * x), _box_means(x * ref.images[:, None])
-    uxuy = ux * ref.means
-    uxy -= uxuy; uxy *= 2 * cov_norm; uxy += c2          # 2 cov(x, y) + c2
-    uxuy *= 2; uxuy += c1                                # 2 ux uy + c1
-    uxuy *= uxy
-    np.multiply(ux, ux, out=ux)
-    uxx -= ux; uxx *= cov_norm; uxx += ref.contrast_den  # var x + var y + c2
-    ux += ref.luminance_den                              # ux^2 + uy^2 + c1
-    ux *= uxx
-    uxuy /= ux
     r = WIN // 2
-    return uxuy[..., r:h - r, r:w - r].mean(axis=(-1, -2), dtype=np.float64).astype(np.float32)
+    valid = (slice(None), slice(r, h - r), slice(r, w - r))
+    uy, uyy = _box_means(y)[valid], _box_means(y * y)[valid]
+    return References(y, np.ascontiguousarray(uy), uy * uy + c1, cov_norm * (uyy - uy * uy) + c2)
 
 
 def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: float = 1.0) -> np.ndarray:
     """Mean SSIM of candidates x `(B, K, H, W)` against references y `(B, H, W)` (or their
     `references(y)`) -> `(B, K)`, float32 inputs; equal to `ssim_batch(x, y[:, None])` up to float
-    rounding. Scored in blocks of about `BLOCK_IMAGES` candidate images (whole egos)."""
+    rounding (a numba kernel, `_ssim_kernel`)."""
+    from pml_sumo.utils._ssim_kernel import ssim_means
+
     ref = y if isinstance(y, References) else references(np.asarray(y), data_range)
     if x.ndim != 4 or x.shape[0] != ref.images.shape[0] or x.shape[-2:] != ref.images.shape[-2:]:
         raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
                          f"got {x.shape} and {ref.images.shape}")
-    h, w = x.shape[-2:]
-    if min(h, w) < WIN:
-        raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
-    B, K = x.shape[:2]
-    x = np.ascontiguousarray(x, dtype=np.float32)
-    out = np.empty((B, K), np.float32)
-    per_block = max(1, BLOCK_IMAGES // max(K, 1))
-    for lo in range(0, B, per_block):
-        part = slice(lo, min(lo + per_block, B))
-        out[part] = _ssim_block(x[part], References(*(a[part] for a in ref)), data_range)
-    return out
+    out = np.empty(x.shape[:2], np.float64)
+    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
+    ssim_means(np.ascontiguousarray(x, dtype=np.float32), ref.images, ref.means, ref.luminance_den,
+               ref.contrast_den, WIN, c1, c2, out)
+    return out.astype(np.float32)
