@@ -136,13 +136,14 @@ def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
 def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) -> torch.Tensor:
     """ReLU of the image `(N, C, s*h, s*w)` (channels-last memory) that the row-phase sub-pixel
     convolutions `convs` (s of them, from `_subpixel_row_convs`) compute from z `(N, C_in, h, w)`:
-    each row phase is written as whole rows, with its ReLU, in one pass."""
+    the ReLU inside each convolution, each row phase copied into place as whole rows (a plain
+    copy: a ReLU writing there directly ran at half its speed)."""
     n, _, h, w = z.shape
     s = len(convs)
     out = torch.empty((n, h * s, w * s, channels), dtype=z.dtype, device=z.device)
     rows = out.view(n, h, s, w * s * channels)
     for a, conv in enumerate(convs):
-        torch.clamp_min(conv(z).permute(0, 2, 3, 1).reshape(n, h, w * s * channels), 0, out=rows[:, :, a])
+        rows[:, :, a].copy_(conv_relu(conv, z).permute(0, 2, 3, 1).reshape(n, h, w * s * channels))
     return out.permute(0, 3, 1, 2)
 
 

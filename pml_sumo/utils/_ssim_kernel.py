@@ -11,7 +11,7 @@ import numba
 import numpy as np
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, fastmath={"reassoc", "contract"})
 def ssim_means(x, y, uy, luminance_den, contrast_den, win, c1, c2, out):  # pragma: no cover
     """out[b, k] = mean SSIM of x[b, k] `(H, W)` against y[b], given y's valid window means uy[b]
     and reference terms `(Hv, Wv)` (uy^2 + c1 and var y + c2), window `win`."""
@@ -19,50 +19,46 @@ def ssim_means(x, y, uy, luminance_den, contrast_den, win, c1, c2, out):  # prag
     hv, wv = h - win + 1, w - win + 1
     inv_n = 1.0 / (win * win)
     cov_norm = win * win / (win * win - 1.0)
-    col_x = np.empty(w)
+    col_x = np.empty(w)      # sums over the window's rows, per column
     col_xx = np.empty(w)
     col_xy = np.empty(w)
+    run_x = np.empty(w + 1)  # running sums of those along the row
+    run_xx = np.empty(w + 1)
+    run_xy = np.empty(w + 1)
     for b in range(n_b):
+        ref = y[b]
         for k in range(n_k):
             img = x[b, k]
-            ref = y[b]
-            for j in range(w):
-                sx = 0.0
-                sxx = 0.0
-                sxy = 0.0
-                for i in range(win):
+            col_x[:] = 0.0
+            col_xx[:] = 0.0
+            col_xy[:] = 0.0
+            for i in range(win):
+                for j in range(w):
                     v = np.float64(img[i, j])
-                    sx += v
-                    sxx += v * v
-                    sxy += v * ref[i, j]
-                col_x[j] = sx
-                col_xx[j] = sxx
-                col_xy[j] = sxy
+                    col_x[j] += v
+                    col_xx[j] += v * v
+                    col_xy[j] += v * ref[i, j]
             total = 0.0
             for i in range(hv):
-                if i > 0:  # the window's rows move down by one
+                if i > 0:  # the window moves down a row
                     for j in range(w):
                         old = np.float64(img[i - 1, j])
                         new = np.float64(img[i + win - 1, j])
                         col_x[j] += new - old
                         col_xx[j] += new * new - old * old
                         col_xy[j] += new * ref[i + win - 1, j] - old * ref[i - 1, j]
-                sx = 0.0
-                sxx = 0.0
-                sxy = 0.0
-                for j in range(win):
-                    sx += col_x[j]
-                    sxx += col_xx[j]
-                    sxy += col_xy[j]
+                run_x[0] = 0.0
+                run_xx[0] = 0.0
+                run_xy[0] = 0.0
+                for j in range(w):
+                    run_x[j + 1] = run_x[j] + col_x[j]
+                    run_xx[j + 1] = run_xx[j] + col_xx[j]
+                    run_xy[j + 1] = run_xy[j] + col_xy[j]
                 for j in range(wv):
-                    if j > 0:
-                        sx += col_x[j + win - 1] - col_x[j - 1]
-                        sxx += col_xx[j + win - 1] - col_xx[j - 1]
-                        sxy += col_xy[j + win - 1] - col_xy[j - 1]
-                    ux = sx * inv_n
+                    ux = (run_x[j + win] - run_x[j]) * inv_n
                     m = uy[b, i, j]
-                    vx = cov_norm * (sxx * inv_n - ux * ux)
-                    vxy = cov_norm * (sxy * inv_n - ux * m)
+                    vx = cov_norm * ((run_xx[j + win] - run_xx[j]) * inv_n - ux * ux)
+                    vxy = cov_norm * ((run_xy[j + win] - run_xy[j]) * inv_n - ux * m)
                     total += ((2.0 * ux * m + c1) * (2.0 * vxy + c2)) / (
                         (ux * ux + luminance_den[b, i, j]) * (vx + contrast_den[b, i, j]))
             out[b, k] = total / (hv * wv)
