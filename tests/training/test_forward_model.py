@@ -127,12 +127,18 @@ def test_ssim_matches_scikit_image():
     assert np.allclose(ssim_batch(torch.from_numpy(a), torch.from_numpy(a)).numpy(), 1.0)
 
 
-@pytest.mark.parametrize("preset", ["cpu", "paper"])
-def test_inference_model_equals_trained_model(preset):
-    """Folded batch norms, convs for transposed convs and the sub-pixel head change nothing."""
+@pytest.mark.parametrize("preset,fused", [("cpu", True), ("paper", True), ("cpu", False)])
+def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
+    """Folded batch norms, convs for transposed convs, the sub-pixel forms and the ReLUs and sums
+    inside the convolutions (oneDNN post-ops; `fused=False`: the plain operations a GPU runs)
+    change nothing."""
     import torch.nn as nn
 
+    from pml_sumo.models import inference
     from pml_sumo.models.inference import InferenceForwardModel
+
+    assert inference._MKLDNN, "this torch build runs no oneDNN post-ops: the fused path goes untested"
+    monkeypatch.setattr(inference, "_MKLDNN", fused)
 
     torch.manual_seed(0)
     model = ForwardModel(PRESETS[preset]).eval()
