@@ -7,10 +7,10 @@ Same function as `ForwardModel` (eval mode), fewer and cheaper operations:
 - the first up block's convolutions split into a part on the encoder features (once per ego) and
   a part on the action map (once per candidate set, cached: the planner's candidates are fixed);
 - no upsampled feature map is ever built: each later up block's first convolution reads the
-  previous block's output through its sub-pixel form (a 3x3 convolution with 4 output phases at
-  the lower resolution; ReLU applied while the phases are interleaved), its 1x1 residual runs
-  before upsampling (nearest upsampling commutes with 1x1 convolutions), and the output
-  convolution reads the last block's output through its sub-pixel form too;
+  previous block's output through its sub-pixel form (4 output phases at the lower resolution:
+  one 2x2 convolution of each phase's only taps, or for few channels two 3x3 row-phase ones),
+  its 1x1 residual runs before upsampling (nearest upsampling commutes with 1x1 convolutions),
+  and the output convolution reads the last block's output through its sub-pixel form too;
 - on the CPU, ReLUs and residual sums run inside the convolutions before them (oneDNN post-ops,
   `torch.ops.mkldnn`): no extra pass over a feature map for them; elsewhere plain operations;
 - channels-last layout, optionally bfloat16 weights (no autocast casts per call); outputs float32.
@@ -62,8 +62,8 @@ def _folded(weight: torch.Tensor, bias: torch.Tensor | None, bn: nn.BatchNorm2d)
 
 def _conv(weight: torch.Tensor, bias: torch.Tensor, stride: int = 1, padding: int = 1,
           groups: int = 1) -> nn.Conv2d:
-    c_out, c_in_g, k, _ = weight.shape
-    conv = nn.Conv2d(c_in_g * groups, c_out, k, stride=stride, padding=padding, groups=groups)
+    c_out, c_in_g, kh, kw = weight.shape
+    conv = nn.Conv2d(c_in_g * groups, c_out, (kh, kw), stride=stride, padding=padding, groups=groups)
     conv.weight.data.copy_(weight)
     conv.bias.data.copy_(bias)
     return conv
@@ -111,13 +111,36 @@ def _subpixel_phases(weight: torch.Tensor, scale: int) -> torch.Tensor:
     return torch.einsum("apy,bqx,oiyx->aboipq", fold, fold, weight)
 
 
-def _subpixel_row_convs(weight: torch.Tensor, bias: torch.Tensor, scale: int) -> nn.ModuleList:
-    """The sub-pixel form as one convolution per output row phase a, channel b*C + c for column
-    phase b: in channels-last memory each output is then a block of whole output rows."""
-    phases = _subpixel_phases(weight, scale)
+# below this many output channels a sub-pixel block keeps the row-phase form: the 2x2-phase
+# form's gather copies runs of C values, too short to be fast (measured on bf16 / AMX)
+QUAD_MIN_CHANNELS = 32
+
+
+def _subpixel_row_convs(weight: torch.Tensor, bias: torch.Tensor) -> nn.ModuleList:
+    """The 2x sub-pixel form as one convolution per output row phase a, channel b*C + c for column
+    phase b: in channels-last memory each output is then a block of whole output rows. (2x3
+    kernels, each phase's only rows, measured no faster: the 3x3 ones are kept.)"""
+    phases = _subpixel_phases(weight, 2)
     c_out, c_in = weight.shape[:2]
-    return nn.ModuleList([_conv(phases[a].reshape(scale * c_out, c_in, 3, 3), bias.repeat(scale), padding=1)
-                          for a in range(scale)])
+    return nn.ModuleList([_conv(phases[a].reshape(2 * c_out, c_in, 3, 3), bias.repeat(2), padding=1)
+                          for a in range(2)])
+
+
+def _subpixel_quad_conv(weight: torch.Tensor, bias: torch.Tensor) -> nn.ModuleList:
+    """The 2x sub-pixel form with only the taps it needs: output phase (a, b) reads the 2x2
+    low-resolution pixels rows i - 1 + a .. i + a, columns j - 1 + b .. j + b (its 3x3 kernel's
+    other taps are zero), so one 2x2 convolution with padding 1 (output (h + 1, w + 1)) computes
+    every phase, channel (2a + b)*C + c, phase (a, b) of pixel (i, j) at (i + a, j + b): 4/9 of
+    the row-phase form's multiply-adds."""
+    phases = _subpixel_phases(weight, 2)                               # (a, b, C, C_in, 3, 3)
+    kernels = []
+    for a in range(2):
+        for b in range(2):
+            unused_row, unused_col = 2 - 2 * a, 2 - 2 * b
+            if phases[a, b, :, :, unused_row].abs().max() > 0 or phases[a, b, :, :, :, unused_col].abs().max() > 0:
+                raise ValueError("a sub-pixel phase reads more than 2x2 low-resolution pixels")
+            kernels.append(phases[a, b, :, :, a:a + 2, b:b + 2])
+    return nn.ModuleList([_conv(torch.cat(kernels), bias.repeat(4), padding=1)])
 
 
 def _subpixel_conv(weight: torch.Tensor, bias: torch.Tensor | None, scale: int) -> nn.Conv2d:
@@ -134,17 +157,21 @@ def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
 
 
 def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) -> torch.Tensor:
-    """ReLU of the image `(N, C, s*h, s*w)` (channels-last memory) that the row-phase sub-pixel
-    convolutions `convs` (s of them, from `_subpixel_row_convs`) compute from z `(N, C_in, h, w)`:
-    the ReLU inside each convolution, each row phase copied into place as whole rows (a plain
-    copy: a ReLU writing there directly ran at half its speed)."""
+    """ReLU of the image `(N, C, 2h, 2w)` (channels-last memory) that the sub-pixel convolutions
+    `convs` compute from z `(N, C_in, h, w)` (two from `_subpixel_row_convs` or one from
+    `_subpixel_quad_conv`), the ReLU inside each convolution, the phases put in place by one plain
+    copy each (a ReLU writing there directly ran at half a copy's speed)."""
     n, _, h, w = z.shape
-    s = len(convs)
-    out = torch.empty((n, h * s, w * s, channels), dtype=z.dtype, device=z.device)
-    rows = out.view(n, h, s, w * s * channels)
-    for a, conv in enumerate(convs):
-        rows[:, :, a].copy_(conv_relu(conv, z).permute(0, 2, 3, 1).reshape(n, h, w * s * channels))
-    return out.permute(0, 3, 1, 2)
+    out = torch.empty((n, h, 2, w, 2 * channels), dtype=z.dtype, device=z.device)
+    if len(convs) == 1:
+        o = conv_relu(convs[0], z).contiguous(memory_format=torch.channels_last)  # (N, 4C, h+1, w+1)
+        s0, _, s1, s2 = o.stride()
+        out.view(n, h, 2, w, 2, channels).copy_(o.as_strided(
+            (n, h, 2, w, 2, channels), (s0, s1, s1 + 2 * channels, s2, s2 + channels, 1), o.storage_offset()))
+    else:
+        for a, conv in enumerate(convs):
+            out[:, :, a].copy_(conv_relu(conv, z).permute(0, 2, 3, 1))
+    return out.view(n, 2 * h, 2 * w, channels).permute(0, 3, 1, 2)
 
 
 def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor) -> None:
@@ -196,7 +223,8 @@ class _SubpixelUp(nn.Module):
         ct1, bn1, ct2, bn2 = block.body[1], block.body[2], block.body[4], block.body[5]
         w1, b1 = _folded(*_transposed_as_conv(ct1), bn1)
         _check_3x3(w1, ct1.kernel_size[0] - 1 - ct1.padding[0], "first convolution of an up block")
-        self.conv1 = _subpixel_row_convs(w1, b1, 2)
+        self.conv1 = (_subpixel_quad_conv(w1, b1) if ct1.out_channels >= QUAD_MIN_CHANNELS
+                      else _subpixel_row_convs(w1, b1))
         self.conv2 = _conv(*_folded(*_transposed_as_conv(ct2), bn2), padding=ct2.kernel_size[0] - 1 - ct2.padding[0])
         self.residual = copy.deepcopy(block.residual[1])
         self.channels = ct1.out_channels
