@@ -23,7 +23,7 @@ import inspect
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Callable, Protocol, runtime_checkable
+from typing import Any, Callable, NamedTuple, Protocol, runtime_checkable
 
 import cv2
 import numpy as np
@@ -227,7 +227,9 @@ class Imaginer(Protocol):
 
     exact: its futures are the simulator's own (an oracle); the planner then keeps preferences as
     rendered instead of imagining them too. The planner's ladder search also needs
-    `encode(obs)` and `imagine_encoded(encoded, candidates, index)` (both imaginers here have them).
+    `encode(obs)` (something with `.select(rows)`, the encoding of those egos alone) and
+    `imagine_encoded(encoded, candidates, index)`; both imaginers here have them, and the planner
+    then encodes every ego at once.
     """
 
     exact: bool
@@ -468,19 +470,22 @@ class CovertActionPlanner(AgentBase):
         chunk = max(1, self.config.chunk_images // self._futures_per_ego)
         scores = np.empty((B, K), np.float32)
         chunks = []
+        # every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
+        # where the imaginer can; its encoding of a chunk is `.select(part)` of it
+        all_encoded = self.imaginer.encode(obs) if callable(getattr(self.imaginer, "imagine_encoded", None)) else None
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
             part_obs = obs if chunk >= B else obs.select(part)
+            encoded = all_encoded if all_encoded is None or chunk >= B else all_encoded.select(part)
             t_s = time.perf_counter()
             refs = references(prefs[part, top:, :])                       # once for every round
             t_score += time.perf_counter() - t_s
-            encoded = None if self.config.search == "all" else self.imaginer.encode(part_obs)
             parts: list[tuple[np.ndarray | None, np.ndarray]] = []   # (candidate indices or None: all, futures)
 
             def score(index: np.ndarray | None) -> np.ndarray:
                 """1 - SSIM of the futures of every candidate (index None) or of `index (C, M)`."""
                 nonlocal t_score
-                futures = (self.imaginer(part_obs, self.candidates) if index is None
+                futures = (self.imaginer(part_obs, self.candidates) if encoded is None
                            else self.imaginer.imagine_encoded(encoded, self.candidates, index))
                 parts.append((index, futures))
                 t_s = time.perf_counter()
@@ -488,7 +493,7 @@ class CovertActionPlanner(AgentBase):
                 t_score += time.perf_counter() - t_s
                 return out
 
-            scores[part] = (score(None) if encoded is None else
+            scores[part] = (score(None) if self.config.search == "all" else
                             ladder_scores(score, part_obs.n_egos, K, self.config.search_stride,
                                           self.config.search_ends))
             chunks.append(parts)
@@ -557,6 +562,18 @@ def _as_float(mask: np.ndarray) -> np.ndarray:
     return _as_float_stack(m)
 
 
+class EncodedMasks(NamedTuple):
+    """The learned imaginer's encoding of B egos' masks: the per-ego terms of the first up block
+    `(B, C, b, b)` x 2 (`InferenceForwardModel.feature_terms`)."""
+
+    body: torch.Tensor
+    residual: torch.Tensor
+
+    def select(self, rows: slice | np.ndarray) -> EncodedMasks:
+        """The encoding of egos `rows` alone."""
+        return EncodedMasks(self.body[rows], self.residual[rows])
+
+
 class LearnedImaginer:
     """Futures from the forward model: encoder once per ego, decoder per candidate (all egos batched).
 
@@ -579,18 +596,18 @@ class LearnedImaginer:
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
         return self.imagine_encoded(self.encode(obs), candidates)
 
-    def encode(self, obs: Observation) -> tuple[torch.Tensor, torch.Tensor]:
+    def encode(self, obs: Observation) -> EncodedMasks:
         """What every candidate's future of these egos shares: the encoder's terms."""
         with torch.inference_mode():
             x = torch.from_numpy(obs.masks).to(self.device).float().div_(255.0)[:, None]   # (B, 1, H, W)
-            return self.model.feature_terms(x)
+            return EncodedMasks(*self.model.feature_terms(x))
 
-    def imagine_encoded(self, encoded: tuple[torch.Tensor, torch.Tensor], candidates: np.ndarray,
+    def imagine_encoded(self, encoded: EncodedMasks, candidates: np.ndarray,
                         index: np.ndarray | None = None) -> np.ndarray:
         """Futures `(B, M, H, W)` of `encode`d egos: all candidates `(K,)`, or `index (B, M)` into them."""
         with torch.inference_mode():
             idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
-            out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device), idx)
+            out = self.model.decode_candidates(tuple(encoded), torch.from_numpy(candidates).to(self.device), idx)
         return out.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
