@@ -21,6 +21,7 @@ its outputs match the plain model's.
 from __future__ import annotations
 
 import copy
+from typing import Any
 
 import torch
 import torch.nn.functional as F
@@ -35,6 +36,20 @@ def _fusable(x: torch.Tensor) -> bool:
 
 
 _MKLDNN = torch.backends.mkldnn.is_available() and hasattr(torch.ops.mkldnn, "_convolution_pointwise")
+
+
+def _numba_gathers(x: torch.Tensor) -> bool:
+    """Whether the phases of x are put in place by the numba kernels (`_phase_kernels`): CPU
+    tensors of 16-bit values (their bit patterns are copied)."""
+    return x.device.type == "cpu" and x.dtype == torch.bfloat16 and NUMBA_GATHERS
+
+
+NUMBA_GATHERS = True   # False: torch's strided copies (the same values; half the speed or less)
+
+
+def _bits(x: torch.Tensor) -> Any:
+    """A NumPy view of a CPU bfloat16 tensor's 16-bit patterns (shares its memory)."""
+    return x.view(torch.int16).numpy()
 
 
 def conv_relu(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
@@ -111,8 +126,8 @@ def _subpixel_phases(weight: torch.Tensor, scale: int) -> torch.Tensor:
     return torch.einsum("apy,bqx,oiyx->aboipq", fold, fold, weight)
 
 
-# below this many output channels a sub-pixel block keeps the row-phase form: the 2x2-phase
-# form's gather copies runs of C values, too short to be fast (measured on bf16 / AMX)
+# below this many output channels a sub-pixel block keeps the row-phase form (for C = 16 the
+# 2x2-phase form measured no faster on bf16 / AMX: its gather moves runs of only C values)
 QUAD_MIN_CHANNELS = 32
 
 
@@ -165,9 +180,14 @@ def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) 
     out = torch.empty((n, h, 2, w, 2 * channels), dtype=z.dtype, device=z.device)
     if len(convs) == 1:
         o = conv_relu(convs[0], z).contiguous(memory_format=torch.channels_last)  # (N, 4C, h+1, w+1)
-        s0, _, s1, s2 = o.stride()
-        out.view(n, h, 2, w, 2, channels).copy_(o.as_strided(
-            (n, h, 2, w, 2, channels), (s0, s1, s1 + 2 * channels, s2, s2 + channels, 1), o.storage_offset()))
+        if _numba_gathers(o):
+            from pml_sumo.models._phase_kernels import quad_phases_to_image
+
+            quad_phases_to_image(_bits(o.permute(0, 2, 3, 1)), _bits(out).reshape(n, 2 * h, 2 * w, channels))
+        else:
+            s0, _, s1, s2 = o.stride()
+            out.view(n, h, 2, w, 2, channels).copy_(o.as_strided(
+                (n, h, 2, w, 2, channels), (s0, s1, s1 + 2 * channels, s2, s2 + channels, 1), o.storage_offset()))
     else:
         for a, conv in enumerate(convs):
             out[:, :, a].copy_(conv_relu(conv, z).permute(0, 2, 3, 1))
@@ -178,7 +198,13 @@ def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch
     """Write the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
     convolution `conv` (`_subpixel_conv`) computes from z `(N, C_in, h, w)` into `out`."""
     n, _, h, w = z.shape
-    phases = conv(z).permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
+    phases = conv(z)
+    if scale == 2 and _numba_gathers(phases) and phases.dtype == torch.bfloat16 and out.is_contiguous():
+        from pml_sumo.models._phase_kernels import head_phases_to_image
+
+        head_phases_to_image(_bits(phases.permute(0, 2, 3, 1)), out.numpy())
+        return
+    phases = phases.permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
     out.view(n, h, scale, w, scale).copy_(phases)
 
 

@@ -159,6 +159,9 @@ def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
     assert fp32.shape == ref.shape == (2, 5, n, n)
     assert (fp32 - ref).abs().max() < 1e-5
     assert (bf16 - ref).abs().max() < 0.05
+    monkeypatch.setattr(inference, "NUMBA_GATHERS", False)   # torch's copies put the phases in place
+    with torch.inference_mode():
+        assert torch.equal(InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float(), bf16)
     assert ref.std() > 0.03  # the comparison is not between two constants
 
 
