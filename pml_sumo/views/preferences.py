@@ -303,11 +303,22 @@ def _heading_at(heading_rad: np.ndarray, i: np.ndarray, w: np.ndarray) -> np.nda
     return heading_rad[i - 1] + w * turn
 
 
+def _by_path(paths: list[Any]) -> list[tuple[Any, np.ndarray]]:
+    """The distinct paths among `paths` with the rows that drive each (one call per path, not per ego)."""
+    rows: dict[int, list[int]] = {}
+    for b, p in enumerate(paths):
+        rows.setdefault(id(p), []).append(b)
+    return [(paths[r[0]], np.array(r)) for r in rows.values()]
+
+
 def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
     """Per ego, the rear-axle state `(B, 4)` on its route's centreline (`paths[b]`, a
     `ReferencePath`) with the vehicle centre at `centre_s_m[b]`."""
-    return np.stack([centreline_poses(p.s_m, p.xyz_m, p.heading_rad, np.array([s]), body)[0]
-                     for p, s in zip(paths, np.asarray(centre_s_m, dtype=float))])
+    centre_s_m = np.asarray(centre_s_m, dtype=float)
+    out = np.empty((len(paths), 4))
+    for p, rows in _by_path(paths):
+        out[rows] = centreline_poses(p.s_m, p.xyz_m, p.heading_rad, centre_s_m[rows], body)
+    return out
 
 
 def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:
@@ -322,12 +333,13 @@ def route_window_curvatures_1_m(paths: list[Any], edges_s_m: np.ndarray) -> np.n
     change over the distance (0 for a window the route's end leaves empty)."""
     edges_s_m = np.asarray(edges_s_m, dtype=float)
     out = np.zeros((len(paths), edges_s_m.shape[1] - 1))
-    for b, p in enumerate(paths):
-        ends = np.clip(edges_s_m[b], 0.0, p.length_m)
-        length = np.diff(ends)
+    for p, rows in _by_path(paths):
+        ends = np.clip(edges_s_m[rows], 0.0, p.length_m)                     # (G, E)
+        length = np.diff(ends, axis=1)
         h = _heading_at(p.heading_rad, *_segment_weights(p.s_m, ends))
         ok = length >= 1e-6
-        out[b, ok] = wrap_angle_rad(np.diff(h))[ok] / length[ok]  # a look-ahead never turns half round
+        turn = wrap_angle_rad(np.diff(h, axis=1))          # a look-ahead never turns half round
+        out[rows] = np.where(ok, turn / np.where(ok, length, 1.0), 0.0)
     return out
 
 

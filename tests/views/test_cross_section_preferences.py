@@ -164,3 +164,25 @@ def test_the_planner_bends_its_lane_preference_only_when_asked(tight_bend):
     assert np.mean(np.abs(bent - straight)) > 0.02
     with pytest.raises(Exception, match="bend_ahead_m"):
         PlannerConfig(bend_ahead_m=-1.0)
+
+
+def test_route_poses_and_curvatures_per_ego_whichever_paths_the_egos_share():
+    """Egos grouped by path give each ego the pose and window curvatures of its own route."""
+    from pml_sumo.driving.reference import ReferencePath
+    from pml_sumo.views.preferences import centreline_poses, route_poses, route_window_curvatures_1_m
+
+    straight = ReferencePath.from_polyline(np.array([[0.0, 0.0], [200.0, 0.0]]))
+    angle = np.linspace(0.0, np.pi / 2, 200)            # a quarter circle of radius 50 m, to the left
+    arc = ReferencePath.from_polyline(np.column_stack([50.0 * np.sin(angle), 50.0 - 50.0 * np.cos(angle)]))
+    paths = [arc, straight, arc, straight, arc]
+    s = np.array([10.0, 20.0, 30.0, 40.0, 70.0])
+    poses = route_poses(paths, s)
+    for b, p in enumerate(paths):
+        assert np.allclose(poses[b], centreline_poses(p.s_m, p.xyz_m, p.heading_rad, s[b:b + 1])[0])
+    edges = np.column_stack([s, s + 10.0, s + 500.0])   # the second window runs past each route's end
+    k = route_window_curvatures_1_m(paths, edges)
+    assert k.shape == (5, 2)
+    assert np.allclose(k[[1, 3]], 0.0)                              # the straight
+    assert np.allclose(k[[0, 2, 4], 0], 1 / 50.0, rtol=0.06)        # the arc (its last ego up to its end)
+    assert np.allclose(k[[0, 2], 1], 1 / 50.0, rtol=0.02)
+    assert k[4, 1] == 0.0                                           # a window beyond the end is empty
