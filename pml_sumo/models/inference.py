@@ -92,8 +92,12 @@ def _transposed_as_conv(ct: nn.ConvTranspose2d) -> tuple[torch.Tensor, torch.Ten
 
 
 class _FastDown(nn.Module):
-    def __init__(self, block: DownBlock) -> None:
+    """A down block; `input_nonnegative`: its input is a ReLU's output already (the first block's,
+    after the entry convolution), so its own ReLU is skipped."""
+
+    def __init__(self, block: DownBlock, input_nonnegative: bool = False) -> None:
         super().__init__()
+        self.input_nonnegative = input_nonnegative
         sep1, bn1, sep2, bn2, pool = block.body[1], block.body[2], block.body[4], block.body[5], block.body[6]
         assert isinstance(sep1, SeparableConv2d) and isinstance(sep2, SeparableConv2d)
         self.dw1, self.dw2 = copy.deepcopy(sep1.depthwise), copy.deepcopy(sep2.depthwise)
@@ -103,7 +107,7 @@ class _FastDown(nn.Module):
         self.residual = copy.deepcopy(block.residual)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        y = conv_relu(self.pw1, self.dw1(F.relu(x)))
+        y = conv_relu(self.pw1, self.dw1(x if self.input_nonnegative else F.relu(x)))
         y = self.pw2(self.dw2(y))
         return conv_add_(self.pool(y), self.residual, x)
 
@@ -273,7 +277,7 @@ class InferenceForwardModel(nn.Module):
         self.dtype = dtype
         conv, bn = model.entry[0], model.entry[1]
         self.entry = _conv(*_folded(conv.weight, conv.bias, bn), stride=conv.stride[0], padding=conv.padding[0])
-        self.down = nn.Sequential(*[_FastDown(b) for b in model.down])
+        self.down = nn.Sequential(*[_FastDown(b, input_nonnegative=i == 0) for i, b in enumerate(model.down)])
         self.action_mlp = copy.deepcopy(model.action_mlp)
         self.action_channels = model.action_channels
         blocks = list(model.up)
@@ -295,7 +299,7 @@ class InferenceForwardModel(nn.Module):
         return x.to(self.dtype).contiguous(memory_format=torch.channels_last)
 
     def encode(self, obs: torch.Tensor) -> torch.Tensor:
-        return self.down(F.relu(self.entry(self._prepare(obs))))
+        return self.down(conv_relu(self.entry, self._prepare(obs)))
 
     def _action_terms(self, steering: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         b = self.config.bottleneck_px
