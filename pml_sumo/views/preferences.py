@@ -303,22 +303,54 @@ def _heading_at(heading_rad: np.ndarray, i: np.ndarray, w: np.ndarray) -> np.nda
     return heading_rad[i - 1] + w * turn
 
 
-def _by_path(paths: list[Any]) -> list[tuple[Any, np.ndarray]]:
-    """The distinct paths among `paths` with the rows that drive each (one call per path, not per ego)."""
-    rows: dict[int, list[int]] = {}
-    for b, p in enumerate(paths):
-        rows.setdefault(id(p), []).append(b)
-    return [(paths[r[0]], np.array(r)) for r in rows.values()]
+class StackedPaths:
+    """Several routes' centrelines end to end, so that every ego's own route is looked up at once:
+    one `searchsorted` on arc lengths shifted per route (each route's block 1 m past the last)."""
+
+    def __init__(self, paths: tuple[Any, ...]) -> None:
+        self.paths = paths
+        self.count = np.array([len(p.s_m) for p in paths])
+        self.first = np.concatenate([[0], np.cumsum(self.count)[:-1]])
+        self.end_s_m = np.array([float(p.s_m[-1]) for p in paths])
+        self.length_m = np.array([float(p.length_m) for p in paths])
+        self.offset_m = np.concatenate([[0.0], np.cumsum(self.end_s_m + 1.0)[:-1]])
+        self.key_m = np.concatenate([p.s_m + o for p, o in zip(paths, self.offset_m)])
+        self.s_m = np.concatenate([p.s_m for p in paths])
+        self.xy_m = np.concatenate([p.xyz_m[:, :2] for p in paths])
+        self.heading_rad = np.concatenate([p.heading_rad for p in paths])
+
+    def segment_weights(self, at_s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """`_segment_weights` of each ego's route: at arc lengths `(B,)` or `(B, E)` (within its
+        route), stacked vertex indices i and weights w."""
+        rows = (slice(None),) + (None,) * (at_s_m.ndim - 1)
+        first = self.first[rows]
+        local = np.searchsorted(self.key_m, at_s_m + self.offset_m[rows]) - first
+        i = first + np.clip(local, 1, self.count[rows] - 1)
+        return i, (at_s_m - self.s_m[i - 1]) / np.maximum(self.s_m[i] - self.s_m[i - 1], 1e-9)
+
+
+_last_stack: list[StackedPaths] = []
+
+
+def _stacked(paths: list[Any]) -> StackedPaths:
+    """The stack of these routes (the last one is kept: a planner asks for the same egos' routes
+    every step until one of them finishes)."""
+    if _last_stack and len(_last_stack[0].paths) == len(paths) and all(
+            a is b for a, b in zip(_last_stack[0].paths, paths)):
+        return _last_stack[0]
+    _last_stack[:] = [StackedPaths(tuple(paths))]
+    return _last_stack[0]
 
 
 def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> np.ndarray:
     """Per ego, the rear-axle state `(B, 4)` on its route's centreline (`paths[b]`, a
-    `ReferencePath`) with the vehicle centre at `centre_s_m[b]`."""
-    centre_s_m = np.asarray(centre_s_m, dtype=float)
-    out = np.empty((len(paths), 4))
-    for p, rows in _by_path(paths):
-        out[rows] = centreline_poses(p.s_m, p.xyz_m, p.heading_rad, centre_s_m[rows], body)
-    return out
+    `ReferencePath`) with the vehicle centre at `centre_s_m[b]` (as `centreline_poses` of each)."""
+    stack = _stacked(paths)
+    rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
+                   0.0, stack.end_s_m)
+    i, w = stack.segment_weights(rear)
+    xy = stack.xy_m[i - 1] + w[:, None] * (stack.xy_m[i] - stack.xy_m[i - 1])
+    return np.column_stack([xy, _heading_at(stack.heading_rad, i, w), np.zeros_like(rear)])
 
 
 def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:
@@ -331,16 +363,13 @@ def route_window_curvatures_1_m(paths: list[Any], edges_s_m: np.ndarray) -> np.n
     """Per ego, the mean curvature `(B, E - 1)` (1/m, counter-clockwise positive) of its route in
     each window between consecutive arc lengths of `edges_s_m[b]` `(B, E)` ascending: the heading
     change over the distance (0 for a window the route's end leaves empty)."""
-    edges_s_m = np.asarray(edges_s_m, dtype=float)
-    out = np.zeros((len(paths), edges_s_m.shape[1] - 1))
-    for p, rows in _by_path(paths):
-        ends = np.clip(edges_s_m[rows], 0.0, p.length_m)                     # (G, E)
-        length = np.diff(ends, axis=1)
-        h = _heading_at(p.heading_rad, *_segment_weights(p.s_m, ends))
-        ok = length >= 1e-6
-        turn = wrap_angle_rad(np.diff(h, axis=1))          # a look-ahead never turns half round
-        out[rows] = np.where(ok, turn / np.where(ok, length, 1.0), 0.0)
-    return out
+    stack = _stacked(paths)
+    ends = np.clip(np.asarray(edges_s_m, dtype=float), 0.0, stack.length_m[:, None])      # (B, E)
+    length = np.diff(ends, axis=1)
+    h = _heading_at(stack.heading_rad, *stack.segment_weights(ends))
+    ok = length >= 1e-6
+    turn = wrap_angle_rad(np.diff(h, axis=1))              # a look-ahead never turns half round
+    return np.where(ok, turn / np.where(ok, length, 1.0), 0.0)
 
 
 def route_views(town: Town, view: EgoView, lead_m: float, hold_m: float, lookahead_max_m: float = 10.0,

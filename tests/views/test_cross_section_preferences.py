@@ -167,7 +167,8 @@ def test_the_planner_bends_its_lane_preference_only_when_asked(tight_bend):
 
 
 def test_route_poses_and_curvatures_per_ego_whichever_paths_the_egos_share():
-    """Egos grouped by path give each ego the pose and window curvatures of its own route."""
+    """The routes stacked end to end (one lookup for every ego) give each ego the pose and window
+    curvatures of its own route, shared with other egos or not."""
     from pml_sumo.driving.reference import ReferencePath
     from pml_sumo.views.preferences import centreline_poses, route_poses, route_window_curvatures_1_m
 
