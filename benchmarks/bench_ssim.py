@@ -1,9 +1,11 @@
-"""SSIM scoring of one decision: the planner's OpenCV box means, running-sum window means and a 7x7 average pool.
+"""SSIM scoring of one decision: the planner's `ssim_to_references`, running-sum window means and a 7x7 average pool.
 
 Scores K = 21 imagined masks against one preference at 64 and 160 px, times the three
 formulations side by side (median of 20 calls; `ssim_to_references`, the planner's, on NumPy
-arrays; `ssim_batch` and the average pool on torch tensors) and prints each one's largest
-difference from scikit-image's `structural_similarity` on a few random pairs.
+arrays: a numba kernel since session 9, OpenCV box means before; `ssim_batch` and the average
+pool on torch tensors), then the planner's scale (12 egos x 21 candidates at 64 px, per ego), and
+prints each one's largest difference from scikit-image's `structural_similarity` on a few
+random pairs.
 
     python benchmarks/bench_ssim.py
 """
@@ -48,9 +50,12 @@ def main() -> None:
         ref = np.array([structural_similarity(a[i], b[i], data_range=1.0) for i in range(5)])
         err = np.abs(ssim_batch(torch.from_numpy(a), torch.from_numpy(b)).numpy() - ref).max()
         err_cv = np.abs(ssim_to_references(a[:, None], b)[:, 0] - ref).max()
-        print(f"{n:4d} px: OpenCV box means {t_cv:.2f} ms, running sums {t_new:.2f} ms (x{t_new / t_cv:.1f}), "
+        print(f"{n:4d} px: the planner's {t_cv:.2f} ms, running sums {t_new:.2f} ms (x{t_new / t_cv:.1f}), "
               f"average pool {t_old:.2f} ms (x{t_old / t_cv:.1f}); max |difference| from scikit-image "
-              f"{err_cv:.1e} (OpenCV), {err:.1e} (running sums)")
+              f"{err_cv:.1e} (the planner's), {err:.1e} (running sums)")
+    rng = np.random.default_rng(2)
+    x, y = rng.random((12, 21, 64, 64), dtype=np.float32), rng.random((12, 64, 64), dtype=np.float32)
+    print(f"planner scale (12 egos x 21 candidates, 64 px): {median_ms(lambda: ssim_to_references(x, y)) / 12:.3f} ms per ego")
 
 
 if __name__ == "__main__":
