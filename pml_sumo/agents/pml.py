@@ -777,7 +777,7 @@ ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0
 # called directly keeps the paper's rule (straight-road preferences, candidates -1 .. 1 by 0.1)
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
 # `pml-fast`: the same imagining a ladder of 11 of the 21 candidates (`candidate_search`, stride 4),
-# x1.58 the ego-decisions per second at scale; on validation one or two variants of 115 fewer than
+# about x1.4 the ego-decisions per second at scale (session 9); on validation one or two variants of 115 fewer than
 # every candidate, with the exact simulator three fewer (docs/generalisation.md)
 FAST_PLANNER = dict(ROUTE_PLANNER, search="ladder", search_stride=4)
 # without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
@@ -812,7 +812,7 @@ register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
 register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
                "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
 for _name, _make, _settings, _what in (
-        ("pml-fast", make_pml, FAST_PLANNER, "pml imagining a ladder of 11 of its 21 candidates (x1.58 at scale; "
+        ("pml-fast", make_pml, FAST_PLANNER, "pml imagining a ladder of 11 of its 21 candidates (about x1.4 at scale; "
                                              "a variant or two fewer of 115 on validation)"),
         ("oracle-pml-fast", make_oracle, FAST_PLANNER, "pml-fast imagining with the exact simulator"),
         ("pml-all", make_pml, ROUTE_PLANNER, "= pml (every candidate; its name in session 8's suite runs)"),
