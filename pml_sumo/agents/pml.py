@@ -267,7 +267,9 @@ class CovertActionPlanner(AgentBase):
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
         config = config or PlannerConfig()
-        if config.search != "all" and not callable(getattr(imaginer, "imagine_encoded", None)):
+        # an imaginer that encodes apart from decoding: every ego encoded once per decision
+        self._encodes = callable(getattr(imaginer, "imagine_encoded", None))
+        if config.search != "all" and not self._encodes:
             raise ConfigError(f"search={config.search!r} needs an imaginer with encode() and imagine_encoded() "
                               f"({type(imaginer).__name__} has not; valid: search='all')")
         self.imaginer = imaginer
@@ -472,11 +474,14 @@ class CovertActionPlanner(AgentBase):
         chunks = []
         # every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
         # where the imaginer can; its encoding of a chunk is `.select(part)` of it
-        all_encoded = self.imaginer.encode(obs) if callable(getattr(self.imaginer, "imagine_encoded", None)) else None
+        all_encoded = self.imaginer.encode(obs) if self._encodes else None
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
-            part_obs = obs if chunk >= B else obs.select(part)
-            encoded = all_encoded if all_encoded is None or chunk >= B else all_encoded.select(part)
+            whole = chunk >= B
+            if all_encoded is None:
+                part_obs, encoded = (obs if whole else obs.select(part)), None
+            else:
+                encoded = all_encoded if whole else all_encoded.select(part)
             t_s = time.perf_counter()
             refs = references(prefs[part, top:, :])                       # once for every round
             t_score += time.perf_counter() - t_s
@@ -494,7 +499,7 @@ class CovertActionPlanner(AgentBase):
                 return out
 
             scores[part] = (score(None) if self.config.search == "all" else
-                            ladder_scores(score, part_obs.n_egos, K, self.config.search_stride,
+                            ladder_scores(score, part.stop - part.start, K, self.config.search_stride,
                                           self.config.search_ends))
             chunks.append(parts)
         t2 = time.perf_counter()
@@ -607,7 +612,7 @@ class LearnedImaginer:
         """Futures `(B, M, H, W)` of `encode`d egos: all candidates `(K,)`, or `index (B, M)` into them."""
         with torch.inference_mode():
             idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
-            out = self.model.decode_candidates(tuple(encoded), torch.from_numpy(candidates).to(self.device), idx)
+            out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device), idx)
         return out.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,

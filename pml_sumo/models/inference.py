@@ -162,12 +162,11 @@ def _subpixel_quad_conv(weight: torch.Tensor, bias: torch.Tensor) -> nn.ModuleLi
     return nn.ModuleList([_conv(torch.cat(kernels), bias.repeat(4), padding=1)])
 
 
-def _subpixel_conv(weight: torch.Tensor, bias: torch.Tensor | None, scale: int) -> nn.Conv2d:
-    """The sub-pixel form as one convolution of all phases, channel (a*scale + b)*C + c."""
-    phases = _subpixel_phases(weight, scale)
+def _subpixel_conv(weight: torch.Tensor, bias: torch.Tensor) -> nn.Conv2d:
+    """The 2x sub-pixel form as one convolution of all phases, channel (2a + b)*C + c."""
+    phases = _subpixel_phases(weight, 2)
     c_out, c_in = weight.shape[:2]
-    bias = torch.zeros(c_out, dtype=weight.dtype) if bias is None else bias
-    return _conv(phases.reshape(scale * scale * c_out, c_in, 3, 3), bias.repeat(scale * scale), padding=1)
+    return _conv(phases.reshape(4 * c_out, c_in, 3, 3), bias.repeat(4), padding=1)
 
 
 def _check_3x3(conv_weight: torch.Tensor, padding: int, what: str) -> None:
@@ -198,18 +197,18 @@ def _relu_phases_as_image(convs: nn.ModuleList, z: torch.Tensor, channels: int) 
     return out.view(n, 2 * h, 2 * w, channels).permute(0, 3, 1, 2)
 
 
-def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, scale: int, out: torch.Tensor) -> None:
-    """Write the one-channel image `(N, s*h, s*w)` float32 that the all-phases sub-pixel
+def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, out: torch.Tensor) -> None:
+    """Write the one-channel image `(N, 2h, 2w)` float32 that the all-phases sub-pixel
     convolution `conv` (`_subpixel_conv`) computes from z `(N, C_in, h, w)` into `out`."""
     n, _, h, w = z.shape
     phases = conv(z)
-    if scale == 2 and _numba_gathers(phases) and phases.dtype == torch.bfloat16 and out.is_contiguous():
+    if _numba_gathers(phases) and out.is_contiguous():
         from pml_sumo.models._phase_kernels import head_phases_to_image
 
         head_phases_to_image(_bits(phases.permute(0, 2, 3, 1)), out.numpy())
         return
-    phases = phases.permute(0, 2, 3, 1).float().view(n, h, w, scale, scale).permute(0, 1, 3, 2, 4)
-    out.view(n, h, scale, w, scale).copy_(phases)
+    phases = phases.permute(0, 2, 3, 1).float().view(n, h, w, 2, 2).permute(0, 1, 3, 2, 4)
+    out.view(n, h, 2, w, 2).copy_(phases)
 
 
 class _FirstUp(nn.Module):
@@ -287,7 +286,7 @@ class InferenceForwardModel(nn.Module):
         self.up = nn.ModuleList([_SubpixelUp(b) for b in blocks[1:]])
         _check_3x3(model.head.weight, model.head.padding[0], "output convolution")
         # the output convolution reads up2(last block's output before its upsampling)
-        self.head = _subpixel_conv(model.head.weight, model.head.bias, 2)
+        self.head = _subpixel_conv(model.head.weight, model.head.bias)
         self._action_cache: dict[bytes, tuple[torch.Tensor, torch.Tensor]] = {}
         self.requires_grad_(False)
         self.eval()
@@ -322,7 +321,7 @@ class InferenceForwardModel(nn.Module):
             y = block(y)
         n, h, w = y.shape[0], 2 * y.shape[2], 2 * y.shape[3]
         logits = torch.empty((n, h, w), dtype=torch.float32, device=y.device)
-        _write_image_phases(self.head, y, 2, logits)
+        _write_image_phases(self.head, y, logits)
         return logits.sigmoid_()[:, None]
 
     def decode(self, features: torch.Tensor, steering: torch.Tensor) -> torch.Tensor:

@@ -285,9 +285,13 @@ def centreline_poses(s_m: np.ndarray, xyz_m: np.ndarray, heading_rad: np.ndarray
     `body.rear_axle_to_centre_m` behind on the centreline, heading along it there."""
     rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
                    0.0, float(s_m[-1]))
-    i, w = _segment_weights(s_m, rear)
-    xy = xyz_m[i - 1, :2] + w[:, None] * (xyz_m[i, :2] - xyz_m[i - 1, :2])
-    return np.column_stack([xy, _heading_at(heading_rad, i, w), np.zeros_like(rear)])
+    return _poses_at(xyz_m[:, :2], heading_rad, *_segment_weights(s_m, rear))
+
+
+def _poses_at(xy_m: np.ndarray, heading_rad: np.ndarray, i: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """States `(N, 4)` (speed 0) between vertices i - 1 and i of a centreline, by weights w."""
+    xy = xy_m[i - 1] + w[:, None] * (xy_m[i] - xy_m[i - 1])
+    return np.column_stack([xy, _heading_at(heading_rad, i, w), np.zeros(len(i))])
 
 
 def _segment_weights(s_m: np.ndarray, at_s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -311,8 +315,7 @@ class StackedPaths:
         self.paths = paths
         self.count = np.array([len(p.s_m) for p in paths])
         self.first = np.concatenate([[0], np.cumsum(self.count)[:-1]])
-        self.end_s_m = np.array([float(p.s_m[-1]) for p in paths])
-        self.length_m = np.array([float(p.length_m) for p in paths])
+        self.end_s_m = np.array([float(p.s_m[-1]) for p in paths])   # = each path's length_m
         self.offset_m = np.concatenate([[0.0], np.cumsum(self.end_s_m + 1.0)[:-1]])
         self.key_m = np.concatenate([p.s_m + o for p, o in zip(paths, self.offset_m)])
         self.s_m = np.concatenate([p.s_m for p in paths])
@@ -348,9 +351,7 @@ def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> n
     stack = _stacked(paths)
     rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
                    0.0, stack.end_s_m)
-    i, w = stack.segment_weights(rear)
-    xy = stack.xy_m[i - 1] + w[:, None] * (stack.xy_m[i] - stack.xy_m[i - 1])
-    return np.column_stack([xy, _heading_at(stack.heading_rad, i, w), np.zeros_like(rear)])
+    return _poses_at(stack.xy_m, stack.heading_rad, *stack.segment_weights(rear))
 
 
 def route_curvature_1_m(paths: list[Any], from_s_m: np.ndarray, to_s_m: np.ndarray) -> np.ndarray:
@@ -364,7 +365,7 @@ def route_window_curvatures_1_m(paths: list[Any], edges_s_m: np.ndarray) -> np.n
     each window between consecutive arc lengths of `edges_s_m[b]` `(B, E)` ascending: the heading
     change over the distance (0 for a window the route's end leaves empty)."""
     stack = _stacked(paths)
-    ends = np.clip(np.asarray(edges_s_m, dtype=float), 0.0, stack.length_m[:, None])      # (B, E)
+    ends = np.clip(np.asarray(edges_s_m, dtype=float), 0.0, stack.end_s_m[:, None])       # (B, E)
     length = np.diff(ends, axis=1)
     h = _heading_at(stack.heading_rad, *stack.segment_weights(ends))
     ok = length >= 1e-6
