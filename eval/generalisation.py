@@ -52,23 +52,21 @@ def _on_feasible(g: Any, reference: str, place: tuple[str, ...]) -> tuple[int, i
 
 
 def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]:
-    """Per network: variants, how many `reference` completes, and each agent on those; then per family."""
+    """Per network: variants, how many `reference` completes, and each agent on those; then per
+    family; then over all networks (each agent's mean deviation over all the feasible variants)."""
     ok = df[df["outcome"] != "error"]
     lines = []
-    totals: dict[str, list[int]] = {a: [0, 0] for a in sorted(a for a in ok["agent"].unique() if a != reference)}
     for town, g in ok.groupby("town", sort=True):
         n_ref, n_feasible, agents = _on_feasible(g, reference, ("track", "lane"))
         name = Path(str(town)).name.removesuffix(".net.xml")
         parts = [f"{name}: {reference} completes {n_feasible} of {n_ref} track variants"]
         for a, (n_ok, n, dev) in agents.items():
-            totals[a][0] += n_ok
-            totals[a][1] += n
             parts.append(f"{a} {n_ok}/{n} on those, mean deviation {dev:.3f} m")
         lines.append("; ".join(parts))
     lines += family_lines(ok, reference)
-    ref_all = ok[ok["agent"] == reference]
-    lines.append(f"all networks: {reference} completes {int(ref_all['success'].sum())} of {len(ref_all)} "
-                 f"track variants; " + "; ".join(f"{a} {s}/{n} of the feasible ones" for a, (s, n) in totals.items()))
+    n_ref, n_feasible, agents = _on_feasible(ok, reference, ("town", "track", "lane"))
+    lines.append(f"all networks: {reference} completes {n_feasible} of {n_ref} track variants; "
+                 + "; ".join(f"{a} {n_ok}/{n} of the feasible ones ({dev:.3f} m)" for a, (n_ok, n, dev) in agents.items()))
     return lines
 
 

@@ -43,6 +43,7 @@ def test_generalisation_report_scores_agents_on_the_tracks_mp_completes():
     df["outcome"] = "done"
     lines = generalisation_lines(df)
     assert lines[0] == "n1: mp completes 1 of 2 track variants; pml 1/1 on those, mean deviation 0.100 m"
+    assert lines[-1] == "all networks: mp completes 1 of 2 track variants; pml 1/1 of the feasible ones (0.100 m)"
 
 
 def test_generalisation_report_groups_networks_by_family():
