@@ -13,7 +13,8 @@ Same function as `ForwardModel` (eval mode), fewer and cheaper operations:
   and the output convolution reads the last block's output through its sub-pixel form too;
 - on the CPU, ReLUs and residual sums run inside the convolutions before them (oneDNN post-ops,
   `torch.ops.mkldnn`): no extra pass over a feature map for them; elsewhere plain operations;
-- channels-last layout, optionally bfloat16 weights (no autocast casts per call); outputs float32.
+- channels-last layout, optionally bfloat16 weights (no autocast casts per call), on the CPU kept
+  in oneDNN's blocked layout (reordered once, not at every call); outputs float32.
 
 `benchmarks/bench_planner.py` times it beside the plain model; `tests/training/test_forward_model.py` checks that
 its outputs match the plain model's.
@@ -36,6 +37,7 @@ def _fusable(x: torch.Tensor) -> bool:
 
 
 _MKLDNN = torch.backends.mkldnn.is_available() and hasattr(torch.ops.mkldnn, "_convolution_pointwise")
+_PACKED = _MKLDNN and hasattr(torch._C._nn, "mkldnn_reorder_conv2d_weight")
 
 
 def _numba_gathers(x: torch.Tensor) -> bool:
@@ -52,21 +54,48 @@ def _bits(x: torch.Tensor) -> Any:
     return x.view(torch.int16).numpy()
 
 
+def _onednn_args(conv: nn.Conv2d) -> tuple[torch.Tensor, list[int], list[int], list[int]]:
+    """conv's weight in oneDNN's blocked layout with its padding, stride and dilation as lists:
+    reordered once and kept on the module (re-made if the weight changes) instead of at every
+    call, which at one ego's batch costs about as much as the convolution itself. (The model's
+    weights are fixed: an in-place change to one is not seen.)"""
+    w = conv.weight
+    key = (w.data_ptr(), w.dtype, w.shape)
+    cached = conv.__dict__.get("_onednn_cache")
+    if cached is None or cached[0] != key:
+        padding, stride, dilation = list(conv.padding), list(conv.stride), list(conv.dilation)
+        packed = (torch._C._nn.mkldnn_reorder_conv2d_weight(w.detach().to_mkldnn(), padding, stride, dilation,
+                                                             conv.groups) if _PACKED else w)
+        cached = (key, (packed, padding, stride, dilation))
+        conv.__dict__["_onednn_cache"] = cached
+    return cached[1]
+
+
+def conv_plain(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
+    """conv(x), through oneDNN with the kept weight where it runs."""
+    if not _fusable(x):
+        return conv(x)
+    w, padding, stride, dilation = _onednn_args(conv)
+    return torch.ops.mkldnn._convolution_pointwise(x, w, conv.bias, padding, stride, dilation, conv.groups,
+                                                   "none", [], "")
+
+
 def conv_relu(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
     """relu(conv(x)), the ReLU inside the convolution where oneDNN runs it."""
     if not _fusable(x):
         return F.relu(conv(x))
-    return torch.ops.mkldnn._convolution_pointwise(x, conv.weight, conv.bias, list(conv.padding), list(conv.stride),
-                                                   list(conv.dilation), conv.groups, "relu", [], "")
+    w, padding, stride, dilation = _onednn_args(conv)
+    return torch.ops.mkldnn._convolution_pointwise(x, w, conv.bias, padding, stride, dilation, conv.groups,
+                                                   "relu", [], "")
 
 
 def conv_add_(out: torch.Tensor, conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
     """out += conv(x) in place (a sum post-op where oneDNN runs it); out has conv(x)'s shape."""
     if not _fusable(x) or out.dtype != x.dtype or not out.is_contiguous(memory_format=torch.channels_last):
         return out.add_(conv(x))
+    w, padding, stride, dilation = _onednn_args(conv)
     return torch.ops.mkldnn._convolution_pointwise_.binary(
-        out, x, conv.weight, conv.bias, list(conv.padding), list(conv.stride), list(conv.dilation), conv.groups,
-        "add", None, None, [], None)
+        out, x, w, conv.bias, padding, stride, dilation, conv.groups, "add", None, None, [], None)
 
 
 def _folded(weight: torch.Tensor, bias: torch.Tensor | None, bn: nn.BatchNorm2d) -> tuple[torch.Tensor, torch.Tensor]:
@@ -107,8 +136,8 @@ class _FastDown(nn.Module):
         self.residual = copy.deepcopy(block.residual)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        y = conv_relu(self.pw1, self.dw1(x if self.input_nonnegative else F.relu(x)))
-        y = self.pw2(self.dw2(y))
+        y = conv_relu(self.pw1, conv_plain(self.dw1, x if self.input_nonnegative else F.relu(x)))
+        y = conv_plain(self.pw2, conv_plain(self.dw2, y))
         return conv_add_(self.pool(y), self.residual, x)
 
 
@@ -201,7 +230,7 @@ def _write_image_phases(conv: nn.Conv2d, z: torch.Tensor, out: torch.Tensor) -> 
     """Write the one-channel image `(N, 2h, 2w)` float32 that the all-phases sub-pixel
     convolution `conv` (`_subpixel_conv`) computes from z `(N, C_in, h, w)` into `out`."""
     n, _, h, w = z.shape
-    phases = conv(z)
+    phases = conv_plain(conv, z)
     if _numba_gathers(phases) and out.is_contiguous():
         from pml_sumo.models._phase_kernels import head_phases_to_image
 
@@ -230,10 +259,10 @@ class _FirstUp(nn.Module):
         self.conv2 = _conv(*_folded(*_transposed_as_conv(ct2), bn2), padding=ct2.kernel_size[0] - 1 - ct2.padding[0])
 
     def feature_terms(self, features: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        return self.conv1_features(F.relu(features)), self.residual_features(features)
+        return conv_plain(self.conv1_features, F.relu(features)), conv_plain(self.residual_features, features)
 
     def action_terms(self, action_map: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        return self.conv1_action(F.relu(action_map)), self.residual_action(action_map)
+        return conv_plain(self.conv1_action, F.relu(action_map)), conv_plain(self.residual_action, action_map)
 
     def forward(self, body: torch.Tensor, residual: torch.Tensor) -> torch.Tensor:
         """Block output before its upsampling, from the summed terms (body before its ReLU);
@@ -261,7 +290,7 @@ class _SubpixelUp(nn.Module):
     def forward(self, y: torch.Tensor) -> torch.Tensor:
         """The block's output before its own upsampling, at twice y's resolution."""
         body = _relu_phases_as_image(self.conv1, F.relu(y), self.channels)
-        residual = F.interpolate(self.residual(y), scale_factor=2, mode="nearest")
+        residual = F.interpolate(conv_plain(self.residual, y), scale_factor=2, mode="nearest")
         return conv_add_(residual.contiguous(memory_format=torch.channels_last), self.conv2, body)
 
 

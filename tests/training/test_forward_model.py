@@ -162,6 +162,9 @@ def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
     monkeypatch.setattr(inference, "NUMBA_GATHERS", False)   # torch's copies put the phases in place
     with torch.inference_mode():
         assert torch.equal(InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float(), bf16)
+    monkeypatch.setattr(inference, "_PACKED", False)   # the weights reordered by oneDNN at every call
+    with torch.inference_mode():
+        assert torch.equal(InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float(), bf16)
     assert ref.std() > 0.03  # the comparison is not between two constants
 
 
