@@ -9,25 +9,29 @@ decisions through the planner itself (`CovertActionPlanner.act`, one ego on vill
 paper-style lane preference, the `pml-tuned` settings (imagined lane preferences, fine
 candidates, near-field SSIM) and the `pml-route` settings (route view rendered, and imagined by
 the model once more, every decision; today's default `pml`), each with every candidate imagined
-and with the ladder search (`PlannerConfig.search`). Untrained weights: speed does not depend on
-them.
+and with the ladder search (`PlannerConfig.search`). Last, the floor one ego's decision cannot go
+below on this path: its number of convolution calls times the cost of the smallest call. Untrained
+weights: speed does not depend on them.
 
     python benchmarks/bench_planner.py [--threads N] [--repeats R]
 """
 from __future__ import annotations
 
 import argparse
+from typing import Callable
 
 import numpy as np
 import torch
 from _timing import median_ms  # benchmarks/ is on the path when run as a script
+from torch import nn
+from torch.utils._python_dispatch import TorchDispatchMode
 
 from pml_sumo.agents.base import Observation, TrackInfo
 from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
 from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.models.forward import PRESETS, ForwardModel
-from pml_sumo.models.inference import InferenceForwardModel
+from pml_sumo.models.inference import InferenceForwardModel, conv_relu
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.ssim import ssim_batch
 from pml_sumo.views.ego_view import EgoView
@@ -111,6 +115,45 @@ def main() -> None:
                   f"x{t[1] / t[0]:.2f}, x{t[2] / t[0]:.2f} vs paper-style"
                   + ("" if search == "all" else "; vs search 'all': " + ", ".join(
                       f"x{times['all', s] / times['ladder', s]:.2f}" for s in styles)))
+
+    print_call_floor(planners["cpu"][0])
+
+
+class _CountedOperations(TorchDispatchMode):
+    """Counts the torch operations run under it (each call once, not the ones it makes)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.names: list[str] = []
+
+    def __torch_dispatch__(self, func, types, args=(), kwargs=None):  # noqa: ANN001
+        self.names.append(func.name())
+        return func(*args, **(kwargs or {}))
+
+
+def operation_counts(fn: Callable[[], object]) -> tuple[int, int]:
+    """(torch operations, of which convolutions) that one call of fn runs."""
+    with _CountedOperations() as counted:
+        fn()
+    return len(counted.names), sum("convolution" in name for name in counted.names)
+
+
+def print_call_floor(model: ForwardModel) -> None:
+    """What one ego's decision costs before any arithmetic: its number of convolution calls times
+    the cost of the smallest call (16 channels, 4x4 pixels, one image) through the planner's path."""
+    fast = InferenceForwardModel(model, torch.bfloat16)
+    n = model.config.image_size_px
+    x, cands = torch.rand(1, 1, n, n), torch.linspace(-1, 1, 21)
+    tiny = nn.Conv2d(16, 16, 3, padding=1).to(torch.bfloat16).to(memory_format=torch.channels_last).requires_grad_(False)
+    x_tiny = torch.rand(1, 16, 4, 4).to(torch.bfloat16).contiguous(memory_format=torch.channels_last)
+    with torch.inference_mode():
+        fast.imagine(x, cands)
+        n_ops, calls = operation_counts(lambda: fast.imagine(x, cands))
+        one_call_ms = min(median_ms(lambda: conv_relu(tiny, x_tiny), 2000) for _ in range(3))
+    print(f"one ego, {n} px: {n_ops} torch operations, {calls} of them convolutions, per decision (encoder "
+          f"once, decoder for all 21 candidates); the smallest convolution call costs {one_call_ms * 1e3:.0f} us -> {calls * one_call_ms:.2f} ms "
+          "of fixed cost before any arithmetic")
+
 
 if __name__ == "__main__":
     main()

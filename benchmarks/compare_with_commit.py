@@ -10,7 +10,11 @@ from one run on one machine. Lines containing any `--grep` word are shown (defau
     python benchmarks/compare_with_commit.py 62378a5 pml_sumo/cli.py evaluate --out cmp_eval --workers 2 \\
         --grep "success,"
 
-Each run's wall time is printed after its lines.
+Each run's wall time is printed after its lines. `--warmup` first runs the script once on each
+side, output discarded: a fresh worktree has no numba cache yet (`cache=True` kernels compile
+in every process on their first call, seconds per worker), so without it the older side pays
+compile time the working tree does not. `--runs N` then alternates old and new N times (this
+VM's timings drift by about 10 % between minutes).
 """
 from __future__ import annotations
 
@@ -46,7 +50,7 @@ def check_imports(root: Path, env: dict[str, str]) -> None:
         raise SystemExit(f"code of {root} would come from elsewhere: {stray}")
 
 
-def run(root: Path, script: str, args: list[str], grep: list[str]) -> None:
+def run(root: Path, script: str, args: list[str], grep: list[str], quiet: bool = False) -> None:
     env = dict(os.environ, PYTHONPATH=f"{root}{os.pathsep}{os.environ.get('PYTHONPATH', '')}")
     check_imports(root, env)
     t0 = time.perf_counter()
@@ -54,6 +58,9 @@ def run(root: Path, script: str, args: list[str], grep: list[str]) -> None:
     wall = time.perf_counter() - t0
     if proc.returncode != 0:
         raise SystemExit(f"{script} failed in {root}:\n{proc.stderr[-2000:]}")
+    if quiet:
+        print(f"    warm-up run, {wall:.1f} s")
+        return
     for line in proc.stdout.splitlines():
         if not grep or any(g in line for g in grep):
             print("   ", line)
@@ -65,17 +72,26 @@ def main() -> None:
     ap.add_argument("commit")
     ap.add_argument("script", help="benchmark script path, relative to the repository root")
     ap.add_argument("--grep", nargs="*", default=[])
+    ap.add_argument("--warmup", action="store_true", help="run each side once first, output discarded")
+    ap.add_argument("--runs", type=int, default=1, help="timed runs per side, alternating (default 1)")
     args, rest = ap.parse_known_args()
+    if args.runs < 1:
+        raise SystemExit(f"--runs {args.runs}: give at least 1")
     with tempfile.TemporaryDirectory() as tmp:
         old = Path(tmp) / "old"
         subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "-q", str(old), args.commit],
                        check=True)
         link_mapped_subpackages(old)
         try:
-            print(f"commit {args.commit}:")
-            run(old, args.script, rest, args.grep)
-            print("working tree:")
-            run(REPO, args.script, rest, args.grep)
+            sides = [(f"commit {args.commit}", old), ("working tree", REPO)]
+            if args.warmup:
+                for name, root in sides:
+                    print(f"{name}:")
+                    run(root, args.script, rest, args.grep, quiet=True)
+            for k in range(args.runs):
+                for name, root in sides:
+                    print(f"{name}" + (f" (run {k + 1} of {args.runs})" if args.runs > 1 else "") + ":")
+                    run(root, args.script, rest, args.grep)
         finally:
             subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)], check=False)
 

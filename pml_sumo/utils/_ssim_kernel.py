@@ -11,7 +11,7 @@ import numba
 import numpy as np
 
 
-@numba.njit(cache=True, nogil=True, fastmath={"reassoc", "contract"})
+@numba.njit(cache=True, nogil=True, fastmath={"reassoc", "contract"}, error_model="numpy")
 def ssim_means(x, y, uy, luminance_den, contrast_den, win, c1, c2, out):  # pragma: no cover
     """out[b, k] = mean SSIM of x[b, k] `(H, W)` against y[b], given y's valid window means uy[b]
     and reference terms `(Hv, Wv)` (uy^2 + c1 and var y + c2), window `win`."""
