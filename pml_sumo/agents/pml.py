@@ -37,6 +37,7 @@ from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
 from pml_sumo.towns.town import Town, load_town
+from pml_sumo.utils.allocator import keep_freed_memory
 from pml_sumo.utils.ssim import references, ssim_to_references
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
@@ -585,7 +586,10 @@ class LearnedImaginer:
     The model runs as an `InferenceForwardModel` (batch norms folded, transposed convolutions as
     convolutions); precision 'bf16' gives it bfloat16 weights in channels-last layout (several
     times faster than fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32'
-    keeps float32 (same outputs as the trained model up to rounding).
+    keeps float32 (same outputs as the trained model up to rounding). Making one raises glibc's
+    thresholds for the process (`keep_freed_memory`), as evaluation workers do: the feature maps of
+    every decision then reuse freed memory instead of page-faulting fresh pages (about a fifth of
+    one ego's decision at 64 px, `benchmarks/bench_planner.py`).
     """
 
     exact = False
@@ -595,6 +599,7 @@ class LearnedImaginer:
             raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
         self.precision = precision
         self.device = planner_device(device)
+        keep_freed_memory()
         self.model = InferenceForwardModel(model, torch.bfloat16 if precision == "bf16" else torch.float32)
         self.model.to(self.device)
 
