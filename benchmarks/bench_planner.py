@@ -149,7 +149,7 @@ def print_call_floor(model: ForwardModel) -> None:
     with torch.inference_mode():
         fast.imagine(x, cands)
         n_ops, calls = operation_counts(lambda: fast.imagine(x, cands))
-        one_call_ms = min(median_ms(lambda: conv_relu(tiny, x_tiny), 2000) for _ in range(3))
+        one_call_ms = median_ms(lambda: conv_relu(tiny, x_tiny), 2000)
     print(f"one ego, {n} px: {n_ops} torch operations, {calls} of them convolutions, per decision (encoder "
           f"once, decoder for all 21 candidates); the smallest convolution call costs {one_call_ms * 1e3:.0f} us -> {calls * one_call_ms:.2f} ms "
           "of fixed cost before any arithmetic")

@@ -1,7 +1,7 @@
 """SSIM scoring of one decision: the planner's `ssim_to_references`, running-sum window means and a 7x7 average pool.
 
 Scores K = 21 imagined masks against one preference at 64 and 160 px, times the three
-formulations side by side (median of 20 calls; `ssim_to_references`, the planner's, on NumPy
+formulations side by side (lowest of three medians of 20 calls; `ssim_to_references`, the planner's, on NumPy
 arrays: a numba kernel since session 9, OpenCV box means before; `ssim_batch` and the average
 pool on torch tensors), then the planner's scale (12 egos x 21 candidates at 64 px, per ego), and
 prints each one's largest difference from scikit-image's `structural_similarity` on a few
