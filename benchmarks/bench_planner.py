@@ -135,7 +135,7 @@ def operation_counts(fn: Callable[[], object]) -> tuple[int, int]:
     """(torch operations, of which convolutions) that one call of fn runs."""
     with _CountedOperations() as counted:
         fn()
-    return len(counted.names), sum("convolution" in name for name in counted.names)
+    return len(counted.names), sum("conv2d" in name or "convolution" in name for name in counted.names)
 
 
 def print_call_floor(model: ForwardModel) -> None:
