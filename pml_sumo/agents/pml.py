@@ -284,7 +284,9 @@ class CovertActionPlanner(AgentBase):
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
         # seconds spent choosing preferences, imagining and scoring, summed over every decision
-        self.timings = {"preferences_s": 0.0, "imagine_s": 0.0, "score_s": 0.0}
+        # wall seconds by part, summed over decisions: preferences (rendered, and imagined where
+        # configured), encoding the egos' masks, imagining their candidates, scoring (SSIM)
+        self.timings = {"preferences_s": 0.0, "encode_s": 0.0, "imagine_s": 0.0, "score_s": 0.0}
         self.track_commands = track_commands or {}
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
         self.route_views = {k: (w, g, _as_float_stack(m)) for k, (w, g, m) in (route_views or {}).items()}
@@ -476,6 +478,7 @@ class CovertActionPlanner(AgentBase):
         # every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
         # where the imaginer can; its encoding of a chunk is `.select(part)` of it
         all_encoded = self.imaginer.encode(obs) if self._encodes else None
+        t_encode = time.perf_counter() - t1
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
             whole = chunk >= B
@@ -505,7 +508,8 @@ class CovertActionPlanner(AgentBase):
             chunks.append(parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0
-        self.timings["imagine_s"] += t2 - t1 - t_score
+        self.timings["encode_s"] += t_encode
+        self.timings["imagine_s"] += t2 - t1 - t_encode - t_score
         self.timings["score_s"] += t_score
         best = scores.argmin(axis=1)
         chosen = self.candidates[best].astype(float)

@@ -28,6 +28,9 @@ def test_pml_keeps_an_inner_lane_of_the_four_lane_highway(highway, shipped_forwa
     result = _drive(highway, agent, "B", 1)
     assert result.success, result.reason
     assert result.mean_deviation_m < 0.35
+    # the planner reports where its time went, every part measured
+    assert set(agent.timings) == {"preferences_s", "encode_s", "imagine_s", "score_s"}
+    assert all(t > 0 for t in agent.timings.values()), agent.timings
 
 
 def test_paper_models_stay_shipped_and_drive(village):
