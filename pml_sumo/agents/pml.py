@@ -270,6 +270,11 @@ class CovertActionPlanner(AgentBase):
         config = config or PlannerConfig()
         # an imaginer that encodes apart from decoding: every ego encoded once per decision
         self._encodes = callable(getattr(imaginer, "imagine_encoded", None))
+        # the imagined route preference encoded with the egos' masks and decoded with their first
+        # candidates (the same values; one ego's decision runs the model's operations once, not twice)
+        self._imagines_preference_with_candidates = (
+            config.preference == "route" and config.imagined_preference and ego_view is not None
+            and callable(getattr(imaginer, "imagine_encoded_with", None)))
         if config.search != "all" and not self._encodes:
             raise ConfigError(f"search={config.search!r} needs an imaginer with encode() and imagine_encoded() "
                               f"({type(imaginer).__name__} has not; valid: search='all')")
@@ -283,9 +288,9 @@ class CovertActionPlanner(AgentBase):
         self.config = config
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
-        # seconds spent choosing preferences, imagining and scoring, summed over every decision
         # wall seconds by part, summed over decisions: preferences (rendered, and imagined where
-        # configured), encoding the egos' masks, imagining their candidates, scoring (SSIM)
+        # configured; a learned imaginer's route preferences are imagined with the candidates, so
+        # in encode and imagine), encoding the egos' masks, imagining their candidates, scoring (SSIM)
         self.timings = {"preferences_s": 0.0, "encode_s": 0.0, "imagine_s": 0.0, "score_s": 0.0}
         self.track_commands = track_commands or {}
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
@@ -416,11 +421,20 @@ class CovertActionPlanner(AgentBase):
         ahead_m = progress + speed * self.lookahead_s
         if not self.config.imagined_preference:
             return _as_float_stack(self._render(route_poses(paths, ahead_m)))
+        views, here, follow = self._route_views_to_imagine(obs, rows)
+        return self.imaginer.future(views, here, follow, obs.bicycle)
+
+    def _route_views_to_imagine(self, obs: Observation, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """What the imagined route preference of egos `rows` is the future of: the view from the
+        route at each ego's progress `(R, H, W)` uint8, that pose `(R, 4)` and the steering that
+        follows the route's curvature up to one look-ahead ahead `(R,)`."""
+        paths = [obs.tracks[b].path for b in rows]
+        progress, speed = obs.progress_m[rows], obs.states[rows, 3]
         here = route_poses(paths, progress)
         here[:, 3] = speed
-        curvature = route_curvature_1_m(paths, progress, ahead_m)
+        curvature = route_curvature_1_m(paths, progress, progress + speed * self.lookahead_s)
         follow = obs.bicycle.angle_to_steering(np.arctan(obs.bicycle.wheelbase_m * curvature))
-        return self.imaginer.future(self._render(here), here, follow, obs.bicycle)
+        return self._render(here), here, follow
 
     def _median_filter_views(self) -> None:
         """Pass the lane, command and route-view preferences through the planner's median filter."""
@@ -467,17 +481,25 @@ class CovertActionPlanner(AgentBase):
         if self.config.median_filter_px:
             obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
         t0 = time.perf_counter()
-        prefs = self.preference_for(obs)                                   # (B, H, W)
+        B, K = obs.n_egos, len(self.candidates)
+        if self._imagines_preference_with_candidates:   # rendered now, imagined in each chunk's first round
+            views, _, follow = self._route_views_to_imagine(obs, np.arange(B))
+            prefs = np.empty(views.shape, np.float32)
+        else:
+            prefs = self.preference_for(obs)                               # (B, H, W)
         t1 = time.perf_counter()
         t_score = 0.0
-        B, K = obs.n_egos, len(self.candidates)
         top = int(round(self.config.crop_top_frac * prefs.shape[-2]))
         chunk = max(1, self.config.chunk_images // self._futures_per_ego)
         scores = np.empty((B, K), np.float32)
         chunks = []
         # every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
         # where the imaginer can; its encoding of a chunk is `.select(part)` of it
-        all_encoded = self.imaginer.encode(obs) if self._encodes else None
+        if self._imagines_preference_with_candidates:   # the egos' masks and their route views at once
+            both = self.imaginer.encode_masks(np.concatenate([obs.masks, views]))
+            all_encoded, view_encoded = both.select(slice(0, B)), both.select(slice(B, 2 * B))
+        else:
+            all_encoded = self.imaginer.encode(obs) if self._encodes else None
         t_encode = time.perf_counter() - t1
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
@@ -487,15 +509,22 @@ class CovertActionPlanner(AgentBase):
             else:
                 encoded = all_encoded if whole else all_encoded.select(part)
             t_s = time.perf_counter()
-            refs = references(prefs[part, top:, :])                       # once for every round
+            refs = None if self._imagines_preference_with_candidates else references(prefs[part, top:, :])
             t_score += time.perf_counter() - t_s
             parts: list[tuple[np.ndarray | None, np.ndarray]] = []   # (candidate indices or None: all, futures)
 
             def score(index: np.ndarray | None) -> np.ndarray:
                 """1 - SSIM of the futures of every candidate (index None) or of `index (C, M)`."""
-                nonlocal t_score
-                futures = (self.imaginer(part_obs, self.candidates) if encoded is None
-                           else self.imaginer.imagine_encoded(encoded, self.candidates, index))
+                nonlocal t_score, refs
+                if refs is None:   # the first round: the chunk's preferences imagined in the same pass
+                    futures, prefs[part] = self.imaginer.imagine_encoded_with(
+                        encoded, self.candidates, index, view_encoded.select(part), follow[part])
+                    t_s = time.perf_counter()
+                    refs = references(prefs[part, top:, :])             # once for every round
+                    t_score += time.perf_counter() - t_s
+                else:
+                    futures = (self.imaginer(part_obs, self.candidates) if encoded is None
+                               else self.imaginer.imagine_encoded(encoded, self.candidates, index))
                 parts.append((index, futures))
                 t_s = time.perf_counter()
                 out = 1.0 - ssim_to_references(futures[..., top:, :], refs)
@@ -612,8 +641,12 @@ class LearnedImaginer:
 
     def encode(self, obs: Observation) -> EncodedMasks:
         """What every candidate's future of these egos shares: the encoder's terms."""
+        return self.encode_masks(obs.masks)
+
+    def encode_masks(self, masks: np.ndarray) -> EncodedMasks:
+        """The encoder's terms of masks `(B, H, W)` uint8."""
         with torch.inference_mode():
-            x = torch.from_numpy(obs.masks).to(self.device).float().div_(255.0)[:, None]   # (B, 1, H, W)
+            x = torch.from_numpy(np.ascontiguousarray(masks)).to(self.device).float().div_(255.0)[:, None]
             return EncodedMasks(*self.model.feature_terms(x))
 
     def imagine_encoded(self, encoded: EncodedMasks, candidates: np.ndarray,
@@ -623,6 +656,17 @@ class LearnedImaginer:
             idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
             out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device), idx)
         return out.float().cpu().numpy()
+
+    def imagine_encoded_with(self, encoded: EncodedMasks, candidates: np.ndarray, index: np.ndarray | None,
+                             other: EncodedMasks, other_steering: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """`imagine_encoded` and, in the same decoder pass, the futures `(E, H, W)` of `other`
+        encoded masks under one steering each (what `future` gives for them)."""
+        with torch.inference_mode():
+            idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
+            steering = torch.as_tensor(np.asarray(other_steering, dtype=np.float32), device=self.device)
+            futures, others = self.model.decode_candidates_with(
+                encoded, torch.from_numpy(candidates).to(self.device), idx, other, steering)
+        return futures.float().cpu().numpy(), others.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
                bicycle: Any) -> np.ndarray:

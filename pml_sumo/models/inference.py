@@ -366,19 +366,37 @@ class InferenceForwardModel(nn.Module):
         computed once per decision, whichever candidates are then decoded."""
         return self.first_up.feature_terms(self.encode(obs))
 
-    def decode_candidates(self, terms: tuple[torch.Tensor, torch.Tensor], candidates: torch.Tensor,
-                          index: torch.Tensor | None = None) -> torch.Tensor:
-        """Futures `(B, M, H, W)` from `feature_terms`: every candidate `(K,)` for every ego (M = K),
-        or each ego's own candidates `index (B, M)` into them."""
+    def _candidate_sums(self, terms: tuple[torch.Tensor, torch.Tensor], candidates: torch.Tensor,
+                        index: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor, int]:
+        """The first up block's summed terms `(B*M, C, b, b)` x 2 of every ego's candidates, and M."""
         body_f, res_f = terms                                           # (B, C, b, b)
         body_a, res_a = self._candidate_terms(candidates)               # (K, C, b, b)
         if index is None:
             body, res = body_f[:, None] + body_a[None], res_f[:, None] + res_a[None]
         else:
             body, res = body_f[:, None] + body_a[index], res_f[:, None] + res_a[index]
-        B, M = body.shape[:2]
-        out = self._decode_terms(body.flatten(0, 1), res.flatten(0, 1))
-        return out.reshape(B, M, *out.shape[-2:])
+        return body.flatten(0, 1), res.flatten(0, 1), body.shape[1]
+
+    def decode_candidates(self, terms: tuple[torch.Tensor, torch.Tensor], candidates: torch.Tensor,
+                          index: torch.Tensor | None = None) -> torch.Tensor:
+        """Futures `(B, M, H, W)` from `feature_terms`: every candidate `(K,)` for every ego (M = K),
+        or each ego's own candidates `index (B, M)` into them."""
+        body, res, m = self._candidate_sums(terms, candidates, index)
+        out = self._decode_terms(body, res)
+        return out.reshape(-1, m, *out.shape[-2:])
+
+    def decode_candidates_with(self, terms: tuple[torch.Tensor, torch.Tensor], candidates: torch.Tensor,
+                               index: torch.Tensor | None, other_terms: tuple[torch.Tensor, torch.Tensor],
+                               other_steering: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """`decode_candidates` and, in the same decoder pass, the futures `(E, H, W)` of other
+        encoded masks `other_terms` `(E, C, b, b)` x 2 under one steering each `(E,)` (the
+        planner's imagined preferences): one ego's decision then runs the decoder's operations
+        once, not twice. The same values as decoding them apart."""
+        body, res, m = self._candidate_sums(terms, candidates, index)
+        body_o, res_o = self._action_terms(other_steering)
+        out = self._decode_terms(torch.cat([body, other_terms[0] + body_o]), torch.cat([res, other_terms[1] + res_o]))
+        n = body.shape[0]
+        return out[:n].reshape(-1, m, *out.shape[-2:]), out[n:, 0]
 
     def imagine(self, obs: torch.Tensor, candidates: torch.Tensor) -> torch.Tensor:
         """Futures `(B, K, H, W)` for masks `(B, 1, H, W)` and candidates `(K,)`."""

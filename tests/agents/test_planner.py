@@ -7,7 +7,7 @@ from support.planner_fixtures import FunctionImaginer
 from support.planner_fixtures import straight_obs as _obs
 
 from pml_sumo.agents.base import Observation, TrackInfo
-from pml_sumo.agents.pml import CovertActionPlanner, PlannerConfig, make_oracle, make_pml
+from pml_sumo.agents.pml import ROUTE_PLANNER, CovertActionPlanner, PlannerConfig, make_oracle, make_pml
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.driving.reference import ReferencePath
@@ -251,3 +251,31 @@ def test_median_filter_option_removes_pixel_flips_before_imagining():
     sliver[2:6, 7] = 255
     planner = CovertActionPlanner(FunctionImaginer(imaginer), {0: sliver}, config=PlannerConfig(median_filter_px=3))
     np.testing.assert_array_equal(planner.lane_prefs[0], clean / 255.0)
+
+
+@pytest.mark.parametrize("search", ["all", "ladder"])
+def test_route_preference_imagined_with_the_candidates_equals_imagining_it_apart(search):
+    """The default `pml` encodes its route views with the egos' masks and decodes them with the
+    first round of candidates: the same preferences, scores and steering as imagining them apart
+    (`preference_for`), for chunks of several egos and for the ladder search."""
+    town = load_town("village")
+    settings = dict(ROUTE_PLANNER, chunk_images=50, search=search, search_stride=4)   # 2 egos per chunk
+    merged, apart = make_pml(town, **settings), make_pml(town, **settings)
+    assert merged._imagines_preference_with_candidates
+    apart._imagines_preference_with_candidates = False
+    variant = town.variant("B", 0)
+    path = ReferencePath.from_polyline(variant.centreline_xyz)
+    s = np.linspace(20.0, 120.0, 5)
+    i = (s / path.spacing_m).astype(int)
+    rng = np.random.default_rng(4)
+    states = np.stack([path.xyz_m[i, 0] + rng.normal(0, 0.3, 5), path.xyz_m[i, 1] + rng.normal(0, 0.3, 5),
+                       path.heading_rad[i] + rng.normal(0, 0.03, 5), np.full(5, 8.0)], 1)
+    obs = Observation(0.0, 0.1, states, np.zeros(5), s, np.zeros(5), np.ones(5, bool),
+                      tuple(TrackInfo(path, "B", 0, None, variant.lane_ids) for _ in s), BicycleConfig(),
+                      masks=merged.ego_view.render(states))
+    steering = merged.act(obs)
+    np.testing.assert_array_equal(steering, apart.act(obs))
+    np.testing.assert_array_equal(merged.last.preferences, apart.last.preferences)
+    np.testing.assert_array_equal(merged.last._prefs, apart.preference_for(obs))      # as floats, bit for bit
+    np.testing.assert_array_equal(merged.last.scores, apart.last.scores)
+    assert merged.last.preferences.std() > 0.05        # real views, not blanks
