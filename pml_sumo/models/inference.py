@@ -13,6 +13,7 @@ Same function as `ForwardModel` (eval mode), fewer and cheaper operations:
   and the output convolution reads the last block's output through its sub-pixel form too;
 - on the CPU, ReLUs and residual sums run inside the convolutions before them (oneDNN post-ops,
   `torch.ops.mkldnn`): no extra pass over a feature map for them; elsewhere plain operations;
+- the encoder's max pooling without torch's argmax indices (a numba kernel for bfloat16);
 - channels-last layout, optionally bfloat16 weights (no autocast casts per call), on the CPU kept
   in oneDNN's blocked layout (reordered once, not at every call); outputs float32.
 
@@ -46,7 +47,7 @@ def _numba_gathers(x: torch.Tensor) -> bool:
     return x.device.type == "cpu" and x.dtype == torch.bfloat16 and NUMBA_GATHERS
 
 
-NUMBA_GATHERS = True   # False: torch's strided copies (the same values; half the speed or less)
+NUMBA_GATHERS = True   # False: torch's strided copies and pooling (the same values; slower)
 
 
 def _bits(x: torch.Tensor) -> Any:
@@ -133,12 +134,25 @@ class _FastDown(nn.Module):
         self.pw1 = _conv(*_folded(sep1.pointwise.weight, sep1.pointwise.bias, bn1), padding=0)
         self.pw2 = _conv(*_folded(sep2.pointwise.weight, sep2.pointwise.bias, bn2), padding=0)
         self.pool = copy.deepcopy(pool)
+        self.pool_3x3_s2 = (pool.kernel_size, pool.stride, pool.padding, pool.dilation, pool.ceil_mode) in (
+            (3, 2, 1, 1, False), ((3, 3), (2, 2), (1, 1), (1, 1), False))
         self.residual = copy.deepcopy(block.residual)
+
+    def _pooled(self, y: torch.Tensor) -> torch.Tensor:
+        """The block's max pooling (a numba kernel for CPU bfloat16, channels-last)."""
+        if not (self.pool_3x3_s2 and _numba_gathers(y) and y.is_contiguous(memory_format=torch.channels_last)):
+            return self.pool(y)
+        from pml_sumo.models._pool_kernel import max_pool_3x3_s2
+
+        n, c, h, w = y.shape
+        out = torch.empty((n, (h + 1) // 2, (w + 1) // 2, c), dtype=y.dtype, device=y.device)
+        max_pool_3x3_s2(_bits(y.permute(0, 2, 3, 1)), _bits(out))
+        return out.permute(0, 3, 1, 2)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         y = conv_relu(self.pw1, conv_plain(self.dw1, x if self.input_nonnegative else F.relu(x)))
         y = conv_plain(self.pw2, conv_plain(self.dw2, y))
-        return conv_add_(self.pool(y), self.residual, x)
+        return conv_add_(self._pooled(y), self.residual, x)
 
 
 def _fold_matrix(scale: int) -> torch.Tensor:

@@ -6,6 +6,7 @@ import json
 import numpy as np
 import pytest
 import torch
+import torch.nn.functional as F
 
 from pml_sumo.errors import CheckpointError, ConfigError
 from pml_sumo.models.checkpoint import save_checkpoint
@@ -166,6 +167,25 @@ def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
     with torch.inference_mode():
         assert torch.equal(InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float(), bf16)
     assert ref.std() > 0.03  # the comparison is not between two constants
+
+
+@pytest.mark.parametrize("shape", [(2, 16, 8, 8), (3, 32, 9, 7), (1, 64, 1, 2)])
+def test_encoder_max_pooling_kernel_equals_torchs(shape):
+    """The numba max pooling (bfloat16 bit patterns compared as integers) gives torch's maxima
+    exactly: negative and positive values, signed zeros, infinities, odd and tiny maps."""
+    from pml_sumo.models._pool_kernel import max_pool_3x3_s2
+
+    torch.manual_seed(1)
+    x = (torch.randn(*shape) * 3).to(torch.bfloat16)
+    flat = x.view(-1)
+    flat[::7], flat[3::11], flat[5::13] = -0.0, float("-inf"), float("inf")
+    flat[1::17] = 0.0
+    x = x.contiguous(memory_format=torch.channels_last)
+    n, c, h, w = x.shape
+    out = torch.empty((n, (h + 1) // 2, (w + 1) // 2, c), dtype=torch.bfloat16)
+    max_pool_3x3_s2(x.permute(0, 2, 3, 1).view(torch.int16).numpy(), out.view(torch.int16).numpy())
+    ref = F.max_pool2d(x, 3, stride=2, padding=1)
+    assert torch.equal(out.permute(0, 3, 1, 2), ref)
 
 
 def test_ssim_broadcasts_one_reference_over_candidates():
