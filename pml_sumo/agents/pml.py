@@ -416,11 +416,9 @@ class CovertActionPlanner(AgentBase):
         if self.ego_view is None:
             raise ConfigError("route preferences need the planner's ego view (make_pml / make_oracle set it)")
         rows = np.arange(obs.n_egos) if rows is None else rows
-        paths = [obs.tracks[b].path for b in rows]
-        progress, speed = obs.progress_m[rows], obs.states[rows, 3]
-        ahead_m = progress + speed * self.lookahead_s
         if not self.config.imagined_preference:
-            return _as_float_stack(self._render(route_poses(paths, ahead_m)))
+            ahead_m = obs.progress_m[rows] + obs.states[rows, 3] * self.lookahead_s
+            return _as_float_stack(self._render(route_poses([obs.tracks[b].path for b in rows], ahead_m)))
         views, here, follow = self._route_views_to_imagine(obs, rows)
         return self.imaginer.future(views, here, follow, obs.bicycle)
 
@@ -646,15 +644,21 @@ class LearnedImaginer:
     def encode_masks(self, masks: np.ndarray) -> EncodedMasks:
         """The encoder's terms of masks `(B, H, W)` uint8."""
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(masks)).to(self.device).float().div_(255.0)[:, None]
-            return EncodedMasks(*self.model.feature_terms(x))
+            return EncodedMasks(*self.model.feature_terms(self._masks_tensor(masks)))
+
+    def _masks_tensor(self, masks: np.ndarray) -> torch.Tensor:
+        """Masks `(B, H, W)` uint8 as the model's input `(B, 1, H, W)` in [0, 1] on its device."""
+        return torch.from_numpy(np.ascontiguousarray(masks)).to(self.device).float().div_(255.0)[:, None]
+
+    def _index_tensor(self, index: np.ndarray | None) -> torch.Tensor | None:
+        return None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
 
     def imagine_encoded(self, encoded: EncodedMasks, candidates: np.ndarray,
                         index: np.ndarray | None = None) -> np.ndarray:
         """Futures `(B, M, H, W)` of `encode`d egos: all candidates `(K,)`, or `index (B, M)` into them."""
         with torch.inference_mode():
-            idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
-            out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device), idx)
+            out = self.model.decode_candidates(encoded, torch.from_numpy(candidates).to(self.device),
+                                               self._index_tensor(index))
         return out.float().cpu().numpy()
 
     def imagine_encoded_with(self, encoded: EncodedMasks, candidates: np.ndarray, index: np.ndarray | None,
@@ -662,10 +666,9 @@ class LearnedImaginer:
         """`imagine_encoded` and, in the same decoder pass, the futures `(E, H, W)` of `other`
         encoded masks under one steering each (what `future` gives for them)."""
         with torch.inference_mode():
-            idx = None if index is None else torch.from_numpy(np.asarray(index, dtype=np.int64)).to(self.device)
             steering = torch.as_tensor(np.asarray(other_steering, dtype=np.float32), device=self.device)
             futures, others = self.model.decode_candidates_with(
-                encoded, torch.from_numpy(candidates).to(self.device), idx, other, steering)
+                encoded, torch.from_numpy(candidates).to(self.device), self._index_tensor(index), other, steering)
         return futures.float().cpu().numpy(), others.float().cpu().numpy()
 
     def future(self, masks: np.ndarray, states: np.ndarray | None, steering: np.ndarray,
@@ -673,8 +676,8 @@ class LearnedImaginer:
         """The imagined future `(B, H, W)` float of masks `(B, H, W)` uint8, one steering per mask
         (`states` and `bicycle` are not needed: the model sees only the masks)."""
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(masks)).to(self.device).float().div_(255.0)[:, None]
-            out = self.model(x, torch.as_tensor(np.asarray(steering, dtype=np.float32), device=self.device))
+            out = self.model(self._masks_tensor(masks),
+                             torch.as_tensor(np.asarray(steering, dtype=np.float32), device=self.device))
         return out.float().cpu().numpy()[:, 0]
 
 

@@ -25,6 +25,12 @@ import torch.nn.functional as F
 
 WIN = 7
 K1, K2 = 0.01, 0.03
+COV_NORM = WIN * WIN / (WIN * WIN - 1.0)   # sample covariance over a window
+
+
+def _stabilisers(data_range: float) -> tuple[float, float]:
+    """SSIM's c1 and c2 for images of this data range."""
+    return (K1 * data_range) ** 2, (K2 * data_range) ** 2
 
 
 def window_means(t: torch.Tensor) -> torch.Tensor:
@@ -43,11 +49,10 @@ def ssim_batch(x: torch.Tensor, y: torch.Tensor, data_range: float = 1.0) -> tor
     x, y = x.float(), y.float()
     ux, uy = window_means(x), window_means(y)
     uxx, uyy, uxy = window_means(x * x), window_means(y * y), window_means(x * y)
-    cov_norm = WIN * WIN / (WIN * WIN - 1.0)
-    vx = cov_norm * (uxx - ux * ux)
-    vy = cov_norm * (uyy - uy * uy)
-    vxy = cov_norm * (uxy - ux * uy)
-    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
+    vx = COV_NORM * (uxx - ux * ux)
+    vy = COV_NORM * (uyy - uy * uy)
+    vxy = COV_NORM * (uxy - ux * uy)
+    c1, c2 = _stabilisers(data_range)
     s = ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2))
     return s.mean(dim=(-1, -2)).expand(lead).contiguous()
 
@@ -80,12 +85,11 @@ def references(y: np.ndarray, data_range: float = 1.0) -> References:
     if min(h, w) < WIN:
         raise ValueError(f"SSIM needs images of at least {WIN} x {WIN} pixels, got {(h, w)}")
     y = np.ascontiguousarray(y, dtype=np.float32)
-    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
-    cov_norm = WIN * WIN / (WIN * WIN - 1.0)
+    c1, c2 = _stabilisers(data_range)
     r = WIN // 2
     valid = (slice(None), slice(r, h - r), slice(r, w - r))
     uy, uyy = _box_means(y)[valid], _box_means(y * y)[valid]
-    return References(y, np.ascontiguousarray(uy), uy * uy + c1, cov_norm * (uyy - uy * uy) + c2)
+    return References(y, np.ascontiguousarray(uy), uy * uy + c1, COV_NORM * (uyy - uy * uy) + c2)
 
 
 def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: float = 1.0) -> np.ndarray:
@@ -99,7 +103,7 @@ def ssim_to_references(x: np.ndarray, y: np.ndarray | References, data_range: fl
         raise ValueError(f"need candidates (B, K, H, W) and references (B, H, W) of one size, "
                          f"got {x.shape} and {ref.images.shape}")
     out = np.empty(x.shape[:2], np.float64)
-    c1, c2 = (K1 * data_range) ** 2, (K2 * data_range) ** 2
+    c1, c2 = _stabilisers(data_range)
     ssim_means(np.ascontiguousarray(x, dtype=np.float32), ref.images, ref.means, ref.luminance_den,
                ref.contrast_den, WIN, c1, c2, out)
     return out.astype(np.float32)

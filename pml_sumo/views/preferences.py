@@ -283,9 +283,14 @@ def centreline_poses(s_m: np.ndarray, xyz_m: np.ndarray, heading_rad: np.ndarray
     """Rear-axle states `(N, 4)` (speed 0) on a centreline (`s_m (M,)`, `xyz_m (M, 3)`,
     `heading_rad (M,)`) with the vehicle centre at arc lengths `centre_s_m (N,)`: the rear axle
     `body.rear_axle_to_centre_m` behind on the centreline, heading along it there."""
-    rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
-                   0.0, float(s_m[-1]))
+    rear = _rear_axle_s_m(centre_s_m, body, float(s_m[-1]))
     return _poses_at(xyz_m[:, :2], heading_rad, *_segment_weights(s_m, rear))
+
+
+def _rear_axle_s_m(centre_s_m: np.ndarray, body: Any, end_s_m: float | np.ndarray) -> np.ndarray:
+    """Arc lengths of the rear axles of vehicles centred at `centre_s_m`, within 0 .. end_s_m."""
+    return np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
+                   0.0, end_s_m)
 
 
 def _poses_at(xy_m: np.ndarray, heading_rad: np.ndarray, i: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -349,8 +354,7 @@ def route_poses(paths: list[Any], centre_s_m: np.ndarray, body: Any = None) -> n
     """Per ego, the rear-axle state `(B, 4)` on its route's centreline (`paths[b]`, a
     `ReferencePath`) with the vehicle centre at `centre_s_m[b]` (as `centreline_poses` of each)."""
     stack = _stacked(paths)
-    rear = np.clip(np.asarray(centre_s_m, dtype=float) - (body or VehicleBody()).rear_axle_to_centre_m,
-                   0.0, stack.end_s_m)
+    rear = _rear_axle_s_m(centre_s_m, body, stack.end_s_m)
     return _poses_at(stack.xy_m, stack.heading_rad, *stack.segment_weights(rear))
 
 
