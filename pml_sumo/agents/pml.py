@@ -619,8 +619,8 @@ class LearnedImaginer:
     times faster than fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32'
     keeps float32 (same outputs as the trained model up to rounding). Making one raises glibc's
     thresholds for the process (`keep_freed_memory`), as evaluation workers do: the feature maps of
-    every decision then reuse freed memory instead of page-faulting fresh pages (up to a fifth of
-    one ego's decision at 64 px, `benchmarks/bench_planner.py`).
+    every decision then reuse freed memory instead of page-faulting fresh pages (part of session
+    10's one-ego speed-up, `benchmarks/README.md`).
     """
 
     exact = False
