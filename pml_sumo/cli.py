@@ -15,6 +15,7 @@ from typing import NoReturn
 from pml_sumo.errors import PmlSumoError
 
 COMMAND_MODULES = [
+    "pml_sumo.commands.info",
     "pml_sumo.commands.build_networks",
     "pml_sumo.commands.show_town",
     "pml_sumo.commands.drive",

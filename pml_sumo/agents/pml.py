@@ -36,6 +36,7 @@ from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
+from pml_sumo.models.precision import resolve_precision, torch_dtype
 from pml_sumo.towns.town import Town, load_town
 from pml_sumo.utils.allocator import keep_freed_memory
 from pml_sumo.utils.ssim import references, ssim_to_references
@@ -617,7 +618,8 @@ class LearnedImaginer:
     The model runs as an `InferenceForwardModel` (batch norms folded, transposed convolutions as
     convolutions); precision 'bf16' gives it bfloat16 weights in channels-last layout (several
     times faster than fp32 on CPUs with AMX / AVX-512 BF16; `benchmarks/bench_planner.py`), 'fp32'
-    keeps float32 (same outputs as the trained model up to rounding). Making one raises glibc's
+    keeps float32 (same outputs as the trained model up to rounding), 'auto' (the default) takes
+    bf16 where this CPU runs it and fp32 elsewhere (`pml_sumo.models.precision`). Making one raises glibc's
     thresholds for the process (`keep_freed_memory`), as evaluation workers do: the feature maps of
     every decision then reuse freed memory instead of page-faulting fresh pages (part of session
     10's one-ego speed-up, `benchmarks/README.md`).
@@ -625,13 +627,11 @@ class LearnedImaginer:
 
     exact = False
 
-    def __init__(self, model: Any, precision: str = "bf16", device: str = "cpu") -> None:
-        if precision not in ("bf16", "fp32"):
-            raise ConfigError(f"precision {precision!r} is not one of ['bf16', 'fp32']")
-        self.precision = precision
+    def __init__(self, model: Any, precision: str = "auto", device: str = "cpu") -> None:
         self.device = planner_device(device)
+        self.precision = resolve_precision(precision, "inference", self.device)   # 'bf16' or 'fp32'
         keep_freed_memory()
-        self.model = InferenceForwardModel(model, torch.bfloat16 if precision == "bf16" else torch.float32)
+        self.model = InferenceForwardModel(model, torch_dtype(self.precision))
         self.model.to(self.device)
 
     def __call__(self, obs: Observation, candidates: np.ndarray) -> np.ndarray:
@@ -774,7 +774,7 @@ def track_commands_of(town: Town) -> dict[tuple[str, int], list[tuple[float, str
 
 
 def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None,
-             markings: bool = False, precision: str = "bf16", preference_source: str = "cross_section",
+             markings: bool = False, precision: str = "auto", preference_source: str = "cross_section",
              preference_images: list[str | Path] | None = None, device: str = "cpu",
              **planner_kwargs: Any) -> CovertActionPlanner:
     """The PML agent for `town` (name or Town) with a forward-model checkpoint (default: shipped),

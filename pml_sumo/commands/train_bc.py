@@ -29,8 +29,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-flip", action="store_true", help="do not add mirrored copies")
     parser.add_argument("--holdout", type=float, default=0.1, help="share of road sections held out")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--precision", choices=["bf16", "fp32"], default="bf16",
-                        help="training arithmetic: bf16 autocast (default) or fp32")
+    parser.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
+                        help="training arithmetic: auto (default: bf16 autocast where the CPU runs bf16 natively, "
+                             "AMX or AVX512-BF16; fp32 elsewhere, where bf16 is emulated and ~30x slower), bf16 or fp32")
     parser.add_argument("--force-resume", action="store_true",
                         help="continue OUT/last even with other data or options, or without its optimizer state")
     parser.add_argument("--threads", type=int, default=0, help="torch threads (default: torch's choice)")

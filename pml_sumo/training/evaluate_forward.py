@@ -19,6 +19,7 @@ from pml_sumo.data.corpus import is_corpus, member_dirs
 from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.errors import ConfigError
+from pml_sumo.models.precision import numeric_support
 from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 from pml_sumo.training.metrics import DEFAULT_CANDIDATES, forward_metrics
 from pml_sumo.utils.ssim import ssim_batch
@@ -131,12 +132,16 @@ def model_name(card: dict[str, Any]) -> str:
 
 
 def time_per_candidate_ms(model: torch.nn.Module, candidates: int = 21, repeats: int = 20) -> dict[str, Any]:
-    """Median time of one decision's imagination (one ego, all candidates) per candidate, fp32 and bf16."""
+    """Median time of one decision's imagination (one ego, all candidates) per candidate, fp32 and
+    (where this CPU runs it natively) bf16 autocast; `numeric_path` names this CPU's support."""
     n = model.config.image_size_px
     x = torch.rand(1, 1, n, n)
     c = torch.linspace(-1, 1, candidates)
-    out: dict[str, Any] = {"threads": torch.get_num_threads(), "candidates": candidates}
+    support = numeric_support()
+    out: dict[str, Any] = {"threads": torch.get_num_threads(), "candidates": candidates, "numeric_path": support.label()}
     for name, enabled in (("fp32", False), ("bf16_channels_last", True)):
+        if enabled and not support.bf16_native:
+            continue   # emulated bf16 would time the emulation
         m = model.to(memory_format=torch.channels_last) if enabled else model
         xi = x.contiguous(memory_format=torch.channels_last) if enabled else x
         times = []

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +35,7 @@ from pml_sumo.models.bc import BCConfig, BCNet
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_bc_model
+from pml_sumo.models.precision import check_precision_name, resolve_precision
 from pml_sumo.plots.training_curves import plot_bc_history
 from pml_sumo.utils.run_lock import RunLock
 
@@ -56,11 +57,10 @@ class BCTrainConfig:
     keep_fraction: float = PAPER_KEEP_FRACTION
     val_max: int = 4_000
     threads: int = 0          # 0: leave torch's default
-    precision: str = "bf16"   # bf16 autocast (fast on AMX / AVX-512 BF16 CPUs) or fp32
+    precision: str = "auto"  # "auto": bf16 autocast where the CPU runs bf16 natively (AMX / AVX512-BF16), else fp32
 
     def __post_init__(self) -> None:
-        if self.precision not in ("bf16", "fp32"):
-            raise ConfigError(f"precision {self.precision!r} is not one of ['bf16', 'fp32']")
+        check_precision_name(self.precision)
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
             raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) "
                               "must be positive")
@@ -171,6 +171,7 @@ def train_bc(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BCTrainCon
     A resume refuses other data or options, or a missing optimizer state, unless `force_resume`;
     `out_dir` is locked while the run owns it.
     """
+    cfg = replace(cfg, precision=resolve_precision(cfg.precision, "training"))   # the card records the path taken
     with RunLock(out_dir):
         return _train_bc_locked(data_dir, out_dir, model_cfg, cfg, command, progress, force_resume)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +20,7 @@ from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_i
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_forward_model
+from pml_sumo.models.precision import check_precision_name, resolve_precision
 from pml_sumo.plots.training_curves import plot_forward_history as plot_history
 from pml_sumo.training.metrics import forward_metrics
 from pml_sumo.utils.run_lock import RunLock
@@ -52,14 +53,13 @@ class TrainConfig:
     holdout_fraction: float = 0.15
     val_pairs_max: int = 600
     threads: int = 0  # 0: all cores
-    precision: str = "bf16"  # bf16 autocast (fast on CPUs with AMX / AVX-512 BF16) or fp32
+    precision: str = "auto"  # "auto": bf16 autocast where the CPU runs bf16 natively (AMX / AVX512-BF16), else fp32
     lr_schedule: str = "constant"  # or "cosine" over `epochs` (see `scheduled_lr`)
 
     def __post_init__(self) -> None:
         if self.lr_schedule not in LR_SCHEDULES:
             raise ConfigError(f"lr_schedule {self.lr_schedule!r} is not one of {list(LR_SCHEDULES)}")
-        if self.precision not in ("bf16", "fp32"):
-            raise ConfigError(f"precision {self.precision!r} is not one of ['bf16', 'fp32']")
+        check_precision_name(self.precision)
         if self.loss not in LOSSES:
             raise ConfigError(f"loss {self.loss!r} is not one of {list(LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
@@ -82,6 +82,7 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
     A resume refuses other data or training options, or a missing optimizer state, unless `force_resume`.
     `out_dir` is locked (`pml_sumo.utils.run_lock`) while the run owns it.
     """
+    cfg = replace(cfg, precision=resolve_precision(cfg.precision, "training"))   # the card records the path taken
     with RunLock(out_dir):
         return _train_forward_locked(data_dir, out_dir, model_cfg, cfg, command, progress, force_resume)
 

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 import torch
 import torch.nn.functional as F
+from support.numeric import requires_bf16
 
 from pml_sumo.errors import CheckpointError, ConfigError
 from pml_sumo.models.checkpoint import save_checkpoint
@@ -128,37 +129,63 @@ def test_ssim_matches_scikit_image():
     assert np.allclose(ssim_batch(torch.from_numpy(a), torch.from_numpy(a)).numpy(), 1.0)
 
 
-@pytest.mark.parametrize("preset,fused", [("cpu", True), ("paper", True), ("cpu", False)])
-def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
-    """Folded batch norms, convs for transposed convs, the sub-pixel forms and the ReLUs and sums
-    inside the convolutions (oneDNN post-ops; `fused=False`: the plain operations a GPU runs)
-    change nothing."""
+def _model_with_statistics(preset: str) -> ForwardModel:
+    """An untrained model with non-trivial batch-norm statistics (so folding is exercised) and
+    outputs spread over (0, 1)."""
     import torch.nn as nn
-
-    from pml_sumo.models import inference
-    from pml_sumo.models.inference import InferenceForwardModel
-
-    assert inference._MKLDNN, "this torch build runs no oneDNN post-ops: the fused path goes untested"
-    monkeypatch.setattr(inference, "_MKLDNN", fused)
 
     torch.manual_seed(0)
     model = ForwardModel(PRESETS[preset]).eval()
-    for m in model.modules():  # non-trivial batch-norm statistics, so folding is exercised
+    for m in model.modules():
         if isinstance(m, nn.BatchNorm2d):
             m.running_mean.uniform_(-0.2, 0.2)
             m.running_var.uniform_(0.5, 2.0)
             m.weight.data.uniform_(0.5, 1.5)
             m.bias.data.uniform_(-0.1, 0.1)
-    model.head.weight.data *= 20.0  # spread the untrained outputs over (0, 1)
+    model.head.weight.data *= 20.0
+    return model
+
+
+@pytest.mark.parametrize("preset,fused", [("cpu", True), ("paper", True), ("cpu", False)])
+def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
+    """Folded batch norms, convs for transposed convs, the sub-pixel forms and the ReLUs and sums
+    inside the convolutions (oneDNN post-ops; `fused=False`: the plain operations a GPU runs)
+    change nothing on the portable fp32 path (every x86-64 CPU)."""
+    from pml_sumo.models import inference
+    from pml_sumo.models.inference import InferenceForwardModel
+
+    assert inference._MKLDNN, "this torch build runs no oneDNN post-ops: the fused path goes untested"
+    monkeypatch.setattr(inference, "_MKLDNN", fused)
+    model = _model_with_statistics(preset)
     n = PRESETS[preset].image_size_px
     x = (torch.rand(2, 1, n, n) > 0.5).float()
     cands = torch.linspace(-1, 1, 5)
     with torch.inference_mode():
         ref = model.imagine(x, cands)
         fp32 = InferenceForwardModel(model).imagine(x, cands)
-        bf16 = InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float()
     assert fp32.shape == ref.shape == (2, 5, n, n)
     assert (fp32 - ref).abs().max() < 1e-5
+    monkeypatch.setattr(inference, "_PACKED", False)   # the weights reordered by oneDNN at every call
+    with torch.inference_mode():
+        assert (InferenceForwardModel(model).imagine(x, cands) - ref).abs().max() < 1e-5
+    assert ref.std() > 0.03  # the comparison is not between two constants
+
+
+@requires_bf16
+@pytest.mark.parametrize("preset", ["cpu", "paper"])
+def test_bf16_inference_model_is_close_to_trained_model(preset, monkeypatch):
+    """The bf16 path (packed oneDNN weights, numba phase kernels) within 0.05 of the trained model,
+    and the same values with torch's copies or per-call reorders in place of its fast parts."""
+    from pml_sumo.models import inference
+    from pml_sumo.models.inference import InferenceForwardModel
+
+    model = _model_with_statistics(preset)
+    n = PRESETS[preset].image_size_px
+    x = (torch.rand(2, 1, n, n) > 0.5).float()
+    cands = torch.linspace(-1, 1, 5)
+    with torch.inference_mode():
+        ref = model.imagine(x, cands)
+        bf16 = InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float()
     assert (bf16 - ref).abs().max() < 0.05
     monkeypatch.setattr(inference, "NUMBA_GATHERS", False)   # torch's copies put the phases in place
     with torch.inference_mode():
@@ -166,7 +193,6 @@ def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
     monkeypatch.setattr(inference, "_PACKED", False)   # the weights reordered by oneDNN at every call
     with torch.inference_mode():
         assert torch.equal(InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float(), bf16)
-    assert ref.std() > 0.03  # the comparison is not between two constants
 
 
 @pytest.mark.parametrize("shape", [(2, 16, 8, 8), (3, 32, 9, 7), (1, 64, 1, 2)])
