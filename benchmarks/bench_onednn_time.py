@@ -1,6 +1,7 @@
 """How much of one ego's decision is oneDNN's own work: its primitives' reported times.
 
-Runs one 64 px decision (encoder once, decoder for 21 candidates, the inference model in bf16)
+Runs one 64 px decision (encoder once, decoder for 21 candidates, the inference model in bf16 where
+the CPU runs it, else fp32)
 in a child process, the last one with oneDNN's verbose mode on (what `ONEDNN_VERBOSE=2` prints),
 sums the execution and creation times oneDNN reports for it, and prints them beside the
 decision's wall time (median of 50, verbose off) and the count of primitives. What is left over is torch's dispatch, its binding to oneDNN and the other
@@ -24,11 +25,14 @@ def child(preset: str) -> None:
 
     from pml_sumo.models.forward import PRESETS, ForwardModel
     from pml_sumo.models.inference import InferenceForwardModel
+    from pml_sumo.models.precision import numeric_support, resolve_precision, torch_dtype
     from pml_sumo.utils.allocator import keep_freed_memory
 
     keep_freed_memory()   # as the planner's learned imaginer does
     torch.manual_seed(0)
-    model = InferenceForwardModel(ForwardModel(PRESETS[preset]).eval(), torch.bfloat16)
+    precision = resolve_precision("auto")
+    print(f"numeric path {precision}; CPU {numeric_support().label()}", flush=True)
+    model = InferenceForwardModel(ForwardModel(PRESETS[preset]).eval(), torch_dtype(precision))
     n = PRESETS[preset].image_size_px
     x, cands = torch.rand(1, 1, n, n), torch.linspace(-1, 1, 21)
     with torch.inference_mode():

@@ -13,7 +13,11 @@ and with the ladder search (`PlannerConfig.search`). Last, the floor one ego's d
 below on this path: its number of convolution calls times the cost of the smallest call. Untrained
 weights: speed does not depend on them.
 
-    python benchmarks/bench_planner.py [--threads N] [--repeats R]
+The inference model and the planners run on `--precision` (default auto: bf16 where this CPU runs
+it, fp32 elsewhere); the header names the path and the CPU's capability. Autocast bf16 is timed
+only where the CPU runs bf16 natively (elsewhere it would time an emulation).
+
+    python benchmarks/bench_planner.py [--threads N] [--repeats R] [--precision auto|bf16|fp32]
 """
 from __future__ import annotations
 
@@ -32,6 +36,7 @@ from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.models.forward import PRESETS, ForwardModel
 from pml_sumo.models.inference import InferenceForwardModel, conv_relu
+from pml_sumo.models.precision import PRECISIONS, numeric_support, resolve_precision, torch_dtype
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.ssim import ssim_batch
 from pml_sumo.views.ego_view import EgoView
@@ -41,13 +46,19 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
     ap.add_argument("--repeats", type=int, default=20)
+    ap.add_argument("--precision", choices=PRECISIONS, default="auto",
+                    help="the inference model's and planners' arithmetic (default auto)")
     args = ap.parse_args()
+    precision = resolve_precision(args.precision)
+    dtype = torch_dtype(precision)
+    support = numeric_support()
     if args.threads:
         torch.set_num_threads(args.threads)
     cands = torch.linspace(-1, 1, 21)
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego")
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego; "
+          f"numeric path {precision} (asked {args.precision}); CPU {support.label()}")
     print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'autocast bf16':>14s} "
-          f"{'inference bf16':>15s}   ratios vs naive")
+          f"{'inference ' + precision:>15s}   ratios vs naive")
     planners = {}
     for name, cfg in PRESETS.items():
         torch.manual_seed(0)
@@ -73,9 +84,9 @@ def main() -> None:
                 out = model_cl.imagine(x_cl, cands)
             ssim_batch(out.float()[0], pref)
 
-        fast = InferenceForwardModel(model, torch.bfloat16)
+        fast = InferenceForwardModel(model, dtype)
 
-        def inference_bf16() -> None:
+        def inference() -> None:
             with torch.inference_mode():
                 out = fast.imagine(x, cands)
             ssim_batch(out.float()[0], pref)
@@ -83,8 +94,8 @@ def main() -> None:
         r = max(3, args.repeats // (4 if n > 100 else 1))
         t_naive = median_ms(naive, max(2, r // 4))
         t_fp32 = median_ms(batched, r)
-        t_bf16 = median_ms(batched_bf16, r)
-        t_fast = median_ms(inference_bf16, r)
+        t_bf16 = median_ms(batched_bf16, r) if support.bf16_native else float("nan")
+        t_fast = median_ms(inference, r)
         print(f"{name + ' ' + str(n):8s} {t_naive:9.1f}ms {t_fp32:11.1f}ms {t_bf16:12.1f}ms "
               f"{t_fast:13.1f}ms   fp32 x{t_naive / t_fp32:.1f}, autocast x{t_naive / t_bf16:.1f}, "
               f"inference x{t_naive / t_fast:.1f} (x{t_bf16 / t_fast:.2f} vs autocast)")
@@ -102,7 +113,7 @@ def main() -> None:
         obs = Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
                           (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(),
                           masks=view.render(state))
-        imaginer = LearnedImaginer(model)
+        imaginer = LearnedImaginer(model, precision)
         r = max(3, args.repeats // (4 if n > 100 else 1))
         times = {}
         for search in ("all", "ladder"):
@@ -116,7 +127,7 @@ def main() -> None:
                   + ("" if search == "all" else "; vs search 'all': " + ", ".join(
                       f"x{times['all', s] / times['ladder', s]:.2f}" for s in styles)))
 
-    print_call_floor(planners["cpu"][0])
+    print_call_floor(planners["cpu"][0], dtype)
 
 
 class _CountedOperations(TorchDispatchMode):
@@ -138,14 +149,14 @@ def operation_counts(fn: Callable[[], object]) -> tuple[int, int]:
     return len(counted.names), sum("conv2d" in name or "convolution" in name for name in counted.names)
 
 
-def print_call_floor(model: ForwardModel) -> None:
+def print_call_floor(model: ForwardModel, dtype: torch.dtype) -> None:
     """What one ego's decision costs before any arithmetic: its number of convolution calls times
     the cost of the smallest call (16 channels, 4x4 pixels, one image) through the planner's path."""
-    fast = InferenceForwardModel(model, torch.bfloat16)
+    fast = InferenceForwardModel(model, dtype)
     n = model.config.image_size_px
     x, cands = torch.rand(1, 1, n, n), torch.linspace(-1, 1, 21)
-    tiny = nn.Conv2d(16, 16, 3, padding=1).to(torch.bfloat16).to(memory_format=torch.channels_last).requires_grad_(False)
-    x_tiny = torch.rand(1, 16, 4, 4).to(torch.bfloat16).contiguous(memory_format=torch.channels_last)
+    tiny = nn.Conv2d(16, 16, 3, padding=1).to(dtype).to(memory_format=torch.channels_last).requires_grad_(False)
+    x_tiny = torch.rand(1, 16, 4, 4).to(dtype).contiguous(memory_format=torch.channels_last)
     with torch.inference_mode():
         fast.imagine(x, cands)
         n_ops, calls = operation_counts(lambda: fast.imagine(x, cands))

@@ -1,7 +1,7 @@
 """Imagining and scoring many egos' candidates at once: time per ego by chunk size, one thread.
 
-For `--egos` egos (default 48) and the shipped forward model (64 px, 21 candidates, bf16 inference
-model), imagines and scores (SSIM against one preference per ego) `chunk` egos at a time, for
+For `--egos` egos (default 48) and the shipped forward model (64 px, 21 candidates, inference
+model in bf16 where the CPU runs it, else fp32), imagines and scores (SSIM against one preference per ego) `chunk` egos at a time, for
 chunk sizes 1 .. 24 (the planner's `chunk_images // 21`), and prints milliseconds per ego for each
 part, with every candidate imagined and with the planner's ladder search (11 of 21; encoder once
 per chunk, then three rungs). One torch thread, as each evaluation worker uses.
@@ -19,6 +19,7 @@ import torch
 from pml_sumo.agents.candidate_search import ladder_scores
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
+from pml_sumo.models.precision import numeric_support, resolve_precision, torch_dtype
 from pml_sumo.utils.allocator import keep_freed_memory
 from pml_sumo.utils.ssim import References, references, ssim_to_references
 
@@ -36,7 +37,9 @@ def main() -> None:
     torch.set_num_threads(1)
     keep_freed_memory()  # as evaluation workers do
     model, _ = load_forward_model(shipped_model_dir("forward"))
-    fast = InferenceForwardModel(model, torch.bfloat16)
+    precision = resolve_precision("auto")   # bf16 where this CPU runs it, else fp32 (PML_SUMO_PRECISION forces it)
+    print(f"numeric path {precision}; CPU {numeric_support().label()}")
+    fast = InferenceForwardModel(model, torch_dtype(precision))
     cands = torch.linspace(-1, 1, 21)
     n = model.config.image_size_px
     x = (torch.rand(args.egos, 1, n, n) > 0.5).float()

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.eval.agents import build_agent
+from pml_sumo.models.precision import numeric_support, resolve_precision
 from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
 from pml_sumo.plots.town_plot import save_town_png
 from pml_sumo.plots.trajectory_plot import save_trajectory_png
@@ -29,6 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--town", default="village", help="town to drive in (default: village, unseen in training)")
     parser.add_argument("--tracks", nargs="*", default=["A", "B", "C"], help="tracks to drive (default: A B C)")
     parser.add_argument("--lane", type=int, default=0, help="lane variant (default 0)")
+    parser.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
+                        help="the learned agents' arithmetic: auto (default: bf16 where this CPU runs it, else fp32)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -36,9 +39,11 @@ def run(args: argparse.Namespace) -> int:
     for name in BUILTIN_TOWNS:
         print(f"map of {name} -> {save_town_png(load_town(name), args.out / f'town_{name}.png')}")
     town = load_town(args.town)
+    print(f"numeric path: {resolve_precision(args.precision)} (CPU: {numeric_support().label()})")
     failures = 0
     for agent_name in ("mp", "pml", "pml-road"):
-        agent, renderer = build_agent(agent_name, town, {})
+        options = {"precision": args.precision} if agent_name.startswith("pml") else {}
+        agent, renderer = build_agent(agent_name, town, options)
         for track_id in args.tracks:
             variant = town.variant(track_id, args.lane)
             planner = agent_name.startswith("pml")
