@@ -84,12 +84,12 @@ def build_agent(name: str, town: Town, options: dict[str, Any] | None = None
 
 
 def mask_renderer_for(agent: Agent, town: Town) -> Callable:
-    """The episode-driver renderer an agent's masks come from: the agent's own `EgoView` of
-    this town if it keeps one (its training camera), else a default ego view of the agent's
-    `mask_size_px` (and `markings`)."""
+    """The episode-driver renderer an agent's masks come from: the agent's own camera
+    (`ego_view`, its training camera) in this town if it keeps one, else a default ego view of
+    the agent's `mask_size_px` (and `markings`)."""
     view = agent.ego_view
-    if view is None or str(view.town.net_path) != str(town.net_path):
-        view = EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)
+    view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
+            else view.in_town(town))
     return episode_renderer(view)
 
 

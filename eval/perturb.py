@@ -18,7 +18,7 @@ from typing import Any, Sequence
 import cv2
 import numpy as np
 
-from pml_sumo.driving.interface import Agent, Observation
+from pml_sumo.driving.interface import Agent, Observation, agent_inputs
 
 BLOB_RADIUS_FRACTION = 0.08   # occluding blob radius, as a fraction of the mask width
 
@@ -68,6 +68,7 @@ class PerturbedAgent:
             raise ValueError("one perturbation, seed and episode key per ego")
         self.inner = inner
         self.needs_masks = inner.needs_masks
+        self.inputs = agent_inputs(inner)
         self.ego_view = inner.ego_view
         self.mask_size_px = inner.mask_size_px
         self.markings = inner.markings

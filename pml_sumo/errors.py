@@ -33,6 +33,10 @@ class SimulationError(PmlSumoError, RuntimeError):
     """SUMO could not be started or stepped."""
 
 
+class UndeclaredInputError(PmlSumoError, AttributeError):
+    """An agent read an observation field of an input it does not declare (`Agent.inputs`)."""
+
+
 class CheckpointError(PmlSumoError, ValueError):
     """A model checkpoint is missing, corrupted or does not match the model it should build."""
 

@@ -23,7 +23,7 @@ from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 class BCAgent(AgentBase):
     """Steering `(B,)` = clip(net(mask), -1, 1); masks of another size are area-resampled first."""
 
-    needs_masks = True
+    inputs = frozenset({"mask"})
 
     def __init__(self, model: Any, ego_view: Any | None = None, card: dict[str, Any] | None = None) -> None:
         self.model = model.eval()

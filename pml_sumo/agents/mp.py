@@ -39,7 +39,7 @@ class PurePursuitConfig:
 class PurePursuitAgent(AgentBase):
     """Pure pursuit over a batch of egos; no masks needed."""
 
-    needs_masks = False
+    inputs = frozenset({"speed", "map"})   # privileged: pure pursuit on the route centreline
 
     def __init__(self, config: PurePursuitConfig | None = None) -> None:
         self.config = config or PurePursuitConfig()

@@ -30,8 +30,10 @@ import numpy as np
 import torch
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
+from pml_sumo.agents.camera_preferences import CameraPreferences
 from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores, ladder_size
 from pml_sumo.driving.dynamics import BicycleConfig, step
+from pml_sumo.driving.interface import CAMERA_INPUTS
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
@@ -64,7 +66,7 @@ SYMMETRIC_CANDIDATES = tuple(float(v) for v in np.round(np.linspace(-1.0, 1.0, 2
 FINE_CANDIDATES = (-1.0, -0.6, -0.4, -0.25, -0.15, -0.1, -0.07, -0.04, -0.02, -0.01, 0.0,
                    0.01, 0.02, 0.04, 0.07, 0.1, 0.15, 0.25, 0.4, 0.6, 1.0)
 CANDIDATE_SETS = {"paper": SYMMETRIC_CANDIDATES, "fine": FINE_CANDIDATES}
-PREFERENCE_MODES = ("lane", "route")
+PREFERENCE_MODES = ("lane", "route", "camera")
 COMMAND_LEAD_M = 12.0   # switch to the turn preference this far before a commanded junction
 COMMAND_HOLD_M = 25.0   # and keep it this far past the junction's start
 ROUTE_VIEW_HOLD_M = 35.0  # route views: follow them this far past the junction lane's start
@@ -113,7 +115,7 @@ class PlannerConfig:
     """
 
     candidates: tuple[float, ...] | str = SYMMETRIC_CANDIDATES
-    preference: str = "lane"
+    preference: str = "lane"   # or "route" (privileged: the map) or "camera" (from the mask and the command)
     imagined_preference: bool = False
     median_filter_px: int = 0
     crop_top_frac: float = 0.0
@@ -128,6 +130,13 @@ class PlannerConfig:
     search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
     search_stride: int = 4   # the ladder's first stride (a power of two)
     search_ends: bool = True  # the ladder's first rung holds both end candidates too
+    # preference='camera': bends estimated from the mask (False: the paper's straight road); a turn
+    # command bends the preference this sharply from `turn_lead_m` before the junction (dead-reckoned
+    # from the command's onset and the speedometer) to `turn_hold_m` past it
+    camera_bends: bool = True
+    turn_curvature_1pm: float = 1.0 / 15.0
+    turn_lead_m: float = COMMAND_LEAD_M
+    turn_hold_m: float = COMMAND_HOLD_M
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -245,9 +254,12 @@ class Imaginer(Protocol):
 
 
 class CovertActionPlanner(AgentBase):
-    """The PML decision rule over any imaginer; preferences chosen per ego by lane and command."""
+    """The PML decision rule over any imaginer; preferences chosen per ego by lane and command.
 
-    needs_masks = True
+    Its `inputs`: with `preference='camera'` and a learned imaginer, what a camera sees (mask,
+    speed, command); a preference from the map ('lane', 'route') adds the privileged `map`, the
+    exact imaginer the `simulator` (and the `map`: it imagines from the exact pose).
+    """
 
     def __init__(self, imaginer: Imaginer, lane_prefs: dict[Any, np.ndarray] | None = None,
                  command_prefs: dict[str, np.ndarray] | None = None, config: PlannerConfig | None = None,
@@ -257,18 +269,29 @@ class CovertActionPlanner(AgentBase):
                  horizon_s: float = 0.4,
                  lane_plans: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] | None = None,
                  library: CrossSectionPreferences | None = None,
-                 library_sections: list[CrossSection] | None = None) -> None:
+                 library_sections: list[CrossSection] | None = None,
+                 camera_prefs: CameraPreferences | None = None) -> None:
         if not isinstance(imaginer, Imaginer):
             raise ConfigError(f"{type(imaginer).__name__} is not an Imaginer (needs exact, __call__ and future)")
         lane_prefs = lane_prefs or {}
-        if not lane_prefs and library is None:
+        config = config or PlannerConfig()
+        if (config.preference == "camera") != (camera_prefs is not None):
+            raise ConfigError("preference='camera' goes with camera_prefs (a CameraPreferences), and only it")
+        if not lane_prefs and library is None and camera_prefs is None:
             raise ImageError("the planner needs at least one preference image or a cross-section library")
         shapes = {p.shape for p in list(lane_prefs.values()) + list((command_prefs or {}).values())}
         if library is not None:
             shapes.add(tuple(library.view.shape))
+        if camera_prefs is not None:
+            shapes.add(tuple(camera_prefs.view.shape))
         if len(shapes) != 1:
             raise ImageError(f"preference images differ in shape: {sorted(shapes)}")
-        config = config or PlannerConfig()
+        self.camera_prefs = camera_prefs
+        if imaginer.exact:
+            self.inputs = frozenset({"mask", "speed", "command", "map", "simulator"})
+        else:
+            self.inputs = CAMERA_INPUTS if camera_prefs is not None else CAMERA_INPUTS | {"map"}
+        self._rows = np.zeros(0, np.int64)   # the batch rows of the egos being decided for
         # an imaginer that encodes apart from decoding: every ego encoded once per decision
         self._encodes = callable(getattr(imaginer, "imagine_encoded", None))
         # the imagined route preference encoded with the egos' masks and decoded with their first
@@ -309,6 +332,8 @@ class CovertActionPlanner(AgentBase):
 
     def reset(self, n_egos: int) -> None:
         self.last = None
+        if self.camera_prefs is not None:
+            self.camera_prefs.reset(n_egos)
 
     @property
     def _futures_per_ego(self) -> int:
@@ -322,6 +347,8 @@ class CovertActionPlanner(AgentBase):
         with `preference='route'` the view from its route one look-ahead ahead."""
         if self.config.preference == "route":
             return self._route_preference(obs)
+        if self.config.preference == "camera":
+            return self._camera_preference(obs)
 
         prefs, on_route_view = [], []
         bends = self._bends(obs)
@@ -349,6 +376,14 @@ class CovertActionPlanner(AgentBase):
             rows = np.array(on_route_view)
             prefs[rows] = self._route_preference(obs, rows)
         return prefs
+
+    def _camera_preference(self, obs: Observation) -> np.ndarray:
+        """Preferences `(B, H, W)` float chosen from each ego's mask, speed and command
+        (`CameraPreferences`), imagined by the model under zero steering where configured."""
+        rows = self._rows if len(self._rows) == obs.n_egos else np.arange(obs.n_egos)
+        keys = self.camera_prefs.keys(obs, rows)
+        self._add_sections(keys, self.camera_prefs.image)
+        return np.stack([self.lane_prefs[k] for k in keys])
 
     def _bends(self, obs: Observation) -> list[Bends]:
         """Per ego, the bends of its lane preference: pieces `((from_m, curvature_1pm), ...)` on the
@@ -395,18 +430,22 @@ class CovertActionPlanner(AgentBase):
             raise ImageError(f"no preference image for {what}; the planner has {sorted(self.lane_prefs)}")
         return self.lane_prefs[key]
 
-    def _add_sections(self, sections: list[CrossSection | tuple[CrossSection, Bends]]) -> None:
-        """Render the library's preferences of `sections` (each a section, straight, or a pair of
-        section and bends), through the median filter and the imagined future (as configured) as
-        the given preferences are."""
+    def _add_sections(self, sections: list[CrossSection | tuple[CrossSection, Bends]],
+                      render: Callable[[Any], np.ndarray] | None = None) -> None:
+        """Render the preferences of `sections` (each a section, straight, or a pair of section and
+        bends; with the library's images, or `render(key)`), through the median filter and the
+        imagined future (as configured) as the given preferences are."""
         new = [s for s in dict.fromkeys(sections) if s not in self.lane_prefs]
         if not new:
             return
-        masks = np.stack([self.library.image(*(s if isinstance(s, tuple) else (s,))) for s in new])  # (N, H, W)
+        if render is None:
+            masks = np.stack([self.library.image(*(s if isinstance(s, tuple) else (s,))) for s in new])  # (N, H, W)
+        else:
+            masks = np.stack([render(s) for s in new])
         if self.config.median_filter_px:
             masks = median_filtered(masks, self.config.median_filter_px)
         out = _as_float_stack(masks)
-        if (self.config.imagined_preference and self.config.preference == "lane"
+        if (self.config.imagined_preference and self.config.preference in ("lane", "camera")
                 and not self.imaginer.exact):
             out = self.imaginer.future(masks, None, np.zeros(len(new)), None)
         self.lane_prefs.update(zip(new, out))
@@ -466,6 +505,7 @@ class CovertActionPlanner(AgentBase):
         if obs.masks is None:
             raise ConfigError("the PML planner needs ego-view masks in the observation")
         rows = np.flatnonzero(obs.active)
+        self._rows = rows
         if len(rows) == obs.n_egos:
             return self._decide(obs)
         steering = np.zeros(obs.n_egos)
@@ -800,6 +840,45 @@ def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None
                                horizon_s=steps * period_s, **prefs)
 
 
+def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, precision: str = "auto",
+                    device: str = "cpu", **planner_kwargs: Any) -> CovertActionPlanner:
+    """The camera PML agent: a forward-model checkpoint (default: shipped) and preferences chosen
+    from what the ego sees (its mask, speedometer and the navigator's command; `CameraPreferences`).
+    Built without a town: what it knows in advance is its camera (the model's training camera),
+    its vehicle and its model; it drives any network."""
+    if "town" in planner_kwargs:
+        raise ConfigError("a camera PML agent reads no map: build it without town=... (it drives any network; "
+                          "the map-reading planner is 'pml-map')")
+    card: dict[str, Any] = {}
+    if model is None:
+        model, card = load_forward_model(model_dir or shipped_model_dir("forward"))
+    camera = (card.get("data") or {}).get("camera")
+    view = (ego_view_from_description(None, camera) if camera
+            else EgoView(None, image_size_px=model.config.image_size_px))
+    steps, period_s = _horizon_of(card.get("data") or {})
+    config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
+    prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
+                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m)
+    return CovertActionPlanner(LearnedImaginer(model, precision, device), config=config, ego_view=view,
+                               horizon_s=steps * period_s, camera_prefs=prefs)
+
+
+def make_camera_oracle(town: Town | str | None = None, **planner_kwargs: Any) -> CovertActionPlanner:
+    """`make_camera_pml`'s rule imagining with the exact simulator (bicycle + this town's renderer):
+    the ceiling of the camera agent's planner (privileged: simulator and map)."""
+    if town is None:
+        raise ConfigError("agent 'oracle-pml' needs town=... (it imagines with the town's renderer)")
+    town = town if isinstance(town, Town) else load_town(town)
+    data = read_card(shipped_model_dir("forward")).get("data") or {}
+    steps, period_s = _horizon_of(data)
+    view = (ego_view_from_description(town, data["camera"]) if data.get("camera") else EgoView(town, image_size_px=64))
+    config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
+    prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
+                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m)
+    return CovertActionPlanner(ExactImaginer(view, steps, period_s), config=config, ego_view=view,
+                               horizon_s=steps * period_s, camera_prefs=prefs)
+
+
 def make_oracle(town: Town | str | None = None, image_size_px: int | None = None, horizon_steps: int | None = None,
                 control_period_s: float | None = None, markings: bool = False,
                 preference_source: str = "cross_section", preference_images: list[str | Path] | None = None,
@@ -829,59 +908,60 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
                                horizon_s=horizon_steps * control_period_s, **prefs)
 
 
-# `pml-road`: preferences on a synthetic road of the ego's cross-section, bent as its lane bends
-# ahead, piece by piece, and fine candidates (`studies/bend_variants.py`)
-ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0, 25.0))
-# the default `pml` and `oracle-pml` (chosen on validation networks of seeds 2 and 3 against
-# ROAD_PLANNER; docs/generalisation.md): the road's own view one look-ahead along the route, as
-# the imaginer predicts it from the on-route pose, every fine candidate imagined; `make_pml`
-# called directly keeps the paper's rule (straight-road preferences, candidates -1 .. 1 by 0.1)
+# `pml` (the default; mask + speed + command): the camera's preferences, imagined by the model,
+# fine candidates (settings chosen on the validation networks: docs/generalisation.md)
+CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine")
+# `pml-straight` / `pml-paper`: the paper's rule from the camera: straight-road preferences of the
+# cross-section the mask shows, candidates -1 .. 1 by 0.1
+STRAIGHT_PLANNER = dict(camera_bends=False)
+# `pml-fast`: `pml` imagining a ladder of 11 of the 21 candidates (`candidate_search`, stride 4)
+FAST_PLANNER = dict(CAMERA_PLANNER, search="ladder", search_stride=4)
+# privileged (the map): `pml-map`, the earlier default: the road's own view one look-ahead along the
+# route, as the imaginer predicts it from the on-route pose, every fine candidate imagined
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
-# `pml-fast`: the same imagining a ladder of 11 of the 21 candidates (`candidate_search`, stride 4),
-# about x1.4 the ego-decisions per second at scale (session 9); on validation one or two variants of 115 fewer than
-# every candidate, with the exact simulator three fewer (docs/generalisation.md)
-FAST_PLANNER = dict(ROUTE_PLANNER, search="ladder", search_stride=4)
-# without the route: the paper's lane preferences as the model predicts them, fine candidates, SSIM
-# on the near field (the bottom 55 % of the image)
+# `pml-road`: preferences on a synthetic road of the ego's cross-section (from the map), bent as its
+# lane bends ahead, piece by piece, and fine candidates (`studies/bend_variants.py`)
+ROAD_PLANNER = dict(candidates="fine", bend_windows_m=(0.0, 3.0, 6.0, 10.0, 15.0, 25.0))
+# `pml-tuned`: the map's lane preferences as the model predicts them, fine candidates, SSIM on the
+# near field (the bottom 55 % of the image)
 TUNED_PLANNER = dict(imagined_preference=True, candidates="fine", crop_top_frac=0.45)
 
 
 def planner_variant(make: Callable[..., CovertActionPlanner], settings: dict[str, Any]) -> Callable[..., CovertActionPlanner]:
-    """A factory: `make` (`make_pml` or `make_oracle`) with `settings` as defaults that keyword
-    arguments override (`pml` is `planner_variant(make_pml, ROUTE_PLANNER)`)."""
-    def factory(town: Town | str | None = None, **kwargs: Any) -> CovertActionPlanner:
-        return make(town, **{**settings, **kwargs})
+    """A factory: `make` (`make_pml`, `make_camera_pml`, ...) with `settings` as defaults that keyword
+    arguments override (`pml` is `planner_variant(make_camera_pml, CAMERA_PLANNER)`)."""
+    def factory(*args: Any, **kwargs: Any) -> CovertActionPlanner:
+        return make(*args, **{**settings, **kwargs})
     factory.__signature__ = inspect.signature(make)  # type: ignore[attr-defined]  # its keywords, for callers that look
     return factory
 
 
-register_agent("pml", planner_variant(make_pml, ROUTE_PLANNER),
-               "PML planner: learned forward model (the generalist, trained on procedural networks and "
-               "highway), covert actions scored by 1 - SSIM against the road's own view one look-ahead "
-               "along the ego's route, as the model imagines it",
-               contract_kwargs=lambda: {"town": "village"})
-register_agent("pml-road", planner_variant(make_pml, ROAD_PLANNER),
-               "PML against a synthetic road of the ego's cross-section, bending as its lane does ahead "
-               "(no view of the network itself)", contract_kwargs=lambda: {"town": "village"})
-register_agent("pml-paper", planner_variant(make_pml, {"model_dir": shipped_model_dir("forward-highway")}),
-               "the paper's PML: forward model trained in highway alone, straight-road preferences, "
-               "candidates -1 .. 1 by 0.1", contract_kwargs=lambda: {"town": "village"})
-register_agent("pml-straight", make_pml, "pml's generalist model with the paper's rule (straight-road preferences, "
-               "candidates -1 .. 1 by 0.1)", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml", planner_variant(make_oracle, ROUTE_PLANNER),
-               "pml imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
-register_agent("oracle-pml-road", planner_variant(make_oracle, ROAD_PLANNER),
-               "pml-road imagining with the exact simulator (ceiling)", contract_kwargs=lambda: {"town": "village"})
-for _name, _make, _settings, _what in (
-        ("pml-fast", make_pml, FAST_PLANNER, "pml imagining a ladder of 11 of its 21 candidates (about x1.4 at scale; "
-                                             "a variant or two fewer of 115 on validation)"),
-        ("oracle-pml-fast", make_oracle, FAST_PLANNER, "pml-fast imagining with the exact simulator"),
-        ("pml-all", make_pml, ROUTE_PLANNER, "= pml (every candidate; its name in session 8's suite runs)"),
-        ("oracle-pml-all", make_oracle, ROUTE_PLANNER, "= oracle-pml (its name in session 8's first suite run)"),
-        ("pml-route", make_pml, ROUTE_PLANNER, "pml's name in session 7 (the same settings: the route's view "
-                                                   "ahead, imagined; every fine candidate; = pml-all)"),
-        ("oracle-pml-route", make_oracle, ROUTE_PLANNER, "oracle-pml's name in session 7 (the same settings)"),
-        ("pml-tuned", make_pml, TUNED_PLANNER, "PML with the paper's lane preferences imagined by the model, "
-                                               "fine candidates, near-field SSIM"),
-        ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, "pml-tuned imagining with the exact simulator (ceiling)")):
-    register_agent(_name, planner_variant(_make, _settings), _what, contract_kwargs=lambda: {"town": "village"})
+def _village() -> dict[str, Any]:
+    return {"town": "village"}
+
+
+_HIGHWAY_MODEL = {"model_dir": shipped_model_dir("forward-highway")}
+for _name, _make, _settings, _contract, _what in (
+        ("pml", make_camera_pml, CAMERA_PLANNER, None,
+         "PML planner (camera: mask + speed + command): the generalist forward model, covert actions scored by "
+         "1 - SSIM against a synthetic road of the cross-section and bend the mask shows, turned by the "
+         "navigator's command at junctions, as the model imagines it"),
+        ("pml-fast", make_camera_pml, FAST_PLANNER, None, "pml imagining a ladder of 11 of its 21 candidates"),
+        ("pml-straight", make_camera_pml, STRAIGHT_PLANNER, None,
+         "the paper's rule from the camera: straight-road preferences of the cross-section the mask shows, "
+         "candidates -1 .. 1 by 0.1 (generalist model)"),
+        ("pml-paper", make_camera_pml, {**STRAIGHT_PLANNER, **_HIGHWAY_MODEL}, None,
+         "the paper's PML: forward model trained in highway alone, pml-straight's rule"),
+        ("oracle-pml", make_camera_oracle, CAMERA_PLANNER, _village,
+         "pml's rule imagining with the exact simulator (its ceiling; privileged: simulator, map)"),
+        ("pml-map", make_pml, ROUTE_PLANNER, _village,
+         "privileged (map): PML against the road's own view one look-ahead along the ego's route, as the "
+         "model imagines it (the earlier default)"),
+        ("pml-road", make_pml, ROAD_PLANNER, _village,
+         "privileged (map): PML against a synthetic road of the map's cross-section, bending as the lane does ahead"),
+        ("pml-tuned", make_pml, TUNED_PLANNER, _village,
+         "privileged (map): the map's lane preferences imagined by the model, fine candidates, near-field SSIM"),
+        ("oracle-pml-map", make_oracle, ROUTE_PLANNER, _village, "pml-map imagining with the exact simulator (ceiling)"),
+        ("oracle-pml-road", make_oracle, ROAD_PLANNER, _village, "pml-road imagining with the exact simulator (ceiling)"),
+        ("oracle-pml-tuned", make_oracle, TUNED_PLANNER, _village, "pml-tuned imagining with the exact simulator")):
+    register_agent(_name, planner_variant(_make, _settings), _what, contract_kwargs=_contract)

@@ -22,12 +22,11 @@ from typing import Any, Callable
 import numpy as np
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
-from pml_sumo.driving.dynamics import SPEED
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers.camera import CameraConfig
 from pml_sumo.views.ego_view import DEFAULT_MAX_RANGE_M, EgoView
 
-COMMANDS = ("none", "left", "right", "straight")
+COMMANDS = ("follow", "left", "right", "straight")   # 0: follow the lane (no junction command)
 """Route commands as observation integers: index 0 = no command (the lane is followed)."""
 CAMERAS = ("front", "bev")
 OBSERVATION_KINDS = ("mask", "dict")
@@ -93,14 +92,13 @@ class ObservationFormat:
         """The batch for `rows` of a driver's `Observation` (its masks must be this format's)."""
         if observation.masks is None:
             raise ConfigError("the observation carries no masks; the driver must render them")
-        return self.batch(observation.masks[rows], observation.states[rows, SPEED],
-                          np.array([command_index(observation.tracks[i].route_command) for i in rows],
-                                   dtype=np.int64))
+        return self.batch(observation.masks[rows], np.asarray(observation.speed_m_s)[rows],
+                          np.array([command_index(observation.commands[i]) for i in rows], dtype=np.int64))
 
 
 def command_index(command: str | None) -> int:
-    """The observation integer of a route command (None: 0, no command)."""
-    if command is None:
+    """The observation integer of a navigator's command (None or 'follow': 0, follow the lane)."""
+    if command is None or command == "follow":
         return 0
     try:
         return COMMANDS.index(command)
@@ -143,7 +141,7 @@ def resolve_callable(spec: str | Callable[..., Any], argument: str = "") -> Call
 class PolicyAgent(AgentBase):
     """Steers every active ego with `policy(batch of env observations) -> (K,) steering`."""
 
-    needs_masks = True
+    inputs = frozenset({"mask", "speed", "command"})
 
     def __init__(self, policy: Callable[..., Any], fmt: ObservationFormat | None = None,
                  town: Any = None, name: str = "policy") -> None:

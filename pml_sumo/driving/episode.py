@@ -15,7 +15,7 @@ from typing import Callable, Sequence
 import pandas as pd
 
 from pml_sumo.driving.dynamics import BicycleConfig
-from pml_sumo.driving.interface import Agent, check_steering
+from pml_sumo.driving.interface import Agent, agent_inputs, check_steering, restricted
 from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.outcomes import DEFAULT_SPEED_M_S, EgoTask, EpisodeResult, Outcome, OutcomeRules, judge_outcomes
 from pml_sumo.driving.reference import ReferencePath
@@ -62,7 +62,7 @@ def run_egos(net_path: str | Path, tasks: Sequence[EgoTask], agent: Agent, *,
     """
     if not tasks:
         raise ConfigError("run_egos needs at least one task")
-    if agent.needs_masks and renderer is None:
+    if "mask" in agent_inputs(agent) and renderer is None:
         raise ConfigError(f"agent {type(agent).__name__} needs masks: pass a renderer")
     own_session = session is None
     if own_session:
@@ -86,11 +86,12 @@ def _drive(session: SumoSession, tasks: list[EgoTask], agent: Agent, bicycle: Bi
                      max_steps=max_steps, clock=clock, dynamics=dynamics, draw_traffic=draw_traffic)
     agent.reset(len(tasks))
     name = type(agent).__name__
+    inputs = agent_inputs(agent)
     while True:
         fleet.sense()
         steering = None
         if fleet.any_driving:
-            obs = fleet.observation(masks=agent.needs_masks)
+            obs = restricted(fleet.observation(masks="mask" in inputs), inputs)   # only what it declares
             t_a = clock()
             raw = agent.act(obs)
             fleet.timings.agent_s += clock() - t_a
@@ -118,7 +119,8 @@ def tasks_from_variants(variants: Sequence[TrackVariant], speed_m_s: float = DEF
             path=ReferencePath.from_polyline(v.centreline_xyz), route_edges=tuple(v.edges),
             start_lane_id=v.lane_ids[0], speed_m_s=speed_m_s, track_id=v.track_id,
             variant_index=v.index, route_command=v.route_command, lane_ids=tuple(v.lane_ids),
-            start_yaw_rad=float(v.start_xy_yaw[2])))
+            start_yaw_rad=float(v.start_xy_yaw[2]),
+            junction_commands=tuple((float(c.s_m), c.command) for c in v.junction_commands)))
     return tasks
 
 

@@ -96,6 +96,7 @@ class EgoTask:
     start_lateral_offset_m: float = 0.0
     start_heading_error_rad: float = 0.0
     speed_limits_m_s: np.ndarray | None = None
+    junction_commands: tuple[tuple[float, str], ...] = ()   # (arc length m, command) for the navigator
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.speed_m_s) and 0.0 < self.speed_m_s <= 70.0):

@@ -450,4 +450,5 @@ class EgoFleet:
 
 
 def _track_info(task: EgoTask) -> TrackInfo:
-    return TrackInfo(task.path, task.track_id, task.variant_index, task.route_command, task.lane_ids)
+    return TrackInfo(task.path, task.track_id, task.variant_index, task.route_command, task.lane_ids,
+                     task.junction_commands)

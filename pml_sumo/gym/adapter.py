@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.driving.interface import Agent, check_steering
+from pml_sumo.driving.interface import Agent, agent_inputs, check_steering, restricted
 from pml_sumo.errors import ConfigError
 from pml_sumo.gym.env import LaneKeepingEnv
 from pml_sumo.views.ego_view import EgoView
@@ -41,10 +41,9 @@ class AgentController:
         town = core.town
         if town not in self._views:
             v = self.agent.ego_view
-            same_town = v is not None and str(v.town.net_path) == str(core.sampler.towns[town].net_path)
-            self._views[town] = v if same_town else EgoView(core.sampler.towns[town],
-                                                            image_size_px=self.agent.mask_size_px,
-                                                            markings=self.agent.markings)
+            self._views[town] = (v.in_town(core.sampler.towns[town]) if v is not None else
+                                 EgoView(core.sampler.towns[town], image_size_px=self.agent.mask_size_px,
+                                         markings=self.agent.markings))
         return self._views[town]
 
     def observation(self, env: Any):
@@ -62,7 +61,8 @@ class AgentController:
 
     def __call__(self, env: Any) -> np.ndarray:
         core = _core(env)
-        steering = check_steering(self.agent.act(self.observation(env)), core.n, type(self.agent).__name__)
+        obs = restricted(self.observation(env), agent_inputs(self.agent))
+        steering = check_steering(self.agent.act(obs), core.n, type(self.agent).__name__)
         action = steering.astype(np.float32)[:, None]  # (B, 1)
         return action[0] if _is_single(env) else action
 

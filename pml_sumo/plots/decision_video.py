@@ -7,7 +7,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pml_sumo.driving.interface import Observation
+from pml_sumo.driving.interface import Observation, agent_inputs
 
 
 class DecisionRecorder:
@@ -18,6 +18,7 @@ class DecisionRecorder:
         self.ego = ego
         self.frames: list[dict[str, Any]] = []
         self.needs_masks = agent.needs_masks
+        self.inputs = agent_inputs(agent)
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self.agent, name)

@@ -14,7 +14,7 @@ import numpy as np
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers import mask_renderer
-from pml_sumo.renderers.camera import CameraConfig
+from pml_sumo.renderers.camera import Camera, CameraConfig
 from pml_sumo.towns.town import Town
 from pml_sumo.views.road_scene import road_scene_from_net
 
@@ -23,9 +23,13 @@ DEFAULT_MAX_RANGE_M = 150.0     # ground further ahead renders as off-road (the 
 
 
 class EgoView:
-    """Batched ego-view masks `(B, H, W)` uint8 of a town for bicycle states `(B, 4)`."""
+    """Batched ego-view masks `(B, H, W)` uint8 of a town for bicycle states `(B, 4)`.
 
-    def __init__(self, town: Town, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
+    town None: the camera alone (what a camera agent knows in advance, without a map): it renders
+    synthetic scenes (`render_scene`) but no town; `in_town(town)` is the same camera in a town.
+    """
+
+    def __init__(self, town: Town | None, image_size_px: int = 64, camera: Any | None = None, markings: bool = False,
                  vehicles: bool = False, mount_forward_m: float = DEFAULT_MOUNT_FORWARD_M) -> None:
         if not 8 <= image_size_px <= 1024:
             raise ConfigError(f"image_size_px={image_size_px} must be in 8..1024")
@@ -35,14 +39,26 @@ class EgoView:
         self.town = town
         self.markings = markings
         self.vehicles = vehicles
-        self.scene = _scene_cache(town, road_scene_from_net)
-        self.renderer = _make_renderer(self.scene, self.camera_config, markings, vehicles)
+        self.mount_forward_m = mount_forward_m
+        self.classes = _classes(markings, vehicles)
+        self.scene = None if town is None else _scene_cache(town, road_scene_from_net)
+        self.renderer = None if town is None else _make_renderer(self.scene, self.camera_config, markings, vehicles)
+        self._camera: Any = None
 
     @property
     def shape(self) -> tuple[int, int]:
         return self.camera_config.height_px, self.camera_config.width_px
 
+    def in_town(self, town: Town) -> EgoView:
+        """This camera (size, pose, range, markings) in `town` (itself if it is already there)."""
+        if self.town is not None and str(self.town.net_path) == str(town.net_path):
+            return self
+        return EgoView(town, image_size_px=self.camera_config.width_px, camera=self.camera_config,
+                       markings=self.markings, vehicles=self.vehicles, mount_forward_m=self.mount_forward_m)
+
     def render(self, states: np.ndarray, vehicles: Any = None) -> np.ndarray:
+        if self.renderer is None:
+            raise ConfigError("this ego view is a camera without a town: render a town through view.in_town(town)")
         states = np.atleast_2d(np.asarray(states, dtype=float))
         return self.renderer.render(states[:, :3], vehicles=vehicles) if vehicles is not None \
             else self.renderer.render(states[:, :3])
@@ -51,15 +67,17 @@ class EgoView:
         """Masks `(B, H, W)` uint8 of another `RoadScene` (a synthetic road) seen with this view's
         camera and classes, for rear-axle states `(B, 3 or 4)` in that scene's frame."""
         states = np.atleast_2d(np.asarray(states, dtype=float))
-        classes = tuple(c for c in self.renderer.classes if c != "vehicles")
-        # this view's camera (its per-pixel ground points are computed once, not per scene)
-        return mask_renderer.MaskRenderer(scene, self.renderer.camera, classes=classes).render(states[:, :3])
+        classes = tuple(c for c in self.classes if c != "vehicles")
+        if self._camera is None:   # its per-pixel ground points are computed once, not per scene
+            self._camera = self.renderer.camera if self.renderer is not None else Camera(self.camera_config)
+        return mask_renderer.MaskRenderer(scene, self._camera, classes=classes).render(states[:, :3])
 
     def describe(self) -> dict[str, Any]:
-        return {**asdict(self.camera_config), "markings": self.markings, "town": getattr(self.town, "name", "")}
+        return {**asdict(self.camera_config), "markings": self.markings,
+                "town": getattr(self.town, "name", "") if self.town is not None else ""}
 
 
-def ego_view_from_description(town: Town, description: dict[str, Any]) -> EgoView:
+def ego_view_from_description(town: Town | None, description: dict[str, Any]) -> EgoView:
     """The ego view a dataset or model card describes (`EgoView.describe()` output)."""
     d = dict(description)
     markings = bool(d.pop("markings", False))
@@ -79,11 +97,12 @@ def _scene_cache(town: Town, build: Any) -> Any:
     return _SCENES[key]
 
 
+def _classes(markings: bool, vehicles: bool = False) -> tuple[str, ...]:
+    return ("road",) + (("markings",) if markings else ()) + (("vehicles",) if vehicles else ())
+
+
 def _make_renderer(scene: Any, camera_config: Any, markings: bool, vehicles: bool = False) -> Any:
-    classes = ("road", "markings") if markings else ("road",)
-    if vehicles:
-        classes = classes + ("vehicles",)
-    return mask_renderer.MaskRenderer(scene, camera_config, classes=classes)
+    return mask_renderer.MaskRenderer(scene, camera_config, classes=_classes(markings, vehicles))
 
 
 def episode_renderer(view: EgoView) -> Callable[[np.ndarray], np.ndarray]:

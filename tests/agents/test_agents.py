@@ -17,6 +17,7 @@ from pml_sumo.agents.base import (
     register_agent,
 )
 from pml_sumo.driving.dynamics import BicycleConfig, make_state, step
+from pml_sumo.driving.interface import agent_inputs, restricted
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.errors import ConfigError
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
@@ -56,16 +57,20 @@ def _build(name: str) -> Agent:
 
 
 def test_contract_every_registered_agent(agent_name):
+    """Every agent declares valid inputs, steers the batch from what the driver hands it (the
+    observation restricted to its inputs) and forgets its memory on reset."""
     agent = _build(agent_name)
     assert isinstance(agent, Agent)
     assert isinstance(agent.needs_masks, bool)
+    inputs = agent_inputs(agent)
+    assert agent.needs_masks == ("mask" in inputs)
     paths = [_arc_path(40.0, 1.0), _arc_path(25.0, -1.2), _arc_path(60.0, 0.5)]
     states = make_state([0.0, 1.0, 2.0], [0.3, -0.2, 0.0], [0.0, 0.05, -0.05], [8.3, 8.3, 5.0])
     view = getattr(agent, "ego_view", None)
     mask_shape = (tuple(view.shape) if view is not None else (160, 160)) if agent.needs_masks else None
     for n in (3, 1):
         agent.reset(n)
-        obs = _observation(states[:n], paths[:n], mask_shape)
+        obs = restricted(_observation(states[:n], paths[:n], mask_shape), inputs)
         out = check_steering(agent.act(obs), n, agent_name)
         assert out.shape == (n,)
         agent.reset(n)
@@ -73,7 +78,7 @@ def test_contract_every_registered_agent(agent_name):
         np.testing.assert_allclose(again, out, atol=1e-6)  # reset restores behaviour
     # inactive rows: the output still covers the whole batch
     agent.reset(3)
-    obs = _observation(states, paths, mask_shape, active=np.array([True, False, True]))
+    obs = restricted(_observation(states, paths, mask_shape, active=np.array([True, False, True])), inputs)
     assert check_steering(agent.act(obs), 3, agent_name).shape == (3,)
 
 
