@@ -109,8 +109,9 @@ def test_the_navigator_issues_each_junction_command_ahead_of_it_and_follow_elsew
 
 def test_a_camera_agent_is_built_without_a_town_and_drives_any_network(village):
     """The same `pml-straight` instance drives straight tracks of two towns; given a town it refuses."""
-    from pml_sumo.driving.episode import run_episodes
     from pml_sumo.eval.agents import mask_renderer_for
+
+    from pml_sumo.driving.episode import run_episodes
 
     with pytest.raises(ConfigError, match="reads no map"):
         make_agent("pml", town=village)
