@@ -1,8 +1,10 @@
-"""`bc`: the behavioural-cloning baseline, steering straight from the ego-view mask.
+"""`bc` and `bc-paper`: the behavioural-cloning baselines, steering straight from the ego-view mask.
 
-The network is trained on `mp` demonstrations in the highway town only (`pml-sumo collect-demos`,
-`pml-sumo train-bc`); it sees the same masks as `pml`, rendered with the camera recorded in its
-card, which `.ego_view` exposes for the driver. It is stateless and has no route commands.
+The networks are trained on `mp` demonstrations (`pml-sumo collect-demos`, `pml-sumo train-bc`);
+they see the same masks as `pml`, rendered with the camera recorded in their card, which
+`.ego_view` exposes for the driver. `bc` is command-conditioned (one output branch per navigator
+command, as conditional imitation learning; inputs mask and command, as `pml`'s); `bc-paper` the
+paper's, mask only. Stateless.
 """
 from __future__ import annotations
 
@@ -14,19 +16,19 @@ import torch
 import torch.nn.functional as F
 
 from pml_sumo.agents.base import AgentBase, Observation, register_agent
+from pml_sumo.driving.interface import command_index
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.loading import load_bc_model, shipped_model_dir
-from pml_sumo.towns.town import Town, load_town
 from pml_sumo.views.ego_view import EgoView, ego_view_from_description
 
 
 class BCAgent(AgentBase):
     """Steering `(B,)` = clip(net(mask), -1, 1); masks of another size are area-resampled first."""
 
-    inputs = frozenset({"mask"})
-
     def __init__(self, model: Any, ego_view: Any | None = None, card: dict[str, Any] | None = None) -> None:
         self.model = model.eval()
+        self.branched = int(getattr(model.config, "commands", 0)) > 0
+        self.inputs = frozenset({"mask", "speed", "command"} if self.branched else {"mask"})
         self.ego_view = ego_view  # the EgoView whose masks this agent expects (camera of its training data)
         self.card = card or {}
         self.image_size_px = int(model.config.image_size_px)
@@ -46,30 +48,29 @@ class BCAgent(AgentBase):
             size = self.image_size_px
             if x.shape[-2:] != (size, size):
                 x = F.interpolate(x, size=(size, size), mode="area")
-            out = self.model(x).float().numpy()                                            # (B,)
+            command = (torch.tensor([command_index(c) for c in obs.commands], dtype=torch.int64)
+                       if self.branched else None)
+            out = self.model(x, command).float().numpy()                                   # (B,)
         return np.clip(out.astype(float), -1.0, 1.0)
 
 
-def make_bc(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
-    """The BC agent with a checkpoint (default: shipped); `town` (name or Town) sets its ego view."""
+def make_bc(model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
+    """The BC agent with a checkpoint (default: shipped), built without a town: its camera is the
+    one its card records (the driver renders that camera in whatever town it drives)."""
     card: dict[str, Any] = {}
     if model is None:
         model, card = load_bc_model(model_dir or shipped_model_dir("bc"))
-    view = None
-    if town is not None:
-        town = town if isinstance(town, Town) else load_town(town)
-        camera = (card.get("data") or {}).get("camera")
-        view = (ego_view_from_description(town, camera) if camera
-                else EgoView(town, image_size_px=model.config.image_size_px))
+    camera = (card.get("data") or {}).get("camera")
+    view = (ego_view_from_description(None, camera) if camera
+            else EgoView(None, image_size_px=model.config.image_size_px))
     return BCAgent(model, view, card)
 
 
-def make_bc_paper(town: Town | str | None = None, model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
+def make_bc_paper(model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
     """The BC agent trained in highway alone, as the paper does (`model_dir` overrides it)."""
-    return make_bc(town, model_dir or shipped_model_dir("bc-highway"), model)
+    return make_bc(model_dir or shipped_model_dir("bc-highway"), model)
 
 
-register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN), the generalist trained "
-               "on procedural networks and highway", contract_kwargs=lambda: {"town": "village"})
-register_agent("bc-paper", make_bc_paper, "behavioural cloning trained in highway alone, as the paper does",
-               contract_kwargs=lambda: {"town": "village"})
+register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN; mask only, no command), "
+               "the generalist trained on procedural networks and highway")
+register_agent("bc-paper", make_bc_paper, "behavioural cloning trained in highway alone, as the paper does (mask only)")

@@ -3,7 +3,7 @@
 The environments of `pml_sumo.gym` and this agent share one `ObservationFormat`, so a policy
 trained in `pml_sumo/LaneKeeping-v0` sees in `pml-sumo evaluate` (or `drive`) exactly what it saw
 in training: the ego-view mask `(H, W, 1)` uint8, or a dict with the mask, the speed `(1,)`
-float32 in m/s and the route command (an int, `COMMANDS.index(...)`; 0 off junction tracks).
+float32 in m/s and the navigator's command (an int, `COMMANDS.index(...)`: 0 follow the lane).
 
 The callable is named `module:attribute` (option `callable`). It receives a *batch* of the active
 egos' observations (`(K, H, W, 1)` masks, or a dict of `(K, ...)` arrays) and returns `(K,)` or
@@ -22,11 +22,11 @@ from typing import Any, Callable
 import numpy as np
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
+from pml_sumo.driving.interface import command_index
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers.camera import CameraConfig
 from pml_sumo.views.ego_view import DEFAULT_MAX_RANGE_M, EgoView
 
-COMMANDS = ("follow", "left", "right", "straight")   # 0: follow the lane (no junction command)
 """Route commands as observation integers: index 0 = no command (the lane is followed)."""
 CAMERAS = ("front", "bev")
 OBSERVATION_KINDS = ("mask", "dict")
@@ -94,16 +94,6 @@ class ObservationFormat:
             raise ConfigError("the observation carries no masks; the driver must render them")
         return self.batch(observation.masks[rows], np.asarray(observation.speed_m_s)[rows],
                           np.array([command_index(observation.commands[i]) for i in rows], dtype=np.int64))
-
-
-def command_index(command: str | None) -> int:
-    """The observation integer of a navigator's command (None or 'follow': 0, follow the lane)."""
-    if command is None or command == "follow":
-        return 0
-    try:
-        return COMMANDS.index(command)
-    except ValueError:
-        raise ConfigError(f"route command {command!r} is not one of {COMMANDS[1:]}") from None
 
 
 def observation_format_from(**kwargs: Any) -> ObservationFormat:

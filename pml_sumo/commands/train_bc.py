@@ -5,6 +5,7 @@ import argparse
 from dataclasses import replace
 from pathlib import Path
 
+from pml_sumo.driving.interface import COMMANDS
 from pml_sumo.models.bc import BC_PRESETS
 from pml_sumo.training.train_bc import BCTrainConfig, train_bc
 from pml_sumo.utils.output_paths import check_output_dir
@@ -29,6 +30,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-flip", action="store_true", help="do not add mirrored copies")
     parser.add_argument("--holdout", type=float, default=0.1, help="share of road sections held out")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--commands", action="store_true",
+                        help="command-conditioned BC: one output branch per navigator command (follow, left, right, "
+                             "straight), as conditional imitation learning; needs demonstrations with commands")
     parser.add_argument("--precision", choices=["auto", "bf16", "fp32"], default="auto",
                         help="training arithmetic: auto (default: bf16 autocast where the CPU runs bf16 natively, "
                              "AMX or AVX512-BF16; fp32 elsewhere, where bf16 is emulated and ~30x slower), bf16 or fp32")
@@ -54,6 +58,8 @@ def run(args: argparse.Namespace) -> int:
     model_cfg = BC_PRESETS[args.preset]
     if args.image_size is not None:
         model_cfg = replace(model_cfg, image_size_px=args.image_size)
+    if args.commands:
+        model_cfg = replace(model_cfg, commands=len(COMMANDS))
     cfg = BCTrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
                         holdout_fraction=args.holdout, flip=not args.no_flip, n_bins=args.bins,
                         per_bin=args.per_bin, threads=args.threads, precision=args.precision)

@@ -40,12 +40,12 @@ from pml_sumo.data.shards import (
     write_shard,
 )
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
-from pml_sumo.driving.interface import Agent, TrackInfo
+from pml_sumo.driving.interface import Agent, TrackInfo, command_index, navigator_commands
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.driving.stepper import EgoBatch
 from pml_sumo.errors import ConfigError, ResumeError
 from pml_sumo.models.loading import shipped_model_dir
-from pml_sumo.towns.lane_graph import LaneGraph
+from pml_sumo.towns.lane_graph import LaneGraph, route_junction_commands
 from pml_sumo.towns.pieces import section_label
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.run_lock import RunLock
@@ -155,7 +155,7 @@ class DemoCollector:
         s0 = float(rng.uniform(0.0, max(lane_len - 2.0, 0.0)))
         drive = cfg.demo_drive_m if kind == DEMO else cfg.recovery_steps * self.speed_m_s * cfg.control_period_s
         route = self.graph.random_route(rng, s0 + drive + 40.0, start_lane=lane_id)
-        path = ReferencePath.from_polyline(route.centreline_xyz)
+        path = ReferencePath.from_polyline(route.centreline_xyz)   # the route's junction commands: `_infos`
         s0 = min(s0, max(path.length_m - 30.0, 0.0))
         i = min(int(round(s0 / path.spacing_m)), len(path.s_m) - 1)
         x, y = path.xyz_m[i, :2]
@@ -185,6 +185,7 @@ class DemoCollector:
         B = int(max(1, min(cfg.egos, math.ceil(n_target / per_ego))))
         spawned = [self._spawn(next_lane(), rng, kind) for _ in range(B)]
         routes = [s[0] for s in spawned]
+        infos = [self._info(s[0], s[1]) for s in spawned]
         dt = cfg.control_period_s
         batch = EgoBatch([s[1] for s in spawned], np.stack([s[2] for s in spawned]),
                          np.array([s[3] for s in spawned]), bicycle=self.bicycle, dt_s=dt, window_m=15.0)
@@ -195,6 +196,7 @@ class DemoCollector:
         expert = self.expert_factory()
         obs_out: list[np.ndarray] = []
         steer_out: list[float] = []
+        command_out: list[int] = []
         rows: list[dict[str, Any]] = []
         step_i = 0
         while len(steer_out) < n_target:
@@ -212,13 +214,15 @@ class DemoCollector:
                 for b in rows_done:
                     fresh.append(self._spawn(next_lane(), rng, kind))
                     routes[b] = fresh[-1][0]
+                    infos[b] = self._info(fresh[-1][0], fresh[-1][1])
                     start_s[b], age[b], episode[b] = fresh[-1][3], 0, n_episodes
                     n_episodes += 1
                 batch.respawn(rows_done, [f[1] for f in fresh], np.stack([f[2] for f in fresh]),
                               [f[3] for f in fresh])
                 proj = batch.project()
                 progress = batch.progress_m
-            obs = batch.observation(step_i * dt, proj.deviation_m, tuple(TrackInfo(p) for p in batch.paths))
+            obs = batch.observation(step_i * dt, proj.deviation_m, tuple(infos))
+            commands = navigator_commands(tuple(infos), proj.s_m)          # what a camera agent is told
             steering = np.clip(expert.act(obs), -1.0, 1.0)                 # (B,)
             record = (age % cfg.record_every_steps == 0) & (proj.deviation_m <= cfg.record_max_deviation_m)
             if record.any():
@@ -227,16 +231,22 @@ class DemoCollector:
                 for j, b in enumerate(idx):
                     obs_out.append(masks[j])
                     steer_out.append(float(steering[b]))
-                    rows.append(self._row(kind, routes[b], batch.paths[b], batch.states[b], proj, b, step_i,
-                                          int(episode[b]), float(steering[b])))
+                    command_out.append(command_index(commands[b]))
+                    rows.append({**self._row(kind, routes[b], batch.paths[b], batch.states[b], proj, b, step_i,
+                                             int(episode[b]), float(steering[b])), "command": commands[b]})
             batch.advance(steering)
             age += 1
             step_i += 1
         manifest = pd.DataFrame(rows)
         manifest.insert(0, "row", np.arange(len(manifest)))
         manifest.insert(0, "shard", index)
-        arrays = {"obs": np.stack(obs_out).astype(np.uint8), "steering": np.asarray(steer_out, dtype=np.float32)}
+        arrays = {"obs": np.stack(obs_out).astype(np.uint8), "steering": np.asarray(steer_out, dtype=np.float32),
+                  "command": np.asarray(command_out, dtype=np.int8)}
         return arrays, manifest
+
+    def _info(self, route: Any, path: Any) -> TrackInfo:
+        """The expert's track knowledge of a route, with the navigator's junction commands along it."""
+        return TrackInfo(path, junction_commands=route_junction_commands(self.graph.net, route))
 
     def _row(self, kind: str, route: Any, path: Any, state: np.ndarray, proj: Any, b: int, step_i: int,
              episode: int, steering: float) -> dict[str, Any]:

@@ -168,7 +168,7 @@ def read_manifest(data_dir: Path) -> pd.DataFrame:
     return pd.concat(frames, ignore_index=True)
 
 
-_ARRAY_DTYPES = {"obs": np.uint8, "future": np.uint8, "steering": np.float32}
+_ARRAY_DTYPES = {"obs": np.uint8, "future": np.uint8, "steering": np.float32, "command": np.int8}
 
 
 def _load_shard(path: Path, keys: tuple[str, ...], rows: int, size_px: int) -> dict[str, np.ndarray]:

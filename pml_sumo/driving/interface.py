@@ -31,13 +31,23 @@ DEFAULT_MASK_SIZE_PX = 64
 AGENT_INPUTS = ("mask", "speed", "command", "map", "simulator")
 PRIVILEGED_INPUTS = frozenset({"map", "simulator"})
 CAMERA_INPUTS = frozenset({"mask", "speed", "command"})
-COMMANDS = ("follow", "left", "straight", "right")
+COMMANDS = ("follow", "left", "right", "straight")   # their index is the command's integer code
 # the navigator issues a junction's command this far before the junction lane begins, and holds it
 # this far past that point (CARLA's CoRL2017 planner issues its commands some 20-30 m ahead)
 COMMAND_ISSUE_M = 25.0
 COMMAND_HOLD_M = 25.0
 # observation fields that only the privileged `map` input reveals
 MAP_FIELDS = ("states", "z_m", "progress_m", "deviation_m", "tracks")
+
+
+def command_index(command: str | None) -> int:
+    """The integer code of a navigator's command (None or 'follow': 0, follow the lane)."""
+    if command is None:
+        return 0
+    try:
+        return COMMANDS.index(command)
+    except ValueError:
+        raise ConfigError(f"command {command!r} is not one of {list(COMMANDS)}") from None
 
 
 def check_inputs(inputs: object, who: str = "agent") -> frozenset[str]:

@@ -19,7 +19,7 @@ import numpy as np
 
 from pml_sumo.agents.policy import command_index
 from pml_sumo.driving.dynamics import BicycleConfig
-from pml_sumo.driving.interface import Observation
+from pml_sumo.driving.interface import Observation, navigator_commands
 from pml_sumo.driving.outcomes import Outcome
 from pml_sumo.driving.stepper import EgoFleet, _track_info
 from pml_sumo.errors import ConfigError, SimulationError
@@ -262,7 +262,10 @@ class LaneKeepingCore:
         return self._fleet().batch.states[:, 3].copy()
 
     def commands(self) -> np.ndarray:
-        return np.array([command_index(ep.task.route_command if ep else None) for ep in self.episodes])
+        """The navigator's command per row now (`navigator_commands`), as observation integers."""
+        fleet = self._fleet()
+        return np.array([command_index(c) for c in navigator_commands(fleet.tracks, fleet.batch.progress_m)],
+                        dtype=np.int64)
 
     def agent_observation(self) -> Observation:
         """The driver's `Observation` of every row now (no masks): what an `Agent` acts on."""

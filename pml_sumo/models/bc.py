@@ -1,10 +1,14 @@
-"""The behavioural-cloning network of the paper's table: mask -> steering.
+"""The behavioural-cloning network of the paper's table: mask -> steering; optionally
+command-conditioned (conditional imitation learning, Codevilla et al. 2018: one output branch per
+navigator command, the branch of the ego's command chosen).
 
 Four Conv2D + BN + ReLU blocks (32 5x5/2, 64 3x3/2, 128 3x3/2 then dropout 0.2, 256 3x3/2),
 flatten, Dense 512 + ReLU + dropout 0.2, Dense 128 + ReLU + dropout 0.2, Dense 64 + ReLU,
 Dense 1 (linear; the agent clips to [-1, 1]). The input is the one-channel road mask PML sees
 (the paper's BC took a 3-channel 160 x 160 camera image). Padding is "same" (k // 2), a choice
-the paper leaves open: at 64 px it keeps a 4 x 4 grid before the dense layers.
+the paper leaves open: at 64 px it keeps a 4 x 4 grid before the dense layers. With `commands`
+> 0 the last dense layer and the output are branched: `commands` heads of Dense 64 + ReLU + Dense 1
+on the shared features, the head of each sample's command applied.
 """
 from __future__ import annotations
 
@@ -28,6 +32,7 @@ class BCConfig:
     dense_units: tuple[int, ...] = (512, 128, 64)
     dense_dropout: tuple[bool, ...] = (True, True, False)
     dropout: float = 0.2
+    commands: int = 0                    # > 0: one output branch per navigator command (COMMANDS)
 
     def __post_init__(self) -> None:
         for name in ("conv_filters", "conv_kernels", "dense_units", "dense_dropout"):
@@ -44,6 +49,8 @@ class BCConfig:
             raise ConfigError(f"dropout={self.dropout} must lie in [0, 1)")
         if any(k < 1 or k % 2 == 0 for k in self.conv_kernels):
             raise ConfigError(f"conv_kernels {self.conv_kernels} must be odd and positive")
+        if self.commands < 0 or self.commands == 1:
+            raise ConfigError(f"commands={self.commands} must be 0 (no command input) or the number of commands (>= 2)")
         if self.feature_px < 1:
             raise ConfigError(f"image_size_px={self.image_size_px} is too small for {len(self.conv_filters)} "
                               "stride-2 convolutions")
@@ -86,21 +93,40 @@ class BCNet(nn.Module):
                 layers.append(nn.Dropout(cfg.dropout))
             c_in = c
         self.features = nn.Sequential(*layers)
-        dense: list[nn.Module] = []
         n_in = c_in * cfg.feature_px ** 2
-        for units, drop in zip(cfg.dense_units, cfg.dense_dropout):
-            dense += [nn.Linear(n_in, units), nn.ReLU(inplace=True)]
-            if drop:
-                dense.append(nn.Dropout(cfg.dropout))
-            n_in = units
-        dense.append(nn.Linear(n_in, 1))
+        layers_spec = list(zip(cfg.dense_units, cfg.dense_dropout))
+        shared, branch = (layers_spec, []) if not cfg.commands else (layers_spec[:-1], layers_spec[-1:])
+        dense, n_in = _dense(n_in, shared, cfg.dropout)
+        if not cfg.commands:
+            dense.append(nn.Linear(n_in, 1))
         self.head = nn.Sequential(*dense)
+        self.branches = nn.ModuleList()
+        for _ in range(cfg.commands):
+            layers, n_out = _dense(n_in, branch, cfg.dropout)
+            self.branches.append(nn.Sequential(*layers, nn.Linear(n_out, 1)))
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, command: torch.Tensor | None = None) -> torch.Tensor:
+        """Steering `(B,)`; `command` `(B,)` int64 codes (`COMMANDS`), needed by a branched net."""
         size = self.config.image_size_px
         if x.ndim != 4 or x.shape[1] != 1 or x.shape[2:] != (size, size):
             raise ConfigError(f"BCNet expects masks (B, 1, {size}, {size}), got {tuple(x.shape)}")
-        return self.head(self.features(x).flatten(1))[:, 0]   # (B,)
+        h = self.head(self.features(x).flatten(1))
+        if not self.config.commands:
+            return h[:, 0]   # (B,)
+        if command is None or command.shape != (x.shape[0],):
+            raise ConfigError(f"this BC net has {self.config.commands} command branches: pass command (B,) with the masks")
+        out = torch.stack([b(h)[:, 0] for b in self.branches], dim=1)   # (B, commands)
+        return out.gather(1, command.long().clamp(0, self.config.commands - 1)[:, None])[:, 0]
+
+
+def _dense(n_in: int, spec: list[tuple[int, bool]], dropout: float) -> tuple[list[nn.Module], int]:
+    layers: list[nn.Module] = []
+    for units, drop in spec:
+        layers += [nn.Linear(n_in, units), nn.ReLU(inplace=True)]
+        if drop:
+            layers.append(nn.Dropout(dropout))
+        n_in = units
+    return layers, n_in
 
 
 def build_bc_model(config: dict[str, Any]) -> BCNet:

@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.towns.pieces import base_edge_of
+from pml_sumo.towns.tracks import COMMAND_OF_DIRECTION
 from pml_sumo.utils.geometry import cumulative_length_m, remove_spikes
 
 
@@ -78,6 +79,27 @@ class LaneGraph:
             total += sum(self.net.getLane(v).getLength() for v in chain) + self.net.getLane(nxt).getLength()
             current = nxt
         return route_from_lanes(self.net, ids)
+
+
+def route_junction_commands(net: Any, route: LaneRoute) -> tuple[tuple[float, str], ...]:
+    """The navigator's commands along a lane route: `(arc length where the junction lane begins,
+    'left' | 'straight' | 'right')` at every junction whose incoming edge offers other exits (as a
+    track's `junction_commands`)."""
+    out = []
+    ids = route.lane_ids
+    for i in range(1, len(ids)):
+        prev, lid = ids[i - 1], ids[i]
+        if prev.startswith(":"):
+            continue   # the second internal lane of one junction crossing
+        from_lane = net.getLane(prev)
+        if lid.startswith(":"):
+            conns = [c for c in from_lane.getOutgoing() if c.getViaLaneID() == lid]
+        else:
+            conns = [c for c in from_lane.getOutgoing() if c.getToLane().getID() == lid]
+        if not conns or len({e.getID() for e in from_lane.getEdge().getOutgoing()}) <= 1:
+            continue
+        out.append((float(route.lane_start_s_m[i]), COMMAND_OF_DIRECTION.get(conns[0].getDirection(), "straight")))
+    return tuple(out)
 
 
 def route_from_lanes(net: Any, lane_ids: list[str]) -> LaneRoute:

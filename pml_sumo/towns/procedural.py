@@ -25,7 +25,7 @@ from pml_sumo.towns.osm_extracts import RampsLayout, ramps_osm
 from pml_sumo.towns.osm_import import default_typemap, netconvert_osm_args
 from pml_sumo.towns.track_finder import FinderConfig, TrackSearch, find_tracks, read_net, write_tracks_file
 
-FAMILIES = ("grid", "spider", "random", "ramps")
+FAMILIES = ("grid", "spider", "random", "ramps", "bendy")
 LANES_RANGE = (1, 4)
 LANE_WIDTH_RANGE_M = (2.75, 4.0)
 
@@ -71,6 +71,12 @@ class NetworkSpec:
         if self.family == "spider":
             return ["--spider", "--spider.arm-number", str(self.junctions + 2), "--spider.circle-number", "3",
                     "--spider.space-radius", f"{self.spacing_m:g}", "--spider.omit-center", *common]
+        if self.family == "bendy":   # random streets whose nodes mostly join two edges: bends, few junctions
+            return ["--rand", "--rand.iterations", str(20 * self.junctions), "--rand.max-distance",
+                    f"{self.spacing_m:g}", "--rand.min-distance", f"{0.4 * self.spacing_m:g}",
+                    "--rand.min-angle", "35", "--rand.connectivity", "0.95", "--rand.neighbor-dist1", "0",
+                    "--rand.neighbor-dist2", "6", "--rand.neighbor-dist3", "3", "--rand.neighbor-dist4", "1",
+                    "--rand.neighbor-dist5", "0", "--rand.neighbor-dist6", "0", *common]
         return ["--rand", "--rand.iterations", str(25 * self.junctions), "--rand.max-distance",
                 f"{self.spacing_m:g}", "--rand.min-distance", f"{0.6 * self.spacing_m:g}",
                 "--rand.min-angle", "60", "--rand.connectivity", "0.9", *common]

@@ -30,7 +30,8 @@ from pml_sumo.data.corpus import (
     read_dataset_meta,
 )
 from pml_sumo.data.demos import balance_indices, steering_bins
-from pml_sumo.errors import ConfigError
+from pml_sumo.driving.interface import COMMANDS
+from pml_sumo.errors import ConfigError, DatasetError
 from pml_sumo.models.bc import BCConfig, BCNet
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
@@ -72,14 +73,20 @@ class BCTrainConfig:
             raise ConfigError(f"n_bins={self.n_bins} must be at least 2")
 
 
+# a mirrored image pairs with the negated steering and the mirrored command (left <-> right)
+MIRRORED_COMMAND = np.array([COMMANDS.index({"left": "right", "right": "left"}.get(c, c)) for c in COMMANDS])
+
+
 @dataclass
 class BCData:
-    """Masks `(N, H, W)` uint8 with steering `(N,)`; `mirrored (N,)` flips a row at batch time."""
+    """Masks `(N, H, W)` uint8 with steering `(N,)` and navigator commands `(N,)` (codes of
+    `COMMANDS`); `mirrored (N,)` flips a row at batch time."""
 
     obs: np.ndarray
     steering: np.ndarray
     rows: np.ndarray
     mirrored: np.ndarray
+    command: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -89,26 +96,37 @@ class BCData:
         a = self.steering[self.rows]
         return np.where(self.mirrored, -a, a).astype(np.float32)
 
-    def batch(self, idx: np.ndarray) -> tuple[torch.Tensor, torch.Tensor]:
-        """Masks `(B, 1, H, W)` float in [0, 1] and steering `(B,)` for items `idx`."""
+    def batch(self, idx: np.ndarray) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Masks `(B, 1, H, W)` float in [0, 1], steering `(B,)` and command codes `(B,)` for items `idx`."""
         rows, m = self.rows[idx], self.mirrored[idx]
         o = self.obs[rows].copy()                                   # (B, H, W)
         o[m] = o[m][:, :, ::-1]
         a = self.steering[rows].copy()
         a[m] = -a[m]
-        return torch.from_numpy(o).float().div_(255.0)[:, None], torch.from_numpy(a.astype(np.float32))
+        c = np.zeros(len(rows), np.int64) if self.command is None else self.command[rows].astype(np.int64)
+        c[m] = MIRRORED_COMMAND[c[m]]
+        return (torch.from_numpy(o).float().div_(255.0)[:, None], torch.from_numpy(a.astype(np.float32)),
+                torch.from_numpy(c))
 
     def subset(self, idx: np.ndarray) -> BCData:
-        return BCData(self.obs, self.steering, self.rows[idx], self.mirrored[idx])
+        return BCData(self.obs, self.steering, self.rows[idx], self.mirrored[idx], self.command)
 
 
-def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, dict[str, Any]]:
-    """Place split, mirrored copies and bin balancing of a demonstration dataset."""
+def prepare_data(data_dir: Path, cfg: BCTrainConfig, commands: bool = False) -> tuple[BCData, BCData, dict[str, Any]]:
+    """Place split, mirrored copies and bin balancing of a demonstration dataset (with its
+    navigator commands where `commands`: a dataset collected before they were recorded is refused)."""
     meta = read_dataset_meta(data_dir)
     if meta.get("kind") != "bc_demonstrations":
         raise ConfigError(f"{data_dir} holds {meta.get('kind')!r} data, not demonstrations; "
                           "collect them with `pml-sumo collect-demos`")
-    arrays = load_dataset_arrays(data_dir, ("obs", "steering"))
+    try:
+        arrays = load_dataset_arrays(data_dir, ("obs", "steering", "command") if commands else ("obs", "steering"))
+    except DatasetError as exc:
+        if not commands:
+            raise
+        raise ConfigError(f"{data_dir} holds no navigator commands ({exc}); collect it again with this version's "
+                          "`pml-sumo collect-demos` to train a command-conditioned BC") from exc
+    command = arrays.get("command")
     manifest = read_dataset_manifest(data_dir)
     if len(manifest) != len(arrays["steering"]):
         raise ConfigError(f"{data_dir}: manifest has {len(manifest)} rows but the arrays {len(arrays['steering'])}")
@@ -119,7 +137,7 @@ def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, di
     rows = np.concatenate([train_rows, train_rows]) if cfg.flip else train_rows
     mirrored = np.concatenate([np.zeros(len(train_rows), bool), np.ones(len(train_rows), bool)]) if cfg.flip \
         else np.zeros(len(train_rows), bool)
-    full = BCData(arrays["obs"], arrays["steering"], rows, mirrored)
+    full = BCData(arrays["obs"], arrays["steering"], rows, mirrored, command)
     a = full.targets()
     before = np.bincount(steering_bins(a, cfg.n_bins), minlength=cfg.n_bins)
     per_bin = cfg.per_bin or max(1, int(round(cfg.keep_fraction * len(train_rows) / int((before > 0).sum()))))
@@ -129,7 +147,7 @@ def prepare_data(data_dir: Path, cfg: BCTrainConfig) -> tuple[BCData, BCData, di
     after = np.bincount(steering_bins(train.targets(), cfg.n_bins), minlength=cfg.n_bins)
     val_rows = np.flatnonzero(held)
     val_rows = np.sort(np.random.default_rng([cfg.seed, 8]).permutation(val_rows)[:cfg.val_max])
-    val = BCData(arrays["obs"], arrays["steering"], val_rows, np.zeros(len(val_rows), bool))
+    val = BCData(arrays["obs"], arrays["steering"], val_rows, np.zeros(len(val_rows), bool), command)
     kinds = manifest["kind"].astype(str).to_numpy()
     info = {"meta": meta, "n_samples": int(len(manifest)),
             "by_kind": {k: int(v) for k, v in manifest["kind"].value_counts().items()},
@@ -149,8 +167,8 @@ def evaluate_bc(model: BCNet, data: BCData, kinds: np.ndarray | None = None, bat
     preds = []
     with torch.no_grad():
         for i in range(0, len(data), batch):
-            x, _ = data.batch(np.arange(i, min(i + batch, len(data))))
-            preds.append(model(x.contiguous(memory_format=torch.channels_last)).float().numpy())
+            x, _, c = data.batch(np.arange(i, min(i + batch, len(data))))
+            preds.append(model(x.contiguous(memory_format=torch.channels_last), c).float().numpy())
     p = np.clip(np.concatenate(preds), -1.0, 1.0) if preds else np.zeros(0)
     y = data.targets()
     err = p - y
@@ -185,7 +203,7 @@ def _train_bc_locked(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BC
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     t_start = time.time()
-    train, val, info = prepare_data(Path(data_dir), cfg)
+    train, val, info = prepare_data(Path(data_dir), cfg, commands=model_cfg.commands > 0)
     size = info["meta"].get("image_size_px")
     if size != model_cfg.image_size_px:
         raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
@@ -225,10 +243,10 @@ def _train_bc_locked(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BC
         bar = tqdm(range(0, len(order), cfg.batch_size), desc=f"epoch {epoch + 1}/{cfg.epochs}",
                    disable=not progress, unit="batch")
         for i in bar:
-            x, y = train.batch(order[i:i + cfg.batch_size])
+            x, y, c = train.batch(order[i:i + cfg.batch_size])
             x = x.contiguous(memory_format=torch.channels_last)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
-                pred = model(x)
+                pred = model(x, c)
             loss = torch.mean((pred.float() - y) ** 2)
             opt.zero_grad(set_to_none=True)
             loss.backward()

@@ -206,7 +206,7 @@ def test_route_preference_is_the_centreline_view_one_lookahead_ahead():
     np.testing.assert_array_equal(agent.preference_for(obs), expected)
 
 
-@pytest.mark.parametrize("agent_name", ["pml-route", "pml-tuned"])
+@pytest.mark.parametrize("agent_name", ["pml-map", "pml-tuned"])
 def test_shipped_pml_route_and_tuned_keep_close_to_the_lane_centre_in_an_unseen_town(agent_name):
     """With a taught route, or with imagined lane preferences, fine candidates and the near-field
     crop, the shipped model keeps village's curves within a tenth of a metre (the paper-style

@@ -3,28 +3,29 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from pml_sumo.eval.agents import mask_renderer_for
+
 from pml_sumo.agents.base import make_agent
 from pml_sumo.driving.episode import run_episodes
-from pml_sumo.views.ego_view import episode_renderer
 
 
 def _drive(town, agent, track: str, lane: int):
-    run = run_episodes(town, [town.variant(track, lane)], agent, renderer=episode_renderer(agent.ego_view),
+    run = run_episodes(town, [town.variant(track, lane)], agent, renderer=mask_renderer_for(agent, town),
                        record=False)
     (result,) = run.results
     return result
 
 
 def test_shipped_bc_drives_a_short_village_track(village):
-    agent = make_agent("bc", town=village)
+    agent = make_agent("bc")
     result = _drive(village, agent, "A", 0)
     assert result.success, result.reason
     assert result.mean_deviation_m < 0.3
 
 
 def test_pml_keeps_an_inner_lane_of_the_four_lane_highway(highway, shipped_forward_dir):
-    agent = make_agent("pml", town=highway)
-    assert len(agent.lane_prefs) >= 3          # one preference per lane of the carriageway
+    """The camera agent, from its mask alone, keeps the second lane of a four-lane carriageway."""
+    agent = make_agent("pml")
     result = _drive(highway, agent, "B", 1)
     assert result.success, result.reason
     assert result.mean_deviation_m < 0.35
@@ -35,7 +36,7 @@ def test_pml_keeps_an_inner_lane_of_the_four_lane_highway(highway, shipped_forwa
 
 def test_paper_models_stay_shipped_and_drive(village):
     for name in ("pml-paper", "bc-paper"):
-        agent = make_agent(name, town=village)
+        agent = make_agent(name)
         result = _drive(village, agent, "A", 0)
         assert result.success, (name, result.reason)
         assert result.mean_deviation_m < 0.3, name
@@ -54,19 +55,18 @@ def test_the_shipped_models_are_the_generalist_and_the_highway_one():
         assert paper.get("town", "highway") == "highway" and "families" not in paper, kind
 
 
-def test_pml_prefers_the_roads_view_pml_road_bends_and_the_paper_agents_keep_the_papers_rule(village):
+def test_pml_reads_the_camera_pml_map_the_route_and_the_paper_agents_keep_the_papers_rule(village):
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
-    pml, oracle = make_agent("pml", town=village), make_agent("oracle-pml", town=village)
-    assert pml.config == oracle.config == make_agent("pml-route", town=village).config
-    assert pml.config.search == "all"
-    fast = make_agent("pml-fast", town=village).config
-    assert replace(pml.config, search="ladder") == fast                    # the search is all that differs
-    assert pml.config.preference == "route" and pml.config.imagined_preference
-    assert pml.config.candidates == FINE_CANDIDATES
+    pml, oracle = make_agent("pml"), make_agent("oracle-pml", town=village)
+    assert pml.config == oracle.config and pml.config.preference == "camera" and pml.config.imagined_preference
+    assert pml.config.search == "all" and pml.config.candidates == FINE_CANDIDATES and pml.config.camera_bends
+    assert replace(pml.config, search="ladder") == make_agent("pml-fast").config   # the search is all that differs
+    route = make_agent("pml-map", town=village).config
+    assert route.preference == "route" and route.imagined_preference and route.candidates == FINE_CANDIDATES
     road, road_oracle = make_agent("pml-road", town=village), make_agent("oracle-pml-road", town=village)
     assert road.config == road_oracle.config and road.config.preference == "lane"
     assert road.config.bend_windows_m and road.config.candidates == FINE_CANDIDATES
     for name in ("pml-paper", "pml-straight"):
-        cfg = make_agent(name, town=village).config
-        assert not cfg.bend_windows_m and cfg.bend_ahead_m == 0 and cfg.candidates == SYMMETRIC_CANDIDATES
+        cfg = make_agent(name).config
+        assert cfg.preference == "camera" and not cfg.camera_bends and cfg.candidates == SYMMETRIC_CANDIDATES

@@ -164,13 +164,38 @@ def test_prepare_data_flips_and_balances(demos_dir):
     assert after[after > 0].max() <= 1.1 * after[after > 0].min()
     assert np.array_equal(after, after[::-1])  # mirrored copies make the bins symmetric
     assert len(train) == info["n_train_balanced"] == after.sum()
-    # a mirrored item is the mirrored mask with the negated steering
+    # a mirrored item is the mirrored mask with the negated steering and the mirrored command
     i = int(np.flatnonzero(train.mirrored)[0])
-    x, y = train.batch(np.array([i]))
+    x, y, c = train.batch(np.array([i]))
     row = train.rows[i]
     np.testing.assert_allclose(x[0, 0].numpy(), train.obs[row][:, ::-1] / 255.0)
     assert float(y[0]) == pytest.approx(-float(train.steering[row]))
     assert not val.mirrored.any() and not set(val.rows) & set(train.rows)
+    commanded, _, _ = prepare_data(demos_dir, cfg, commands=True)
+    assert commanded.command is not None and set(np.unique(commanded.command)) <= {0, 1, 2, 3}
+    for code, mirrored in ((0, 0), (1, 2), (2, 1), (3, 3)):   # follow, left <-> right, straight
+        rows = np.flatnonzero((commanded.command[commanded.rows] == code) & commanded.mirrored)[:1]
+        if len(rows):
+            assert int(commanded.batch(rows)[2][0]) == mirrored
+
+
+def test_command_bc_branches_on_the_command_and_demos_record_it(demos_dir):
+    """A branched BC net's output for a mask is its command's branch; the demonstrations carry the
+    navigator's commands (follow on most samples, turns at junctions)."""
+    from pml_sumo.data.corpus import load_dataset_arrays
+
+    torch.manual_seed(0)
+    net = BCNet(BCConfig(commands=4)).eval()
+    x = torch.rand(1, 1, 64, 64).repeat(4, 1, 1, 1)
+    with torch.no_grad():
+        out = net(x, torch.arange(4))
+        assert len(set(out.tolist())) == 4
+        for k in range(4):
+            assert float(net(x[:1], torch.tensor([k]))) == pytest.approx(float(out[k]), abs=1e-6)
+    with pytest.raises(ConfigError, match="command branches"):
+        net(x)
+    commands = load_dataset_arrays(demos_dir, ("command",))["command"]
+    assert commands.dtype == np.int8 and (commands == 0).mean() > 0.3
 
 
 # -- training, checkpoints, agent ----------------------------------------------------------------
@@ -222,15 +247,16 @@ def test_agent_uses_the_card_camera_and_resizes(bc_run):
     from pml_sumo.agents.base import Observation, TrackInfo, make_agent
     from pml_sumo.driving.dynamics import BicycleConfig, make_state
     from pml_sumo.driving.reference import ReferencePath
+    from pml_sumo.towns.town import load_town
 
-    agent = make_agent("bc", town="village", model_dir=bc_run / "best")
-    assert agent.needs_masks and agent.ego_view.shape == (64, 64)
+    agent = make_agent("bc", model_dir=bc_run / "best")
+    assert agent.needs_masks and agent.ego_view.shape == (64, 64) and agent.ego_view.town is None
     card_cam = {k: v for k, v in agent.card["data"]["camera"].items() if k != "town"}
     view_cam = {k: v for k, v in agent.ego_view.describe().items() if k != "town"}
     assert view_cam == card_cam
     path = ReferencePath.from_polyline(np.array([[0.0, 0.0], [50.0, 0.0]]))
     states = make_state([0.0, 1.0], [0.0, 0.5], [0.0, 0.0], [8.3, 8.3])
-    masks = agent.ego_view.render(states)
+    masks = agent.ego_view.in_town(load_town("village")).render(states)
     obs = Observation(time_s=0.0, dt_s=0.1, states=states, z_m=np.zeros(2), progress_m=np.zeros(2),
                       deviation_m=np.zeros(2), active=np.ones(2, bool), tracks=(TrackInfo(path),) * 2,
                       bicycle=BicycleConfig(), masks=masks)
