@@ -13,7 +13,7 @@ from importlib import import_module
 from typing import Any, Callable, Sequence
 
 from pml_sumo.agents.base import agent_entry, known_agents, make_agent
-from pml_sumo.driving.interface import Agent
+from pml_sumo.driving.interface import PRIVILEGED_INPUTS, Agent, agent_inputs
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.town import Town
 from pml_sumo.views.ego_view import EgoView, episode_renderer
@@ -81,6 +81,22 @@ def build_agent(name: str, town: Town, options: dict[str, Any] | None = None
         agent = make_agent(name, **kwargs)
         _BUILT[key] = (agent, mask_renderer_for(agent, town) if agent.needs_masks else None)
     return _BUILT[key]
+
+
+def agent_inputs_of(name: str, town: Town | None = None) -> frozenset[str]:
+    """The inputs agent `name` declares (built once for `town`, default `village`, to ask it)."""
+    from pml_sumo.towns.town import load_town
+
+    agent, _ = build_agent(name, town if town is not None else load_town("village"), {})
+    return agent_inputs(agent)
+
+
+def inputs_label(inputs: frozenset[str]) -> str:
+    """'mask + speed + command', privileged inputs last and marked: 'speed + map (privileged)'."""
+    order = ("mask", "speed", "command", "map", "simulator")
+    names = [i for i in order if i in inputs]
+    privileged = [i for i in names if i in PRIVILEGED_INPUTS]
+    return " + ".join(names) + (f" (privileged: {', '.join(privileged)})" if privileged else "")
 
 
 def mask_renderer_for(agent: Agent, town: Town) -> Callable:

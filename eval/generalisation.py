@@ -1,6 +1,14 @@
-"""The generalisation suite: a small fixed set of procedural networks (`pml_sumo.towns.procedural`)
-that no agent was tuned on, evaluated like any matrix. The report names, per network, how many
-found track variants `mp` completes (the feasible ones) and how every other agent does on those.
+"""The network suites: fixed sets of procedural networks (`pml_sumo.towns.procedural`), evaluated
+like any matrix. The report names, per network, how many found track variants `mp` completes
+(the feasible ones) and how every other agent does on those.
+
+- `validation` (formerly `generalisation`, its name still accepted): the set settings are chosen
+  on. It has been run many times while models and rules were chosen: its figures are validation
+  figures.
+- `test`: the blind set, defined and committed before it was first run (new seeds, and the
+  `bendy` family used nowhere else: random streets whose nodes mostly join two edges, so bends
+  without junctions), with its agents fixed (`TEST_AGENTS`). Run it once; a later run for
+  another reason is labelled as a rerun.
 """
 from __future__ import annotations
 
@@ -18,22 +26,40 @@ from pml_sumo.eval.scenario import Matrix
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.procedural import make_networks
 
-# (family, count, seed): the fixed set; networks are rebuilt identically from it on any machine
-SUITE_NETWORKS = (("grid", 2, 0), ("spider", 1, 0), ("random", 2, 0), ("ramps", 2, 0))
+# (family, count, seed): the fixed sets; networks are rebuilt identically from them on any machine
+SUITES = {
+    "validation": (("grid", 2, 0), ("spider", 1, 0), ("random", 2, 0), ("ramps", 2, 0)),
+    # seeds 1 (training), 2 (model validation), 3 and 5 (earlier test sets) and 0 are taken; 7 is new
+    "test": (("grid", 2, 7), ("spider", 1, 7), ("random", 2, 7), ("ramps", 1, 7), ("bendy", 3, 7)),
+}
+SUITE_ALIASES = {"generalisation": "validation"}
+SUITE_NETWORKS = SUITES["validation"]
 SUITE_TRACKS = ("A", "B", "C", "JB", "JC")
+# the blind test's agents, fixed with its definition: the reference, the camera agents at equal
+# inputs (mask + speed + command), the paper's rule, the privileged upper bound
+TEST_AGENTS = ("mp", "pml", "bc", "pml-straight", "pml-map")
 REFERENCE_AGENT = "mp"
 
 
-def suite_dir() -> Path:
+def suite_name(name: str) -> str:
+    """The canonical name of a network suite ('generalisation' is 'validation')."""
+    name = SUITE_ALIASES.get(name, name)
+    if name not in SUITES:
+        raise ConfigError(f"network suite {name!r} is not one of {sorted(SUITES) + sorted(SUITE_ALIASES)}")
+    return name
+
+
+def suite_dir(suite: str = "validation") -> Path:
     env = os.environ.get("PML_SUMO_CACHE")
-    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "generalisation_networks"
+    folder = "generalisation_networks" if suite_name(suite) == "validation" else f"{suite_name(suite)}_networks"
+    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / folder
 
 
-def suite_networks(folder: Path | None = None) -> list[Path]:
-    """The suite's net files (built once into `folder`, default `suite_dir()`)."""
+def suite_networks(folder: Path | None = None, suite: str = "validation") -> list[Path]:
+    """The suite's net files (built once into `folder`, default `suite_dir(suite)`)."""
     out = []
-    for family, count, seed in SUITE_NETWORKS:
-        out += [net for _, net, _ in make_networks(family, count, seed, folder or suite_dir())]
+    for family, count, seed in SUITES[suite_name(suite)]:
+        out += [net for _, net, _ in make_networks(family, count, seed, folder or suite_dir(suite))]
     return out
 
 
@@ -70,6 +96,13 @@ def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]
     return lines
 
 
+def agent_input_lines(agents: list[str]) -> list[str]:
+    """Per agent, the inputs it reads (privileged ones named so)."""
+    from pml_sumo.eval.agents import agent_inputs_of, inputs_label
+
+    return [f"{name}: {inputs_label(agent_inputs_of(name))}" for name in agents]
+
+
 def family_of(town: str) -> str:
     """A procedural network's family from its name (`grid00_s0` -> `grid`); other towns: their name."""
     name = Path(str(town)).name.removesuffix(".net.xml")
@@ -90,16 +123,17 @@ def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
 
 def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] | None = None,
                        adjust: Callable[[Matrix], Matrix] | None = None) -> int:
-    """`pml-sumo evaluate --suite generalisation`: build the networks, run the matrix, report.
+    """`pml-sumo evaluate --suite validation|test`: build the networks, run the matrix, report.
     `matrix_options`: the command's other matrix keys (agent options and modules, perturbations,
     dynamics, ...); `adjust`: a last change to the matrix (the command's `--device`)."""
-    agents = list(args.agents or [REFERENCE_AGENT, "pml"])
+    suite = suite_name(args.suite)
+    agents = list(args.agents or (TEST_AGENTS if suite == "test" else [REFERENCE_AGENT, "pml"]))
     if REFERENCE_AGENT not in agents:
-        raise ConfigError(f"the generalisation suite needs agent {REFERENCE_AGENT!r} (it decides which "
+        raise ConfigError(f"the {suite} suite needs agent {REFERENCE_AGENT!r} (it decides which "
                           f"tracks are feasible); got {agents}")
     if args.towns:
-        raise ConfigError("--suite generalisation brings its own networks; drop --town")
-    nets = suite_networks()
+        raise ConfigError(f"--suite {args.suite} brings its own networks; drop --town")
+    nets = suite_networks(suite=suite)
     matrix = build_matrix(args.config, towns=[str(p) for p in nets], tracks=args.tracks or list(SUITE_TRACKS),
                           lanes=args.lanes, agents=agents, seeds=args.seeds, max_egos_per_session=args.max_egos,
                           **(matrix_options or {}))
@@ -108,8 +142,13 @@ def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] 
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers, address=args.address,
                     progress=not args.no_progress)
     lines = generalisation_lines(df)
-    text = "# Generalisation suite\n\n" + "\n".join(f"- {line}" for line in lines) + "\n"
-    (Path(args.out) / "generalisation.md").write_text(text)
-    print("\n".join(lines))
-    print(f"report -> {Path(args.out) / 'generalisation.md'}")
+    inputs = agent_input_lines(agents)
+    label = ("blind test suite (run once; a rerun for another reason is labelled so)" if suite == "test"
+             else "validation suite (settings are chosen on it: validation figures)")
+    text = (f"# {suite.capitalize()} networks: {label}\n\n" + "\n".join(f"- {line}" for line in lines)
+            + "\n\nInputs:\n" + "\n".join(f"- {line}" for line in inputs) + "\n")
+    report = Path(args.out) / f"{suite}.md"
+    report.write_text(text)
+    print("\n".join(lines + inputs))
+    print(f"report -> {report}")
     return 0 if int((df["outcome"] == "error").sum()) == 0 else 1

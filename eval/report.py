@@ -65,7 +65,8 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     report_dir.mkdir(parents=True, exist_ok=True)
     sections: list[str] = [f"# Evaluation report\n\nResults: `{results_dir}` — {len(final)} "
                            f"episodes ({int((final['outcome'] == ERROR).sum())} errors), "
-                           f"agents: {', '.join(sorted(set(final['agent'])))}.\n"]
+                           f"agents: {', '.join(sorted(set(final['agent'])))}.\n",
+                           _inputs_section(sorted(set(final["agent"])))]
 
     paper = paper_table(rows)
     if len(paper):
@@ -111,6 +112,19 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     index = report_dir / "index.md"
     index.write_text("\n".join(sections), encoding="utf-8")
     return index
+
+
+def _inputs_section(agents: list[str]) -> str:
+    """What each agent reads: compare agents of equal inputs; the privileged ones are named so."""
+    from pml_sumo.eval.agents import agent_inputs_of, inputs_label
+
+    from pml_sumo.agents.base import known_agents
+
+    known = set(known_agents())
+    rows = "".join(f"| {a} | {inputs_label(agent_inputs_of(a)) if a in known else 'not registered here'} |\n"
+                   for a in agents)
+    return ("## Agents and their inputs\n\nCompare agents of equal inputs; `map` (route, exact pose, progress) and "
+            f"`simulator` are privileged.\n\n| agent | inputs |\n|---|---|\n{rows}")
 
 
 def _write(report_dir: Path, name: str, table: Any, floats: dict[str, str]) -> None:

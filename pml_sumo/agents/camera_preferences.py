@@ -1,46 +1,73 @@
 """Preferences a camera agent chooses from what it sees: its mask, its speedometer and the navigator's command.
 
-Per ego and step, the key of a synthetic preference (`cross_section_view`): the road's cross-section
-and bend estimated from the current mask (`pml_sumo.views.mask_road`), held over steps where the
-mask shows too little road edge (a junction's open area). A turn command ('left' / 'right') bends
-the preference `turn_curvature_1pm` from `turn_lead_m` before the junction to `turn_hold_m` past
-it; the junction's distance is dead-reckoned from the command's onset (the navigator issues it
-`COMMAND_ISSUE_M` before the junction) with the speedometer. 'straight' holds the section seen at
-the onset, straight. No map, pose or progress is read.
+The paper's rule is one preference image: the view from the centre of the ego's lane. Without a
+map the agent keeps the lane it is in: when it first sees a road edge (at the start, and again
+after a turn) it takes its distance to that edge as the lane centre's; from then on its preference
+is the view on a synthetic road (`cross_section_view`) whose edge lies that far from the camera,
+bent as the mask's edges bend (`pml_sumo.views.mask_road`) and as wide as the mask shows it (lanes
+of about `LANE_GUESS_M`; the road fills the view where its far edge is not seen). Where the mask
+shows no edge (a junction's open area) the last preference holds. Through a turn
+command ('left' / 'right'), from one look-ahead before the junction for a quarter circle of
+`turn_curvature_1pm`, the preference is the model's own future of the current view under the
+steering that follows that curvature (the paper's rule with an imagined preference, as `pml-map`
+imagines its route views); the junction's distance is dead-reckoned from the command's onset (the
+navigator issues it `COMMAND_ISSUE_M` before the junction) with the speedometer; after the turn the
+lane is taken anew. 'straight' and 'follow' keep the lane. No map, pose or progress is read.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from pml_sumo.driving.interface import CAMERA_INPUTS, COMMAND_ISSUE_M, Observation, restricted
 from pml_sumo.views.cross_section import CrossSection
-from pml_sumo.views.mask_road import MaskRoadConfig, MaskRoadEstimator
-from pml_sumo.views.preferences import Bends, as_bends, cross_section_view, quantise_curvature_1pm
+from pml_sumo.views.mask_road import MaskRoadConfig, MaskRoadEstimator, RoadEstimate
+from pml_sumo.views.preferences import as_bends, cross_section_view, quantise_curvature_1pm
 
-# before anything was seen: a two-lane, two-way street of 3.5 m lanes, the ego on the right
-DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, -1), (0.0, 0.0), 0)
+LANE_GUESS_M = 3.3           # lanes this wide are assumed between the edge and the ego's lane
+UNSEEN_LANES = 4             # lanes added beyond the ego where the far edge is not seen
 STRAIGHT_BELOW_1PM = 0.003   # estimated bends below this are straight (pixel quantisation bias)
+# before anything was seen: the right lane of a two-lane street of 3.5 m lanes
+DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, 1), (0.0, 0.0), 0)
 
-PreferenceKey = tuple[CrossSection, Bends]
+PreferenceKey = tuple   # (CrossSection, Bends) or (CrossSection, Bends, metres along the road to view from)
+
+
+def section_from_edge(side: str, edge_m: float, width_m: float = float("nan")) -> CrossSection:
+    """A synthetic cross-section whose `side` ('right' / 'left') edge lies `edge_m` from the ego
+    lane's centre: equal lanes of about `LANE_GUESS_M` between them, the road `width_m` wide (or
+    `UNSEEN_LANES` more lanes beyond the ego where it is not known)."""
+    d = max(round(float(edge_m), 1), 1.2)
+    k = max(0, int(round(d / LANE_GUESS_M - 0.5)))               # lanes between the edge and the ego's
+    lane = float(np.clip(2.0 * d / (2 * k + 1), 2.4, 5.5))
+    others = (max(0, int(round(width_m / lane)) - (k + 1)) if math.isfinite(width_m) else UNSEEN_LANES)
+    n = k + 1 + others
+    ego = k if side == "right" else others
+    return CrossSection(tuple([round(lane, 3)] * n), tuple([1] * n), tuple([0.0] * n), ego)
 
 
 @dataclass
 class _EgoMemory:
-    section: CrossSection = DEFAULT_SECTION
-    bends: Bends = ()
+    side: str = ""                      # the edge the lane is kept from ('' : not taken yet)
+    edge_m: float = 0.0
+    width_m: float = float("nan")
+    key: PreferenceKey = (DEFAULT_SECTION, ())
     command: str = "follow"
     since_onset_m: float = 0.0
-    onset_section: CrossSection = DEFAULT_SECTION
+    onset_key: PreferenceKey = (DEFAULT_SECTION, ())
+    turned: bool = False
 
 
 class CameraPreferences:
     """Chooses every ego's preference key from its observation (inputs mask, speed, command)."""
 
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
-                 turn_lead_m: float = 12.0, turn_hold_m: float = 25.0, road: MaskRoadConfig | None = None) -> None:
+                 turn_lead_m: float = 12.0, turn_hold_m: float = 25.0, road: MaskRoadConfig | None = None,
+                 lookahead_s: float = 0.4) -> None:
         self.view = view
+        self.lookahead_s = float(lookahead_s)
         camera = view.renderer.camera if getattr(view, "renderer", None) is not None else None
         if camera is None:
             from pml_sumo.renderers.camera import Camera
@@ -57,9 +84,9 @@ class CameraPreferences:
         self._memory = [_EgoMemory() for _ in range(n_egos)]
 
     def image(self, key: PreferenceKey) -> np.ndarray:
-        """The preference `(H, W)` uint8 of a key."""
-        section, bends = key
-        return cross_section_view(self.view, section, bends)
+        """The preference `(H, W)` uint8 of a key: the view from the lane centre, at the key's place
+        along the synthetic road (a turn's: one look-ahead on, heading along the turn)."""
+        return cross_section_view(self.view, *key)
 
     def keys(self, obs: Observation, rows: np.ndarray) -> list[PreferenceKey]:
         """The preference key of each ego of `obs`; `rows`: their indices in the whole batch (memory)."""
@@ -72,25 +99,39 @@ class CameraPreferences:
         out = []
         for i, b in enumerate(rows):
             mem = self._memory[int(b)]
-            estimate = self.estimator.estimate(obs.masks[i])
-            if estimate.section is not None:
-                mem.section = estimate.section
-                k = quantise_curvature_1pm(estimate.curvature_1pm) if abs(estimate.curvature_1pm) >= STRAIGHT_BELOW_1PM else 0.0
-                mem.bends = as_bends(k) if self.bends else ()
             command = obs.commands[i]
             if command != mem.command:
-                mem.command, mem.since_onset_m, mem.onset_section = command, 0.0, mem.section
+                mem.command, mem.since_onset_m, mem.onset_key = command, 0.0, mem.key
             else:
                 mem.since_onset_m += speed[i] * obs.dt_s
-            out.append(self._key(mem))
+            self._follow(mem, self.estimator.estimate(obs.masks[i]))
+            out.append(self._key(mem, speed[i] * self.lookahead_s))
         return out
 
-    def _key(self, mem: _EgoMemory) -> PreferenceKey:
+    def _follow(self, mem: _EgoMemory, est: RoadEstimate) -> None:
+        """Update the lane kept and the road's bend from one estimate."""
+        if not est.seen:
+            return
+        if not mem.side:
+            right_first = est.rows_right >= est.rows_left and math.isfinite(est.right_m)
+            mem.side = "right" if right_first or not math.isfinite(est.left_m) else "left"
+            mem.edge_m = abs(est.right_m if mem.side == "right" else est.left_m)
+        if math.isfinite(est.width_m):
+            mem.width_m = round(est.width_m * 2.0) / 2.0
+        k = est.curvature_1pm if abs(est.curvature_1pm) >= STRAIGHT_BELOW_1PM else 0.0
+        bends = as_bends(quantise_curvature_1pm(k)) if self.bends else ()
+        mem.key = (section_from_edge(mem.side, mem.edge_m, mem.width_m), bends)
+
+    def _key(self, mem: _EgoMemory, lookahead_m: float = 0.0) -> PreferenceKey:
+        """The preference: the lane kept; through a commanded turn (from one look-ahead before the
+        junction, its distance dead-reckoned, for a quarter circle of `turn_curvature_1pm`)
+        `("turn", curvature)`: the model's future of the current view under the steering that
+        follows that curvature (`CovertActionPlanner._camera_preference`)."""
         if mem.command in ("left", "right"):
             to_junction_m = COMMAND_ISSUE_M - mem.since_onset_m
-            if -self.turn_hold_m <= to_junction_m <= self.turn_lead_m:
-                k = self.turn_curvature_1pm if mem.command == "left" else -self.turn_curvature_1pm
-                return mem.onset_section, as_bends(k)
-        if mem.command == "straight":
-            return mem.onset_section, ()
-        return mem.section, mem.bends
+            quarter_m = 0.5 * math.pi / self.turn_curvature_1pm
+            if -quarter_m <= to_junction_m <= lookahead_m:
+                return ("turn", self.turn_curvature_1pm if mem.command == "left" else -self.turn_curvature_1pm)
+            if to_junction_m < -quarter_m:
+                mem.side = ""        # the turn is done: take the lane of the new road
+        return mem.key

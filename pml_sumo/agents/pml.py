@@ -134,8 +134,8 @@ class PlannerConfig:
     # command bends the preference this sharply from `turn_lead_m` before the junction (dead-reckoned
     # from the command's onset and the speedometer) to `turn_hold_m` past it
     camera_bends: bool = True
-    turn_curvature_1pm: float = 1.0 / 15.0
-    turn_lead_m: float = COMMAND_LEAD_M
+    turn_curvature_1pm: float = 1.0 / 12.0
+    turn_lead_m: float = 20.0
     turn_hold_m: float = COMMAND_HOLD_M
 
     def __post_init__(self) -> None:
@@ -382,8 +382,18 @@ class CovertActionPlanner(AgentBase):
         (`CameraPreferences`), imagined by the model under zero steering where configured."""
         rows = self._rows if len(self._rows) == obs.n_egos else np.arange(obs.n_egos)
         keys = self.camera_prefs.keys(obs, rows)
-        self._add_sections(keys, self.camera_prefs.image)
-        return np.stack([self.lane_prefs[k] for k in keys])
+        turning = [i for i, k in enumerate(keys) if k[0] == "turn"]
+        self._add_sections([k for k in keys if k[0] != "turn"], self.camera_prefs.image)
+        prefs = np.empty((len(keys), *self.camera_prefs.view.shape), np.float32)
+        for i, k in enumerate(keys):
+            if k[0] != "turn":
+                prefs[i] = self.lane_prefs[k]
+        if turning:   # the future of the current view under the steering that follows the turn
+            rows_t = np.array(turning)
+            follow = obs.bicycle.angle_to_steering(np.arctan(obs.bicycle.wheelbase_m * np.array([keys[i][1] for i in turning])))
+            states = None if not self.imaginer.exact else obs.states[rows_t]
+            prefs[rows_t] = self.imaginer.future(obs.masks[rows_t], states, np.clip(follow, -1.0, 1.0), obs.bicycle)
+        return prefs
 
     def _bends(self, obs: Observation) -> list[Bends]:
         """Per ego, the bends of its lane preference: pieces `((from_m, curvature_1pm), ...)` on the
@@ -858,23 +868,28 @@ def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, prec
     steps, period_s = _horizon_of(card.get("data") or {})
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
-                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m)
+                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
+                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s)
     return CovertActionPlanner(LearnedImaginer(model, precision, device), config=config, ego_view=view,
                                horizon_s=steps * period_s, camera_prefs=prefs)
 
 
-def make_camera_oracle(town: Town | str | None = None, **planner_kwargs: Any) -> CovertActionPlanner:
+def make_camera_oracle(town: Town | str | None = None, horizon_steps: int | None = None,
+                       control_period_s: float | None = None, **planner_kwargs: Any) -> CovertActionPlanner:
     """`make_camera_pml`'s rule imagining with the exact simulator (bicycle + this town's renderer):
-    the ceiling of the camera agent's planner (privileged: simulator and map)."""
+    the ceiling of the camera agent's planner (privileged: simulator and map). Camera, horizon and
+    control period default to those of the shipped model's training data."""
     if town is None:
         raise ConfigError("agent 'oracle-pml' needs town=... (it imagines with the town's renderer)")
     town = town if isinstance(town, Town) else load_town(town)
     data = read_card(shipped_model_dir("forward")).get("data") or {}
-    steps, period_s = _horizon_of(data)
+    default_steps, default_period_s = _horizon_of(data)
+    steps, period_s = horizon_steps or default_steps, control_period_s or default_period_s
     view = (ego_view_from_description(town, data["camera"]) if data.get("camera") else EgoView(town, image_size_px=64))
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
-                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m)
+                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
+                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s)
     return CovertActionPlanner(ExactImaginer(view, steps, period_s), config=config, ego_view=view,
                                horizon_s=steps * period_s, camera_prefs=prefs)
 

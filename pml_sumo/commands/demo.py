@@ -1,10 +1,10 @@
 """`pml-sumo demo`: the main job on the shipped default.
 
-Draws the four towns, then drives the shipped PML agent (the generalist forward model, which never saw `village`),
-with preferences from the road's own view along the route (`pml`) and from a synthetic road of the ego's
-cross-section bending as its lane does (`pml-road`), over tracks A, B and C of the unseen
-town `village`, beside the privileged `mp` controller, and writes decision videos and trajectory
-plots.
+Draws the four towns, then drives the shipped camera agents (mask + speed + the navigator's command): the PML
+planner `pml` (the generalist forward model, which never saw `village`; preferences from what its mask shows)
+and the command-conditioned `bc`, beside the privileged ones (`mp` on the route, `pml-map` with preferences
+from the map along the route: the upper bound), over tracks A, B and C of the unseen town `village`, and
+writes decision videos and trajectory plots.
 """
 from __future__ import annotations
 
@@ -12,7 +12,8 @@ import argparse
 from pathlib import Path
 
 from pml_sumo.driving.episode import run_episodes
-from pml_sumo.eval.agents import build_agent
+from pml_sumo.driving.interface import agent_inputs
+from pml_sumo.eval.agents import build_agent, inputs_label
 from pml_sumo.models.precision import numeric_support, resolve_precision
 from pml_sumo.plots.decision_video import DecisionRecorder, write_decision_video
 from pml_sumo.plots.town_plot import save_town_png
@@ -20,9 +21,10 @@ from pml_sumo.plots.trajectory_plot import save_trajectory_png
 from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 
 NAME = "demo"
-HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped PML agent (preferences from the "
-        "road's own view along the route, and from a synthetic road bending as the lane does) on an unseen town's "
-        "tracks beside mp, write decision videos and trajectory plots (to --out).")
+HELP = ("Run the main job on the shipped default: draw the towns, drive the shipped camera agents (pml, bc: mask, "
+        "speed and the navigator's command) beside the privileged mp and pml-map on an unseen town's tracks, write "
+        "decision videos and trajectory plots (to --out).")
+AGENTS = ("mp", "pml", "bc", "pml-map")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -41,9 +43,10 @@ def run(args: argparse.Namespace) -> int:
     town = load_town(args.town)
     print(f"numeric path: {resolve_precision(args.precision)} (CPU: {numeric_support().label()})")
     failures = 0
-    for agent_name in ("mp", "pml", "pml-road"):
+    for agent_name in AGENTS:
         options = {"precision": args.precision} if agent_name.startswith("pml") else {}
         agent, renderer = build_agent(agent_name, town, options)
+        print(f"{agent_name}: reads {inputs_label(agent_inputs(agent))}")
         for track_id in args.tracks:
             variant = town.variant(track_id, args.lane)
             planner = agent_name.startswith("pml")

@@ -46,12 +46,12 @@ def _option(text: str) -> tuple[str, str, object]:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     m = parser.add_argument_group("matrix (overrides --config)")
     m.add_argument("--config", metavar="YAML", help="matrix config file (unknown keys are errors)")
-    m.add_argument("--suite", choices=MATRIX_SUITES + ("generalisation",), default=None,
+    m.add_argument("--suite", choices=MATRIX_SUITES + ("validation", "test", "generalisation"), default=None,
                    help="a named suite: lane (the paper's table, default), corl2017, robustness "
                         f"({len(ROBUSTNESS_FAMILIES)} perturbation families x 5 severities on village and "
-                        "bridges track B, 2 seeds: 16 episodes per agent and condition), or generalisation "
-                        "(the procedural networks of pml_sumo.towns.procedural: mp and the agents on the "
-                        "tracks mp completes)")
+                        "bridges track B, 2 seeds: 16 episodes per agent and condition), validation (procedural "
+                        "networks settings are chosen on; 'generalisation' is its former name) or test (the blind "
+                        "set: other seeds and the bendy family; run once): mp and the agents on the tracks mp completes")
     m.add_argument("--family", action="append", dest="families", choices=tuple(ROBUSTNESS_FAMILIES),
                    metavar="NAME", help="with --suite robustness: only these families (repeatable; "
                                         f"default all: {', '.join(ROBUSTNESS_FAMILIES)})")
@@ -173,7 +173,7 @@ def _run(args: argparse.Namespace) -> int:
     options: dict[str, dict[str, object]] = {}
     for agent, key, value in args.agent_option:
         options.setdefault(agent, {})[key] = value
-    if args.suite == "generalisation":  # its own networks and tracks; every agent and episode option applies
+    if args.suite in ("validation", "test", "generalisation"):  # own networks and tracks; agent and episode options apply
         extra = dict(agent_options=options or None, agent_modules=args.agent_modules,
                      perturbations=perts or None, dynamics=args.dynamics, speed_profile=args.speed_profile,
                      start=args.start)

@@ -25,6 +25,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import TrackVariant
+from pml_sumo.views.ego_view import EgoView
 
 __all__ = ["DEFAULT_SPEED_M_S", "EgoTask", "EpisodeResult", "LoopTimings", "MaskRenderer", "Outcome",
            "OutcomeRules", "RunResult", "judge_outcomes", "run_egos", "run_episodes", "tasks_from_variants",
@@ -144,6 +145,7 @@ def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, 
     collide); otherwise one session per variant, one after another (results in order).
     dynamics, speed_profile: see `pml_sumo.driving.motion` and `.speed_profile`. start_errors:
     `(lateral_offset_m, heading_error_rad)` per variant (`pml_sumo.driving.starts`); None: ideal.
+    renderer None: an agent that reads masks gets its own camera (`ego_view`) rendered in `town`.
     """
     if not (math.isfinite(speed_kmh) and 0.0 < speed_kmh <= 250.0):
         raise ConfigError(f"speed_kmh must be in (0, 250], got {speed_kmh!r}")
@@ -155,6 +157,11 @@ def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, 
                  for t, (o, h) in zip(tasks, start_errors)]
     if speed_profile is not None:
         tasks = [with_speed_profile(t, speed_profile) for t in tasks]
+    if renderer is None and "mask" in agent_inputs(agent):   # the agent's own camera in this town
+        view = getattr(agent, "ego_view", None)
+        view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
+                else view.in_town(town))
+        renderer = view.render
     kwargs = dict(bicycle=bicycle, session_config=session_config, rules=rules,
                   renderer=renderer, record=record, dynamics=dynamics)
     if concurrent:

@@ -131,3 +131,17 @@ def resolve_precision(precision: str = "auto", purpose: Purpose = "inference", d
 def torch_dtype(precision: str) -> torch.dtype:
     """The torch dtype of a resolved precision ('bf16' or 'fp32')."""
     return {"bf16": torch.bfloat16, "fp32": torch.float32}[precision]
+
+
+# oneDNN's fp32 convolution backward on AVX2 CPUs corrupts the heap for convolutions of fewer than
+# 8 channels (torch 2.13: "corrupted double-linked list" in a ForwardModel of width 0.125 or less,
+# `tests/training/test_precision.py`); training such a model there runs torch's own kernels instead
+ONEDNN_MIN_TRAIN_CHANNELS = 8
+
+
+def onednn_trains(model: torch.nn.Module) -> bool:
+    """Whether training `model` may use oneDNN on this CPU (see `ONEDNN_MIN_TRAIN_CHANNELS`)."""
+    if numeric_support().cpu_capability.startswith("AVX512"):
+        return True
+    convs = [m for m in model.modules() if isinstance(m, (torch.nn.Conv2d, torch.nn.ConvTranspose2d))]
+    return all(min(m.in_channels, m.out_channels) >= ONEDNN_MIN_TRAIN_CHANNELS for m in convs)

@@ -20,7 +20,7 @@ from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_i
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_forward_model
-from pml_sumo.models.precision import check_precision_name, resolve_precision
+from pml_sumo.models.precision import check_precision_name, onednn_trains, resolve_precision
 from pml_sumo.plots.training_curves import plot_forward_history as plot_history
 from pml_sumo.training.metrics import forward_metrics
 from pml_sumo.utils.run_lock import RunLock
@@ -83,7 +83,8 @@ def train_forward(data_dir: Path, out_dir: Path, model_cfg: ForwardModelConfig, 
     `out_dir` is locked (`pml_sumo.utils.run_lock`) while the run owns it.
     """
     cfg = replace(cfg, precision=resolve_precision(cfg.precision, "training"))   # the card records the path taken
-    with RunLock(out_dir):
+    # a oneDNN bug on AVX2 CPUs corrupts the heap training models of few channels (`onednn_trains`)
+    with RunLock(out_dir), torch.backends.mkldnn.flags(enabled=onednn_trains(ForwardModel(model_cfg))):
         return _train_forward_locked(data_dir, out_dir, model_cfg, cfg, command, progress, force_resume)
 
 

@@ -4,14 +4,12 @@ A camera agent has no map: what it knows of the road comes from its mask. Each i
 pitched pinhole camera sees a ground line at one forward distance; on the rows between
 `near_m` and `far_m` ahead, the run of road pixels holding the ego (or nearest to it) gives the
 road's left and right edges in metres (the camera's ground points). From them:
-- the road's width, and so its lanes (`nominal_lane_width_m` apart; on one carriageway of a
-  two-way road, the right half of them run the ego's way, right-hand traffic; where another run
-  of road lies beyond a gap on the left, the ego's run is one carriageway and all its lanes are
-  the ego's direction, the other run the oncoming one);
-- the ego's lane (the one under the camera's axis) and its centre's lateral offset;
-- the curvature of the road ahead: the quadratic term of a least-squares fit of the visible
-  edge(s) over distance (a heading error only tilts the line; the curve bends it).
-The result is a `CrossSection` and a curvature, the keys of a synthetic preference
+- each edge's lateral position at `near_m` ahead (a quadratic least-squares fit over the rows
+  that see it: the near rows of a narrow camera often see only one edge of a wide road);
+- the road's width where both edges are seen on the same rows;
+- the curvature of the road ahead: the quadratic term of the fit (a heading error only tilts
+  the line; the curve bends it).
+`pml_sumo.agents.camera_preferences` turns these into the key of a synthetic preference
 (`pml_sumo.views.preferences.cross_section_view`): the paper's rule (one target image, compared
 by SSIM) without a map.
 """
@@ -22,21 +20,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.views.cross_section import CrossSection
 
 NOMINAL_LANE_WIDTH_M = 3.5
 
 
 @dataclass(frozen=True)
 class RoadEstimate:
-    """What one mask shows of the road: `section` (None where too little road edge was seen),
-    `curvature_1pm` of the ego lane ahead (left positive), the ego lane centre's lateral offset
-    `centre_offset_m` at the camera (left positive) and the number of rows that gave an edge."""
+    """What one mask shows of the road ahead (lateral positions left positive, metres):
+    `right_m` / `left_m` the road's right and left edge at `reference_m` ahead (nan where that
+    edge was not seen on enough rows), `width_m` the road's width (nan unless both were seen on
+    common rows), `curvature_1pm` of the road ahead (left positive; 0 where too little was seen)
+    and the rows that saw each edge."""
 
-    section: CrossSection | None
+    right_m: float
+    left_m: float
+    width_m: float
     curvature_1pm: float
-    centre_offset_m: float
-    rows_used: int
+    rows_right: int
+    rows_left: int
+
+    @property
+    def seen(self) -> bool:
+        return bool(np.isfinite(self.right_m) or np.isfinite(self.left_m))
 
 
 @dataclass(frozen=True)
@@ -46,7 +51,7 @@ class MaskRoadConfig:
     max_curvature_1pm: estimates beyond it are clipped (a turn at a junction, not a bend)."""
 
     near_m: float = 4.0
-    far_m: float = 30.0
+    far_m: float = 60.0
     min_rows: int = 4
     nominal_lane_width_m: float = NOMINAL_LANE_WIDTH_M
     max_lanes: int = 6
@@ -116,31 +121,27 @@ class MaskRoadEstimator:
         return right, left, self.x_m, beyond >= max(2, len(self.rows) // 4)
 
     def estimate(self, mask: np.ndarray) -> RoadEstimate:
+        """Edges, width and bend of the road in `mask` `(H, W)` (road > 0)."""
         cfg = self.config
-        right, left, x, divided = self._edges(mask)
+        right, left, x, _ = self._edges(mask)
+        fits, curvatures = {}, []
+        for side, edge in (("right", right), ("left", left)):
+            seen = np.isfinite(edge)
+            if seen.sum() >= cfg.min_rows:        # enough rows for a bend: a quadratic fit
+                c0, c1, c2 = np.polynomial.polynomial.polyfit(x[seen], edge[seen], 2)
+                fits[side] = (float(c0 + c1 * cfg.near_m + c2 * cfg.near_m ** 2), int(seen.sum()))
+                curvatures.append((int(seen.sum()), 2.0 * float(c2)))
+            elif seen.sum() >= 2:                 # a wide road's far edge on a few rows: a line
+                c0, c1 = np.polynomial.polynomial.polyfit(x[seen], edge[seen], 1)
+                fits[side] = (float(c0 + c1 * cfg.near_m), int(seen.sum()))
+            else:
+                fits[side] = (float("nan"), int(seen.sum()))
         both = np.isfinite(right) & np.isfinite(left)
-        if both.sum() < 2:
-            return RoadEstimate(None, 0.0, 0.0, int(np.isfinite(right).sum() + np.isfinite(left).sum()))
-        width = float(np.median((left - right)[both]))
-        n = int(np.clip(round(width / cfg.nominal_lane_width_m), 1, cfg.max_lanes))
-        lane_w = float(np.clip(width / n, 2.5, 5.5))
-        # the ego's lane position from the nearest rows that see both edges (right edge is negative)
-        near = np.flatnonzero(both)[-3:]
-        from_right_m = float(np.median(-right[near]))
-        k = int(np.clip(np.floor(from_right_m / lane_w), 0, n - 1))
-        # the ego's lane and those right of it run its way; of a two-way road, at least the right half
-        n_own = n if (divided or n == 1) else max(n // 2, k + 1)
-        # the ego lane's centre line, from whichever edges are seen
-        centre = np.where(np.isfinite(right), right + lane_w * (k + 0.5), left - lane_w * (n - k - 0.5))
-        seen = np.isfinite(centre)
-        if seen.sum() < cfg.min_rows:
-            curvature = 0.0
-        else:
-            _, _, c2 = np.polynomial.polynomial.polyfit(x[seen], centre[seen], 2)
-            curvature = float(np.clip(2.0 * c2, -cfg.max_curvature_1pm, cfg.max_curvature_1pm))
-        directions = tuple([1] * n_own + [-1] * (n - n_own))
-        if divided and n_own == n:   # the oncoming carriageway beyond the median is not modelled
-            directions = tuple([1] * n)
-        section = CrossSection(tuple([round(round(lane_w / 0.05) * 0.05, 3)] * n), directions, tuple([0.0] * n), k)
-        offset = float(np.median(centre[near])) if np.isfinite(centre[near]).any() else 0.0
-        return RoadEstimate(section, curvature, offset, int(seen.sum()))
+        width = float(np.median((left - right)[both])) if both.sum() >= 2 else float("nan")
+        # the edge seen on more rows bends the estimate (both when equally seen)
+        curvature = 0.0
+        if curvatures:
+            most = max(n for n, _ in curvatures)
+            curvature = float(np.mean([k for n, k in curvatures if n == most]))
+        curvature = float(np.clip(curvature, -cfg.max_curvature_1pm, cfg.max_curvature_1pm))
+        return RoadEstimate(fits["right"][0], fits["left"][0], width, curvature, fits["right"][1], fits["left"][1])

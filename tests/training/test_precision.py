@@ -106,3 +106,17 @@ def test_fp32_fallback_decides_as_the_bf16_path(shipped_forward_dir, monkeypatch
     assert np.abs(scores["fp32"] - scores["bf16"]).max() < 0.02
     chosen = {p: v.argmin(axis=1) for p, v in scores.items()}
     assert np.abs(chosen["fp32"] - chosen["bf16"]).max() <= 1
+
+
+def test_models_of_few_channels_train_without_onednn_on_avx2(cpu):
+    """oneDNN's fp32 convolution backward corrupts the heap on AVX2 CPUs for convolutions of fewer
+    than 8 channels (a width-0.1 model aborted the process): training such a model there runs
+    torch's own kernels; the shipped width trains with oneDNN everywhere."""
+    from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
+    from pml_sumo.models.precision import onednn_trains
+
+    thin, shipped = ForwardModel(ForwardModelConfig(image_size_px=32, width=0.1)), ForwardModel(ForwardModelConfig(width=0.5))
+    cpu(AVX2)
+    assert not onednn_trains(thin) and onednn_trains(shipped)
+    cpu(AVX512)
+    assert onednn_trains(thin)
