@@ -115,8 +115,8 @@ def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float = 0.0,
     `pitch_delta_deg` (the agent itself keeps its training camera: a camera-mismatch perturbation);
     vehicles: it also draws the traffic boxes it is given (`EgoView(vehicles=True)`)."""
     view = agent.ego_view
-    if view is None or str(view.town.net_path) != str(town.net_path):
-        view = EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)
+    view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
+            else view.in_town(town))
     cam = view.camera_config
     moved = replace(cam, height_m=cam.height_m + height_delta_m, pitch_deg=cam.pitch_deg + pitch_delta_deg)
     return episode_renderer(EgoView(town, image_size_px=cam.width_px, camera=moved, markings=view.markings,

@@ -206,17 +206,18 @@ class Agent(Protocol):
 
 
 class AgentBase:
-    """Defaults of the `Agent` attributes: inputs speed and command (set `inputs` to read more),
-    the default ego view, no memory."""
+    """Defaults of the `Agent` attributes: the default ego view, no memory; `inputs` None reads as
+    the older contract (speed and command, and masks where `needs_masks` is set True): set
+    `inputs` to declare what the agent reads."""
 
-    inputs: frozenset[str] = frozenset({"speed", "command"})
+    inputs: frozenset[str] | None = None
     ego_view: EgoView | None = None
     mask_size_px: int = DEFAULT_MASK_SIZE_PX
     markings: bool = False
 
     @property
     def needs_masks(self) -> bool:
-        return "mask" in self.inputs
+        return "mask" in agent_inputs(self)
 
     def reset(self, n_egos: int) -> None:
         """Nothing to forget."""
@@ -227,7 +228,9 @@ def agent_inputs(agent: object) -> frozenset[str]:
     reads its masks (if it needs them), speed and command, never the map."""
     inputs = getattr(agent, "inputs", None)
     if inputs is None:
-        inputs = {"speed", "command"} | ({"mask"} if getattr(agent, "needs_masks", False) else set())
+        declared = getattr(type(agent), "needs_masks", False)   # AgentBase's own is derived from inputs
+        needs = False if isinstance(declared, property) else bool(getattr(agent, "needs_masks", False))
+        inputs = {"speed", "command"} | ({"mask"} if needs else set())
     return check_inputs(inputs, type(agent).__name__)
 
 

@@ -143,5 +143,6 @@ def onednn_trains(model: torch.nn.Module) -> bool:
     """Whether training `model` may use oneDNN on this CPU (see `ONEDNN_MIN_TRAIN_CHANNELS`)."""
     if numeric_support().cpu_capability.startswith("AVX512"):
         return True
-    convs = [m for m in model.modules() if isinstance(m, (torch.nn.Conv2d, torch.nn.ConvTranspose2d))]
+    convs = [m for m in model.modules() if isinstance(m, (torch.nn.Conv2d, torch.nn.ConvTranspose2d))
+             and min(m.in_channels, m.out_channels) > 1]     # the one-channel input and output convolutions run
     return all(min(m.in_channels, m.out_channels) >= ONEDNN_MIN_TRAIN_CHANNELS for m in convs)

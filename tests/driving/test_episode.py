@@ -81,7 +81,7 @@ class ConstantAgent(AgentBase):
 class FirstRowHardRight(AgentBase):
     """Row 0 steers hard right; the others follow mp."""
 
-    needs_masks = False
+    inputs = frozenset({"speed", "map"})    # as mp's
 
     def __init__(self) -> None:
         self.mp = make_agent("mp")
@@ -148,7 +148,7 @@ def test_ego_dropped_by_sumo_fails_others_continue(net_path):
     class RemovesFirstEgo(AgentBase):
         """At step 5 takes ego 'gone' out of SUMO behind the session's back, as SUMO may."""
 
-        needs_masks = False
+        inputs = frozenset({"speed", "map"})    # as mp's
 
         def __init__(self) -> None:
             self.mp, self.calls = make_agent("mp"), 0

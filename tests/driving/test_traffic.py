@@ -13,7 +13,7 @@ from pml_sumo.views.ego_view import EgoView
 class RecordingMp(AgentBase):
     """mp steering, remembering the masks and states it was shown."""
 
-    needs_masks = True
+    inputs = frozenset({"mask", "speed", "map"})
 
     def __init__(self) -> None:
         self.mp = make_agent("mp")

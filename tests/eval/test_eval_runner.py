@@ -30,7 +30,7 @@ KEY = ["episode_id", "outcome", "success", "mean_deviation_m", "max_deviation_m"
 class CrashOnce(AgentBase):
     """Drives like mp; the first instance anywhere to reach step 30 SIGKILLs its own process."""
 
-    needs_masks = False
+    inputs = frozenset({"speed", "map"})    # as mp's
 
     def __init__(self) -> None:
         self.inner = make_agent("mp")

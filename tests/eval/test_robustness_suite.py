@@ -95,7 +95,7 @@ def test_steering_noise_grows_with_severity():
 
 
 def test_camera_families_move_the_view_further_from_the_training_camera(village):
-    agent = make_agent("pml", town=village)
+    agent = make_agent("pml")
     state = make_state(*village.variant("A", 0).start_xy_yaw[:2], village.variant("A", 0).start_xy_yaw[2], 8.0)
     trained = mask_renderer_for(agent, village)(state)[0].astype(float)
     for fam, key in (("camera-height", "camera_height_delta_m"), ("camera-pitch", "camera_pitch_delta_deg")):

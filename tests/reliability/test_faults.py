@@ -165,7 +165,7 @@ class Crashy(AgentBase):
     def act(self, obs):
         if obs.time_s > 0.3:
             raise RuntimeError("crashy agent gives up")
-        return np.zeros(len(obs.states))
+        return np.zeros(obs.n_egos)
 
 
 register_agent("crashy", Crashy, "test agent that raises", replace=True)
