@@ -7,8 +7,8 @@ is the view on a synthetic road (`cross_section_view`) whose edge lies that far 
 bent as the mask's edges bend (`pml_sumo.views.mask_road`) and as wide as the mask shows it (lanes
 of about `LANE_GUESS_M`; the road fills the view where its far edge is not seen). Where the mask
 shows no edge (a junction's open area) the last preference holds. Through a turn
-command ('left' / 'right'), from one look-ahead before the junction for a quarter circle of
-`turn_curvature_1pm`, the preference is the model's own future of the current view under the
+command ('left' / 'right'), from `turn_lead_m` before the junction for a quarter circle of
+`turn_curvature_1pm` (left) or `right_turn_curvature_1pm`, the preference is the model's own future of the current view under the
 steering that follows that curvature (the paper's rule with an imagined preference, as `pml-map`
 imagines its route views); the junction's distance is dead-reckoned from the command's onset (the
 navigator issues it `COMMAND_ISSUE_M` before the junction) with the speedometer; after the turn the
@@ -29,6 +29,7 @@ from pml_sumo.views.preferences import as_bends, cross_section_view, quantise_cu
 LANE_GUESS_M = 3.3           # lanes this wide are assumed between the edge and the ego's lane
 UNSEEN_LANES = 4             # lanes added beyond the ego where the far edge is not seen
 STRAIGHT_BELOW_1PM = 0.003   # estimated bends below this are straight (pixel quantisation bias)
+EDGE_JUMP_M = 1.0            # the kept edge seen this much off where the lane keeps it: not that edge
 # before anything was seen: the right lane of a two-lane street of 3.5 m lanes
 DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, 1), (0.0, 0.0), 0)
 
@@ -64,8 +65,8 @@ class CameraPreferences:
     """Chooses every ego's preference key from its observation (inputs mask, speed, command)."""
 
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
-                 turn_lead_m: float = 12.0, turn_hold_m: float = 25.0, road: MaskRoadConfig | None = None,
-                 lookahead_s: float = 0.4) -> None:
+                 turn_lead_m: float = 0.0, turn_hold_m: float = 25.0, road: MaskRoadConfig | None = None,
+                 lookahead_s: float = 0.4, right_turn_curvature_1pm: float | None = None) -> None:
         self.view = view
         self.lookahead_s = float(lookahead_s)
         camera = view.renderer.camera if getattr(view, "renderer", None) is not None else None
@@ -75,7 +76,8 @@ class CameraPreferences:
             camera = Camera(view.camera_config)
         self.estimator = MaskRoadEstimator(camera, road)
         self.bends = bends
-        self.turn_curvature_1pm = float(turn_curvature_1pm)
+        self.turn_curvature_1pm = float(turn_curvature_1pm)       # left turns (across the oncoming lanes)
+        self.right_turn_curvature_1pm = float(right_turn_curvature_1pm or turn_curvature_1pm)
         self.turn_lead_m = float(turn_lead_m)
         self.turn_hold_m = float(turn_hold_m)
         self._memory: list[_EgoMemory] = []
@@ -116,22 +118,27 @@ class CameraPreferences:
             right_first = est.rows_right >= est.rows_left and math.isfinite(est.right_m)
             mem.side = "right" if right_first or not math.isfinite(est.left_m) else "left"
             mem.edge_m = abs(est.right_m if mem.side == "right" else est.left_m)
-        if math.isfinite(est.width_m):
+            mem.width_m = float("nan")
+        edge = abs(est.right_m if mem.side == "right" else est.left_m)
+        if not math.isfinite(edge) or abs(edge - mem.edge_m) > EDGE_JUMP_M:
+            return   # the kept edge is out of sight or elsewhere (a junction's opening): hold the preference
+        if math.isfinite(est.width_m) and (not math.isfinite(mem.width_m) or abs(est.width_m - mem.width_m) < 0.3 * mem.width_m):
             mem.width_m = round(est.width_m * 2.0) / 2.0
         k = est.curvature_1pm if abs(est.curvature_1pm) >= STRAIGHT_BELOW_1PM else 0.0
         bends = as_bends(quantise_curvature_1pm(k)) if self.bends else ()
         mem.key = (section_from_edge(mem.side, mem.edge_m, mem.width_m), bends)
 
     def _key(self, mem: _EgoMemory, lookahead_m: float = 0.0) -> PreferenceKey:
-        """The preference: the lane kept; through a commanded turn (from one look-ahead before the
-        junction, its distance dead-reckoned, for a quarter circle of `turn_curvature_1pm`)
+        """The preference: the lane kept; through a commanded turn (from `turn_lead_m` before the
+        junction, its distance dead-reckoned, for a quarter circle of the turn's curvature)
         `("turn", curvature)`: the model's future of the current view under the steering that
         follows that curvature (`CovertActionPlanner._camera_preference`)."""
         if mem.command in ("left", "right"):
             to_junction_m = COMMAND_ISSUE_M - mem.since_onset_m
-            quarter_m = 0.5 * math.pi / self.turn_curvature_1pm
-            if -quarter_m <= to_junction_m <= lookahead_m:
-                return ("turn", self.turn_curvature_1pm if mem.command == "left" else -self.turn_curvature_1pm)
+            k = self.turn_curvature_1pm if mem.command == "left" else self.right_turn_curvature_1pm
+            quarter_m = 0.5 * math.pi / k
+            if -quarter_m <= to_junction_m <= self.turn_lead_m:
+                return ("turn", k if mem.command == "left" else -k)
             if to_junction_m < -quarter_m:
                 mem.side = ""        # the turn is done: take the lane of the new road
         return mem.key

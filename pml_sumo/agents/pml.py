@@ -135,7 +135,8 @@ class PlannerConfig:
     # from the command's onset and the speedometer) to `turn_hold_m` past it
     camera_bends: bool = True
     turn_curvature_1pm: float = 1.0 / 12.0
-    turn_lead_m: float = 20.0
+    right_turn_curvature_1pm: float = 1.0 / 12.0
+    turn_lead_m: float = 0.0
     turn_hold_m: float = COMMAND_HOLD_M
 
     def __post_init__(self) -> None:
@@ -869,7 +870,8 @@ def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, prec
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
                               turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
-                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s)
+                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s,
+                              right_turn_curvature_1pm=config.right_turn_curvature_1pm)
     return CovertActionPlanner(LearnedImaginer(model, precision, device), config=config, ego_view=view,
                                horizon_s=steps * period_s, camera_prefs=prefs)
 
@@ -889,7 +891,8 @@ def make_camera_oracle(town: Town | str | None = None, horizon_steps: int | None
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
                               turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
-                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s)
+                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s,
+                              right_turn_curvature_1pm=config.right_turn_curvature_1pm)
     return CovertActionPlanner(ExactImaginer(view, steps, period_s), config=config, ego_view=view,
                                horizon_s=steps * period_s, camera_prefs=prefs)
 
