@@ -22,7 +22,7 @@ from typing import Any, Callable
 import numpy as np
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
-from pml_sumo.driving.interface import command_index
+from pml_sumo.driving.interface import CAMERA_INPUTS, command_index, restricted
 from pml_sumo.errors import ConfigError
 from pml_sumo.renderers.camera import CameraConfig
 from pml_sumo.views.ego_view import DEFAULT_MAX_RANGE_M, EgoView
@@ -92,6 +92,8 @@ class ObservationFormat:
         """The batch for `rows` of a driver's `Observation` (its masks must be this format's)."""
         if observation.masks is None:
             raise ConfigError("the observation carries no masks; the driver must render them")
+        if observation.speed_m_s is None or observation.commands is None:   # a full one (a script's)
+            observation = restricted(observation, CAMERA_INPUTS)
         return self.batch(observation.masks[rows], np.asarray(observation.speed_m_s)[rows],
                           np.array([command_index(observation.commands[i]) for i in rows], dtype=np.int64))
 

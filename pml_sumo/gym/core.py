@@ -17,9 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from pml_sumo.agents.policy import command_index
 from pml_sumo.driving.dynamics import BicycleConfig
-from pml_sumo.driving.interface import Observation, navigator_commands
+from pml_sumo.driving.interface import Observation, command_index, navigator_commands
 from pml_sumo.driving.outcomes import Outcome
 from pml_sumo.driving.stepper import EgoFleet, _track_info
 from pml_sumo.errors import ConfigError, SimulationError

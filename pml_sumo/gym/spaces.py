@@ -4,7 +4,8 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from pml_sumo.agents.policy import COMMANDS, MAX_SPEED_M_S, ObservationFormat
+from pml_sumo.agents.policy import MAX_SPEED_M_S, ObservationFormat
+from pml_sumo.driving.interface import COMMANDS
 
 
 def observation_space(fmt: ObservationFormat) -> spaces.Space:

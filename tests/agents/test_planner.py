@@ -255,8 +255,8 @@ def test_median_filter_option_removes_pixel_flips_before_imagining():
 
 @pytest.mark.parametrize("search", ["all", "ladder"])
 def test_route_preference_imagined_with_the_candidates_equals_imagining_it_apart(search):
-    """The default `pml` encodes its route views with the egos' masks and decodes them with the
-    first round of candidates: the same preferences, scores and steering as imagining them apart
+    """`pml-map` encodes its route views with the egos' masks and decodes them with the first round
+    of candidates: the same preferences, scores and steering as imagining them apart
     (`preference_for`), for chunks of several egos and for the ladder search."""
     town = load_town("village")
     settings = dict(ROUTE_PLANNER, chunk_images=50, search=search, search_stride=4)   # 2 egos per chunk
@@ -276,6 +276,9 @@ def test_route_preference_imagined_with_the_candidates_equals_imagining_it_apart
     steering = merged.act(obs)
     np.testing.assert_array_equal(steering, apart.act(obs))
     np.testing.assert_array_equal(merged.last.preferences, apart.last.preferences)
-    np.testing.assert_array_equal(merged.last._prefs, apart.preference_for(obs))      # as floats, bit for bit
-    np.testing.assert_array_equal(merged.last.scores, apart.last.scores)
+    # as floats: bit for bit on the bf16 path; on fp32 oneDNN picks kernels by batch size, so to rounding
+    exact = merged.imaginer.precision == "bf16"
+    check = np.testing.assert_array_equal if exact else (lambda a, b: np.testing.assert_allclose(a, b, atol=1e-5, rtol=0))
+    check(merged.last._prefs, apart.preference_for(obs))
+    check(merged.last.scores, apart.last.scores)
     assert merged.last.preferences.std() > 0.05        # real views, not blanks

@@ -8,7 +8,7 @@ from gymnasium.utils.env_checker import check_env
 
 import pml_sumo.gym  # noqa: F401  (registers the environments)
 from pml_sumo.agents.base import make_agent
-from pml_sumo.agents.policy import COMMANDS
+from pml_sumo.driving.interface import COMMANDS
 from pml_sumo.errors import ConfigError, PmlSumoError
 from pml_sumo.gym import ENV_ID, AgentController, LaneKeepingEnv
 
@@ -58,7 +58,14 @@ def test_spaces_and_dtypes(make):
     assert obs["mask"].shape == (32, 32, 1) and obs["speed"].dtype == np.float32
     assert obs["speed"][0] == pytest.approx(30 / 3.6, rel=1e-5)
     variant = env.unwrapped.core.episodes[0].variant
-    assert obs["command"] == COMMANDS.index(variant.route_command) and obs["command"] > 0
+    assert obs["command"] == COMMANDS.index("follow")      # the junction is more than COMMAND_ISSUE_M ahead
+    commands = []
+    for _ in range(40):                                   # the navigator's command comes before the junction
+        obs, _, done, truncated, info = env.step(np.zeros(1, np.float32))
+        commands.append(int(obs["command"]))
+        if done or truncated:
+            break
+    assert COMMANDS.index(variant.route_command) in commands and commands[0] == 0
 
 
 def test_seeded_resets_reproduce_observations(make):

@@ -52,7 +52,8 @@ def test_policy_agent_batches_active_rows_and_validates():
     path = ReferencePath.from_polyline(np.stack([np.linspace(0, 50, 20), np.zeros(20)], axis=1))
     obs = Observation(time_s=0.0, dt_s=0.1, states=make_state([0, 1, 2], 0, 0, 8.0), z_m=np.zeros(3),
                       progress_m=np.zeros(3), deviation_m=np.zeros(3), active=np.array([True, False, True]),
-                      tracks=(TrackInfo(path), TrackInfo(path, route_command="left"), TrackInfo(path, route_command="right")),
+                      tracks=(TrackInfo(path), TrackInfo(path, junction_commands=((5.0, "left"),)),
+                              TrackInfo(path, junction_commands=((5.0, "right"),))),
                       bicycle=BicycleConfig(), masks=np.zeros((3, 16, 16), np.uint8))
     out = PolicyAgent(policy, fmt).act(obs)
     np.testing.assert_allclose(out, [0.25, 0.0, 0.25])
@@ -60,7 +61,7 @@ def test_policy_agent_batches_active_rows_and_validates():
     with pytest.raises(ConfigError, match="shape"):
         PolicyAgent(lambda b: np.zeros(5), fmt).act(obs)
     for spec, match in [("nomodule", "module:attribute"), ("pml_sumo.nope:f", "cannot import"),
-                        ("pml_sumo.agents.policy:nope", "no 'nope'"), ("pml_sumo.agents.policy:COMMANDS", "not callable")]:
+                        ("pml_sumo.agents.policy:nope", "no 'nope'"), ("pml_sumo.agents.policy:MAX_SPEED_M_S", "not callable")]:
         with pytest.raises(ConfigError, match=match):
             resolve_callable(spec)
     with pytest.raises(ConfigError, match="callable=module:attribute"):

@@ -94,7 +94,7 @@ def test_the_generalisation_suite_passes_agent_options_and_episode_options_on(mo
         df["outcome"] = "done"
         return df
 
-    monkeypatch.setattr(gen, "suite_networks", lambda: [tmp_path / "grid00_s0.net.xml"])
+    monkeypatch.setattr(gen, "suite_networks", lambda **_: [tmp_path / "grid00_s0.net.xml"])
     monkeypatch.setattr(gen, "run_matrix", fake_run_matrix)
     assert main(["evaluate", "--suite", "generalisation", "--agent", "mp", "--agent", "bc", "--track", "A",
                  "--agent-option", "bc:model_dir=somewhere", "--start", "ideal", "--out", str(tmp_path / "o")]) == 0
