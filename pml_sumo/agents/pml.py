@@ -867,13 +867,7 @@ def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, prec
     view = (ego_view_from_description(None, camera) if camera
             else EgoView(None, image_size_px=model.config.image_size_px))
     steps, period_s = _horizon_of(card.get("data") or {})
-    config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
-    prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
-                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
-                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s,
-                              right_turn_curvature_1pm=config.right_turn_curvature_1pm)
-    return CovertActionPlanner(LearnedImaginer(model, precision, device), config=config, ego_view=view,
-                               horizon_s=steps * period_s, camera_prefs=prefs)
+    return _camera_planner(LearnedImaginer(model, precision, device), view, steps * period_s, planner_kwargs)
 
 
 def make_camera_oracle(town: Town | str | None = None, horizon_steps: int | None = None,
@@ -888,13 +882,18 @@ def make_camera_oracle(town: Town | str | None = None, horizon_steps: int | None
     default_steps, default_period_s = _horizon_of(data)
     steps, period_s = horizon_steps or default_steps, control_period_s or default_period_s
     view = (ego_view_from_description(town, data["camera"]) if data.get("camera") else EgoView(town, image_size_px=64))
+    return _camera_planner(ExactImaginer(view, steps, period_s), view, steps * period_s, planner_kwargs)
+
+
+def _camera_planner(imaginer: Imaginer, view: EgoView, horizon_s: float, planner_kwargs: dict[str, Any]
+                    ) -> CovertActionPlanner:
+    """The planner with preferences from the camera (`CameraPreferences`) over `imaginer`."""
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
                               turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
-                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else steps * period_s,
+                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else horizon_s,
                               right_turn_curvature_1pm=config.right_turn_curvature_1pm)
-    return CovertActionPlanner(ExactImaginer(view, steps, period_s), config=config, ego_view=view,
-                               horizon_s=steps * period_s, camera_prefs=prefs)
+    return CovertActionPlanner(imaginer, config=config, ego_view=view, horizon_s=horizon_s, camera_prefs=prefs)
 
 
 def make_oracle(town: Town | str | None = None, image_size_px: int | None = None, horizon_steps: int | None = None,

@@ -1,0 +1,47 @@
+"""The road as a camera agent sees it: edges, width and bend read off a mask of a synthetic road
+of known geometry, and the lane kept from the edge that is seen."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pml_sumo.agents.camera_preferences import section_from_edge
+from pml_sumo.renderers.camera import Camera
+from pml_sumo.views.cross_section import CrossSection
+from pml_sumo.views.ego_view import EgoView
+from pml_sumo.views.mask_road import MaskRoadEstimator
+from pml_sumo.views.preferences import cross_section_view
+
+VIEW = EgoView(None, image_size_px=64)
+TWO_LANES = CrossSection((3.5, 3.5), (1, -1), (0.0, 0.0), 0)
+
+
+def _estimate(section: CrossSection, curvature_1pm: float = 0.0):
+    return MaskRoadEstimator(Camera(VIEW.camera_config)).estimate(cross_section_view(VIEW, section, curvature_1pm))
+
+
+def test_edges_and_width_of_a_straight_two_lane_road():
+    est = _estimate(TWO_LANES)                       # the ego on the right lane's centre
+    assert est.right_m == pytest.approx(-1.75, abs=0.25) and est.left_m == pytest.approx(5.25, abs=0.35)
+    assert est.width_m == pytest.approx(7.0, abs=0.4)
+    assert abs(est.curvature_1pm) < 0.003
+
+
+@pytest.mark.parametrize("curvature_1pm", [1 / 60.0, -1 / 60.0])
+def test_the_bend_is_read_with_its_sign(curvature_1pm):
+    est = _estimate(TWO_LANES, curvature_1pm)
+    assert np.sign(est.curvature_1pm) == np.sign(curvature_1pm)
+    assert abs(est.curvature_1pm) == pytest.approx(abs(curvature_1pm), rel=0.6)
+
+
+def test_a_lane_kept_from_its_edge_puts_the_ego_that_far_from_it():
+    for side, edge in (("right", 1.75), ("right", 5.0), ("left", 1.6)):
+        section = section_from_edge(side, edge)
+        centres = section.centre_offsets_m()
+        widths = np.asarray(section.widths_m)
+        if side == "right":
+            edge_y = centres[0] - widths[0] / 2.0
+        else:
+            edge_y = centres[-1] + widths[-1] / 2.0
+        assert abs(edge_y - centres[section.ego]) == pytest.approx(edge, abs=0.06)
+    assert len(section_from_edge("right", 1.75, width_m=7.0).widths_m) == 2
