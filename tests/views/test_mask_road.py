@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from pml_sumo.renderers.camera import Camera
 
 from pml_sumo.agents.camera_preferences import section_from_edge
-from pml_sumo.renderers.camera import Camera
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView
 from pml_sumo.views.mask_road import MaskRoadEstimator
