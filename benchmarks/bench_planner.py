@@ -103,9 +103,9 @@ def main() -> None:
     town = load_town("village")
     variant = town.variant("B", 0)
     path = ReferencePath.from_polyline(variant.centreline_xyz)
-    print(f"{'model':8s} {'search':7s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml':>10s}   "
-          "(whole act(), village B, one ego; pml: the route's view ahead, imagined, as pml-route)")
-    styles = {"paper-style": {}, "pml-tuned": TUNED_PLANNER, "pml": ROUTE_PLANNER}
+    print(f"{'model':8s} {'search':7s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml-map':>10s}   "
+          "(whole act(), village B, one ego; pml-map: the route's view ahead, imagined)")
+    styles = {"paper-style": {}, "pml-tuned": TUNED_PLANNER, "pml-map": ROUTE_PLANNER}
     for name, (model, n) in planners.items():
         view = EgoView(town, image_size_px=n)
         i = int(60.0 / path.spacing_m)
