@@ -146,6 +146,16 @@ def _model_with_statistics(preset: str) -> ForwardModel:
     return model
 
 
+def _model_inputs_and_reference(preset: str):
+    """The model of `_model_with_statistics`, two binary masks, 5 candidates and its futures of them."""
+    model = _model_with_statistics(preset)
+    n = PRESETS[preset].image_size_px
+    x = (torch.rand(2, 1, n, n) > 0.5).float()
+    cands = torch.linspace(-1, 1, 5)
+    with torch.inference_mode():
+        return model, x, cands, model.imagine(x, cands)
+
+
 @pytest.mark.parametrize("preset,fused", [("cpu", True), ("paper", True), ("cpu", False)])
 def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
     """Folded batch norms, convs for transposed convs, the sub-pixel forms and the ReLUs and sums
@@ -156,12 +166,9 @@ def test_inference_model_equals_trained_model(preset, fused, monkeypatch):
 
     assert inference._MKLDNN, "this torch build runs no oneDNN post-ops: the fused path goes untested"
     monkeypatch.setattr(inference, "_MKLDNN", fused)
-    model = _model_with_statistics(preset)
+    model, x, cands, ref = _model_inputs_and_reference(preset)
     n = PRESETS[preset].image_size_px
-    x = (torch.rand(2, 1, n, n) > 0.5).float()
-    cands = torch.linspace(-1, 1, 5)
     with torch.inference_mode():
-        ref = model.imagine(x, cands)
         fp32 = InferenceForwardModel(model).imagine(x, cands)
     assert fp32.shape == ref.shape == (2, 5, n, n)
     assert (fp32 - ref).abs().max() < 1e-5
@@ -179,12 +186,8 @@ def test_bf16_inference_model_is_close_to_trained_model(preset, monkeypatch):
     from pml_sumo.models import inference
     from pml_sumo.models.inference import InferenceForwardModel
 
-    model = _model_with_statistics(preset)
-    n = PRESETS[preset].image_size_px
-    x = (torch.rand(2, 1, n, n) > 0.5).float()
-    cands = torch.linspace(-1, 1, 5)
+    model, x, cands, ref = _model_inputs_and_reference(preset)
     with torch.inference_mode():
-        ref = model.imagine(x, cands)
         bf16 = InferenceForwardModel(model, torch.bfloat16).imagine(x, cands).float()
     assert (bf16 - ref).abs().max() < 0.05
     monkeypatch.setattr(inference, "NUMBA_GATHERS", False)   # torch's copies put the phases in place
