@@ -486,7 +486,27 @@ def load_matrix_config(path: str | Path) -> Matrix:
         data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
     except yaml.YAMLError as exc:
         raise ConfigError(f"matrix config {path} is not valid YAML: {exc}") from exc
+    _refuse_code(data, path)
     return matrix_from_dict(data, str(path))
+
+
+CODE_OPTIONS = ("callable",)   # agent options that name code to import and run
+
+
+def _refuse_code(data: Any, path: Path) -> None:
+    """A matrix file is data: one naming code to run (`agent_modules`, a policy's `callable`) is
+    refused before anything is built; code comes from the command line or the Python API."""
+    if not isinstance(data, Mapping):
+        return
+    if data.get("agent_modules"):
+        raise ConfigError(f"matrix config {path}: agent_modules {data['agent_modules']!r} names code to import; a "
+                          "matrix file may not (pass --agent-module NAME on the command line instead)")
+    for agent, options in (data.get("agent_options") or {}).items():
+        for key in CODE_OPTIONS:
+            if isinstance(options, Mapping) and key in options:
+                raise ConfigError(f"matrix config {path}: agent_options.{agent}.{key} {options[key]!r} names code to "
+                                  f"run; a matrix file may not (pass --agent-option {agent}:{key}=... on the command "
+                                  "line instead)")
 
 
 KNOWN_TRACK_IDS = ("A", "B", "C", "J", "JB", "JC")   # the built-in towns' and the track finder's ids
