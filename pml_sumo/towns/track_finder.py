@@ -607,14 +607,21 @@ def _track_description(tid: str) -> str:
             "JC": "two turns, at least one at a junction with other exits (needs route commands)"}[tid]
 
 
+def yaml_comment(text: str) -> str:
+    """`text` as one YAML comment line: line breaks and other control characters become spaces."""
+    return "# " + "".join(" " if (ord(c) < 32 or c in "\x7f\x85\u2028\u2029") else c for c in str(text))
+
+
 def tracks_yaml(search: TrackSearch, town_name: str, header: list[str] | None = None) -> str:
-    """The tracks file text: one flow-style line per variant, with a comment naming its streets."""
-    lines = [f"# {h}" for h in (header or [])]
+    """The tracks file text: one flow-style line per variant, with a comment naming its streets.
+    Every value is a JSON scalar (valid YAML); every comment one line (`yaml_comment`), so a street
+    name or header holding a line break cannot add YAML of its own."""
+    lines = [yaml_comment(h) for h in (header or [])]
     lines += ["# Tracks found automatically by pml_sumo.towns.track_finder; edit freely (the file is",
               "# validated on load). Kinds: A straight, B one turn, C two turns (turns the road makes);",
               "# JB / JC turn at junctions with other exits (kind 'junction', needs route commands).",
               "# Only drivable candidates are kept (no kink, curvature the ego's bicycle can follow)."]
-    lines += [f"# {note}" for tid in TRACK_IDS if (note := fewer_variants_note(search, tid)) is not None]
+    lines += [yaml_comment(note) for tid in TRACK_IDS if (note := fewer_variants_note(search, tid)) is not None]
     lines += [f"town: {json.dumps(town_name, ensure_ascii=False)}"]
     if not search.specs:
         lines.append("tracks: {}")
@@ -628,7 +635,7 @@ def tracks_yaml(search: TrackSearch, town_name: str, header: list[str] | None = 
                   f"    description: {json.dumps(spec['description'], ensure_ascii=False)}", "    variants:"]
         for v, note in zip(spec["variants"], spec["_notes"]):
             edges = ", ".join(json.dumps(e, ensure_ascii=False) for e in v["edges"])
-            lines.append(f"      # {note}")
+            lines.append("      " + yaml_comment(note))
             lines.append(f"      - {{edges: [{edges}], lane: {v['lane']}, "
                          f"start: [{v['start'][0]:.2f}, {v['start'][1]:.2f}], "
                          f"end: [{v['end'][0]:.2f}, {v['end'][1]:.2f}]}}")
