@@ -87,10 +87,9 @@ class ResultsStore:
 
     # -- writing ---------------------------------------------------------------------------------
     def open(self) -> ResultsStore:
-        self.folder.mkdir(parents=True, exist_ok=True)
-        self.traces_dir.mkdir(exist_ok=True)
-        self.errors_dir.mkdir(exist_ok=True)
-        _cut_partial_last_line(self.csv_path)
+        """Open for appending; a foreign `results.csv` is refused before anything in the folder
+        changes, and a last row cut short by a crash is dropped (a complete one only lacking its
+        newline is kept)."""
         new = not self.csv_path.exists() or self.csv_path.stat().st_size == 0
         if not new:
             with open(self.csv_path, newline="", encoding="utf-8") as fh:
@@ -98,6 +97,10 @@ class ResultsStore:
             if tuple(header) != COLUMNS:
                 raise ConfigError(f"{self.csv_path} has columns {header[:6]}...; expected the "
                                   f"results schema {list(COLUMNS[:6])}... (use another folder)")
+        self.folder.mkdir(parents=True, exist_ok=True)
+        self.traces_dir.mkdir(exist_ok=True)
+        self.errors_dir.mkdir(exist_ok=True)
+        _mend_last_line(self.csv_path)
         self._fh = open(self.csv_path, "a", newline="", encoding="utf-8")
         self._writer = csv.DictWriter(self._fh, fieldnames=COLUMNS, lineterminator="\n",
                                       extrasaction="raise")
@@ -214,11 +217,18 @@ def final_rows(df):  # (pandas.DataFrame) -> pandas.DataFrame
         .sort_values("episode_id").reset_index(drop=True)
 
 
-def _cut_partial_last_line(path: Path) -> None:
-    if not path.exists():
-        return
-    size = path.stat().st_size
-    if size == 0:
+def _is_timestamp(text: str) -> bool:
+    """Whether `text` is a whole `finished_at` (the last column: a row cut inside it is not)."""
+    try:
+        return datetime.fromisoformat(text).tzinfo is not None and len(text) == 25
+    except ValueError:
+        return False
+
+
+def _mend_last_line(path: Path) -> None:
+    """A last line without its newline: completed if it is a whole row (its last column a whole
+    timestamp) or the header, else cut (a row a crash left half-written)."""
+    if not path.exists() or path.stat().st_size == 0:
         return
     with open(path, "rb+") as fh:
         fh.seek(-1, os.SEEK_END)
@@ -226,7 +236,13 @@ def _cut_partial_last_line(path: Path) -> None:
             return
         fh.seek(0)
         data = fh.read()
-        fh.truncate(data.rfind(b"\n") + 1)
+        start = data.rfind(b"\n") + 1
+        fields = next(csv.reader([data[start:].decode("utf-8", errors="replace")]), [])
+        if tuple(fields) == COLUMNS or (len(fields) == len(COLUMNS) and _is_timestamp(fields[-1])):
+            fh.seek(0, os.SEEK_END)
+            fh.write(b"\n")
+        else:
+            fh.truncate(start)
 
 
 def _one_line(value: Any) -> Any:
