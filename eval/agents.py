@@ -13,10 +13,10 @@ from importlib import import_module
 from typing import Any, Callable, Sequence
 
 from pml_sumo.agents.base import agent_entry, known_agents, make_agent
-from pml_sumo.driving.interface import PRIVILEGED_INPUTS, Agent, agent_inputs
+from pml_sumo.driving.interface import AGENT_INPUTS, PRIVILEGED_INPUTS, Agent, agent_inputs
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.town import Town
-from pml_sumo.views.ego_view import EgoView, episode_renderer
+from pml_sumo.views.ego_view import EgoView, agent_view_in, episode_renderer
 
 # Agent modules not (yet) in pml_sumo.agents.base.BUILTIN_AGENT_MODULES; imported if present.
 OPTIONAL_AGENT_MODULES = ("pml_sumo.agents.pml", "pml_sumo.agents.bc")
@@ -93,8 +93,7 @@ def agent_inputs_of(name: str, town: Town | None = None) -> frozenset[str]:
 
 def inputs_label(inputs: frozenset[str]) -> str:
     """'mask + speed + command', privileged inputs last and marked: 'speed + map (privileged)'."""
-    order = ("mask", "speed", "command", "map", "simulator")
-    names = [i for i in order if i in inputs]
+    names = [i for i in AGENT_INPUTS if i in inputs]
     privileged = [i for i in names if i in PRIVILEGED_INPUTS]
     return " + ".join(names) + (f" (privileged: {', '.join(privileged)})" if privileged else "")
 
@@ -103,10 +102,7 @@ def mask_renderer_for(agent: Agent, town: Town) -> Callable:
     """The episode-driver renderer an agent's masks come from: the agent's own camera
     (`ego_view`, its training camera) in this town if it keeps one, else a default ego view of
     the agent's `mask_size_px` (and `markings`)."""
-    view = agent.ego_view
-    view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
-            else view.in_town(town))
-    return episode_renderer(view)
+    return episode_renderer(agent_view_in(agent, town))
 
 
 def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float = 0.0, pitch_delta_deg: float = 0.0,
@@ -114,9 +110,7 @@ def camera_moved_renderer(agent: Agent, town: Town, height_delta_m: float = 0.0,
     """The agent's renderer with its camera raised by `height_delta_m` and pitched further down by
     `pitch_delta_deg` (the agent itself keeps its training camera: a camera-mismatch perturbation);
     vehicles: it also draws the traffic boxes it is given (`EgoView(vehicles=True)`)."""
-    view = agent.ego_view
-    view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
-            else view.in_town(town))
+    view = agent_view_in(agent, town)
     cam = view.camera_config
     moved = replace(cam, height_m=cam.height_m + height_delta_m, pitch_deg=cam.pitch_deg + pitch_delta_deg)
     return episode_renderer(EgoView(town, image_size_px=cam.width_px, camera=moved, markings=view.markings,

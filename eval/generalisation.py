@@ -33,7 +33,6 @@ SUITES = {
     "test": (("grid", 2, 7), ("spider", 1, 7), ("random", 2, 7), ("ramps", 1, 7), ("bendy", 3, 7)),
 }
 SUITE_ALIASES = {"generalisation": "validation"}
-SUITE_NETWORKS = SUITES["validation"]
 SUITE_TRACKS = ("A", "B", "C", "JB", "JC")
 # the blind test's agents, fixed with its definition: the reference, the camera agents at equal
 # inputs (mask + speed + command), the paper's rule, the privileged upper bound

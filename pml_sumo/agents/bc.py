@@ -19,7 +19,7 @@ from pml_sumo.agents.base import AgentBase, Observation, register_agent
 from pml_sumo.driving.interface import command_index
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.loading import load_bc_model, shipped_model_dir
-from pml_sumo.views.ego_view import EgoView, ego_view_from_description
+from pml_sumo.views.ego_view import camera_from_card
 
 
 class BCAgent(AgentBase):
@@ -60,9 +60,7 @@ def make_bc(model_dir: str | Path | None = None, model: Any = None) -> BCAgent:
     card: dict[str, Any] = {}
     if model is None:
         model, card = load_bc_model(model_dir or shipped_model_dir("bc"))
-    camera = (card.get("data") or {}).get("camera")
-    view = (ego_view_from_description(None, camera) if camera
-            else EgoView(None, image_size_px=model.config.image_size_px))
+    view = camera_from_card(card, model.config.image_size_px)
     return BCAgent(model, view, card)
 
 
@@ -71,6 +69,6 @@ def make_bc_paper(model_dir: str | Path | None = None, model: Any = None) -> BCA
     return make_bc(model_dir or shipped_model_dir("bc-highway"), model)
 
 
-register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN; mask only, no command), "
-               "the generalist trained on procedural networks and highway")
+register_agent("bc", make_bc, "behavioural cloning of mp demonstrations (the paper's CNN with one output branch "
+               "per navigator command), the generalist trained on procedural networks and highway")
 register_agent("bc-paper", make_bc_paper, "behavioural cloning trained in highway alone, as the paper does (mask only)")

@@ -33,7 +33,7 @@ EDGE_JUMP_M = 1.0            # the kept edge seen this much off where the lane k
 # before anything was seen: the right lane of a two-lane street of 3.5 m lanes
 DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, 1), (0.0, 0.0), 0)
 
-PreferenceKey = tuple   # (CrossSection, Bends) or (CrossSection, Bends, metres along the road to view from)
+PreferenceKey = tuple   # (CrossSection, Bends): a synthetic road; ("turn", curvature_1pm): a commanded turn
 
 
 def section_from_edge(side: str, edge_m: float, width_m: float = float("nan")) -> CrossSection:
@@ -57,18 +57,15 @@ class _EgoMemory:
     key: PreferenceKey = (DEFAULT_SECTION, ())
     command: str = "follow"
     since_onset_m: float = 0.0
-    onset_key: PreferenceKey = (DEFAULT_SECTION, ())
-    turned: bool = False
 
 
 class CameraPreferences:
     """Chooses every ego's preference key from its observation (inputs mask, speed, command)."""
 
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
-                 turn_lead_m: float = 0.0, turn_hold_m: float = 25.0, road: MaskRoadConfig | None = None,
-                 lookahead_s: float = 0.4, right_turn_curvature_1pm: float | None = None) -> None:
+                 turn_lead_m: float = 0.0, road: MaskRoadConfig | None = None,
+                 right_turn_curvature_1pm: float | None = None) -> None:
         self.view = view
-        self.lookahead_s = float(lookahead_s)
         camera = view.renderer.camera if getattr(view, "renderer", None) is not None else None
         if camera is None:
             from pml_sumo.renderers.camera import Camera
@@ -79,16 +76,15 @@ class CameraPreferences:
         self.turn_curvature_1pm = float(turn_curvature_1pm)       # left turns (across the oncoming lanes)
         self.right_turn_curvature_1pm = float(right_turn_curvature_1pm or turn_curvature_1pm)
         self.turn_lead_m = float(turn_lead_m)
-        self.turn_hold_m = float(turn_hold_m)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
         self._memory = [_EgoMemory() for _ in range(n_egos)]
 
     def image(self, key: PreferenceKey) -> np.ndarray:
-        """The preference `(H, W)` uint8 of a key: the view from the lane centre, at the key's place
-        along the synthetic road (a turn's: one look-ahead on, heading along the turn)."""
-        return cross_section_view(self.view, *key)
+        """The preference `(H, W)` uint8 of a synthetic-road key: the view from its lane's centre."""
+        section, bends = key
+        return cross_section_view(self.view, section, bends)
 
     def keys(self, obs: Observation, rows: np.ndarray) -> list[PreferenceKey]:
         """The preference key of each ego of `obs`; `rows`: their indices in the whole batch (memory)."""
@@ -103,11 +99,11 @@ class CameraPreferences:
             mem = self._memory[int(b)]
             command = obs.commands[i]
             if command != mem.command:
-                mem.command, mem.since_onset_m, mem.onset_key = command, 0.0, mem.key
+                mem.command, mem.since_onset_m = command, 0.0
             else:
                 mem.since_onset_m += speed[i] * obs.dt_s
             self._follow(mem, self.estimator.estimate(obs.masks[i]))
-            out.append(self._key(mem, speed[i] * self.lookahead_s))
+            out.append(self._key(mem))
         return out
 
     def _follow(self, mem: _EgoMemory, est: RoadEstimate) -> None:
@@ -128,7 +124,7 @@ class CameraPreferences:
         bends = as_bends(quantise_curvature_1pm(k)) if self.bends else ()
         mem.key = (section_from_edge(mem.side, mem.edge_m, mem.width_m), bends)
 
-    def _key(self, mem: _EgoMemory, lookahead_m: float = 0.0) -> PreferenceKey:
+    def _key(self, mem: _EgoMemory) -> PreferenceKey:
         """The preference: the lane kept; through a commanded turn (from `turn_lead_m` before the
         junction, its distance dead-reckoned, for a quarter circle of the turn's curvature)
         `("turn", curvature)`: the model's future of the current view under the steering that

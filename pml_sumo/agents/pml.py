@@ -43,7 +43,7 @@ from pml_sumo.towns.town import Town, load_town
 from pml_sumo.utils.allocator import keep_freed_memory
 from pml_sumo.utils.ssim import references, ssim_to_references
 from pml_sumo.views.cross_section import CrossSection
-from pml_sumo.views.ego_view import EgoView, ego_view_from_description
+from pml_sumo.views.ego_view import EgoView, camera_from_card, ego_view_from_description
 from pml_sumo.views.preferences import (
     Bends,
     CrossSectionPreferences,
@@ -130,14 +130,13 @@ class PlannerConfig:
     search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
     search_stride: int = 4   # the ladder's first stride (a power of two)
     search_ends: bool = True  # the ladder's first rung holds both end candidates too
-    # preference='camera': bends estimated from the mask (False: the paper's straight road); a turn
-    # command bends the preference this sharply from `turn_lead_m` before the junction (dead-reckoned
-    # from the command's onset and the speedometer) to `turn_hold_m` past it
+    # preference='camera': bends estimated from the mask (False: the paper's straight road); through
+    # a commanded turn, from `turn_lead_m` before the junction (dead-reckoned from the command's onset
+    # and the speedometer) for a quarter circle, the model's future under the steering of this curvature
     camera_bends: bool = True
     turn_curvature_1pm: float = 1.0 / 12.0
     right_turn_curvature_1pm: float = 1.0 / 12.0
     turn_lead_m: float = 0.0
-    turn_hold_m: float = COMMAND_HOLD_M
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):
@@ -863,9 +862,7 @@ def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, prec
     card: dict[str, Any] = {}
     if model is None:
         model, card = load_forward_model(model_dir or shipped_model_dir("forward"))
-    camera = (card.get("data") or {}).get("camera")
-    view = (ego_view_from_description(None, camera) if camera
-            else EgoView(None, image_size_px=model.config.image_size_px))
+    view = camera_from_card(card, model.config.image_size_px)
     steps, period_s = _horizon_of(card.get("data") or {})
     return _camera_planner(LearnedImaginer(model, precision, device), view, steps * period_s, planner_kwargs)
 
@@ -890,9 +887,7 @@ def _camera_planner(imaginer: Imaginer, view: EgoView, horizon_s: float, planner
     """The planner with preferences from the camera (`CameraPreferences`) over `imaginer`."""
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
-                              turn_lead_m=config.turn_lead_m, turn_hold_m=config.turn_hold_m,
-                              lookahead_s=config.lookahead_s if config.lookahead_s > 0 else horizon_s,
-                              right_turn_curvature_1pm=config.right_turn_curvature_1pm)
+                              turn_lead_m=config.turn_lead_m, right_turn_curvature_1pm=config.right_turn_curvature_1pm)
     return CovertActionPlanner(imaginer, config=config, ego_view=view, horizon_s=horizon_s, camera_prefs=prefs)
 
 

@@ -155,7 +155,7 @@ class DemoCollector:
         s0 = float(rng.uniform(0.0, max(lane_len - 2.0, 0.0)))
         drive = cfg.demo_drive_m if kind == DEMO else cfg.recovery_steps * self.speed_m_s * cfg.control_period_s
         route = self.graph.random_route(rng, s0 + drive + 40.0, start_lane=lane_id)
-        path = ReferencePath.from_polyline(route.centreline_xyz)   # the route's junction commands: `_infos`
+        path = ReferencePath.from_polyline(route.centreline_xyz)
         s0 = min(s0, max(path.length_m - 30.0, 0.0))
         i = min(int(round(s0 / path.spacing_m)), len(path.s_m) - 1)
         x, y = path.xyz_m[i, :2]

@@ -25,7 +25,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import TrackVariant
-from pml_sumo.views.ego_view import EgoView
+from pml_sumo.views.ego_view import agent_view_in
 
 __all__ = ["DEFAULT_SPEED_M_S", "EgoTask", "EpisodeResult", "LoopTimings", "MaskRenderer", "Outcome",
            "OutcomeRules", "RunResult", "judge_outcomes", "run_egos", "run_episodes", "tasks_from_variants",
@@ -158,10 +158,7 @@ def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, 
     if speed_profile is not None:
         tasks = [with_speed_profile(t, speed_profile) for t in tasks]
     if renderer is None and "mask" in agent_inputs(agent):   # the agent's own camera in this town
-        view = getattr(agent, "ego_view", None)
-        view = (EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings) if view is None
-                else view.in_town(town))
-        renderer = view.render
+        renderer = agent_view_in(agent, town).render
     kwargs = dict(bicycle=bicycle, session_config=session_config, rules=rules,
                   renderer=renderer, record=record, dynamics=dynamics)
     if concurrent:

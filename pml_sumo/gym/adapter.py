@@ -21,7 +21,7 @@ import numpy as np
 from pml_sumo.driving.interface import Agent, agent_inputs, check_steering, restricted
 from pml_sumo.errors import ConfigError
 from pml_sumo.gym.env import LaneKeepingEnv
-from pml_sumo.views.ego_view import EgoView
+from pml_sumo.views.ego_view import EgoView, agent_view_in
 
 
 class AgentController:
@@ -40,10 +40,7 @@ class AgentController:
     def _view(self, core: Any) -> EgoView:
         town = core.town
         if town not in self._views:
-            v = self.agent.ego_view
-            self._views[town] = (v.in_town(core.sampler.towns[town]) if v is not None else
-                                 EgoView(core.sampler.towns[town], image_size_px=self.agent.mask_size_px,
-                                         markings=self.agent.markings))
+            self._views[town] = agent_view_in(self.agent, core.sampler.towns[town])
         return self._views[town]
 
     def observation(self, env: Any):

@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from pml_sumo.towns.pieces import base_edge_of
-from pml_sumo.towns.tracks import COMMAND_OF_DIRECTION
+from pml_sumo.towns.tracks import junction_command_of
 from pml_sumo.utils.geometry import cumulative_length_m, remove_spikes
 
 
@@ -96,9 +96,9 @@ def route_junction_commands(net: Any, route: LaneRoute) -> tuple[tuple[float, st
             conns = [c for c in from_lane.getOutgoing() if c.getViaLaneID() == lid]
         else:
             conns = [c for c in from_lane.getOutgoing() if c.getToLane().getID() == lid]
-        if not conns or len({e.getID() for e in from_lane.getEdge().getOutgoing()}) <= 1:
-            continue
-        out.append((float(route.lane_start_s_m[i]), COMMAND_OF_DIRECTION.get(conns[0].getDirection(), "straight")))
+        command = junction_command_of(conns[0]) if conns else None
+        if command is not None:
+            out.append((float(route.lane_start_s_m[i]), command))
     return tuple(out)
 
 

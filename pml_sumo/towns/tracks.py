@@ -207,14 +207,20 @@ def _junction_commands(net: Any, taken: list[tuple[str, Any]], lane_ids: list[st
     """Commands at junctions where the incoming lane's edge offers other exits."""
     out = []
     for node_id, conn in taken:
-        from_lane = conn.getFromLane()
-        exits = {e.getID() for e in from_lane.getEdge().getOutgoing()}
-        if len(exits) <= 1:
+        command = junction_command_of(conn)
+        if command is None:
             continue
         via = conn.getViaLaneID() or conn.getToLane().getID()
-        out.append(JunctionCommand(node_id, float(s_of_lane_start.get(via, 0.0)),
-                                   COMMAND_OF_DIRECTION.get(conn.getDirection(), "straight")))
+        out.append(JunctionCommand(node_id, float(s_of_lane_start.get(via, 0.0)), command))
     return out
+
+
+def junction_command_of(conn: Any) -> str | None:
+    """The route command of taking sumolib connection `conn`: 'left' / 'straight' / 'right' where
+    its incoming edge offers other exits, None where it does not (no choice, no command)."""
+    if len({e.getID() for e in conn.getFromLane().getEdge().getOutgoing()}) <= 1:
+        return None
+    return COMMAND_OF_DIRECTION.get(conn.getDirection(), "straight")
 
 
 def _int_value(value: Any, key: str, where: str) -> int:

@@ -77,6 +77,22 @@ class EgoView:
                 "town": getattr(self.town, "name", "") if self.town is not None else ""}
 
 
+def agent_view_in(agent: Any, town: Town) -> EgoView:
+    """The view an agent's masks come from in `town`: its own camera (`agent.ego_view`, its
+    training camera) there, or a default one of its `mask_size_px` and `markings`."""
+    view = getattr(agent, "ego_view", None)
+    if view is None:
+        return EgoView(town, image_size_px=agent.mask_size_px, markings=agent.markings)
+    return view.in_town(town)
+
+
+def camera_from_card(card: dict[str, Any], image_size_px: int) -> EgoView:
+    """The camera (a town-less `EgoView`) a model card's training data records, or the default
+    camera of `image_size_px` where it records none."""
+    camera = (card.get("data") or {}).get("camera")
+    return ego_view_from_description(None, camera) if camera else EgoView(None, image_size_px=image_size_px)
+
+
 def ego_view_from_description(town: Town | None, description: dict[str, Any]) -> EgoView:
     """The ego view a dataset or model card describes (`EgoView.describe()` output)."""
     d = dict(description)

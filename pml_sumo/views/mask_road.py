@@ -1,4 +1,4 @@
-"""The road ahead as the camera sees it: cross-section and curvature estimated from one road mask.
+"""The road ahead as the camera sees it: edges, width and bend estimated from one road mask.
 
 A camera agent has no map: what it knows of the road comes from its mask. Each image row of a
 pitched pinhole camera sees a ground line at one forward distance; on the rows between
@@ -21,13 +21,11 @@ import numpy as np
 
 from pml_sumo.errors import ConfigError
 
-NOMINAL_LANE_WIDTH_M = 3.5
-
 
 @dataclass(frozen=True)
 class RoadEstimate:
     """What one mask shows of the road ahead (lateral positions left positive, metres):
-    `right_m` / `left_m` the road's right and left edge at `reference_m` ahead (nan where that
+    `right_m` / `left_m` the road's right and left edge at `near_m` ahead (nan where that
     edge was not seen on enough rows), `width_m` the road's width (nan unless both were seen on
     common rows), `curvature_1pm` of the road ahead (left positive; 0 where too little was seen)
     and the rows that saw each edge."""
@@ -47,14 +45,12 @@ class RoadEstimate:
 @dataclass(frozen=True)
 class MaskRoadConfig:
     """near_m / far_m: ground distances ahead of the rear axle whose rows are read; min_rows:
-    fewer rows with an edge give no estimate; nominal_lane_width_m: lanes per road width;
-    max_curvature_1pm: estimates beyond it are clipped (a turn at a junction, not a bend)."""
+    rows an edge needs for a bend (a quadratic fit; two give a line); max_curvature_1pm:
+    estimates beyond it are clipped (a turn at a junction, not a bend)."""
 
     near_m: float = 4.0
     far_m: float = 60.0
     min_rows: int = 4
-    nominal_lane_width_m: float = NOMINAL_LANE_WIDTH_M
-    max_lanes: int = 6
     max_curvature_1pm: float = 0.08
 
     def __post_init__(self) -> None:
@@ -62,8 +58,6 @@ class MaskRoadConfig:
             raise ConfigError(f"near_m={self.near_m}, far_m={self.far_m}: need 0 < near_m < far_m")
         if self.min_rows < 3:
             raise ConfigError(f"min_rows={self.min_rows} must be >= 3 (a quadratic fit)")
-        if not 2.0 <= self.nominal_lane_width_m <= 6.0:
-            raise ConfigError(f"nominal_lane_width_m={self.nominal_lane_width_m} must lie in 2..6 m")
 
 
 class MaskRoadEstimator:
@@ -95,14 +89,13 @@ class MaskRoadEstimator:
         self.lateral_m = np.asarray(lateral)            # (R, W + 1)
         self.centre_u = int(np.argmin(np.abs(self.lateral_m[-1])))   # the column under the camera axis
 
-    def _edges(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, bool]:
+    def _edges(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per read row: right and left edge (m, nan where the run reaches the image border) of the
-        run of road holding (or nearest to) the camera axis; whether road lies beyond a gap left of it."""
+        run of road holding (or nearest to) the camera axis."""
         road = np.asarray(mask)[self.rows] > 0                    # (R, W)
         w = self.width_px
         right = np.full(len(self.rows), np.nan)
         left = np.full(len(self.rows), np.nan)
-        beyond = 0
         for i, row in enumerate(road):
             cols = np.flatnonzero(row)
             if len(cols) == 0:
@@ -117,13 +110,13 @@ class MaskRoadEstimator:
                 left[i] = self.lateral_m[i, starts[k]]
             if ends[k] < w - 1:
                 right[i] = self.lateral_m[i, ends[k] + 1]
-            beyond += k > 0
-        return right, left, self.x_m, beyond >= max(2, len(self.rows) // 4)
+        return right, left
 
     def estimate(self, mask: np.ndarray) -> RoadEstimate:
         """Edges, width and bend of the road in `mask` `(H, W)` (road > 0)."""
         cfg = self.config
-        right, left, x, _ = self._edges(mask)
+        right, left = self._edges(mask)
+        x = self.x_m
         fits, curvatures = {}, []
         for side, edge in (("right", right), ("left", left)):
             seen = np.isfinite(edge)

@@ -146,36 +146,15 @@ def quantise_curvature_1pm(curvature_1pm: float) -> float:
     return float(np.copysign(round(float(q), 6), k))
 
 
-def centreline_pose(bends: Bends, limit_1pm: float, s_m: float) -> np.ndarray:
-    """The state `(3,)` (x, y, heading) at arc length `s_m` >= 0 along the centreline of a
-    synthetic road bending as `bends` say (as `cross_section_scene` lays it out)."""
-    if s_m <= 0.0:
-        return np.zeros(3)
-    sharpest = max([abs(k) for _, k in bends] + [1e-9])
-    ds = min(BEND_STEP_M, BEND_STEP_RAD / min(sharpest, limit_1pm), s_m)
-    s = np.arange(0.0, s_m + ds / 2.0, ds)
-    kappa = np.zeros_like(s)
-    for start, k in bends:
-        kappa[s >= start] = float(np.clip(k, -limit_1pm, limit_1pm))
-    theta = np.clip(np.concatenate([[0.0], np.cumsum(kappa[:-1] * ds)]), -BEND_MAX_TURN_RAD, BEND_MAX_TURN_RAD)
-    mid = theta[:-1] + 0.5 * np.diff(theta)
-    xy = np.sum(np.column_stack([np.cos(mid), np.sin(mid)]) * ds, axis=0) if len(mid) else np.zeros(2)
-    return np.array([xy[0], xy[1], theta[-1]])
-
-
-def cross_section_view(view: Any, section: CrossSection, curvature_1pm: float | Bends = 0.0,
-                       at_m: float = 0.0) -> np.ndarray:
+def cross_section_view(view: Any, section: CrossSection, curvature_1pm: float | Bends = 0.0) -> np.ndarray:
     """The preference `(H, W)` uint8 of a cross-section: `view`'s camera at the ego lane's centre
-    on the synthetic road, straight or bent with `curvature_1pm` (see `cross_section_scene`), at
-    arc length `at_m` along it (heading along the lane there); cached per camera, classes,
-    cross-section, bends and place."""
-    bends = as_bends(curvature_1pm)
-    key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section, bends,
-           round(float(at_m), 2))
+    on the synthetic road, straight or bent with `curvature_1pm` (see `cross_section_scene`;
+    cached per camera, classes, cross-section and bends)."""
+    key = (tuple(sorted((k, str(v)) for k, v in view.describe().items() if k != "town")), section,
+           as_bends(curvature_1pm))
     if key not in _SECTION_VIEWS:
         scene = cross_section_scene(section, curvature_1pm=curvature_1pm)
-        pose = centreline_pose(bends, bend_limit_1pm(section), float(at_m)) if bends else np.array([at_m, 0.0, 0.0])
-        _SECTION_VIEWS[key] = view.render_scene(scene, pose[None])[0]
+        _SECTION_VIEWS[key] = view.render_scene(scene, np.zeros((1, 3)))[0]
     return _SECTION_VIEWS[key]
 
 
