@@ -55,28 +55,41 @@ def _bits(x: torch.Tensor) -> Any:
     return x.view(torch.int16).numpy()
 
 
-def _onednn_args(conv: nn.Conv2d) -> tuple[torch.Tensor, list[int], list[int], list[int]]:
-    """conv's weight in oneDNN's blocked layout with its padding, stride and dilation as lists:
-    reordered once and kept on the module (re-made if the weight changes) instead of at every
-    call, which at one ego's batch costs about as much as the convolution itself. (The model's
-    weights are fixed: an in-place change to one is not seen.)"""
+def _onednn_args(conv: nn.Conv2d, x: torch.Tensor) -> tuple[torch.Tensor, list[int], list[int], list[int]]:
+    """conv's weight in oneDNN's blocked layout for inputs of x's shape, with its padding, stride
+    and dilation as lists: reordered once per input shape and kept on the module (re-made if the
+    weight changes) instead of at every call, which at one ego's batch costs about as much as the
+    convolution itself. The layout oneDNN wants depends on the input's shape (on AVX2 a batch of
+    21 takes another block size than a batch of 1): a weight packed for another shape is reordered
+    again inside every call, 14 ms for a 128 x 128 x 3 x 3 kernel there. (The model's weights are
+    fixed: an in-place change to one is not seen.)"""
     w = conv.weight
     key = (w.data_ptr(), w.dtype, w.shape)
     cached = conv.__dict__.get("_onednn_cache")
     if cached is None or cached[0] != key:
+        cached = (key, {})
+        conv.__dict__["_onednn_cache"] = cached
+    by_shape = cached[1]
+    shape = tuple(x.shape)
+    args = by_shape.get(shape)
+    if args is None:
+        if len(by_shape) >= PACKED_SHAPES_KEPT:
+            by_shape.clear()
         padding, stride, dilation = list(conv.padding), list(conv.stride), list(conv.dilation)
         packed = (torch._C._nn.mkldnn_reorder_conv2d_weight(w.detach().to_mkldnn(), padding, stride, dilation,
-                                                             conv.groups) if _PACKED else w)
-        cached = (key, (packed, padding, stride, dilation))
-        conv.__dict__["_onednn_cache"] = cached
-    return cached[1]
+                                                             conv.groups, list(shape)) if _PACKED else w)
+        args = by_shape[shape] = (packed, padding, stride, dilation)
+    return args
+
+
+PACKED_SHAPES_KEPT = 32   # input shapes per convolution whose packed weights are kept (batch sizes seen)
 
 
 def conv_plain(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
     """conv(x), through oneDNN with the kept weight where it runs."""
     if not _fusable(x):
         return conv(x)
-    w, padding, stride, dilation = _onednn_args(conv)
+    w, padding, stride, dilation = _onednn_args(conv, x)
     return torch.ops.mkldnn._convolution_pointwise(x, w, conv.bias, padding, stride, dilation, conv.groups,
                                                    "none", [], "")
 
@@ -85,7 +98,7 @@ def conv_relu(conv: nn.Conv2d, x: torch.Tensor) -> torch.Tensor:
     """relu(conv(x)), the ReLU inside the convolution where oneDNN runs it."""
     if not _fusable(x):
         return F.relu(conv(x))
-    w, padding, stride, dilation = _onednn_args(conv)
+    w, padding, stride, dilation = _onednn_args(conv, x)
     return torch.ops.mkldnn._convolution_pointwise(x, w, conv.bias, padding, stride, dilation, conv.groups,
                                                    "relu", [], "")
 
@@ -94,7 +107,7 @@ def conv_add_(out: torch.Tensor, conv: nn.Conv2d, x: torch.Tensor) -> torch.Tens
     """out += conv(x) in place (a sum post-op where oneDNN runs it); out has conv(x)'s shape."""
     if not _fusable(x) or out.dtype != x.dtype or not out.is_contiguous(memory_format=torch.channels_last):
         return out.add_(conv(x))
-    w, padding, stride, dilation = _onednn_args(conv)
+    w, padding, stride, dilation = _onednn_args(conv, x)
     return torch.ops.mkldnn._convolution_pointwise_.binary(
         out, x, w, conv.bias, padding, stride, dilation, conv.groups, "add", None, None, [], None)
 
