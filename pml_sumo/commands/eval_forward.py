@@ -9,7 +9,7 @@ import pandas as pd
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import update_card
-from pml_sumo.models.loading import SHIPPED_KINDS, load_forward_model, shipped_model_dir
+from pml_sumo.models.loading import checkpoint_dir, load_forward_model
 from pml_sumo.training.evaluate_forward import (
     evaluate_forward,
     expand_datasets,
@@ -86,12 +86,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _model_dir(value: Path) -> Path:
     """A checkpoint folder, or the folder of the shipped model named `value`."""
-    if str(value) in SHIPPED_KINDS:
-        return shipped_model_dir(str(value))
-    if not (value / "card.json").is_file():
-        raise ConfigError(f"--model {value} is neither a checkpoint folder (with card.json) nor a shipped model "
-                          f"({', '.join(k for k in SHIPPED_KINDS if k.startswith('forward'))})")
-    return value
+    return checkpoint_dir(value, "--model")
 
 
 def _model_label(model_dir: Path, sep: str) -> str:

@@ -21,6 +21,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="architecture preset: cpu (64 px, width 0.5) or paper (160 px, width 1)")
     parser.add_argument("--image-size", type=int, default=None, help="input size in pixels (overrides preset)")
     parser.add_argument("--width", type=float, default=None, help="filter width multiplier (overrides preset)")
+    parser.add_argument("--up-filters", type=_filters, default=None,
+                        help="decoder filter counts before --width, comma-separated (preset: 256,128,64,32); "
+                             "fewer make every imagined future cheaper")
+    parser.add_argument("--distill-from", default="", metavar="MODEL",
+                        help="a trained forward model (shipped name such as `forward`, or a checkpoint folder) "
+                             "whose predictions the loss also matches (distillation)")
+    parser.add_argument("--distill-weight", type=float, default=None,
+                        help="weight of the teacher's predictions in the loss (default 0.5 with --distill-from)")
+    parser.add_argument("--init-from", default="", metavar="MODEL",
+                        help="start from this model's tensors wherever name and shape agree (e.g. the encoder)")
     parser.add_argument("--epochs", type=int, default=10)
     parser.add_argument("--batch-size", type=int, default=128)
     parser.add_argument("--lr", type=float, default=1e-4)
@@ -37,6 +47,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
 
 
+def _filters(text: str) -> tuple[int, ...]:
+    try:
+        values = tuple(int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of filter counts, e.g. 128,64,32,16")
+    if not values or min(values) < 1:
+        raise argparse.ArgumentTypeError(f"filter counts {text!r} must be positive integers")
+    return values
+
+
 def run(args: argparse.Namespace) -> int:
     check_output_dir(args.out, "--out")
 
@@ -45,9 +65,13 @@ def run(args: argparse.Namespace) -> int:
         model_cfg = replace(model_cfg, image_size_px=args.image_size)
     if args.width is not None:
         model_cfg = replace(model_cfg, width=args.width)
+    if args.up_filters is not None:
+        model_cfg = replace(model_cfg, up_filters=args.up_filters)
+    distill_weight = args.distill_weight if args.distill_weight is not None else (0.5 if args.distill_from else 0.0)
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, loss=args.loss,
                       seed=args.seed, threads=args.threads,
-                      precision=args.precision, lr_schedule=args.lr_schedule)
+                      precision=args.precision, lr_schedule=args.lr_schedule, distill_from=args.distill_from,
+                      distill_weight=distill_weight, init_from=args.init_from)
     result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]),
                           force_resume=args.force_resume)
     last = result["history"][-1]

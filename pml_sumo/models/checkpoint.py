@@ -205,7 +205,7 @@ def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
 
 # training options added after cards were first written: left out of a run's inputs at these
 # values, so that runs from before them still resume
-LATER_OPTION_DEFAULTS = {"lr_schedule": "constant"}
+LATER_OPTION_DEFAULTS = {"lr_schedule": "constant", "distill_from": "", "distill_weight": 0.0, "init_from": ""}
 
 
 def resume_inputs(fingerprint: str, cfg: Any) -> dict[str, Any]:

@@ -28,6 +28,17 @@ def shipped_model_dir(kind: str = "forward") -> Path:
     return SHIPPED_ROOT / kind
 
 
+def checkpoint_dir(value: str | Path, option: str = "--model", kind_prefix: str = "forward") -> Path:
+    """A checkpoint folder, or the folder of the shipped model named `value` (`forward`, ...)."""
+    if str(value) in SHIPPED_KINDS:
+        return shipped_model_dir(str(value))
+    path = Path(value)
+    if not (path / "card.json").is_file():
+        raise ConfigError(f"{option} {value} is neither a checkpoint folder (with card.json) nor a shipped model "
+                          f"({', '.join(k for k in SHIPPED_KINDS if k.startswith(kind_prefix))})")
+    return path
+
+
 def build_forward_model(config: dict[str, Any]) -> ForwardModel:
     return ForwardModel(ForwardModelConfig.from_dict(config))
 

@@ -19,7 +19,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
-from pml_sumo.models.loading import load_forward_model
+from pml_sumo.models.loading import checkpoint_dir, load_forward_model
 from pml_sumo.models.precision import check_precision_name, onednn_trains, resolve_precision
 from pml_sumo.plots.training_curves import plot_forward_history as plot_history
 from pml_sumo.training.metrics import forward_metrics
@@ -55,8 +55,17 @@ class TrainConfig:
     threads: int = 0  # 0: all cores
     precision: str = "auto"  # "auto": bf16 autocast where the CPU runs bf16 natively (AMX / AVX512-BF16), else fp32
     lr_schedule: str = "constant"  # or "cosine" over `epochs` (see `scheduled_lr`)
+    # distillation: the loss is (1 - w) * loss(pred, true future) + w * loss(pred, teacher's future),
+    # the teacher a trained forward model (a shipped name or a checkpoint folder); init_from: start
+    # from a trained model's tensors wherever name and shape agree (the encoder of a smaller decoder)
+    distill_from: str = ""
+    distill_weight: float = 0.0
+    init_from: str = ""
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.distill_weight <= 1.0 or (self.distill_weight > 0) != bool(self.distill_from):
+            raise ConfigError(f"distill_weight={self.distill_weight!r} must lie in [0, 1], above 0 exactly when "
+                              f"distill_from names a teacher (distill_from={self.distill_from!r})")
         if self.lr_schedule not in LR_SCHEDULES:
             raise ConfigError(f"lr_schedule {self.lr_schedule!r} is not one of {list(LR_SCHEDULES)}")
         check_precision_name(self.precision)
@@ -64,6 +73,37 @@ class TrainConfig:
             raise ConfigError(f"loss {self.loss!r} is not one of {list(LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
             raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) must be positive")
+
+
+def _teacher_size(cfg: TrainConfig, model_cfg: ForwardModelConfig) -> int:
+    if not cfg.distill_from:
+        return model_cfg.image_size_px
+    card = json.loads((checkpoint_dir(cfg.distill_from, "distill_from") / "card.json").read_text())
+    return int(card.get("config", {}).get("image_size_px", -1))
+
+
+def _teacher(cfg: TrainConfig) -> Any:
+    """The distillation teacher as a fast fp32 inference model (or None)."""
+    if not cfg.distill_from:
+        return None
+    from pml_sumo.models.inference import InferenceForwardModel
+
+    teacher, _ = load_forward_model(checkpoint_dir(cfg.distill_from, "distill_from"))
+    return InferenceForwardModel(teacher, torch.float32)
+
+
+def _initialised(model: ForwardModel, cfg: TrainConfig) -> ForwardModel:
+    """model with the tensors of `cfg.init_from` wherever name and shape agree (at least one)."""
+    if not cfg.init_from:
+        return model
+    source, _ = load_forward_model(checkpoint_dir(cfg.init_from, "init_from"))
+    theirs = source.state_dict()
+    ours = model.state_dict()
+    shared = {k: v for k, v in theirs.items() if k in ours and ours[k].shape == v.shape}
+    if not shared:
+        raise ConfigError(f"init_from {cfg.init_from!r} shares no tensor of equal name and shape with this model")
+    model.load_state_dict({**ours, **shared})
+    return model
 
 
 def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
@@ -107,7 +147,11 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
     last = out_dir / "last"
     fingerprint = dataset_fingerprint(data_dir)
     inputs = resume_inputs(fingerprint, cfg)
-    model, opt, history, previous = resume_or_start(last, lambda: ForwardModel(model_cfg), load_forward_model,
+    if model_cfg.image_size_px != (teacher_size := _teacher_size(cfg, model_cfg)):
+        raise ConfigError(f"distill_from {cfg.distill_from!r} takes {teacher_size} px masks, the model {model_cfg.image_size_px} px")
+    teacher = _teacher(cfg)
+    model, opt, history, previous = resume_or_start(last, lambda: _initialised(ForwardModel(model_cfg), cfg),
+                                                    load_forward_model,
                                                     model_cfg.to_dict(), cfg.lr, inputs, force_resume)
     start_epoch = len(history)
     if previous is not None and progress:
@@ -135,6 +179,10 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
                 pred = model(o, a)
             loss = loss_fn(pred.float(), f, cfg)
+            if teacher is not None:
+                with torch.inference_mode():
+                    taught = teacher(o, a)
+                loss = (1.0 - cfg.distill_weight) * loss + cfg.distill_weight * loss_fn(pred.float(), taught.clone(), cfg)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
