@@ -20,7 +20,8 @@ import numpy as np
 
 
 def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
-                    offset_step_m: float = 8.0, device: str = "cpu") -> list:
+                    offset_step_m: float = 8.0, device: str = "cpu",
+                    agent_options: tuple[tuple[str, object], ...] = ()) -> list:
     """`n_egos` scenarios: `n_sessions` copies (seeds) of `n_egos / n_sessions` distinct starts."""
     from pml_sumo.eval.plan import MIN_START_GAP_M
     from pml_sumo.eval.scenario import Scenario
@@ -43,9 +44,34 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
     if len(starts) < per_session:
         raise SystemExit(f"{town_name} offers only {len(starts)} distinct starts; need "
                          f"{per_session} per session (use more workers or another town)")
-    options = (("device", device),) if device != "cpu" else ()
+    options = ((("device", device),) if device != "cpu" else ()) + tuple(agent_options)
     return [Scenario(town_name, t, lane, agent, seed=s, start_offset_m=off, agent_options=options)
             for s in range(n_sessions) for t, lane, off in starts[:per_session]]
+
+
+def agent_option(text: str) -> tuple[str, object]:
+    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`)."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    for cast in (int, float):
+        try:
+            return key, cast(value)
+        except ValueError:
+            pass
+    return key, value
+
+
+def numeric_header(options: dict) -> str:
+    """The numeric path a learned agent takes with these options, and what the CPU can do."""
+    import torch
+
+    from pml_sumo.models.precision import numeric_support, resolve_precision
+
+    asked = str(options.get("precision", "auto"))
+    return (f"numeric path of learned agents: {resolve_precision(asked)} (asked {asked}); CPU "
+            f"{numeric_support().label()}; torch {torch.__version__}; options "
+            + (", ".join(f"{k}={v}" for k, v in options.items()) or "none"))
 
 
 def run_once(backend: str, scenarios: list, workers: int, show_profile: bool = False) -> dict:
@@ -79,10 +105,14 @@ def main() -> None:
     p.add_argument("--backend", choices=("local", "ray", "both"), default="both")
     p.add_argument("--profile", action="store_true", help="print where the workers' time went")
     p.add_argument("--device", default="cpu", help="where a learned planner imagines (cuda where torch sees a GPU)")
+    p.add_argument("--agent-option", action="append", type=agent_option, default=[], metavar="KEY=VALUE",
+                   help="keyword argument for the agent (repeatable), e.g. precision=fp32")
     args = p.parse_args()
-    scenarios = bench_scenarios(args.town, args.egos, args.workers, args.agent, device=args.device)
+    scenarios = bench_scenarios(args.town, args.egos, args.workers, args.agent, device=args.device,
+                                agent_options=tuple(args.agent_option))
     print(f"{len(scenarios)} egos ({args.agent}) in {args.town}: {args.workers} workers x "
           f"{len(scenarios) // args.workers} egos per SUMO session, all concurrent")
+    print(numeric_header(dict(args.agent_option)))
     backends = ("local", "ray") if args.backend == "both" else (args.backend,)
     for backend in backends:
         r = run_once(backend, scenarios, args.workers, args.profile)

@@ -22,6 +22,7 @@ only where the CPU runs bf16 natively (elsewhere it would time an emulation).
 from __future__ import annotations
 
 import argparse
+import inspect
 from typing import Callable
 
 import numpy as np
@@ -30,16 +31,17 @@ from _timing import median_ms  # benchmarks/ is on the path when run as a script
 from torch import nn
 from torch.utils._python_dispatch import TorchDispatchMode
 
-from pml_sumo.agents.base import Observation, TrackInfo
+from pml_sumo.agents.base import Observation, TrackInfo, agent_entry, make_agent
 from pml_sumo.agents.pml import ROUTE_PLANNER, TUNED_PLANNER, CovertActionPlanner, LearnedImaginer, PlannerConfig
 from pml_sumo.driving.dynamics import BicycleConfig
+from pml_sumo.driving.interface import agent_inputs, restricted
 from pml_sumo.driving.reference import ReferencePath
 from pml_sumo.models.forward import PRESETS, ForwardModel
 from pml_sumo.models.inference import InferenceForwardModel, conv_relu
 from pml_sumo.models.precision import PRECISIONS, numeric_support, resolve_precision, torch_dtype
 from pml_sumo.towns.town import load_town
 from pml_sumo.utils.ssim import ssim_batch
-from pml_sumo.views.ego_view import EgoView
+from pml_sumo.views.ego_view import EgoView, agent_view_in
 
 
 def main() -> None:
@@ -48,6 +50,12 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=20)
     ap.add_argument("--precision", choices=PRECISIONS, default="auto",
                     help="the inference model's and planners' arithmetic (default auto)")
+    ap.add_argument("--agent", action="append", default=None, metavar="NAME",
+                    help="registered agents whose whole act() is timed on their own inputs (repeatable; "
+                         "default: pml, the default agent)")
+    ap.add_argument("--agent-option", action="append", type=agent_option, default=[], metavar="KEY=VALUE",
+                    help="keyword argument for every --agent (repeatable), e.g. search=ladder")
+    ap.add_argument("--agents-only", action="store_true", help="time only the registered agents")
     args = ap.parse_args()
     precision = resolve_precision(args.precision)
     dtype = torch_dtype(precision)
@@ -57,6 +65,9 @@ def main() -> None:
     cands = torch.linspace(-1, 1, 21)
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, K = {len(cands)} candidates, one ego; "
           f"numeric path {precision} (asked {args.precision}); CPU {support.label()}")
+    if args.agents_only:
+        print_agent_decisions(args.agent or ["pml"], dict(args.agent_option), args.repeats, precision, support)
+        return
     print(f"{'model':8s} {'naive loop':>11s} {'batched fp32':>13s} {'autocast bf16':>14s} "
           f"{'inference ' + precision:>15s}   ratios vs naive")
     planners = {}
@@ -128,6 +139,49 @@ def main() -> None:
                       f"x{times['all', s] / times['ladder', s]:.2f}" for s in styles)))
 
     print_call_floor(planners["cpu"][0], dtype)
+    print_agent_decisions(args.agent or ["pml"], dict(args.agent_option), args.repeats, precision, support)
+
+
+def agent_option(text: str) -> tuple[str, object]:
+    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`)."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    for cast in (int, float):
+        try:
+            return key, cast(value)
+        except ValueError:
+            pass
+    return key, value
+
+
+def print_agent_decisions(names: list[str], options: dict[str, object], repeats: int, precision: str,
+                          support: object) -> None:
+    """Whole act() of registered agents on one ego of village B (60 m in, 30 km/h), each fed what it
+    declares (`restricted`) with masks from its own camera: the decision a user's agent makes."""
+    town = load_town("village")
+    variant = town.variant("B", 0)
+    path = ReferencePath.from_polyline(variant.centreline_xyz)
+    i = int(60.0 / path.spacing_m)
+    state = np.array([[path.xyz_m[i, 0], path.xyz_m[i, 1], path.heading_rad[i], 30 / 3.6]])
+    opts = {"precision": precision, **options}
+    label = ", ".join(f"{k}={v}" for k, v in opts.items())
+    print(f"registered agents, whole act() on their own inputs, one ego (village B, 60 m in), "
+          f"{torch.get_num_threads()} threads, CPU {support.label()}, options {label}:")
+    for name in names:
+        takes = inspect.signature(agent_entry(name).factory).parameters
+        kwargs = {k: v for k, v in opts.items() if k != "precision" or "precision" in takes}
+        if "town" in takes:                          # a privileged agent, built from the map
+            kwargs.setdefault("town", town)
+        agent = make_agent(name, **kwargs)
+        agent.reset(1)
+        masks = agent_view_in(agent, town).render(state) if agent.needs_masks else None
+        obs = Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
+                          (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(), masks=masks)
+        seen = restricted(obs, agent_inputs(agent))
+        with torch.inference_mode():
+            ms = median_ms(lambda: agent.act(seen), max(5, repeats))
+        print(f"  {name:14s} {ms:7.1f} ms per decision ({', '.join(sorted(agent_inputs(agent)))})")
 
 
 class _CountedOperations(TorchDispatchMode):
