@@ -89,12 +89,12 @@ def build_lane_width_copy(town: Town, lane_width_m: float, folder: Path | None =
     with tempfile.TemporaryDirectory(prefix="pml_sumo_width_") as tmp:
         edg = Path(tmp) / f"{name}.edg.xml"
         edg.write_text(new_edges, encoding="utf-8")
-        args = ["--node-files", str(nodes), "--edge-files", str(edg),
+        args = ["--node-files", str(Path(nodes).resolve()), "--edge-files", str(edg),
                 "--default.lanewidth", f"{lane_width_m:.3f}"]
         cons = src / f"{town.name}.con.xml"
         if cons.is_file():
-            args += ["--connection-files", str(cons)]
-        run_netconvert(args + NETCONVERT_OPTIONS, net)
+            args += ["--connection-files", str(cons.resolve())]
+        run_netconvert(args + NETCONVERT_OPTIONS, net)   # netconvert runs in net's folder: absolute inputs
     for ext in (".poly.xml", ".tracks.yaml"):
         if (src / f"{town.name}{ext}").is_file():
             _atomic_copy(src / f"{town.name}{ext}", out / f"{name}{ext}")

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T00:46:12.936881+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-18T15:29:34.927783+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/bridges/bridges.nod.xml"/>
-        <edge-files value="/work/main/networks/bridges/bridges.edg.xml"/>
+        <node-files value="bridges.nod.xml"/>
+        <edge-files value="bridges.edg.xml"/>
     </input>
 
     <output>
         <write-license value="false"/>
-        <output-file value="/work/main/networks/bridges/bridges.net.xml.fu54pica.tmp"/>
+        <output-file value="bridges.net.xml.y93ollvv.tmp"/>
         <output.street-names value="false"/>
     </output>
 

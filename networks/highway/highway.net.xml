@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T00:46:12.430517+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-18T15:29:26.923681+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/highway/highway.nod.xml"/>
-        <edge-files value="/work/main/networks/highway/highway.edg.xml"/>
+        <node-files value="highway.nod.xml"/>
+        <edge-files value="highway.edg.xml"/>
     </input>
 
     <output>
         <write-license value="false"/>
-        <output-file value="/work/main/networks/highway/highway.net.xml.cop31cy4.tmp"/>
+        <output-file value="highway.net.xml.bco6kfdn.tmp"/>
         <output.street-names value="false"/>
     </output>
 

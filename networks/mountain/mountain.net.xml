@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T00:46:12.692162+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-18T15:29:31.081390+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/mountain/mountain.nod.xml"/>
-        <edge-files value="/work/main/networks/mountain/mountain.edg.xml"/>
+        <node-files value="mountain.nod.xml"/>
+        <edge-files value="mountain.edg.xml"/>
     </input>
 
     <output>
         <write-license value="false"/>
-        <output-file value="/work/main/networks/mountain/mountain.net.xml.kxgsfq0h.tmp"/>
+        <output-file value="mountain.net.xml.58iqqp2h.tmp"/>
         <output.street-names value="false"/>
     </output>
 

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14T00:46:13.110549+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-18T15:29:38.518270+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/village/village.nod.xml"/>
-        <edge-files value="/work/main/networks/village/village.edg.xml"/>
+        <node-files value="village.nod.xml"/>
+        <edge-files value="village.edg.xml"/>
     </input>
 
     <output>
         <write-license value="false"/>
-        <output-file value="/work/main/networks/village/village.net.xml.t1_t_9v1.tmp"/>
+        <output-file value="village.net.xml.yye0c2dd.tmp"/>
         <output.street-names value="false"/>
     </output>
 

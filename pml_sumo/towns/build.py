@@ -40,15 +40,18 @@ def find_sumo_binary(name: str) -> str:
 
 
 def run_netconvert(args: list[str], output_path: Path) -> Path:
-    """Run netconvert writing `output_path` atomically; raise NetworkBuildError with its message."""
+    """Run netconvert writing `output_path` atomically; raise NetworkBuildError with its message.
+
+    netconvert runs in the output's folder and is told the output by its name, so the options it
+    records in the net's header hold no absolute path of this machine where `args` hold none."""
     output_path = Path(output_path)
     output_path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp_name = tempfile.mkstemp(prefix=output_path.name + ".", suffix=".tmp", dir=output_path.parent)
     os.close(fd)
     tmp = Path(tmp_name)
-    cmd = [find_sumo_binary("netconvert"), *args, "--output-file", str(tmp)]
+    cmd = [find_sumo_binary("netconvert"), *args, "--output-file", tmp.name]
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True)
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp.parent)
         if proc.returncode != 0 or not tmp.exists() or tmp.stat().st_size == 0:
             message = (proc.stderr or proc.stdout).strip()
             raise NetworkBuildError(f"netconvert failed for {output_path.name} (exit {proc.returncode}): {message}")
@@ -67,8 +70,13 @@ def build_from_sources(source_dir: Path, name: str, output_dir: Path | None = No
     for required in (nodes, edges):
         if not required.exists():
             raise NetworkBuildError(f"missing network source {required}")
-    args = ["--node-files", str(nodes), "--edge-files", str(edges)]
-    if cons.exists():
-        args += ["--connection-files", str(cons)]
     out = Path(output_dir or source_dir) / f"{name}.net.xml"
+    out.parent.mkdir(parents=True, exist_ok=True)
+
+    def relative(path: Path) -> str:     # from the folder netconvert runs in (the output's)
+        return os.path.relpath(path.resolve(), out.parent.resolve())
+
+    args = ["--node-files", relative(nodes), "--edge-files", relative(edges)]
+    if cons.exists():
+        args += ["--connection-files", relative(cons)]
     return run_netconvert(args + NETCONVERT_OPTIONS, out)
