@@ -1,21 +1,29 @@
 """A results folder belongs to one run at a time: `OUT/.lock` names its pid, host and command.
 
-The lock file is created exclusively (`O_EXCL`). A second run on the folder is refused with the
-holder named; a lock left by a process that no longer exists on this host is stale and taken over.
+The lock is an exclusive `fcntl.flock` on `OUT/.lock`, held for the run's lifetime: it is atomic
+and the kernel drops it when the holding process dies, so a lock file left by a dead process is
+simply taken (no read-unlink-create race). A second run on the folder is refused with the holder
+named. After taking the lock the file is checked to still be the one at the path (a holder that
+released meanwhile unlinks it), else the take is retried. A record naming a live process of this
+host that holds no flock (a run of an older version) or another host's run is respected too.
 """
 from __future__ import annotations
 
+import errno
+import fcntl
 import json
 import os
 import socket
+import stat
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from pml_sumo.errors import LockedError
+from pml_sumo.errors import ConfigError, LockedError
 
 LOCK_FILE = ".lock"
+_RECORD_WAIT_S = 1.0   # how long a refused run waits for a new holder to write its record
 
 
 def _alive(pid: int) -> bool:
@@ -37,6 +45,7 @@ class RunLock:
         self.path = self.folder / LOCK_FILE
         self.held = False
         self.created = False
+        self._fd: int | None = None
 
     def _record(self) -> dict[str, Any]:
         return {"pid": os.getpid(), "host": socket.gethostname(),
@@ -53,28 +62,70 @@ class RunLock:
             return {}
         return data if isinstance(data, dict) else {}
 
+    def _open(self) -> int:
+        """The lock file's descriptor (created if missing); a symlink or a non-file is refused."""
+        try:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o644)
+        except OSError as exc:
+            if exc.errno == errno.ELOOP:
+                raise ConfigError(f"{self.path} is a symlink, not a lock file; remove it "
+                                  "(or choose another folder)") from None
+            if exc.errno == errno.EISDIR:
+                raise ConfigError(f"{self.path} is a directory, not a lock file; remove it "
+                                  "(or choose another folder)") from None
+            raise ConfigError(f"cannot open the lock file {self.path}: {exc.strerror}") from None
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            os.close(fd)
+            raise ConfigError(f"{self.path} is not a regular file, not a lock file; remove it "
+                              "(or choose another folder)")
+        return fd
+
+    def _same_file(self, fd: int) -> bool:
+        try:
+            st = os.stat(self.path, follow_symlinks=False)
+        except FileNotFoundError:
+            return False
+        here = os.fstat(fd)
+        return (st.st_dev, st.st_ino) == (here.st_dev, here.st_ino)
+
     def acquire(self) -> RunLock:
         self.created = not self.folder.exists()
         self.folder.mkdir(parents=True, exist_ok=True)
-        for _ in range(3):
+        for _ in range(50):
+            fd = self._open()
             try:
-                fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-            except FileExistsError:
-                held = self.holder()
-                if held is None:
-                    continue  # released meanwhile
-                if self._is_live(held):
-                    raise LockedError(f"{self.folder} is in use by pid {held.get('pid')} on host "
-                                      f"{held.get('host')} since {held.get('started')} "
-                                      f"({held.get('command', '')!s:.80}); wait for that run to finish or "
-                                      f"choose another folder") from None
-                self.path.unlink(missing_ok=True)   # stale: its process is gone
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                os.close(fd)
+                self._refuse(self._record_of_holder())
+            if not self._same_file(fd):   # its holder released (unlinked) it meanwhile: take the new one
+                os.close(fd)
                 continue
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                json.dump(self._record(), fh)
+            held = self.holder()
+            if held and self._is_live(held):   # a live run that holds no flock (an older version)
+                os.close(fd)
+                self._refuse(held)
+            os.ftruncate(fd, 0)
+            os.pwrite(fd, json.dumps(self._record()).encode("utf-8"), 0)
+            self._fd = fd
             self.held = True
             return self
-        raise LockedError(f"{self.folder}: could not take {self.path} (another run keeps taking it)")
+        raise LockedError(f"{self.folder}: could not take {self.path} (other runs keep taking and releasing it)")
+
+    def _record_of_holder(self) -> dict[str, Any]:
+        """The flock holder's record; waits briefly for one that has not written it yet."""
+        t_end = time.monotonic() + _RECORD_WAIT_S
+        while True:
+            held = self.holder()
+            if held or time.monotonic() > t_end:
+                return held or {}
+            time.sleep(0.02)
+
+    def _refuse(self, held: dict[str, Any]) -> None:
+        raise LockedError(f"{self.folder} is in use by pid {held.get('pid')} on host "
+                          f"{held.get('host')} since {held.get('started')} "
+                          f"({held.get('command', '')!s:.80}); wait for that run to finish or "
+                          f"choose another folder") from None
 
     @staticmethod
     def _is_live(held: dict[str, Any]) -> bool:
@@ -86,10 +137,11 @@ class RunLock:
         return pid != os.getpid() and _alive(pid)
 
     def release(self) -> None:
-        if self.held:
-            held = self.holder()
-            if held and held.get("pid") == os.getpid():
-                self.path.unlink(missing_ok=True)
+        if self.held and self._fd is not None:
+            if self._same_file(self._fd):
+                self.path.unlink(missing_ok=True)   # unlinked while still held: no one takes a dead file
+            os.close(self._fd)
+            self._fd = None
             self.held = False
             if self.created and not any(self.folder.iterdir()):
                 self.folder.rmdir()   # a run that failed before writing anything leaves no folder
