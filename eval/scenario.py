@@ -20,7 +20,6 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
-import yaml
 from pml_sumo.eval.towns import can_change_lane_width, get_town
 
 from pml_sumo.driving.motion import DYNAMICS
@@ -28,6 +27,7 @@ from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import DEFAULT_HEADING_MAX_DEG, DEFAULT_LATERAL_MAX_M, START_MODES, StartSpread, start_errors
 from pml_sumo.errors import ConfigError, UnknownTownError
 from pml_sumo.towns.town import Town
+from pml_sumo.utils.data_yaml import load_yaml_data
 
 SUITES = ("lane", "corl2017")
 MATRIX_SUITES = ("lane", "corl2017", "robustness")
@@ -480,12 +480,9 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
 def load_matrix_config(path: str | Path) -> Matrix:
     """Read a YAML matrix config (see `matrix_from_dict`)."""
     path = Path(path)
-    if not path.is_file():
+    if not path.exists():
         raise ConfigError(f"matrix config {path} does not exist")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"matrix config {path} is not valid YAML: {exc}") from exc
+    data = load_yaml_data(path, ConfigError, "matrix config") or {}
     _refuse_code(data, path)
     return matrix_from_dict(data, str(path))
 

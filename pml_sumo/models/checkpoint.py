@@ -1,12 +1,16 @@
 """Checkpoints: weights as safetensors plus a JSON card (config, data, metrics, command, revision).
 
 Loading rebuilds the model from the card's config, then checks the card against the weights
-(sha256, tensor names and shapes) and refuses any mismatch; nothing is ever unpickled.
+(file kind and size, sha256, tensor names and shapes) and refuses any mismatch; nothing is ever
+unpickled. The weights must be a regular file of the size the card records (`weights_bytes`;
+cards written before it: at most `MAX_WEIGHTS_BYTES`), so that hashing always ends.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import os
+import stat
 import sys
 from dataclasses import asdict
 from pathlib import Path
@@ -22,6 +26,8 @@ from pml_sumo.utils.provenance import code_revision, file_sha256  # noqa: F401  
 
 WEIGHTS_FILE = "model.safetensors"
 CARD_FILE = "card.json"
+MAX_WEIGHTS_BYTES = 4 << 30   # weights of a card without `weights_bytes`: larger is refused unread
+WEIGHT_KEYS = ("model_type", "config", "tensors", "weights_sha256", "weights_bytes")   # describe the weights
 
 
 def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, config: dict[str, Any],
@@ -38,6 +44,7 @@ def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, conf
         "config": config,
         "tensors": {k: list(v.shape) for k, v in state.items()},
         "weights_sha256": file_sha256(out / WEIGHTS_FILE),
+        "weights_bytes": (out / WEIGHTS_FILE).stat().st_size,
         "code_revision": code_revision(),
         "command": card.pop("command", " ".join(sys.argv)),
         **card,
@@ -72,6 +79,9 @@ def read_card(ckpt_dir: str | Path) -> dict[str, Any]:
                                   "tensors, weights_sha256)")
         if not isinstance(card[key], kind):
             raise CheckpointError(f"model card {path}: {key} {card[key]!r} must be a JSON {kind.__name__}")
+    size = card.get("weights_bytes")
+    if size is not None and (isinstance(size, bool) or not isinstance(size, int) or size < 0):
+        raise CheckpointError(f"model card {path}: weights_bytes {size!r} must be a whole number of bytes >= 0")
     if "history" in card and not (isinstance(card["history"], list)
                                   and all(isinstance(h, dict) for h in card["history"])):
         raise CheckpointError(f"model card {path}: history must be a list of per-epoch objects")
@@ -81,7 +91,7 @@ def read_card(ckpt_dir: str | Path) -> dict[str, Any]:
 def update_card(ckpt_dir: str | Path, fields: dict[str, Any]) -> None:
     """Add or replace top-level fields of a card (weights untouched; their sha256 still checks)."""
     card = read_card(ckpt_dir)
-    for protected in ("model_type", "config", "tensors", "weights_sha256"):
+    for protected in WEIGHT_KEYS:
         if protected in fields:
             raise CheckpointError(f"card field {protected!r} describes the weights and cannot be updated")
     card.update(fields)
@@ -99,9 +109,7 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
     if card.get("model_type") != model_type:
         raise CheckpointError(f"checkpoint {ckpt} holds a {card.get('model_type')!r} model, expected {model_type!r}")
     weights = ckpt / WEIGHTS_FILE
-    if not weights.exists():
-        raise CheckpointError(f"checkpoint {ckpt} has no {WEIGHTS_FILE}")
-    digest = file_sha256(weights)
+    digest = _checked_sha256(weights, card.get("weights_bytes"))
     if digest != card["weights_sha256"]:
         raise CheckpointError(f"{weights} is corrupted or was replaced: sha256 {digest[:12]}... does not match "
                               f"the card's {str(card['weights_sha256'])[:12]}...")
@@ -125,6 +133,37 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
     model.load_state_dict(state)
     model.eval()
     return model, card
+
+
+def _checked_sha256(weights: Path, size: int | None) -> str:
+    """sha256 of the weights file once it is a regular file of the card's size (bounded read)."""
+    try:
+        st = weights.stat()
+    except FileNotFoundError:
+        raise CheckpointError(f"checkpoint {weights.parent} has no {WEIGHTS_FILE}") from None
+    except OSError as exc:
+        raise CheckpointError(f"cannot read {weights}: {exc.strerror}") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise CheckpointError(f"{weights} is not a regular file (a device, pipe or directory"
+                              f"{', through a symlink' if weights.is_symlink() else ''}); a checkpoint's weights are a file")
+    if size is not None and st.st_size != size:
+        raise CheckpointError(f"{weights} is {st.st_size} bytes, the card says {size}: it is corrupted or was replaced "
+                              "(its sha256 cannot match the card's)")
+    limit = MAX_WEIGHTS_BYTES if size is None else size
+    if st.st_size > limit:
+        raise CheckpointError(f"{weights} is {st.st_size} bytes, more than the {limit} a card without "
+                              "weights_bytes allows; it is not a model of this project")
+    h = hashlib.sha256()
+    with open(weights, "rb") as fh:
+        data = fh.read(1 << 20)
+        read = 0
+        while data and read <= limit:
+            h.update(data)
+            read += len(data)
+            data = fh.read(1 << 20)
+    if read > limit:
+        raise CheckpointError(f"{weights} grew past {limit} bytes while it was read")
+    return h.hexdigest()
 
 
 def save_optimizer_state(opt: torch.optim.Optimizer, path: Path) -> None:

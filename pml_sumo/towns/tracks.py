@@ -17,10 +17,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from pml_sumo.errors import TrackFileError
 from pml_sumo.towns.pieces import base_edge_of, is_piece_of
+from pml_sumo.utils.data_yaml import load_yaml_data
 from pml_sumo.utils.geometry import (
     cumulative_length_m,
     polyline_headings_rad,
@@ -454,13 +454,7 @@ def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> d
     Variants that the bicycle cannot follow (`drivability_problems` under `limits`) load with an
     `UndrivableTrackWarning`: the file's author decides."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError as exc:
-        raise TrackFileError(f"tracks file {path} not found") from exc
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise TrackFileError(f"tracks file {path} is not valid YAML: {first}") from None
+    data = load_yaml_data(path, TrackFileError, "tracks file")
     if not isinstance(data, dict) or not isinstance(data.get("tracks"), dict):
         raise TrackFileError(f"tracks file {path} must hold a mapping 'tracks: {{ID: {{...}}}}'")
     tracks = {}
