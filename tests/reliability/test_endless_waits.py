@@ -8,8 +8,10 @@ import json
 import os
 import resource
 import shutil
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -111,3 +113,70 @@ def test_pipe_as_the_tracks_file_beside_a_net_is_refused(village_copy, tmp_path)
     os.mkfifo(fifo)     # opening it for reading would wait for a writer forever
     result = run_capped("show-town", net, "-o", tmp_path / "town.png", timeout_s=90)
     assert_one_line_error(result, "show-town", str(fifo), "not a regular file")
+
+
+# -- a stopped worker ----------------------------------------------------------------------------------
+def test_a_task_that_stops_its_worker_twice_fails_naming_the_worker():
+    from pml_sumo.errors import WorkerError
+    from pml_sumo.utils.worker_processes import run_tasks
+
+    t0 = time.monotonic()
+    with pytest.raises(WorkerError, match=r"shard 1 failed 2 times; last: worker pid \d+ gave no sign of life"):
+        run_tasks(signal.raise_signal, [signal.SIGSTOP], workers=1, describe=lambda t: "shard 1", stall_s=2.0,
+                  poll_s=0.2)
+    assert time.monotonic() - t0 < 60
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        return [int(p) for p in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:
+        return []
+
+
+def _cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
+
+
+def _wait_for(predicate, timeout_s: float = 120.0):
+    t_end = time.monotonic() + timeout_s
+    while time.monotonic() < t_end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError("timed out waiting")
+
+
+def test_collect_with_a_stopped_worker_replaces_it_and_finishes(tmp_path):
+    from support.cli_checks import TINY_COLLECT
+
+    out = tmp_path / "data"
+    argv = list(TINY_COLLECT)
+    for option, value in (("--workers", "2"), ("--pairs", "480")):
+        argv[argv.index(option) + 1] = value
+    proc = subprocess.Popen([sys.executable, "-m", "pml_sumo.cli", "collect", "--out", str(out), *argv],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PML_SUMO_WORKER_STALL_S": "5"})
+    stopped = None
+    try:
+        _wait_for(lambda: list(out.glob("shard_*.npz")))       # the workers are past their start-up
+        stopped = _wait_for(lambda: [w for w in _children(proc.pid) if b"spawn_main" in _cmdline(w)])[0]
+        os.kill(stopped, signal.SIGSTOP)
+        try:
+            _, stderr = proc.communicate(timeout=240)
+        except subprocess.TimeoutExpired:
+            pytest.fail("collect still waits for its stopped worker after 240 s")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        if stopped is not None and Path(f"/proc/{stopped}").exists():
+            os.kill(stopped, signal.SIGKILL)
+    assert proc.returncode == 0, stderr
+    assert f"worker pid {stopped} gave no sign of life" in stderr and "re-running it" in stderr, stderr
+    from pml_sumo.data.shards import load_arrays
+
+    assert len(load_arrays(out, ("steering",))["steering"]) == 480
