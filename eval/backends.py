@@ -13,16 +13,18 @@ import shutil
 import signal
 import socket
 import tempfile
+import time
 import traceback
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait as wait_ready
 from typing import Any, Protocol
 
 from pml_sumo.eval.ray_backend import RayBackend
+from pml_sumo.eval.timeouts import SETUP_LIMIT_S
 from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.utils.worker_processes import enable_fault_log, fault_log_tail, main_module_hidden
+from pml_sumo.utils.worker_processes import die_with_parent, enable_fault_log, fault_log_tail, main_module_hidden
 
 BACKENDS = ("local", "ray")
 
@@ -33,7 +35,7 @@ class Backend(Protocol):
     @property
     def in_flight(self) -> int: ...
 
-    def submit(self, batch: Batch) -> None: ...
+    def submit(self, batch: Batch, limit_s: float | None = None) -> None: ...
 
     def wait(self, timeout_s: float) -> list[Completion]: ...
 
@@ -68,9 +70,12 @@ def default_workers() -> int:
 
 
 # -- local pool ------------------------------------------------------------------------------------
-def _worker_main(conn: Any, fault_log: str | None = None) -> None:
-    """Loop of a local worker: receive a batch, run it, send ("ok"|"error", batch_id, payload)."""
+def _worker_main(conn: Any, fault_log: str | None = None, parent_pid: int | None = None) -> None:
+    """Loop of a local worker: receive a batch, send ("started", batch_id, name, None) once its
+    setup is done, run it, send ("ok"|"error", batch_id, name, payload)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # the driver decides when workers stop
+    if parent_pid is not None:
+        die_with_parent(parent_pid)
     enable_fault_log(fault_log)
     while True:
         try:
@@ -80,7 +85,7 @@ def _worker_main(conn: Any, fault_log: str | None = None) -> None:
         if batch is None:
             return
         try:
-            outputs = run_batch(batch)
+            outputs = run_batch(batch, on_started=lambda: conn.send(("started", batch.batch_id, worker_name(), None)))
         except BaseException:  # report every failure of the batch to the driver
             conn.send(("error", batch.batch_id, worker_name(), traceback.format_exc()))
         else:
@@ -94,6 +99,9 @@ class _Worker:
     batch: Batch | None = None
     name: str = field(default="")
     log: str = ""
+    limit_s: float | None = None      # the batch's time after its setup (None: no limit)
+    since: float = 0.0                # monotonic time of the submit, then of the setup's end
+    started: bool = False             # the batch's setup is done
 
 
 class LocalBackend:
@@ -114,7 +122,7 @@ class LocalBackend:
         parent, child = self._ctx.Pipe(duplex=True)
         log = os.path.join(self._log_dir, f"worker{self._n_spawned}.log")
         self._n_spawned += 1
-        proc = self._ctx.Process(target=_worker_main, args=(child, log), daemon=True,
+        proc = self._ctx.Process(target=_worker_main, args=(child, log, os.getpid()), daemon=True,
                                  name="pml-sumo-eval-worker")
         with main_module_hidden():   # workers never re-run the caller's script
             proc.start()
@@ -133,11 +141,13 @@ class LocalBackend:
         """Pid of each busy worker and the batch it runs."""
         return {w.process.pid: w.batch for w in self._workers if w.batch is not None}
 
-    def submit(self, batch: Batch) -> None:
+    def submit(self, batch: Batch, limit_s: float | None = None) -> None:
+        """Run `batch` on a free worker; one still busy `limit_s` after its setup (or
+        `SETUP_LIMIT_S` into it) is killed and replaced, the batch reported as timed out."""
         for w in self._workers:
             if w.batch is None:
                 w.conn.send(batch)
-                w.batch = batch
+                w.batch, w.limit_s, w.since, w.started = batch, limit_s, time.monotonic(), False
                 return
         raise RuntimeError("LocalBackend.submit: no free worker (check in_flight < slots)")
 
@@ -149,16 +159,23 @@ class LocalBackend:
                                timeout=timeout_s))
         done: list[Completion] = []
         for w in busy:
-            if w.conn not in ready and w.process.sentinel not in ready:
-                continue
             batch = w.batch
             assert batch is not None
+            if w.conn not in ready and w.process.sentinel not in ready:
+                late = self._overdue(w)
+                if late:
+                    done.append(Completion(batch, error=late, worker=w.name, worker_died=True, timed_out=True))
+                    self._replace(w, kill=True)
+                continue
             msg = None
             if w.conn in ready:
                 try:
                     msg = w.conn.recv()
                 except (EOFError, OSError):
                     msg = None
+            if msg is not None and msg[0] == "started":
+                w.started, w.since = True, time.monotonic()
+                continue
             if msg is not None:
                 status, _bid, name, payload = msg
                 w.batch = None
@@ -174,10 +191,30 @@ class LocalBackend:
             text = (f"worker {w.name} died ({how}) while running {len(batch.scenarios)} episode(s)"
                     + (f"\nthe worker's traceback (faulthandler):\n{tail}" if tail else ""))
             done.append(Completion(batch, error=text, worker=w.name, worker_died=True))
-            w.conn.close()
-            self._workers[self._workers.index(w)] = self._spawn()
-            self.replaced += 1
+            self._replace(w)
         return done
+
+    def _overdue(self, w: _Worker) -> str:
+        """Why a busy worker's batch has run too long ('' if it has not)."""
+        if w.limit_s is None:
+            return ""
+        ran = time.monotonic() - w.since
+        n = len(w.batch.scenarios) if w.batch else 0
+        if w.started and ran > w.limit_s:
+            return (f"timed out: {n} episode(s) still running after {ran:.0f} s (limit {w.limit_s:.0f} s; "
+                    f"--episode-timeout-s); worker {w.name} killed and replaced")
+        if not w.started and ran > SETUP_LIMIT_S:
+            return (f"timed out: the setup of {n} episode(s) (town, agent, SUMO) still running after {ran:.0f} s; "
+                    f"worker {w.name} killed and replaced")
+        return ""
+
+    def _replace(self, w: _Worker, kill: bool = False) -> None:
+        if kill:
+            w.process.kill()
+            w.process.join(timeout=5.0)
+        w.conn.close()
+        self._workers[self._workers.index(w)] = self._spawn()
+        self.replaced += 1
 
     def close(self) -> None:
         for w in self._workers:

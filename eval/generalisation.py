@@ -139,7 +139,7 @@ def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] 
     if adjust is not None:
         matrix = adjust(matrix)
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers, address=args.address,
-                    progress=not args.no_progress)
+                    progress=not args.no_progress, episode_timeout_s=getattr(args, "episode_timeout_s", None))
     lines = generalisation_lines(df)
     inputs = agent_input_lines(agents)
     label = ("blind test suite (run once; a rerun for another reason is labelled so)" if suite == "test"

@@ -8,8 +8,10 @@ Ray; the driver records it and retries it once, like the local pool. `ray` is im
 """
 from __future__ import annotations
 
+import time
 from typing import Any
 
+from pml_sumo.eval.timeouts import SETUP_LIMIT_S
 from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
 
 from pml_sumo.errors import ConfigError
@@ -48,13 +50,19 @@ class RayBackend:
         self.slots = max(1, min(workers, cpus) if workers else cpus)
         self._task = ray.remote(num_cpus=1, max_retries=0)(_run_remote)
         self._refs: dict[Any, Batch] = {}
+        self._deadlines: dict[Any, float] = {}
 
     @property
     def in_flight(self) -> int:
         return len(self._refs)
 
-    def submit(self, batch: Batch) -> None:
-        self._refs[self._task.remote(batch)] = batch
+    def submit(self, batch: Batch, limit_s: float | None = None) -> None:
+        """Submit `batch`; one still running `limit_s` plus `SETUP_LIMIT_S` after its submit is
+        cancelled (its worker killed) and reported as timed out."""
+        ref = self._task.remote(batch)
+        self._refs[ref] = batch
+        if limit_s is not None:
+            self._deadlines[ref] = time.monotonic() + limit_s + SETUP_LIMIT_S
 
     def wait(self, timeout_s: float) -> list[Completion]:
         if not self._refs:
@@ -63,9 +71,10 @@ class RayBackend:
         ready, _ = ray.wait(list(self._refs), num_returns=1, timeout=timeout_s)
         if ready:
             ready, _ = ray.wait(list(self._refs), num_returns=len(self._refs), timeout=0)
-        done = []
+        done = self._cancel_overdue(set(ready))
         for ref in ready:
             batch = self._refs.pop(ref)
+            self._deadlines.pop(ref, None)
             try:
                 name, outputs = ray.get(ref)
             except ray.exceptions.RayTaskError as exc:
@@ -75,6 +84,23 @@ class RayBackend:
                                        f"{exc}", worker="?", worker_died=True))
             else:
                 done.append(Completion(batch, outputs=outputs, worker=name))
+        return done
+
+    def _cancel_overdue(self, ready: set[Any]) -> list[Completion]:
+        now, done = time.monotonic(), []
+        for ref, deadline in list(self._deadlines.items()):
+            if ref in ready or now <= deadline:
+                continue
+            batch = self._refs.pop(ref)
+            del self._deadlines[ref]
+            try:
+                self._ray.cancel(ref, force=True)
+            except Exception:  # finished meanwhile: its result is dropped, the batch re-run
+                pass
+            done.append(Completion(batch, error=f"timed out: {len(batch.scenarios)} episode(s) still running "
+                                   f"{now - deadline:.0f} s past their limit (--episode-timeout-s plus "
+                                   f"{SETUP_LIMIT_S:.0f} s of setup); the Ray task was cancelled",
+                                   worker="?", worker_died=True, timed_out=True))
         return done
 
     def close(self) -> None:

@@ -23,6 +23,7 @@ from pml_sumo.eval.backends import check_backend_args, make_backend
 from pml_sumo.eval.plan import plan_batches
 from pml_sumo.eval.results import ResultsStore, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
+from pml_sumo.eval.timeouts import batch_limit_s, check_episode_timeout
 from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
@@ -53,7 +54,8 @@ def resolve_agents(matrix: Matrix) -> list[str]:
 def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str = "local",
                workers: int | None = None, address: str | None = None, progress: bool = True,
                on_row: RowHook | None = None, agents: list[str] | None = None,
-               scenarios: list[Scenario] | None = None, balance: bool = True):
+               scenarios: list[Scenario] | None = None, balance: bool = True,
+               episode_timeout_s: float | None = None):
     """Run every unfinished episode of `matrix` into `out_dir`; returns the final rows
     (one per episode of the matrix, a `pandas.DataFrame`).
 
@@ -62,9 +64,13 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     scenarios: run these instead of the matrix's own (the matrix still gives the batch size and
     agent modules). balance: shrink batches to give every worker at least two; False keeps
     `matrix.max_egos_per_session` egos per session wherever the scenarios allow.
+    episode_timeout_s: seconds each episode may run before its worker is killed and the episode
+    recorded as timed out (None: scaled by track length and speed, see `eval.timeouts`; 0: never).
+    A timed-out batch of one episode is not retried; a larger one's episodes are, one by one.
     """
 
     check_backend_args(backend, workers, address)   # before anything is written into out_dir
+    episode_timeout_s = check_episode_timeout(episode_timeout_s)
     if scenarios is None:
         agents = agents if agents is not None else resolve_agents(matrix)
         scenarios = matrix.scenarios(agents)
@@ -106,7 +112,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
             n_retry = 0
             while queue or be.in_flight:
                 while queue and be.in_flight < be.slots:
-                    be.submit(queue.popleft())
+                    batch = queue.popleft()
+                    be.submit(batch, batch_limit_s(batch.scenarios, episode_timeout_s, _track_length_m))
                 for done in be.wait(timeout_s=1.0):
                     if done.error is None:
                         assert done.outputs is not None
@@ -133,7 +140,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                         store.append(row)
                         if on_row:
                             on_row(row)
-                        if attempt == retry_from[sc.episode_id]:
+                        if attempt == retry_from[sc.episode_id] and not (done.timed_out and size == 1):
                             n_retry += 1
                             queue.append(Batch(f"retry{n_retry}", (sc,), (attempt + 1,),
                                                tuple(matrix.agent_modules)))
@@ -187,6 +194,11 @@ def _final(final_rows: Callable, store: Any, scenarios: list[Scenario]):
     df = final_rows(store.load())
     ids = {s.episode_id for s in scenarios}
     return df[df["episode_id"].isin(ids)].reset_index(drop=True)
+
+
+def _track_length_m(sc: Scenario) -> float:
+    """The length an episode drives (its track variant after its start offset), for its time limit."""
+    return get_town(sc.town).variant(sc.track, sc.lane).length_m - sc.start_offset_m
 
 
 def _summary(error: str) -> str:

@@ -17,7 +17,7 @@ import os
 import socket
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import Any, Callable
 
 import cv2
 import torch
@@ -75,6 +75,7 @@ class Completion:
     error: str | None = None
     worker: str = ""
     worker_died: bool = False
+    timed_out: bool = False
 
 
 def session_key(sc: Scenario) -> tuple[Any, ...]:
@@ -168,9 +169,11 @@ def error_row(sc: Scenario, attempt: int, reason: str, worker: str = "") -> dict
     return row
 
 
-def run_batch(batch: Batch, worker: str | None = None) -> list[EpisodeOutput]:
+def run_batch(batch: Batch, worker: str | None = None,
+              on_started: Callable[[], None] | None = None) -> list[EpisodeOutput]:
     """Drive every episode of `batch` in one SUMO session; one output per scenario, in order.
-    worker: the name the rows give their worker (default `worker_name()`)."""
+    worker: the name the rows give their worker (default `worker_name()`).
+    on_started: called once the setup (town, agent, SUMO) is done, as the episodes begin."""
     _prepare_worker_process()
     import_agent_modules(batch.agent_modules)
     t0 = time.perf_counter()
@@ -200,6 +203,8 @@ def run_batch(batch: Batch, worker: str | None = None) -> list[EpisodeOutput]:
     agent_before = dict(getattr(agent, "timings", None) or {})
     t_setup = time.perf_counter() - t0
     try:
+        if on_started is not None:
+            on_started()
         run = run_egos(town.net_path, tasks, agent if wrapped.is_identity else wrapped,
                        bicycle=BicycleConfig(delay_s=pert.delay_s), rules=rules,
                        renderer=renderer, record=True, session=session,

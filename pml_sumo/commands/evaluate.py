@@ -22,6 +22,7 @@ from pml_sumo.eval.scenario import (
     robustness_perturbations,
     suite_defaults,
 )
+from pml_sumo.eval.timeouts import check_episode_timeout
 from pml_sumo.eval.towns import use_tracks_files
 from pml_sumo.utils.output_paths import check_output_dir
 
@@ -98,6 +99,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     r.add_argument("--workers", type=int, default=None,
                    help="worker processes / Ray CPUs (default: every core)")
     r.add_argument("--address", default=None, help="Ray cluster address (default: start one)")
+    r.add_argument("--episode-timeout-s", type=float, default=None, metavar="S",
+                   help="seconds an episode may run before its worker is killed and replaced and the "
+                        "episode recorded as an error row that says it timed out (default: 20 x the time "
+                        "its track takes at its speed + 120 s; 0: no timeout)")
     r.add_argument("--report", default=None, metavar="DIR", help="write the report here")
     r.add_argument("--report-only", action="store_true",
                    help="only (re)write the report from the results in --out")
@@ -157,6 +162,7 @@ def run(args: argparse.Namespace) -> int:
 def _run(args: argparse.Namespace) -> int:
     progress = not args.no_progress
     check_output_dir(args.out, "--out")
+    check_episode_timeout(args.episode_timeout_s)
     if args.report:
         check_output_dir(args.report, "--report")
     if args.report_only:
@@ -199,7 +205,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.device != "cpu":
         matrix = build_matrix(args.config, **{**given, "agent_options": _with_device(matrix, options, args.device)})
     df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers,
-                    address=args.address, progress=progress)
+                    address=args.address, progress=progress, episode_timeout_s=args.episode_timeout_s)
     if args.profile:
         print("\n".join(profile_lines(Path(args.out))))
     n_err = int((df["outcome"] == "error").sum())

@@ -180,3 +180,85 @@ def test_collect_with_a_stopped_worker_replaces_it_and_finishes(tmp_path):
     from pml_sumo.data.shards import load_arrays
 
     assert len(load_arrays(out, ("steering",))["steering"]) == 480
+
+
+# -- a stuck agent in `evaluate` -----------------------------------------------------------------------
+STUCK_AGENT = '''\
+import time
+
+from pml_sumo.agents.base import AgentBase, make_agent, register_agent
+
+
+class Stuck(AgentBase):
+    """Drives like mp, but its act() never returns."""
+
+    inputs = frozenset({"speed", "map"})
+
+    def __init__(self) -> None:
+        self.inner = make_agent("mp")
+
+    def reset(self, n_egos: int) -> None:
+        self.inner.reset(n_egos)
+
+    def act(self, obs):
+        time.sleep(10 ** 6)
+
+
+register_agent("stuck", Stuck, "test agent: blocks in act()", replace=True)
+'''
+STUCK_EVAL = ("--town", "village", "--track", "A", "--lane", "0", "--agent", "stuck", "--agent-module",
+              "stuck_agent", "--workers", "1", "--no-progress")
+
+
+def _stuck_env(tmp_path: Path) -> dict[str, str]:
+    (tmp_path / "stuck_agent.py").write_text(STUCK_AGENT)
+    return {"PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
+
+
+def _gone(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] in ("Z", "X")
+    except (OSError, IndexError):
+        return True
+
+
+def test_stuck_agent_becomes_a_timed_out_error_row_and_the_run_goes_on(tmp_path):
+    from pml_sumo.eval.results import read_results
+
+    out = tmp_path / "out"
+    t0 = time.monotonic()
+    result = run_capped("evaluate", "--out", out, *STUCK_EVAL, "--episode-timeout-s", "20", timeout_s=150,
+                        env=_stuck_env(tmp_path))
+    elapsed = time.monotonic() - t0
+    assert "Traceback" not in result.stderr, result.stderr
+    rows = read_results(out / "results.csv")
+    assert len(rows) == 1 and rows.iloc[0]["outcome"] == "error", rows
+    assert "timed out" in rows.iloc[0]["reason"] and "--episode-timeout-s" in rows.iloc[0]["reason"]
+    assert result.code == 1 and "1 errors" in result.stdout, (result.code, result.stdout, result.stderr)
+    assert elapsed < 120, elapsed   # about a minute on a busy machine: start-up, 20 s, no retry of a lone episode
+
+
+def test_bad_episode_timeout_is_one_line(tmp_path):
+    result = run_capped("evaluate", "--out", tmp_path / "out", *STUCK_EVAL, "--episode-timeout-s", "-1",
+                        timeout_s=90, env=_stuck_env(tmp_path))
+    assert_one_line_error(result, "evaluate", "-1", ">= 0")
+    assert not (tmp_path / "out").exists()
+
+
+def test_sigterm_of_evaluate_leaves_no_orphaned_worker(tmp_path):
+    proc = subprocess.Popen([sys.executable, "-m", "pml_sumo.cli", "evaluate", "--out", str(tmp_path / "out"),
+                             *STUCK_EVAL, "--episode-timeout-s", "0"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env={**os.environ, **_stuck_env(tmp_path)})
+    worker = None
+    try:
+        worker = _wait_for(lambda: [w for w in _children(proc.pid) if b"spawn_main" in _cmdline(w)])[0]
+        _wait_for(lambda: (tmp_path / "out" / "matrix.yaml").exists())    # the run has begun
+        time.sleep(3.0)
+        proc.send_signal(signal.SIGTERM)
+        proc.communicate(timeout=60)
+        _wait_for(lambda: _gone(worker), timeout_s=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        if worker is not None and not _gone(worker):
+            os.kill(worker, signal.SIGKILL)
