@@ -6,6 +6,7 @@ Layout of a results folder:
     errors/<episode_id>-<attempt>.txt  the full error of a failed attempt
     matrix.yaml                 the matrix of the latest run (provenance)
     perturbations.yaml          every perturbation run into the folder, by name
+    tracks.json                 the geometry each track lane was driven on (`eval.track_record`)
 
 Columns: the scenario (`episode_id` .. `step_length_s`; `lane_width_m` is measured on the net
 driven), the outcome (`outcome`, `reason`, `success`, mean / max deviation from the reference in

@@ -25,6 +25,7 @@ from pml_sumo.eval.results import ResultsStore, final_rows
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
 from pml_sumo.eval.timeouts import batch_limit_s, check_episode_timeout
 from pml_sumo.eval.towns import get_town
+from pml_sumo.eval.track_record import check_resume, fingerprints, write_record
 from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
 
@@ -86,6 +87,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     try:
         finished = store.finished_ids()     # reads (and checks) results.csv before anything is written
         attempts = store.attempts()
+        record = check_resume(out, fingerprints(scenarios, _variant), store.load())
+        write_record(out, record)
         _write_matrix(out, matrix, agents)
         todo = [(sc, attempts.get(sc.episode_id, 0) + 1) for sc in scenarios
                 if sc.episode_id not in finished]
@@ -196,9 +199,14 @@ def _final(final_rows: Callable, store: Any, scenarios: list[Scenario]):
     return df[df["episode_id"].isin(ids)].reset_index(drop=True)
 
 
+def _variant(sc: Scenario) -> Any:
+    """The track variant an episode drives (of its town as given; a lane-width copy is derived from it)."""
+    return get_town(sc.town).variant(sc.track, sc.lane)
+
+
 def _track_length_m(sc: Scenario) -> float:
     """The length an episode drives (its track variant after its start offset), for its time limit."""
-    return get_town(sc.town).variant(sc.track, sc.lane).length_m - sc.start_offset_m
+    return _variant(sc).length_m - sc.start_offset_m
 
 
 def _summary(error: str) -> str:
