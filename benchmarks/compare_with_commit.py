@@ -10,7 +10,8 @@ from one run on one machine. Lines containing any `--grep` word are shown (defau
     python benchmarks/compare_with_commit.py 62378a5 pml_sumo/cli.py evaluate --out cmp_eval --workers 2 \\
         --grep "success,"
 
-Each run's wall time is printed after its lines. `--warmup` first runs the script once on each
+`--this-script` runs this checkout's copy of the script on both sides (a benchmark written after
+the commit, using only what the older package has). Each run's wall time is printed after its lines. `--warmup` first runs the script once on each
 side, output discarded: a fresh worktree has no numba cache yet (`cache=True` kernels compile
 in every process on their first call, seconds per worker), so without it the older side pays
 compile time the working tree does not. `--runs N` then alternates old and new N times (this
@@ -74,6 +75,9 @@ def main() -> None:
     ap.add_argument("--grep", nargs="*", default=[])
     ap.add_argument("--warmup", action="store_true", help="run each side once first, output discarded")
     ap.add_argument("--runs", type=int, default=1, help="timed runs per side, alternating (default 1)")
+    ap.add_argument("--this-script", action="store_true",
+                    help="run this checkout's copy of the script on both sides (a benchmark newer than the commit; "
+                         "it must use only what the older package has)")
     args, rest = ap.parse_known_args()
     if args.runs < 1:
         raise SystemExit(f"--runs {args.runs}: give at least 1")
@@ -82,16 +86,17 @@ def main() -> None:
         subprocess.run(["git", "-C", str(REPO), "worktree", "add", "--detach", "-q", str(old), args.commit],
                        check=True)
         link_mapped_subpackages(old)
+        script = str((REPO / args.script).resolve()) if args.this_script else args.script
         try:
             sides = [(f"commit {args.commit}", old), ("working tree", REPO)]
             if args.warmup:
                 for name, root in sides:
                     print(f"{name}:")
-                    run(root, args.script, rest, args.grep, quiet=True)
+                    run(root, script, rest, args.grep, quiet=True)
             for k in range(args.runs):
                 for name, root in sides:
                     print(f"{name}" + (f" (run {k + 1} of {args.runs})" if args.runs > 1 else "") + ":")
-                    run(root, args.script, rest, args.grep)
+                    run(root, script, rest, args.grep)
         finally:
             subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)], check=False)
 

@@ -37,7 +37,7 @@ from pml_sumo.driving.interface import CAMERA_INPUTS
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
-from pml_sumo.models.loading import load_forward_model, shipped_model_dir
+from pml_sumo.models.loading import checkpoint_dir, load_forward_model, shipped_model_dir
 from pml_sumo.models.precision import resolve_precision, torch_dtype
 from pml_sumo.towns.town import Town, load_town
 from pml_sumo.utils.allocator import keep_freed_memory
@@ -838,7 +838,7 @@ def make_pml(town: Town | str | None = None, model_dir: str | Path | None = None
     town = town if isinstance(town, Town) else load_town(town)
     card: dict[str, Any] = {}
     if model is None:
-        model, card = load_forward_model(model_dir or shipped_model_dir("forward"))
+        model, card = load_forward_model(checkpoint_dir(model_dir or "forward", "model_dir"))
     camera = (card.get("data") or {}).get("camera")
     view = (ego_view_from_description(town, camera) if camera
             else EgoView(town, image_size_px=model.config.image_size_px, markings=markings))
@@ -861,7 +861,7 @@ def make_camera_pml(model_dir: str | Path | None = None, model: Any = None, prec
                           "the map-reading planner is 'pml-map')")
     card: dict[str, Any] = {}
     if model is None:
-        model, card = load_forward_model(model_dir or shipped_model_dir("forward"))
+        model, card = load_forward_model(checkpoint_dir(model_dir or "forward", "model_dir"))
     view = camera_from_card(card, model.config.image_size_px)
     steps, period_s = _horizon_of(card.get("data") or {})
     return _camera_planner(LearnedImaginer(model, precision, device), view, steps * period_s, planner_kwargs)
@@ -923,6 +923,9 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
 # `pml` (the default; mask + speed + command): the camera's preferences, imagined by the model,
 # fine candidates (settings chosen on the validation networks: docs/generalisation.md)
 CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine")
+# the default `pml`'s forward model: the generalist distilled into a quarter of the decoder's
+# multiply-adds (docs/models.md); `model_dir="forward"` gives the full one
+CAMERA_MODEL = {"model_dir": "forward-small"}
 # `pml-straight` / `pml-paper`: the paper's rule from the camera: straight-road preferences of the
 # cross-section the mask shows, candidates -1 .. 1 by 0.1
 STRAIGHT_PLANNER = dict(camera_bends=False)
@@ -954,11 +957,11 @@ def _village() -> dict[str, Any]:
 
 _HIGHWAY_MODEL = {"model_dir": shipped_model_dir("forward-highway")}
 for _name, _make, _settings, _contract, _what in (
-        ("pml", make_camera_pml, CAMERA_PLANNER, None,
-         "PML planner (camera: mask + speed + command): the generalist forward model, covert actions scored by "
+        ("pml", make_camera_pml, {**CAMERA_PLANNER, **CAMERA_MODEL}, None,
+         "PML planner (camera: mask + speed + command): the generalist forward model distilled (forward-small), covert actions scored by "
          "1 - SSIM against a synthetic road of the cross-section and bend the mask shows, turned by the "
          "navigator's command at junctions, as the model imagines it"),
-        ("pml-fast", make_camera_pml, FAST_PLANNER, None, "pml imagining a ladder of 11 of its 21 candidates"),
+        ("pml-fast", make_camera_pml, {**FAST_PLANNER, **CAMERA_MODEL}, None, "pml imagining a ladder of 11 of its 21 candidates"),
         ("pml-straight", make_camera_pml, STRAIGHT_PLANNER, None,
          "the paper's rule from the camera: straight-road preferences of the cross-section the mask shows, "
          "candidates -1 .. 1 by 0.1 (generalist model)"),
