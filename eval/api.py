@@ -14,6 +14,7 @@ from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import Matrix, load_matrix_config, matrix_from_dict, perturbation_from
 
 from pml_sumo.errors import EvaluationError
+from pml_sumo.utils.output_paths import check_output_dir
 
 
 def build_matrix(config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | None = None,
@@ -76,6 +77,10 @@ def evaluate(towns: Sequence[str] | None = None, tracks: Sequence[str] | None = 
                           dynamics=[dynamics] if isinstance(dynamics, str) else dynamics,
                           speed_profile=speed_profile, start=start)
     check_backend_args(backend, workers, address)
+    if out_dir is not None:
+        check_output_dir(out_dir, "out_dir")
+    if report_dir is not None:
+        check_output_dir(report_dir, "report_dir")
     temporary = out_dir is None
     out = Path(tempfile.mkdtemp(prefix="pml_sumo_eval_")) if temporary else Path(out_dir)
     try:

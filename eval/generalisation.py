@@ -13,7 +13,6 @@ like any matrix. The report names, per network, how many found track variants `m
 from __future__ import annotations
 
 import argparse
-import os
 import re
 from collections.abc import Callable
 from pathlib import Path
@@ -25,6 +24,7 @@ from pml_sumo.eval.scenario import Matrix
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.procedural import make_networks
+from pml_sumo.utils.env_folders import cache_root
 
 # (family, count, seed): the fixed sets; networks are rebuilt identically from them on any machine
 SUITES = {
@@ -49,9 +49,8 @@ def suite_name(name: str) -> str:
 
 
 def suite_dir(suite: str = "validation") -> Path:
-    env = os.environ.get("PML_SUMO_CACHE")
     folder = "generalisation_networks" if suite_name(suite) == "validation" else f"{suite_name(suite)}_networks"
-    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / folder
+    return cache_root() / folder
 
 
 def suite_networks(folder: Path | None = None, suite: str = "validation") -> list[Path]:

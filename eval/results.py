@@ -61,6 +61,40 @@ _DTYPES = {"episode_id": str, "suite": str, "town": str, "track": str, "track_ki
            "family": str}
 
 
+RESULTS_FOLDER_KINDS = {"results.csv": "file", "matrix.yaml": "file", "perturbations.yaml": "file",
+                        "tracks.json": "file", "traces": "folder", "errors": "folder"}
+
+
+def check_results_folder(folder: str | os.PathLike[str]) -> None:
+    """Each entry a results folder holds (results.csv, traces/, ...) is of its kind where present,
+    and perturbations.yaml is a mapping: checked before anything in the folder changes."""
+    folder = Path(folder)
+    for name, kind in RESULTS_FOLDER_KINDS.items():
+        path = folder / name
+        if not os.path.lexists(path):
+            continue
+        is_folder = path.is_dir() and not path.is_symlink()
+        if is_folder != (kind == "folder") or (kind == "file" and not path.is_file()):
+            actual = "a folder" if is_folder else "not a regular file" if kind == "file" else "a file"
+            raise ConfigError(f"{path} is {actual}; a results folder holds {name} as a {kind} "
+                              "(remove it, or choose another --out)")
+    read_known_perturbations(folder)
+
+
+def read_known_perturbations(folder: Path) -> dict[str, dict[str, Any]]:
+    """perturbations.yaml of a results folder (every perturbation run into it, by name), or {}."""
+    from pml_sumo.utils.data_yaml import load_yaml_data
+
+    path = Path(folder) / "perturbations.yaml"
+    if not path.is_file():
+        return {}
+    data = load_yaml_data(path, ConfigError, "perturbations file") or {}
+    if not isinstance(data, dict) or not all(isinstance(v, dict) for v in data.values()):
+        raise ConfigError(f"perturbations file {path} must map each perturbation name to its parameters; "
+                          "remove it (it is rewritten by the next run) or choose another --out")
+    return data
+
+
 class ResultsStore:
     """Append-only results of one folder."""
 
@@ -91,6 +125,7 @@ class ResultsStore:
         """Open for appending; a foreign `results.csv` is refused before anything in the folder
         changes, and a last row cut short by a crash is dropped (a complete one only lacking its
         newline is kept)."""
+        check_results_folder(self.folder)
         new = not self.csv_path.exists() or self.csv_path.stat().st_size == 0
         if not new:
             with open(self.csv_path, newline="", encoding="utf-8") as fh:

@@ -21,7 +21,7 @@ import yaml
 from pml_sumo.eval.agents import available_agents, import_agent_modules
 from pml_sumo.eval.backends import check_backend_args, make_backend
 from pml_sumo.eval.plan import plan_batches
-from pml_sumo.eval.results import ResultsStore, final_rows
+from pml_sumo.eval.results import ResultsStore, check_results_folder, final_rows, read_known_perturbations
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
 from pml_sumo.eval.timeouts import batch_limit_s, check_episode_timeout
 from pml_sumo.eval.towns import get_town
@@ -78,6 +78,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
     else:
         agents = sorted({s.agent for s in scenarios})
     out = Path(out_dir)
+    check_results_folder(out)          # a foreign or damaged folder is refused before the lock is taken
     lock = RunLock(out).acquire()      # one run per results folder
     try:
         store = ResultsStore(out).open()
@@ -222,7 +223,7 @@ def _write_matrix(out: Path, matrix: Matrix, agents: list[str]) -> None:
     os.replace(tmp, out / "matrix.yaml")
     # every perturbation ever run into this folder, by name (the report's legend)
     known_path = out / "perturbations.yaml"
-    known = (yaml.safe_load(known_path.read_text(encoding="utf-8")) or {}) if known_path.is_file() else {}
+    known = read_known_perturbations(out)
     for p in data["perturbations"]:
         known[p["name"]] = {k: v for k, v in p.items() if k != "name"}
     tmp = out / "perturbations.yaml.tmp"

@@ -21,14 +21,14 @@ from typing import Any
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
 from pml_sumo.towns.town import Town, load_town
+from pml_sumo.utils.env_folders import cache_root
 
 _TOWNS: dict[tuple[str, float | None], Any] = {}
 _WIDTH_RE = re.compile(r'(<edge\b[^>]*?\swidth=")([^"]*)(")')
 
 
 def cache_dir() -> Path:
-    env = os.environ.get("PML_SUMO_CACHE")
-    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "lane_width_towns"
+    return cache_root() / "lane_width_towns"
 
 
 TRACKS_FILES_ENV = "PML_SUMO_TRACKS_FILES"
@@ -46,8 +46,16 @@ def use_tracks_files(files: dict[str, str]) -> None:
 
 
 def tracks_files() -> dict[str, str]:
+    """Town -> tracks file from $PML_SUMO_TRACKS_FILES (a JSON object of strings)."""
     text = os.environ.get(TRACKS_FILES_ENV, "")
-    return json.loads(text) if text else {}
+    try:
+        files = json.loads(text) if text else {}
+    except ValueError:
+        files = None
+    if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
+        raise ConfigError(f"{TRACKS_FILES_ENV}={text!r} is not a JSON object of town -> tracks file "
+                          '(e.g. {"village": "/path/village.tracks.yaml"}); unset it or fix it')
+    return files
 
 
 def can_change_lane_width(town: Any) -> bool:

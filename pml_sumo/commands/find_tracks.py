@@ -5,8 +5,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from pml_sumo.commands import arg_types
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.track_finder import FinderConfig, find_tracks, read_net, tracks_yaml, write_tracks_file
+from pml_sumo.utils.output_paths import check_output_file
 
 NAME = "find-tracks"
 HELP = ("Find A (straight), B (one turn), C (two turns) and junction tracks in any .net.xml and write "
@@ -19,10 +21,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="tracks file to write (default: print it)")
     parser.add_argument("--force", action="store_true", help="overwrite an existing output file")
     parser.add_argument("--max-variants", type=int, default=4, help="lane variants per track (4)")
-    parser.add_argument("--seed", type=int, default=0, help="order of the start lanes on large networks (0)")
+    parser.add_argument("--seed", type=arg_types.seed, default=0, help="order of the start lanes on large networks (0)")
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.output is not None:
+        check_output_file(args.output, (".yaml", ".yml"), "tracks file")
     if args.output is not None and args.output.exists() and not args.force:
         raise ConfigError(f"{args.output} exists; pass --force to overwrite it")
     net = read_net(args.net)

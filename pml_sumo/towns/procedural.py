@@ -24,6 +24,8 @@ from pml_sumo.towns.build import find_sumo_binary, run_netconvert
 from pml_sumo.towns.osm_extracts import RampsLayout, ramps_osm
 from pml_sumo.towns.osm_import import default_typemap, netconvert_osm_args
 from pml_sumo.towns.track_finder import FinderConfig, TrackSearch, find_tracks, read_net, write_tracks_file
+from pml_sumo.utils.numbers import check_seed
+from pml_sumo.utils.output_paths import check_output_dir
 
 FAMILIES = ("grid", "spider", "random", "ramps", "bendy")
 LANES_RANGE = (1, 4)
@@ -88,6 +90,7 @@ def network_specs(family: str, count: int, seed: int = 0) -> list[NetworkSpec]:
         raise ConfigError(f"network family {family!r} is not one of {list(FAMILIES)}")
     if not 1 <= count <= 1000:
         raise ConfigError(f"count={count} must be in 1..1000")
+    check_seed(seed)
     rng = np.random.default_rng([seed, FAMILIES.index(family)])
     out = []
     for k in range(count):
@@ -151,6 +154,7 @@ def _build_extract(spec: NetworkSpec, folder: Path, net_path: Path) -> None:
 def make_networks(family: str, count: int, seed: int, out_dir: str | Path,
                   finder: FinderConfig | None = None) -> list[tuple[NetworkSpec, Path, TrackSearch]]:
     """Draw and build `count` networks of `family`; reuse ones already built from the same spec."""
+    check_output_dir(out_dir, "networks folder")
     out = []
     for spec in network_specs(family, count, seed):
         folder = Path(out_dir) / spec.name

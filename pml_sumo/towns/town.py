@@ -21,10 +21,13 @@ import sumolib
 
 import pml_sumo.networks
 from pml_sumo.errors import NetworkFileError, TrackFileError, UnknownTownError
+from pml_sumo.towns.net_file import check_net_file, check_net_path, looks_like_path
 from pml_sumo.towns.track_finder import find_tracks, write_tracks_file
 from pml_sumo.towns.tracks import Track, TrackVariant, load_tracks
+from pml_sumo.utils.env_folders import cache_root, env_folder
 
 BUILTIN_TOWNS = ("highway", "mountain", "bridges", "village")
+MAX_CACHED_NAME = 100   # characters of a town name kept in a cache file's name (the OS allows 255 bytes)
 
 
 def builtin_networks_dir() -> Path:
@@ -34,8 +37,7 @@ def builtin_networks_dir() -> Path:
 
 def user_towns_dir() -> Path:
     """Folder of imported towns: $PML_SUMO_TOWNS, else ~/.local/share/pml_sumo/towns."""
-    env = os.environ.get("PML_SUMO_TOWNS")
-    return Path(env) if env else Path.home() / ".local" / "share" / "pml_sumo" / "towns"
+    return env_folder("PML_SUMO_TOWNS", Path.home() / ".local" / "share" / "pml_sumo" / "towns")
 
 
 def known_towns() -> list[str]:
@@ -62,6 +64,7 @@ class Town:
     @cached_property
     def net(self) -> Any:
         """The sumolib network, internal junction lanes included."""
+        check_net_file(Path(self.net_path))
         try:
             return sumolib.net.readNet(str(self.net_path), withInternal=True)
         except Exception as exc:  # sumolib raises plain SAX/Value errors on bad XML
@@ -113,15 +116,14 @@ class Town:
 
 
 def found_tracks_dir() -> Path:
-    env = os.environ.get("PML_SUMO_CACHE")
-    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "found_tracks"
+    return cache_root() / "found_tracks"
 
 
 def found_tracks_file(town: Town) -> Path:
     """The tracks file of a network without one: found by the track finder once per network
     content and kept in `found_tracks_dir()`; says so on stderr."""
     digest = hashlib.sha1(Path(town.net_path).read_bytes()).hexdigest()[:12]
-    path = found_tracks_dir() / f"{town.name}-{digest}.tracks.yaml"
+    path = found_tracks_dir() / f"{town.name[:MAX_CACHED_NAME]}-{digest}.tracks.yaml"
     if path.is_file():
         print(f"pml-sumo: {town.name} has no tracks file; using the tracks found before in {path}", file=sys.stderr)
         return path
@@ -164,10 +166,9 @@ def load_town(name_or_path: str | os.PathLike, tracks: str | os.PathLike | None 
 
 def _find_town(name_or_path: str | os.PathLike) -> Town:
     text = str(name_or_path)
-    if text.endswith(".net.xml") or os.sep in text or Path(text).suffix == ".xml":
+    if looks_like_path(text):
         path = Path(text)
-        if not path.exists():
-            raise NetworkFileError(f"network file {path} does not exist")
+        check_net_path(path)
         stem = _net_stem(path)
         if stem == "osm" and path.parent.name:   # an OSM extract's usual file name: name it by its folder
             return Town(path.parent.name, path, path.parent / "osm.tracks.yaml", path.parent / "osm.poly.xml")

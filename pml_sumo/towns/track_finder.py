@@ -32,6 +32,7 @@ import numpy as np
 import sumolib
 
 from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
+from pml_sumo.towns.net_file import check_net_file
 from pml_sumo.towns.tracks import (
     MIN_STRAIGHT_LENGTH_M,
     TURN_MIN_DEG,
@@ -44,6 +45,7 @@ from pml_sumo.towns.tracks import (
     load_tracks,
 )
 from pml_sumo.utils.geometry import cumulative_length_m, unwrapped_headings_rad
+from pml_sumo.utils.numbers import check_seed
 
 TRACK_IDS = ("A", "B", "C", "JB", "JC")
 KIND_OF_TRACK = {"A": "straight", "B": "one_turn", "C": "two_turns", "JB": "junction", "JC": "junction"}
@@ -74,6 +76,7 @@ class FinderConfig:
     max_shared_fraction: float = 0.5     # variants share at most this fraction of a lane sequence's length
 
     def __post_init__(self) -> None:
+        check_seed(self.seed)
         if not 1 <= self.max_variants <= 16:
             raise ConfigError(f"max_variants must be in 1..16, got {self.max_variants!r}")
         if self.straight_length_m < MIN_STRAIGHT_LENGTH_M:
@@ -667,8 +670,7 @@ def write_tracks_file(net: Any, search: TrackSearch, path: Path, town_name: str,
 def read_net(net_path: Path) -> Any:
     """A sumolib network with internal lanes, or NetworkFileError naming the file."""
     net_path = Path(net_path)
-    if not net_path.is_file():
-        raise NetworkFileError(f"network file {net_path} does not exist")
+    check_net_file(net_path)
     try:
         return sumolib.net.readNet(str(net_path), withInternal=True)
     except Exception as exc:  # sumolib raises plain SAX / value errors

@@ -1,0 +1,30 @@
+"""argparse types that refuse bad numbers in one line, naming the value and the valid range."""
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from typing import TypeVar
+
+from pml_sumo.errors import ConfigError
+from pml_sumo.utils.numbers import check_lr, check_seed, check_threads
+
+T = TypeVar("T")
+
+
+def _checked(parse: Callable[[str], object], check: Callable[[object, str], T], what: str) -> Callable[[str], T]:
+    def convert(text: str) -> T:
+        try:
+            value = parse(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        try:
+            return check(value, what)
+        except ConfigError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    convert.__name__ = what   # argparse names the type in its messages
+    return convert
+
+
+seed = _checked(int, check_seed, "seed")
+threads = _checked(int, check_threads, "threads")
+learning_rate = _checked(float, check_lr, "lr")
