@@ -39,6 +39,7 @@ CORL_TASKS = ("straight", "one_turn")        # track kinds of the CoRL2017 tasks
 CORL_EPISODES = 25
 CORL_OFFSET_STEP_M = 5.0
 CORL_GOAL_RADIUS_M = 2.0
+MAX_STEP_LENGTH_S = 1.0     # longer SUMO steps make the 0.1 s control loop meaningless
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 
 
@@ -258,6 +259,7 @@ class Scenario:
             raise ConfigError(f"seed must be an int in [0, 2**31), got {self.seed!r}")
         if not (math.isfinite(self.start_offset_m) and 0.0 <= self.start_offset_m <= 5000.0):
             raise ConfigError(f"start_offset_m must be in [0, 5000] m, got {self.start_offset_m!r}")
+        check_step_length(self.step_length_s)
         if not (math.isfinite(self.step_length_s) and 0.01 <= self.step_length_s <= 1.0):
             raise ConfigError(f"step_length_s must be in [0.01, 1] s, got {self.step_length_s!r}")
 
@@ -344,6 +346,7 @@ class Matrix:
         names = [p.name for p in self.perturbations]
         if len(set(names)) != len(names):
             raise ConfigError(f"perturbation names must be unique, got {names}")
+        check_step_length(self.step_length_s)
         if not (1 <= self.corl_episodes <= 1000):
             raise ConfigError(f"corl_episodes must be in 1..1000, got {self.corl_episodes}")
         if not (1 <= self.max_egos_per_session <= 1024):
@@ -471,7 +474,7 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
         elif key in ("corl_episodes", "max_egos_per_session"):
             kw[key] = _as_int(value, key, source)
         elif key == "step_length_s":
-            kw[key] = float(value)
+            kw[key] = _as_number(value, key, source)
         elif key in ("speed_profile", "start"):
             kw[key] = str(value)
     return Matrix(**kw)
@@ -574,6 +577,19 @@ def _as_list(value: Any, key: str, source: str) -> list[Any]:
     if not isinstance(value, Iterable):
         raise ConfigError(f"{source}: {key} must be a list, got {value!r}")
     return list(value)
+
+
+def _as_number(value: Any, key: str, source: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{source}: {key} must be a number, got {value!r}")
+    return float(value)
+
+
+def check_step_length(step_length_s: Any) -> None:
+    """A SUMO step length: a finite number of seconds in (0, MAX_STEP_LENGTH_S]."""
+    if isinstance(step_length_s, bool) or not isinstance(step_length_s, (int, float)) \
+            or not (math.isfinite(step_length_s) and 0.0 < step_length_s <= MAX_STEP_LENGTH_S):
+        raise ConfigError(f"step_length_s={step_length_s!r} must be a number of seconds in (0, {MAX_STEP_LENGTH_S:g}]")
 
 
 def _as_int(value: Any, key: str, source: str) -> int:

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.commands import arg_types
 from pml_sumo.commands.corpus_options import add_corpus_arguments, corpus_members, single_town
 from pml_sumo.data.collect import COLLECT_PRESETS, CollectConfig, collect
 from pml_sumo.data.town_sets import collect_corpus, parse_weights
@@ -31,7 +32,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--image-size", type=int, default=None, help="mask size in pixels (overrides the preset)")
     parser.add_argument("--egos", type=int, default=None, help="egos simulated together per worker")
     parser.add_argument("--shard-size", type=int, default=None, help="pairs per shard")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=arg_types.seed, default=0)
     parser.add_argument("--steering-sampler", choices=["stratified", "uniform"], default="stratified",
                         help="exploration steering: stratified over 0.1 bins (default) or i.i.d. uniform "
                              "(how the shipped model's data was drawn)")

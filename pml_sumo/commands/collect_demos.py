@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 from pml_sumo.agents.mp import PurePursuitAgent
+from pml_sumo.commands import arg_types
 from pml_sumo.commands.corpus_options import add_corpus_arguments, corpus_members, single_town
 from pml_sumo.data.demos import DEMO_PRESETS, DemoConfig, camera_from, collect_demos, demo_stats
 from pml_sumo.data.town_sets import collect_demo_corpus, parse_weights
@@ -36,7 +37,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--control-period", type=float, default=0.1, help="control period in seconds")
     parser.add_argument("--egos", type=int, default=None, help="egos simulated together per shard")
     parser.add_argument("--shard-size", type=int, default=None, help="samples per shard")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=arg_types.seed, default=0)
     parser.add_argument("--workers", type=int, default=1, help="worker processes (default 1; 0: every core)")
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import math
 
+from pml_sumo.commands import arg_types
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.driving.motion import DYNAMICS, DynamicsConfig
 from pml_sumo.driving.single_track import DEFAULT_VEHICLE, VEHICLES
@@ -44,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         metavar="KEY=VALUE", help="keyword argument for the agent (repeatable)")
     parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed (30)")
     parser.add_argument("--step-length", type=float, default=0.1, help="SUMO step in s (0.1)")
-    parser.add_argument("--seed", type=int, default=0, help="SUMO seed and start draw (0)")
+    parser.add_argument("--seed", type=arg_types.seed, default=0, help="SUMO seed and start draw (0)")
     parser.add_argument("--dynamics", choices=DYNAMICS, default="kinematic",
                         help="what moves the ego: the kinematic bicycle (default) or the dynamic "
                              "single-track model with tyre slip (agents still imagine kinematically)")

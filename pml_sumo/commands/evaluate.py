@@ -6,6 +6,7 @@ import sys
 import warnings
 from pathlib import Path
 
+from pml_sumo.commands import arg_types
 from pml_sumo.driving.motion import DYNAMICS
 from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import START_MODES
@@ -79,7 +80,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    metavar="AGENT:KEY=VALUE", help="keyword argument for one agent (repeatable)")
     m.add_argument("--agent-module", action="append", dest="agent_modules", metavar="MODULE",
                    help="import this module in every worker (it registers extra agents)")
-    m.add_argument("--seed", action="append", dest="seeds", type=int, metavar="N",
+    m.add_argument("--seed", action="append", dest="seeds", type=arg_types.seed, metavar="N",
                    help="seed (repeatable; default 0)")
     m.add_argument("--perturbation", action="append", dest="perturbations", metavar="SPEC",
                    help=f"preset ({', '.join(PRESET_PERTURBATIONS)}) or NAME:key=value,... "

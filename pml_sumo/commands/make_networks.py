@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pml_sumo.commands import arg_types
 from pml_sumo.towns.procedural import FAMILIES, make_networks
 
 NAME = "make-networks"
@@ -15,7 +16,7 @@ HELP = ("Write procedural networks (SUMO netgenerate grid, spider or random, or 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--family", required=True, choices=FAMILIES, help="network family")
     parser.add_argument("--count", type=int, default=1, help="networks to write (1)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the draw (0)")
+    parser.add_argument("--seed", type=arg_types.seed, default=0, help="seed of the draw (0)")
     parser.add_argument("--out", required=True, type=Path, help="folder to write the networks into")
 
 

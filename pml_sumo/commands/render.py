@@ -8,6 +8,7 @@ import cv2
 import numpy as np
 
 from pml_sumo.agents.base import make_agent
+from pml_sumo.commands import arg_types
 from pml_sumo.driving.episode import run_episodes
 from pml_sumo.errors import ConfigError, ImageError
 from pml_sumo.renderers.camera import CameraConfig
@@ -33,7 +34,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--bev", action="store_true", help="top-down camera instead of the front camera")
     parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed (30)")
     parser.add_argument("--step-length", type=float, default=0.1, help="SUMO step in s (0.1)")
-    parser.add_argument("--seed", type=int, default=0, help="SUMO seed (0)")
+    parser.add_argument("--seed", type=arg_types.seed, default=0, help="SUMO seed (0)")
     parser.add_argument("--fps", type=float, default=None, help="video frame rate (default: real time)")
     parser.add_argument("--scale", type=int, default=None,
                         help="integer upscaling of the video frames (default: to at least 320 px)")

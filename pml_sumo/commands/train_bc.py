@@ -5,6 +5,7 @@ import argparse
 from dataclasses import replace
 from pathlib import Path
 
+from pml_sumo.commands import arg_types
 from pml_sumo.driving.interface import COMMANDS
 from pml_sumo.models.bc import BC_PRESETS
 from pml_sumo.training.train_bc import BCTrainConfig, train_bc
@@ -23,13 +24,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--image-size", type=int, default=None, help="input size in pixels (overrides preset)")
     parser.add_argument("--epochs", type=int, default=25)
     parser.add_argument("--batch-size", type=int, default=64)
-    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--lr", type=arg_types.learning_rate, default=1e-3)
     parser.add_argument("--bins", type=int, default=21, help="steering bins for balancing (centred on -1..1)")
     parser.add_argument("--per-bin", type=int, default=None,
                         help="samples per bin after balancing (default: the paper's kept share of the data)")
     parser.add_argument("--no-flip", action="store_true", help="do not add mirrored copies")
     parser.add_argument("--holdout", type=float, default=0.1, help="share of road sections held out")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=arg_types.seed, default=0)
     parser.add_argument("--commands", action="store_true",
                         help="command-conditioned BC: one output branch per navigator command (follow, left, right, "
                              "straight), as conditional imitation learning; needs demonstrations with commands")
@@ -38,7 +39,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "AMX or AVX512-BF16; fp32 elsewhere, where bf16 is emulated and ~30x slower), bf16 or fp32")
     parser.add_argument("--force-resume", action="store_true",
                         help="continue OUT/last even with other data or options, or without its optimizer state")
-    parser.add_argument("--threads", type=int, default=0, help="torch threads (default: torch's choice)")
+    parser.add_argument("--threads", type=arg_types.threads, default=0, help="torch threads (default: torch's choice)")
 
 
 def command_line(args: argparse.Namespace) -> str:

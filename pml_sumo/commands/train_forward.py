@@ -6,6 +6,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from pml_sumo.commands import arg_types
 from pml_sumo.models.forward import PRESETS
 from pml_sumo.training.train_forward import TrainConfig, train_forward
 from pml_sumo.utils.output_paths import check_output_dir
@@ -33,9 +34,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="start from this model's tensors wherever name and shape agree (e.g. the encoder)")
     parser.add_argument("--epochs", type=int, default=10)
     parser.add_argument("--batch-size", type=int, default=128)
-    parser.add_argument("--lr", type=float, default=1e-4)
+    parser.add_argument("--lr", type=arg_types.learning_rate, default=1e-4)
     parser.add_argument("--loss", choices=["bce", "mse", "bce+ssim"], default="bce")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=arg_types.seed, default=0)
     parser.add_argument("--lr-schedule", choices=["constant", "cosine"], default="constant",
                         help="learning rate: constant (default) or a half cosine over --epochs down to 5%% of --lr "
                              "(a resume that extends --epochs stretches the rest of it)")
@@ -44,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "AMX or AVX512-BF16; fp32 elsewhere, where bf16 is emulated and ~30x slower), bf16 or fp32")
     parser.add_argument("--force-resume", action="store_true",
                         help="continue OUT/last even with other data or options, or without its optimizer state")
-    parser.add_argument("--threads", type=int, default=0, help="torch threads (default: every core)")
+    parser.add_argument("--threads", type=arg_types.threads, default=0, help="torch threads (default: every core)")
 
 
 def _filters(text: str) -> tuple[int, ...]:

@@ -13,6 +13,7 @@ on the shared features, the head of each sample's command applied.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from numbers import Integral
 from typing import Any
 
 import torch
@@ -43,7 +44,8 @@ class BCConfig:
         if len(self.dense_units) != len(self.dense_dropout):
             raise ConfigError(f"dense_units {self.dense_units} and dense_dropout {self.dense_dropout} "
                               "must be of equal length")
-        if not 8 <= self.image_size_px <= 1024:
+        if isinstance(self.image_size_px, bool) or not isinstance(self.image_size_px, Integral) \
+                or not 8 <= self.image_size_px <= 1024:
             raise ConfigError(f"image_size_px={self.image_size_px} must be in 8..1024")
         if not 0.0 <= self.dropout < 1.0:
             raise ConfigError(f"dropout={self.dropout} must lie in [0, 1)")

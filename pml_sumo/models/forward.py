@@ -10,12 +10,15 @@ candidate steering.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
+from numbers import Integral, Real
 from typing import Any
 
 import torch
 from torch import nn
 
 from pml_sumo.errors import ConfigError
+
+MAX_IMAGE_SIZE_PX = 1024   # the paper's masks are 160 px; far larger ones do not fit in memory
 
 
 @dataclass(frozen=True)
@@ -32,8 +35,13 @@ class ForwardModelConfig:
 
     def __post_init__(self) -> None:
         factor = 2 ** (1 + len(self.down_filters))
-        if self.image_size_px <= 0 or self.image_size_px % factor:
-            raise ConfigError(f"image_size_px={self.image_size_px} must be a positive multiple of {factor}")
+        size = self.image_size_px
+        if isinstance(size, bool) or not isinstance(size, Integral) or not 0 < size <= MAX_IMAGE_SIZE_PX or size % factor:
+            raise ConfigError(f"image_size_px={size!r} must be an integer multiple of {factor} in "
+                              f"{factor}..{MAX_IMAGE_SIZE_PX}")
+        object.__setattr__(self, "image_size_px", int(size))
+        if not isinstance(self.width, Real) or isinstance(self.width, bool):
+            raise ConfigError(f"width={self.width!r} must be a number in [0.05, 4]")
         if len(self.up_filters) != len(self.down_filters) + 1:
             raise ConfigError(f"up_filters {self.up_filters} needs len(down_filters)+1 = "
                               f"{len(self.down_filters) + 1} entries")

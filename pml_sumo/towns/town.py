@@ -13,6 +13,7 @@ import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from functools import cached_property
+from numbers import Integral
 from pathlib import Path
 from typing import Any
 
@@ -87,14 +88,14 @@ class Town:
     def track(self, track_id: str) -> Track:
         try:
             return self.tracks[track_id]
-        except KeyError:
+        except (KeyError, TypeError):   # TypeError: an unhashable id
             raise UnknownTownError(f"town {self.name!r} has no track {track_id!r} "
                                    f"(known: {sorted(self.tracks)})") from None
 
     def variant(self, track_id: str, lane: int) -> TrackVariant:
         track = self.track(track_id)
-        if not 0 <= lane < len(track.variants):
-            raise UnknownTownError(f"track {track_id!r} of town {self.name!r} has no lane variant {lane} "
+        if isinstance(lane, bool) or not isinstance(lane, Integral) or not 0 <= lane < len(track.variants):
+            raise UnknownTownError(f"track {track_id!r} of town {self.name!r} has no lane variant {lane!r} "
                                    f"(valid: 0..{len(track.variants) - 1})")
         return track.variants[lane]
 

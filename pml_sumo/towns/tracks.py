@@ -284,6 +284,9 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
         end_xy = np.asarray(spec["end"], dtype=float).reshape(2)
     except (TypeError, ValueError) as exc:
         raise TrackFileError(f"{where}: 'start' and 'end' must be [x, y] in metres") from exc
+    for label, xy in (("start", start_xy), ("end", end_xy)):
+        if not np.isfinite(xy).all():
+            raise TrackFileError(f"{where}: {label} {spec[label]!r} is not a finite point; give [x, y] in metres")
     d0, s0, _ = project_to_polyline(start_xy[None], full[:, :2], s_full)
     d1, s1, _ = project_to_polyline(end_xy[None], full[:, :2], s_full)
     for label, d in (("start", d0[0]), ("end", d1[0])):

@@ -38,6 +38,7 @@ from pml_sumo.models.loading import BC_MODEL_TYPE as MODEL_TYPE
 from pml_sumo.models.loading import load_bc_model
 from pml_sumo.models.precision import check_precision_name, resolve_precision
 from pml_sumo.plots.training_curves import plot_bc_history
+from pml_sumo.utils.numbers import check_lr, check_seed, check_threads
 from pml_sumo.utils.run_lock import RunLock
 
 PAPER_KEEP_FRACTION = 47_313 / (61_000 + 32_000)   # share of the samples left after the paper's balancing
@@ -61,6 +62,9 @@ class BCTrainConfig:
     precision: str = "auto"  # "auto": bf16 autocast where the CPU runs bf16 natively (AMX / AVX512-BF16), else fp32
 
     def __post_init__(self) -> None:
+        check_seed(self.seed)
+        check_threads(self.threads)
+        check_lr(self.lr)
         check_precision_name(self.precision)
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
             raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) "
@@ -219,6 +223,9 @@ def _train_bc_locked(data_dir: Path, out_dir: Path, model_cfg: BCConfig, cfg: BC
     model, opt, history, previous = resume_or_start(last, lambda: BCNet(model_cfg), load_bc_model,
                                                     model_cfg.to_dict(), cfg.lr, inputs, force_resume)
     start_epoch = len(history)
+    if start_epoch > cfg.epochs:
+        raise ConfigError(f"{out_dir} already holds {start_epoch} trained epochs, more than --epochs {cfg.epochs}: "
+                          f"pass --epochs {start_epoch + 1} or more to continue, or another --out")
     if previous is not None and progress:
         print(f"resuming {out_dir} after epoch {start_epoch} of {cfg.epochs}", flush=True)
     resumed_with = resumed_inputs_log(previous, inputs, start_epoch)

@@ -15,7 +15,7 @@ from tqdm import tqdm
 
 from pml_sumo.data.corpus import corpus_summary, dataset_fingerprint
 from pml_sumo.data.pairs import load_pair_splits
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import ConfigError, DatasetError
 from pml_sumo.models.checkpoint import resume_inputs, resume_or_start, resumed_inputs_log, save_checkpoint, save_optimizer_state
 from pml_sumo.models.forward import ForwardModel, ForwardModelConfig
 from pml_sumo.models.loading import FORWARD_MODEL_TYPE as MODEL_TYPE
@@ -23,6 +23,7 @@ from pml_sumo.models.loading import checkpoint_dir, load_forward_model
 from pml_sumo.models.precision import check_precision_name, onednn_trains, resolve_precision
 from pml_sumo.plots.training_curves import plot_forward_history as plot_history
 from pml_sumo.training.metrics import forward_metrics
+from pml_sumo.utils.numbers import check_lr, check_seed, check_threads
 from pml_sumo.utils.run_lock import RunLock
 from pml_sumo.utils.ssim import ssim_batch
 
@@ -63,6 +64,9 @@ class TrainConfig:
     init_from: str = ""
 
     def __post_init__(self) -> None:
+        check_seed(self.seed)
+        check_threads(self.threads)
+        check_lr(self.lr)
         if not 0.0 <= self.distill_weight <= 1.0 or (self.distill_weight > 0) != bool(self.distill_from):
             raise ConfigError(f"distill_weight={self.distill_weight!r} must lie in [0, 1], above 0 exactly when "
                               f"distill_from names a teacher (distill_from={self.distill_from!r})")
@@ -73,6 +77,17 @@ class TrainConfig:
             raise ConfigError(f"loss {self.loss!r} is not one of {list(LOSSES)}")
         if self.epochs < 1 or self.batch_size < 1 or not self.lr > 0:
             raise ConfigError(f"epochs ({self.epochs}), batch_size ({self.batch_size}) and lr ({self.lr}) must be positive")
+
+
+MIN_TRAIN_PAIRS = 2   # batch norm needs two samples in a batch; validation at least one
+
+
+def check_split_sizes(data_dir: Path, n_train: int, n_val: int) -> None:
+    """Enough pairs on both sides of the held-out split to train and validate."""
+    if n_train < MIN_TRAIN_PAIRS or n_val < 1:
+        raise DatasetError(f"{data_dir}: {n_train} training and {n_val} validation pairs after holding out "
+                           f"road sections; train-forward needs at least {MIN_TRAIN_PAIRS} and 1 "
+                           "(collect more pairs, e.g. `pml-sumo collect --pairs 1000`)")
 
 
 def _teacher_size(cfg: TrainConfig, model_cfg: ForwardModelConfig) -> int:
@@ -140,6 +155,7 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
         torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     train, val, info = load_pair_splits(data_dir, cfg.holdout_fraction, cfg.seed, flip=True)
+    check_split_sizes(data_dir, info["n_train"], info["n_val"])
     size = info["meta"].get("image_size_px")
     if size != model_cfg.image_size_px:
         raise ConfigError(f"dataset masks are {size} px but the model expects {model_cfg.image_size_px} px; "
@@ -154,6 +170,9 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
                                                     load_forward_model,
                                                     model_cfg.to_dict(), cfg.lr, inputs, force_resume)
     start_epoch = len(history)
+    if start_epoch > cfg.epochs:
+        raise ConfigError(f"{out_dir} already holds {start_epoch} trained epochs, more than --epochs {cfg.epochs}: "
+                          f"pass --epochs {start_epoch + 1} or more to continue, or another --out")
     if previous is not None and progress:
         print(f"resuming {out_dir} after epoch {start_epoch} of {cfg.epochs}", flush=True)
     resumed_with = resumed_inputs_log(previous, inputs, start_epoch)
