@@ -89,9 +89,9 @@ def _names(value: str | Sequence[str] | None, what: str) -> tuple[str, ...] | No
         return None
     if isinstance(value, str):
         return (value,)
-    if isinstance(value, Sequence):
+    if isinstance(value, Sequence) and value and all(isinstance(v, str) and v for v in value):
         return tuple(value)
-    raise ConfigError(f"{what} must be a name or a list of names, got {value!r}")
+    raise ConfigError(f"{what} must be a name or a non-empty list of names, got {value!r}")
 
 
 def _dataclass(cls: type, value: Any, what: str) -> Any:

@@ -26,6 +26,7 @@ from pml_sumo.eval.perturb import corrupt_mask
 from pml_sumo.eval.worker import eval_session_class, traffic_flows
 from pml_sumo.gym.config import LaneKeepingConfig
 from pml_sumo.gym.reward import step_reward
+from pml_sumo.gym.spaces import steering_from
 from pml_sumo.gym.tasks import Episode, TaskSampler
 from pml_sumo.sim.session import SessionConfig
 from pml_sumo.views.ego_view import EgoView
@@ -195,9 +196,7 @@ class LaneKeepingCore:
     def step(self, steering: np.ndarray, rng: np.random.Generator) -> StepOutput:
         """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left."""
         fleet = self._fleet()
-        steering = np.clip(np.asarray(steering, dtype=float).reshape(self.n), -1.0, 1.0)
-        if not np.all(np.isfinite(steering)):
-            raise ConfigError(f"actions must be finite, got {steering}")
+        steering = steering_from(steering, self.n)
         was_active = fleet.active.copy()
         p = self.config.perturbation
         applied = steering.copy()

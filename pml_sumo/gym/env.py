@@ -19,7 +19,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.gym.config import LaneKeepingConfig, config_from
 from pml_sumo.gym.core import LaneKeepingCore
 from pml_sumo.gym.frames import FrameRenderer
-from pml_sumo.gym.spaces import action_space, observation_space
+from pml_sumo.gym.spaces import action_space, check_reset_options, observation_space, steering_from
 
 RENDER_MODES = ("rgb_array",)
 
@@ -47,12 +47,13 @@ class LaneKeepingEnv(gymnasium.Env):
 
     # -- gymnasium API ------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
+        check_reset_options(options)
         super().reset(seed=seed)
         self.core.reset_all(self.np_random)
         return self._observation(), self.core.row_info(0)
 
     def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
-        steering = np.asarray(action, dtype=float).reshape(1)
+        steering = steering_from(action, 1)
         if not self.core._fleet().active[0]:
             raise ConfigError(f"the episode is over ({self.core.row_info(0)['outcome']}): call reset() first")
         out = self.core.step(steering, self.np_random)

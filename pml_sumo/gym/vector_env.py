@@ -24,7 +24,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.gym.config import AUTORESET_MODES, config_from
 from pml_sumo.gym.core import LaneKeepingCore
 from pml_sumo.gym.frames import FrameRenderer
-from pml_sumo.gym.spaces import action_space, observation_space
+from pml_sumo.gym.spaces import action_space, check_reset_options, observation_space, steering_from
 
 VECTOR_START_OFFSET_MAX_M = 200.0
 _MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
@@ -59,6 +59,7 @@ class LaneKeepingVectorEnv(VectorEnv):
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None
               ) -> tuple[Any, dict[str, Any]]:
+        check_reset_options(options)
         if isinstance(seed, (list, tuple)):
             seed = seed[0] if seed else None  # one session, one generator: the first seed rules
         super().reset(seed=seed)
@@ -67,7 +68,7 @@ class LaneKeepingVectorEnv(VectorEnv):
         return self._observations(), self._infos(np.arange(self.num_envs))
 
     def step(self, actions: Any) -> tuple[Any, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
-        steering = np.asarray(actions, dtype=float).reshape(self.num_envs)
+        steering = steering_from(actions, self.num_envs)
         restart = np.flatnonzero(self._pending)
         out = self.core.step(steering, self.np_random)
         reward = out.reward.copy()
