@@ -20,7 +20,10 @@ from pml_sumo.utils.output_paths import check_output_dir
 def build_matrix(config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | None = None,
                  **overrides: Any) -> Matrix:
     """A matrix from a YAML path, a mapping or a Matrix, with non-None keyword overrides
-    (same names as the YAML keys; lists for tuples, perturbations as presets/specs/mappings)."""
+    (same names as the YAML keys; lists for tuples, perturbations as presets/specs/mappings).
+
+    `agent_options` are added to the config's options of each agent (a key given wins), not put in
+    their place; `towns` restrict the CoRL2017 suite's towns too (unless `corl_towns` is given)."""
     if config is None:
         matrix = Matrix()
     elif isinstance(config, Matrix):
@@ -33,10 +36,24 @@ def build_matrix(config: str | os.PathLike[str] | Mapping[str, Any] | Matrix | N
     if not given:
         return matrix
     data = matrix.to_dict()
+    if "agent_options" in given:
+        given["agent_options"] = merged_agent_options(data["agent_options"], given["agent_options"])
+    if "towns" in given and "corl_towns" not in given:
+        given["corl_towns"] = given["towns"]
     data.update({k: (list(v) if isinstance(v, (tuple, list)) else v) for k, v in given.items()})
     if "perturbations" in given:
         data["perturbations"] = [perturbation_from(p) for p in _listify(given["perturbations"])]
     return matrix_from_dict(data, "evaluate() arguments")
+
+
+def merged_agent_options(base: Mapping[str, Mapping[str, Any]], extra: Any) -> Any:
+    """`base`'s options per agent updated with `extra`'s (a mapping of agent -> options)."""
+    if not isinstance(extra, Mapping) or not all(isinstance(v, Mapping) for v in extra.values()):
+        return extra   # matrix_from_dict names what is wrong with it
+    merged = {agent: dict(options) for agent, options in base.items()}
+    for agent, options in extra.items():
+        merged.setdefault(str(agent), {}).update(options)
+    return merged
 
 
 def _listify(v: Any) -> list[Any]:

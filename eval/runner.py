@@ -77,6 +77,9 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         scenarios = matrix.scenarios(agents)
     else:
         agents = sorted({s.agent for s in scenarios})
+    if not scenarios:
+        raise ConfigError("the matrix has no episode to run (every town, track and lane was skipped: "
+                          "see the lines above); choose towns and tracks that exist")
     out = Path(out_dir)
     check_results_folder(out)          # a foreign or damaged folder is refused before the lock is taken
     lock = RunLock(out).acquire()      # one run per results folder

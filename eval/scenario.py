@@ -399,6 +399,7 @@ class Matrix:
                                             agent_options=self.options_for(agent),
                                             step_length_s=self.step_length_s, dynamics=dyn,
                                             speed_profile=self.speed_profile, start=self.start))
+            _check_some_track_met(self.tracks, [towns[t] for t in self.towns])
             unmet = sorted(set(self.lanes or ()) - lanes_met)
             if unmet:   # no town's track has it: a typo, not a cell to skip
                 raise UnknownTownError(f"lane variant(s) {unmet} exist on none of the matrix's tracks "
@@ -519,6 +520,15 @@ def _check_track_ids(track_ids: Sequence[str], towns: Sequence[Town]) -> None:
     if bad:
         raise ConfigError(f"unknown track id(s) {bad}: no town of the matrix has them "
                           f"(they have {sorted(have)}; usual ids {list(KNOWN_TRACK_IDS)})")
+
+
+def _check_some_track_met(track_ids: Sequence[str], towns: Sequence[Town]) -> None:
+    """At least one town of the matrix has one of its tracks (else there is nothing to drive)."""
+    if not any(t in town.tracks for town in towns for t in track_ids):
+        have = {town.name: sorted(town.tracks) for town in towns}
+        raise UnknownTownError(f"no town of the matrix has track(s) {list(track_ids)}: the towns' tracks are "
+                               f"{have} (a town without tracks has no road a car can follow; see "
+                               "`pml-sumo show-town TOWN`)")
 
 
 _SKIPPED_WIDTHS: set[tuple[str, str]] = set()

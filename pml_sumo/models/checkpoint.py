@@ -30,6 +30,14 @@ MAX_WEIGHTS_BYTES = 4 << 30   # weights of a card without `weights_bytes`: large
 WEIGHT_KEYS = ("model_type", "config", "tensors", "weights_sha256", "weights_bytes")   # describe the weights
 
 
+def check_finite_tensors(state: dict[str, torch.Tensor], weights: Path) -> None:
+    """Every floating-point tensor of a checkpoint is finite (NaN or inf weights predict NaN)."""
+    bad = [k for k, v in state.items() if v.is_floating_point() and not bool(torch.isfinite(v).all())]
+    if bad:
+        raise CheckpointError(f"{weights}: {len(bad)} tensor(s) hold NaN or inf values (first: {bad[0]}); "
+                              "the checkpoint is unusable: retrain it or restore a good copy")
+
+
 def save_checkpoint(model: nn.Module, out_dir: str | Path, model_type: str, config: dict[str, Any],
                     card: dict[str, Any]) -> Path:
     """Write `model.safetensors` and `card.json` into `out_dir` (atomically, file by file)."""
@@ -117,6 +125,7 @@ def load_checkpoint(ckpt_dir: str | Path, model_type: str,
         state = load_file(str(weights))
     except (SafetensorError, OSError, ValueError) as exc:
         raise CheckpointError(f"cannot read {weights}: {exc}") from exc
+    check_finite_tensors(state, weights)
     try:
         model = build(card["config"])
     except (TypeError, ValueError, KeyError) as exc:

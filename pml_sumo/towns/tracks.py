@@ -447,6 +447,20 @@ def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> N
             raise TrackFileError(f"{where}: kind 'junction' needs a turn at a junction with other exits")
 
 
+TOP_LEVEL_KEYS = {"town", "tracks", "description"}
+
+
+def _track_id(raw_id: Any, path: Path, seen: dict[str, Track]) -> str:
+    """A track id of a tracks file as text: a non-empty string or an integer, not yet used."""
+    if isinstance(raw_id, bool) or not isinstance(raw_id, (str, int)) or not str(raw_id).strip():
+        raise TrackFileError(f"tracks file {path}: track id {raw_id!r} is not a name; "
+                             "give each track a non-empty id such as A, B or C")
+    track_id = str(raw_id)
+    if track_id in seen:
+        raise TrackFileError(f"tracks file {path}: track id {track_id!r} is given twice; keep one")
+    return track_id
+
+
 class UndrivableTrackWarning(UserWarning):
     """A hand-written track that the track finder would reject as undrivable."""
 
@@ -460,9 +474,13 @@ def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> d
     data = load_yaml_data(path, TrackFileError, "tracks file")
     if not isinstance(data, dict) or not isinstance(data.get("tracks"), dict):
         raise TrackFileError(f"tracks file {path} must hold a mapping 'tracks: {{ID: {{...}}}}'")
+    unknown_top = sorted(map(str, set(data) - TOP_LEVEL_KEYS))
+    if unknown_top:
+        raise TrackFileError(f"tracks file {path}: unknown top-level keys {unknown_top} "
+                             f"(valid: {sorted(TOP_LEVEL_KEYS)}; tracks go under 'tracks:')")
     tracks = {}
-    for track_id, tspec in data["tracks"].items():
-        track_id = str(track_id)
+    for raw_id, tspec in data["tracks"].items():
+        track_id = _track_id(raw_id, path, tracks)
         where = f"{path.name}: track {track_id}"
         if not isinstance(tspec, dict):
             raise TrackFileError(f"{where}: must be a mapping with keys {sorted(TRACK_KEYS)}")

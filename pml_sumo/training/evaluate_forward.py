@@ -18,7 +18,7 @@ from tqdm import tqdm
 from pml_sumo.data.corpus import is_corpus, member_dirs
 from pml_sumo.data.shards import load_arrays, read_manifest, read_meta
 from pml_sumo.driving.dynamics import BicycleConfig, step
-from pml_sumo.errors import ConfigError
+from pml_sumo.errors import CheckpointError, ConfigError
 from pml_sumo.models.precision import numeric_support
 from pml_sumo.towns.town import BUILTIN_TOWNS, load_town
 from pml_sumo.training.metrics import DEFAULT_CANDIDATES, forward_metrics
@@ -98,6 +98,7 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
                                                      unit="dataset", disable=not progress):
         to = lambda x: torch.from_numpy(x.astype(np.float32) / 255.0)[:, None]  # noqa: E731
         m = forward_metrics(model, to(arrays["obs"]), torch.from_numpy(arrays["steering"]), to(arrays["future"]))
+        _check_finite_metrics(m, card, d)
         row = {"dataset": d.name, "town": load_town(meta["config"]["town"]).name, "family": families[d],
                "split": "held-out places" if same_data else "all (unseen town)" if meta["config"]["town"] !=
                (card.get("data") or {}).get("town", "highway") else "all", **m}
@@ -105,6 +106,14 @@ def evaluate_forward(model: torch.nn.Module, card: dict[str, Any], data_dirs: li
             row["identifiability_exact_sim"] = exact_identifiability(d, manifest, arrays["future"])
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _check_finite_metrics(metrics: dict[str, Any], card: dict[str, Any], data_dir: Path) -> None:
+    """A model whose predictions are NaN (e.g. weights of 1e38) scores NaN: an error, not a table row."""
+    bad = sorted(k for k, v in metrics.items() if isinstance(v, float) and not np.isfinite(v))
+    if bad:
+        raise CheckpointError(f"model {model_name(card)} predicts non-finite masks on {data_dir.name} "
+                              f"({', '.join(bad)} = NaN): its weights are unusable (retrain or restore it)")
 
 
 def _scored_pairs(d: Path, size: int, card: dict[str, Any], held: set[str], max_pairs: int,

@@ -27,6 +27,19 @@ class _NoAliasLoader(yaml.SafeLoader):
             raise _AliasRefused(self.peek_event().start_mark)
         return super().compose_node(parent, index)
 
+    def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+        """A mapping whose keys are unique: a repeated key is an error, not "the last one wins"."""
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if isinstance(key, (str, int, float, bool)) or key is None:
+                if key in seen:
+                    raise yaml.YAMLError(f"line {line}: key {key!r} is given twice (first on line {seen[key]}); "
+                                         "keep one")
+                seen[key] = line
+        return super().construct_mapping(node, deep)
+
 
 def read_yaml_text(path: Path, error: type[Exception], what: str, max_bytes: int = MAX_YAML_BYTES) -> str:
     """The text of `path` if it is a regular file of at most `max_bytes` UTF-8 bytes, else `error`."""
