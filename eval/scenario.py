@@ -88,7 +88,7 @@ class Perturbation:
     severity: int = 0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not _NAME_RE.match(self.name):
+        if not isinstance(self.name, str) or not _NAME_RE.fullmatch(self.name):
             raise ConfigError(f"perturbation name {self.name!r} must be letters, digits, '_', "
                               "'-', '.', '+' (starting with a letter or digit)")
         _check_range(self, "speed_kmh", 1.0, 130.0)
@@ -107,7 +107,7 @@ class Perturbation:
         _check_range(self, "camera_pitch_delta_deg", -10.0, 10.0)
         _check_range(self, "start_lateral_max_m", 0.0, 3.0)
         _check_range(self, "start_heading_max_deg", 0.0, 25.0)
-        if not isinstance(self.family, str) or not (self.family == "" or _NAME_RE.match(self.family)):
+        if not isinstance(self.family, str) or not (self.family == "" or _NAME_RE.fullmatch(self.family)):
             raise ConfigError(f"perturbation {self.name!r}: family {self.family!r} must be a name")
         if isinstance(self.severity, bool) or not isinstance(self.severity, int) or not 0 <= self.severity <= 10:
             raise ConfigError(f"perturbation {self.name!r}: severity must be an int in 0..10, got {self.severity!r}")
@@ -347,6 +347,8 @@ class Matrix:
         if len(set(names)) != len(names):
             raise ConfigError(f"perturbation names must be unique, got {names}")
         check_step_length(self.step_length_s)
+        for pert in self.perturbations:
+            check_delay_in_steps(pert, self.step_length_s)
         if not (1 <= self.corl_episodes <= 1000):
             raise ConfigError(f"corl_episodes must be in 1..1000, got {self.corl_episodes}")
         if not (1 <= self.max_egos_per_session <= 1024):
@@ -600,6 +602,15 @@ def check_step_length(step_length_s: Any) -> None:
     if isinstance(step_length_s, bool) or not isinstance(step_length_s, (int, float)) \
             or not (math.isfinite(step_length_s) and 0.0 < step_length_s <= MAX_STEP_LENGTH_S):
         raise ConfigError(f"step_length_s={step_length_s!r} must be a number of seconds in (0, {MAX_STEP_LENGTH_S:g}]")
+
+
+def check_delay_in_steps(pert: Perturbation, step_length_s: float) -> None:
+    """A perturbation's actuation delay is a whole number of simulation steps (checked before any episode)."""
+    steps = round(pert.delay_s / step_length_s)
+    if abs(steps * step_length_s - pert.delay_s) > 1e-6:
+        nearby = sorted({max(steps - 1, 0) * step_length_s, steps * step_length_s, (steps + 1) * step_length_s})
+        raise ConfigError(f"perturbation {pert.name!r}: delay_s={pert.delay_s:g} is not a whole number of "
+                          f"{step_length_s:g} s steps; give e.g. {' or '.join(f'{v:g}' for v in nearby)}")
 
 
 def _as_int(value: Any, key: str, source: str) -> int:

@@ -111,7 +111,7 @@ def example_osm_path() -> Path:
 
 def check_town_name(name: str, force: bool = False, towns_dir: Path | None = None) -> Path:
     """The folder the town will occupy; OsmImportError for a bad or taken name."""
-    if not TOWN_NAME_RE.match(name or ""):
+    if not TOWN_NAME_RE.fullmatch(name or ""):
         raise OsmImportError(f"town name {name!r} is not valid: use 1-64 letters, digits, '_' or '-', "
                              "starting with a letter or digit")
     if name in BUILTIN_TOWNS:

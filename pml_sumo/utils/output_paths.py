@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 from pml_sumo.errors import ConfigError
@@ -16,6 +17,17 @@ def _writable_ancestor(path: Path, what: str) -> None:
         raise ConfigError(f"{what} {path}: {parent} is a file, not a folder")
     if not os.access(parent, os.W_OK):
         raise ConfigError(f"{what} {path}: folder {parent} is not writable")
+    _probe_write(parent, path, what)
+
+
+def _probe_write(folder: Path, path: Path, what: str) -> None:
+    """Create and remove a file in `folder`: os.access says yes to root on a read-only file system."""
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".pml_sumo_probe.", dir=folder)
+    except OSError as exc:
+        raise ConfigError(f"{what} {path}: cannot write in folder {folder} ({exc.strerror})") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def check_output_file(path: str | os.PathLike[str], suffixes: tuple[str, ...], what: str) -> Path:
@@ -34,5 +46,8 @@ def check_output_dir(path: str | os.PathLike[str], what: str) -> Path:
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise ConfigError(f"{what} {p} is a file, not a folder")
-    _writable_ancestor(p, what)
+    if p.is_dir():
+        _probe_write(p, p, what)
+    else:
+        _writable_ancestor(p, what)
     return p

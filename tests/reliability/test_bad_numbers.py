@@ -120,3 +120,12 @@ def test_lane_variant_that_is_no_integer(lane):
 
     with pytest.raises(PmlSumoError, match="no lane variant"):
         load_town("village").variant("A", lane)
+
+
+@pytest.mark.parametrize("spec, needle", [("x:delay_s=0.15", "delay_s=0.15"), ("x:delay_s=0.05", "delay_s=0.05")])
+def test_delay_that_is_no_whole_number_of_steps(spec, needle, tmp_path):
+    """Refused before the run (every episode used to fail with it)."""
+    argv = ("evaluate", "--town", "village", "--track", "A", "--lane", "0", "--agent", "mp", "--workers", "1",
+            "--perturbation", spec, "--out", tmp_path / "ev", "--no-progress")
+    assert_one_line_error(run_cli(*argv), "evaluate", "perturbation 'x'", needle, "0.1 s steps")
+    assert not (tmp_path / "ev").exists()

@@ -165,3 +165,40 @@ def test_evaluate_api_output_that_is_a_file(key, tmp_path):
     with pytest.raises(ConfigError, match=f"{key} {a_file} is a file"):
         pml_sumo.evaluate(towns=["village"], tracks=["A"], lanes=[0], agents=["mp"], progress=False, **dirs)
     assert not (tmp_path / "ev").exists()
+
+
+UNWRITABLE = Path("/sys/pml_sumo_test")   # even root may not create anything under /sys
+
+
+@pytest.mark.skipif(not Path("/sys").is_dir(), reason="needs Linux /sys")
+@pytest.mark.parametrize("argv, command", [
+    (("evaluate", "--town", "village", "--out", UNWRITABLE / "ev", *EV), "evaluate"),
+    (("evaluate", "--town", "village", "--out", "OUT", "--report", UNWRITABLE / "rep", *EV), "evaluate"),
+    (("make-networks", "--family", "grid", "--out", UNWRITABLE / "nets"), "make-networks"),
+], ids=["evaluate_out", "evaluate_report", "make_networks_out"])
+def test_unwritable_output_folder(argv, command, tmp_path):
+    argv = tuple(tmp_path / "ev" if a == "OUT" else a for a in argv)
+    assert_one_line_error(run_cli(*argv), command, str(UNWRITABLE), "cannot write")
+    assert not (tmp_path / "ev").exists()
+
+
+@pytest.mark.skipif(not Path("/sys").is_dir(), reason="needs Linux /sys")
+def test_unwritable_cache_folder(tmp_path, monkeypatch):
+    from pml_sumo.towns.town import load_town
+
+    monkeypatch.setenv("PML_SUMO_CACHE", str(UNWRITABLE))
+    net = tmp_path / "v.net.xml"          # no tracks file beside it: tracks are found and cached
+    shutil.copy(load_town("village").net_path, net)
+    assert_one_line_error(run_cli("show-town", net, "-o", tmp_path / "t.png"), "show-town", str(UNWRITABLE),
+                          "cannot write")
+    assert not (tmp_path / "t.png").exists()
+
+
+@pytest.mark.parametrize("name", ["trail\n", "two\nlines", "x" * 65, "_under", "a.b", ""])
+def test_import_osm_town_name(name, tmp_path, monkeypatch):
+    """A name with a line break used to pass the check and fail later as 'not valid YAML'."""
+    monkeypatch.setenv("PML_SUMO_TOWNS", str(tmp_path / "towns"))
+    (tmp_path / "m.osm").write_text("<osm version='0.6'></osm>")
+    assert_one_line_error(run_cli("import-osm", tmp_path / "m.osm", "--name", name), "import-osm",
+                          "is not valid", "letters, digits")
+    assert not (tmp_path / "towns").exists()
