@@ -12,7 +12,6 @@ import os
 import shutil
 import signal
 import socket
-import tempfile
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -24,6 +23,7 @@ from pml_sumo.eval.timeouts import SETUP_LIMIT_S
 from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.utils.temp_dirs import clean_stale_temp_dirs, make_temp_dir
 from pml_sumo.utils.worker_processes import die_with_parent, enable_fault_log, fault_log_tail, main_module_hidden
 
 BACKENDS = ("local", "ray")
@@ -113,7 +113,7 @@ class LocalBackend:
             raise ConfigError(f"workers must be an int in 1..512, got {workers!r}")
         self.slots = n
         self._ctx = mp.get_context("spawn")
-        self._log_dir = tempfile.mkdtemp(prefix="pml_sumo_eval_workers_")
+        self._log_dir = make_temp_dir("eval_workers")
         self._n_spawned = 0
         self._workers = [self._spawn() for _ in range(n)]
         self.replaced = 0
@@ -233,3 +233,4 @@ class LocalBackend:
             w.conn.close()
         self._workers = []
         shutil.rmtree(self._log_dir, ignore_errors=True)
+        clean_stale_temp_dirs()   # what the workers killed here left behind

@@ -24,7 +24,6 @@ from __future__ import annotations
 import csv
 import io
 import os
-import tempfile
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Iterable
@@ -34,6 +33,7 @@ import pandas as pd
 
 from pml_sumo.driving.outcomes import Outcome
 from pml_sumo.errors import ConfigError, ResultsFileError
+from pml_sumo.utils.temp_dirs import temp_directory
 
 ERROR = "error"
 SCENARIO_COLUMNS = (
@@ -300,7 +300,7 @@ def rows_from(records: Iterable[dict[str, Any]]):  # -> pandas.DataFrame
 
 def read_results_text(text: str):  # -> pandas.DataFrame
 
-    with tempfile.TemporaryDirectory() as tmp:
+    with temp_directory("results") as tmp:
         p = Path(tmp) / "results.csv"
         p.write_text(text, encoding="utf-8")
         return read_results(p)

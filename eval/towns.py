@@ -22,6 +22,7 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
 from pml_sumo.towns.town import Town, load_town
 from pml_sumo.utils.env_folders import cache_root
+from pml_sumo.utils.temp_dirs import temp_directory
 
 _TOWNS: dict[tuple[str, float | None], Any] = {}
 _WIDTH_RE = re.compile(r'(<edge\b[^>]*?\swidth=")([^"]*)(")')
@@ -94,7 +95,7 @@ def build_lane_width_copy(town: Town, lane_width_m: float, folder: Path | None =
     out.mkdir(parents=True, exist_ok=True)
     text = edges.read_text(encoding="utf-8")
     new_edges = _WIDTH_RE.sub(lambda m: f"{m.group(1)}{lane_width_m:.3f}{m.group(3)}", text)
-    with tempfile.TemporaryDirectory(prefix="pml_sumo_width_") as tmp:
+    with temp_directory("width") as tmp:
         edg = Path(tmp) / f"{name}.edg.xml"
         edg.write_text(new_edges, encoding="utf-8")
         args = ["--node-files", str(Path(nodes).resolve()), "--edge-files", str(edg),

@@ -8,11 +8,19 @@ the full list (`pml-sumo --help`, or an unknown command) imports them all.
 from __future__ import annotations
 
 import argparse
+import errno
+import os
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from importlib import import_module
+from types import FrameType
 from typing import NoReturn
 
 from pml_sumo.errors import PmlSumoError
+from pml_sumo.utils.temp_dirs import clean_stale_temp_dirs
 
 COMMAND_MODULES = [
     "pml_sumo.commands.info",
@@ -60,19 +68,74 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+# file-system errors a user fixes (not bugs): one line naming the path, exit 2
+FILE_SYSTEM_HINTS = {
+    errno.ENOSPC: "the disk is full: free some space or choose a folder on another disk",
+    errno.EDQUOT: "the disk quota is used up: free some space or choose another folder",
+    errno.EROFS: "a read-only file system: choose a writable folder",
+    errno.EACCES: "no permission: choose a folder you may write to",
+    errno.EPERM: "not permitted here: choose a folder you may write to",
+}
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised in the main thread as Ctrl-C is, so that locks and temporary folders are released."""
+
+
+def _on_sigterm(signum: int, frame: FrameType | None) -> None:
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)   # a second SIGTERM ends the process at once
+    raise Terminated()
+
+
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """While the command runs (main thread only), SIGTERM raises `Terminated`."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _on_sigterm)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     first = next((a for a in argv if not a.startswith("-")), None)
     known = {command_name(m) for m in COMMAND_MODULES}
     args = build_parser(first if first in known else None).parse_args(argv)
+    clean_stale_temp_dirs()   # what killed runs left in the temp folder
     try:
-        return int(args._run(args) or 0)
+        with _sigterm_as_interrupt():
+            return int(args._run(args) or 0)
     except PmlSumoError as exc:
         print(f"pml-sumo {args.command}: error: {_one_line(str(exc))}", file=sys.stderr)
         return 2
+    except Terminated:
+        print(f"pml-sumo {args.command}: terminated (SIGTERM); rerun the same command to resume", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print(f"pml-sumo {args.command}: interrupted; rerun the same command to resume", file=sys.stderr)
         return 130
+    except BrokenPipeError:   # the reader of stdout went away (`| head`): nothing more to say
+        _silence_stdout()
+        return 128 + signal.SIGPIPE
+    except OSError as exc:
+        if exc.errno not in FILE_SYSTEM_HINTS:
+            raise
+        where = exc.filename if exc.filename is not None else "a file"
+        print(f"pml-sumo {args.command}: error: cannot write {where}: {exc.strerror} "
+              f"({FILE_SYSTEM_HINTS[exc.errno]})", file=sys.stderr)
+        return 2
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so that the interpreter's final flush raises no second BrokenPipeError."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError):   # stdout replaced by an object without a descriptor (tests)
+        pass
 
 
 def _one_line(text: str) -> str:

@@ -32,6 +32,7 @@ from pml_sumo.sim.pose import (
     yaw_to_sumo_angle_deg,
 )
 from pml_sumo.utils.geometry import project_to_polyline
+from pml_sumo.utils.temp_dirs import temp_directory
 
 EGO_TYPE_ID = "pml_ego"
 BACKGROUND_TYPE_ID = "pml_background"
@@ -192,7 +193,7 @@ class SumoSession:
         if not self.net_path.is_file():
             raise SimulationError(f"network file {self.net_path} does not exist")
 
-        self._tmp = tempfile.TemporaryDirectory(prefix="pml_sumo_")
+        self._tmp = temp_directory("session")
         route_path = Path(self._tmp.name) / "session.rou.xml"
         route_path.write_text(self._routes_xml(), encoding="utf-8")
         try:

@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -26,6 +25,7 @@ from pml_sumo.towns.osm_import import default_typemap, netconvert_osm_args
 from pml_sumo.towns.track_finder import FinderConfig, TrackSearch, find_tracks, read_net, write_tracks_file
 from pml_sumo.utils.numbers import check_seed
 from pml_sumo.utils.output_paths import check_output_dir
+from pml_sumo.utils.temp_dirs import temp_directory
 
 FAMILIES = ("grid", "spider", "random", "ramps", "bendy")
 LANES_RANGE = (1, 4)
@@ -117,7 +117,7 @@ def build_network(spec: NetworkSpec, out_dir: str | Path, finder: FinderConfig |
     folder = Path(out_dir) / spec.name
     folder.mkdir(parents=True, exist_ok=True)
     net_path = folder / f"{spec.name}.net.xml"
-    with tempfile.TemporaryDirectory(prefix="pml_sumo_netgen_") as tmp:
+    with temp_directory("netgen") as tmp:
         raw = Path(tmp) / "net.xml"
         if spec.family == "ramps":
             _build_extract(spec, folder, raw)

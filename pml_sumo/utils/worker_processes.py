@@ -24,7 +24,6 @@ import os
 import shutil
 import signal
 import sys
-import tempfile
 import threading
 import time
 import traceback
@@ -37,6 +36,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
 from pml_sumo.errors import ConfigError, WorkerError
+from pml_sumo.utils.temp_dirs import clean_stale_temp_dirs, make_temp_dir
 
 
 @contextmanager
@@ -184,7 +184,7 @@ def run_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], workers: int, *,
     """
     stall_s = stall_limit_s(stall_s)
     ctx = mp.get_context("spawn")
-    log_dir = tempfile.mkdtemp(prefix="pml_sumo_workers_")
+    log_dir = make_temp_dir("workers")
     queue = deque(range(len(tasks)))       # positions in `tasks`
     failures: dict[int, int] = {}
     slots: list[_Slot] = []
@@ -283,3 +283,4 @@ def run_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], workers: int, *,
                 s.process.join(timeout=5.0)
             s.conn.close()
         shutil.rmtree(log_dir, ignore_errors=True)
+        clean_stale_temp_dirs()   # what the workers killed here left behind
