@@ -132,6 +132,19 @@ def with_speed_profile(task: EgoTask, profile: SpeedProfileConfig) -> EgoTask:
     return replace(task, speed_limits_m_s=speed_limits_m_s(task.path, task.speed_m_s, profile))
 
 
+def check_run_arguments(town: object, variants: object, agent: object) -> None:
+    """`run_episodes`' town, variants and agent are of the kinds it drives (ConfigError naming the value)."""
+    if not isinstance(town, Town):
+        raise ConfigError(f"town must be a Town, got {town!r}: pass pml_sumo.towns.town.load_town({town!r})")
+    if isinstance(variants, TrackVariant) or not isinstance(variants, Sequence) or not variants \
+            or not all(isinstance(v, TrackVariant) for v in variants):
+        raise ConfigError(f"variants must be a non-empty list of TrackVariant (e.g. [town.variant('A', 0)]), "
+                          f"got {variants!r:.120}")
+    if not callable(getattr(agent, "act", None)):
+        raise ConfigError(f"agent must be an Agent with act(obs) (e.g. pml_sumo.agents.base.make_agent('mp')), "
+                          f"got {agent!r:.80}")
+
+
 def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, speed_kmh: float = 30.0,
                  concurrent: bool = False, bicycle: BicycleConfig | None = None,
                  session_config: SessionConfig | None = None, rules: OutcomeRules | None = None,
@@ -147,7 +160,9 @@ def run_episodes(town: Town, variants: Sequence[TrackVariant], agent: Agent, *, 
     `(lateral_offset_m, heading_error_rad)` per variant (`pml_sumo.driving.starts`); None: ideal.
     renderer None: an agent that reads masks gets its own camera (`ego_view`) rendered in `town`.
     """
-    if not (math.isfinite(speed_kmh) and 0.0 < speed_kmh <= 250.0):
+    check_run_arguments(town, variants, agent)
+    if isinstance(speed_kmh, bool) or not isinstance(speed_kmh, (int, float)) \
+            or not (math.isfinite(speed_kmh) and 0.0 < speed_kmh <= 250.0):
         raise ConfigError(f"speed_kmh must be in (0, 250], got {speed_kmh!r}")
     tasks = tasks_from_variants(variants, speed_kmh / 3.6)
     if start_errors is not None:

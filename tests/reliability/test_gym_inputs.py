@@ -87,3 +87,22 @@ def test_async_vector_env_snippet_has_a_main_guard():
     guards = [n for n in tree.body if isinstance(n, ast.If) and "__main__" in ast.unparse(n.test)]
     assert len(guards) == 1 and "AsyncVectorEnv(" in ast.unparse(guards[0])
     assert all("AsyncVectorEnv(" not in ast.unparse(n) for n in tree.body if n not in guards)
+
+
+# -- the Python driving API beside Gym: run_episodes misuse ---------------------------------------------
+@pytest.mark.parametrize("case", ["town_name", "one_variant", "no_variants", "variant_ids", "agent_name",
+                                  "speed_text"])
+def test_run_episodes_misuse(case):
+    from pml_sumo.agents.base import make_agent
+    from pml_sumo.driving.episode import run_episodes
+    from pml_sumo.towns.town import load_town
+
+    town = load_town("village")
+    variant = town.variant("A", 0)
+    args = {"town": town, "variants": [variant], "agent": make_agent("mp"), "speed_kmh": 30.0}
+    args.update({"town_name": {"town": "village"}, "one_variant": {"variants": variant},
+                 "no_variants": {"variants": []}, "variant_ids": {"variants": ["A"]},
+                 "agent_name": {"agent": "mp"}, "speed_text": {"speed_kmh": "30"}}[case])
+    with pytest.raises(ConfigError) as info:
+        run_episodes(args.pop("town"), args.pop("variants"), args.pop("agent"), **args)
+    assert "\n" not in str(info.value) and ("must be" in str(info.value))
