@@ -162,6 +162,9 @@ class ExplorationCollector:
         self.expert_factory = expert
         self.town = load_town(config.town)
         self.graph = LaneGraph(self.town.net)
+        if not self.graph.lanes:
+            raise ConfigError(f"town {self.town.name!r} ({self.town.net_path}) has no lane a passenger car may use: "
+                              "nothing to explore (give a network with car roads; see `pml-sumo show-town`)")
         self.bicycle = BicycleConfig()
         self.ego_view = ego_view or EgoView(self.town, image_size_px=config.image_size_px,
                                             markings=config.markings)

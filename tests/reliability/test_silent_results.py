@@ -164,3 +164,11 @@ def test_model_predicting_nan_is_not_scored(forward_ckpt):
     with pytest.raises(CheckpointError, match="pred_ssim"):
         _check_finite_metrics({"pred_ssim": float("nan"), "copy_ssim": 0.7}, card, forward_ckpt)
     _check_finite_metrics({"pred_ssim": 0.9, "n": np.int64(3)}, card, forward_ckpt)
+
+
+def test_collect_on_a_network_without_car_roads(footpath_net, tmp_path):
+    """Refused before dataset.json is written (a traceback left one behind)."""
+    result = run_cli("collect", "--town", footpath_net, "--out", tmp_path / "data", "--preset", "tiny",
+                     "--workers", "1")
+    assert_one_line_error(result, "collect", "'walk'", "no lane a passenger car may use")
+    assert not (tmp_path / "data").exists()
