@@ -465,6 +465,35 @@ class UndrivableTrackWarning(UserWarning):
     """A hand-written track that the track finder would reject as undrivable."""
 
 
+class ImplausibleTrackWarning(UserWarning):
+    """A track on geometry no car road has: lanes far too narrow, or a grade far too steep."""
+
+
+MIN_LANE_WIDTH_M = 2.0    # the narrowest lanes of real roads are about 2.5 m; a car is 1.8 m wide
+MAX_GRADE = 0.30          # the steepest public streets reach about 35 %; roads rarely exceed 15 %
+GRADE_WINDOW_M = 20.0
+
+
+def implausible_geometry(net: Any, variant: TrackVariant) -> list[str]:
+    """Why a variant's road is no car road (empty if it is one): a lane narrower than
+    `MIN_LANE_WIDTH_M`, or a grade above `MAX_GRADE` over `GRADE_WINDOW_M`."""
+    out = []
+    widths = {lid: float(net.getLane(lid).getWidth()) for lid in variant.lane_ids if not lid.startswith(":")}
+    if widths and min(widths.values()) < MIN_LANE_WIDTH_M:
+        lane, width = min(widths.items(), key=lambda kv: kv[1])
+        out.append(f"lane {lane} is {width:.2f} m wide (a car needs a lane of at least {MIN_LANE_WIDTH_M:g} m)")
+    s, z = variant.s_m, variant.centreline_xyz[:, 2]
+    j = np.searchsorted(s, s + GRADE_WINDOW_M)
+    ok = np.flatnonzero(j < len(s))
+    if len(ok):
+        grade = np.abs(z[j[ok]] - z[ok]) / np.maximum(s[j[ok]] - s[ok], 1e-9)
+        k = int(np.argmax(grade))
+        if grade[k] > MAX_GRADE:
+            out.append(f"a grade of {100 * grade[k]:.0f} % at s = {s[ok[k]]:.0f} m (roads stay below "
+                       f"{100 * MAX_GRADE:.0f} %)")
+    return out
+
+
 def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> dict[str, Track]:
     """Parse and validate a tracks file against a sumolib net (loaded with internal lanes).
 
@@ -503,6 +532,9 @@ def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> d
             for problem in drivability_problems(variant.centreline_xyz, limits):
                 warnings.warn(f"{vwhere}: {problem} (the track finder would reject it)",
                               UndrivableTrackWarning, stacklevel=2)
+            for problem in implausible_geometry(net, variant):
+                warnings.warn(f"{vwhere}: {problem}; results on it say little about real roads",
+                              ImplausibleTrackWarning, stacklevel=2)
             variants.append(variant)
         if not variants:
             raise TrackFileError(f"{where}: has no variants")

@@ -7,6 +7,7 @@ NaN. Each is now refused in one line naming the value, or does what the user ask
 from __future__ import annotations
 
 import shutil
+import warnings
 
 import numpy as np
 import pytest
@@ -172,3 +173,33 @@ def test_collect_on_a_network_without_car_roads(footpath_net, tmp_path):
                      "--workers", "1")
     assert_one_line_error(result, "collect", "'walk'", "no lane a passenger car may use")
     assert not (tmp_path / "data").exists()
+
+
+def _straight_town(folder, width_m: float, rise_m: float):
+    """A 300 m one-lane road `ab` of `width_m` lanes climbing `rise_m`, with a tracks file."""
+    from pml_sumo.towns.build import run_netconvert
+
+    folder.mkdir()
+    (folder / "road.nod.xml").write_text(f'<nodes><node id="a" x="0" y="0" z="0"/>'
+                                         f'<node id="b" x="300" y="0" z="{rise_m}"/></nodes>')
+    (folder / "road.edg.xml").write_text(f'<edges><edge id="ab" from="a" to="b" numLanes="1" '
+                                         f'width="{width_m}" speed="13.9"/></edges>')
+    net = run_netconvert(["--node-files", "road.nod.xml", "--edge-files", "road.edg.xml"], folder / "road.net.xml")
+    (folder / "road.tracks.yaml").write_text("tracks:\n  A:\n    kind: straight\n    variants:\n"
+                                             "      - {edges: [ab], lane: 0, start: [20, 0], end: [280, 0]}\n")
+    return net
+
+
+@pytest.mark.parametrize("width_m, rise_m, needle", [(0.8, 0.0, "0.80 m wide"), (3.5, 300.0, "grade of 100 %")])
+def test_implausible_road_is_warned_of(width_m, rise_m, needle, tmp_path):
+    """Success on 0.8 m lanes or a 100 % grade used to be reported without a word."""
+    from pml_sumo.towns.town import load_town
+    from pml_sumo.towns.tracks import ImplausibleTrackWarning
+
+    net = _straight_town(tmp_path / "road", width_m, rise_m)
+    with pytest.warns(ImplausibleTrackWarning, match=needle):
+        load_town(net).tracks
+    plain = _straight_town(tmp_path / "plain", 3.5, 3.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ImplausibleTrackWarning)
+        assert list(load_town(plain).tracks) == ["A"]
