@@ -202,3 +202,14 @@ def test_import_osm_town_name(name, tmp_path, monkeypatch):
     assert_one_line_error(run_cli("import-osm", tmp_path / "m.osm", "--name", name), "import-osm",
                           "is not valid", "letters, digits")
     assert not (tmp_path / "towns").exists()
+
+
+@pytest.mark.parametrize("make, needle", [(lambda p: p.mkdir(), "is a directory"),
+                                          (lambda p: p.symlink_to("/nonexistent/lock"), "is a symlink")],
+                         ids=["folder", "dangling_symlink"])
+def test_lock_of_the_wrong_kind(make, needle, tmp_path):
+    out = tmp_path / "ev"
+    out.mkdir()
+    make(out / ".lock")
+    assert_one_line_error(run_cli("evaluate", "--town", "village", "--out", out, *EV), "evaluate", ".lock", needle)
+    assert sorted(p.name for p in out.iterdir()) == [".lock"]
