@@ -66,7 +66,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="random (default): seeded offset within +-0.5 m and heading within +-3 deg per "
                         "episode; ideal: the paper's start on the centreline")
     m.add_argument("--town", action="append", dest="towns", metavar="NAME",
-                   help="town (repeatable; default: highway mountain bridges village)")
+                   help="town (repeatable; default: highway mountain bridges village); also the CoRL2017 suite's towns")
     m.add_argument("--track", action="append", dest="tracks", metavar="ID",
                    help="track id (repeatable; default A B C); towns without it skip it, with a line each")
     m.add_argument("--tracks", action="append", dest="tracks_files", default=[], metavar="[TOWN=]FILE",
@@ -77,7 +77,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     m.add_argument("--agent", action="append", dest="agents", metavar="NAME",
                    help="agent (repeatable; default mp pml oracle-pml pml-road oracle-pml-road bc, skipping unavailable)")
     m.add_argument("--agent-option", action="append", type=_option, default=[],
-                   metavar="AGENT:KEY=VALUE", help="keyword argument for one agent (repeatable)")
+                   metavar="AGENT:KEY=VALUE",
+                   help="keyword argument for one agent (repeatable; added to a --config file's agent_options)")
     m.add_argument("--agent-module", action="append", dest="agent_modules", metavar="MODULE",
                    help="import this module in every worker (it registers extra agents)")
     m.add_argument("--seed", action="append", dest="seeds", type=arg_types.seed, metavar="N",
