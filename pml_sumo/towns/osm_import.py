@@ -130,6 +130,15 @@ def _open_maybe_gzip(path: Path):
     return gzip.open(path, "rb") if magic == b"\x1f\x8b" else open(path, "rb")
 
 
+def _check_unique_id(path: Path, elem: ET.Element, ids: set[str]) -> None:
+    """An OSM element's id is new among its kind: netconvert keeps one of two and only warns."""
+    elem_id = elem.get("id", "")
+    if elem_id in ids:
+        raise OsmImportError(f"{path}: {elem.tag} id {elem_id!r} appears twice; OSM ids are unique "
+                             "(a badly merged or edited file: keep one of them)")
+    ids.add(elem_id)
+
+
 def check_osm_file(path: Path, require_car_roads: bool = True,
                    extra_car_types: tuple[str, ...] = EXTRA_CAR_ROAD_TYPES) -> OsmContents:
     """Stream through an OSM XML file (optionally gzipped); OsmImportError if it cannot be used."""
@@ -140,6 +149,7 @@ def check_osm_file(path: Path, require_car_roads: bool = True,
         raise OsmImportError(f"OSM file {path} is empty")
     n_nodes = n_ways = n_car = 0
     highways: dict[str, int] = {}
+    seen: dict[str, set[str]] = {"node": set(), "way": set(), "relation": set()}
     root_tag = None
     try:
         with _open_maybe_gzip(path) as fh:
@@ -154,6 +164,8 @@ def check_osm_file(path: Path, require_car_roads: bool = True,
                     continue
                 if event != "end":
                     continue
+                if elem.tag in seen:
+                    _check_unique_id(path, elem, seen[elem.tag])
                 if elem.tag == "node":
                     n_nodes += 1
                 elif elem.tag == "way":

@@ -203,3 +203,20 @@ def test_implausible_road_is_warned_of(width_m, rise_m, needle, tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("error", ImplausibleTrackWarning)
         assert list(load_town(plain).tracks) == ["A"]
+
+
+def test_osm_file_with_a_repeated_node_id(tmp_path, monkeypatch):
+    """netconvert keeps one of two nodes of one id and only warns; the import refuses the file."""
+    from pml_sumo.towns.osm_import import example_osm_path
+
+    text = example_osm_path().read_text(encoding="utf-8")
+    first = text.index("<node ")
+    node = text[first:text.index(">", first) + 1]
+    assert node.endswith("/>")
+    moved = node.replace('lat="47.', 'lat="46.', 1)            # same id, 100 km south
+    (tmp_path / "dup.osm").write_text(text.replace(node, node + "\n  " + moved, 1), encoding="utf-8")
+    monkeypatch.setenv("PML_SUMO_TOWNS", str(tmp_path / "towns"))
+    node_id = node.split('id="', 1)[1].split('"', 1)[0]
+    assert_one_line_error(run_cli("import-osm", tmp_path / "dup.osm", "--name", "dup"), "import-osm",
+                          f"node id '{node_id}' appears twice")
+    assert not (tmp_path / "towns" / "dup").exists()
