@@ -124,9 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:
         if exc.errno not in FILE_SYSTEM_HINTS:
             raise
-        where = exc.filename if exc.filename is not None else "a file"
-        print(f"pml-sumo {args.command}: error: cannot write {where}: {exc.strerror} "
-              f"({FILE_SYSTEM_HINTS[exc.errno]})", file=sys.stderr)
+        where = f"cannot write {exc.filename}: " if exc.filename is not None else ""
+        print(f"pml-sumo {args.command}: error: {where}{exc.strerror} ({FILE_SYSTEM_HINTS[exc.errno]})",
+              file=sys.stderr)
         return 2
 
 

@@ -213,3 +213,11 @@ def test_lock_of_the_wrong_kind(make, needle, tmp_path):
     make(out / ".lock")
     assert_one_line_error(run_cli("evaluate", "--town", "village", "--out", out, *EV), "evaluate", ".lock", needle)
     assert sorted(p.name for p in out.iterdir()) == [".lock"]
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+def test_full_disk(tmp_path):
+    """A write that finds the disk full (here: /dev/full behind the output name) is one line."""
+    (tmp_path / "town.png").symlink_to("/dev/full")
+    assert_one_line_error(run_cli("show-town", "village", "-o", tmp_path / "town.png"), "show-town",
+                          "No space left on device", "disk is full")
