@@ -34,7 +34,7 @@ from pml_sumo.agents.camera_preferences import CameraPreferences
 from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores, ladder_size
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.driving.interface import CAMERA_INPUTS
-from pml_sumo.errors import ConfigError, ImageError
+from pml_sumo.errors import CheckpointError, ConfigError, ImageError
 from pml_sumo.models.checkpoint import read_card
 from pml_sumo.models.inference import InferenceForwardModel
 from pml_sumo.models.loading import load_forward_model, shipped_model_dir
@@ -589,6 +589,9 @@ class CovertActionPlanner(AgentBase):
         self.timings["encode_s"] += t_encode
         self.timings["imagine_s"] += t2 - t1 - t_encode - t_score
         self.timings["score_s"] += t_score
+        if np.isnan(scores).any():   # argmin would pick the first NaN: a broken model must not drive silently
+            raise CheckpointError(f"the planner's scores hold NaN ({int(np.isnan(scores).sum())} of {scores.size}): "
+                                  "its forward model imagines NaN masks (weights of 1e38?); retrain or restore it")
         best = scores.argmin(axis=1)
         chosen = self.candidates[best].astype(float)
         if self.config.refine:

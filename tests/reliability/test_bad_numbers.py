@@ -129,3 +129,30 @@ def test_delay_that_is_no_whole_number_of_steps(spec, needle, tmp_path):
             "--perturbation", spec, "--out", tmp_path / "ev", "--no-progress")
     assert_one_line_error(run_cli(*argv), "evaluate", "perturbation 'x'", needle, "0.1 s steps")
     assert not (tmp_path / "ev").exists()
+
+
+TRAIN = ("--image-size", "32", "--width", "0.1", "--batch-size", "64", "--threads", "1")
+
+
+def test_train_forward_on_one_pair(tmp_path):
+    data = tmp_path / "one"
+    collected = run_cli("collect", "--out", data, "--preset", "tiny", "--pairs", "1", "--shard-size", "1",
+                        "--image-size", "32", "--egos", "1", "--workers", "1", "--seed", "5")
+    assert collected.code == 0, collected.stderr
+    before = snapshot(data)
+    result = run_cli("train-forward", "--data", data, "--out", tmp_path / "run", *TRAIN, "--epochs", "1")
+    assert_one_line_error(result, "train-forward", "training and", "validation pairs", "collect more pairs")
+    assert snapshot(data) == before and not (tmp_path / "run").exists()
+
+
+def test_fewer_epochs_than_already_trained(tiny_dataset, tmp_path):
+    """Was 'resuming after epoch 2 of 1' and a success."""
+    run = tmp_path / "run"
+    first = run_cli("train-forward", "--data", tiny_dataset, "--out", run, *TRAIN, "--epochs", "2")
+    assert first.code == 0, first.stderr
+    before = snapshot(run)
+    result = run_cli("train-forward", "--data", tiny_dataset, "--out", run, *TRAIN, "--epochs", "1")
+    assert_one_line_error(result, "train-forward", "already holds 2 trained epochs", "--epochs 3")
+    assert snapshot(run) == before
+    again = run_cli("train-forward", "--data", tiny_dataset, "--out", run, *TRAIN, "--epochs", "2")
+    assert again.code == 0, again.stderr                 # the same command again: nothing left to do

@@ -9,7 +9,6 @@ from __future__ import annotations
 import shutil
 import warnings
 
-import numpy as np
 import pytest
 import torch
 from support.cli_checks import assert_one_line_error, run_cli, snapshot
@@ -157,14 +156,32 @@ def test_model_with_non_finite_weights(value, forward_ckpt, tmp_path):
         load_forward_model(bad)
 
 
-def test_model_predicting_nan_is_not_scored(forward_ckpt):
-    from pml_sumo.models.loading import load_forward_model
-    from pml_sumo.training.evaluate_forward import _check_finite_metrics
+@pytest.fixture
+def huge_weights_ckpt(forward_ckpt, tmp_path):
+    """A checkpoint of finite weights (1e38) that predict NaN masks."""
+    from pml_sumo.models.checkpoint import save_checkpoint
+    from pml_sumo.models.loading import FORWARD_MODEL_TYPE, load_forward_model
 
-    _, card = load_forward_model(forward_ckpt)
-    with pytest.raises(CheckpointError, match="pred_ssim"):
-        _check_finite_metrics({"pred_ssim": float("nan"), "copy_ssim": 0.7}, card, forward_ckpt)
-    _check_finite_metrics({"pred_ssim": 0.9, "n": np.int64(3)}, card, forward_ckpt)
+    model, card = load_forward_model(forward_ckpt)
+    with torch.no_grad():
+        for p in model.parameters():
+            p.fill_(1e38)
+    out = tmp_path / "huge"
+    save_checkpoint(model, out, FORWARD_MODEL_TYPE, card["config"], {k: card[k] for k in ("command", "data", "history")})
+    return out
+
+
+def test_eval_forward_of_a_model_predicting_nan(huge_weights_ckpt, tiny_dataset, tmp_path):
+    result = run_cli("eval-forward", "--model", huge_weights_ckpt, "--data", tiny_dataset, "--no-ceiling",
+                     "--csv", tmp_path / "t.csv")
+    assert_one_line_error(result, "eval-forward", "non-finite masks", "NaN")
+    assert not (tmp_path / "t.csv").exists()
+
+
+def test_drive_with_a_model_predicting_nan(huge_weights_ckpt):
+    result = run_cli("drive", "--town", "village", "--track", "A", "--agent", "pml",
+                     "--agent-option", f"model_dir={huge_weights_ckpt}")
+    assert_one_line_error(result, "drive", "scores hold NaN")
 
 
 def test_collect_on_a_network_without_car_roads(footpath_net, tmp_path):
