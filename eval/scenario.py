@@ -39,6 +39,7 @@ CORL_TASKS = ("straight", "one_turn")        # track kinds of the CoRL2017 tasks
 CORL_EPISODES = 25
 CORL_OFFSET_STEP_M = 5.0
 CORL_GOAL_RADIUS_M = 2.0
+MAX_ID_PREFIX = 160          # characters of an episode id before its hash (a town path can be long)
 MAX_STEP_LENGTH_S = 1.0     # longer SUMO steps make the 0.1 s control loop meaningless
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 
@@ -295,7 +296,8 @@ class Scenario:
                                             ("-ideal", self.start == "ideal")) if on)
         prefix = (f"{self.suite}-{self.town}-{self.track}{self.lane}-{self.agent}-s{self.seed}-"
                   f"{self.perturbation.name}{offset}{extra}")
-        return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix) + "-" + digest
+        # capped: the id names files (traces/<id>.csv.gz, errors/<id>-<attempt>.txt; 255 bytes at most)
+        return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix)[:MAX_ID_PREFIX] + "-" + digest
 
     @property
     def town_key(self) -> str:

@@ -221,3 +221,15 @@ def test_full_disk(tmp_path):
     (tmp_path / "town.png").symlink_to("/dev/full")
     assert_one_line_error(run_cli("show-town", "village", "-o", tmp_path / "town.png"), "show-town",
                           "No space left on device", "disk is full")
+
+
+def test_episode_ids_of_a_long_network_path_fit_a_file_name(tmp_path):
+    """A town given by a long path used to make trace names over the OS limit (the episode was lost)."""
+    from pml_sumo.eval.scenario import Scenario
+
+    deep = tmp_path / ("d" * 200) / ("e" * 200)
+    net = str(deep / ("b" * 240 + ".net.xml"))
+    ids = {Scenario(net, "A", lane, "mp").episode_id for lane in range(4)}
+    assert len(ids) == 4 and all(len(f"{i}-2.txt".encode()) <= 255 for i in ids)
+    short = Scenario("village", "A", 0, "mp").episode_id
+    assert short.startswith("lane-village-A0-mp-s0-none-")      # ids of usual names are unchanged
