@@ -18,9 +18,8 @@ import os
 from pathlib import Path
 from typing import Any
 
-import yaml
 from pml_sumo.eval.plots import deviation_figure, robustness_curve_figure, trajectory_figure
-from pml_sumo.eval.results import ERROR, final_rows, read_results
+from pml_sumo.eval.results import ERROR, final_rows, read_known_perturbations, read_results
 from pml_sumo.eval.scenario import perturbation_from
 from pml_sumo.eval.tables import (
     BASELINE,
@@ -158,12 +157,7 @@ def _robustness_section(curves: Any, report_dir: Path, plots: bool, dpi: int) ->
 
 
 def _perturbation_descriptions(results_dir: Path) -> dict[str, str]:
-    path = results_dir / "perturbations.yaml"
-    if not path.is_file():
-        return {}
-
-
-    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    data = read_known_perturbations(results_dir)
     out = {}
     for name, params in data.items():
         try:

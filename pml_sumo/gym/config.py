@@ -6,6 +6,7 @@ arguments of `gymnasium.make` (unknown keys are a ConfigError).
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping, Sequence
 
@@ -87,10 +88,11 @@ class LaneKeepingConfig:
 def _names(value: str | Sequence[str] | None, what: str) -> tuple[str, ...] | None:
     if value is None:
         return None
-    if isinstance(value, str):
-        return (value,)
-    if isinstance(value, Sequence) and value and all(isinstance(v, str) and v for v in value):
-        return tuple(value)
+    if isinstance(value, (str, os.PathLike)):
+        value = [value]
+    if isinstance(value, Sequence) and value and all(isinstance(v, (str, os.PathLike)) and os.fspath(v)
+                                                     for v in value):
+        return tuple(os.fspath(v) for v in value)
     raise ConfigError(f"{what} must be a name or a non-empty list of names, got {value!r}")
 
 

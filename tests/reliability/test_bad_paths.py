@@ -233,3 +233,13 @@ def test_episode_ids_of_a_long_network_path_fit_a_file_name(tmp_path):
     assert len(ids) == 4 and all(len(f"{i}-2.txt".encode()) <= 255 for i in ids)
     short = Scenario("village", "A", 0, "mp").episode_id
     assert short.startswith("lane-village-A0-mp-s0-none-")      # ids of usual names are unchanged
+
+
+def test_report_only_with_a_bad_perturbations_file(results_dir, tmp_path):
+    out = tmp_path / "ev"
+    shutil.copytree(results_dir, out)
+    (out / "perturbations.yaml").write_text("- a list\n")
+    before = snapshot(out)
+    result = run_cli("evaluate", "--out", out, "--report-only", "--report", tmp_path / "rep", "--no-plots")
+    assert_one_line_error(result, "evaluate", "perturbations.yaml", "must map each perturbation name")
+    assert snapshot(out) == before
