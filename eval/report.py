@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from pml_sumo.eval.plots import deviation_figure, robustness_curve_figure, trajectory_figure
-from pml_sumo.eval.results import ERROR, final_rows, read_known_perturbations, read_results
+from pml_sumo.eval.results import ERROR, check_results_folder, final_rows, read_known_perturbations, read_results
 from pml_sumo.eval.scenario import perturbation_from
 from pml_sumo.eval.tables import (
     BASELINE,
@@ -60,6 +60,7 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     rows = read_results(results_dir / "results.csv")
     if not len(rows):
         raise ConfigError(f"{results_dir / 'results.csv'} holds no episodes yet; nothing to report")
+    check_results_folder(results_dir)   # before the report folder is made
     final = final_rows(rows)
     report_dir.mkdir(parents=True, exist_ok=True)
     sections: list[str] = [f"# Evaluation report\n\nResults: `{results_dir}` — {len(final)} "

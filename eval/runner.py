@@ -24,7 +24,7 @@ from pml_sumo.eval.plan import plan_batches
 from pml_sumo.eval.results import ResultsStore, check_results_folder, final_rows, read_known_perturbations
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
 from pml_sumo.eval.timeouts import batch_limit_s, check_episode_timeout
-from pml_sumo.eval.towns import get_town
+from pml_sumo.eval.towns import get_town, tracks_files
 from pml_sumo.eval.track_record import check_resume, fingerprints, write_record
 from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
@@ -82,6 +82,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                           "see the lines above); choose towns and tracks that exist")
     out = Path(out_dir)
     check_results_folder(out)          # a foreign or damaged folder is refused before the lock is taken
+    tracks_files()                     # a bad $PML_SUMO_TRACKS_FILES is refused here, not in every worker
     lock = RunLock(out).acquire()      # one run per results folder
     try:
         store = ResultsStore(out).open()

@@ -174,7 +174,9 @@ def huge_weights_ckpt(forward_ckpt, tmp_path):
 def test_eval_forward_of_a_model_predicting_nan(huge_weights_ckpt, tiny_dataset, tmp_path):
     result = run_cli("eval-forward", "--model", huge_weights_ckpt, "--data", tiny_dataset, "--no-ceiling",
                      "--csv", tmp_path / "t.csv")
-    assert_one_line_error(result, "eval-forward", "non-finite masks", "NaN")
+    assert result.code == 2 and "Traceback" not in result.stderr, result.stderr
+    assert result.error_lines[-1].startswith("pml-sumo eval-forward: error: ")      # after the progress bar
+    assert "non-finite masks" in result.error_lines[-1] and "NaN" in result.error_lines[-1]
     assert not (tmp_path / "t.csv").exists()
 
 
