@@ -39,6 +39,8 @@ CORL_TASKS = ("straight", "one_turn")        # track kinds of the CoRL2017 tasks
 CORL_EPISODES = 25
 CORL_OFFSET_STEP_M = 5.0
 CORL_GOAL_RADIUS_M = 2.0
+MAX_ID_PREFIX = 160          # characters of an episode id before its hash (a town path can be long)
+MAX_STEP_LENGTH_S = 1.0     # longer SUMO steps make the 0.1 s control loop meaningless
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
 
 
@@ -87,7 +89,7 @@ class Perturbation:
     severity: int = 0
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not _NAME_RE.match(self.name):
+        if not isinstance(self.name, str) or not _NAME_RE.fullmatch(self.name):
             raise ConfigError(f"perturbation name {self.name!r} must be letters, digits, '_', "
                               "'-', '.', '+' (starting with a letter or digit)")
         _check_range(self, "speed_kmh", 1.0, 130.0)
@@ -106,7 +108,7 @@ class Perturbation:
         _check_range(self, "camera_pitch_delta_deg", -10.0, 10.0)
         _check_range(self, "start_lateral_max_m", 0.0, 3.0)
         _check_range(self, "start_heading_max_deg", 0.0, 25.0)
-        if not isinstance(self.family, str) or not (self.family == "" or _NAME_RE.match(self.family)):
+        if not isinstance(self.family, str) or not (self.family == "" or _NAME_RE.fullmatch(self.family)):
             raise ConfigError(f"perturbation {self.name!r}: family {self.family!r} must be a name")
         if isinstance(self.severity, bool) or not isinstance(self.severity, int) or not 0 <= self.severity <= 10:
             raise ConfigError(f"perturbation {self.name!r}: severity must be an int in 0..10, got {self.severity!r}")
@@ -258,6 +260,7 @@ class Scenario:
             raise ConfigError(f"seed must be an int in [0, 2**31), got {self.seed!r}")
         if not (math.isfinite(self.start_offset_m) and 0.0 <= self.start_offset_m <= 5000.0):
             raise ConfigError(f"start_offset_m must be in [0, 5000] m, got {self.start_offset_m!r}")
+        check_step_length(self.step_length_s)
         if not (math.isfinite(self.step_length_s) and 0.01 <= self.step_length_s <= 1.0):
             raise ConfigError(f"step_length_s must be in [0.01, 1] s, got {self.step_length_s!r}")
 
@@ -293,7 +296,8 @@ class Scenario:
                                             ("-ideal", self.start == "ideal")) if on)
         prefix = (f"{self.suite}-{self.town}-{self.track}{self.lane}-{self.agent}-s{self.seed}-"
                   f"{self.perturbation.name}{offset}{extra}")
-        return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix) + "-" + digest
+        # capped: the id names files (traces/<id>.csv.gz, errors/<id>-<attempt>.txt; 255 bytes at most)
+        return re.sub(r"[^A-Za-z0-9_.+-]", "_", prefix)[:MAX_ID_PREFIX] + "-" + digest
 
     @property
     def town_key(self) -> str:
@@ -344,6 +348,9 @@ class Matrix:
         names = [p.name for p in self.perturbations]
         if len(set(names)) != len(names):
             raise ConfigError(f"perturbation names must be unique, got {names}")
+        check_step_length(self.step_length_s)
+        for pert in self.perturbations:
+            check_delay_in_steps(pert, self.step_length_s)
         if not (1 <= self.corl_episodes <= 1000):
             raise ConfigError(f"corl_episodes must be in 1..1000, got {self.corl_episodes}")
         if not (1 <= self.max_egos_per_session <= 1024):
@@ -396,6 +403,7 @@ class Matrix:
                                             agent_options=self.options_for(agent),
                                             step_length_s=self.step_length_s, dynamics=dyn,
                                             speed_profile=self.speed_profile, start=self.start))
+            _check_some_track_met(self.tracks, [towns[t] for t in self.towns])
             unmet = sorted(set(self.lanes or ()) - lanes_met)
             if unmet:   # no town's track has it: a typo, not a cell to skip
                 raise UnknownTownError(f"lane variant(s) {unmet} exist on none of the matrix's tracks "
@@ -471,7 +479,7 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
         elif key in ("corl_episodes", "max_egos_per_session"):
             kw[key] = _as_int(value, key, source)
         elif key == "step_length_s":
-            kw[key] = float(value)
+            kw[key] = _as_number(value, key, source)
         elif key in ("speed_profile", "start"):
             kw[key] = str(value)
     return Matrix(**kw)
@@ -516,6 +524,15 @@ def _check_track_ids(track_ids: Sequence[str], towns: Sequence[Town]) -> None:
     if bad:
         raise ConfigError(f"unknown track id(s) {bad}: no town of the matrix has them "
                           f"(they have {sorted(have)}; usual ids {list(KNOWN_TRACK_IDS)})")
+
+
+def _check_some_track_met(track_ids: Sequence[str], towns: Sequence[Town]) -> None:
+    """At least one town of the matrix has one of its tracks (else there is nothing to drive)."""
+    if not any(t in town.tracks for town in towns for t in track_ids):
+        have = {town.name: sorted(town.tracks) for town in towns}
+        raise UnknownTownError(f"no town of the matrix has track(s) {list(track_ids)}: the towns' tracks are "
+                               f"{have} (a town without tracks has no road a car can follow; see "
+                               "`pml-sumo show-town TOWN`)")
 
 
 _SKIPPED_WIDTHS: set[tuple[str, str]] = set()
@@ -574,6 +591,28 @@ def _as_list(value: Any, key: str, source: str) -> list[Any]:
     if not isinstance(value, Iterable):
         raise ConfigError(f"{source}: {key} must be a list, got {value!r}")
     return list(value)
+
+
+def _as_number(value: Any, key: str, source: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ConfigError(f"{source}: {key} must be a number, got {value!r}")
+    return float(value)
+
+
+def check_step_length(step_length_s: Any) -> None:
+    """A SUMO step length: a finite number of seconds in (0, MAX_STEP_LENGTH_S]."""
+    if isinstance(step_length_s, bool) or not isinstance(step_length_s, (int, float)) \
+            or not (math.isfinite(step_length_s) and 0.0 < step_length_s <= MAX_STEP_LENGTH_S):
+        raise ConfigError(f"step_length_s={step_length_s!r} must be a number of seconds in (0, {MAX_STEP_LENGTH_S:g}]")
+
+
+def check_delay_in_steps(pert: Perturbation, step_length_s: float) -> None:
+    """A perturbation's actuation delay is a whole number of simulation steps (checked before any episode)."""
+    steps = round(pert.delay_s / step_length_s)
+    if abs(steps * step_length_s - pert.delay_s) > 1e-6:
+        nearby = sorted({max(steps - 1, 0) * step_length_s, steps * step_length_s, (steps + 1) * step_length_s})
+        raise ConfigError(f"perturbation {pert.name!r}: delay_s={pert.delay_s:g} is not a whole number of "
+                          f"{step_length_s:g} s steps; give e.g. {' or '.join(f'{v:g}' for v in nearby)}")
 
 
 def _as_int(value: Any, key: str, source: str) -> int:

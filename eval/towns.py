@@ -21,14 +21,15 @@ from typing import Any
 from pml_sumo.errors import ConfigError
 from pml_sumo.towns.build import NETCONVERT_OPTIONS, run_netconvert
 from pml_sumo.towns.town import Town, load_town
+from pml_sumo.utils.env_folders import cache_root
+from pml_sumo.utils.temp_dirs import temp_directory
 
 _TOWNS: dict[tuple[str, float | None], Any] = {}
 _WIDTH_RE = re.compile(r'(<edge\b[^>]*?\swidth=")([^"]*)(")')
 
 
 def cache_dir() -> Path:
-    env = os.environ.get("PML_SUMO_CACHE")
-    return (Path(env) if env else Path.home() / ".cache" / "pml_sumo") / "lane_width_towns"
+    return cache_root() / "lane_width_towns"
 
 
 TRACKS_FILES_ENV = "PML_SUMO_TRACKS_FILES"
@@ -46,8 +47,16 @@ def use_tracks_files(files: dict[str, str]) -> None:
 
 
 def tracks_files() -> dict[str, str]:
+    """Town -> tracks file from $PML_SUMO_TRACKS_FILES (a JSON object of strings)."""
     text = os.environ.get(TRACKS_FILES_ENV, "")
-    return json.loads(text) if text else {}
+    try:
+        files = json.loads(text) if text else {}
+    except ValueError:
+        files = None
+    if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
+        raise ConfigError(f"{TRACKS_FILES_ENV}={text!r} is not a JSON object of town -> tracks file "
+                          '(e.g. {"village": "/path/village.tracks.yaml"}); unset it or fix it')
+    return files
 
 
 def can_change_lane_width(town: Any) -> bool:
@@ -86,7 +95,7 @@ def build_lane_width_copy(town: Town, lane_width_m: float, folder: Path | None =
     out.mkdir(parents=True, exist_ok=True)
     text = edges.read_text(encoding="utf-8")
     new_edges = _WIDTH_RE.sub(lambda m: f"{m.group(1)}{lane_width_m:.3f}{m.group(3)}", text)
-    with tempfile.TemporaryDirectory(prefix="pml_sumo_width_") as tmp:
+    with temp_directory("width") as tmp:
         edg = Path(tmp) / f"{name}.edg.xml"
         edg.write_text(new_edges, encoding="utf-8")
         args = ["--node-files", str(Path(nodes).resolve()), "--edge-files", str(edg),

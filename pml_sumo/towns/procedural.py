@@ -13,7 +13,6 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -24,6 +23,9 @@ from pml_sumo.towns.build import find_sumo_binary, run_netconvert
 from pml_sumo.towns.osm_extracts import RampsLayout, ramps_osm
 from pml_sumo.towns.osm_import import default_typemap, netconvert_osm_args
 from pml_sumo.towns.track_finder import FinderConfig, TrackSearch, find_tracks, read_net, write_tracks_file
+from pml_sumo.utils.numbers import check_seed
+from pml_sumo.utils.output_paths import check_output_dir
+from pml_sumo.utils.temp_dirs import temp_directory
 
 FAMILIES = ("grid", "spider", "random", "ramps", "bendy")
 LANES_RANGE = (1, 4)
@@ -88,6 +90,7 @@ def network_specs(family: str, count: int, seed: int = 0) -> list[NetworkSpec]:
         raise ConfigError(f"network family {family!r} is not one of {list(FAMILIES)}")
     if not 1 <= count <= 1000:
         raise ConfigError(f"count={count} must be in 1..1000")
+    check_seed(seed)
     rng = np.random.default_rng([seed, FAMILIES.index(family)])
     out = []
     for k in range(count):
@@ -114,7 +117,7 @@ def build_network(spec: NetworkSpec, out_dir: str | Path, finder: FinderConfig |
     folder = Path(out_dir) / spec.name
     folder.mkdir(parents=True, exist_ok=True)
     net_path = folder / f"{spec.name}.net.xml"
-    with tempfile.TemporaryDirectory(prefix="pml_sumo_netgen_") as tmp:
+    with temp_directory("netgen") as tmp:
         raw = Path(tmp) / "net.xml"
         if spec.family == "ramps":
             _build_extract(spec, folder, raw)
@@ -151,6 +154,7 @@ def _build_extract(spec: NetworkSpec, folder: Path, net_path: Path) -> None:
 def make_networks(family: str, count: int, seed: int, out_dir: str | Path,
                   finder: FinderConfig | None = None) -> list[tuple[NetworkSpec, Path, TrackSearch]]:
     """Draw and build `count` networks of `family`; reuse ones already built from the same spec."""
+    check_output_dir(out_dir, "networks folder")
     out = []
     for spec in network_specs(family, count, seed):
         folder = Path(out_dir) / spec.name

@@ -284,6 +284,9 @@ def build_variant(net: Any, track_id: str, index: int, spec: dict, where: str) -
         end_xy = np.asarray(spec["end"], dtype=float).reshape(2)
     except (TypeError, ValueError) as exc:
         raise TrackFileError(f"{where}: 'start' and 'end' must be [x, y] in metres") from exc
+    for label, xy in (("start", start_xy), ("end", end_xy)):
+        if not np.isfinite(xy).all():
+            raise TrackFileError(f"{where}: {label} {spec[label]!r} is not a finite point; give [x, y] in metres")
     d0, s0, _ = project_to_polyline(start_xy[None], full[:, :2], s_full)
     d1, s1, _ = project_to_polyline(end_xy[None], full[:, :2], s_full)
     for label, d in (("start", d0[0]), ("end", d1[0])):
@@ -444,8 +447,51 @@ def check_kind(track_id: str, kind: str, variant: TrackVariant, where: str) -> N
             raise TrackFileError(f"{where}: kind 'junction' needs a turn at a junction with other exits")
 
 
+TOP_LEVEL_KEYS = {"town", "tracks", "description"}
+
+
+def _track_id(raw_id: Any, path: Path, seen: dict[str, Track]) -> str:
+    """A track id of a tracks file as text: a non-empty string or an integer, not yet used."""
+    if isinstance(raw_id, bool) or not isinstance(raw_id, (str, int)) or not str(raw_id).strip():
+        raise TrackFileError(f"tracks file {path}: track id {raw_id!r} is not a name; "
+                             "give each track a non-empty id such as A, B or C")
+    track_id = str(raw_id)
+    if track_id in seen:
+        raise TrackFileError(f"tracks file {path}: track id {track_id!r} is given twice; keep one")
+    return track_id
+
+
 class UndrivableTrackWarning(UserWarning):
     """A hand-written track that the track finder would reject as undrivable."""
+
+
+class ImplausibleTrackWarning(UserWarning):
+    """A track on geometry no car road has: lanes far too narrow, or a grade far too steep."""
+
+
+MIN_LANE_WIDTH_M = 2.0    # the narrowest lanes of real roads are about 2.5 m; a car is 1.8 m wide
+MAX_GRADE = 0.30          # the steepest public streets reach about 35 %; roads rarely exceed 15 %
+GRADE_WINDOW_M = 20.0
+
+
+def implausible_geometry(net: Any, variant: TrackVariant) -> list[str]:
+    """Why a variant's road is no car road (empty if it is one): a lane narrower than
+    `MIN_LANE_WIDTH_M`, or a grade above `MAX_GRADE` over `GRADE_WINDOW_M`."""
+    out = []
+    widths = {lid: float(net.getLane(lid).getWidth()) for lid in variant.lane_ids if not lid.startswith(":")}
+    if widths and min(widths.values()) < MIN_LANE_WIDTH_M:
+        lane, width = min(widths.items(), key=lambda kv: kv[1])
+        out.append(f"lane {lane} is {width:.2f} m wide (a car needs a lane of at least {MIN_LANE_WIDTH_M:g} m)")
+    s, z = variant.s_m, variant.centreline_xyz[:, 2]
+    j = np.searchsorted(s, s + GRADE_WINDOW_M)
+    ok = np.flatnonzero(j < len(s))
+    if len(ok):
+        grade = np.abs(z[j[ok]] - z[ok]) / np.maximum(s[j[ok]] - s[ok], 1e-9)
+        k = int(np.argmax(grade))
+        if grade[k] > MAX_GRADE:
+            out.append(f"a grade of {100 * grade[k]:.0f} % at s = {s[ok[k]]:.0f} m (roads stay below "
+                       f"{100 * MAX_GRADE:.0f} %)")
+    return out
 
 
 def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> dict[str, Track]:
@@ -457,9 +503,13 @@ def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> d
     data = load_yaml_data(path, TrackFileError, "tracks file")
     if not isinstance(data, dict) or not isinstance(data.get("tracks"), dict):
         raise TrackFileError(f"tracks file {path} must hold a mapping 'tracks: {{ID: {{...}}}}'")
+    unknown_top = sorted(map(str, set(data) - TOP_LEVEL_KEYS))
+    if unknown_top:
+        raise TrackFileError(f"tracks file {path}: unknown top-level keys {unknown_top} "
+                             f"(valid: {sorted(TOP_LEVEL_KEYS)}; tracks go under 'tracks:')")
     tracks = {}
-    for track_id, tspec in data["tracks"].items():
-        track_id = str(track_id)
+    for raw_id, tspec in data["tracks"].items():
+        track_id = _track_id(raw_id, path, tracks)
         where = f"{path.name}: track {track_id}"
         if not isinstance(tspec, dict):
             raise TrackFileError(f"{where}: must be a mapping with keys {sorted(TRACK_KEYS)}")
@@ -482,6 +532,9 @@ def load_tracks(net: Any, path: Path, limits: DrivableLimits | None = None) -> d
             for problem in drivability_problems(variant.centreline_xyz, limits):
                 warnings.warn(f"{vwhere}: {problem} (the track finder would reject it)",
                               UndrivableTrackWarning, stacklevel=2)
+            for problem in implausible_geometry(net, variant):
+                warnings.warn(f"{vwhere}: {problem}; results on it say little about real roads",
+                              ImplausibleTrackWarning, stacklevel=2)
             variants.append(variant)
         if not variants:
             raise TrackFileError(f"{where}: has no variants")
