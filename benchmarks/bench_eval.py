@@ -49,19 +49,6 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
             for s in range(n_sessions) for t, lane, off in starts[:per_session]]
 
 
-def agent_option(text: str) -> tuple[str, object]:
-    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`)."""
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
-    for cast in (int, float):
-        try:
-            return key, cast(value)
-        except ValueError:
-            pass
-    return key, value
-
-
 def numeric_header(options: dict) -> str:
     """The numeric path a learned agent takes with these options, and what the CPU can do."""
     import torch
@@ -96,6 +83,8 @@ def run_once(backend: str, scenarios: list, workers: int, show_profile: bool = F
 
 def main() -> None:
     from pml_sumo.eval.backends import default_workers
+
+    from pml_sumo.commands.arg_types import agent_option
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--town", default="bridges")

@@ -143,7 +143,9 @@ def main() -> None:
 
 
 def agent_option(text: str) -> tuple[str, object]:
-    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`)."""
+    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`;
+    a copy of `pml_sumo.commands.arg_types.agent_option`, so that `compare_with_commit.py
+    --this-script` can run this script against packages older than that function)."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")

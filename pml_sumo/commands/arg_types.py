@@ -28,3 +28,16 @@ def _checked(parse: Callable[[str], object], check: Callable[[object, str], T], 
 seed = _checked(int, check_seed, "seed")
 threads = _checked(int, check_threads, "threads")
 learning_rate = _checked(float, check_lr, "lr")
+
+
+def agent_option(text: str) -> tuple[str, object]:
+    """KEY=VALUE for `--agent-option`, the value an int or float where it reads as one."""
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    for cast in (int, float):
+        try:
+            return key, cast(value)
+        except ValueError:
+            pass
+    return key, value

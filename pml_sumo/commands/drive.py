@@ -22,18 +22,6 @@ NAME = "drive"
 HELP = "Drive one track variant of a town with an agent; print the outcome and deviation."
 
 
-def _option(text: str) -> tuple[str, object]:
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
-    for cast in (int, float):
-        try:
-            return key, cast(value)
-        except ValueError:
-            pass
-    return key, value
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--town", required=True, help="town name or path to a .net.xml")
     parser.add_argument("--track", required=True, help="track id, e.g. A")
@@ -41,7 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="tracks file (default: the one beside the net, else tracks found on the fly)")
     parser.add_argument("--lane", type=int, default=0, help="lane variant of the track (default 0)")
     parser.add_argument("--agent", default="mp", help="registered agent name (default mp)")
-    parser.add_argument("--agent-option", action="append", type=_option, default=[],
+    parser.add_argument("--agent-option", action="append", type=arg_types.agent_option, default=[],
                         metavar="KEY=VALUE", help="keyword argument for the agent (repeatable)")
     parser.add_argument("--speed-kmh", type=float, default=30.0, help="constant speed (30)")
     parser.add_argument("--step-length", type=float, default=0.1, help="SUMO step in s (0.1)")
