@@ -112,18 +112,12 @@ def main() -> None:
               f"inference x{t_naive / t_fast:.1f} (x{t_bf16 / t_fast:.2f} vs autocast)")
         planners[name] = (model, n)
     town = load_town("village")
-    variant = town.variant("B", 0)
-    path = ReferencePath.from_polyline(variant.centreline_xyz)
     print(f"{'model':8s} {'search':7s} {'paper-style':>12s} {'pml-tuned':>10s} {'pml-map':>10s}   "
           "(whole act(), village B, one ego; pml-map: the route's view ahead, imagined)")
     styles = {"paper-style": {}, "pml-tuned": TUNED_PLANNER, "pml-map": ROUTE_PLANNER}
     for name, (model, n) in planners.items():
         view = EgoView(town, image_size_px=n)
-        i = int(60.0 / path.spacing_m)
-        state = np.array([[path.xyz_m[i, 0], path.xyz_m[i, 1], path.heading_rad[i], 30 / 3.6]])
-        obs = Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
-                          (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(),
-                          masks=view.render(state))
+        obs = village_b_observation(town, view)
         imaginer = LearnedImaginer(model, precision)
         r = max(3, args.repeats // (4 if n > 100 else 1))
         times = {}
@@ -140,6 +134,17 @@ def main() -> None:
 
     print_call_floor(planners["cpu"][0], dtype)
     print_agent_decisions(args.agent or ["pml"], dict(args.agent_option), args.repeats, precision, support)
+
+
+def village_b_observation(town: object, view: EgoView | None) -> Observation:
+    """One ego on village B, 60 m in, on the centreline at 30 km/h; masks from `view` (or none)."""
+    variant = town.variant("B", 0)
+    path = ReferencePath.from_polyline(variant.centreline_xyz)
+    i = int(60.0 / path.spacing_m)
+    state = np.array([[path.xyz_m[i, 0], path.xyz_m[i, 1], path.heading_rad[i], 30 / 3.6]])
+    return Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
+                       (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(),
+                       masks=view.render(state) if view is not None else None)
 
 
 def agent_option(text: str) -> tuple[str, object]:
@@ -162,10 +167,6 @@ def print_agent_decisions(names: list[str], options: dict[str, object], repeats:
     """Whole act() of registered agents on one ego of village B (60 m in, 30 km/h), each fed what it
     declares (`restricted`) with masks from its own camera: the decision a user's agent makes."""
     town = load_town("village")
-    variant = town.variant("B", 0)
-    path = ReferencePath.from_polyline(variant.centreline_xyz)
-    i = int(60.0 / path.spacing_m)
-    state = np.array([[path.xyz_m[i, 0], path.xyz_m[i, 1], path.heading_rad[i], 30 / 3.6]])
     opts = {"precision": precision, **options}
     label = ", ".join(f"{k}={v}" for k, v in opts.items())
     print(f"registered agents, whole act() on their own inputs, one ego (village B, 60 m in), "
@@ -177,10 +178,8 @@ def print_agent_decisions(names: list[str], options: dict[str, object], repeats:
             kwargs.setdefault("town", town)
         agent = make_agent(name, **kwargs)
         agent.reset(1)
-        masks = agent_view_in(agent, town).render(state) if agent.needs_masks else None
-        obs = Observation(0.0, 0.1, state, np.zeros(1), np.array([60.0]), np.zeros(1), np.ones(1, bool),
-                          (TrackInfo(path, "B", 0, None, variant.lane_ids),), BicycleConfig(), masks=masks)
-        seen = restricted(obs, agent_inputs(agent))
+        seen = restricted(village_b_observation(town, agent_view_in(agent, town) if agent.needs_masks else None),
+                          agent_inputs(agent))
         with torch.inference_mode():
             ms = median_ms(lambda: agent.act(seen), max(5, repeats))
         print(f"  {name:14s} {ms:7.1f} ms per decision ({', '.join(sorted(agent_inputs(agent)))})")

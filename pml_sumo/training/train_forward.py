@@ -90,20 +90,17 @@ def check_split_sizes(data_dir: Path, n_train: int, n_val: int) -> None:
                            "(collect more pairs, e.g. `pml-sumo collect --pairs 1000`)")
 
 
-def _teacher_size(cfg: TrainConfig, model_cfg: ForwardModelConfig) -> int:
-    if not cfg.distill_from:
-        return model_cfg.image_size_px
-    card = json.loads((checkpoint_dir(cfg.distill_from, "distill_from") / "card.json").read_text())
-    return int(card.get("config", {}).get("image_size_px", -1))
-
-
-def _teacher(cfg: TrainConfig) -> Any:
-    """The distillation teacher as a fast fp32 inference model (or None)."""
+def _teacher(cfg: TrainConfig, image_size_px: int) -> Any:
+    """The distillation teacher as a fast fp32 inference model (or None), checked to take masks
+    of the student's size."""
     if not cfg.distill_from:
         return None
     from pml_sumo.models.inference import InferenceForwardModel
 
     teacher, _ = load_forward_model(checkpoint_dir(cfg.distill_from, "distill_from"))
+    if teacher.config.image_size_px != image_size_px:
+        raise ConfigError(f"distill_from {cfg.distill_from!r} takes {teacher.config.image_size_px} px masks, "
+                          f"the model {image_size_px} px")
     return InferenceForwardModel(teacher, torch.float32)
 
 
@@ -163,9 +160,7 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
     last = out_dir / "last"
     fingerprint = dataset_fingerprint(data_dir)
     inputs = resume_inputs(fingerprint, cfg)
-    if model_cfg.image_size_px != (teacher_size := _teacher_size(cfg, model_cfg)):
-        raise ConfigError(f"distill_from {cfg.distill_from!r} takes {teacher_size} px masks, the model {model_cfg.image_size_px} px")
-    teacher = _teacher(cfg)
+    teacher = _teacher(cfg, model_cfg.image_size_px)
     model, opt, history, previous = resume_or_start(last, lambda: _initialised(ForwardModel(model_cfg), cfg),
                                                     load_forward_model,
                                                     model_cfg.to_dict(), cfg.lr, inputs, force_resume)
@@ -197,11 +192,12 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
             o = o.contiguous(memory_format=torch.channels_last)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
                 pred = model(o, a)
-            loss = loss_fn(pred.float(), f, cfg)
+            pred = pred.float()
+            loss = loss_fn(pred, f, cfg)
             if teacher is not None:
                 with torch.inference_mode():
                     taught = teacher(o, a)
-                loss = (1.0 - cfg.distill_weight) * loss + cfg.distill_weight * loss_fn(pred.float(), taught.clone(), cfg)
+                loss = (1.0 - cfg.distill_weight) * loss + cfg.distill_weight * loss_fn(pred, taught.clone(), cfg)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()

@@ -1,5 +1,5 @@
-"""Real files the reliability tests corrupt, built once per session: a tiny exploration dataset (by
-`pml-sumo collect`), an untrained forward-model checkpoint of its size, a results folder of a
+"""Real files the reliability tests corrupt, built once per session (the tiny exploration dataset
+`tiny_dataset` is in tests/conftest.py): an untrained forward-model checkpoint of its size, a results folder of a
 one-episode evaluation, a copy of the village net with its tracks file, and a preference PNG."""
 from __future__ import annotations
 
@@ -8,17 +8,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from support.cli_checks import TINY_COLLECT, run_cli
+from support.cli_checks import run_cli
 
 IMAGE_PX = 32
-
-
-@pytest.fixture(scope="session")
-def tiny_dataset(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("rel") / "tiny"
-    result = run_cli("collect", "--out", out, *TINY_COLLECT)
-    assert result.code == 0, result.stderr
-    return out
 
 
 @pytest.fixture(scope="session")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 import torch
-from support.cli_checks import TINY_COLLECT, run_cli
+from support.cli_checks import run_cli
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.models.loading import load_forward_model
@@ -14,25 +14,17 @@ from pml_sumo.training.train_forward import TrainConfig
 
 
 @pytest.fixture(scope="module")
-def tiny_pairs(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("distill") / "pairs"
-    result = run_cli("collect", "--out", out, *TINY_COLLECT)
-    assert result.code == 0, result.stderr
-    return out
-
-
-@pytest.fixture(scope="module")
-def teacher(tiny_pairs, tmp_path_factory) -> Path:
+def teacher(tiny_dataset, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("distill") / "teacher"
-    result = run_cli("train-forward", "--data", tiny_pairs, "--out", out, "--image-size", "32", "--width", "0.5",
+    result = run_cli("train-forward", "--data", tiny_dataset, "--out", out, "--image-size", "32", "--width", "0.5",
                      "--epochs", "1", "--lr", "1e-3", "--threads", "1")
     assert result.code == 0, result.stderr
     return out / "best"
 
 
-def test_student_starts_from_the_teachers_encoder_learns_from_it_and_records_it(tiny_pairs, teacher, tmp_path):
+def test_student_starts_from_the_teachers_encoder_learns_from_it_and_records_it(tiny_dataset, teacher, tmp_path):
     out = tmp_path / "student"
-    result = run_cli("train-forward", "--data", tiny_pairs, "--out", out, "--image-size", "32", "--width", "0.5",
+    result = run_cli("train-forward", "--data", tiny_dataset, "--out", out, "--image-size", "32", "--width", "0.5",
                      "--up-filters", "128,64,32,16", "--init-from", teacher, "--distill-from", teacher,
                      "--epochs", "1", "--lr", "1e-9", "--threads", "1")
     assert result.code == 0, result.stderr
@@ -46,22 +38,22 @@ def test_student_starts_from_the_teachers_encoder_learns_from_it_and_records_it(
     assert encoder and all(torch.allclose(ours[k], theirs[k], atol=1e-5) for k in encoder)
     assert ours["up.0.body.1.weight"].shape[1] < theirs["up.0.body.1.weight"].shape[1]
     # a resume with another teacher weight is refused (the loss would change under the run)
-    again = run_cli("train-forward", "--data", tiny_pairs, "--out", out, "--image-size", "32", "--width", "0.5",
+    again = run_cli("train-forward", "--data", tiny_dataset, "--out", out, "--image-size", "32", "--width", "0.5",
                     "--up-filters", "128,64,32,16", "--init-from", teacher, "--distill-from", teacher,
                     "--distill-weight", "0.9", "--epochs", "2", "--threads", "1")
     assert again.code != 0 and "distill_weight" in again.stderr
 
 
-def test_distillation_options_are_checked_before_training(tiny_pairs, tmp_path):
+def test_distillation_options_are_checked_before_training(tiny_dataset, tmp_path):
     with pytest.raises(ConfigError, match="distill_weight=0.5"):
         TrainConfig(distill_weight=0.5)                      # a weight without a teacher
     with pytest.raises(ConfigError, match="distill_weight=1.5"):
         TrainConfig(distill_from="forward", distill_weight=1.5)
-    bad = run_cli("train-forward", "--data", tiny_pairs, "--out", tmp_path / "x", "--image-size", "32",
+    bad = run_cli("train-forward", "--data", tiny_dataset, "--out", tmp_path / "x", "--image-size", "32",
                   "--distill-from", "forward", "--epochs", "1")
     assert bad.code == 2 and "takes 64 px masks" in bad.stderr and not (tmp_path / "x" / "last").exists()
-    bad = run_cli("train-forward", "--data", tiny_pairs, "--out", tmp_path / "y", "--image-size", "32",
+    bad = run_cli("train-forward", "--data", tiny_dataset, "--out", tmp_path / "y", "--image-size", "32",
                   "--init-from", tmp_path, "--epochs", "1")
     assert bad.code == 2 and "neither a checkpoint folder" in bad.stderr
-    bad = run_cli("train-forward", "--data", tiny_pairs, "--out", tmp_path / "z", "--up-filters", "64,x")
+    bad = run_cli("train-forward", "--data", tiny_dataset, "--out", tmp_path / "z", "--up-filters", "64,x")
     assert bad.code == 2 and "comma-separated" in bad.stderr
