@@ -118,22 +118,6 @@ def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
                      begin_s=TRAFFIC_BEGIN_S, via_edges=edges[1:-1]),)
 
 
-def eval_session_class() -> type:
-    """A `SumoSession` that does not report collisions between two egos."""
-    class EvalSession(SumoSession):
-        def step(self) -> None:
-            super().step()
-            if getattr(self, "_collisions", None):
-                egos = set(self.ego_ids)
-                kept: set[str] = set()
-                for c in self._ls.simulation.getCollisions():
-                    if not (c.collider in egos and c.victim in egos):
-                        kept |= {c.collider, c.victim}
-                self._collisions = kept
-
-    return EvalSession
-
-
 def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict[str, Any]:
     p = sc.perturbation
     start = sc.start_errors()
@@ -197,8 +181,8 @@ def run_batch(batch: Batch, worker: str | None = None,
             raise ConfigError(f"batch {batch.batch_id}: scenarios with traffic run one per session")
         flows = traffic_flows(town.variant(first.track, first.lane), pert.traffic_veh_h)
     config = SessionConfig(step_length_s=first.step_length_s,
-                           seed=first.seed if flows else 0, flows=flows)
-    session = eval_session_class()(town.net_path, config)
+                           seed=first.seed if flows else 0, flows=flows, ego_collisions=False)
+    session = SumoSession(town.net_path, config)
     session.start()
     agent_before = dict(getattr(agent, "timings", None) or {})
     t_setup = time.perf_counter() - t0

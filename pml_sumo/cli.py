@@ -33,6 +33,7 @@ COMMAND_MODULES = [
     "pml_sumo.commands.train_forward",
     "pml_sumo.commands.collect_demos",
     "pml_sumo.commands.train_bc",
+    "pml_sumo.commands.train_ppo",
     "pml_sumo.commands.eval_forward",
     "pml_sumo.commands.render",
     "pml_sumo.commands.import_osm",

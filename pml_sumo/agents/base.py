@@ -30,6 +30,7 @@ BUILTIN_AGENT_MODULES = [
     "pml_sumo.agents.mp",
     "pml_sumo.agents.pml",
     "pml_sumo.agents.bc",
+    "pml_sumo.agents.ppo",
     "pml_sumo.agents.policy",
 ]
 

@@ -42,14 +42,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=arg_types.threads, default=0, help="torch threads (default: torch's choice)")
 
 
-def command_line(args: argparse.Namespace) -> str:
+def command_line(args: argparse.Namespace, name: str = NAME) -> str:
     """The command as a user would type it, with every option spelled out (for the model card)."""
-    parts = [f"pml-sumo {NAME}"]
+    parts = [f"pml-sumo {name}"]
     for key, value in vars(args).items():
         if key.startswith("_") or key == "command" or value is None or value is False:
             continue
         flag = "--" + key.replace("_", "-")
-        parts.append(flag if value is True else f"{flag} {value}")
+        if isinstance(value, list):
+            parts += [f"{flag} {v}" for v in value]
+        else:
+            parts.append(flag if value is True else f"{flag} {value}")
     return " ".join(parts)
 
 

@@ -89,6 +89,9 @@ class Projection:
     offset_m: np.ndarray
 
 
+POOL_PER_ROW, POOL_SLACK = 4, 64   # a tracker keeps at most 4 packed paths per row (+ 64) across rebuilds
+
+
 class ProgressTracker:
     """Windowed nearest-point search for a batch of points, row `i` on `paths[i]`.
 
@@ -96,19 +99,21 @@ class ProgressTracker:
     projected with a handful of vectorised operations.
     """
 
-    def __init__(self, paths: Sequence[ReferencePath], window_m: float = 6.0) -> None:
+    def __init__(self, paths: Sequence[ReferencePath], window_m: float = 6.0,
+                 pool: Sequence[ReferencePath] = ()) -> None:
         if not (math.isfinite(window_m) and window_m > 0.0):
             raise ConfigError(f"window_m must be positive and finite, got {window_m!r}")
         if not paths:
             raise ConfigError("a ProgressTracker needs at least one path")
-        self.paths = tuple(paths)
         self.window_m = window_m
-        index: dict[int, int] = {}
-        distinct: list[ReferencePath] = []
-        for p in self.paths:
-            if id(p) not in index:
-                index[id(p)] = len(distinct)
-                distinct.append(p)
+        # every distinct path packed: those of the rows and those of `pool` (paths rows may get later)
+        self._block: dict[int, int] = {}
+        self._distinct: list[ReferencePath] = []
+        for p in list(pool) + list(paths):
+            if id(p) not in self._block:
+                self._block[id(p)] = len(self._distinct)
+                self._distinct.append(p)
+        distinct = self._distinct
         sizes = np.array([len(p.s_m) for p in distinct])
         start = np.concatenate([[0], np.cumsum(sizes)[:-1]])  # first vertex of each block
         pts = np.concatenate([p.xyz_m[:, :2] for p in distinct])  # (V, 2)
@@ -126,14 +131,40 @@ class ProgressTracker:
         self._block_gap = float(max(p.length_m for p in distinct)) + 1.0
         block = np.repeat(np.arange(len(distinct)), sizes)
         self._s_global = s + block * self._block_gap
-        rows = np.array([index[id(p)] for p in self.paths], dtype=np.intp)
+        self._block_first, self._block_sizes = start, sizes
+        gaps = np.diff(s, append=np.nan)   # (V,) vertex k to k + 1; a block's last vertex has none
+        keep = np.ones(len(s), dtype=bool)
+        keep[start + sizes - 1] = False
+        self._vertex_ds, self._vertex_block = gaps[keep], block[keep]
+        self._set_rows(tuple(paths))
+
+    def _set_rows(self, paths: tuple[ReferencePath, ...]) -> None:
+        """Point the rows at their paths' blocks; the search window follows the rows' vertex spacing."""
+        self.paths = paths
+        rows = np.array([self._block[id(p)] for p in paths], dtype=np.intp)
+        start, sizes = self._block_first, self._block_sizes
         self._row_block = rows  # (B,)
         self._row_first = start[rows]  # (B,) first vertex of the row's block
         self._row_last_seg = start[rows] + sizes[rows] - 2  # (B,) last real segment
-        self._length = np.array([p.length_m for p in self.paths])  # (B,)
-        spacing = float(np.median(np.concatenate([np.diff(p.s_m) for p in distinct])))
-        half = int(math.ceil(window_m / max(spacing, 1e-3)))
+        self._length = np.array([p.length_m for p in paths])  # (B,)
+        used = np.zeros(len(self._distinct), dtype=bool)
+        used[rows] = True
+        spacing = float(np.median(self._vertex_ds[used[self._vertex_block]]))   # the rows' paths' vertex gaps
+        half = int(math.ceil(self.window_m / max(spacing, 1e-3)))
         self._offsets = np.arange(-half, half + 1, dtype=np.intp)  # (W,)
+
+    def reassigned(self, rows: Sequence[int], paths: Sequence[ReferencePath]) -> ProgressTracker:
+        """The tracker with `rows` on `paths` (projections as a fresh `ProgressTracker` of the new
+        rows gives): this one, re-pointed, where every path is packed already; else a new one that
+        packs the old paths too, so that rows going back to a known path cost no rebuild."""
+        new = list(self.paths)
+        for r, p in zip(rows, paths):
+            new[int(r)] = p
+        if all(id(p) in self._block for p in paths):
+            self._set_rows(tuple(new))
+            return self
+        keep = self._distinct if len(self._distinct) <= POOL_PER_ROW * len(new) + POOL_SLACK else ()
+        return ProgressTracker(new, window_m=self.window_m, pool=keep)
 
     @property
     def lengths_m(self) -> np.ndarray:

@@ -94,12 +94,12 @@ class EgoBatch:
 
     def respawn(self, rows: Sequence[int], paths: Sequence[ReferencePath], states: np.ndarray,
                 progress_m: Sequence[float]) -> None:
-        """Give `rows` new paths, states `(K, 4)` and progress; the tracker is rebuilt."""
+        """Give `rows` new paths, states `(K, 4)` and progress; the tracker follows them."""
         for k, b in enumerate(rows):
             self.paths[b] = paths[k]
             self.progress_m[b] = progress_m[k]
         self.place(np.asarray(rows, dtype=np.int64), states)
-        self.tracker = self._new_tracker()
+        self.tracker = self.tracker.reassigned(rows, paths)
 
     def place(self, rows: np.ndarray, states: np.ndarray) -> None:
         """Put `rows` at rear-axle states `(K, 4)`, wheels straight and actuator at rest."""

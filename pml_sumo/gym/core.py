@@ -7,7 +7,7 @@ This module adds what a learner needs on top: episodes drawn from a generator, t
 per-row step output and perturbations (steering and mask noise). SUMO runs with
 `--insertion-checks none`, so an ego starts even where another one drives.
 
-Egos of one session never collide with each other (`eval.worker.eval_session_class`), so rows
+Egos of one session never collide with each other (`SessionConfig(ego_collisions=False)`), so rows
 are independent episodes; SUMO background traffic (single environment only) does collide.
 """
 from __future__ import annotations
@@ -23,12 +23,12 @@ from pml_sumo.driving.outcomes import Outcome
 from pml_sumo.driving.stepper import EgoFleet, _track_info
 from pml_sumo.errors import ConfigError, SimulationError
 from pml_sumo.eval.perturb import corrupt_mask
-from pml_sumo.eval.worker import eval_session_class, traffic_flows
+from pml_sumo.eval.worker import traffic_flows
 from pml_sumo.gym.config import LaneKeepingConfig
 from pml_sumo.gym.reward import step_reward
 from pml_sumo.gym.spaces import steering_from
 from pml_sumo.gym.tasks import Episode, TaskSampler
-from pml_sumo.sim.session import SessionConfig
+from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.views.ego_view import EgoView
 
 TERMINAL = (Outcome.SUCCESS, Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPPED)
@@ -126,8 +126,8 @@ class LaneKeepingCore:
             other.close()  # libsumo runs one simulation per process: the latest reset takes it over
             other.taken_over = True
         sc = SessionConfig(step_length_s=self.config.step_length_s, seed=seed, flows=flows,
-                           extra_sumo_args=INSERTION_ARGS)
-        session = eval_session_class()(self.sampler.towns[town].net_path, sc)
+                           extra_sumo_args=INSERTION_ARGS, ego_collisions=False)
+        session = SumoSession(self.sampler.towns[town].net_path, sc)
         session.start()
         self.session, self._session_key, self.town = session, key, town
         self.taken_over = False

@@ -19,7 +19,7 @@ SHIPPED_ROOT = Path(__file__).resolve().parent / "shipped"
 # `forward` and `bc`: the generalists (procedural corpus plus highway), the defaults of `pml` and `bc`;
 # `forward-highway` and `bc-highway`: trained in highway alone as the paper does (`pml-paper`, `bc-paper`);
 # `forward-small`: `forward` distilled into a decoder of a quarter of its multiply-adds (the default `pml`'s)
-SHIPPED_KINDS = ("forward", "bc", "forward-highway", "bc-highway", "forward-small")
+SHIPPED_KINDS = ("forward", "bc", "forward-highway", "bc-highway", "forward-small", "ppo")
 
 
 def shipped_model_dir(kind: str = "forward") -> Path:

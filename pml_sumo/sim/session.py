@@ -73,6 +73,8 @@ class SessionConfig:
     default is 100 m); farther egos are placed off-road. Small values make moveToXY cheaper.
     time_to_teleport_s: SUMO's jam teleport; None disables it (egos are never teleported away).
     quiet: suppress SUMO's warnings and step log. extra_sumo_args: appended verbatim.
+    ego_collisions: whether a collision between two egos counts (False where egos are independent
+    episodes sharing one session: evaluation batches, the vector environment).
     """
 
     step_length_s: float = 0.1
@@ -85,6 +87,7 @@ class SessionConfig:
     time_to_teleport_s: float | None = None
     quiet: bool = True
     extra_sumo_args: tuple[str, ...] = ()
+    ego_collisions: bool = True
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.step_length_s) and 0.001 <= self.step_length_s <= 1.0):
@@ -165,6 +168,7 @@ class SumoSession:
         self._ls: Any = None
         self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self._egos: set[str] = set()
+        self._lanes: dict[str, tuple[str, np.ndarray, float]] = {}
         self._collisions: set[str] = set()
         self._route_count = 0
 
@@ -259,6 +263,9 @@ class SumoSession:
         except ls.TraCIException as exc:
             raise SimulationError(f"SUMO step failed at t={self.time_s:.2f} s: {exc}") from exc
         cols = ls.simulation.getCollisions()
+        if cols and not self.config.ego_collisions:
+            egos = self._egos
+            cols = [c for c in cols if not (c.collider in egos and c.victim in egos)]
         self._collisions = {c.collider for c in cols} | {c.victim for c in cols} if cols else set()
 
     def vehicle_ids(self) -> tuple[str, ...]:
@@ -271,14 +278,16 @@ class SumoSession:
         ls = self._require_open()
 
         body = self.config.body
+        in_use = set(ls.vehicle.getIDList())
         for st in starts:
-            if st.ego_id in self._egos or st.ego_id in ls.vehicle.getIDList():
+            if st.ego_id in self._egos or st.ego_id in in_use:
                 raise ConfigError(f"vehicle id {st.ego_id!r} is already in use")
+            in_use.add(st.ego_id)
             for e in st.route_edges:
                 if e not in self._edges:
                     raise ConfigError(f"ego {st.ego_id!r}: route edge {e!r} is not in the network")
             try:
-                lane_edge = ls.lane.getEdgeID(st.lane_id)
+                lane_edge, shape, lane_len = self._lane(st.lane_id)
             except ls.TraCIException:
                 raise ConfigError(f"ego {st.ego_id!r}: start lane {st.lane_id!r} is not in the "
                                   "network") from None
@@ -287,12 +296,10 @@ class SumoSession:
                                   f"first route edge {st.route_edges[0]!r}")
             front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
                                          body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
-            shape = np.asarray(ls.lane.getShape(st.lane_id), dtype=float)[:, :2]
             dist, s, _ = project_to_polyline(front[None, :], shape)
             if dist[0] > _MAX_START_OFFSET_M:
                 raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist[0]:.2f} m from "
                                   f"lane {st.lane_id!r} (at most {_MAX_START_OFFSET_M} m)")
-            lane_len = float(ls.lane.getLength(st.lane_id))
             route_id = f"pml_route_{self._route_count}"
             self._route_count += 1
             ls.route.add(route_id, list(st.route_edges))
@@ -315,6 +322,15 @@ class SumoSession:
             ls.vehicle.subscribe(st.ego_id, [tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_LANE_ID,
                                              tc.VAR_LANEPOSITION_LAT])
             self._egos.add(st.ego_id)
+
+    def _lane(self, lane_id: str) -> tuple[str, np.ndarray, float]:
+        """A lane's edge, shape `(N, 2)` and length, read from SUMO once per session."""
+        if lane_id not in self._lanes:
+            ls = self._require_open()
+            self._lanes[lane_id] = (ls.lane.getEdgeID(lane_id),
+                                    np.asarray(ls.lane.getShape(lane_id), dtype=float)[:, :2],
+                                    float(ls.lane.getLength(lane_id)))
+        return self._lanes[lane_id]
 
     def move_egos(self, ego_ids: Sequence[str], rear_axle_xy_m: np.ndarray,
                   yaw_rad: np.ndarray) -> np.ndarray:

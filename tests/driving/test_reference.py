@@ -120,3 +120,26 @@ def test_track_centrelines_never_turn_back():
     for v in town.track("J").variants:       # the off-ramp starts inside the junction behind its end
         turn = np.abs(np.diff(np.unwrap(v.heading_rad)))
         assert turn.max() < 0.5, (v.name, turn.max())
+
+
+def test_reassigned_tracker_projects_as_a_fresh_one():
+    rng = np.random.default_rng(4)
+    pool = [ReferencePath.from_polyline(_figure_eight(15.0 + 4 * k)) for k in range(4)]
+    pool.append(ReferencePath.from_polyline(np.array([[0.0, 0.0], [90.0, 0.0]]), max_spacing_m=0.3))
+    rows = [pool[0], pool[1], pool[0]]
+    tracker = ProgressTracker(rows)
+    for _ in range(8):
+        row = int(rng.integers(len(rows)))
+        rows[row] = pool[int(rng.integers(len(pool)))]
+        tracker = tracker.reassigned([row], [rows[row]])
+        fresh = ProgressTracker(rows)
+        xy = np.stack([p.xyz_m[len(p.s_m) // 3, :2] for p in rows]) + rng.normal(0, 0.7, (len(rows), 2))
+        hint = np.array([p.s_m[len(p.s_m) // 3] for p in rows])
+        got, want = tracker.project(xy, hint), fresh.project(xy, hint)
+        np.testing.assert_array_equal(got.s_m, want.s_m)
+        np.testing.assert_array_equal(got.deviation_m, want.deviation_m)
+        np.testing.assert_array_equal(tracker.lengths_m, fresh.lengths_m)
+        np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
+    # a tracker that has seen every pool path re-points rows in place
+    seen = ProgressTracker(rows, pool=pool)
+    assert seen.reassigned([0], [pool[3]]) is seen
