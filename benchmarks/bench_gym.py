@@ -1,53 +1,64 @@
 """Environment steps per second: `pml_sumo/LaneKeeping-v0`, `pml_sumo/LaneKeepingVector-v0` with 64
 egos, and highway-env's `lane-keeping-v0` with a grayscale observation of the same image size.
 
-    python benchmarks/bench_gym.py [--size 64] [--steps 2000] [--egos 64] [--rounds 3]
+    python benchmarks/bench_gym.py [--size 64] [--steps 2000] [--egos 64] [--rounds 3] [--policy zero]
 
-Every environment steps with uniformly random steering (episodes end and reset as they would in
-RL training; resets are counted in the time) and is measured `--rounds` times, interleaved, so
-a changing load on a shared machine hits all of them alike; the best round is printed, as wall
-time and as this process's CPU time (the fairer figure when other jobs share the cores). A
-vector env step counts `num_envs` environment steps. highway-env is skipped if not installed.
+Every environment steps with `--policy` steering (`random`: uniform, the default; `zero`: straight
+wheels), episodes ending and resetting as they would in RL training (resets are counted in the
+time), and is measured `--rounds` times, interleaved, so a changing load on a shared machine hits
+all of them alike; the best round is printed, as wall time and as this process's CPU time (the
+fairer figure when other jobs share the cores). A vector env step counts `num_envs` environment
+steps. highway-env is skipped if not installed; it renders offscreen with SDL's `dummy` video
+driver (set here unless SDL_VIDEODRIVER is set already: without it pygame looks for a display,
+and highway-env runs about 6x slower on a machine that has none).
 """
 from __future__ import annotations
 
 import argparse
+import os
+import platform
 import time
 from typing import Any, Callable
 
 import gymnasium
+import numpy as np
 
 import pml_sumo.gym  # noqa: F401  (registers the environments)
 from pml_sumo.gym import ENV_ID, VECTOR_ENV_ID
 
 
-def _time_single(env: Any, steps: int, seed: int) -> tuple[float, float]:
+def _action(env: Any, policy: str) -> Any:
+    return env.action_space.sample() if policy == "random" else np.zeros(env.action_space.shape, np.float32)
+
+
+def _time_single(env: Any, steps: int, seed: int, policy: str) -> tuple[float, float]:
     env.action_space.seed(seed)
     env.reset(seed=seed)
     for _ in range(20):  # warm-up (compilation, caches)
-        if any(env.step(env.action_space.sample())[2:4]):
+        if any(env.step(_action(env, policy))[2:4]):
             env.reset()
     t, c = time.perf_counter(), time.process_time()
     for _ in range(steps):
-        _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        _, _, terminated, truncated, _ = env.step(_action(env, policy))
         if terminated or truncated:
             env.reset()
     return steps / (time.perf_counter() - t), steps / (time.process_time() - c)
 
 
-def _time_vector(env: Any, steps: int, seed: int) -> tuple[float, float]:
+def _time_vector(env: Any, steps: int, seed: int, policy: str) -> tuple[float, float]:
     env.action_space.seed(seed)
     env.reset(seed=seed)
     for _ in range(30):  # warm-up: also builds the tasks of the starts drawn most (cached per start)
-        env.step(env.action_space.sample())
+        env.step(_action(env, policy))
     n = env.num_envs
     t, c = time.perf_counter(), time.process_time()
     for _ in range(steps):
-        env.step(env.action_space.sample())  # autoreset restarts finished rows
+        env.step(_action(env, policy))  # autoreset restarts finished rows
     return steps * n / (time.perf_counter() - t), steps * n / (time.process_time() - c)
 
 
 def _highway(size: int) -> Any | None:
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     try:
         import highway_env  # noqa: F401  (optional: registers highway-env's ids)
     except ImportError:
@@ -65,19 +76,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--egos", type=int, default=64, help="egos of the vector env (64)")
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds (3)")
     ap.add_argument("--town", default="village")
+    ap.add_argument("--track", default=None, help="one track of the town (default: all)")
+    ap.add_argument("--policy", choices=["random", "zero"], default="random", help="steering of every step")
     args = ap.parse_args(argv)
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores; steering {args.policy}; "
+          f"SDL_VIDEODRIVER={os.environ.get('SDL_VIDEODRIVER', 'dummy (set for highway-env)')}")
 
     runs: dict[str, Callable[[int], tuple[float, float]]] = {}
-    single = gymnasium.make(ENV_ID, town=args.town, image_size_px=args.size)
-    runs[f"pml_sumo LaneKeeping-v0 ({args.town}, {args.size} px)"] = lambda r: _time_single(single, args.steps, r)
-    vector = gymnasium.make_vec(VECTOR_ENV_ID, num_envs=args.egos, town=args.town, image_size_px=args.size)
+    single = gymnasium.make(ENV_ID, town=args.town, track=args.track, image_size_px=args.size)
+    runs[f"pml_sumo LaneKeeping-v0 ({args.town}, {args.size} px)"] = \
+        lambda r: _time_single(single, args.steps, r, args.policy)
+    vector = gymnasium.make_vec(VECTOR_ENV_ID, num_envs=args.egos, town=args.town, track=args.track,
+                                image_size_px=args.size)
     runs[f"pml_sumo LaneKeepingVector-v0 ({args.egos} egos, one session)"] = \
-        lambda r: _time_vector(vector, args.vector_steps, r)
+        lambda r: _time_vector(vector, args.vector_steps, r, args.policy)
     highway = _highway(args.size)
     if highway is not None:
         shape = highway.observation_space.shape
         runs[f"highway-env lane-keeping-v0 (grayscale {shape[-2]}x{shape[-1]})"] = \
-            lambda r: _time_single(highway, args.steps, r)
+            lambda r: _time_single(highway, args.steps, r, args.policy)
     else:
         print("highway-env is not installed: benchmarking pml_sumo alone")
     best: dict[str, tuple[float, float]] = {k: (0.0, 0.0) for k in runs}

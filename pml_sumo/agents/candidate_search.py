@@ -6,6 +6,10 @@ best so far, down to the immediate neighbours. With 21 candidates and stride 4 i
 futures per ego instead of 21; it finds the same best candidate wherever the score falls and rises
 once between coarse candidates, and is a different rule where it does not (which is why the
 default is chosen by driving, `docs/generalisation.md`).
+
+The window search imagines, in one pass, the `2 * half + 1` candidates nearest each ego's previous
+choice (the window shifted inwards at the ends): 9 of 21 with `half=4`, a window that follows a
+steering change of up to `half` candidates per decision.
 """
 from __future__ import annotations
 
@@ -15,7 +19,7 @@ import numpy as np
 
 from pml_sumo.errors import ConfigError
 
-SEARCHES = ("all", "ladder")
+SEARCHES = ("all", "ladder", "window")
 
 
 def check_stride(stride: int) -> None:
@@ -51,4 +55,26 @@ def ladder_scores(score: Callable[[np.ndarray], np.ndarray], n_egos: int, n_cand
         best = scores.argmin(axis=1)
         index = np.clip(np.stack([best - step, best + step], axis=1), 0, n_candidates - 1)
         scores[rows, index] = score(index)
+    return scores
+
+
+def check_window(half: int, n_candidates: int) -> None:
+    """A window half-width is an int >= 1 whose window fits the candidates."""
+    if isinstance(half, bool) or not isinstance(half, int) or half < 1 or 2 * half + 1 > n_candidates:
+        raise ConfigError(f"search_window={half!r} must be an int >= 1 with 2 * search_window + 1 <= "
+                          f"{n_candidates} (the number of candidates)")
+
+
+def window_indices(previous: np.ndarray, n_candidates: int, half: int) -> np.ndarray:
+    """Candidate indices `(B, 2 * half + 1)` centred on each ego's `previous (B,)` index, shifted to fit."""
+    lo = np.clip(np.asarray(previous, dtype=np.int64) - half, 0, n_candidates - 2 * half - 1)
+    return lo[:, None] + np.arange(2 * half + 1)[None, :]
+
+
+def window_scores(score: Callable[[np.ndarray], np.ndarray], previous: np.ndarray, n_candidates: int,
+                  half: int) -> np.ndarray:
+    """Scores `(B, K)` (+inf outside each ego's window) from one `score(index (B, M))` call."""
+    index = window_indices(previous, n_candidates, half)
+    scores = np.full((len(index), n_candidates), np.inf, np.float32)
+    scores[np.arange(len(index))[:, None], index] = score(index)
     return scores

@@ -31,7 +31,7 @@ import torch
 
 from pml_sumo.agents.base import AgentBase, Observation, config_from_kwargs, register_agent
 from pml_sumo.agents.camera_preferences import CameraPreferences
-from pml_sumo.agents.candidate_search import SEARCHES, check_stride, ladder_scores, ladder_size
+from pml_sumo.agents.candidate_search import SEARCHES, check_stride, check_window, ladder_scores, ladder_size, window_scores
 from pml_sumo.driving.dynamics import BicycleConfig, step
 from pml_sumo.driving.interface import CAMERA_INPUTS
 from pml_sumo.errors import CheckpointError, ConfigError, ImageError
@@ -108,8 +108,10 @@ class PlannerConfig:
     1/500 m is straight); 0 = the paper's straight road everywhere.
     search: 'all' imagines every candidate; 'ladder' a coarse-to-fine subset (every
     `search_stride`-th, then halving strides around the best; `candidate_search`): 11 of 21
-    with stride 4 (`pml-fast`), 9 without the ends in the first rung (`search_ends=False`), the
-    others' scores +inf in the decision.
+    with stride 4 (`pml-fast`), 9 without the ends in the first rung (`search_ends=False`);
+    'window' the `2 * search_window + 1` candidates around each ego's previous choice, in one pass
+    (the first decision of an episode centres on the candidate nearest zero). The others' scores
+    are +inf in the decision.
     bend_windows_m: instead, the road bends piece by piece: between each two edges (metres from
     the look-ahead point) as the track does there on average, the last piece's bend holding on.
     """
@@ -130,6 +132,7 @@ class PlannerConfig:
     search: str = "all"      # or "ladder" (`pml_sumo.agents.candidate_search`; ascending candidates)
     search_stride: int = 4   # the ladder's first stride (a power of two)
     search_ends: bool = True  # the ladder's first rung holds both end candidates too
+    search_window: int = 4    # search='window': the candidates within this many of each ego's last choice
     # preference='camera': bends estimated from the mask (False: the paper's straight road); through
     # a commanded turn, from `turn_lead_m` before the junction (dead-reckoned from the command's onset
     # and the speedometer) for a quarter circle, the model's future under the steering of this curvature
@@ -156,8 +159,10 @@ class PlannerConfig:
             raise ConfigError(f"search {self.search!r} is not one of {list(SEARCHES)}")
         if self.search == "ladder":
             check_stride(self.search_stride)
-            if np.any(np.diff(c) <= 0):
-                raise ConfigError("search='ladder' needs candidates in ascending order")
+        if self.search == "window":
+            check_window(self.search_window, len(c))
+        if self.search != "all" and np.any(np.diff(c) <= 0):
+            raise ConfigError(f"search={self.search!r} needs candidates in ascending order")
         if self.median_filter_px and (self.median_filter_px < 3 or self.median_filter_px % 2 == 0):
             raise ConfigError(f"median_filter_px={self.median_filter_px} must be 0 (off) or an odd size >= 3")
         if self.chunk_images < 1:
@@ -312,6 +317,7 @@ class CovertActionPlanner(AgentBase):
         self.config = config
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
+        self._previous_best: np.ndarray | None = None   # (n_egos,) index of each ego's last choice (search="window")
         # wall seconds by part, summed over decisions: preferences (rendered, and imagined where
         # configured; a learned imaginer's route preferences are imagined with the candidates, so
         # in encode and imagine), encoding the egos' masks, imagining their candidates, scoring (SSIM)
@@ -332,6 +338,7 @@ class CovertActionPlanner(AgentBase):
 
     def reset(self, n_egos: int) -> None:
         self.last = None
+        self._previous_best = None
         if self.camera_prefs is not None:
             self.camera_prefs.reset(n_egos)
 
@@ -340,6 +347,8 @@ class CovertActionPlanner(AgentBase):
         """Futures one decision imagines per ego: every candidate, or the ladder's rungs."""
         K = len(self.candidates)
         cfg = self.config
+        if cfg.search == "window":
+            return 2 * cfg.search_window + 1
         return K if cfg.search == "all" else min(K, ladder_size(K, cfg.search_stride, cfg.search_ends))
 
     def preference_for(self, obs: Observation) -> np.ndarray:
@@ -538,6 +547,10 @@ class CovertActionPlanner(AgentBase):
             prefs = self.preference_for(obs)                               # (B, H, W)
         t1 = time.perf_counter()
         t_score = 0.0
+        whole_batch = n_egos if n_egos is not None else B
+        if self._previous_best is None or len(self._previous_best) != whole_batch:
+            self._previous_best = np.full(whole_batch, int(np.argmin(np.abs(self.candidates))), np.int64)
+        previous = self._previous_best if rows is None else self._previous_best[rows]
         top = int(round(self.config.crop_top_frac * prefs.shape[-2]))
         chunk = max(1, self.config.chunk_images // self._futures_per_ego)
         scores = np.empty((B, K), np.float32)
@@ -580,9 +593,13 @@ class CovertActionPlanner(AgentBase):
                 t_score += time.perf_counter() - t_s
                 return out
 
-            scores[part] = (score(None) if self.config.search == "all" else
-                            ladder_scores(score, part.stop - part.start, K, self.config.search_stride,
-                                          self.config.search_ends))
+            if self.config.search == "all":
+                scores[part] = score(None)
+            elif self.config.search == "window":
+                scores[part] = window_scores(score, previous[part], K, self.config.search_window)
+            else:
+                scores[part] = ladder_scores(score, part.stop - part.start, K, self.config.search_stride,
+                                             self.config.search_ends)
             chunks.append(parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0
@@ -593,6 +610,7 @@ class CovertActionPlanner(AgentBase):
             raise CheckpointError(f"the planner's scores hold NaN ({int(np.isnan(scores).sum())} of {scores.size}): "
                                   "its forward model imagines NaN masks (weights of 1e38?); retrain or restore it")
         best = scores.argmin(axis=1)
+        self._previous_best[np.arange(B) if rows is None else rows] = best
         chosen = self.candidates[best].astype(float)
         if self.config.refine:
             chosen = refine_minimum(self.candidates.astype(float), scores, best)

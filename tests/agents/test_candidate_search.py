@@ -108,3 +108,45 @@ def test_refining_keeps_the_best_candidate_where_a_neighbour_was_not_imagined():
     scores = np.array([[np.inf, 0.5, 0.1, np.inf, 0.9], [0.9, 0.5, 0.1, 0.2, 0.9]], np.float32)
     out = refine_minimum(cands, scores, scores.argmin(axis=1))
     assert out[0] == cands[2] and np.isfinite(out).all() and cands[2] < out[1] < cands[3]
+
+
+def test_window_indices_centre_on_the_previous_choice_and_shift_inside_at_the_ends():
+    from pml_sumo.agents.candidate_search import window_indices
+    idx = window_indices(np.array([10, 0, 20, 2, 17]), 21, 4)
+    assert idx.shape == (5, 9)
+    np.testing.assert_array_equal(idx[0], np.arange(6, 15))
+    np.testing.assert_array_equal(idx[1], np.arange(0, 9))
+    np.testing.assert_array_equal(idx[2], np.arange(12, 21))
+    np.testing.assert_array_equal(idx[3], np.arange(0, 9))
+    np.testing.assert_array_equal(idx[4], np.arange(12, 21))
+    with pytest.raises(ConfigError, match="search_window"):
+        PlannerConfig(search="window", search_window=11)
+    with pytest.raises(ConfigError, match="ascending"):
+        PlannerConfig(search="window", search_window=1, candidates=(0.5, 0.0, -0.5))
+
+
+def test_window_search_follows_the_best_candidate_over_decisions():
+    """Ego 0's preference is its own future under candidate 19: the window (half 3) starts at the
+    middle, cannot see 19 at first, walks towards it by up to 3 candidates a decision and then
+    holds it; the window's scores equal the full search's on the candidates it imagined."""
+    torch.manual_seed(0)
+    model = ForwardModel(ForwardModelConfig(image_size_px=32, width=0.25)).eval()
+    model.head.weight.data *= 20.0
+    imaginer = LearnedImaginer(model, precision="fp32")
+    rng = np.random.default_rng(1)
+    obs = _obs(2, (32, 32))
+    obs.masks[:] = (rng.random((2, 32, 32)) > 0.5) * 255
+    cands = np.array(FINE_CANDIDATES, np.float32)
+    pref = (imaginer(obs, cands)[0, 19] * 255).round().astype(np.uint8)
+    full = CovertActionPlanner(imaginer, {0: pref}, config=PlannerConfig(candidates="fine"))
+    window = CovertActionPlanner(imaginer, {0: pref}, config=PlannerConfig(candidates="fine", search="window",
+                                                                           search_window=3))
+    window.reset(2)
+    full.act(obs)
+    picks = []
+    for _ in range(5):
+        picks.append(int(np.argmin(np.abs(cands - window.act(obs)[0]))))
+        seen = np.isfinite(window.last.scores)
+        assert (seen.sum(axis=1) == 7).all()
+        np.testing.assert_allclose(window.last.scores[seen], full.last.scores[seen], atol=1e-5)
+    assert picks[0] <= 13 and picks == sorted(picks) and picks[-1] == 19
