@@ -23,7 +23,7 @@ from pml_sumo.towns.town import load_town
 from pml_sumo.views.ego_view import EgoView
 from pml_sumo.views.preferences import route_poses
 
-CAMERA_AGENTS = ("pml", "pml-fast", "pml-straight", "pml-paper", "bc", "bc-paper")
+CAMERA_AGENTS = ("pml", "pml-fast", "pml-straight", "pml-paper", "bc", "bc-paper", "ppo")
 
 
 def _build(name: str):
