@@ -2,7 +2,8 @@
 
 Scores K = 21 imagined masks against one preference at 64 and 160 px, times the three
 formulations side by side (lowest of three medians of 20 calls; `ssim_to_references`, the planner's, on NumPy
-arrays: a numba kernel since session 9, OpenCV box means before; `ssim_batch` and the average
+arrays: a numba kernel; `benchmarks/README.md` has its comparison with the OpenCV box-mean version of
+commit 0f15779; `ssim_batch` and the average
 pool on torch tensors), then the planner's scale (12 egos x 21 candidates at 64 px, per ego), and
 prints each one's largest difference from scikit-image's `structural_similarity` on a few
 random pairs.

@@ -1,9 +1,10 @@
 """Planner variants for choosing the candidate search on validation networks (`--agent-module`).
 
-`pml-ladder-<S>`: the default `pml` (ROUTE_PLANNER) imagining a ladder of candidates with first
-stride S (`pml_sumo.agents.candidate_search`) instead of all 21 (`pml-ladder-4` is `pml-fast`);
-`oracle-pml-ladder-<S>`: the exact imaginer with it; `-inner`: the first rung without the end
-candidates (+-1; in session 8 briefly `pml`'s and `oracle-pml-ladder`'s setting).
+`pml-ladder-<S>`: `pml-map`'s rule (ROUTE_PLANNER) imagining a ladder of candidates with first
+stride S (`pml_sumo.agents.candidate_search`) instead of all 21 (`pml-ladder-4` is `pml-map` with
+`pml-fast`'s search); `oracle-pml-ladder-<S>`: the exact imaginer with it; `-inner`: the first rung
+without the end candidates (+-1; the setting of `pml` and `oracle-pml-ladder` at commit 772bf1f,
+docs/generalisation.md).
 Chosen on the validation networks (seeds 2 and 3), never on the suite's.
 """
 from __future__ import annotations

@@ -11,10 +11,12 @@ Lane preferences come from the road's cross-section at the ego (`CrossSectionPre
 on any lane of any network, following the route's lanes), or from hand-picked PNG images chosen by
 the ego's lane position.
 On junction tracks, route commands switch the preference near each junction (`PlannerConfig`).
-The registered agents are the same planner with settings: `pml` with `ROUTE_PLANNER` (the road's
-own view along the route, imagined; fine candidates; `pml-route` is its earlier name, `pml-fast`
-the same with a ladder search over the candidates), `pml-road`
-with `ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
+The registered agents are the same planner with settings: `pml` with `CAMERA_PLANNER` on the
+`forward-small` model (preferences from what the ego's mask shows, imagined; fine candidates;
+`pml-fast` the same with a ladder search over the candidates), `pml-straight` and `pml-paper` with
+`STRAIGHT_PLANNER` (the paper's rule from the camera), and, reading the map, `pml-map` with
+`ROUTE_PLANNER` (the road's own view along the route, imagined; fine candidates), `pml-road` with
+`ROAD_PLANNER` (cross-section preferences bent as the lane bends) and `pml-tuned` with
 `TUNED_PLANNER` (imagined lane preferences, fine candidates, near-field SSIM).
 """
 from __future__ import annotations
@@ -952,7 +954,7 @@ CAMERA_MODEL = {"model_dir": "forward-small"}
 STRAIGHT_PLANNER = dict(camera_bends=False)
 # `pml-fast`: `pml` imagining a ladder of 11 of the 21 candidates (`candidate_search`, stride 4)
 FAST_PLANNER = dict(CAMERA_PLANNER, search="ladder", search_stride=4)
-# privileged (the map): `pml-map`, the earlier default: the road's own view one look-ahead along the
+# privileged (the map): `pml-map`: the road's own view one look-ahead along the
 # route, as the imaginer predicts it from the on-route pose, every fine candidate imagined
 ROUTE_PLANNER = dict(preference="route", imagined_preference=True, candidates="fine")
 # `pml-road`: preferences on a synthetic road of the ego's cross-section (from the map), bent as its
@@ -992,7 +994,7 @@ for _name, _make, _settings, _contract, _what in (
          "pml's rule imagining with the exact simulator (its ceiling; privileged: simulator, map)"),
         ("pml-map", make_pml, ROUTE_PLANNER, _village,
          "privileged (map): PML against the road's own view one look-ahead along the ego's route, as the "
-         "model imagines it (the earlier default)"),
+         "model imagines it (the upper bound of a PML that reads an HD map)"),
         ("pml-road", make_pml, ROAD_PLANNER, _village,
          "privileged (map): PML against a synthetic road of the map's cross-section, bending as the lane does ahead"),
         ("pml-tuned", make_pml, TUNED_PLANNER, _village,
