@@ -1,6 +1,6 @@
 """Import graph of the project's modules: lists every cycle, at module level and at package level.
 
-Run `python tools/import_graph.py` (exit 1 when a cycle exists); `tests/test_architecture.py`
+Run `python tools/import_graph.py` (exit 1 when a cycle exists); `tests/architecture/test_architecture.py`
 runs the same check. Every `import` counts, also those inside functions; `if TYPE_CHECKING:` imports
 are left out (they never run). A package's implicit import by its submodules is not an edge.
 """
