@@ -2,13 +2,13 @@
 
 Prints, side by side in one run: the naive one-candidate-at-a-time loop, the batched decision
 (encoder once, decoder per candidate) in fp32, the batched decision under bf16 autocast +
-channels-last (the planner's previous default), and the planner's default now: the same batch
+channels-last (the planner's path before `InferenceForwardModel`), and the planner's default: the same batch
 through `InferenceForwardModel` (batch norms folded, transposed convs as convs, bf16 weights),
 each including the SSIM scoring, as milliseconds and as ratios to the naive loop. Then whole
 decisions through the planner itself (`CovertActionPlanner.act`, one ego on village B): the
 paper-style lane preference, the `pml-tuned` settings (imagined lane preferences, fine
-candidates, near-field SSIM) and the `pml-route` settings (route view rendered, and imagined by
-the model once more, every decision; today's default `pml`), each with every candidate imagined
+candidates, near-field SSIM) and the `pml-map` settings (`ROUTE_PLANNER`: route view rendered, and
+imagined by the model once more, every decision), each with every candidate imagined
 and with the ladder search (`PlannerConfig.search`). Last, the floor one ego's decision cannot go
 below on this path: its number of convolution calls times the cost of the smallest call. Untrained
 weights: speed does not depend on them.

@@ -11,7 +11,7 @@ one session) with:
 - fine candidates: 21 steering values dense near zero instead of the 0.1 grid;
 - imagined preference: the preference as the imaginer itself predicts it;
 - route preference: the view from the route's centreline one look-ahead ahead;
-- pml-route: the three together (the `pml-route` / `oracle-pml-route` agents).
+- pml-route: the three together (`ROUTE_PLANNER`: the `pml-map` / `oracle-pml-map` agents).
 Prints each variant's mean deviation (metres).
 
     python studies/curve_bias.py [--town mountain] [--track C]

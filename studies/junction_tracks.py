@@ -4,7 +4,7 @@
   step with the ego's progress, looking one model horizon ahead;
 - turn view: one preference per command (the view 6 m into a turn of the town's J track);
 - none: lane preferences only;
-- taught route: `pml-route`'s settings (`ROUTE_PLANNER`: the views along the whole route, not just
+- taught route: `pml-map`'s settings (`ROUTE_PLANNER`: the views along the whole route, not just
   near junctions, imagined preferences, fine candidates, median filter);
 - tuned: route views near junctions, elsewhere `pml-tuned`'s settings (`TUNED_PLANNER`).
 
