@@ -70,3 +70,25 @@ def test_pml_reads_the_camera_pml_map_the_route_and_the_paper_agents_keep_the_pa
     for name in ("pml-paper", "pml-straight"):
         cfg = make_agent(name).config
         assert cfg.preference == "camera" and not cfg.camera_bends and cfg.candidates == SYMMETRIC_CANDIDATES
+
+
+def test_shipped_ppo_drives_village_b_and_loads_without_stable_baselines3(village):
+    """The shipped PPO actor is plain torch from safetensors: building it imports no
+    stable-baselines3; its card records the run; it keeps village B's turn (unseen town)."""
+    import subprocess
+    import sys
+
+    from pml_sumo.models.checkpoint import read_card
+    from pml_sumo.models.loading import shipped_model_dir
+
+    code = ("import sys; from pml_sumo.agents.base import make_agent; a = make_agent('ppo'); "
+            "print('stable_baselines3' in sys.modules, ','.join(sorted(a.inputs)))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["False", "command,mask,speed"]
+    card = read_card(shipped_model_dir("ppo"))
+    assert card["model_type"] == "pml_ppo" and card["command"].startswith("pml-sumo train-ppo")
+    assert card["metrics"]["timesteps"] >= 1_000_000 and len(card["curve"]) > 200
+    assert "highway" in card["data"]["towns"] and "village" not in card["data"]["towns"]
+    result = _drive(village, make_agent("ppo"), "B", 0)
+    assert result.success, result.reason
+    assert result.mean_deviation_m < 0.3
