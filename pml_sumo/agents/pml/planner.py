@@ -318,6 +318,7 @@ class CovertActionPlanner(AgentBase):
             obs = replace(obs, masks=median_filtered(obs.masks, self.config.median_filter_px))
         t0 = time.perf_counter()
         B, K = obs.n_egos, len(self.candidates)
+        views = follow = None
         if self._imagines_preference_with_candidates:   # rendered now, imagined in each chunk's first round
             views, _, follow = self._route_views_to_imagine(obs, np.arange(B))
             prefs = np.empty(views.shape, np.float32)
@@ -325,21 +326,12 @@ class CovertActionPlanner(AgentBase):
             prefs = self.preference_for(obs)                               # (B, H, W)
         t1 = time.perf_counter()
         t_score = 0.0
-        whole_batch = n_egos if n_egos is not None else B
-        if self._previous_best is None or len(self._previous_best) != whole_batch:
-            self._previous_best = np.full(whole_batch, int(np.argmin(np.abs(self.candidates))), np.int64)
-        previous = self._previous_best if rows is None else self._previous_best[rows]
+        previous = self._previous_choices(rows, n_egos if n_egos is not None else B)
         top = int(round(self.config.crop_top_frac * prefs.shape[-2]))
         chunk = max(1, self.config.chunk_images // self._futures_per_ego)
         scores = np.empty((B, K), np.float32)
         chunks = []
-        # every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
-        # where the imaginer can; its encoding of a chunk is `.select(part)` of it
-        if self._imagines_preference_with_candidates:   # the egos' masks and their route views at once
-            both = self.imaginer.encode_masks(np.concatenate([obs.masks, views]))
-            all_encoded, view_encoded = both.select(slice(0, B)), both.select(slice(B, 2 * B))
-        else:
-            all_encoded = self.imaginer.encode(obs) if self._encodes else None
+        all_encoded, view_encoded = self._encode_batch(obs, views)
         t_encode = time.perf_counter() - t1
         for lo in range(0, B, chunk):
             part = slice(lo, min(lo + chunk, B))
@@ -347,53 +339,97 @@ class CovertActionPlanner(AgentBase):
             if all_encoded is None:
                 part_obs, encoded = (obs if whole else obs.select(part)), None
             else:
-                encoded = all_encoded if whole else all_encoded.select(part)
-            t_s = time.perf_counter()
-            refs = None if self._imagines_preference_with_candidates else references(prefs[part, top:, :])
-            t_score += time.perf_counter() - t_s
-            parts: list[tuple[np.ndarray | None, np.ndarray]] = []   # (candidate indices or None: all, futures)
-
-            def score(index: np.ndarray | None) -> np.ndarray:
-                """1 - SSIM of the futures of every candidate (index None) or of `index (C, M)`."""
-                nonlocal t_score, refs
-                if refs is None:   # the first round: the chunk's preferences imagined in the same pass
-                    futures, prefs[part] = self.imaginer.imagine_encoded_with(
-                        encoded, self.candidates, index, view_encoded.select(part), follow[part])
-                    t_s = time.perf_counter()
-                    refs = references(prefs[part, top:, :])             # once for every round
-                    t_score += time.perf_counter() - t_s
-                else:
-                    futures = (self.imaginer(part_obs, self.candidates) if encoded is None
-                               else self.imaginer.imagine_encoded(encoded, self.candidates, index))
-                parts.append((index, futures))
-                t_s = time.perf_counter()
-                out = 1.0 - ssim_to_references(futures[..., top:, :], refs)
-                t_score += time.perf_counter() - t_s
-                return out
-
-            if self.config.search == "all":
-                scores[part] = score(None)
-            elif self.config.search == "window":
-                scores[part] = window_scores(score, previous[part], K, self.config.search_window)
-            else:
-                scores[part] = ladder_scores(score, part.stop - part.start, K, self.config.search_stride,
-                                             self.config.search_ends)
-            chunks.append(parts)
+                part_obs, encoded = None, (all_encoded if whole else all_encoded.select(part))
+            score = _ChunkScorer(self.imaginer, self.candidates, part_obs, encoded, prefs, part, top, view_encoded, follow)
+            scores[part] = self._search(score, previous[part], part.stop - part.start)
+            t_score += score.t_score
+            chunks.append(score.parts)
         t2 = time.perf_counter()
         self.timings["preferences_s"] += t1 - t0
         self.timings["encode_s"] += t_encode
         self.timings["imagine_s"] += t2 - t1 - t_encode - t_score
         self.timings["score_s"] += t_score
+        return self._choose(scores, chunks, prefs, rows, n_egos)
+
+    def _previous_choices(self, rows: np.ndarray | None, whole_batch: int) -> np.ndarray:
+        """The candidate index each of these egos chose last (`search='window'`); in a new batch,
+        the candidate nearest zero."""
+        if self._previous_best is None or len(self._previous_best) != whole_batch:
+            self._previous_best = np.full(whole_batch, int(np.argmin(np.abs(self.candidates))), np.int64)
+        return self._previous_best if rows is None else self._previous_best[rows]
+
+    def _encode_batch(self, obs: Observation, views: np.ndarray | None) -> tuple[Any, Any]:
+        """Every ego encoded at once (the encoder runs faster on the whole batch than chunk by chunk)
+        where the imaginer can (else None), and the route views `views` imagined with the candidates
+        in the same encoder pass (else None); a chunk's encoding is `.select(part)` of it."""
+        if self._imagines_preference_with_candidates:   # the egos' masks and their route views at once
+            B = obs.n_egos
+            both = self.imaginer.encode_masks(np.concatenate([obs.masks, views]))
+            return both.select(slice(0, B)), both.select(slice(B, 2 * B))
+        return (self.imaginer.encode(obs) if self._encodes else None), None
+
+    def _search(self, score: Callable[[np.ndarray | None], np.ndarray], previous: np.ndarray, n: int) -> np.ndarray:
+        """Scores `(n, K)` of one chunk's `n` egos as the configured search finds them (+inf where
+        a candidate was not imagined); `previous`: their last choices (`search='window'`)."""
+        cfg, K = self.config, len(self.candidates)
+        if cfg.search == "all":
+            return score(None)
+        if cfg.search == "window":
+            return window_scores(score, previous, K, cfg.search_window)
+        return ladder_scores(score, n, K, cfg.search_stride, cfg.search_ends)
+
+    def _choose(self, scores: np.ndarray, chunks: list, prefs: np.ndarray, rows: np.ndarray | None,
+                n_egos: int | None) -> np.ndarray:
+        """Each ego's best candidate (refined where configured), remembered and kept in the decision."""
         if np.isnan(scores).any():   # argmin would pick the first NaN: a broken model must not drive silently
             raise CheckpointError(f"the planner's scores hold NaN ({int(np.isnan(scores).sum())} of {scores.size}): "
                                   "its forward model imagines NaN masks (weights of 1e38?); retrain or restore it")
         best = scores.argmin(axis=1)
-        self._previous_best[np.arange(B) if rows is None else rows] = best
+        self._previous_best[np.arange(len(scores)) if rows is None else rows] = best
         chosen = self.candidates[best].astype(float)
         if self.config.refine:
             chosen = refine_minimum(self.candidates.astype(float), scores, best)
         self.last = Decision(self.candidates, scores, chosen, chunks, prefs, rows, n_egos)
         return chosen
+
+
+class _ChunkScorer:
+    """The searches' `score(index)` for one chunk `part` of the egos: 1 - SSIM of the futures of
+    every candidate (index None) or of `index (C, M)` against the chunk's preferences (below row
+    `top`). It keeps what it imagined (`parts`: candidate indices or None, futures) and the seconds
+    it spent scoring (`t_score`). With `view_encoded` (route views imagined with the candidates),
+    the first round imagines the chunk's preferences in the same pass and writes them to `prefs`."""
+
+    def __init__(self, imaginer: Imaginer, candidates: np.ndarray, obs: Observation | None, encoded: Any,
+                 prefs: np.ndarray, part: slice, top: int, view_encoded: Any = None,
+                 follow: np.ndarray | None = None) -> None:
+        self.imaginer, self.candidates, self.obs, self.encoded = imaginer, candidates, obs, encoded
+        self.prefs, self.part, self.top = prefs, part, top
+        self.view_encoded, self.follow = view_encoded, follow
+        self.parts: list[tuple[np.ndarray | None, np.ndarray]] = []
+        self.t_score = 0.0
+        self.refs = None
+        if view_encoded is None:
+            t_s = time.perf_counter()
+            self.refs = references(prefs[part, top:, :])
+            self.t_score += time.perf_counter() - t_s
+
+    def __call__(self, index: np.ndarray | None) -> np.ndarray:
+        part, top = self.part, self.top
+        if self.refs is None:   # the first round: the chunk's preferences imagined in the same pass
+            futures, self.prefs[part] = self.imaginer.imagine_encoded_with(
+                self.encoded, self.candidates, index, self.view_encoded.select(part), self.follow[part])
+            t_s = time.perf_counter()
+            self.refs = references(self.prefs[part, top:, :])             # once for every round
+            self.t_score += time.perf_counter() - t_s
+        else:
+            futures = (self.imaginer(self.obs, self.candidates) if self.encoded is None
+                       else self.imaginer.imagine_encoded(self.encoded, self.candidates, index))
+        self.parts.append((index, futures))
+        t_s = time.perf_counter()
+        out = 1.0 - ssim_to_references(futures[..., top:, :], self.refs)
+        self.t_score += time.perf_counter() - t_s
+        return out
 
 
 def _at_position(section: CrossSection, position: int) -> CrossSection:
