@@ -32,6 +32,16 @@ import numpy as np
 import sumolib
 
 from pml_sumo.errors import ConfigError, NetworkFileError, PmlSumoError, TrackFileError
+from pml_sumo.towns.lane_walks import (  # noqa: F401  (STRAIGHT_COMMAND_DIRECTIONS: re-exported)
+    STRAIGHT_COMMAND_DIRECTIONS,
+    LaneGraph,
+    Walk,
+    build_walk,
+    edges_until,
+    point_at,
+    street_names,
+    walks_from,
+)
 from pml_sumo.towns.net_file import check_net_file
 from pml_sumo.towns.tracks import (
     MIN_STRAIGHT_LENGTH_M,
@@ -50,7 +60,6 @@ from pml_sumo.utils.numbers import check_seed
 TRACK_IDS = ("A", "B", "C", "JB", "JC")
 KIND_OF_TRACK = {"A": "straight", "B": "one_turn", "C": "two_turns", "JB": "junction", "JC": "junction"}
 TURNS_OF_TRACK = {"A": 0, "B": 1, "C": 2, "JB": 1, "JC": 2}
-STRAIGHT_COMMAND_DIRECTIONS = ("s",)
 
 
 @dataclass(frozen=True)
@@ -147,27 +156,6 @@ def _heading_profile(centreline_xy: np.ndarray, curvature_min_per_m: float = 1.0
 
 
 @dataclass(frozen=True)
-class _Step:
-    """Entering normal lane `lane_id` through internal lanes `via` from the previous lane."""
-
-    via: tuple[str, ...]
-    lane_id: str
-    choice_turn: str | None   # the command where the turn is a choice at a junction, else None
-    at_choice_junction: bool  # the junction offers other exits (also when going straight)
-
-
-@dataclass
-class _Walk:
-    lane_ids: list[str]
-    lane_start_s: np.ndarray
-    normal_index: list[int]             # positions in lane_ids of the normal lanes
-    centre: np.ndarray                  # (N, 3)
-    s: np.ndarray                       # (N,)
-    choice_turns_s: list[tuple[float, str]]   # arc length where the junction lane starts, command
-    choice_junctions_s: list[float]     # every junction with other exits passed
-
-
-@dataclass(frozen=True)
 class _Candidate:
     track_id: str
     score: float
@@ -208,160 +196,7 @@ class TrackSearch:
         return lines
 
 
-class _Graph:
-    """Successor steps of normal lanes, following the lane rule of tracks files."""
-
-    def __init__(self, net: Any, vclass: str) -> None:
-        self.net = net
-        self.vclass = vclass
-        self._steps: dict[str, list[_Step]] = {}
-        self._shape: dict[str, np.ndarray] = {}
-        self._length: dict[str, float] = {}
-
-    def lanes(self) -> list[Any]:
-        return [lane for e in self.net.getEdges(withInternal=False) for lane in e.getLanes()
-                if lane.allows(self.vclass)]
-
-    def shape(self, lane_id: str) -> np.ndarray:
-        if lane_id not in self._shape:
-            self._shape[lane_id] = np.asarray(self.lane(lane_id).getShape3D(), dtype=float)
-        return self._shape[lane_id]
-
-    def shape_length_m(self, lane_id: str) -> float:
-        """Length of the lane's shape in the plane (what tracks files measure)."""
-        if lane_id not in self._length:
-            self._length[lane_id] = float(cumulative_length_m(self.shape(lane_id))[-1])
-        return self._length[lane_id]
-
-    def lane(self, lane_id: str) -> Any:
-        try:
-            return self.net.getLane(lane_id)
-        except KeyError:
-            raise NetworkFileError(f"lane {lane_id!r} is missing: read the network with internal "
-                                   "lanes (sumolib.net.readNet(..., withInternal=True))") from None
-
-    def steps(self, lane_id: str) -> list[_Step]:
-        if lane_id in self._steps:
-            return self._steps[lane_id]
-        lane = self.net.getLane(lane_id)
-        edge = lane.getEdge()
-        exits = {e.getID() for e in edge.getOutgoing()}
-        by_edge: dict[str, list[Any]] = {}
-        for conn in lane.getOutgoing():
-            target = conn.getToLane().getEdge()
-            if target.getFunction() == "internal":
-                continue
-            by_edge.setdefault(target.getID(), []).append(conn)
-        out = []
-        for eid, conns in by_edge.items():
-            same = [c for c in conns if c.getToLane().getIndex() == lane.getIndex()]
-            conn = same[0] if same else conns[0]
-            direction = conn.getDirection()
-            to_lane = conn.getToLane()
-            if direction == "t" or not to_lane.allows(self.vclass):
-                continue
-            via, v = [], conn.getViaLaneID()
-            while v:
-                via.append(v)
-                onward = [c for c in self.lane(v).getOutgoing() if c.getToLane().getEdge().getID() == eid]
-                v = onward[0].getViaLaneID() if onward else ""
-            choice = len(exits) > 1
-            turn = None
-            if choice and direction not in STRAIGHT_COMMAND_DIRECTIONS:
-                turn = "left" if direction in ("l", "L") else "right"
-            out.append(_Step(tuple(via), to_lane.getID(), turn, choice))
-        self._steps[lane_id] = out
-        return out
-
-
-def _walks_from(graph: _Graph, start_lane: str, cfg: FinderConfig) -> list[list[_Step]]:
-    """Lane walks from a start lane: strict ones and ones with up to two choice turns.
-
-    A first choice turn must lie within `max_lead_m` of the start lane's end, a second within
-    `max_gap_m` (+ 60 m) of the first; a walk stops once longer than the start lane +
-    2 `max_lead_m` + `max_gap_m` + 200 m, at a dead end, or before revisiting a lane.
-    """
-    len0 = graph.shape_length_m(start_lane)
-    budget_m = len0 + 2 * cfg.max_lead_m + cfg.max_gap_m + 200.0
-    out: list[list[_Step]] = []
-    stack: list[tuple[list[_Step], float, set[str], list[float]]] = [([], len0, {start_lane}, [])]
-    while stack and len(out) < cfg.max_walks_per_lane:
-        steps, length, seen, choice_at = stack.pop()
-        lane_id = steps[-1].lane_id if steps else start_lane
-        nexts = []
-        if length < budget_m:
-            for st in graph.steps(lane_id):
-                if st.lane_id in seen:
-                    continue
-                if st.choice_turn is not None:
-                    if len(choice_at) >= 2:
-                        continue
-                    if not choice_at and length > len0 + cfg.max_lead_m:
-                        continue
-                    if choice_at and length - choice_at[-1] > cfg.max_gap_m + 60.0:
-                        continue
-                nexts.append(st)
-        if not nexts:
-            out.append(steps)
-            continue
-        for st in sorted(nexts, key=lambda x: x.choice_turn is not None, reverse=True):
-            add = sum(graph.shape_length_m(v) for v in st.via) + graph.shape_length_m(st.lane_id)
-            stack.append((steps + [st], length + add, seen | {st.lane_id},
-                          choice_at + [length] if st.choice_turn else choice_at))
-    return out
-
-
-def _build_walk(graph: _Graph, start_lane: str, steps: list[_Step]) -> _Walk:
-    lane_ids, normal_index = [start_lane], [0]
-    choice_lanes: list[tuple[str, str]] = []
-    choice_junction_lanes: list[str] = []
-    for st in steps:
-        first = st.via[0] if st.via else st.lane_id
-        if st.choice_turn:
-            choice_lanes.append((first, st.choice_turn))
-        if st.at_choice_junction:
-            choice_junction_lanes.append(first)
-        lane_ids.extend(st.via)
-        normal_index.append(len(lane_ids))
-        lane_ids.append(st.lane_id)
-    pieces, starts, acc = [], [], 0.0
-    for lid in lane_ids:
-        starts.append(acc)
-        acc += graph.shape_length_m(lid)
-        pieces.append(graph.shape(lid))
-    centre = np.vstack(pieces)
-    keep = np.concatenate([[True], np.linalg.norm(np.diff(centre[:, :2], axis=0), axis=1) > 1e-3])
-    centre = centre[keep]
-    start_of = dict(zip(lane_ids, starts))
-    return _Walk(lane_ids, np.array(starts), normal_index, centre, cumulative_length_m(centre),
-                 [(start_of[lid], cmd) for lid, cmd in choice_lanes],
-                 [start_of[lid] for lid in choice_junction_lanes])
-
-
-def _point_at(walk: _Walk, s_m: float) -> np.ndarray:
-    return np.array([np.interp(s_m, walk.s, walk.centre[:, d]) for d in range(2)])
-
-
-def _edges_until(graph: _Graph, walk: _Walk, s1: float) -> tuple[str, ...]:
-    """Normal edges of the walk from its start up to the lane holding arc length `s1`."""
-    edges = []
-    for pos in walk.normal_index:
-        if walk.lane_start_s[pos] > s1 and edges:
-            break
-        edges.append(graph.net.getLane(walk.lane_ids[pos]).getEdge().getID())
-    return tuple(edges)
-
-
-def _street_names(graph: _Graph, edges: tuple[str, ...]) -> list[str]:
-    names: list[str] = []
-    for eid in edges:
-        name = graph.net.getEdge(eid).getName() or ""
-        if name and (not names or names[-1] != name):
-            names.append(name)
-    return names
-
-
-def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig, seen: set[tuple]) -> list[_Candidate]:
+def _windows(graph: LaneGraph, walk: Walk, cfg: FinderConfig, seen: set[tuple]) -> list[_Candidate]:
     """Candidate tracks on one walk, each starting on the walk's first lane.
 
     Windows are judged on the walk's own heading profile (cheap); the chosen ones are validated
@@ -404,16 +239,16 @@ def _windows(graph: _Graph, walk: _Walk, cfg: FinderConfig, seen: set[tuple]) ->
             if any(not any(r.s_start_m - near <= s <= r.s_end_m + near for r in big) for s, _ in choices):
                 return
         junctions = sum(1 for s in walk.choice_junctions_s if s0 <= s <= s1)
-        edges = _edges_until(graph, walk, s1)
+        edges = edges_until(graph, walk, s1)
         lane0 = graph.net.getLane(walk.lane_ids[0])
-        names = _street_names(graph, edges)
+        names = street_names(graph, edges)
         where = " -> ".join(names) if names else f"edges {edges[0]} .. {edges[-1]}"
         turn_text = ", ".join(f"{'left' if r.angle_deg > 0 else 'right'} {abs(r.angle_deg):.0f} deg"
                               for r in big)
         cmd_text = ", ".join(c for _, c in choices)
         desc = f"{where}: {what}" + (f" ({turn_text})" if turn_text else "") + \
             (f", route command {cmd_text}" if cmd_text else "")
-        p0, p1 = _point_at(walk, s0), _point_at(walk, s1)
+        p0, p1 = point_at(walk, s0), point_at(walk, s1)
         out.append(_Candidate(track_id, score + 0.3 * junctions, edges, lane0.getIndex(),
                               (round(float(p0[0]), 2), round(float(p0[1]), 2)),
                               (round(float(p1[0]), 2), round(float(p1[1]), 2)), s1 - s0,
@@ -542,7 +377,7 @@ def _select(net: Any, cands: list[_Candidate], cfg: FinderConfig,
 def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
     """Search a sumolib network (read with internal lanes) for A/B/C and junction tracks."""
     cfg = config or FinderConfig()
-    graph = _Graph(net, cfg.vclass)
+    graph = LaneGraph(net, cfg.vclass)
     lanes = graph.lanes()
     search = TrackSearch(config=cfg)
     if not lanes:
@@ -555,8 +390,8 @@ def find_tracks(net: Any, config: FinderConfig | None = None) -> TrackSearch:
     for idx in order:
         start = lanes[int(idx)].getID()
         search.n_start_lanes += 1
-        for steps in _walks_from(graph, start, cfg):
-            walk = _build_walk(graph, start, steps)
+        for steps in walks_from(graph, start, cfg):
+            walk = build_walk(graph, start, steps)
             search.n_walks += 1
             for cand in _windows(graph, walk, cfg, seen):
                 key = (cand.edges, cand.lane_index, cand.start_xy, cand.end_xy)
