@@ -26,4 +26,7 @@ def test_layers_run_one_way():
     assert pkg["pml_sumo.renderers"] <= {"pml_sumo.errors"}
     assert "pml_sumo.agents" not in pkg["pml_sumo.data"]
     assert "pml_sumo.training" not in pkg["pml_sumo.agents"]
+    # the planner's subpackage is a node of its own: held to the same rules as the agents
+    assert "pml_sumo.agents.pml" not in pkg["pml_sumo.data"]
+    assert "pml_sumo.training" not in pkg["pml_sumo.agents.pml"]
     assert "pml_sumo.driving" not in pkg["pml_sumo.sim"]
