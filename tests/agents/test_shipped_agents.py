@@ -59,9 +59,12 @@ def test_pml_reads_the_camera_pml_map_the_route_and_the_paper_agents_keep_the_pa
     from pml_sumo.agents.pml import FINE_CANDIDATES, SYMMETRIC_CANDIDATES
 
     pml, oracle = make_agent("pml"), make_agent("oracle-pml", town=village)
-    assert pml.config == oracle.config and pml.config.preference == "camera" and pml.config.imagined_preference
-    assert pml.config.search == "all" and pml.config.candidates == FINE_CANDIDATES and pml.config.camera_bends
-    assert replace(pml.config, search="ladder") == make_agent("pml-fast").config   # the search is all that differs
+    # pml imagines a window of its candidates; its ceiling imagines them all; nothing else differs
+    assert pml.config.search == "window" and pml.config.search_window == 6 and oracle.config.search == "all"
+    assert replace(pml.config, search="all", search_window=4) == oracle.config
+    assert pml.config.preference == "camera" and pml.config.imagined_preference
+    assert pml.config.candidates == FINE_CANDIDATES and pml.config.camera_bends
+    assert replace(pml.config, search="ladder", search_window=4) == make_agent("pml-fast").config   # the search
     route = make_agent("pml-map", town=village).config
     assert route.preference == "route" and route.imagined_preference and route.candidates == FINE_CANDIDATES
     road, road_oracle = make_agent("pml-road", town=village), make_agent("oracle-pml-road", town=village)

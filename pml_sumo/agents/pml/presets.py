@@ -171,6 +171,10 @@ CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine")
 # the default `pml`'s forward model: the generalist distilled into a quarter of the decoder's
 # multiply-adds (docs/models.md); `model_dir="forward"` gives the full one
 CAMERA_MODEL = {"model_dir": "forward-small"}
+# and its search: the 13 of the 21 candidates nearest each ego's previous choice, one pass (chosen on
+# the validation networks: 28 of 99 against 27 with every candidate, 24 with a window of 9;
+# docs/generalisation.md); `search="all"` imagines every candidate
+WINDOW_SEARCH = dict(search="window", search_window=6)
 # `pml-straight` / `pml-paper`: the paper's rule from the camera: straight-road preferences of the
 # cross-section the mask shows, candidates -1 .. 1 by 0.1
 STRAIGHT_PLANNER = dict(camera_bends=False)
@@ -202,10 +206,10 @@ def _village() -> dict[str, Any]:
 
 _HIGHWAY_MODEL = {"model_dir": shipped_model_dir("forward-highway")}
 for _name, _make, _settings, _contract, _what in (
-        ("pml", make_camera_pml, {**CAMERA_PLANNER, **CAMERA_MODEL}, None,
-         "PML planner (camera: mask + speed + command): the generalist forward model distilled (forward-small), covert actions scored by "
-         "1 - SSIM against a synthetic road of the cross-section and bend the mask shows, turned by the "
-         "navigator's command at junctions, as the model imagines it"),
+        ("pml", make_camera_pml, {**CAMERA_PLANNER, **WINDOW_SEARCH, **CAMERA_MODEL}, None,
+         "PML planner (camera: mask + speed + command): the generalist forward model distilled (forward-small), covert actions "
+         "(the 13 of 21 nearest its last choice) scored by 1 - SSIM against a synthetic road of the cross-section and bend "
+         "the mask shows, turned by the navigator's command at junctions, as the model imagines it"),
         ("pml-fast", make_camera_pml, {**FAST_PLANNER, **CAMERA_MODEL}, None, "pml imagining a ladder of 11 of its 21 candidates"),
         ("pml-straight", make_camera_pml, STRAIGHT_PLANNER, None,
          "the paper's rule from the camera: straight-road preferences of the cross-section the mask shows, "
