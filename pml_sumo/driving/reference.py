@@ -89,7 +89,7 @@ class Projection:
     offset_m: np.ndarray
 
 
-POOL_PER_ROW, POOL_SLACK = 4, 64   # a tracker keeps at most 4 packed paths per row (+ 64) across rebuilds
+POOL_PER_ROW, POOL_SLACK = 1, 0   # a rebuilt tracker keeps the old paths only while they are at most one per row
 
 
 class ProgressTracker:
