@@ -30,3 +30,41 @@ def test_layers_run_one_way():
     assert "pml_sumo.agents.pml" not in pkg["pml_sumo.data"]
     assert "pml_sumo.training" not in pkg["pml_sumo.agents.pml"]
     assert "pml_sumo.driving" not in pkg["pml_sumo.sim"]
+
+
+# the whole layer order, lowest first: a package imports only packages of lower layers
+LAYERS = (
+    ("pml_sumo.errors", "pml_sumo.networks"),
+    ("pml_sumo.utils", "pml_sumo.renderers"),
+    ("pml_sumo.sim", "pml_sumo.models", "pml_sumo.towns"),
+    ("pml_sumo.views",),
+    ("pml_sumo.driving",),
+    ("pml_sumo.plots", "pml_sumo.data"),
+    ("pml_sumo.agents", "pml_sumo.agents.pml"),
+    ("pml_sumo.training", "pml_sumo.eval"),
+    ("pml_sumo.gym",),
+    ("pml_sumo.rl",),
+    ("pml_sumo.commands",),
+    ("pml_sumo.cli", "pml_sumo"),
+)
+SAME_LAYER_ALLOWED = {("pml_sumo.agents.pml", "pml_sumo.agents"), ("pml_sumo", "pml_sumo.cli")}
+
+
+def layer_violations(pkg: dict[str, set[str]]) -> list[str]:
+    layer = {name: i for i, names in enumerate(LAYERS) for name in names}
+    out = [f"{p} is in no layer: add it to LAYERS" for p in sorted(pkg) if p not in layer]
+    for p, deps in sorted(pkg.items()):
+        for d in sorted(deps - {p}):
+            if p in layer and d in layer and layer[d] >= layer[p] and (p, d) not in SAME_LAYER_ALLOWED:
+                out.append(f"{p} (layer {layer[p]}) imports {d} (layer {layer[d]})")
+    return out
+
+
+def test_every_package_imports_only_lower_layers():
+    pkg = import_graph.package_graph(import_graph.import_graph())
+    assert layer_violations(pkg) == []
+
+
+def test_the_layer_check_sees_an_upward_import_and_an_unplaced_package():
+    assert layer_violations({"pml_sumo.sim": {"pml_sumo.gym"}, "pml_sumo.gym": set(), "pml_sumo.new": set()}) == [
+        "pml_sumo.new is in no layer: add it to LAYERS", "pml_sumo.sim (layer 2) imports pml_sumo.gym (layer 8)"]
