@@ -51,8 +51,11 @@ def _bars(scores: np.ndarray, candidates: np.ndarray, chosen: float, size: int) 
     img = np.full((size, size, 3), 255, np.uint8)
     k = len(scores)
     w = (size - 20) / k
-    top = max(float(scores.max()), 1e-6)
+    imagined = np.isfinite(scores)   # a window or ladder search leaves the others +inf: no bar
+    top = max(float(scores[imagined].max()) if imagined.any() else 0.0, 1e-6)
     for i, (s, c) in enumerate(zip(scores, candidates)):
+        if not np.isfinite(s):
+            continue
         h = int((size - 40) * s / top)
         x0 = int(10 + i * w)
         colour = (0, 140, 255) if abs(c - chosen) < 1e-6 else (160, 120, 60)

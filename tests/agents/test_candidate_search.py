@@ -150,3 +150,14 @@ def test_window_search_follows_the_best_candidate_over_decisions():
         assert (seen.sum(axis=1) == 7).all()
         np.testing.assert_allclose(window.last.scores[seen], full.last.scores[seen], atol=1e-5)
     assert picks[0] <= 13 and picks == sorted(picks) and picks[-1] == 19
+
+
+def test_decision_video_draws_scores_a_window_search_left_unimagined(tmp_path):
+    """Unimagined candidates score +inf; the decision video draws bars for the others only."""
+    from pml_sumo.plots.decision_video import _bars
+
+    scores = np.full(21, np.inf, np.float32)
+    scores[6:15] = np.linspace(0.2, 0.6, 9)
+    img = _bars(scores, np.array(FINE_CANDIDATES, np.float32), FINE_CANDIDATES[6], 192)
+    assert img.shape == (192, 192, 3) and (img != 255).any()
+    assert _bars(np.full(21, np.inf, np.float32), np.array(FINE_CANDIDATES), 0.0, 64).shape == (64, 64, 3)
