@@ -13,11 +13,10 @@ from typing import Any
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 from pml_sumo.agents.base import AgentBase, Observation, register_agent
+from pml_sumo.agents.mask_input import mask_batch
 from pml_sumo.driving.interface import command_index
-from pml_sumo.errors import ConfigError
 from pml_sumo.models.loading import load_bc_model, shipped_model_dir
 from pml_sumo.views.ego_view import camera_from_card
 
@@ -38,16 +37,8 @@ class BCAgent(AgentBase):
         """Nothing to forget: the policy is a function of the current mask."""
 
     def act(self, obs: Observation) -> np.ndarray:
-        if obs.masks is None:
-            raise ConfigError("the bc agent needs ego-view masks in the observation")
-        masks = np.asarray(obs.masks)
-        if masks.ndim != 3 or masks.shape[0] != obs.n_egos:
-            raise ConfigError(f"masks must be (B={obs.n_egos}, H, W), got {masks.shape}")
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(masks)).float().div_(255.0)[:, None]   # (B, 1, H, W)
-            size = self.image_size_px
-            if x.shape[-2:] != (size, size):
-                x = F.interpolate(x, size=(size, size), mode="area")
+            x = mask_batch(obs, self.image_size_px, "bc")
             command = (torch.tensor([command_index(c) for c in obs.commands], dtype=torch.int64)
                        if self.branched else None)
             out = self.model(x, command).float().numpy()                                   # (B,)

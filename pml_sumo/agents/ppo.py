@@ -12,11 +12,10 @@ from typing import Any
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 from pml_sumo.agents.base import AgentBase, Observation, register_agent
+from pml_sumo.agents.mask_input import mask_batch
 from pml_sumo.driving.interface import command_index
-from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import load_checkpoint
 from pml_sumo.models.loading import checkpoint_dir
 from pml_sumo.models.ppo_net import PpoActor, build_ppo_actor
@@ -38,17 +37,9 @@ class PPOAgent(AgentBase):
         self.ego_view = camera_from_card(self.card, self.image_size_px)
 
     def act(self, obs: Observation) -> np.ndarray:
-        if obs.masks is None:
-            raise ConfigError("the ppo agent needs ego-view masks in the observation")
-        masks = np.asarray(obs.masks)
-        if masks.ndim != 3 or masks.shape[0] != obs.n_egos:
-            raise ConfigError(f"masks must be (B={obs.n_egos}, H, W), got {masks.shape}")
         speed = np.asarray(obs.speed_m_s if obs.speed_m_s is not None else obs.states[:, 3], dtype=np.float32)
         with torch.inference_mode():
-            x = torch.from_numpy(np.ascontiguousarray(masks)).float().div_(255.0)[:, None]   # (B, 1, H, W)
-            size = self.image_size_px
-            if x.shape[-2:] != (size, size):
-                x = F.interpolate(x, size=(size, size), mode="area")
+            x = mask_batch(obs, self.image_size_px, "ppo")
             command = torch.tensor([command_index(c) for c in obs.commands], dtype=torch.int64)
             out = self.actor(x, torch.from_numpy(speed.reshape(-1)), command).numpy()
         return np.clip(out.astype(float), -1.0, 1.0)
