@@ -18,10 +18,8 @@ from pml_sumo.agents.mask_input import mask_batch
 from pml_sumo.driving.interface import command_index
 from pml_sumo.models.checkpoint import load_checkpoint
 from pml_sumo.models.loading import checkpoint_dir
-from pml_sumo.models.ppo_net import PpoActor, build_ppo_actor
+from pml_sumo.models.ppo_net import PPO_MODEL_TYPE, PpoActor, build_ppo_actor
 from pml_sumo.views.ego_view import camera_from_card
-
-PPO_MODEL_TYPE = "pml_ppo"
 
 
 class PPOAgent(AgentBase):

@@ -41,3 +41,17 @@ def agent_option(text: str) -> tuple[str, object]:
         except ValueError:
             pass
     return key, value
+
+
+def command_line(args: argparse.Namespace, name: str) -> str:
+    """`pml-sumo NAME` as a user would type it, every option spelled out (for a model card)."""
+    parts = [f"pml-sumo {name}"]
+    for key, value in vars(args).items():
+        if key.startswith("_") or key == "command" or value is None or value is False:
+            continue
+        flag = "--" + key.replace("_", "-")
+        if isinstance(value, list):
+            parts += [f"{flag} {v}" for v in value]
+        else:
+            parts.append(flag if value is True else f"{flag} {value}")
+    return " ".join(parts)

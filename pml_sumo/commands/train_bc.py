@@ -42,20 +42,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=arg_types.threads, default=0, help="torch threads (default: torch's choice)")
 
 
-def command_line(args: argparse.Namespace, name: str = NAME) -> str:
-    """The command as a user would type it, with every option spelled out (for the model card)."""
-    parts = [f"pml-sumo {name}"]
-    for key, value in vars(args).items():
-        if key.startswith("_") or key == "command" or value is None or value is False:
-            continue
-        flag = "--" + key.replace("_", "-")
-        if isinstance(value, list):
-            parts += [f"{flag} {v}" for v in value]
-        else:
-            parts.append(flag if value is True else f"{flag} {value}")
-    return " ".join(parts)
-
-
 def run(args: argparse.Namespace) -> int:
     check_output_dir(args.out, "--out")
 
@@ -67,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     cfg = BCTrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, seed=args.seed,
                         holdout_fraction=args.holdout, flip=not args.no_flip, n_bins=args.bins,
                         per_bin=args.per_bin, threads=args.threads, precision=args.precision)
-    result = train_bc(args.data, args.out, model_cfg, cfg, command=command_line(args), force_resume=args.force_resume)
+    result = train_bc(args.data, args.out, model_cfg, cfg, command=arg_types.command_line(args, NAME), force_resume=args.force_resume)
     last = result["history"][-1]
     print(f"done: {len(result['history'])} epochs in {result['seconds']:.0f} s; last val MSE {last['val_mse']:.4f} "
           f"MAE {last['val_mae']:.4f}; best val MSE {result['best_val_mse']:.4f} -> {args.out}/best")

@@ -5,7 +5,6 @@ import argparse
 from pathlib import Path
 
 from pml_sumo.commands import arg_types
-from pml_sumo.commands.train_bc import command_line
 from pml_sumo.errors import ConfigError
 from pml_sumo.utils.output_paths import check_output_dir
 
@@ -60,7 +59,7 @@ def run(args: argparse.Namespace) -> int:
                          batch_size=args.batch_size, n_epochs=args.epochs, learning_rate=args.lr, gamma=args.gamma,
                          log_std_init=args.log_std_init, seed=args.seed, threads=args.threads,
                          checkpoint_every_steps=args.checkpoint_every)
-    result = train_ppo(cfg, args.out, command=command_line(args, NAME), progress=not args.no_progress)
+    result = train_ppo(cfg, args.out, command=arg_types.command_line(args, NAME), progress=not args.no_progress)
     print(f"done: {result['timesteps']:,} steps in {result['train_wall_s']:.0f} s; last 50 rollouts: return "
           f"{result['last_50_rollouts_mean_return']}, success {result['last_50_rollouts_success_rate']} "
           f"-> {result['model_dir']}")

@@ -95,8 +95,7 @@ class LaneKeepingCore:
         self.taken_over = False
         self.town: str | None = None
         self.episodes: list[Episode | None] = [None] * n_rows
-        self._episodes_version = 0   # bumped whenever a row's episode changes (info arrays are cached)
-        self._episode_info: tuple[int, dict[str, np.ndarray]] | None = None
+        self._episode_info: dict[str, np.ndarray] | None = None   # per-episode info arrays; None when rows changed
         h = w = config.observation.image_size_px
         self.masks = np.zeros((n_rows, h, w), dtype=np.uint8)
         self.last_steering = np.zeros(n_rows)
@@ -156,7 +155,7 @@ class LaneKeepingCore:
         self.fleet = GymFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
                               rules=self.config.rules, renderer=self.view().render)
         self.episodes = list(episodes)
-        self._episodes_version += 1
+        self._episode_info = None
         self.fleet.sense()
         obs = self.fleet.observation(masks=True)
         self.deviation_m = np.nan_to_num(obs.deviation_m)
@@ -174,7 +173,7 @@ class LaneKeepingCore:
             fleet.restart_rows(rows, [e.task for e in episodes])
             for row, ep in zip(rows, episodes):
                 self.episodes[row] = ep
-            self._episodes_version += 1
+            self._episode_info = None
             self.masks[rows] = self._perturbed(self.view().render(fleet.batch.states[rows]), rng)
             self.deviation_m[rows] = 0.0
             self.step_progress_m[rows] = 0.0
@@ -249,19 +248,18 @@ class LaneKeepingCore:
     def info_arrays(self) -> dict[str, np.ndarray]:
         """`row_info` of every row as `(B,)` arrays."""
         fleet = self._fleet()
-        if self._episode_info is None or self._episode_info[0] != self._episodes_version:
+        if self._episode_info is None:
             eps = self.episodes
-            self._episode_info = (self._episodes_version, {
-                "town": np.array([e.town for e in eps], dtype=object),
-                "track": np.array([e.track for e in eps], dtype=object),
-                "lane": np.array([e.lane for e in eps], dtype=np.int64),
-                "start_offset_m": np.array([e.start_offset_m for e in eps], dtype=float)})
+            self._episode_info = {"town": np.array([e.town for e in eps], dtype=object),
+                                  "track": np.array([e.track for e in eps], dtype=object),
+                                  "lane": np.array([e.lane for e in eps], dtype=np.int64),
+                                  "start_offset_m": np.array([e.start_offset_m for e in eps], dtype=float)}
         outcome = np.array([o.value for o in fleet.tally.outcome], dtype=object)
         return {"deviation_m": self.deviation_m.copy(), "progress_m": fleet.batch.progress_m.copy(),
                 "outcome": outcome, "is_success": outcome == Outcome.SUCCESS.value,
                 "reason": np.array(fleet.tally.reason, dtype=object), "elapsed_s": fleet.elapsed_s.astype(float),
                 "length_m": np.asarray(fleet.lengths_m, dtype=float).copy(),
-                **{k: v.copy() for k, v in self._episode_info[1].items()}}
+                **{k: v.copy() for k, v in self._episode_info.items()}}
 
     def speeds_m_s(self) -> np.ndarray:
         return self._fleet().batch.states[:, 3].copy()

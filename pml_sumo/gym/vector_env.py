@@ -87,7 +87,7 @@ class LaneKeepingVectorEnv(VectorEnv):
             infos = self._infos(np.arange(self.num_envs))
             infos["final_obs"] = np.full(self.num_envs, None, dtype=object)
             for i in ended:
-                infos["final_obs"][i] = _row(final_obs, i)
+                infos["final_obs"][i] = row_of(final_obs, i)
             infos["_final_obs"] = np.isin(np.arange(self.num_envs), ended)
             infos["final_info"] = final_info
             infos["_final_info"] = infos["_final_obs"].copy()
@@ -127,5 +127,6 @@ class LaneKeepingVectorEnv(VectorEnv):
         return infos
 
 
-def _row(batch: Any, i: int) -> Any:
+def row_of(batch: Any, i: int) -> Any:
+    """Row `i` of a batched observation (an array, or a dict of arrays)."""
     return {k: v[i] for k, v in batch.items()} if isinstance(batch, dict) else batch[i]

@@ -13,6 +13,7 @@ from typing import Any
 import torch
 from torch import nn
 
+PPO_MODEL_TYPE = "pml_ppo"   # the checkpoints' model_type
 SPEED_SCALE_M_S = 10.0   # speed enters the network as speed_m_s / 10
 
 

@@ -13,6 +13,7 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnv
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.gym.vector_env import row_of
 
 
 class Sb3VectorEnv(VecEnv):
@@ -65,7 +66,7 @@ class Sb3VectorEnv(VecEnv):
         self._length[done] = 0
         if self._steps_in_town >= self.town_every_steps:   # all rows cut here: a new town
             for i in np.flatnonzero(~done):
-                infos[i] = {"terminal_observation": _row(obs, i), "TimeLimit.truncated": True}
+                infos[i] = {"terminal_observation": row_of(obs, i), "TimeLimit.truncated": True}
             done = np.ones(self.num_envs, dtype=bool)
             obs = self.reset()
         return obs, reward.astype(np.float32), done, infos
@@ -90,6 +91,3 @@ class Sb3VectorEnv(VecEnv):
             return list(range(self.num_envs))
         return [indices] if isinstance(indices, int) else list(indices)
 
-
-def _row(batch: Any, i: int) -> Any:
-    return {k: v[i] for k, v in batch.items()} if isinstance(batch, dict) else batch[i]

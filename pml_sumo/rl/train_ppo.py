@@ -31,11 +31,11 @@ import pml_sumo.gym  # noqa: F401  (registers the environments)
 from pml_sumo.errors import ConfigError, ResumeError
 from pml_sumo.gym import VECTOR_ENV_ID
 from pml_sumo.models.checkpoint import load_optimizer_state, save_checkpoint, save_optimizer_state
-from pml_sumo.models.ppo_net import PpoActor, PpoNetConfig, PpoTrunk
+from pml_sumo.models.ppo_net import PPO_MODEL_TYPE, PpoActor, PpoNetConfig, PpoTrunk
 from pml_sumo.rl.sb3_env import Sb3VectorEnv
+from pml_sumo.towns.town import net_stem
 from pml_sumo.views.ego_view import EgoView
 
-MODEL_TYPE = "pml_ppo"
 CURVE_FIELDS = ("timesteps", "wall_s", "episodes", "mean_return", "success_rate", "mean_length_steps", "town")
 
 
@@ -185,7 +185,7 @@ class CurveLogger(BaseCallback):
                "mean_return": round(float(np.mean(self._returns)), 3) if n else "",
                "success_rate": round(float(np.mean(self._success)), 4) if n else "",
                "mean_length_steps": round(float(np.mean(self._lengths)), 1) if n else "",
-               "town": _town_name(self.training_env.towns_visited[-1])}
+               "town": net_stem(self.training_env.towns_visited[-1])}
         path = self.out / "curve.csv"
         new = not path.exists()
         with path.open("a", newline="") as f:
@@ -283,14 +283,9 @@ def train_ppo(config: PpoTrainConfig, out: str | Path, *, command: str = "", pro
                      "observation": f"dict ({net.image_size_px} px front mask, speed, navigator command)",
                      "camera": EgoView(None, image_size_px=net.image_size_px).describe()},
             "metrics": metrics, "curve": curve}
-    save_checkpoint(actor, out / "model", MODEL_TYPE, net.to_dict(), card)
+    save_checkpoint(actor, out / "model", PPO_MODEL_TYPE, net.to_dict(), card)
     plot_curve(out)
     return {"model_dir": out / "model", **metrics}
-
-
-def _town_name(town: str) -> str:
-    name = Path(town).name
-    return name[: -len(".net.xml")] if name.endswith(".net.xml") else name
 
 
 def _portable(town: str) -> str:

@@ -141,8 +141,9 @@ def _town_in(folder: Path, name: str) -> Town:
     return Town(name, folder / f"{name}.net.xml", folder / f"{name}.tracks.yaml", folder / f"{name}.poly.xml")
 
 
-def _net_stem(path: Path) -> str:
+def net_stem(path: str | os.PathLike) -> str:
     """'x' for x.net.xml, x.net.xml.gz or x.xml; 'osm' for osm.net.xml."""
+    path = Path(path)
     name = path.name
     for suffix in (".net.xml.gz", ".net.xml", ".xml"):
         if name.endswith(suffix):
@@ -170,7 +171,7 @@ def _find_town(name_or_path: str | os.PathLike) -> Town:
     if looks_like_path(text):
         path = Path(text)
         check_net_path(path)
-        stem = _net_stem(path)
+        stem = net_stem(path)
         if stem == "osm" and path.parent.name:   # an OSM extract's usual file name: name it by its folder
             return Town(path.parent.name, path, path.parent / "osm.tracks.yaml", path.parent / "osm.poly.xml")
         return _town_in(path.parent, stem) if (path.parent / f"{stem}.net.xml") == path else Town(stem, path)
