@@ -16,6 +16,7 @@ import torch
 from pml_sumo.agents.base import AgentBase, Observation, register_agent
 from pml_sumo.agents.mask_input import mask_batch
 from pml_sumo.driving.interface import command_index
+from pml_sumo.errors import ConfigError
 from pml_sumo.models.checkpoint import load_checkpoint
 from pml_sumo.models.loading import checkpoint_dir
 from pml_sumo.models.ppo_net import PPO_MODEL_TYPE, PpoActor, build_ppo_actor
@@ -35,7 +36,10 @@ class PPOAgent(AgentBase):
         self.ego_view = camera_from_card(self.card, self.image_size_px)
 
     def act(self, obs: Observation) -> np.ndarray:
-        speed = np.asarray(obs.speed_m_s if obs.speed_m_s is not None else obs.states[:, 3], dtype=np.float32)
+        if obs.speed_m_s is None:   # the driver's `restricted` fills the speedometer in
+            raise ConfigError("the ppo agent needs the speedometer (obs.speed_m_s); pass the observation "
+                              "through pml_sumo.driving.interface.restricted")
+        speed = np.asarray(obs.speed_m_s, dtype=np.float32)
         with torch.inference_mode():
             x = mask_batch(obs, self.image_size_px, "ppo")
             command = torch.tensor([command_index(c) for c in obs.commands], dtype=torch.int64)
