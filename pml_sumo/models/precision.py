@@ -8,7 +8,9 @@ probes the one bf16 oneDNN call the inference model needs; training autocasts to
 the CPU has native bf16 arithmetic (emulated bf16 trains about 30 times slower than fp32).
 
 The environment variable `PML_SUMO_PRECISION` (`fp32` or `bf16`) replaces "auto": CI forces the
-portable path with `PML_SUMO_PRECISION=fp32` on machines that would take bf16.
+portable path with `PML_SUMO_PRECISION=fp32` on machines that would take bf16. `tools/as_avx2 CMD`
+goes further and runs CMD as on an AVX2 CPU (torch's AVX2 kernels, oneDNN capped at AVX2, numba
+compiled for Haswell), so the probe is refused as it is on such a CPU.
 """
 from __future__ import annotations
 
@@ -42,12 +44,14 @@ class NumericSupport:
     amx: bool
     avx512_bf16: bool
     probe_error: str = ""
+    onednn_isa_cap: str = ""   # ONEDNN_MAX_CPU_ISA where set (`tools/as_avx2` sets AVX2)
 
     def label(self) -> str:
         """A short description for benchmark rows and bug reports, e.g. 'AVX2, no bf16'."""
         extra = [name for name, has in (("AMX", self.amx), ("AVX512-BF16", self.avx512_bf16)) if has]
         bf16 = "bf16 native" if self.bf16_native else ("bf16 emulated" if self.bf16_inference else "no bf16")
-        return ", ".join([self.cpu_capability, *extra, bf16])
+        cap = [f"oneDNN capped at {self.onednn_isa_cap}"] if self.onednn_isa_cap else []
+        return ", ".join([self.cpu_capability, *extra, bf16, *cap])
 
 
 def _cpu_flag(name: str) -> bool:
@@ -82,7 +86,7 @@ def numeric_support() -> NumericSupport:
     amx, avx512_bf16 = _cpu_flag("amx_tile"), _cpu_flag("avx512_bf16")
     return NumericSupport(cpu_capability=torch.backends.cpu.get_cpu_capability(), bf16_inference=not error,
                           bf16_native=not error and (amx or avx512_bf16), amx=amx, avx512_bf16=avx512_bf16,
-                          probe_error=error)
+                          probe_error=error, onednn_isa_cap=os.environ.get("ONEDNN_MAX_CPU_ISA", "").strip())
 
 
 def check_precision_name(precision: str) -> str:

@@ -71,6 +71,23 @@ def test_this_machine_resolves_to_a_path_that_runs():
     assert out.shape == (2, 3, n, n) and np.isfinite(out).all()
 
 
+def test_as_avx2_runs_a_command_as_on_a_cpu_without_avx512():
+    """`tools/as_avx2` caps torch and oneDNN at AVX2: the bf16 probe is refused as on such a CPU
+    (also where this CPU has AVX-512 BF16), 'auto' takes fp32 and the label says so."""
+    import subprocess
+    import sys
+
+    from support.paths import REPO_ROOT
+
+    code = ("from pml_sumo.models.precision import numeric_support, resolve_precision; s = numeric_support(); "
+            "print(s.cpu_capability, s.bf16_inference, resolve_precision('auto'), s.label(), sep='|')")
+    out = subprocess.run([str(REPO_ROOT / "tools" / "as_avx2"), sys.executable, "-c", code], capture_output=True,
+                         text=True, check=True).stdout.strip().splitlines()[-1]
+    capability, bf16, precision, label = out.split("|")
+    assert capability in ("AVX2", "DEFAULT") and bf16 == "False" and precision == "fp32"
+    assert label.endswith("oneDNN capped at AVX2")
+
+
 @requires_bf16
 def test_fp32_fallback_decides_as_the_bf16_path(shipped_forward_dir, monkeypatch):
     """The shipped model's scores on both paths within 0.02 (1 - SSIM) and the chosen candidate the
