@@ -91,25 +91,21 @@ class MaskRoadEstimator:
 
     def _edges(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per read row: right and left edge (m, nan where the run reaches the image border) of the
-        run of road holding (or nearest to) the camera axis."""
+        run of road holding (or nearest to) the camera axis (on a tie, the run on the left)."""
         road = np.asarray(mask)[self.rows] > 0                    # (R, W)
-        w = self.width_px
-        right = np.full(len(self.rows), np.nan)
-        left = np.full(len(self.rows), np.nan)
-        for i, row in enumerate(road):
-            cols = np.flatnonzero(row)
-            if len(cols) == 0:
-                continue
-            breaks = np.flatnonzero(np.diff(cols) > 1)
-            starts = np.concatenate([[cols[0]], cols[breaks + 1]])
-            ends = np.concatenate([cols[breaks], [cols[-1]]])
-            inside = np.flatnonzero((starts <= self.centre_u) & (self.centre_u <= ends))
-            k = int(inside[0]) if len(inside) else int(np.argmin(np.minimum(np.abs(starts - self.centre_u),
-                                                                             np.abs(ends - self.centre_u))))
-            if starts[k] > 0:
-                left[i] = self.lateral_m[i, starts[k]]
-            if ends[k] < w - 1:
-                right[i] = self.lateral_m[i, ends[k] + 1]
+        r, w = road.shape
+        cols = np.arange(w)
+        # per row the road pixel nearest the axis column (the first of two equally near)
+        nearest = np.argmin(np.where(road, np.abs(cols - self.centre_u), w + 1), axis=1)
+        seen = road.any(axis=1)
+        # the run around it: from the pixel after the last gap before it to the one before the next gap
+        last_gap = np.maximum.accumulate(np.where(road, -1, cols), axis=1)
+        next_gap = np.minimum.accumulate(np.where(road, w, cols)[:, ::-1], axis=1)[:, ::-1]
+        rows = np.arange(r)
+        start = last_gap[rows, nearest] + 1
+        end = next_gap[rows, nearest] - 1
+        left = np.where(seen & (start > 0), self.lateral_m[rows, start], np.nan)
+        right = np.where(seen & (end < w - 1), self.lateral_m[rows, np.minimum(end + 1, w)], np.nan)
         return right, left
 
     def estimate(self, mask: np.ndarray) -> RoadEstimate:

@@ -45,3 +45,38 @@ def test_a_lane_kept_from_its_edge_puts_the_ego_that_far_from_it():
             edge_y = centres[-1] + widths[-1] / 2.0
         assert abs(edge_y - centres[section.ego]) == pytest.approx(edge, abs=0.06)
     assert len(section_from_edge("right", 1.75, width_m=7.0).widths_m) == 2
+
+
+def _edges_row_by_row(est: MaskRoadEstimator, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The edges read one row at a time: the runs of road of each row, the one holding the axis
+    column or else the nearest (the left one on a tie), its outer pixel boundaries."""
+    right, left = np.full(len(est.rows), np.nan), np.full(len(est.rows), np.nan)
+    for i, row in enumerate(mask[est.rows] > 0):
+        runs, start = [], None
+        for u, on in enumerate(list(row) + [False]):
+            if on and start is None:
+                start = u
+            elif not on and start is not None:
+                runs.append((start, u - 1))
+                start = None
+        if not runs:
+            continue
+        a, b = min(runs, key=lambda run: 0 if run[0] <= est.centre_u <= run[1]
+                   else min(abs(run[0] - est.centre_u), abs(run[1] - est.centre_u)))
+        if a > 0:
+            left[i] = est.lateral_m[i, a]
+        if b < est.width_px - 1:
+            right[i] = est.lateral_m[i, b + 1]
+    return right, left
+
+
+def test_edges_of_masks_with_gaps_islands_and_empty_rows_are_those_read_row_by_row():
+    est = MaskRoadEstimator(Camera(VIEW.camera_config))
+    rng = np.random.default_rng(3)
+    for density in (0.05, 0.3, 0.7, 0.95, 1.0):
+        for _ in range(40):
+            mask = (rng.random((64, 64)) < density).astype(np.uint8) * 255
+            mask[rng.integers(0, 64, 5)] = 0      # empty rows
+            got, want = est._edges(mask), _edges_row_by_row(est, mask)
+            for g, w in zip(got, want):
+                np.testing.assert_array_equal(g, w)
