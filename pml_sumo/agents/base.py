@@ -10,6 +10,7 @@ load only when needed); each module calls `register_agent` for its agents.
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, fields
 from importlib import import_module
 from typing import Any, Callable
@@ -50,6 +51,10 @@ class AgentEntry:
 
 _REGISTRY: dict[str, AgentEntry] = {}
 _builtins_loaded = False
+# names an agent had before it was renamed (CHANGELOG.md, "Agent names over time") -> its name now;
+# a name that now means another agent (such as `pml`) cannot be listed here
+RENAMED_AGENTS = {"pml-route": "pml-map", "oracle-pml-route": "oracle-pml-map"}
+_warned_renames: set[str] = set()
 
 
 def register_agent(name: str, factory: AgentFactory, description: str = "", *,
@@ -84,6 +89,12 @@ def known_agents() -> list[str]:
 def agent_entry(name: str) -> AgentEntry:
     """The registry entry for `name`; ConfigError listing the known names otherwise."""
     _load_builtins()
+    if name not in _REGISTRY and name in RENAMED_AGENTS:
+        new = RENAMED_AGENTS[name]
+        if name not in _warned_renames:
+            _warned_renames.add(name)
+            warnings.warn(f"agent {name!r} is now called {new!r}; the old name will go", FutureWarning, stacklevel=3)
+        name = new
     try:
         return _REGISTRY[name]
     except KeyError:

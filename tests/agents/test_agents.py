@@ -148,3 +148,18 @@ def test_mp_tracks_curves_closely(radius_m, turn_rad):
     assert len(devs) > (path.length_m - 10.0) / (30.0 / 3.6 * 0.1)  # got (nearly) to the end
     assert devs.mean() < 0.15
     assert devs.max() < 0.6
+
+
+def test_an_old_agent_name_warns_once_and_builds_the_renamed_agent():
+    import warnings
+
+    from pml_sumo.agents import base
+
+    base._warned_renames.discard("pml-route")
+    with pytest.warns(FutureWarning, match="'pml-route' is now called 'pml-map'"):
+        entry = base.agent_entry("pml-route")
+    assert entry is base.agent_entry("pml-map")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert base.agent_entry("pml-route") is entry     # once per process
+    assert "pml-route" not in base.known_agents()
