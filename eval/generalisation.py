@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from pml_sumo.eval.api import build_matrix
+from pml_sumo.eval.report import limited_note
 from pml_sumo.eval.runner import run_matrix
 from pml_sumo.eval.scenario import Matrix
 
@@ -143,6 +144,8 @@ def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] 
     inputs = agent_input_lines(agents)
     label = ("blind test suite (run once; a rerun for another reason is labelled so)" if suite == "test"
              else "validation suite (settings are chosen on it: validation figures)")
+    if matrix.max_episodes is not None:
+        lines.append(limited_note(matrix.max_episodes))
     text = (f"# {suite.capitalize()} networks: {label}\n\n" + "\n".join(f"- {line}" for line in lines)
             + "\n\nInputs:\n" + "\n".join(f"- {line}" for line in inputs) + "\n")
     report = Path(args.out) / f"{suite}.md"

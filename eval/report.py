@@ -18,6 +18,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+import yaml
 from pml_sumo.eval.plots import deviation_figure, robustness_curve_figure, trajectory_figure
 from pml_sumo.eval.results import ERROR, check_results_folder, final_rows, read_known_perturbations, read_results
 from pml_sumo.eval.scenario import perturbation_from
@@ -50,6 +51,25 @@ CORL_NOTE = ("CoRL2017-style: 25 episodes per task and town (lane variants x sta
              "+ 10 s). Values are success rates in %.")
 
 
+def limited_note(max_episodes: int) -> str:
+    """The line that marks a run cut down by `--max-episodes` (matrix key `max_episodes`)."""
+    return (f"A cut-down run: only the first {max_episodes} episodes of the matrix (--max-episodes "
+            f"{max_episodes}); not the full matrix's figures.")
+
+
+def matrix_max_episodes(results_dir: Path) -> int | None:
+    """The `max_episodes` of the latest run into `results_dir` (its matrix.yaml), None if unlimited."""
+    path = results_dir / "matrix.yaml"
+    if not path.is_file():
+        return None
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError:
+        return None
+    value = data.get("max_episodes") if isinstance(data, dict) else None
+    return value if isinstance(value, int) and not isinstance(value, bool) else None
+
+
 def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathLike[str], *,
                  plots: bool = True, progress: bool = True, dpi: int = 90) -> Path:
     """Write the report of `results_dir` into `report_dir`; returns the index path."""
@@ -63,9 +83,11 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     check_results_folder(results_dir)   # before the report folder is made
     final = final_rows(rows)
     report_dir.mkdir(parents=True, exist_ok=True)
+    limit = matrix_max_episodes(results_dir)
     sections: list[str] = [f"# Evaluation report\n\nResults: `{results_dir}` — {len(final)} "
                            f"episodes ({int((final['outcome'] == ERROR).sum())} errors), "
-                           f"agents: {', '.join(sorted(set(final['agent'])))}.\n",
+                           f"agents: {', '.join(sorted(set(final['agent'])))}.\n"
+                           + ("" if limit is None else f"\n**{limited_note(limit)}**\n"),
                            _inputs_section(sorted(set(final["agent"])))]
 
     paper = paper_table(rows)

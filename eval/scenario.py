@@ -171,6 +171,9 @@ class Matrix:
     dynamics: tuple[str, ...] = ("kinematic",)
     speed_profile: str = "constant"
     start: str = "random"
+    # None: every episode; N: only the first N of `scenarios()`'s stable order (a cut-down run for
+    # smoke tests and `tools/reproduce.py --quick`; recorded in matrix.yaml and the report)
+    max_episodes: int | None = None
 
     def __post_init__(self) -> None:
         for name in ("towns", "tracks", "seeds", "perturbations", "agents", "corl_towns",
@@ -194,6 +197,8 @@ class Matrix:
         if not (1 <= self.max_egos_per_session <= 1024):
             raise ConfigError(f"max_egos_per_session must be in 1..1024, "
                               f"got {self.max_egos_per_session}")
+        if self.max_episodes is not None and not (1 <= self.max_episodes <= 10_000_000):
+            raise ConfigError(f"max_episodes must be an integer >= 1 (or none: every episode), got {self.max_episodes}")
         if not (self.lane_suite or self.corl2017):
             raise ConfigError("nothing to run: enable the lane suite or corl2017")
         if not self.dynamics or len(set(self.dynamics)) != len(self.dynamics) or \
@@ -208,7 +213,9 @@ class Matrix:
         return dict(self.agent_options).get(agent, ())
 
     def scenarios(self, agents: Sequence[str] | None = None) -> list[Scenario]:
-        """Every episode, in a stable order; `agents` overrides the matrix's agent list."""
+        """Every episode, in a stable order (town, track, lane, agent, seed, perturbation, dynamics;
+        then the CoRL2017 episodes); the first `max_episodes` of them where that is set.
+        `agents` overrides the matrix's agent list."""
         agents = tuple(agents if agents is not None else (self.agents or DEFAULT_AGENTS))
         out: list[Scenario] = []
         towns = {t: get_town(t) for t in dict.fromkeys(
@@ -265,7 +272,7 @@ class Matrix:
         if len(set(ids)) != len(ids):
             raise ConfigError("the matrix repeats an episode (duplicate towns, tracks, lanes, "
                               "agents or seeds?)")
-        return out
+        return out if self.max_episodes is None else out[:self.max_episodes]
 
     def to_dict(self) -> dict[str, Any]:
         """The matrix as the YAML config schema (for provenance files)."""
@@ -280,6 +287,7 @@ class Matrix:
             "agent_modules": list(self.agent_modules), "step_length_s": self.step_length_s,
             "max_egos_per_session": self.max_egos_per_session,
             "dynamics": list(self.dynamics), "speed_profile": self.speed_profile, "start": self.start,
+            "max_episodes": self.max_episodes,
         }
 
 
@@ -316,6 +324,8 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
             kw[key] = value
         elif key in ("corl_episodes", "max_egos_per_session"):
             kw[key] = _as_int(value, key, source)
+        elif key == "max_episodes":
+            kw[key] = None if value is None else _as_int(value, key, source)
         elif key == "step_length_s":
             kw[key] = _as_number(value, key, source)
         elif key in ("speed_profile", "start"):

@@ -13,7 +13,7 @@ from pml_sumo.driving.starts import START_MODES
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
 from pml_sumo.eval.generalisation import run_generalisation
-from pml_sumo.eval.report import write_report
+from pml_sumo.eval.report import limited_note, write_report
 from pml_sumo.eval.runner import profile_lines, run_matrix
 from pml_sumo.eval.scenario import (
     MATRIX_SUITES,
@@ -92,6 +92,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="add the CoRL2017-style suite (25 straight + 25 one-turn per small town)")
     m.add_argument("--no-lane-suite", action="store_true",
                    help="skip the lane suite (e.g. with --corl alone)")
+    m.add_argument("--max-episodes", type=int, default=None, metavar="N",
+                   help="run only the first N episodes of the matrix or suite, in its stable order (town, track, "
+                        "lane, agent, seed, perturbation, dynamics): a cut-down run for smoke tests and "
+                        "`tools/reproduce.py --quick`; recorded as max_episodes in OUT/matrix.yaml and named in "
+                        "the report, so it is never taken for the full run (default: every episode)")
     m.add_argument("--max-egos", type=int, default=None, metavar="N",
                    help="most egos per SUMO session (default 16)")
     r = parser.add_argument_group("running")
@@ -184,7 +189,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.suite in ("validation", "test", "generalisation"):  # own networks and tracks; agent and episode options apply
         extra = dict(agent_options=options or None, agent_modules=args.agent_modules,
                      perturbations=perts or None, dynamics=args.dynamics, speed_profile=args.speed_profile,
-                     start=args.start)
+                     start=args.start, max_episodes=args.max_episodes)
         with_device = (None if args.device == "cpu" else
                        lambda m: build_matrix(m, agent_options=_with_device(m, options, args.device)))
         return run_generalisation(args, extra, with_device)
@@ -194,7 +199,7 @@ def _run(args: argparse.Namespace) -> int:
                  lane_suite=False if args.no_lane_suite else None,
                  agent_options=options or None, agent_modules=args.agent_modules,
                  max_egos_per_session=args.max_egos, dynamics=args.dynamics,
-                 speed_profile=args.speed_profile, start=args.start)
+                 speed_profile=args.speed_profile, start=args.start, max_episodes=args.max_episodes)
     if args.families and args.suite != "robustness":
         raise ConfigError("--family needs --suite robustness")
     defaults = suite_defaults(args.suite) if args.suite else {}
@@ -215,6 +220,8 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{len(df)} episodes in {args.out}/results.csv: {int(ok['success'].sum())} success, "
           f"{len(ok) - int(ok['success'].sum())} failed, {n_err} errors; mean deviation "
           f"{ok['mean_deviation_m'].mean():.3f} m")
+    if matrix.max_episodes is not None:
+        print(limited_note(matrix.max_episodes))
     for agent, g in ok.groupby("agent", sort=True):
         print(f"  {agent:>12}: {100 * g['success'].mean():5.1f} % success, mean deviation "
               f"{g['mean_deviation_m'].mean():.3f} m over {len(g)} episodes")
