@@ -1,0 +1,340 @@
+"""The registry of `tools/reproduce.py`: every table and figure the README, docs/*.md and
+benchmarks/README.md quote, as targets of the commands that regenerate them.
+
+A command is written as a user types it from the repository root (`pml-sumo ...`, `python
+SCRIPT ...`, leading `VAR=value` words set the environment). Two placeholders:
+- `{out}`: in a quick variant, the folder of that quick run (`--quick --out DIR`, else a temporary
+  one), so that a quick run never writes over committed docs, reports or `runs/`;
+- `{towns:DIR}`: `--town DIR/NAME/NAME.net.xml` for every network folder `make-networks` wrote
+  into DIR (the shell loops of the docs, `VAL=$(for n in DIR/*/; ...)`).
+
+Agents are named as registered today (`CHANGELOG.md#agent-names-over-time` maps the names the
+tables were measured under); a table measured at an older commit is reproduced with today's code.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Command:
+    full: str               # the documented command
+    quick: str | None       # the same on a tiny budget (outputs under {out}); None: `why_no_quick`
+    why_no_quick: str = ""
+
+    def __post_init__(self) -> None:
+        if self.quick is None and not self.why_no_quick:
+            raise ValueError(f"command {self.full!r} has no quick variant and no reason why")
+
+
+@dataclass(frozen=True)
+class Target:
+    name: str
+    description: str
+    produces: tuple[str, ...]               # the docs tables and figures (file#section or file)
+    commands: tuple[Command, ...] = field(default_factory=tuple)
+
+
+def C(full: str, quick: str | None = None, why_no_quick: str = "") -> Command:
+    return Command(" ".join(full.split()), None if quick is None else " ".join(quick.split()), why_no_quick)
+
+
+# options that cut any `pml-sumo evaluate` down to a smoke run; the quick variants of suite runs
+# drive village A (each suite run loads every network of its suite), but for one of each suite
+Q = "--max-episodes 1 --workers 1 --no-progress"
+Q2 = "--max-episodes 2 --workers 1 --no-progress"
+# procedural networks for quick runs: one small grid
+QNETS = "pml-sumo make-networks --family grid --count 1 --seed 0 --out {out}/nets"
+QCOLLECT = "--preset tiny --pairs 80 --shard-size 40 --image-size 64 --egos 8 --workers 1"
+VAL_TRACKS = "--track A --track B --track C --track JB --track JC --lane 0 --lane 1"
+TOWNS4 = ("highway", "mountain", "bridges", "village")
+MATRIX_AGENTS = ("mp pml pml-map pml-road pml-straight pml-paper oracle-pml oracle-pml-map oracle-pml-road "
+                 "bc bc-paper")
+
+
+def agents(names: str) -> str:
+    return " ".join(f"--agent {a}" for a in names.split())
+
+
+def make_networks(seed: int, out: str, families: tuple[str, ...] = ("grid", "spider", "random", "ramps"),
+                  count: int = 2) -> list[Command]:
+    return [C(f"pml-sumo make-networks --family {f} --count {count} --seed {seed} --out {out}",
+              QNETS if i == 0 else None, "one quick network serves every family" if i else "")
+            for i, f in enumerate(families)]
+
+
+TARGETS: tuple[Target, ...] = (
+    # ---- README.md
+    Target("town-images", "the four towns drawn (README's town pictures)",
+           ("README.md#towns", "docs/img/highway.png", "docs/img/mountain.png", "docs/img/bridges.png",
+            "docs/img/village.png"),
+           tuple(C(f"pml-sumo show-town {t} -o docs/img/{t}.png", f"pml-sumo show-town {t} -o {{out}}/{t}.png")
+                 for t in TOWNS4)),
+    Target("test-suite", "the blind test suite (README's results table; ppo's row)",
+           ("README.md#results", "docs/gym.md#the-ppo-baseline-ppo"),
+           (C("pml-sumo evaluate --suite test --out runs/test_blind --workers 2",
+              f"pml-sumo evaluate --suite test --out {{out}}/test_blind {Q2}"),
+            C("pml-sumo evaluate --suite test --agent mp --agent ppo --out runs/test_ppo --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent ppo --out {{out}}/test_ppo {Q2}"))),
+    Target("validation-suite", "the validation suite with today's pml and ppo (README's results, gym.md's ppo table)",
+           ("README.md#results", "docs/gym.md#the-ppo-baseline-ppo"),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val --workers 2",
+              f"pml-sumo evaluate --suite validation --agent mp --agent pml --out {{out}}/val {Q2}"),
+            C("pml-sumo evaluate --suite validation --agent mp --agent ppo --out runs/val_ppo --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent ppo --out {{out}}/val_ppo {Q2}"))),
+    Target("ppo-matrix", "ppo beside pml and bc on the default matrix (gym.md's ppo table)",
+           ("docs/gym.md#the-ppo-baseline-ppo",),
+           (C("pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --out runs/eval_ppo "
+              "--report runs/eval_ppo_report --workers 2",
+              f"pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --out {{out}}/eval_ppo "
+              f"--report {{out}}/eval_ppo_report --no-plots {Q}"),)),
+    # ---- docs/results.md
+    Target("default-matrix", "the default matrix (4 towns x A, B, C x every lane), every built-in rule",
+           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",),
+           (C(f"pml-sumo evaluate {agents(MATRIX_AGENTS)} --out runs/eval --report runs/eval_report --workers 2",
+              f"pml-sumo evaluate {agents(MATRIX_AGENTS)} --out {{out}}/eval --report {{out}}/eval_report "
+              f"--no-plots {Q}"),)),
+    Target("speed-dynamics", "success and deviation against speed, kinematic and single-track dynamics",
+           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",
+            "docs/evaluation.md#measured-on-small-runs-2-shared-cores-under-load"),
+           (C("pml-sumo evaluate --town highway --track A --lane 0 --lane 1 --agent mp --agent pml-straight "
+              "--agent bc --perturbation none --perturbation speed-50:speed_kmh=50 --perturbation "
+              "speed-70:speed_kmh=70 --perturbation speed-90:speed_kmh=90 --dynamics kinematic --dynamics "
+              "single-track --out runs/speed --report runs/speed_report --workers 2",
+              "pml-sumo evaluate --town village --track A --lane 0 --agent mp --perturbation none "
+              "--perturbation speed-90:speed_kmh=90 --dynamics kinematic --dynamics single-track "
+              "--out {out}/speed --report {out}/speed_report --no-plots --max-episodes 2 --workers 1 "
+              "--no-progress"),)),
+    Target("robustness-suite", "graded robustness: 12 families x 5 severities (tables, curves, docs/report_robustness)",
+           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",
+            "docs/report_robustness/index.md"),
+           (C("pml-sumo evaluate --suite robustness --agent mp --agent pml-straight --agent bc --out runs/rob "
+              "--report docs/report_robustness --workers 2",
+              "pml-sumo evaluate --suite robustness --agent mp --family mask-flip --town village --seed 0 "
+              "--out {out}/rob --report {out}/report_robustness --max-episodes 2 --workers 1 --no-progress"),)),
+    Target("paper-table1", "the paper's Table 1 on the highway-only models, ideal starts (docs/report)",
+           ("docs/results.md#lane-keeping-paper-table-1", "docs/report/index.md"),
+           (C("pml-sumo evaluate --start ideal --agent mp --agent pml-paper --agent oracle-pml --agent pml-map "
+              "--agent oracle-pml-map --agent bc-paper --agent-option pml-map:model_dir=forward-highway "
+              "--out runs/eval_full4 --report docs/report --workers 2",
+              "pml-sumo evaluate --start ideal --agent mp --agent pml-map --agent-option "
+              f"pml-map:model_dir=forward-highway --out {{out}}/eval_full4 --report {{out}}/report {Q2}"),)),
+    Target("planner-ablation", "each planner option alone on the B/C lane variants (studies/planner_ablation)",
+           ("docs/results.md#planner-options-one-at-a-time",),
+           (*(C(f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --out runs/eval_{c} --workers 2",
+                f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --out {{out}}/eval_{c} {Q}")
+              for c in ("lane_im", "lane_im_fine", "lane_im_fine_crop")),
+            C("python studies/summarise_runs.py runs/eval_full4 runs/eval_lane_im runs/eval_lane_im_fine "
+              "runs/eval_lane_im_fine_crop --tracks B C",
+              "python studies/summarise_runs.py {out}/eval_lane_im {out}/eval_lane_im_fine "
+              "{out}/eval_lane_im_fine_crop"),
+            C("pml-sumo evaluate --agent pml-tuned --agent oracle-pml-tuned --out runs/eval_tuned --workers 2",
+              f"pml-sumo evaluate --agent pml-tuned --agent oracle-pml-tuned --out {{out}}/eval_tuned {Q}"))),
+    Target("corl2017", "the CoRL2017-style benchmark on the small towns (docs/report_corl)",
+           ("docs/results.md#corl2017-style-benchmark", "docs/report_corl/index.md"),
+           (C("pml-sumo evaluate --town village --town bridges --start ideal --agent mp --agent pml-paper "
+              "--agent oracle-pml --agent bc-paper --corl --no-lane-suite --workers 2 --out runs/eval_corl3 "
+              "--report docs/report_corl",
+              "pml-sumo evaluate --town village --start ideal --agent mp --corl --no-lane-suite "
+              f"--out {{out}}/eval_corl --report {{out}}/report_corl --no-plots {Q}"),)),
+    Target("junction-tracks", "every J variant of every town, per route-command mode",
+           ("docs/results.md#junction-tracks-j",),
+           (C("python studies/junction_tracks.py", "python studies/junction_tracks.py --towns village --modes none"),)),
+    Target("curve-bias", "mountain two turns per lane and planner setting; the marking rows",
+           ("docs/results.md#curves-where-the-deviation-comes-from",),
+           (C("python studies/curve_bias.py",
+              "python studies/curve_bias.py --town village --track C --agents oracle-pml --settings default"),
+            C("pml-sumo collect --preset cpu --markings --out runs/data_highway_64_markings",
+              f"pml-sumo collect {QCOLLECT} --markings --out {{out}}/data_markings"),
+            C("pml-sumo train-forward --data runs/data_highway_64_markings --out runs/fwd_markings --epochs 6 --lr 1e-3",
+              "pml-sumo train-forward --data {out}/data_markings --out {out}/fwd_markings --epochs 1 --lr 1e-3"),
+            C('python studies/curve_bias.py --model-dir runs/fwd_markings/best --agents pml --settings default '
+              '"crop 0.45"',
+              "python studies/curve_bias.py --town village --track C --model-dir {out}/fwd_markings/best "
+              "--agents pml --settings default"))),
+    Target("loss-comparison", "forward models trained with bce, bce+ssim and mse, each driving the B/C episodes",
+           ("docs/results.md#forward-model-loss-and-data-coverage",),
+           (C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
+              f"pml-sumo collect {QCOLLECT} --out {{out}}/data"),
+            *(C(f"pml-sumo train-forward --data runs/data_highway_64 --out runs/fwd_{n} --epochs 6 --lr 1e-3 --loss {loss}",
+                f"pml-sumo train-forward --data {{out}}/data --out {{out}}/fwd_{n} --epochs 1 --lr 1e-3 --loss {loss}")
+              for n, loss in (("mse", "mse"), ("bce_ssim", "bce+ssim"))),
+            C("pml-sumo evaluate --town village --town bridges --town mountain --track B --track C --agent pml-paper "
+              "--workers 2 --out runs/eval_loss_bce",
+              f"pml-sumo evaluate --town village --track B --agent pml-paper --out {{out}}/eval_loss_bce {Q}"),
+            *(C(f"pml-sumo evaluate --town village --town bridges --town mountain --track B --track C --agent "
+                f"pml-paper --agent-option pml-paper:model_dir=runs/fwd_{n}/best --workers 2 --out runs/eval_loss_{n}",
+                f"pml-sumo evaluate --town village --track B --agent pml-paper --agent-option "
+                f"pml-paper:model_dir={{out}}/fwd_{n}/best --out {{out}}/eval_loss_{n} {Q}")
+              for n in ("mse", "bce_ssim")),
+            C("python studies/compare_losses.py runs/eval_loss_bce/results.csv runs/eval_loss_bce_ssim/results.csv "
+              "runs/eval_loss_mse/results.csv",
+              "python studies/compare_losses.py {out}/eval_loss_bce/results.csv {out}/eval_loss_bce_ssim/results.csv "
+              "{out}/eval_loss_mse/results.csv"))),
+    # ---- docs/evaluation.md
+    Target("mp-dynamics-starts", "the privileged mp from imperfect starts under both dynamics",
+           ("docs/evaluation.md#dynamics-kinematic-default-or-single-track",),
+           (C("python studies/mp_dynamics_starts.py", "python studies/mp_dynamics_starts.py"),)),
+    # ---- docs/generalisation.md
+    Target("validation-models", "the default pml on the validation suite with forward-small and forward",
+           ("docs/generalisation.md#the-default-pmls-distilled-model-on-the-validation-suite",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option pml:search=all "
+              "--out runs/val_small_e3 --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option pml:search=all "
+              f"--out {{out}}/val_small {Q2}"),
+            C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option pml:search=all "
+              "--agent-option pml:model_dir=forward --out runs/val_full_now --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option pml:search=all "
+              f"--agent-option pml:model_dir=forward --out {{out}}/val_full {Q2}"))),
+    Target("validation-search", "the default pml's candidate search (window 6, window 4) on the validation suite",
+           ("docs/generalisation.md#the-default-pmls-candidate-search-on-the-validation-suite",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option pml:search=window "
+              "--agent-option pml:search_window=6 --out runs/val_window6 --workers 1",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option pml:search=window "
+              f"--agent-option pml:search_window=6 --out {{out}}/val_window6 {Q2}"),
+            C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option pml:search=window "
+              "--agent-option pml:search_window=4 --out runs/val_window --workers 1",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option pml:search=window "
+              f"--agent-option pml:search_window=4 --out {{out}}/val_window {Q2}"))),
+    Target("suite-models", "generalist and highway-only models on the validation suite, lanes 0 and 1",
+           ("docs/generalisation.md#generalist-and-highway-only-models",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml-straight --agent pml-paper --agent bc "
+              "--agent bc-paper --lane 0 --lane 1 --out runs/gen_models --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml-straight --lane 0 "
+              f"--out {{out}}/gen_models {Q2}"),)),
+    Target("bend-variants", "bent-preference variants on the seed-2 validation networks",
+           ("docs/generalisation.md#preferences-that-bend-with-the-road-pml-road-pml-at-commit-40860ea",),
+           (*make_networks(2, "nets/val"),
+            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {VAL_TRACKS} --agent mp --agent pml-bend-w5 "
+              "--agent pml-fine-bend-w5 --agent pml-bend-w3 --agent pml-fine-bend-w3 --agent-module "
+              "studies.bend_variants --out runs/val_bend5 --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-bend-w5 "
+              f"--agent-module studies.bend_variants --out {{out}}/val_bend5 {Q2}"),
+            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {VAL_TRACKS} --agent mp --agent pml-straight "
+              "--agent pml-bend-10 --agent pml-fine-bend-10 --agent-module studies.bend_variants "
+              "--out runs/val_bend4 --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-bend-10 "
+              f"--agent-module studies.bend_variants --out {{out}}/val_bend4 {Q2}"))),
+    Target("road-vs-map", "pml-road against the route's own view (pml-map) on validation seeds 2 and 3",
+           ("docs/generalisation.md#the-roads-own-view-as-the-default",),
+           (*make_networks(2, "nets/val"), *make_networks(3, "nets/val3"),
+            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent mp "
+              "--agent pml-road --agent pml-map --agent pml-road-near30 --agent-module studies.bend_variants "
+              "--out runs/val_s7 --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-road-near30 "
+              f"--agent-module studies.bend_variants --out {{out}}/val_s7 {Q2}"))),
+    Target("ladder-search", "every candidate against the ladder search on validation seeds 2 and 3",
+           ("docs/generalisation.md#a-forward-model-from-more-networks-and-a-ladder-of-candidates",),
+           (*make_networks(2, "nets/val"), *make_networks(3, "nets/val3"),
+            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent mp "
+              "--agent pml-map --agent pml-ladder-4 --agent pml-ladder-4-inner --agent-module studies.search_variants "
+              "--out runs/val_s8b_new --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-ladder-4-inner "
+              f"--agent-module studies.search_variants --out {{out}}/val_s8b_new {Q2}"),
+            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent "
+              "oracle-pml-map --agent oracle-pml-ladder-4 --agent oracle-pml-ladder-4-inner --agent-module "
+              "studies.search_variants --out runs/val_s8_oracle --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent oracle-pml-ladder-4 "
+              f"--agent-module studies.search_variants --out {{out}}/val_s8_oracle {Q}"),
+            )),
+    Target("suite-forward-agents", "every forward-model agent on the validation suite, lanes 0 and 1",
+           ("docs/generalisation.md#on-the-suite-held-out-never-trained-tuned-or-validated-on",),
+           (C("PYTHONPATH=. pml-sumo evaluate --suite validation --agent mp --agent pml-map --agent pml-road "
+              "--agent pml-straight --agent pml-paper --agent oracle-pml-map --agent bc --agent bc-paper "
+              "--agent pml-ladder-4-inner --agent oracle-pml-ladder-4-inner --agent-module studies.search_variants "
+              "--lane 0 --lane 1 --out runs/gen_s10 --workers 2",
+              "PYTHONPATH=. pml-sumo evaluate --town village --track A --agent mp --agent pml-ladder-4-inner "
+              f"--agent-module studies.search_variants --lane 0 --out {{out}}/gen_s10 {Q2}"),
+            C("pml-sumo evaluate --suite validation --agent mp --agent pml-road --agent pml-straight --agent pml-paper "
+              "--agent bc --agent bc-paper --lane 0 --lane 1 --out runs/gen_bend --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml-road --lane 0 --out {{out}}/gen_bend {Q2}"))),
+    # ---- docs/models.md
+    Target("forward-validation", "the shipped forward models' identifiability on the validation suite's networks",
+           ("docs/models.md#the-default-pmls-model-forward-small-distilled-from-forward",),
+           (*(C(f"pml-sumo make-networks --family {f} --count {n} --seed 0 --out nets/valsuite",
+                QNETS if f == "grid" else None, "" if f == "grid" else "one quick network serves every family")
+              for f, n in (("grid", 2), ("spider", 1), ("random", 2), ("ramps", 2))),
+            C("pml-sumo collect --town-set nets/valsuite --pairs 2800 --seed 11 --out corpus/valsuite_pairs_64",
+              f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --seed 11 --out {{out}}/valsuite_pairs"),
+            C("pml-sumo eval-forward --model forward --model forward-small --data corpus/valsuite_pairs_64 "
+              "--max-pairs 400 --no-ceiling",
+              "pml-sumo eval-forward --model forward --model forward-small --data {out}/valsuite_pairs "
+              "--max-pairs 40 --no-ceiling --grid {out}/valsuite_grid.png"))),
+    Target("forward-test5", "both shipped families' forward models on the seed-5 test networks",
+           ("docs/models.md#the-shipped-forward-model-forward-more-networks-a-cosine-schedule",),
+           (*make_networks(5, "nets/test5"),
+            C("pml-sumo collect --town-set nets/test5 --pairs 3200 --out corpus/test5_pairs_64",
+              f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --out {{out}}/test5_pairs"),
+            C("pml-sumo eval-forward --model forward --model forward-highway --data corpus/test5_pairs_64 --max-pairs 400",
+              "pml-sumo eval-forward --model forward --model forward-highway --data {out}/test5_pairs --max-pairs 40 "
+              "--grid {out}/test5_grid.png"))),
+    Target("forward-test", "both families' forward models on the seed-3 test networks and the unseen built-in towns",
+           ("docs/models.md#with-the-ramps-family-too-commit-af19027-trained-not-shipped",),
+           (*make_networks(3, "nets/test", ("grid", "spider", "random")),
+            C("pml-sumo collect --town mountain --town bridges --town village --town-set nets/test --pairs 7200 "
+              "--out corpus/test_pairs_64",
+              f"pml-sumo collect --town village --town-set {{out}}/nets {QCOLLECT} --out {{out}}/test_pairs"),
+            C("pml-sumo eval-forward --model forward --model forward-highway --data corpus/test_pairs_64 --max-pairs 400",
+              "pml-sumo eval-forward --model forward --model forward-highway --data {out}/test_pairs --max-pairs 40 "
+              "--no-ceiling --grid {out}/test_grid.png"))),
+    Target("forward-towns", "the highway-only forward model on held-out highway places and the unseen towns",
+           ("docs/models.md#the-highway-only-forward-model-pml-paper",),
+           (C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
+              f"pml-sumo collect {QCOLLECT} --out {{out}}/data_highway"),
+            *(C(f"pml-sumo collect --town {t} --preset tiny --pairs 800 --shard-size 400 --out runs/data_{t}_64",
+                f"pml-sumo collect --town {t} {QCOLLECT} --out {{out}}/data_{t}" if t == "village" else None,
+                "" if t == "village" else "the village run stands for the three towns")
+              for t in ("village", "bridges", "mountain")),
+            C("pml-sumo eval-forward --model forward-highway --data runs/data_highway_64 runs/data_village_64 "
+              "runs/data_bridges_64 runs/data_mountain_64",
+              "pml-sumo eval-forward --model forward-highway --data {out}/data_highway {out}/data_village "
+              "--max-pairs 40 --grid {out}/towns_grid.png"))),
+    # ---- docs/gym.md
+    Target("gym-speed", "Gymnasium env steps/s beside highway-env (random and zero steering)",
+           ("docs/gym.md#benchmark",),
+           (C("python benchmarks/bench_gym.py --rounds 3 --policy random",
+              "python benchmarks/bench_gym.py --steps 40 --vector-steps 4 --egos 4 --rounds 1"),
+            C("python benchmarks/bench_gym.py --rounds 3 --policy zero --track B",
+              "python benchmarks/bench_gym.py --steps 40 --vector-steps 4 --egos 4 --rounds 1 --policy zero --track B"))),
+    # ---- benchmarks/README.md
+    Target("bench-decision", "one ego's decision (whole act()) and the planner's parts (benchmarks tables)",
+           ("benchmarks/README.md",),
+           (C("python benchmarks/bench_planner.py --warmup --agents-only --threads 1 --repeats 20 --agent pml "
+              "--agent pml-fast --precision fp32",
+              "python benchmarks/bench_planner.py --agents-only --threads 1 --repeats 2 --agent pml --precision fp32"),
+            C("python benchmarks/bench_planner.py", None, "all models at 64 and 160 px: the row above runs the script"),
+            C("python benchmarks/bench_act.py", "python benchmarks/bench_act.py --egos 2 --repeats 2"),
+            C("python benchmarks/bench_planner_batch.py --egos 48", "python benchmarks/bench_planner_batch.py --egos 2 --repeats 1"),
+            C("python benchmarks/bench_ssim.py", "python benchmarks/bench_ssim.py"),
+            C("python benchmarks/bench_onednn_time.py", None, "oneDNN verbose timing of a whole decision; no tiny budget"))),
+    Target("bench-scale", "agents at scale and the evaluation pool (ego-decisions/s; benchmarks tables)",
+           ("benchmarks/README.md",),
+           (C("pml-sumo evaluate --town village --track A --track B --track C --seed 0 --seed 1 --seed 2 --seed 3 "
+              "--agent pml --agent-option pml:precision=fp32 --max-egos 24 --workers 2 --profile --no-progress "
+              "--out runs/cmp_scale",
+              f"pml-sumo evaluate --town village --track A --agent pml --agent-option pml:precision=fp32 --profile "
+              f"--out {{out}}/cmp_scale {Q}"),
+            C("python benchmarks/bench_eval.py --agent pml --egos 128 --backend local --town highway --profile",
+              "python benchmarks/bench_eval.py --agent pml --egos 2 --workers 1 --backend local --town village --profile"),
+            C("python benchmarks/bench_eval.py --egos 256 --backend both",
+              None, "the local pool is covered by the row above; Ray start-up alone is too long for --quick"),
+            C("python benchmarks/bench_ray_cluster.py --towns village bridges --tracks A B C --lanes 0 1 "
+              "--seeds 0 1 2 3 --egos 8",
+              None, "starts a two-node Ray cluster: too long for --quick"),
+            C("python benchmarks/bench_collect.py", "python benchmarks/bench_collect.py --pairs 200 --workers 1"),
+            C("python benchmarks/bench_renderer.py", "python benchmarks/bench_renderer.py --quick --towns village "
+              "--sizes 64 --city-km 0"),
+            C("python benchmarks/bench_bridge.py --town village --track C --spacing-m 8",
+              "python benchmarks/bench_bridge.py --town village --track C --spacing-m 8 --egos 4 --steps 20 --repeat 1"))),
+    Target("bench-training", "collection and training times (benchmarks' other timings)",
+           ("benchmarks/README.md#other-timings",),
+           (C("./run.sh demo", "pml-sumo demo --out {out}/demo --tracks A"),
+            C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
+              f"pml-sumo collect {QCOLLECT} --out {{out}}/data_highway"),
+            C("pml-sumo train-forward --data runs/data_highway_64 --out runs/fwd_scratch --epochs 6 --lr 1e-3",
+              "pml-sumo train-forward --data {out}/data_highway --out {out}/fwd_scratch --epochs 1 --lr 1e-3"),
+            C("pml-sumo collect-demos --preset cpu --out runs/bc_demos_highway_64",
+              "pml-sumo collect-demos --preset tiny --demos 80 --recovery 40 --shard-size 60 --out {out}/bc_demos"),
+            C("pml-sumo train-bc --data runs/bc_demos_highway_64 --out runs/bc_cpu --threads 1",
+              "pml-sumo train-bc --data {out}/bc_demos --out {out}/bc --epochs 1 --threads 1"))),
+)
