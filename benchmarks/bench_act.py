@@ -6,7 +6,7 @@ the median CPU time of `--repeats` decisions per ego, and the planner's own spli
 imagining, scoring; wall time). CPU time is steadier than wall time on a shared machine; run it
 beside another commit with `compare_with_commit.py`.
 
-    python benchmarks/bench_act.py [--agent pml] [--egos 64] [--repeats 30]
+    python benchmarks/bench_act.py [--agent pml-map] [--egos 64] [--repeats 30]
 """
 from __future__ import annotations
 
@@ -26,7 +26,7 @@ from pml_sumo.utils.allocator import keep_freed_memory
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--agent", default="pml")
+    ap.add_argument("--agent", default="pml-map", help="a map-reading agent (built with the town); default pml-map")
     ap.add_argument("--egos", type=int, default=64)
     ap.add_argument("--repeats", type=int, default=30)
     args = ap.parse_args()

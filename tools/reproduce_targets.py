@@ -40,7 +40,8 @@ def C(full: str, quick: str | None = None, why_no_quick: str = "") -> Command:
 
 
 # options that cut any `pml-sumo evaluate` down to a smoke run; the quick variants of suite runs
-# drive village A (each suite run loads every network of its suite), but for one of each suite
+# and matrices drive village (each suite run loads every network of its suite; highway is the
+# slowest town to load), but for one run of each suite
 Q = "--max-episodes 1 --workers 1 --no-progress"
 Q2 = "--max-episodes 2 --workers 1 --no-progress"
 # procedural networks for quick runs: one small grid
@@ -86,13 +87,13 @@ TARGETS: tuple[Target, ...] = (
            ("docs/gym.md#the-ppo-baseline-ppo",),
            (C("pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --out runs/eval_ppo "
               "--report runs/eval_ppo_report --workers 2",
-              f"pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --out {{out}}/eval_ppo "
+              f"pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --town village --out {{out}}/eval_ppo "
               f"--report {{out}}/eval_ppo_report --no-plots {Q}"),)),
     # ---- docs/results.md
     Target("default-matrix", "the default matrix (4 towns x A, B, C x every lane), every built-in rule",
            ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",),
            (C(f"pml-sumo evaluate {agents(MATRIX_AGENTS)} --out runs/eval --report runs/eval_report --workers 2",
-              f"pml-sumo evaluate {agents(MATRIX_AGENTS)} --out {{out}}/eval --report {{out}}/eval_report "
+              f"pml-sumo evaluate --town village {agents(MATRIX_AGENTS)} --out {{out}}/eval --report {{out}}/eval_report "
               f"--no-plots {Q}"),)),
     Target("speed-dynamics", "success and deviation against speed, kinematic and single-track dynamics",
            ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",
@@ -117,19 +118,19 @@ TARGETS: tuple[Target, ...] = (
            (C("pml-sumo evaluate --start ideal --agent mp --agent pml-paper --agent oracle-pml --agent pml-map "
               "--agent oracle-pml-map --agent bc-paper --agent-option pml-map:model_dir=forward-highway "
               "--out runs/eval_full4 --report docs/report --workers 2",
-              "pml-sumo evaluate --start ideal --agent mp --agent pml-map --agent-option "
+              "pml-sumo evaluate --town village --start ideal --agent mp --agent pml-map --agent-option "
               f"pml-map:model_dir=forward-highway --out {{out}}/eval_full4 --report {{out}}/report {Q2}"),)),
     Target("planner-ablation", "each planner option alone on the B/C lane variants (studies/planner_ablation)",
            ("docs/results.md#planner-options-one-at-a-time",),
            (*(C(f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --out runs/eval_{c} --workers 2",
-                f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --out {{out}}/eval_{c} {Q}")
+                f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --town village --out {{out}}/eval_{c} {Q}")
               for c in ("lane_im", "lane_im_fine", "lane_im_fine_crop")),
             C("python studies/summarise_runs.py runs/eval_full4 runs/eval_lane_im runs/eval_lane_im_fine "
               "runs/eval_lane_im_fine_crop --tracks B C",
               "python studies/summarise_runs.py {out}/eval_lane_im {out}/eval_lane_im_fine "
               "{out}/eval_lane_im_fine_crop"),
             C("pml-sumo evaluate --agent pml-tuned --agent oracle-pml-tuned --out runs/eval_tuned --workers 2",
-              f"pml-sumo evaluate --agent pml-tuned --agent oracle-pml-tuned --out {{out}}/eval_tuned {Q}"))),
+              f"pml-sumo evaluate --town village --agent pml-tuned --agent oracle-pml-tuned --out {{out}}/eval_tuned {Q}"))),
     Target("corl2017", "the CoRL2017-style benchmark on the small towns (docs/report_corl)",
            ("docs/results.md#corl2017-style-benchmark", "docs/report_corl/index.md"),
            (C("pml-sumo evaluate --town village --town bridges --start ideal --agent mp --agent pml-paper "
@@ -155,9 +156,9 @@ TARGETS: tuple[Target, ...] = (
     Target("loss-comparison", "forward models trained with bce, bce+ssim and mse, each driving the B/C episodes",
            ("docs/results.md#forward-model-loss-and-data-coverage",),
            (C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
-              f"pml-sumo collect {QCOLLECT} --out {{out}}/data"),
+              f"pml-sumo collect {QCOLLECT} --out {{out}}/data_highway"),
             *(C(f"pml-sumo train-forward --data runs/data_highway_64 --out runs/fwd_{n} --epochs 6 --lr 1e-3 --loss {loss}",
-                f"pml-sumo train-forward --data {{out}}/data --out {{out}}/fwd_{n} --epochs 1 --lr 1e-3 --loss {loss}")
+                f"pml-sumo train-forward --data {{out}}/data_highway --out {{out}}/fwd_{n} --epochs 1 --lr 1e-3 --loss {loss}")
               for n, loss in (("mse", "mse"), ("bce_ssim", "bce+ssim"))),
             C("pml-sumo evaluate --town village --town bridges --town mountain --track B --track C --agent pml-paper "
               "--workers 2 --out runs/eval_loss_bce",
@@ -267,7 +268,7 @@ TARGETS: tuple[Target, ...] = (
               f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --out {{out}}/test5_pairs"),
             C("pml-sumo eval-forward --model forward --model forward-highway --data corpus/test5_pairs_64 --max-pairs 400",
               "pml-sumo eval-forward --model forward --model forward-highway --data {out}/test5_pairs --max-pairs 40 "
-              "--grid {out}/test5_grid.png"))),
+              "--no-ceiling --grid {out}/test5_grid.png"))),
     Target("forward-test", "both families' forward models on the seed-3 test networks and the unseen built-in towns",
            ("docs/models.md#with-the-ramps-family-too-commit-af19027-trained-not-shipped",),
            (*make_networks(3, "nets/test", ("grid", "spider", "random")),
@@ -288,7 +289,7 @@ TARGETS: tuple[Target, ...] = (
             C("pml-sumo eval-forward --model forward-highway --data runs/data_highway_64 runs/data_village_64 "
               "runs/data_bridges_64 runs/data_mountain_64",
               "pml-sumo eval-forward --model forward-highway --data {out}/data_highway {out}/data_village "
-              "--max-pairs 40 --grid {out}/towns_grid.png"))),
+              "--max-pairs 40 --no-ceiling --grid {out}/towns_grid.png"))),
     # ---- docs/gym.md
     Target("gym-speed", "Gymnasium env steps/s beside highway-env (random and zero steering)",
            ("docs/gym.md#benchmark",),
@@ -305,7 +306,7 @@ TARGETS: tuple[Target, ...] = (
             C("python benchmarks/bench_planner.py", None, "all models at 64 and 160 px: the row above runs the script"),
             C("python benchmarks/bench_act.py", "python benchmarks/bench_act.py --egos 2 --repeats 2"),
             C("python benchmarks/bench_planner_batch.py --egos 48", "python benchmarks/bench_planner_batch.py --egos 2 --repeats 1"),
-            C("python benchmarks/bench_ssim.py", "python benchmarks/bench_ssim.py"),
+            C("python benchmarks/bench_ssim.py", None, "takes no budget options and runs about 25 s"),
             C("python benchmarks/bench_onednn_time.py", None, "oneDNN verbose timing of a whole decision; no tiny budget"))),
     Target("bench-scale", "agents at scale and the evaluation pool (ego-decisions/s; benchmarks tables)",
            ("benchmarks/README.md",),
@@ -328,7 +329,7 @@ TARGETS: tuple[Target, ...] = (
               "python benchmarks/bench_bridge.py --town village --track C --spacing-m 8 --egos 4 --steps 20 --repeat 1"))),
     Target("bench-training", "collection and training times (benchmarks' other timings)",
            ("benchmarks/README.md#other-timings",),
-           (C("./run.sh demo", "pml-sumo demo --out {out}/demo --tracks A"),
+           (C("./run.sh demo", None, "about 80 s even on one track; tests/agents/test_demo_smoke.py runs the demo"),
             C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
               f"pml-sumo collect {QCOLLECT} --out {{out}}/data_highway"),
             C("pml-sumo train-forward --data runs/data_highway_64 --out runs/fwd_scratch --epochs 6 --lr 1e-3",
