@@ -89,15 +89,20 @@ class Projection:
     offset_m: np.ndarray
 
 
-POOL_PER_ROW, POOL_SLACK = 1, 0   # a rebuilt tracker keeps the old paths only while they are at most one per row
+POOL_MAX_VERTICES = 500_000   # a tracker keeps every path it has packed up to this many vertices (about 32 MB)
 
 
 class ProgressTracker:
     """Windowed nearest-point search for a batch of points, row `i` on `paths[i]`.
 
     The distinct paths are packed into flat arrays (one block per path), so a whole batch is
-    projected with a handful of vectorised operations.
+    projected with a handful of vectorised operations. Paths given to `reassigned` are appended
+    to the packing (amortised, arrays grow by doubling) and kept, so rows going back to a known
+    path cost nothing; past `POOL_MAX_VERTICES` (or four times the rows' own vertices, if more)
+    the packing starts again from the rows' paths.
     """
+
+    _FIELDS = ("ax", "ay", "abx", "aby", "inv_len2", "s", "seg_len", "s_global")
 
     def __init__(self, paths: Sequence[ReferencePath], window_m: float = 6.0,
                  pool: Sequence[ReferencePath] = ()) -> None:
@@ -106,37 +111,79 @@ class ProgressTracker:
         if not paths:
             raise ConfigError("a ProgressTracker needs at least one path")
         self.window_m = window_m
-        # every distinct path packed: those of the rows and those of `pool` (paths rows may get later)
+        self._clear()
+        self._pack(list(pool) + list(paths))
+        self._set_rows(tuple(paths))
+
+    # -- packing ------------------------------------------------------------------------------
+    def _clear(self) -> None:
         self._block: dict[int, int] = {}
         self._distinct: list[ReferencePath] = []
-        for p in list(pool) + list(paths):
+        self._gaps: list[np.ndarray] = []          # per block: its vertex gaps (vertex k to k + 1)
+        self._median_bounds = np.zeros((0, 2))     # per block: lower and upper median of its gaps
+        self._block_first = np.zeros(0, dtype=np.intp)
+        self._block_sizes = np.zeros(0, dtype=np.intp)
+        self._block_gap = 0.0
+        self._buf = np.zeros((len(self._FIELDS), 0))
+        self._n_vertices = 0
+
+    def _pack(self, paths: Sequence[ReferencePath]) -> None:
+        """Append the blocks of the paths not packed yet."""
+        new: list[ReferencePath] = []
+        for p in paths:
             if id(p) not in self._block:
-                self._block[id(p)] = len(self._distinct)
-                self._distinct.append(p)
-        distinct = self._distinct
-        sizes = np.array([len(p.s_m) for p in distinct])
-        start = np.concatenate([[0], np.cumsum(sizes)[:-1]])  # first vertex of each block
-        pts = np.concatenate([p.xyz_m[:, :2] for p in distinct])  # (V, 2)
-        s = np.concatenate([p.s_m for p in distinct])  # (V,)
-        # segment k runs from vertex k to k + 1; the last vertex of a block starts a dummy one
-        ab = np.diff(pts, axis=0, append=pts[-1:])
-        ab[start[1:] - 1] = 0.0
-        self._ax, self._ay = pts[:, 0].copy(), pts[:, 1].copy()
-        self._abx, self._aby = ab[:, 0].copy(), ab[:, 1].copy()
-        self._inv_len2 = 1.0 / np.maximum(self._abx ** 2 + self._aby ** 2, 1e-12)
-        self._s = s
-        self._seg_len = np.diff(s, append=s[-1:])
-        self._seg_len[start[1:] - 1] = 0.0
+                self._block[id(p)] = len(self._distinct) + len(new)
+                new.append(p)
+        if not new:
+            return
+        sizes = np.array([len(p.s_m) for p in new], dtype=np.intp)
+        total = int(sizes.sum())
+        v0 = self._n_vertices
+        if v0 + total > self._buf.shape[1]:
+            grown = np.empty((len(self._FIELDS), max(2 * self._buf.shape[1], v0 + total)))
+            grown[:, :v0] = self._buf[:, :v0]
+            self._buf = grown
+        start = v0 + np.concatenate([[0], np.cumsum(sizes)[:-1]])  # first vertex of each new block
+        buf = self._buf
+        first_block = len(self._distinct)
+        bounds = []
+        for p, a in zip(new, start.tolist()):
+            n = len(p.s_m)
+            pts, s = p.xyz_m[:, :2], p.s_m
+            # segment k runs from vertex k to k + 1; the last vertex of a block starts a dummy one
+            ab = np.diff(pts, axis=0, append=pts[-1:])
+            buf[0, a:a + n], buf[1, a:a + n] = pts[:, 0], pts[:, 1]
+            buf[2, a:a + n], buf[3, a:a + n] = ab[:, 0], ab[:, 1]
+            buf[4, a:a + n] = 1.0 / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12)
+            buf[5, a:a + n] = s
+            buf[6, a:a + n] = np.diff(s, append=s[-1:])
+            gaps = np.diff(s)
+            self._gaps.append(gaps)
+            g = np.sort(gaps)
+            bounds.append((g[(len(g) - 1) // 2], g[len(g) // 2]))
+        self._distinct += new
+        self._n_vertices = v0 + total
+        self._block_first = np.concatenate([self._block_first, start]).astype(np.intp)
+        self._block_sizes = np.concatenate([self._block_sizes, sizes]).astype(np.intp)
+        self._median_bounds = np.concatenate([self._median_bounds, np.array(bounds, dtype=float)])
         # arc length made increasing across blocks, for one vectorised searchsorted
-        self._block_gap = float(max(p.length_m for p in distinct)) + 1.0
-        block = np.repeat(np.arange(len(distinct)), sizes)
-        self._s_global = s + block * self._block_gap
-        self._block_first, self._block_sizes = start, sizes
-        gaps = np.diff(s, append=np.nan)   # (V,) vertex k to k + 1; a block's last vertex has none
-        keep = np.ones(len(s), dtype=bool)
-        keep[start + sizes - 1] = False
-        self._vertex_ds, self._vertex_block = gaps[keep], block[keep]
-        self._set_rows(tuple(paths))
+        gap = float(max(p.length_m for p in new)) + 1.0
+        if gap > self._block_gap:   # a longer path: every block's offset changes
+            self._block_gap = gap
+            self._set_global(0)
+        else:
+            self._set_global(first_block)
+        self._views()
+
+    def _set_global(self, first_block: int) -> None:
+        for b in range(first_block, len(self._distinct)):
+            a, n = int(self._block_first[b]), int(self._block_sizes[b])
+            self._buf[7, a:a + n] = self._buf[5, a:a + n] + b * self._block_gap
+
+    def _views(self) -> None:
+        v = self._n_vertices
+        (self._ax, self._ay, self._abx, self._aby, self._inv_len2, self._s, self._seg_len,
+         self._s_global) = (self._buf[i, :v] for i in range(len(self._FIELDS)))
 
     def _set_rows(self, paths: tuple[ReferencePath, ...]) -> None:
         """Point the rows at their paths' blocks; the search window follows the rows' vertex spacing."""
@@ -147,24 +194,36 @@ class ProgressTracker:
         self._row_first = start[rows]  # (B,) first vertex of the row's block
         self._row_last_seg = start[rows] + sizes[rows] - 2  # (B,) last real segment
         self._length = np.array([p.length_m for p in paths])  # (B,)
-        used = np.zeros(len(self._distinct), dtype=bool)
-        used[rows] = True
-        spacing = float(np.median(self._vertex_ds[used[self._vertex_block]]))   # the rows' paths' vertex gaps
-        half = int(math.ceil(self.window_m / max(spacing, 1e-3)))
+        used = np.unique(rows)
+        # the median of the rows' paths' vertex gaps lies between the least lower and the greatest
+        # upper median of the paths; where both give the same window it needs no computing
+        lo, hi = self._median_bounds[used, 0].min(), self._median_bounds[used, 1].max()
+        half_lo, half_hi = self._half(lo), self._half(hi)
+        if half_lo == half_hi:
+            half = half_lo
+        else:
+            half = self._half(float(np.median(np.concatenate([self._gaps[b] for b in used]))))
         self._offsets = np.arange(-half, half + 1, dtype=np.intp)  # (W,)
+
+    def _half(self, spacing: float) -> int:
+        return int(math.ceil(self.window_m / max(spacing, 1e-3)))
 
     def reassigned(self, rows: Sequence[int], paths: Sequence[ReferencePath]) -> ProgressTracker:
         """The tracker with `rows` on `paths` (projections as a fresh `ProgressTracker` of the new
-        rows gives): this one, re-pointed, where every path is packed already; else a new one that
-        packs the old paths too, so that rows going back to a known path cost no rebuild."""
+        rows gives): this one, re-pointed, with the new paths packed beside the old ones (the
+        packing starts again from the rows' paths when it has grown too large)."""
         new = list(self.paths)
         for r, p in zip(rows, paths):
             new[int(r)] = p
-        if all(id(p) in self._block for p in paths):
-            self._set_rows(tuple(new))
-            return self
-        keep = self._distinct if len(self._distinct) <= POOL_PER_ROW * len(new) + POOL_SLACK else ()
-        return ProgressTracker(new, window_m=self.window_m, pool=keep)
+        fresh = [p for p in paths if id(p) not in self._block]
+        if fresh:
+            added = sum(len(p.s_m) for p in {id(p): p for p in fresh}.values())
+            own = sum(len(p.s_m) for p in {id(p): p for p in new}.values())
+            if self._n_vertices + added > max(POOL_MAX_VERTICES, 4 * own):
+                self._clear()
+            self._pack(new)
+        self._set_rows(tuple(new))
+        return self
 
     @property
     def lengths_m(self) -> np.ndarray:
