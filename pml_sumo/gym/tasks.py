@@ -15,7 +15,7 @@ from pml_sumo.errors import ConfigError, TrackFileError
 from pml_sumo.eval.towns import get_town
 from pml_sumo.gym.config import LaneKeepingConfig
 from pml_sumo.sim.pose import VehicleBody, offset_along_heading
-from pml_sumo.towns.tracks import trim_start
+from pml_sumo.towns.tracks import lane_starts_m, trim_start
 from pml_sumo.utils.geometry import project_to_polyline
 
 MIN_EPISODE_M = 50.0   # a drawn start offset leaves at least this much of the track
@@ -63,6 +63,7 @@ class TaskSampler:
         self._count = 0
         self._tasks: dict[tuple[str, str, int, float], tuple[Any, Any]] = {}
         self._on_lane: dict[tuple[str, str, int, float], bool] = {}
+        self._lane_starts: dict[tuple[str, str, int], tuple[list[str], np.ndarray]] = {}
 
     def draw_town(self, rng: np.random.Generator) -> str:
         names = list(self.config.towns)
@@ -108,8 +109,11 @@ class TaskSampler:
         if key not in self._tasks:
             variant = self.towns[town].variant(track, lane)
             if offset_m > 0.0:
+                net = self.towns[town].net
+                if (town, track, lane) not in self._lane_starts:   # the same for every offset
+                    self._lane_starts[town, track, lane] = lane_starts_m(net, variant)
                 try:
-                    variant = trim_start(self.towns[town].net, variant, offset_m)
+                    variant = trim_start(net, variant, offset_m, self._lane_starts[town, track, lane])
                 except TrackFileError as exc:
                     raise ConfigError(f"start offset {offset_m} m in {town} {track}{lane}: {exc}") from None
             (task,) = tasks_from_variants([variant], self.config.speed_m_s)

@@ -331,10 +331,11 @@ def lane_starts_m(net: Any, variant: TrackVariant) -> tuple[list[str], np.ndarra
 START_FRONT_M = 2.5  # a vehicle's front bumper lies about this far ahead of its centre
 
 
-def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant:
+def trim_start(net: Any, variant: TrackVariant, offset_m: float,
+               lane_starts: tuple[list[str], np.ndarray] | None = None) -> TrackVariant:
     """The same variant starting `offset_m` further along: centreline, lanes (from the one under
     the new start's front bumper, or the next one when that lies in a junction), edges and
-    junction commands follow."""
+    junction commands follow. lane_starts: `lane_starts_m(net, variant)`, if the caller has it."""
     if not 0.0 <= offset_m < variant.length_m - 5.0:
         raise TrackFileError(f"start offset {offset_m} m lies outside track {variant.name} "
                              f"({variant.length_m:.0f} m; at most {variant.length_m - 5.0:.0f} m)")
@@ -344,7 +345,7 @@ def trim_start(net: Any, variant: TrackVariant, offset_m: float) -> TrackVariant
     centre = variant.centreline_xyz[i0:]
     s = cumulative_length_m(centre)
     shift = float(variant.s_m[i0])
-    normal, starts = lane_starts_m(net, variant)
+    normal, starts = lane_starts if lane_starts is not None else lane_starts_m(net, variant)
     front = shift + START_FRONT_M
     k = int(np.searchsorted(starts, front, side="right")) - 1
     if k + 1 < len(normal) and front > starts[k] + net.getLane(normal[k]).getLength():
