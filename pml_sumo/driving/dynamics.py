@@ -59,7 +59,7 @@ class BicycleConfig:
 
     def steering_to_angle_rad(self, steering: np.ndarray) -> np.ndarray:
         """Road-wheel angle (counter-clockwise positive) for commands in [-1, 1] (saturated)."""
-        return -np.clip(steering, -1.0, 1.0) * self.max_steer_rad
+        return -np.minimum(np.maximum(steering, -1.0), 1.0) * self.max_steer_rad   # np.clip, faster
 
     def angle_to_steering(self, angle_rad: np.ndarray) -> np.ndarray:
         """Inverse of `steering_to_angle_rad`, saturated to [-1, 1]."""
@@ -129,7 +129,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
             f"memory holds angle {memory.angle_rad.shape} and pending {memory.pending.shape}; "
             f"expected ({n},) and ({n}, {d}) for this batch and delay")
 
-    command = np.clip(steering, -1.0, 1.0)
+    command = np.minimum(np.maximum(steering, -1.0), 1.0)   # np.clip's values, with less overhead
     if d:
         line = np.concatenate([memory.pending, command[:, None]], axis=1)  # (B, D + 1)
         applied, pending = line[:, 0], line[:, 1:]
@@ -153,13 +153,21 @@ def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
     curvature = np.tan(angle_rad) / wheelbase_m  # (B,) 1/m, counter-clockwise positive
     dist = v * dt_s
     dyaw = curvature * dist
-    # chord of the arc: length dist * sinc(dyaw / 2), direction yaw + dyaw / 2 (exact, stable at 0)
-    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
+    # chord of the arc: length dist * sinc(dyaw / 2), direction yaw + dyaw / 2 (exact, stable at 0);
+    # numpy.sinc's own steps, without its per-call overhead
+    z = np.pi * (dyaw / (2.0 * np.pi))
+    z = np.where(z, z, _EPS)
+    chord = dist * (np.sin(z) / z)
     mid_yaw = yaw + 0.5 * dyaw
-    dx, dy = chord * np.cos(mid_yaw), chord * np.sin(mid_yaw)
-    new_yaw = yaw + dyaw
-    new_yaw = (new_yaw + np.pi) % (2.0 * np.pi) - np.pi
-    return np.stack([x + dx, y + dy, new_yaw, v], axis=1)
+    out = np.empty((state.shape[0], STATE_DIM))
+    out[:, X] = x + chord * np.cos(mid_yaw)
+    out[:, Y] = y + chord * np.sin(mid_yaw)
+    out[:, YAW] = (yaw + dyaw + np.pi) % (2.0 * np.pi) - np.pi
+    out[:, SPEED] = v
+    return out
+
+
+_EPS = float(np.finfo(float).eps)
 
 
 def _check_dt(dt_s: float) -> None:
