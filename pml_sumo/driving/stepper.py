@@ -82,13 +82,15 @@ class EgoBatch:
             return states[:, :2]
         return rear_axle_to_centre(states[:, :2], states[:, YAW], self.body)
 
-    def project(self, rows: np.ndarray | None = None) -> Projection:
-        """Project the rows' reference points near their progress; progress_m is updated."""
+    def project(self, rows: np.ndarray | None = None, xy_m: np.ndarray | None = None) -> Projection:
+        """Project the rows' reference points (`xy_m (K, 2)`, if the caller has them already) near
+        their progress; progress_m is updated."""
         if rows is None:
-            proj = self.tracker.project(self.reference_xy_m(), self.progress_m)
+            proj = self.tracker.project(self.reference_xy_m() if xy_m is None else xy_m, self.progress_m)
             self.progress_m = proj.s_m
         else:
-            proj = self.tracker.project(self.reference_xy_m(rows), self.progress_m[rows], rows=rows)
+            proj = self.tracker.project(self.reference_xy_m(rows) if xy_m is None else xy_m, self.progress_m[rows],
+                                        rows=rows)
             self.progress_m[rows] = proj.s_m
         return proj
 
@@ -328,7 +330,7 @@ class EgoFleet:
             return rows
         t, b = self.tally, self.batch
         centre = b.reference_xy_m(rows)
-        proj = b.project(rows)
+        proj = b.project(rows, centre)
         t.deviation_sum_m[rows] += proj.deviation_m
         t.deviation_max_m[rows] = np.maximum(t.deviation_max_m[rows], proj.deviation_m)
         t.steps_done[rows] += 1
@@ -369,16 +371,31 @@ class EgoFleet:
         obs = self.batch.observation(float(self.step_index * self.batch.dt_s), self._deviation_m.copy(),
                                      self.tracks, z_m=self.tally.z_m.copy(), active=active, snapshot=True)
         if masks:
-            if self.renderer is None:
-                raise ConfigError("masks were asked for but the fleet has no renderer")
-            t_r = self.clock()
-            rendered = self.batch.render(self.renderer, rows,
-                                         self.session.traffic_boxes() if self.draw_traffic else None)
+            rendered = self.masks_of(rows)
             full = np.zeros((self.batch.n_egos,) + rendered.shape[1:], dtype=np.uint8)
             full[rows] = rendered
             obs = replace(obs, masks=full)
-            self.timings.render_s += self.clock() - t_r
         return obs
+
+    @property
+    def sensed(self) -> tuple[np.ndarray, np.ndarray]:
+        """The rows sensed at this step `(K,)` and which of them ended `(K,)` bool (`sense()`)."""
+        rows, _, _, ending = self._sensed
+        return rows, ending
+
+    @property
+    def deviation_m(self) -> np.ndarray:
+        """Deviation of the rows sensed at this step `(B,)` (NaN for the others); do not modify."""
+        return self._deviation_m
+
+    def masks_of(self, rows: np.ndarray) -> np.ndarray:
+        """Ego-view masks `(K, H, W)` uint8 of `rows` now (with SUMO's traffic if the fleet draws it)."""
+        if self.renderer is None:
+            raise ConfigError("masks were asked for but the fleet has no renderer")
+        t_r = self.clock()
+        rendered = self.batch.render(self.renderer, rows, self.session.traffic_boxes() if self.draw_traffic else None)
+        self.timings.render_s += self.clock() - t_r
+        return rendered
 
     def record(self, steering: np.ndarray | None) -> None:
         """Append this step's rows (those sensed) to the records; steering `(B,)` or None."""
@@ -412,8 +429,12 @@ class EgoFleet:
         speeds = None
         if profiled or not b.dynamics.is_kinematic:
             speeds = np.array([self.tasks[i].speed_at(b.progress_m[i]) for i in cont])
-        b.advance(np.asarray(steering)[cont], cont, speeds)
-        cont_ids = [self.ids[i] for i in cont]
+        if len(cont) == b.n_egos:   # every row drives: no row selection (the same values)
+            b.advance(np.asarray(steering, dtype=float).reshape(-1), None, speeds)
+            cont_ids = self.ids
+        else:
+            b.advance(np.asarray(steering)[cont], cont, speeds)
+            cont_ids = [self.ids[i] for i in cont]
         t_o = self.clock()
         moved = self.session.move_egos(cont_ids, b.states[cont, :2], b.states[cont, YAW])
         t_s = self.clock()

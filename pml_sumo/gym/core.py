@@ -201,34 +201,43 @@ class LaneKeepingCore:
         fleet = self._fleet()
         steering = steering_from(steering, self.n)
         was_active = fleet.active.copy()
+        every = bool(was_active.all())
         p = self.config.perturbation
-        applied = steering.copy()
+        applied = steering
         if p.steer_noise_std > 0.0:
             applied = np.clip(applied + rng.normal(0.0, p.steer_noise_std, self.n), -1.0, 1.0)
         before_m = fleet.batch.progress_m.copy()
         fleet.advance(applied)
         ended = fleet.sense()
-        obs = fleet.observation(masks=True)
-        live = np.flatnonzero(obs.active)
-        if len(live):
-            self.masks[live] = self._perturbed(obs.masks[live], rng)
-        if len(ended):
-            self.masks[ended] = self._perturbed(self.view().render(fleet.batch.states[ended]), rng)
-        moved = np.flatnonzero(was_active)
+        moved, ending = fleet.sensed   # the rows that were driving (all sensed), and which of them ended
+        if len(moved):   # one render call for the rows driving on and those that ended
+            rendered = fleet.masks_of(moved)
+            if p.has_mask_noise:   # noise drawn for the rows driving on first, then for those that ended
+                self.masks[moved[~ending]] = self._perturbed(rendered[~ending], rng)
+                self.masks[ended] = self._perturbed(rendered[ending], rng)
+            else:
+                self.masks[moved] = rendered
         self.step_progress_m[:] = 0.0
         self.step_progress_m[moved] = fleet.batch.progress_m[moved] - before_m[moved]
-        self.deviation_m[moved] = obs.deviation_m[moved]
-        outcome = np.where(was_active, fleet.tally.outcome, Outcome.ONGOING)
-        change = np.where(was_active, np.abs(steering - self.last_steering), 0.0)
-        self.last_steering = np.where(was_active, steering, self.last_steering)
+        self.deviation_m[moved] = fleet.deviation_m[moved]
+        if every:
+            outcome = fleet.tally.outcome
+            change = np.abs(steering - self.last_steering)
+            self.last_steering = steering
+        else:
+            outcome = np.where(was_active, fleet.tally.outcome, Outcome.ONGOING)
+            change = np.where(was_active, np.abs(steering - self.last_steering), 0.0)
+            self.last_steering = np.where(was_active, steering, self.last_steering)
         reward = step_reward(self.step_progress_m, self.deviation_m, change, outcome,
                              speed_m_s=self.config.speed_m_s, dt_s=self.config.step_length_s,
                              max_deviation_m=self.config.rules.max_deviation_m, config=self.config.reward)
-        reward[~was_active] = 0.0
-        ended_mask = np.zeros(self.n, dtype=bool)
-        ended_mask[ended] = True
-        terminated = ended_mask & np.fromiter((o in TERMINAL for o in outcome), bool, self.n)
-        truncated = ended_mask & ~terminated
+        if not every:
+            reward[~was_active] = 0.0
+        terminated = np.zeros(self.n, dtype=bool)
+        truncated = np.zeros(self.n, dtype=bool)
+        for row in ended.tolist():
+            terminated[row] = outcome[row] in TERMINAL
+            truncated[row] = not terminated[row]
         fleet.finish_ended()
         return StepOutput(masks=self.masks, reward=reward, terminated=terminated, truncated=truncated,
                           ended=ended)

@@ -18,8 +18,12 @@ def step_reward(progress_m: np.ndarray, deviation_m: np.ndarray, steering_change
     centre from the centreline after the step (NaN counts as the limit); steering_change:
     |a_t - a_{t-1}|; outcome: `(B,)` object array of `Outcome` (ONGOING while driving).
     """
-    progress = np.nan_to_num(np.asarray(progress_m, dtype=float))
-    dev = np.nan_to_num(np.asarray(deviation_m, dtype=float), nan=max_deviation_m)
+    progress = np.asarray(progress_m, dtype=float)
+    if not np.isfinite(progress).all():   # (nan_to_num only where needed: it is slow on small arrays)
+        progress = np.nan_to_num(progress)
+    dev = np.asarray(deviation_m, dtype=float)
+    if not np.isfinite(dev).all():
+        dev = np.nan_to_num(dev, nan=max_deviation_m)
     ratio = np.minimum(dev / max_deviation_m, 1.0)
     r = (config.progress_weight * progress / (speed_m_s * dt_s)
          - config.centring_weight * ratio ** 2
