@@ -186,6 +186,7 @@ class WorldRaster:
                  markings: bool = False) -> None:
         self.config = config or WorldRasterConfig()
         self.scene = scene
+        self._ground: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None   # (points, x, y float32) last rendered
         k = _kernels()
         c = self.config
         n = c.tile_cells
@@ -281,8 +282,13 @@ class WorldRaster:
         """
         k = _kernels()
         n = self.config.tile_cells
-        gx = np.ascontiguousarray(ground_points_m[:, 0], dtype=np.float32)
-        gy = np.ascontiguousarray(ground_points_m[:, 1], dtype=np.float32)
+        cached = self._ground
+        if cached is not None and cached[0] is ground_points_m:   # a camera's points, converted once
+            gx, gy = cached[1], cached[2]
+        else:
+            gx = np.ascontiguousarray(ground_points_m[:, 0], dtype=np.float32)
+            gy = np.ascontiguousarray(ground_points_m[:, 1], dtype=np.float32)
+            self._ground = (ground_points_m, gx, gy)
         use_marks = bool(markings and self.has_markings)
         sc = self.scene
         k.render(np.ascontiguousarray(poses, dtype=np.float64), gx, gy, pixel_index,

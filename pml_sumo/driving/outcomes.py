@@ -57,20 +57,36 @@ def judge_outcomes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_
                    deviation_m: np.ndarray, collided: np.ndarray, dropped: np.ndarray,
                    elapsed_s: np.ndarray, rules: OutcomeRules) -> np.ndarray:
     """Outcome of each ego `(B,)` (object array of `Outcome`; ONGOING where none applies)."""
-    out = outcome_array(np.shape(progress_m))
+    return outcomes_of_codes(outcome_codes(
+        dist_to_end_m=dist_to_end_m, progress_m=progress_m, length_m=length_m, deviation_m=deviation_m,
+        collided=collided, dropped=dropped, elapsed_s=elapsed_s, rules=rules))
+
+
+# `outcome_codes` values: 0 ongoing, then the rules from the lowest precedence up
+OUTCOME_BY_CODE = (Outcome.ONGOING, Outcome.TIMEOUT, Outcome.DROPPED, Outcome.SUCCESS, Outcome.OFF_TRACK,
+                   Outcome.COLLISION)
+_OUTCOME_BY_CODE = np.empty(len(OUTCOME_BY_CODE), dtype=object)
+_OUTCOME_BY_CODE[:] = OUTCOME_BY_CODE
+
+
+def outcome_codes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_m: np.ndarray,
+                  deviation_m: np.ndarray, collided: np.ndarray, dropped: np.ndarray,
+                  elapsed_s: np.ndarray, rules: OutcomeRules) -> np.ndarray:
+    """`judge_outcomes` as int8 codes `(B,)`: index into `OUTCOME_BY_CODE` (0 = ongoing)."""
+    out = np.zeros(np.shape(progress_m), dtype=np.int8)
     at_goal = ((np.asarray(dist_to_end_m) <= rules.goal_radius_m)
                & (np.asarray(progress_m) >= np.asarray(length_m) - rules.goal_radius_m
                   - rules.max_deviation_m))
-    conditions = [
-        (np.asarray(elapsed_s) > rules.time_budget_s(length_m), Outcome.TIMEOUT),
-        (np.asarray(dropped, dtype=bool), Outcome.DROPPED),
-        (at_goal, Outcome.SUCCESS),
-        (np.asarray(deviation_m) > rules.max_deviation_m, Outcome.OFF_TRACK),
-        (np.asarray(collided, dtype=bool), Outcome.COLLISION),
-    ]
-    for cond, outcome in conditions:  # lowest precedence first; later ones overwrite
-        out[cond] = outcome
+    conditions = (np.asarray(elapsed_s) > rules.time_budget_s(length_m), np.asarray(dropped, dtype=bool), at_goal,
+                  np.asarray(deviation_m) > rules.max_deviation_m, np.asarray(collided, dtype=bool))
+    for code, cond in enumerate(conditions, start=1):  # lowest precedence first; later ones overwrite
+        out[cond] = code
     return out
+
+
+def outcomes_of_codes(codes: np.ndarray) -> np.ndarray:
+    """Object array of `Outcome` for `outcome_codes` values."""
+    return _OUTCOME_BY_CODE[np.asarray(codes, dtype=np.intp)]
 
 
 @dataclass(frozen=True, eq=False)

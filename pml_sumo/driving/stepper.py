@@ -24,7 +24,16 @@ from pml_sumo.driving.dynamics import YAW, ActuatorState, BicycleConfig, make_st
 from pml_sumo.driving.dynamics import step as bicycle_step
 from pml_sumo.driving.interface import Observation, TrackInfo
 from pml_sumo.driving.motion import DynamicsConfig
-from pml_sumo.driving.outcomes import EgoTask, EpisodeResult, Outcome, OutcomeRules, judge_outcomes, outcome_array, outcome_reason
+from pml_sumo.driving.outcomes import (
+    OUTCOME_BY_CODE,
+    EgoTask,
+    EpisodeResult,
+    Outcome,
+    OutcomeRules,
+    outcome_array,
+    outcome_codes,
+    outcome_reason,
+)
 from pml_sumo.driving.reference import ProgressTracker, Projection, ReferencePath
 from pml_sumo.errors import ConfigError
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
@@ -331,29 +340,32 @@ class EgoFleet:
         t, b = self.tally, self.batch
         centre = b.reference_xy_m(rows)
         proj = b.project(rows, centre)
-        t.deviation_sum_m[rows] += proj.deviation_m
-        t.deviation_max_m[rows] = np.maximum(t.deviation_max_m[rows], proj.deviation_m)
+        dev = proj.deviation_m
+        t.deviation_sum_m[rows] += dev
+        t.deviation_max_m[rows] = np.maximum(t.deviation_max_m[rows], dev)
         t.steps_done[rows] += 1
-        elapsed = self.elapsed_s[rows]
-        judged = judge_outcomes(
-            dist_to_end_m=np.hypot(*(centre - self.end_xy_m[rows]).T), progress_m=proj.s_m,
-            length_m=self.lengths_m[rows], deviation_m=proj.deviation_m, collided=t.collided[rows],
+        elapsed = (self.step_index - t.start_step[rows]) * b.dt_s
+        end = self.end_xy_m[rows]
+        codes = outcome_codes(
+            dist_to_end_m=np.hypot(centre[:, 0] - end[:, 0], centre[:, 1] - end[:, 1]), progress_m=proj.s_m,
+            length_m=self.lengths_m[rows], deviation_m=dev, collided=t.collided[rows],
             dropped=t.dropped[rows], elapsed_s=elapsed, rules=self.rules)
-        ending = np.fromiter((o is not Outcome.ONGOING for o in judged), bool, len(judged))
+        ending = codes != 0
         capped = self.max_steps is not None and self.step_index >= self.max_steps
         if capped:
-            judged[~ending] = Outcome.TIMEOUT
+            codes[~ending] = OUTCOME_BY_CODE.index(Outcome.TIMEOUT)
             ending[:] = True  # (K,)
         self._deviation_m = np.full(b.n_egos, np.nan)
-        self._deviation_m[rows] = proj.deviation_m
+        self._deviation_m[rows] = dev
         self._sensed = (rows, centre, proj, ending)
-        for k in np.flatnonzero(ending):
+        for k in np.flatnonzero(ending).tolist():
             i = rows[k]
-            t.outcome[i] = judged[k]
+            judged = OUTCOME_BY_CODE[codes[k]]
+            t.outcome[i] = judged
             t.reason[i] = (f"step cap max_steps={self.max_steps} reached at t={elapsed[k]:.1f} s"
-                           if capped and judged[k] is Outcome.TIMEOUT
+                           if capped and judged is Outcome.TIMEOUT
                            and elapsed[k] <= self.rules.time_budget_s(self.lengths_m[i])
-                           else outcome_reason(judged[k], proj.deviation_m[k], float(elapsed[k]),
+                           else outcome_reason(judged, dev[k], float(elapsed[k]),
                                                self.lengths_m[i], self.rules))
             t.end_step[i] = self.step_index
         return rows[ending]
@@ -441,19 +453,23 @@ class EgoFleet:
         self.timings.override_s += t_s - t_o
         self.session.step()
         self.timings.sumo_step_s += self.clock() - t_s
-        present = self._read_back(cont)
+        present = self._read_back(cont, ids=cont_ids)
         self.tally.dropped[cont] = ~present | ~moved
         self.timings.n_ego_steps += len(cont)
         self.timings.n_steps += 1
         self.step_index += 1
 
-    def _read_back(self, rows: np.ndarray, at_start: bool = False) -> np.ndarray:
+    def _read_back(self, rows: np.ndarray, at_start: bool = False, ids: list[str] | None = None) -> np.ndarray:
+        """SUMO's read-back of `rows` (ids: theirs, if the caller has them) into the tally; returns present."""
         t = self.tally
-        rb = self.session.read_egos([self.ids[i] for i in rows])
+        rb = self.session.read_egos([self.ids[i] for i in rows] if ids is None else ids)
         t.z_m[rows] = np.where(rb.present, rb.xyz_m[:, 2], np.nan) if at_start else rb.xyz_m[:, 2]
         t.lane_offset_m[rows] = rb.lane_offset_m
-        for k, i in enumerate(rows):
-            t.lane_ids[i] = rb.lane_ids[k]
+        if ids is self.ids:   # every row, in order
+            t.lane_ids[:] = rb.lane_ids
+        else:
+            for k, i in enumerate(np.asarray(rows).tolist()):
+                t.lane_ids[i] = rb.lane_ids[k]
         t.collided[rows] = rb.collided
         return rb.present
 

@@ -196,10 +196,12 @@ class LaneKeepingCore:
         return np.stack([corrupt_mask(m, p, rng) for m in masks])
 
     # -- one step ---------------------------------------------------------------------------------
-    def step(self, steering: np.ndarray, rng: np.random.Generator) -> StepOutput:
-        """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left."""
+    def step(self, steering: np.ndarray, rng: np.random.Generator, *, checked: bool = False) -> StepOutput:
+        """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left.
+        checked: `steering` comes from `steering_from` already (not checked again)."""
         fleet = self._fleet()
-        steering = steering_from(steering, self.n)
+        if not checked:
+            steering = steering_from(steering, self.n)
         was_active = fleet.active.copy()
         every = bool(was_active.all())
         p = self.config.perturbation

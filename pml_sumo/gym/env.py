@@ -56,7 +56,7 @@ class LaneKeepingEnv(gymnasium.Env):
         steering = steering_from(action, 1)
         if not self.core._fleet().active[0]:
             raise ConfigError(f"the episode is over ({self.core.row_info(0)['outcome']}): call reset() first")
-        out = self.core.step(steering, self.np_random)
+        out = self.core.step(steering, self.np_random, checked=True)
         return (self._observation(), float(out.reward[0]), bool(out.terminated[0]), bool(out.truncated[0]),
                 self.core.row_info(0))
 
@@ -79,6 +79,8 @@ class LaneKeepingEnv(gymnasium.Env):
         return self.core.agent_observation()
 
     def _observation(self) -> Any:
-        c = self.core
-        batch = self.config.observation.batch(c.masks[:1].copy(), c.speeds_m_s()[:1], c.commands()[:1])
+        c, fmt = self.core, self.config.observation
+        if fmt.kind == "mask":   # the mask alone: no speed or command to read
+            return fmt.batch(c.masks[:1].copy(), None, None)[0]
+        batch = fmt.batch(c.masks[:1].copy(), c.speeds_m_s()[:1], c.commands()[:1])
         return {k: v[0] for k, v in batch.items()} if isinstance(batch, dict) else batch[0]

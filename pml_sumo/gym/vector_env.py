@@ -70,7 +70,7 @@ class LaneKeepingVectorEnv(VectorEnv):
     def step(self, actions: Any) -> tuple[Any, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
         steering = steering_from(actions, self.num_envs)
         restart = np.flatnonzero(self._pending)
-        out = self.core.step(steering, self.np_random)
+        out = self.core.step(steering, self.np_random, checked=True)
         reward = out.reward.copy()
         terminated, truncated = out.terminated.copy(), out.truncated.copy()
         ended = out.ended
@@ -113,8 +113,10 @@ class LaneKeepingVectorEnv(VectorEnv):
 
     # -- helpers ----------------------------------------------------------------------------------
     def _observations(self) -> Any:
-        c = self.core
-        return self.config.observation.batch(c.masks.copy(), c.speeds_m_s(), c.commands())
+        c, fmt = self.core, self.config.observation
+        if fmt.kind == "mask":   # the masks alone: no speeds or commands to read
+            return fmt.batch(c.masks.copy(), None, None)
+        return fmt.batch(c.masks.copy(), c.speeds_m_s(), c.commands())
 
     def _infos(self, rows: np.ndarray) -> dict[str, Any]:
         """Info arrays over all rows (`_key` masks set for `rows`), as Gymnasium's vector envs give."""

@@ -146,17 +146,22 @@ class Readback:
     """What SUMO reports for a batch of egos after a step; rows follow the requested ids.
 
     present: `(B,)` SUMO still has the vehicle. xyz_m: `(B, 3)` front bumper (NaN if absent).
-    yaw_rad: `(B,)` from SUMO's angle. lane_ids: SUMO lane ("" if off every lane or absent).
-    lane_offset_m: `(B,)` lateral position in that lane, positive left (NaN if none).
+    angle_deg: `(B,)` SUMO's angle; `yaw_rad` from it. lane_ids: SUMO lane ("" if off every lane or
+    absent). lane_offset_m: `(B,)` lateral position in that lane, positive left (NaN if none).
     collided: `(B,)` involved in a collision this step.
     """
 
     present: np.ndarray
     xyz_m: np.ndarray
-    yaw_rad: np.ndarray
+    angle_deg: np.ndarray
     lane_ids: list[str]
     lane_offset_m: np.ndarray
     collided: np.ndarray
+
+    @property
+    def yaw_rad(self) -> np.ndarray:
+        """`(B,)` heading from SUMO's angle (NaN if absent)."""
+        return sumo_angle_deg_to_yaw(self.angle_deg)
 
 
 class SumoSession:
@@ -370,17 +375,16 @@ class SumoSession:
         rows = [results.get(e) for e in ego_ids]
         # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
         present = np.fromiter((r is not None and r[angle_key] > invalid for r in rows), bool, n)
-        xyz = np.full((n, 3), np.nan)
-        angle = np.full(n, np.nan)
-        lat = np.full(n, np.nan)
-        lanes = [""] * n
-        if present.all():
-            if n:
-                xyz[:] = [r[pos_key] for r in rows]
-                angle[:] = [r[angle_key] for r in rows]
-                lat[:] = [r[lat_key] for r in rows]
-                lanes = [r[lane_key] for r in rows]
+        if n and present.all():
+            xyz = np.array([r[pos_key] for r in rows], dtype=float)
+            angle = np.array([r[angle_key] for r in rows], dtype=float)
+            lat = np.array([r[lat_key] for r in rows], dtype=float)
+            lanes = [r[lane_key] for r in rows]
         else:
+            xyz = np.full((n, 3), np.nan)
+            angle = np.full(n, np.nan)
+            lat = np.full(n, np.nan)
+            lanes = [""] * n
             for i in np.flatnonzero(present):
                 r = rows[i]
                 xyz[i], angle[i], lat[i], lanes[i] = r[pos_key], r[angle_key], r[lat_key], r[lane_key]
@@ -390,8 +394,8 @@ class SumoSession:
         lat[lat <= invalid] = np.nan
         collided = (np.fromiter((e in self._collisions for e in ego_ids), bool, n)
                     if self._collisions else np.zeros(n, dtype=bool))
-        return Readback(present=present, xyz_m=xyz, yaw_rad=sumo_angle_deg_to_yaw(angle),
-                        lane_ids=lanes, lane_offset_m=lat, collided=collided)
+        return Readback(present=present, xyz_m=xyz, angle_deg=angle, lane_ids=lanes, lane_offset_m=lat,
+                        collided=collided)
 
     def _forget(self, ego_id: str) -> None:
         """Stop tracking an ego SUMO has dropped."""
