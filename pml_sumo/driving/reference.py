@@ -103,8 +103,9 @@ class ProgressTracker:
     """
 
     _FIELDS = ("ax", "ay", "abx", "aby", "inv_len2", "s", "seg_len", "s_global")
+    DEFAULT_WINDOW_M = 6.0
 
-    def __init__(self, paths: Sequence[ReferencePath], window_m: float = 6.0,
+    def __init__(self, paths: Sequence[ReferencePath], window_m: float = DEFAULT_WINDOW_M,
                  pool: Sequence[ReferencePath] = ()) -> None:
         if not (math.isfinite(window_m) and window_m > 0.0):
             raise ConfigError(f"window_m must be positive and finite, got {window_m!r}")

@@ -53,13 +53,15 @@ class EgoBatch:
     rear axle (data collection). actuator: keep actuator memory (rate limit, delay) across steps;
     without it every step starts from straight wheels at rest, as exploration pairs assume.
     dynamics: what moves the egos (`pml_sumo.driving.motion`; default the kinematic bicycle); the
-    single-track model keeps its own state `model_states (B, 7)` beside the poses.
+    single-track model keeps its own state `model_states (B, 7)` beside the poses. tracker: a previous
+    batch's `ProgressTracker` (as many rows, same window) to re-point at `paths` instead of a new one.
     """
 
     def __init__(self, paths: Sequence[ReferencePath], states: np.ndarray,
                  progress_m: np.ndarray | None = None, *, bicycle: BicycleConfig, dt_s: float,
                  window_m: float | None = None, body: VehicleBody | None = None,
-                 actuator: bool = False, dynamics: DynamicsConfig | None = None) -> None:
+                 actuator: bool = False, dynamics: DynamicsConfig | None = None,
+                 tracker: ProgressTracker | None = None) -> None:
         self.paths = list(paths)
         self.states = np.array(states, dtype=float)  # (B, 4)
         if self.states.shape != (len(self.paths), 4):
@@ -73,13 +75,18 @@ class EgoBatch:
         self.memory = ActuatorState.initial(len(self.paths), bicycle, dt_s) if actuator else None
         self.dynamics = dynamics or DynamicsConfig()
         self.model_states = self.dynamics.initial(self.states)
-        self.tracker = self._new_tracker()
+        self.tracker = self._new_tracker(tracker)
 
     @property
     def n_egos(self) -> int:
         return len(self.paths)
 
-    def _new_tracker(self) -> ProgressTracker:
+    def _new_tracker(self, old: ProgressTracker | None = None) -> ProgressTracker:
+        """A tracker of the paths; `old` (a previous batch's, same rows and window) re-pointed if given,
+        so that the paths it has packed already cost nothing."""
+        if old is not None and len(old.paths) == len(self.paths) and \
+                old.window_m == (ProgressTracker.DEFAULT_WINDOW_M if self.window_m is None else self.window_m):
+            return old.reassigned(range(len(self.paths)), self.paths)
         if self.window_m is None:
             return ProgressTracker(self.paths)
         return ProgressTracker(self.paths, window_m=self.window_m)
@@ -249,13 +256,15 @@ class EgoFleet:
     (removed from SUMO); `observation()` is what the agents see; `advance(steering)` moves the
     rest (dynamics, `moveToXY`, one SUMO step, read back). `restart(row, task)` starts a new
     episode in a finished row. `results()` lists one `EpisodeResult` per row's last episode.
+    tracker: a previous fleet's `batch.tracker` to reuse (`EgoBatch`).
     """
 
     def __init__(self, session: SumoSession, tasks: Sequence[EgoTask], *,
                  bicycle: BicycleConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = False,
                  max_steps: int | None = None, clock: Callable[[], float] = time.perf_counter,
-                 dynamics: DynamicsConfig | None = None, draw_traffic: bool = False) -> None:
+                 dynamics: DynamicsConfig | None = None, draw_traffic: bool = False,
+                 tracker: ProgressTracker | None = None) -> None:
         if not tasks:
             raise ConfigError("an ego fleet needs at least one task")
         self.draw_traffic = draw_traffic   # draw SUMO's other vehicles into the masks
@@ -279,7 +288,7 @@ class EgoFleet:
         n = len(tasks)
         paths = [t.path for t in tasks]
         self.batch = EgoBatch(paths, np.zeros((n, 4)), bicycle=self.bicycle, dt_s=session.step_length_s,
-                              body=self.body, actuator=True, dynamics=dynamics)
+                              body=self.body, actuator=True, dynamics=dynamics, tracker=tracker)
         self.tracks = tuple(_track_info(t) for t in tasks)
         self.lengths_m = self.batch.tracker.lengths_m
         self.end_xy_m = np.stack([p.end_xy_m for p in paths])  # (B, 2)
@@ -338,25 +347,30 @@ class EgoFleet:
             self._sensed = (rows, np.zeros((0, 2)), None, np.zeros(0, dtype=bool))
             return rows
         t, b = self.tally, self.batch
-        centre = b.reference_xy_m(rows)
-        proj = b.project(rows, centre)
+        every = len(rows) == b.n_egos
+        sel = slice(None) if every else rows   # every row: views instead of copies (the same values)
+        centre = b.reference_xy_m(None if every else rows)
+        proj = b.project(None if every else rows, centre)
         dev = proj.deviation_m
-        t.deviation_sum_m[rows] += dev
-        t.deviation_max_m[rows] = np.maximum(t.deviation_max_m[rows], dev)
-        t.steps_done[rows] += 1
-        elapsed = (self.step_index - t.start_step[rows]) * b.dt_s
-        end = self.end_xy_m[rows]
+        t.deviation_sum_m[sel] += dev
+        t.deviation_max_m[sel] = np.maximum(t.deviation_max_m[sel], dev)
+        t.steps_done[sel] += 1
+        elapsed = (self.step_index - t.start_step[sel]) * b.dt_s
+        end = self.end_xy_m[sel]
         codes = outcome_codes(
             dist_to_end_m=np.hypot(centre[:, 0] - end[:, 0], centre[:, 1] - end[:, 1]), progress_m=proj.s_m,
-            length_m=self.lengths_m[rows], deviation_m=dev, collided=t.collided[rows],
-            dropped=t.dropped[rows], elapsed_s=elapsed, rules=self.rules)
+            length_m=self.lengths_m[sel], deviation_m=dev, collided=t.collided[sel],
+            dropped=t.dropped[sel], elapsed_s=elapsed, rules=self.rules)
         ending = codes != 0
         capped = self.max_steps is not None and self.step_index >= self.max_steps
         if capped:
             codes[~ending] = OUTCOME_BY_CODE.index(Outcome.TIMEOUT)
             ending[:] = True  # (K,)
-        self._deviation_m = np.full(b.n_egos, np.nan)
-        self._deviation_m[rows] = dev
+        if every:
+            self._deviation_m = dev.copy()
+        else:
+            self._deviation_m = np.full(b.n_egos, np.nan)
+            self._deviation_m[rows] = dev
         self._sensed = (rows, centre, proj, ending)
         for k in np.flatnonzero(ending).tolist():
             i = rows[k]

@@ -151,17 +151,25 @@ class LaneKeepingCore:
             for ego, active in zip(self.fleet.ids, self.fleet.active):
                 if active:
                     self.session.remove_ego(ego)
+        old = self.fleet
         self._open(town, episodes[0], rng)
+        # the previous fleet's tracker has this sampler's paths packed already
+        tracker = old.batch.tracker if old is not None else None
         self.fleet = GymFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
-                              rules=self.config.rules, renderer=self.view().render)
+                              rules=self.config.rules, renderer=self.view().render, tracker=tracker)
         self.episodes = list(episodes)
         self._episode_info = None
         self.fleet.sense()
-        obs = self.fleet.observation(masks=True)
-        self.deviation_m = np.nan_to_num(obs.deviation_m)
+        live, ending = self.fleet.sensed
+        live = live[~ending]
+        h, w = self.masks.shape[1:]
+        masks = np.zeros((self.n, h, w), dtype=np.uint8)
+        if len(live):
+            masks[live] = self.fleet.masks_of(live)
+        self.deviation_m = np.nan_to_num(self.fleet.deviation_m)
         self.step_progress_m[:] = 0.0
         self.last_steering[:] = 0.0
-        self.masks = self._perturbed(obs.masks, rng)
+        self.masks = self._perturbed(masks, rng)
         return self.masks
 
     def restart(self, rows: np.ndarray, rng: np.random.Generator) -> None:

@@ -38,6 +38,7 @@ EGO_TYPE_ID = "pml_ego"
 BACKGROUND_TYPE_ID = "pml_background"
 COLLISION_ACTIONS = ("warn", "none", "teleport", "remove")
 _MAX_START_OFFSET_M = 3.0  # an ego's front bumper must start this close to its start lane
+_MAX_STARTS_KEPT = 4096    # start poses whose lane check is kept
 
 _open_session: SumoSession | None = None
 
@@ -174,6 +175,7 @@ class SumoSession:
         self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self._egos: set[str] = set()
         self._lanes: dict[str, tuple[str, np.ndarray, float]] = {}
+        self._starts: dict[tuple[str, float, float, float], tuple[float, float]] = {}
         self._collisions: set[str] = set()
         self._route_count = 0
 
@@ -282,7 +284,6 @@ class SumoSession:
         """Insert egos at their start poses (one SUMO step); SimulationError if any is refused."""
         ls = self._require_open()
 
-        body = self.config.body
         in_use = set(ls.vehicle.getIDList())
         for st in starts:
             if st.ego_id in self._egos or st.ego_id in in_use:
@@ -299,18 +300,16 @@ class SumoSession:
             if lane_edge != st.route_edges[0]:
                 raise ConfigError(f"ego {st.ego_id!r}: start lane {st.lane_id!r} is not on the "
                                   f"first route edge {st.route_edges[0]!r}")
-            front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
-                                         body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
-            dist, s, _ = project_to_polyline(front[None, :], shape)
-            if dist[0] > _MAX_START_OFFSET_M:
-                raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist[0]:.2f} m from "
+            dist, s = self._start_on_lane(st, shape)
+            if dist > _MAX_START_OFFSET_M:
+                raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist:.2f} m from "
                                   f"lane {st.lane_id!r} (at most {_MAX_START_OFFSET_M} m)")
             route_id = f"pml_route_{self._route_count}"
             self._route_count += 1
             ls.route.add(route_id, list(st.route_edges))
             ls.vehicle.add(st.ego_id, route_id, typeID=EGO_TYPE_ID, depart="now",
                            departLane=st.lane_id.rsplit("_", 1)[1],
-                           departPos=f"{min(max(s[0], 0.0), lane_len):.3f}", departSpeed="0")
+                           departPos=f"{min(max(s, 0.0), lane_len):.3f}", departSpeed="0")
         self.step()
         present = set(ls.vehicle.getIDList())
         missing = [st.ego_id for st in starts if st.ego_id not in present]
@@ -327,6 +326,20 @@ class SumoSession:
             ls.vehicle.subscribe(st.ego_id, [tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_LANE_ID,
                                              tc.VAR_LANEPOSITION_LAT])
             self._egos.add(st.ego_id)
+
+    def _start_on_lane(self, st: EgoStart, shape: np.ndarray) -> tuple[float, float]:
+        """Distance of the start's front bumper from its lane `shape` and its arc length along it
+        (kept per start pose: environments start many episodes at the same few poses)."""
+        key = (st.lane_id, st.x_m, st.y_m, st.yaw_rad)
+        if key not in self._starts:
+            if len(self._starts) >= _MAX_STARTS_KEPT:
+                self._starts.clear()
+            body = self.config.body
+            front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
+                                         body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
+            dist, s, _ = project_to_polyline(front[None, :], shape)
+            self._starts[key] = (float(dist[0]), float(s[0]))
+        return self._starts[key]
 
     def _lane(self, lane_id: str) -> tuple[str, np.ndarray, float]:
         """A lane's edge, shape `(N, 2)` and length, read from SUMO once per session."""
