@@ -259,6 +259,11 @@ class EgoFleet:
     tracker: a previous fleet's `batch.tracker` to reuse (`EgoBatch`).
     """
 
+    #: Insert new egos with a SUMO step of their own and read them back at once. False: SUMO
+    #: inserts them at the next `advance` (no step of their own, so the other egos and the traffic
+    #: are not stepped for it); until then their SUMO read-back (z, lane) is NaN / "".
+    INSERT_AT_ONCE = True
+
     def __init__(self, session: SumoSession, tasks: Sequence[EgoTask], *,
                  bicycle: BicycleConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = False,
@@ -310,9 +315,17 @@ class EgoFleet:
         self.batch.place(rows, make_state(rear0[:, 0], rear0[:, 1], yaw0, speed0))
         t_sumo = self.clock()
         self.session.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]), float(c[1]),
-                                        float(y), v) for t, c, y, v in zip(tasks, centre0, yaw0, speed0)])
+                                        float(y), v) for t, c, y, v in zip(tasks, centre0, yaw0, speed0)],
+                              insert_now=self.INSERT_AT_ONCE)
         self.timings.sumo_step_s += self.clock() - t_sumo
-        self._read_back(rows, at_start=True)
+        if self.INSERT_AT_ONCE:
+            self._read_back(rows, at_start=True)
+        else:
+            t = self.tally
+            t.z_m[rows] = np.nan
+            t.lane_offset_m[rows] = np.nan
+            for i in np.asarray(rows).tolist():
+                t.lane_ids[i] = ""
         self.tally.collided[rows] = False
         self.tally.dropped[rows] = False
 

@@ -39,11 +39,14 @@ _holder: LaneKeepingCore | None = None  # the core whose SUMO session is open in
 
 
 class GymFleet(EgoFleet):
-    """An `EgoFleet` that restarts several finished rows at once."""
+    """An `EgoFleet` that restarts several finished rows at once and inserts new egos without a SUMO
+    step of their own (SUMO inserts them at the next step, where their first move places them)."""
+
+    INSERT_AT_ONCE = False
 
     def restart_rows(self, rows: np.ndarray, tasks: list[Any]) -> None:
-        """`EgoFleet.restart` for many rows: one tracker rebuild and one SUMO insertion step
-        instead of one each (autoreset of a 64-ego batch ends several rows in most steps)."""
+        """`EgoFleet.restart` for many rows: one tracker update instead of one each (autoreset of a
+        64-ego batch ends several rows in most steps)."""
         rows = np.asarray(rows, dtype=np.intp)
         if len(rows) == 1:
             self.restart(int(rows[0]), tasks[0])

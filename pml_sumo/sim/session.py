@@ -176,6 +176,7 @@ class SumoSession:
         self._egos: set[str] = set()
         self._lanes: dict[str, tuple[str, np.ndarray, float]] = {}
         self._starts: dict[tuple[str, float, float, float], tuple[float, float]] = {}
+        self._unseen: set[str] = set()   # egos added without a step that no read-back has seen yet
         self._collisions: set[str] = set()
         self._route_count = 0
 
@@ -227,6 +228,7 @@ class SumoSession:
                 self._ls = None
                 _open_session = None
                 self._egos.clear()
+                self._unseen.clear()
         if self._tmp is not None:
             self._tmp.cleanup()
             self._tmp = None
@@ -280,8 +282,13 @@ class SumoSession:
         return tuple(self._require_open().vehicle.getIDList())
 
     # -- egos ------------------------------------------------------------------------------------
-    def add_egos(self, starts: Sequence[EgoStart]) -> None:
-        """Insert egos at their start poses (one SUMO step); SimulationError if any is refused."""
+    def add_egos(self, starts: Sequence[EgoStart], insert_now: bool = True) -> None:
+        """Insert egos at their start poses (one SUMO step); SimulationError if any is refused.
+
+        insert_now False: no SUMO step here; SUMO inserts the egos at the next `step`, where the
+        `move_egos` sent before it places them (libsumo takes moves, modes and subscriptions of
+        vehicles still waiting to depart). Nothing is read back until then, and an ego SUMO does
+        not insert reads back absent (and is taken out of SUMO's queue) instead of raising."""
         ls = self._require_open()
 
         in_use = set(ls.vehicle.getIDList())
@@ -310,6 +317,10 @@ class SumoSession:
             ls.vehicle.add(st.ego_id, route_id, typeID=EGO_TYPE_ID, depart="now",
                            departLane=st.lane_id.rsplit("_", 1)[1],
                            departPos=f"{min(max(s, 0.0), lane_len):.3f}", departSpeed="0")
+        if not insert_now:
+            self._configure(starts)
+            self._unseen.update(st.ego_id for st in starts)
+            return
         self.step()
         present = set(ls.vehicle.getIDList())
         missing = [st.ego_id for st in starts if st.ego_id not in present]
@@ -320,6 +331,11 @@ class SumoSession:
             raise SimulationError(
                 f"SUMO did not insert ego(s) {missing}: their start is blocked (another vehicle "
                 "there, or two egos on the same lane within a car length)")
+        self._configure(starts)
+
+    def _configure(self, starts: Sequence[EgoStart]) -> None:
+        """Remote control (no speed or lane-change model of SUMO's) and read-back subscriptions."""
+        ls = self._ls
         for st in starts:
             ls.vehicle.setSpeedMode(st.ego_id, 0)
             ls.vehicle.setLaneChangeMode(st.ego_id, 0)
@@ -404,6 +420,8 @@ class SumoSession:
             for i in np.flatnonzero(~present):
                 if ego_ids[i] in self._egos:
                     self._forget(ego_ids[i])
+        if self._unseen:
+            self._unseen.difference_update(ego_ids)
         lat[lat <= invalid] = np.nan
         collided = (np.fromiter((e in self._collisions for e in ego_ids), bool, n)
                     if self._collisions else np.zeros(n, dtype=bool))
@@ -411,10 +429,12 @@ class SumoSession:
                         collided=collided)
 
     def _forget(self, ego_id: str) -> None:
-        """Stop tracking an ego SUMO has dropped."""
+        """Stop tracking an ego SUMO has dropped (or, added without a step, not inserted)."""
         self._egos.discard(ego_id)
         try:
             self._ls.vehicle.unsubscribe(ego_id)
+            if ego_id in self._unseen:   # still waiting to depart: it must not enter later, unsteered
+                self._ls.vehicle.remove(ego_id)
         except self._ls.TraCIException:
             pass  # already unknown to SUMO: nothing left to unsubscribe
 
@@ -423,7 +443,8 @@ class SumoSession:
         ls = self._require_open()
         if ego_id in self._egos:
             self._egos.discard(ego_id)
-            if ego_id in ls.vehicle.getIDList():
+            if ego_id in self._unseen or ego_id in ls.vehicle.getIDList():   # on the road, or waiting to depart
+                self._unseen.discard(ego_id)
                 ls.vehicle.unsubscribe(ego_id)
                 ls.vehicle.remove(ego_id)
 
