@@ -119,7 +119,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
         np.full(n, float(steering))
     if steering.shape != (n,):
         raise ConfigError(f"steering must have shape ({n},), got {steering.shape}")
-    if not np.all(np.isfinite(steering)):
+    if not np.isfinite(steering).all():
         raise ConfigError(f"steering must be finite, got {steering[~np.isfinite(steering)][:5]}")
     if memory is None:
         memory = ActuatorState.initial(n, config, dt_s)

@@ -238,7 +238,7 @@ class ProgressTracker:
         """Flat index of the segment containing arc length `s_m` on each row's path (clamped)."""
         key = np.asarray(s_m, dtype=float) + self._row_block[rows] * self._block_gap
         k = np.searchsorted(self._s_global, key, side="right") - 1
-        return np.clip(k, self._row_first[rows], self._row_last_seg[rows])
+        return np.minimum(np.maximum(k, self._row_first[rows]), self._row_last_seg[rows])   # np.clip, faster
 
     def project(self, xy_m: np.ndarray, hint_s_m: np.ndarray,
                 rows: np.ndarray | None = None) -> Projection:

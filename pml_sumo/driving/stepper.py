@@ -355,7 +355,7 @@ class EgoFleet:
     def sense(self) -> np.ndarray:
         """Project the active egos, judge them and end the finished ones; returns the rows that
         ended at this step. The deviations of the rows still driving feed `observation()`."""
-        rows = np.flatnonzero(self.active)
+        rows = self.active.nonzero()[0]
         if len(rows) == 0:
             self._sensed = (rows, np.zeros((0, 2)), None, np.zeros(0, dtype=bool))
             return rows
@@ -460,7 +460,7 @@ class EgoFleet:
 
     def advance(self, steering: np.ndarray) -> None:
         """Move the egos still driving with steering `(B,)`: dynamics, moveToXY, SUMO step, read back."""
-        cont = np.flatnonzero(self.active)
+        cont = self.active.nonzero()[0]
         if len(cont) == 0:
             return
         b = self.batch

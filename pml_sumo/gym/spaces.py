@@ -43,9 +43,9 @@ def steering_from(action: Any, n: int) -> np.ndarray:
     if raw.size != n:
         raise ConfigError(f"action {action!r} has shape {raw.shape} ({raw.size} values); {expect}")
     steering = raw.astype(float).reshape(n)
-    if not np.all(np.isfinite(steering)):
+    if not np.isfinite(steering).all():
         raise ConfigError(f"action {action!r} is not finite (NaN or inf); {expect}")
-    return np.clip(steering, -1.0, 1.0)
+    return np.minimum(np.maximum(steering, -1.0), 1.0)   # np.clip's values, less overhead
 
 
 def check_reset_options(options: Any) -> None:
