@@ -148,26 +148,27 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
 
 def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                dt_s: float) -> np.ndarray:
-    """Exact rear-axle motion with the wheel angle held over `dt_s`."""
+    """Exact rear-axle motion with the wheel angle held over `dt_s` (`_step_kernels.integrate`)."""
+    from pml_sumo.driving._step_kernels import integrate
+
+    return integrate(np.ascontiguousarray(state, dtype=float),
+                     np.ascontiguousarray(np.tan(angle_rad), dtype=float).reshape(-1), float(wheelbase_m), float(dt_s))
+
+
+def _integrate_numpy(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
+                     dt_s: float) -> np.ndarray:
+    """`_integrate` as numpy array operations (the reference the kernel is tested against)."""
     x, y, yaw, v = state[:, X], state[:, Y], state[:, YAW], state[:, SPEED]
     curvature = np.tan(angle_rad) / wheelbase_m  # (B,) 1/m, counter-clockwise positive
     dist = v * dt_s
     dyaw = curvature * dist
-    # chord of the arc: length dist * sinc(dyaw / 2), direction yaw + dyaw / 2 (exact, stable at 0);
-    # numpy.sinc's own steps, without its per-call overhead
-    z = np.pi * (dyaw / (2.0 * np.pi))
-    z = np.where(z, z, _EPS)
-    chord = dist * (np.sin(z) / z)
+    # chord of the arc: length dist * sinc(dyaw / 2), direction yaw + dyaw / 2 (exact, stable at 0)
+    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
     mid_yaw = yaw + 0.5 * dyaw
-    out = np.empty((state.shape[0], STATE_DIM))
-    out[:, X] = x + chord * np.cos(mid_yaw)
-    out[:, Y] = y + chord * np.sin(mid_yaw)
-    out[:, YAW] = (yaw + dyaw + np.pi) % (2.0 * np.pi) - np.pi
-    out[:, SPEED] = v
-    return out
-
-
-_EPS = float(np.finfo(float).eps)
+    dx, dy = chord * np.cos(mid_yaw), chord * np.sin(mid_yaw)
+    new_yaw = yaw + dyaw
+    new_yaw = (new_yaw + np.pi) % (2.0 * np.pi) - np.pi
+    return np.stack([x + dx, y + dy, new_yaw, v], axis=1)
 
 
 def _check_dt(dt_s: float) -> None:

@@ -72,7 +72,8 @@ _OUTCOME_BY_CODE[:] = OUTCOME_BY_CODE
 def outcome_codes(*, dist_to_end_m: np.ndarray, progress_m: np.ndarray, length_m: np.ndarray,
                   deviation_m: np.ndarray, collided: np.ndarray, dropped: np.ndarray,
                   elapsed_s: np.ndarray, rules: OutcomeRules) -> np.ndarray:
-    """`judge_outcomes` as int8 codes `(B,)`: index into `OUTCOME_BY_CODE` (0 = ongoing)."""
+    """`judge_outcomes` as int8 codes `(B,)`: index into `OUTCOME_BY_CODE` (0 = ongoing). (The
+    stepper judges its egos with the same rules in `_step_kernels.outcome_codes`.)"""
     out = np.zeros(np.shape(progress_m), dtype=np.int8)
     at_goal = ((np.asarray(dist_to_end_m) <= rules.goal_radius_m)
                & (np.asarray(progress_m) >= np.asarray(length_m) - rules.goal_radius_m

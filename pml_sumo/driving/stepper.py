@@ -31,7 +31,6 @@ from pml_sumo.driving.outcomes import (
     Outcome,
     OutcomeRules,
     outcome_array,
-    outcome_codes,
     outcome_reason,
 )
 from pml_sumo.driving.reference import ProgressTracker, Projection, ReferencePath
@@ -39,6 +38,14 @@ from pml_sumo.errors import ConfigError
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 from pml_sumo.sim.records import StepRecorder
 from pml_sumo.sim.session import EgoStart, SumoSession
+
+
+def _step_kernels():
+    """The numba kernels of the step (compiled on first use, cached on disk)."""
+    from pml_sumo.driving import _step_kernels as kernels
+
+    return kernels
+
 
 MaskRenderer = Callable[[np.ndarray], np.ndarray]
 """`render(states (K, 4) rear-axle bicycle states) -> (K, H, W)` uint8 ego-view road masks
@@ -370,10 +377,11 @@ class EgoFleet:
         t.steps_done[sel] += 1
         elapsed = (self.step_index - t.start_step[sel]) * b.dt_s
         end = self.end_xy_m[sel]
-        codes = outcome_codes(
-            dist_to_end_m=np.hypot(centre[:, 0] - end[:, 0], centre[:, 1] - end[:, 1]), progress_m=proj.s_m,
-            length_m=self.lengths_m[sel], deviation_m=dev, collided=t.collided[sel],
-            dropped=t.dropped[sel], elapsed_s=elapsed, rules=self.rules)
+        r = self.rules   # outcome_codes' rules, as one kernel over the rows
+        codes = _step_kernels().outcome_codes(
+            np.hypot(centre[:, 0] - end[:, 0], centre[:, 1] - end[:, 1]), proj.s_m, self.lengths_m[sel], dev,
+            t.collided[sel], t.dropped[sel], elapsed, float(r.goal_radius_m), float(r.max_deviation_m),
+            float(r.budget_speed_m_s), float(r.budget_margin_s))
         ending = codes != 0
         capped = self.max_steps is not None and self.step_index >= self.max_steps
         if capped:

@@ -69,12 +69,11 @@ def offset_along_heading(xy_m: np.ndarray, yaw_rad: np.ndarray, distance_m: floa
     """Points `distance_m` ahead (negative: behind) of `xy_m (B, 2)` along `yaw_rad (B,)`."""
     xy_m = np.asarray(xy_m, dtype=float)
     yaw_rad = np.asarray(yaw_rad, dtype=float)
-    if xy_m.ndim != 2 or yaw_rad.ndim != 1:   # any broadcastable shapes
-        return xy_m + distance_m * np.stack([np.cos(yaw_rad), np.sin(yaw_rad)], axis=-1)
-    out = np.empty(np.broadcast_shapes(xy_m.shape, yaw_rad.shape + (2,)))   # (B, 2): the same values, less overhead
-    out[:, 0] = xy_m[:, 0] + distance_m * np.cos(yaw_rad)
-    out[:, 1] = xy_m[:, 1] + distance_m * np.sin(yaw_rad)
-    return out
+    if xy_m.ndim == 2 and xy_m.shape[1] == 2 and yaw_rad.shape == xy_m.shape[:1]:   # (B, 2) and (B,): one kernel
+        from pml_sumo.sim._pose_kernel import offset
+
+        return offset(xy_m, yaw_rad, float(distance_m))
+    return xy_m + distance_m * np.stack([np.cos(yaw_rad), np.sin(yaw_rad)], axis=-1)
 
 
 def rear_axle_to_centre(xy_m: np.ndarray, yaw_rad: np.ndarray, body: VehicleBody) -> np.ndarray:

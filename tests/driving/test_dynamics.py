@@ -162,3 +162,16 @@ def test_reference_points_lie_on_the_axis():
     np.testing.assert_allclose(centre_to_rear_axle([[10.0, 6.4]], yaw, body), rear)
     with pytest.raises(ConfigError, match="wheelbase_m"):
         body.check_wheelbase(3.8)
+
+
+def test_integrate_kernel_is_the_numpy_formula_bit_for_bit():
+    from pml_sumo.driving.dynamics import _integrate, _integrate_numpy
+
+    rng = np.random.default_rng(7)
+    n = 4000
+    state = np.column_stack([rng.uniform(-3e3, 3e3, n), rng.uniform(-3e3, 3e3, n), rng.uniform(-math.pi, math.pi, n),
+                             rng.choice([0.0, 0.5, 8.3, 30.0], n)])
+    angle = np.concatenate([rng.uniform(-0.6, 0.6, n - 4), [0.0, -0.0, 1e-12, -0.61]])
+    state[-8:, 2] = [math.pi - 1e-9, -math.pi, math.pi, 0.0, -0.0, 3.0, -3.1, 1.0]   # yaw wrap-around
+    for dt in (0.1, 0.05):
+        np.testing.assert_array_equal(_integrate(state, angle, 2.8, dt), _integrate_numpy(state, angle, 2.8, dt))

@@ -265,3 +265,20 @@ def test_step_recorder_rows_sorted_by_ego_then_step():
                    yaw_rad=np.zeros(1), steering=np.zeros(1), speed_m_s=np.zeros(1),
                    lane_id=["x"], lane_offset_m=np.zeros(1), deviation_m=np.zeros(1),
                    progress_m=np.zeros(1))
+
+
+def test_stepper_outcome_kernel_matches_the_rules():
+    from pml_sumo.driving._step_kernels import outcome_codes as kernel
+    from pml_sumo.driving.outcomes import outcome_codes
+
+    rng = np.random.default_rng(3)
+    n = 5000
+    kw = dict(dist_to_end_m=rng.uniform(0.0, 10.0, n), progress_m=rng.uniform(140.0, 150.0, n),
+              length_m=rng.choice([150.0, 300.0], n), deviation_m=rng.uniform(0.0, 3.0, n),
+              collided=rng.random(n) < 0.1, dropped=rng.random(n) < 0.1, elapsed_s=rng.uniform(0.0, 130.0, n))
+    kw["deviation_m"][:20] = np.nan
+    kw["elapsed_s"][20:40] = 150.0 / RULES.budget_speed_m_s + RULES.budget_margin_s   # on the budget: no timeout
+    want = outcome_codes(**kw, rules=RULES)
+    got = kernel(*kw.values(), RULES.goal_radius_m, RULES.max_deviation_m, RULES.budget_speed_m_s, RULES.budget_margin_s)
+    assert len(set(want.tolist())) == 6   # every outcome occurs
+    np.testing.assert_array_equal(got, want)

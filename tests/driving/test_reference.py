@@ -143,3 +143,32 @@ def test_reassigned_tracker_projects_as_a_fresh_one():
     # a tracker that has seen every pool path re-points rows in place
     seen = ProgressTracker(rows, pool=pool)
     assert seen.reassigned([0], [pool[3]]) is seen
+
+
+def test_tracker_keeps_packed_paths_and_starts_again_past_its_budget(monkeypatch):
+    from pml_sumo.driving import reference
+
+    rng = np.random.default_rng(5)
+    pool = [ReferencePath.from_polyline(_figure_eight(12.0 + 2 * k), max_spacing_m=0.4 + 0.05 * (k % 3))
+            for k in range(30)]
+    rows = [pool[0], pool[1]]
+    tracker = ProgressTracker(rows)
+    monkeypatch.setattr(reference, "POOL_MAX_VERTICES", 8 * max(len(p.s_m) for p in pool))
+    restarts = 0
+    for _ in range(60):
+        row = int(rng.integers(len(rows)))
+        rows[row] = pool[int(rng.integers(len(pool)))]
+        before = tracker._n_vertices
+        assert tracker.reassigned([row], [rows[row]]) is tracker
+        restarts += tracker._n_vertices < before
+        assert tracker._n_vertices <= max(reference.POOL_MAX_VERTICES, 4 * sum(len(p.s_m) for p in rows)) + \
+            max(len(p.s_m) for p in pool)
+        fresh = ProgressTracker(rows)
+        xy = np.stack([p.xyz_m[len(p.s_m) // 2, :2] for p in rows]) + rng.normal(0, 0.7, (len(rows), 2))
+        hint = np.array([p.s_m[len(p.s_m) // 2] for p in rows])
+        got, want = tracker.project(xy, hint), fresh.project(xy, hint)
+        np.testing.assert_array_equal(got.s_m, want.s_m)
+        np.testing.assert_array_equal(got.offset_m, want.offset_m)
+        np.testing.assert_array_equal(tracker._offsets, fresh._offsets)   # the same search window
+        np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
+    assert restarts > 0   # the packing started again at least once

@@ -9,7 +9,7 @@ from support.testnets import TEST_ROUTE, build_test_net, lane_route_centreline
 
 from pml_sumo.driving.dynamics import make_state
 from pml_sumo.errors import ConfigError, SimulationError
-from pml_sumo.sim.pose import VehicleBody, front_bumper_to_rear_axle, yaw_to_sumo_angle_deg
+from pml_sumo.sim.pose import VehicleBody, front_bumper_to_rear_axle, rear_axle_to_front_bumper, yaw_to_sumo_angle_deg
 from pml_sumo.sim.session import EgoStart, FlowSpec, SessionConfig, SumoSession
 from pml_sumo.utils.geometry import cumulative_length_m
 
@@ -173,3 +173,39 @@ def test_background_traffic_brakes_behind_a_slow_ego(net_path):
         assert len(followers) >= 3
         assert not collided
         assert slowest_follower < ego_speed + 0.5
+
+
+def test_egos_added_without_a_step_enter_where_their_first_move_places_them(net_path):
+    starts = [_start("ab_0", (30.0 + 20.0 * k, -5.25), 0.0, ego_id=f"q{k}") for k in range(3)]
+    ids = [s.ego_id for s in starts]
+    with SumoSession(net_path) as sess:
+        sess.add_egos(starts[:1])
+        t0 = sess.time_s
+        sess.add_egos(starts[1:], insert_now=False)   # no SUMO step: nothing else moves for it
+        assert sess.time_s == t0 and set(sess.ego_ids) == set(ids)
+        rear = make_state([s.x_m - 1.0 for s in starts], [s.y_m for s in starts], 0.0, 8.0)   # 1 m behind the centre
+        rear[:, 0] += 0.8
+        assert sess.move_egos(ids, rear[:, :2], rear[:, 2]).all()
+        sess.step()
+        rb = sess.read_egos(ids)
+        assert rb.present.all() and rb.lane_ids == ["ab_0"] * 3
+        front = rear_axle_to_front_bumper(rear[:, :2], rear[:, 2], BODY)
+        np.testing.assert_allclose(rb.xyz_m[:, :2], front, atol=1e-6)
+        # one that never enters (removed while still waiting to depart) does not enter later
+        sess.add_egos([_start("ab_0", (120.0, -5.25), 0.0, ego_id="late")], insert_now=False)
+        sess.remove_ego("late")
+        sess.step()
+        sess.step()
+        assert "late" not in sess.vehicle_ids() and "late" not in sess.ego_ids
+
+
+def test_offset_kernel_is_the_stacked_formula():
+    from pml_sumo.sim.pose import offset_along_heading
+
+    rng = np.random.default_rng(2)
+    yaw = np.concatenate([rng.uniform(-10.0, 10.0, 5000), [0.0, -0.0, math.pi, -math.pi]])
+    xy = rng.uniform(-5e3, 5e3, (len(yaw), 2))
+    for d in (2.3, -1.37, 0.0):
+        want = xy + d * np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)
+        np.testing.assert_array_equal(offset_along_heading(xy, yaw, d), want)
+    np.testing.assert_array_equal(offset_along_heading(xy[0], yaw[0], 1.5), xy[0] + 1.5 * np.array([np.cos(yaw[0]), np.sin(yaw[0])]))
