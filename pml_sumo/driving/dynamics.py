@@ -85,8 +85,9 @@ class ActuatorState:
             raise ConfigError(f"batch size must be >= 0, got {n}")
         a = np.broadcast_to(np.asarray(steering, dtype=float), (n,)).copy()
         d = config.delay_steps(dt_s)
-        return cls(angle_rad=config.steering_to_angle_rad(a),
-                   pending=np.repeat(np.clip(a, -1.0, 1.0)[:, None], d, axis=1))
+        pending = np.empty((n, d))
+        pending[:] = np.minimum(np.maximum(a, -1.0), 1.0)[:, None]   # np.clip, repeated along the delay line
+        return cls(angle_rad=config.steering_to_angle_rad(a), pending=pending)
 
     def select(self, rows: np.ndarray) -> ActuatorState:
         """The memory of a subset of the batch (`rows`: indices or boolean mask)."""

@@ -118,10 +118,13 @@ class ProgressTracker:
 
     # -- packing ------------------------------------------------------------------------------
     def _clear(self) -> None:
+        """An empty packing."""
         self._block: dict[int, int] = {}
         self._distinct: list[ReferencePath] = []
-        self._gaps: list[np.ndarray] = []          # per block: its vertex gaps (vertex k to k + 1)
+        self._gaps: list[np.ndarray] = []          # per block: its vertex gaps (vertex k to k + 1), sorted
         self._median_bounds = np.zeros((0, 2))     # per block: lower and upper median of its gaps
+        self._gap_counts = np.zeros(0, dtype=np.intp)
+        self._levels: dict[int, np.ndarray] = {}   # window half h -> per block (count, last, first) (`_level`)
         self._block_first = np.zeros(0, dtype=np.intp)
         self._block_sizes = np.zeros(0, dtype=np.intp)
         self._block_gap = 0.0
@@ -158,15 +161,15 @@ class ProgressTracker:
             buf[4, a:a + n] = 1.0 / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12)
             buf[5, a:a + n] = s
             buf[6, a:a + n] = np.diff(s, append=s[-1:])
-            gaps = np.diff(s)
-            self._gaps.append(gaps)
-            g = np.sort(gaps)
+            g = np.sort(np.diff(s))
+            self._gaps.append(g)
             bounds.append((g[(len(g) - 1) // 2], g[len(g) // 2]))
         self._distinct += new
         self._n_vertices = v0 + total
         self._block_first = np.concatenate([self._block_first, start]).astype(np.intp)
         self._block_sizes = np.concatenate([self._block_sizes, sizes]).astype(np.intp)
         self._median_bounds = np.concatenate([self._median_bounds, np.array(bounds, dtype=float)])
+        self._gap_counts = np.concatenate([self._gap_counts, sizes - 1]).astype(np.intp)
         # arc length made increasing across blocks, for one vectorised searchsorted
         gap = float(max(p.length_m for p in new)) + 1.0
         if gap > self._block_gap:   # a longer path: every block's offset changes
@@ -195,19 +198,53 @@ class ProgressTracker:
         self._row_first = start[rows]  # (B,) first vertex of the row's block
         self._row_last_seg = start[rows] + sizes[rows] - 2  # (B,) last real segment
         self._length = np.array([p.length_m for p in paths])  # (B,)
-        used = np.unique(rows)
-        # the median of the rows' paths' vertex gaps lies between the least lower and the greatest
-        # upper median of the paths; where both give the same window it needs no computing
-        lo, hi = self._median_bounds[used, 0].min(), self._median_bounds[used, 1].max()
-        half_lo, half_hi = self._half(lo), self._half(hi)
-        if half_lo == half_hi:
-            half = half_lo
-        else:
-            half = self._half(float(np.median(np.concatenate([self._gaps[b] for b in used]))))
+        half = self._window_half(np.unique(rows))
         self._offsets = np.arange(-half, half + 1, dtype=np.intp)  # (W,)
 
     def _half(self, spacing: float) -> int:
         return int(math.ceil(self.window_m / max(spacing, 1e-3)))
+
+    def _window_half(self, used: np.ndarray) -> int:
+        """`_half` of the median of the vertex gaps of the `used` blocks' paths (each path once),
+        without sorting them all: the median lies between the least lower and the greatest upper
+        median of the paths, and for each window size between, counts per path tell on which side
+        of it the median falls (`_level`)."""
+        h_max = self._half(self._median_bounds[used, 0].min())
+        h_min = self._half(self._median_bounds[used, 1].max())   # half(median) lies in [h_min, h_max]
+        half = h_min
+        if h_min == h_max:
+            return half
+        n = int(self._gap_counts[used].sum())
+        k1, k2 = (n - 1) // 2, n // 2   # the median: the mean of these order statistics (0-based)
+        for h in range(h_min + 1, h_max + 1):
+            level = self._level(h)[used]
+            count = int(level[:, 0].sum())   # gaps g with half(g) >= h: the `count` smallest
+            if count >= k2 + 1:
+                reached = True
+            elif count <= k1:
+                reached = False
+            else:   # one order statistic on either side: the median is their mean, as numpy takes it
+                reached = self._half((level[:, 1].max() + level[:, 2].min()) / 2) >= h
+            if not reached:
+                break
+            half = h
+        return half
+
+    def _level(self, h: int) -> np.ndarray:
+        """Per block `(count, largest, smallest)`: how many of its gaps g have `_half(g) >= h`, the
+        largest of those (-inf if none) and the smallest of the others (+inf if none)."""
+        have = self._levels.get(h)
+        done = 0 if have is None else len(have)
+        if done < len(self._gaps):
+            rows = []
+            for g in self._gaps[done:]:
+                halves = np.ceil(self.window_m / np.maximum(g, 1e-3))   # non-increasing along the sorted gaps
+                c = int(np.searchsorted(-halves, -h, side="right"))
+                rows.append((c, g[c - 1] if c else -np.inf, g[c] if c < len(g) else np.inf))
+            new = np.array(rows, dtype=float).reshape(-1, 3)
+            have = new if have is None else np.concatenate([have, new])
+            self._levels[h] = have
+        return have
 
     def reassigned(self, rows: Sequence[int], paths: Sequence[ReferencePath]) -> ProgressTracker:
         """The tracker with `rows` on `paths` (projections as a fresh `ProgressTracker` of the new

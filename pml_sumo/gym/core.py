@@ -51,14 +51,16 @@ class GymFleet(EgoFleet):
         if len(rows) == 1:
             self.restart(int(rows[0]), tasks[0])
             return
-        for row, task in zip(rows, tasks):
+        tracks = list(self.tracks)
+        for row, task in zip(rows.tolist(), tasks):
             if self.active[row]:
                 raise ConfigError(f"row {row} (ego {self.ids[row]!r}) is still driving; only a finished row restarts")
             self.tasks[row] = task
             self.ids[row] = task.ego_id
             self.end_xy_m[row] = task.path.end_xy_m
             self.tally.clear(row)
-        self.tracks = tuple(_track_info(t) for t in self.tasks)
+            tracks[row] = _track_info(task)
+        self.tracks = tuple(tracks)
         self.batch.respawn(rows, [t.path for t in tasks], np.zeros((len(rows), 4)), np.zeros(len(rows)))
         self.lengths_m = self.batch.tracker.lengths_m
         self.tally.start_step[rows] = self.step_index

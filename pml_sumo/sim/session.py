@@ -441,12 +441,14 @@ class SumoSession:
     def remove_ego(self, ego_id: str) -> None:
         """Take an ego out of the simulation (no-op if SUMO already dropped it)."""
         ls = self._require_open()
-        if ego_id in self._egos:
+        if ego_id in self._egos:   # on the road or waiting to depart (a dropped one is forgotten at read-back)
             self._egos.discard(ego_id)
-            if ego_id in self._unseen or ego_id in ls.vehicle.getIDList():   # on the road, or waiting to depart
-                self._unseen.discard(ego_id)
+            self._unseen.discard(ego_id)
+            try:
                 ls.vehicle.unsubscribe(ego_id)
                 ls.vehicle.remove(ego_id)
+            except ls.TraCIException:
+                pass  # SUMO let it go since the last read-back
 
     @property
     def ego_ids(self) -> tuple[str, ...]:

@@ -172,3 +172,17 @@ def test_tracker_keeps_packed_paths_and_starts_again_past_its_budget(monkeypatch
         np.testing.assert_array_equal(tracker._offsets, fresh._offsets)   # the same search window
         np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
     assert restarts > 0   # the packing started again at least once
+
+
+def test_window_follows_the_median_vertex_gap_of_the_rows_paths():
+    rng = np.random.default_rng(9)
+    pool = [ReferencePath.from_polyline(_figure_eight(10.0 + k), max_spacing_m=s)
+            for k, s in enumerate((0.5, 0.499, 0.45, 0.3, 0.5, 0.61, 0.2, 0.5))]
+    for _ in range(60):
+        rows = [pool[int(i)] for i in rng.integers(len(pool), size=int(rng.integers(1, 6)))]
+        window = float(rng.choice([6.0, 3.0, 1.4]))
+        tracker = ProgressTracker(rows, window_m=window)
+        distinct = {id(p): p for p in rows}.values()
+        median = float(np.median(np.concatenate([np.diff(p.s_m) for p in distinct])))
+        half = int(np.ceil(window / max(median, 1e-3)))
+        np.testing.assert_array_equal(tracker._offsets, np.arange(-half, half + 1))
