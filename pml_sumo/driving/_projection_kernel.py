@@ -40,3 +40,16 @@ def project_window(x, y, centre, first, last, half, ax, ay, abx, aby, inv_len2, 
         s_out[b] = s[best_k] + best_t * seg_len[best_k]
         offset[b] = d if best_cross >= 0.0 else -d
     return dev, s_out, offset
+
+
+@numba.njit(cache=True, nogil=True)
+def project_near_hint(xy, hint, row_block, block_gap, s_global, first, last, half, ax, ay, abx, aby, inv_len2, s,
+                      seg_len):  # pragma: no cover
+    """`project_window` around the segment holding each point's hint arc length (found as
+    `ProgressTracker._segment_at` finds it), for points `xy (B, 2)`."""
+    n = xy.shape[0]
+    centre = np.empty(n, np.int64)
+    for b in range(n):
+        k = np.searchsorted(s_global, hint[b] + row_block[b] * block_gap, side="right") - 1
+        centre[b] = min(max(k, first[b]), last[b])
+    return project_window(xy[:, 0], xy[:, 1], centre, first, last, half, ax, ay, abx, aby, inv_len2, s, seg_len)

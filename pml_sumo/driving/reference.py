@@ -14,7 +14,7 @@ from typing import Sequence
 
 import numpy as np
 
-from pml_sumo.driving._projection_kernel import project_window
+from pml_sumo.driving._projection_kernel import project_near_hint
 from pml_sumo.errors import ConfigError
 from pml_sumo.utils.geometry import cumulative_length_m, dedupe_polyline, resample_polyline
 
@@ -195,10 +195,11 @@ class ProgressTracker:
         rows = np.array([self._block[id(p)] for p in paths], dtype=np.intp)
         start, sizes = self._block_first, self._block_sizes
         self._row_block = rows  # (B,)
+        self._all_rows = np.arange(len(paths))  # (B,) (do not modify)
         self._row_first = start[rows]  # (B,) first vertex of the row's block
         self._row_last_seg = start[rows] + sizes[rows] - 2  # (B,) last real segment
         self._length = np.array([p.length_m for p in paths])  # (B,)
-        half = self._window_half(np.unique(rows))
+        half = self._window_half(np.flatnonzero(np.bincount(rows, minlength=len(self._distinct))))   # distinct blocks
         self._offsets = np.arange(-half, half + 1, dtype=np.intp)  # (W,)
 
     def _half(self, spacing: float) -> int:
@@ -269,7 +270,7 @@ class ProgressTracker:
         return self._length
 
     def _rows(self, rows: np.ndarray | None) -> np.ndarray:
-        return np.arange(len(self.paths)) if rows is None else np.asarray(rows, dtype=np.intp)
+        return self._all_rows if rows is None else np.asarray(rows, dtype=np.intp)
 
     def _segment_at(self, s_m: np.ndarray, rows: np.ndarray) -> np.ndarray:
         """Flat index of the segment containing arc length `s_m` on each row's path (clamped)."""
@@ -287,12 +288,13 @@ class ProgressTracker:
         rows = self._rows(rows)
         if xy_m.shape != (len(rows), 2):
             raise ConfigError(f"xy_m must have shape ({len(rows)}, 2), got {xy_m.shape}")
-        centre = self._segment_at(hint_s_m, rows)
-
-        dev, s_m, offset = project_window(
-            np.ascontiguousarray(xy_m[:, 0]), np.ascontiguousarray(xy_m[:, 1]), centre,
-            self._row_first[rows], self._row_last_seg[rows], len(self._offsets) // 2, self._ax, self._ay,
-            self._abx, self._aby, self._inv_len2, self._s, self._seg_len)
+        every = len(rows) == len(self.paths) and (rows is self._all_rows or np.array_equal(rows, self._all_rows))
+        block, first, last = ((self._row_block, self._row_first, self._row_last_seg) if every else
+                              (self._row_block[rows], self._row_first[rows], self._row_last_seg[rows]))
+        dev, s_m, offset = project_near_hint(
+            xy_m, np.ascontiguousarray(hint_s_m, dtype=float).reshape(-1), block, self._block_gap, self._s_global,
+            first, last, len(self._offsets) // 2, self._ax, self._ay, self._abx, self._aby, self._inv_len2, self._s,
+            self._seg_len)
         return Projection(deviation_m=dev, s_m=s_m, offset_m=offset)
 
     def project_numpy(self, xy_m: np.ndarray, hint_s_m: np.ndarray,

@@ -19,16 +19,17 @@ def step_reward(progress_m: np.ndarray, deviation_m: np.ndarray, steering_change
     |a_t - a_{t-1}|; outcome: `(B,)` object array of `Outcome` (ONGOING while driving).
     """
     progress = np.asarray(progress_m, dtype=float)
-    if not np.isfinite(progress).all():   # (nan_to_num only where needed: it is slow on small arrays)
-        progress = np.nan_to_num(progress)
     dev = np.asarray(deviation_m, dtype=float)
-    if not np.isfinite(dev).all():
+    if not np.isfinite(progress + dev).all():   # nan_to_num only where needed: it is slow on small arrays
+        progress = np.nan_to_num(progress)
         dev = np.nan_to_num(dev, nan=max_deviation_m)
     ratio = np.minimum(dev / max_deviation_m, 1.0)
     r = (config.progress_weight * progress / (speed_m_s * dt_s)
          - config.centring_weight * ratio ** 2
          - config.steering_change_weight * np.abs(np.asarray(steering_change, dtype=float)))
-    out = np.asarray(outcome, dtype=object)
-    success = np.fromiter((o == Outcome.SUCCESS for o in out.ravel()), bool, out.size).reshape(out.shape)
-    failed = np.fromiter((o in FAILURES for o in out.ravel()), bool, out.size).reshape(out.shape)
+    out = np.asarray(outcome, dtype=object).ravel()
+    if not any(out):   # every row ongoing (ONGOING is ""): the terms below add + 0.0 - 0.0
+        return r + 0.0
+    success = np.fromiter((o == Outcome.SUCCESS for o in out), bool, out.size).reshape(np.shape(outcome))
+    failed = np.fromiter((o in FAILURES for o in out), bool, out.size).reshape(np.shape(outcome))
     return r + config.success_reward * success - config.failure_penalty * failed

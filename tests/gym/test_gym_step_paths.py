@@ -58,3 +58,27 @@ def test_every_row_path_equals_the_row_subset_path_and_a_single_ego():
                 np.testing.assert_array_equal(x, y)
         for x, y in zip(a[0], s[0]):
             np.testing.assert_array_equal(x, y)
+
+
+def test_step_reward_is_its_formula_with_and_without_outcomes():
+    from pml_sumo.driving.outcomes import Outcome, outcome_array
+    from pml_sumo.gym.config import RewardConfig
+    from pml_sumo.gym.reward import step_reward
+
+    rng = np.random.default_rng(4)
+    cfg = RewardConfig(steering_change_weight=0.3)
+    n = 64
+    progress = rng.uniform(-0.2, 1.0, n)
+    dev = rng.uniform(0.0, 3.0, n)
+    change = rng.uniform(0.0, 2.0, n)
+    progress[:3], dev[3:6] = np.nan, np.nan
+    progress[6], dev[6] = 0.0, 0.0   # a zero reward term
+    for outcomes in ([Outcome.ONGOING] * n, [Outcome.SUCCESS, Outcome.OFF_TRACK, Outcome.TIMEOUT, Outcome.DROPPED] * 16):
+        out = outcome_array((n,))
+        out[:] = outcomes
+        got = step_reward(progress, dev, change, out, speed_m_s=8.0, dt_s=0.1, max_deviation_m=2.0, config=cfg)
+        p, d = np.nan_to_num(progress), np.nan_to_num(dev, nan=2.0)
+        success = np.array([o is Outcome.SUCCESS for o in outcomes])
+        failed = np.array([o in (Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPPED) for o in outcomes])
+        want = (p / 0.8 - np.minimum(d / 2.0, 1.0) ** 2 - 0.3 * change) + 10.0 * success - 10.0 * failed
+        np.testing.assert_array_equal(got, want)
