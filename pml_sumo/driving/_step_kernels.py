@@ -59,3 +59,32 @@ def outcome_codes(dist_to_end_m, progress_m, length_m, deviation_m, collided, dr
             code = 5   # collision
         out[b] = code
     return out
+
+
+@numba.njit(cache=True, nogil=True)
+def judge_rows(rows, centre, progress_m, deviation_m, end_xy, length_m, collided, dropped, start_step, step_index,
+               dt_s, deviation_sum_m, deviation_max_m, steps_done, goal_radius_m, max_deviation_m, budget_speed_m_s,
+               budget_margin_s):  # pragma: no cover
+    """The stepper's per-step bookkeeping and `outcome_codes` of `rows` `(K,)` (fleet row indices;
+    centre, progress and deviation per sensed row): adds to the rows' deviation sum, maximum
+    (as numpy.maximum) and step count; returns the codes `(K,)` and elapsed times `(K,)`."""
+    n = rows.shape[0]
+    ends = np.empty(n)
+    lengths = np.empty(n)
+    flags = np.empty((n, 2), np.bool_)
+    elapsed = np.empty(n)
+    for k in range(n):
+        i = rows[k]
+        d = deviation_m[k]
+        deviation_sum_m[i] += d
+        cur = deviation_max_m[i]
+        deviation_max_m[i] = cur if (cur > d or cur != cur) else d   # numpy.maximum(cur, d): NaN, else d on ties
+        steps_done[i] += 1
+        elapsed[k] = (step_index - start_step[i]) * dt_s
+        ends[k] = math.hypot(centre[k, 0] - end_xy[i, 0], centre[k, 1] - end_xy[i, 1])
+        lengths[k] = length_m[i]
+        flags[k, 0] = collided[i]
+        flags[k, 1] = dropped[i]
+    codes = outcome_codes(ends, progress_m, lengths, deviation_m, flags[:, 0], flags[:, 1], elapsed, goal_radius_m,
+                          max_deviation_m, budget_speed_m_s, budget_margin_s)
+    return codes, elapsed

@@ -367,21 +367,15 @@ class EgoFleet:
             self._sensed = (rows, np.zeros((0, 2)), None, np.zeros(0, dtype=bool))
             return rows
         t, b = self.tally, self.batch
-        every = len(rows) == b.n_egos
-        sel = slice(None) if every else rows   # every row: views instead of copies (the same values)
+        every = len(rows) == b.n_egos   # every row: no row selections (the same values)
         centre = b.reference_xy_m(None if every else rows)
         proj = b.project(None if every else rows, centre)
         dev = proj.deviation_m
-        t.deviation_sum_m[sel] += dev
-        t.deviation_max_m[sel] = np.maximum(t.deviation_max_m[sel], dev)
-        t.steps_done[sel] += 1
-        elapsed = (self.step_index - t.start_step[sel]) * b.dt_s
-        end = self.end_xy_m[sel]
-        r = self.rules   # outcome_codes' rules, as one kernel over the rows
-        codes = _step_kernels().outcome_codes(
-            np.hypot(centre[:, 0] - end[:, 0], centre[:, 1] - end[:, 1]), proj.s_m, self.lengths_m[sel], dev,
-            t.collided[sel], t.dropped[sel], elapsed, float(r.goal_radius_m), float(r.max_deviation_m),
-            float(r.budget_speed_m_s), float(r.budget_margin_s))
+        r = self.rules   # tally sums and outcome_codes' rules, as one kernel over the rows
+        codes, elapsed = _step_kernels().judge_rows(
+            rows, centre, proj.s_m, dev, self.end_xy_m, self.lengths_m, t.collided, t.dropped, t.start_step,
+            self.step_index, b.dt_s, t.deviation_sum_m, t.deviation_max_m, t.steps_done, float(r.goal_radius_m),
+            float(r.max_deviation_m), float(r.budget_speed_m_s), float(r.budget_margin_s))
         ending = codes != 0
         capped = self.max_steps is not None and self.step_index >= self.max_steps
         if capped:

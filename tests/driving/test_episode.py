@@ -282,3 +282,34 @@ def test_stepper_outcome_kernel_matches_the_rules():
     got = kernel(*kw.values(), RULES.goal_radius_m, RULES.max_deviation_m, RULES.budget_speed_m_s, RULES.budget_margin_s)
     assert len(set(want.tolist())) == 6   # every outcome occurs
     np.testing.assert_array_equal(got, want)
+
+
+def test_stepper_judge_kernel_is_the_array_bookkeeping():
+    from pml_sumo.driving._step_kernels import judge_rows
+    from pml_sumo.driving.outcomes import outcome_codes
+
+    rng = np.random.default_rng(8)
+    n = 300
+    rows = np.sort(rng.choice(n, 200, replace=False))
+    centre, end = rng.uniform(0, 20, (len(rows), 2)), rng.uniform(0, 20, (n, 2))
+    s, dev = rng.uniform(140, 150, len(rows)), rng.uniform(0, 3, len(rows))
+    dev[:5] = [np.nan, 0.0, -0.0, 2.0, 5.0]
+    length, start = rng.choice([150.0, 300.0], n), rng.integers(0, 900, n)
+    collided, dropped = rng.random(n) < 0.1, rng.random(n) < 0.1
+    dsum, dmax, done = rng.uniform(0, 9, n), rng.uniform(0, 3, n), rng.integers(0, 50, n)
+    dmax[rows[:3]] = [np.nan, -0.0, 0.0]
+    want_sum, want_max, want_done = dsum.copy(), dmax.copy(), done.copy()
+    want_sum[rows] += dev
+    want_max[rows] = np.maximum(want_max[rows], dev)
+    want_done[rows] += 1
+    elapsed = (1000 - start[rows]) * 0.1
+    want = outcome_codes(dist_to_end_m=np.hypot(*(centre - end[rows]).T), progress_m=s, length_m=length[rows],
+                         deviation_m=dev, collided=collided[rows], dropped=dropped[rows], elapsed_s=elapsed, rules=RULES)
+    codes, got_elapsed = judge_rows(rows, centre, s, dev, end, length, collided, dropped, start, 1000, 0.1, dsum, dmax,
+                                    done, RULES.goal_radius_m, RULES.max_deviation_m, RULES.budget_speed_m_s,
+                                    RULES.budget_margin_s)
+    np.testing.assert_array_equal(codes, want)
+    np.testing.assert_array_equal(got_elapsed, elapsed)
+    for got, ref in ((dsum, want_sum), (dmax, want_max), (done, want_done)):
+        np.testing.assert_array_equal(got, ref)
+    assert np.signbit(dmax[rows[1]]) == np.signbit(want_max[rows[1]])   # numpy.maximum's choice between zeros
