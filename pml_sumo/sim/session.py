@@ -383,8 +383,7 @@ class SumoSession:
         angle = yaw_to_sumo_angle_deg(yaw)
         ok = np.ones(len(ego_ids), dtype=bool)
         move, thr = ls.vehicle.moveToXY, self.config.match_threshold_m
-        for i, (ego, x, y, a) in enumerate(zip(ego_ids, front[:, 0].tolist(),
-                                                front[:, 1].tolist(), angle.tolist())):
+        for i, (ego, (x, y), a) in enumerate(zip(ego_ids, front.tolist(), angle.tolist())):
             try:
                 move(ego, "", -1, x, y, a, 2, thr)
             except ls.TraCIException:
@@ -405,9 +404,8 @@ class SumoSession:
         # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
         present = np.fromiter((r is not None and r[angle_key] > invalid for r in rows), bool, n)
         if n and present.all():
-            xyz = np.array([r[pos_key] for r in rows], dtype=float)
-            angle = np.array([r[angle_key] for r in rows], dtype=float)
-            lat = np.array([r[lat_key] for r in rows], dtype=float)
+            values = np.array([(*r[pos_key], r[angle_key], r[lat_key]) for r in rows], dtype=float)   # (B, 5)
+            xyz, angle, lat = values[:, :3], values[:, 3], values[:, 4].copy()
             lanes = [r[lane_key] for r in rows]
         else:
             xyz = np.full((n, 3), np.nan)
