@@ -10,13 +10,16 @@ all of them alike; the best round is printed, as wall time and as this process's
 fairer figure when other jobs share the cores). A vector env step counts `num_envs` environment
 steps. highway-env is skipped if not installed; it renders offscreen with SDL's `dummy` video
 driver (set here unless SDL_VIDEODRIVER is set already: without it pygame looks for a display,
-and highway-env runs about 6x slower on a machine that has none).
+and highway-env runs about 6x slower on a machine that has none). `--profile N` then profiles one
+more round of each pml_sumo environment (cProfile) and prints its N functions of most own time.
 """
 from __future__ import annotations
 
 import argparse
+import cProfile
 import os
 import platform
+import pstats
 import time
 from typing import Any, Callable
 
@@ -78,6 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--town", default="village")
     ap.add_argument("--track", default=None, help="one track of the town (default: all)")
     ap.add_argument("--policy", choices=["random", "zero"], default="random", help="steering of every step")
+    ap.add_argument("--profile", type=int, default=0, metavar="N",
+                    help="profile one more round of each pml_sumo env and print its N top functions (own time)")
     args = ap.parse_args(argv)
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores; steering {args.policy}; "
           f"SDL_VIDEODRIVER={os.environ.get('SDL_VIDEODRIVER', 'dummy (set for highway-env)')}")
@@ -98,11 +103,17 @@ def main(argv: list[str] | None = None) -> int:
     else:
         print("highway-env is not installed: benchmarking pml_sumo alone")
     best: dict[str, tuple[float, float]] = {k: (0.0, 0.0) for k in runs}
+    profiles: dict[str, pstats.Stats] = {}
     try:
         for r in range(args.rounds):
             for name, run in runs.items():
                 wall, cpu = run(r)
                 best[name] = (max(best[name][0], wall), max(best[name][1], cpu))
+        for name, run in runs.items():
+            if args.profile > 0 and name.startswith("pml_sumo"):
+                prof = cProfile.Profile()
+                prof.runcall(run, args.rounds)
+                profiles[name] = pstats.Stats(prof)
     finally:
         single.close()
         vector.close()
@@ -113,6 +124,9 @@ def main(argv: list[str] | None = None) -> int:
     for name, (wall, cpu) in best.items():
         rel = f"  {cpu / ref[1]:.1f}x" if ref else ""
         print(f"{name:<58} {wall:>15,.0f} {cpu:>14,.0f}{rel}")
+    for name, stats in profiles.items():
+        print(f"\n-- {name}: cProfile of one round (it slows Python code, not C), {args.profile} functions of most own time")
+        stats.sort_stats("tottime").print_stats(args.profile)
     return 0
 
 
