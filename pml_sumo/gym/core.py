@@ -5,7 +5,9 @@ Both environments step egos through `pml_sumo.driving.stepper.EgoFleet` (the sam
 (projection, outcome rules), `observation` (masks), `restart` (a new episode in a finished row).
 This module adds what a learner needs on top: episodes drawn from a generator, the reward, the
 per-row step output and perturbations (steering and mask noise). SUMO runs with
-`--insertion-checks none`, so an ego starts even where another one drives.
+`--insertion-checks none`, so an ego starts even where another one drives; a new episode's ego
+gets no SUMO step of its own (`GymFleet.INSERT_AT_ONCE`): SUMO inserts it at the next step, where
+its first `moveToXY` places it, so the other egos and the traffic are not stepped for a restart.
 
 Egos of one session never collide with each other (`SessionConfig(ego_collisions=False)`), so rows
 are independent episodes; SUMO background traffic (single environment only) does collide.
