@@ -59,7 +59,7 @@ class BicycleConfig:
 
     def steering_to_angle_rad(self, steering: np.ndarray) -> np.ndarray:
         """Road-wheel angle (counter-clockwise positive) for commands in [-1, 1] (saturated)."""
-        return -np.clip(steering, -1.0, 1.0) * self.max_steer_rad
+        return -np.minimum(np.maximum(steering, -1.0), 1.0) * self.max_steer_rad   # np.clip, faster
 
     def angle_to_steering(self, angle_rad: np.ndarray) -> np.ndarray:
         """Inverse of `steering_to_angle_rad`, saturated to [-1, 1]."""
@@ -85,8 +85,9 @@ class ActuatorState:
             raise ConfigError(f"batch size must be >= 0, got {n}")
         a = np.broadcast_to(np.asarray(steering, dtype=float), (n,)).copy()
         d = config.delay_steps(dt_s)
-        return cls(angle_rad=config.steering_to_angle_rad(a),
-                   pending=np.repeat(np.clip(a, -1.0, 1.0)[:, None], d, axis=1))
+        pending = np.empty((n, d))
+        pending[:] = np.minimum(np.maximum(a, -1.0), 1.0)[:, None]   # np.clip, repeated along the delay line
+        return cls(angle_rad=config.steering_to_angle_rad(a), pending=pending)
 
     def select(self, rows: np.ndarray) -> ActuatorState:
         """The memory of a subset of the batch (`rows`: indices or boolean mask)."""
@@ -119,7 +120,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
         np.full(n, float(steering))
     if steering.shape != (n,):
         raise ConfigError(f"steering must have shape ({n},), got {steering.shape}")
-    if not np.all(np.isfinite(steering)):
+    if not np.isfinite(steering).all():
         raise ConfigError(f"steering must be finite, got {steering[~np.isfinite(steering)][:5]}")
     if memory is None:
         memory = ActuatorState.initial(n, config, dt_s)
@@ -129,7 +130,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
             f"memory holds angle {memory.angle_rad.shape} and pending {memory.pending.shape}; "
             f"expected ({n},) and ({n}, {d}) for this batch and delay")
 
-    command = np.clip(steering, -1.0, 1.0)
+    command = np.minimum(np.maximum(steering, -1.0), 1.0)   # np.clip's values, with less overhead
     if d:
         line = np.concatenate([memory.pending, command[:, None]], axis=1)  # (B, D + 1)
         applied, pending = line[:, 0], line[:, 1:]
@@ -148,7 +149,16 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
 
 def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                dt_s: float) -> np.ndarray:
-    """Exact rear-axle motion with the wheel angle held over `dt_s`."""
+    """Exact rear-axle motion with the wheel angle held over `dt_s` (`_step_kernels.integrate`)."""
+    from pml_sumo.driving._step_kernels import integrate
+
+    return integrate(np.ascontiguousarray(state, dtype=float),
+                     np.ascontiguousarray(np.tan(angle_rad), dtype=float).reshape(-1), float(wheelbase_m), float(dt_s))
+
+
+def _integrate_numpy(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
+                     dt_s: float) -> np.ndarray:
+    """`_integrate` as numpy array operations (the reference the kernel is tested against)."""
     x, y, yaw, v = state[:, X], state[:, Y], state[:, YAW], state[:, SPEED]
     curvature = np.tan(angle_rad) / wheelbase_m  # (B,) 1/m, counter-clockwise positive
     dist = v * dt_s

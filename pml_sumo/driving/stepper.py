@@ -24,12 +24,28 @@ from pml_sumo.driving.dynamics import YAW, ActuatorState, BicycleConfig, make_st
 from pml_sumo.driving.dynamics import step as bicycle_step
 from pml_sumo.driving.interface import Observation, TrackInfo
 from pml_sumo.driving.motion import DynamicsConfig
-from pml_sumo.driving.outcomes import EgoTask, EpisodeResult, Outcome, OutcomeRules, judge_outcomes, outcome_array, outcome_reason
+from pml_sumo.driving.outcomes import (
+    OUTCOME_BY_CODE,
+    EgoTask,
+    EpisodeResult,
+    Outcome,
+    OutcomeRules,
+    outcome_array,
+    outcome_reason,
+)
 from pml_sumo.driving.reference import ProgressTracker, Projection, ReferencePath
 from pml_sumo.errors import ConfigError
 from pml_sumo.sim.pose import VehicleBody, centre_to_rear_axle, rear_axle_to_centre
 from pml_sumo.sim.records import StepRecorder
 from pml_sumo.sim.session import EgoStart, SumoSession
+
+
+def _step_kernels():
+    """The numba kernels of the step (compiled on first use, cached on disk)."""
+    from pml_sumo.driving import _step_kernels as kernels
+
+    return kernels
+
 
 MaskRenderer = Callable[[np.ndarray], np.ndarray]
 """`render(states (K, 4) rear-axle bicycle states) -> (K, H, W)` uint8 ego-view road masks
@@ -44,13 +60,15 @@ class EgoBatch:
     rear axle (data collection). actuator: keep actuator memory (rate limit, delay) across steps;
     without it every step starts from straight wheels at rest, as exploration pairs assume.
     dynamics: what moves the egos (`pml_sumo.driving.motion`; default the kinematic bicycle); the
-    single-track model keeps its own state `model_states (B, 7)` beside the poses.
+    single-track model keeps its own state `model_states (B, 7)` beside the poses. tracker: a previous
+    batch's `ProgressTracker` (as many rows, same window) to re-point at `paths` instead of a new one.
     """
 
     def __init__(self, paths: Sequence[ReferencePath], states: np.ndarray,
                  progress_m: np.ndarray | None = None, *, bicycle: BicycleConfig, dt_s: float,
                  window_m: float | None = None, body: VehicleBody | None = None,
-                 actuator: bool = False, dynamics: DynamicsConfig | None = None) -> None:
+                 actuator: bool = False, dynamics: DynamicsConfig | None = None,
+                 tracker: ProgressTracker | None = None) -> None:
         self.paths = list(paths)
         self.states = np.array(states, dtype=float)  # (B, 4)
         if self.states.shape != (len(self.paths), 4):
@@ -64,13 +82,18 @@ class EgoBatch:
         self.memory = ActuatorState.initial(len(self.paths), bicycle, dt_s) if actuator else None
         self.dynamics = dynamics or DynamicsConfig()
         self.model_states = self.dynamics.initial(self.states)
-        self.tracker = self._new_tracker()
+        self.tracker = self._new_tracker(tracker)
 
     @property
     def n_egos(self) -> int:
         return len(self.paths)
 
-    def _new_tracker(self) -> ProgressTracker:
+    def _new_tracker(self, old: ProgressTracker | None = None) -> ProgressTracker:
+        """A tracker of the paths; `old` (a previous batch's, same rows and window) re-pointed if given,
+        so that the paths it has packed already cost nothing."""
+        if old is not None and len(old.paths) == len(self.paths) and \
+                old.window_m == (ProgressTracker.DEFAULT_WINDOW_M if self.window_m is None else self.window_m):
+            return old.reassigned(range(len(self.paths)), self.paths)
         if self.window_m is None:
             return ProgressTracker(self.paths)
         return ProgressTracker(self.paths, window_m=self.window_m)
@@ -82,13 +105,15 @@ class EgoBatch:
             return states[:, :2]
         return rear_axle_to_centre(states[:, :2], states[:, YAW], self.body)
 
-    def project(self, rows: np.ndarray | None = None) -> Projection:
-        """Project the rows' reference points near their progress; progress_m is updated."""
+    def project(self, rows: np.ndarray | None = None, xy_m: np.ndarray | None = None) -> Projection:
+        """Project the rows' reference points (`xy_m (K, 2)`, if the caller has them already) near
+        their progress; progress_m is updated."""
         if rows is None:
-            proj = self.tracker.project(self.reference_xy_m(), self.progress_m)
+            proj = self.tracker.project(self.reference_xy_m() if xy_m is None else xy_m, self.progress_m)
             self.progress_m = proj.s_m
         else:
-            proj = self.tracker.project(self.reference_xy_m(rows), self.progress_m[rows], rows=rows)
+            proj = self.tracker.project(self.reference_xy_m(rows) if xy_m is None else xy_m, self.progress_m[rows],
+                                        rows=rows)
             self.progress_m[rows] = proj.s_m
         return proj
 
@@ -238,13 +263,20 @@ class EgoFleet:
     (removed from SUMO); `observation()` is what the agents see; `advance(steering)` moves the
     rest (dynamics, `moveToXY`, one SUMO step, read back). `restart(row, task)` starts a new
     episode in a finished row. `results()` lists one `EpisodeResult` per row's last episode.
+    tracker: a previous fleet's `batch.tracker` to reuse (`EgoBatch`).
     """
+
+    #: Insert new egos with a SUMO step of their own and read them back at once. False: SUMO
+    #: inserts them at the next `advance` (no step of their own, so the other egos and the traffic
+    #: are not stepped for it); until then their SUMO read-back (z, lane) is NaN / "".
+    INSERT_AT_ONCE = True
 
     def __init__(self, session: SumoSession, tasks: Sequence[EgoTask], *,
                  bicycle: BicycleConfig | None = None, rules: OutcomeRules | None = None,
                  renderer: MaskRenderer | None = None, record: bool = False,
                  max_steps: int | None = None, clock: Callable[[], float] = time.perf_counter,
-                 dynamics: DynamicsConfig | None = None, draw_traffic: bool = False) -> None:
+                 dynamics: DynamicsConfig | None = None, draw_traffic: bool = False,
+                 tracker: ProgressTracker | None = None) -> None:
         if not tasks:
             raise ConfigError("an ego fleet needs at least one task")
         self.draw_traffic = draw_traffic   # draw SUMO's other vehicles into the masks
@@ -268,7 +300,7 @@ class EgoFleet:
         n = len(tasks)
         paths = [t.path for t in tasks]
         self.batch = EgoBatch(paths, np.zeros((n, 4)), bicycle=self.bicycle, dt_s=session.step_length_s,
-                              body=self.body, actuator=True, dynamics=dynamics)
+                              body=self.body, actuator=True, dynamics=dynamics, tracker=tracker)
         self.tracks = tuple(_track_info(t) for t in tasks)
         self.lengths_m = self.batch.tracker.lengths_m
         self.end_xy_m = np.stack([p.end_xy_m for p in paths])  # (B, 2)
@@ -290,9 +322,17 @@ class EgoFleet:
         self.batch.place(rows, make_state(rear0[:, 0], rear0[:, 1], yaw0, speed0))
         t_sumo = self.clock()
         self.session.add_egos([EgoStart(t.ego_id, t.route_edges, t.start_lane_id, float(c[0]), float(c[1]),
-                                        float(y), v) for t, c, y, v in zip(tasks, centre0, yaw0, speed0)])
+                                        float(y), v) for t, c, y, v in zip(tasks, centre0, yaw0, speed0)],
+                              insert_now=self.INSERT_AT_ONCE)
         self.timings.sumo_step_s += self.clock() - t_sumo
-        self._read_back(rows, at_start=True)
+        if self.INSERT_AT_ONCE:
+            self._read_back(rows, at_start=True)
+        else:
+            t = self.tally
+            t.z_m[rows] = np.nan
+            t.lane_offset_m[rows] = np.nan
+            for i in np.asarray(rows).tolist():
+                t.lane_ids[i] = ""
         self.tally.collided[rows] = False
         self.tally.dropped[rows] = False
 
@@ -322,36 +362,39 @@ class EgoFleet:
     def sense(self) -> np.ndarray:
         """Project the active egos, judge them and end the finished ones; returns the rows that
         ended at this step. The deviations of the rows still driving feed `observation()`."""
-        rows = np.flatnonzero(self.active)
+        rows = self.active.nonzero()[0]
         if len(rows) == 0:
             self._sensed = (rows, np.zeros((0, 2)), None, np.zeros(0, dtype=bool))
             return rows
         t, b = self.tally, self.batch
-        centre = b.reference_xy_m(rows)
-        proj = b.project(rows)
-        t.deviation_sum_m[rows] += proj.deviation_m
-        t.deviation_max_m[rows] = np.maximum(t.deviation_max_m[rows], proj.deviation_m)
-        t.steps_done[rows] += 1
-        elapsed = self.elapsed_s[rows]
-        judged = judge_outcomes(
-            dist_to_end_m=np.hypot(*(centre - self.end_xy_m[rows]).T), progress_m=proj.s_m,
-            length_m=self.lengths_m[rows], deviation_m=proj.deviation_m, collided=t.collided[rows],
-            dropped=t.dropped[rows], elapsed_s=elapsed, rules=self.rules)
-        ending = np.fromiter((o is not Outcome.ONGOING for o in judged), bool, len(judged))
+        every = len(rows) == b.n_egos   # every row: no row selections (the same values)
+        centre = b.reference_xy_m(None if every else rows)
+        proj = b.project(None if every else rows, centre)
+        dev = proj.deviation_m
+        r = self.rules   # tally sums and outcome_codes' rules, as one kernel over the rows
+        codes, elapsed = _step_kernels().judge_rows(
+            rows, centre, proj.s_m, dev, self.end_xy_m, self.lengths_m, t.collided, t.dropped, t.start_step,
+            self.step_index, b.dt_s, t.deviation_sum_m, t.deviation_max_m, t.steps_done, float(r.goal_radius_m),
+            float(r.max_deviation_m), float(r.budget_speed_m_s), float(r.budget_margin_s))
+        ending = codes != 0
         capped = self.max_steps is not None and self.step_index >= self.max_steps
         if capped:
-            judged[~ending] = Outcome.TIMEOUT
+            codes[~ending] = OUTCOME_BY_CODE.index(Outcome.TIMEOUT)
             ending[:] = True  # (K,)
-        self._deviation_m = np.full(b.n_egos, np.nan)
-        self._deviation_m[rows] = proj.deviation_m
+        if every:
+            self._deviation_m = dev.copy()
+        else:
+            self._deviation_m = np.full(b.n_egos, np.nan)
+            self._deviation_m[rows] = dev
         self._sensed = (rows, centre, proj, ending)
-        for k in np.flatnonzero(ending):
+        for k in np.flatnonzero(ending).tolist():
             i = rows[k]
-            t.outcome[i] = judged[k]
+            judged = OUTCOME_BY_CODE[codes[k]]
+            t.outcome[i] = judged
             t.reason[i] = (f"step cap max_steps={self.max_steps} reached at t={elapsed[k]:.1f} s"
-                           if capped and judged[k] is Outcome.TIMEOUT
+                           if capped and judged is Outcome.TIMEOUT
                            and elapsed[k] <= self.rules.time_budget_s(self.lengths_m[i])
-                           else outcome_reason(judged[k], proj.deviation_m[k], float(elapsed[k]),
+                           else outcome_reason(judged, dev[k], float(elapsed[k]),
                                                self.lengths_m[i], self.rules))
             t.end_step[i] = self.step_index
         return rows[ending]
@@ -369,16 +412,31 @@ class EgoFleet:
         obs = self.batch.observation(float(self.step_index * self.batch.dt_s), self._deviation_m.copy(),
                                      self.tracks, z_m=self.tally.z_m.copy(), active=active, snapshot=True)
         if masks:
-            if self.renderer is None:
-                raise ConfigError("masks were asked for but the fleet has no renderer")
-            t_r = self.clock()
-            rendered = self.batch.render(self.renderer, rows,
-                                         self.session.traffic_boxes() if self.draw_traffic else None)
+            rendered = self.masks_of(rows)
             full = np.zeros((self.batch.n_egos,) + rendered.shape[1:], dtype=np.uint8)
             full[rows] = rendered
             obs = replace(obs, masks=full)
-            self.timings.render_s += self.clock() - t_r
         return obs
+
+    @property
+    def sensed(self) -> tuple[np.ndarray, np.ndarray]:
+        """The rows sensed at this step `(K,)` and which of them ended `(K,)` bool (`sense()`)."""
+        rows, _, _, ending = self._sensed
+        return rows, ending
+
+    @property
+    def deviation_m(self) -> np.ndarray:
+        """Deviation of the rows sensed at this step `(B,)` (NaN for the others); do not modify."""
+        return self._deviation_m
+
+    def masks_of(self, rows: np.ndarray) -> np.ndarray:
+        """Ego-view masks `(K, H, W)` uint8 of `rows` now (with SUMO's traffic if the fleet draws it)."""
+        if self.renderer is None:
+            raise ConfigError("masks were asked for but the fleet has no renderer")
+        t_r = self.clock()
+        rendered = self.batch.render(self.renderer, rows, self.session.traffic_boxes() if self.draw_traffic else None)
+        self.timings.render_s += self.clock() - t_r
+        return rendered
 
     def record(self, steering: np.ndarray | None) -> None:
         """Append this step's rows (those sensed) to the records; steering `(B,)` or None."""
@@ -404,7 +462,7 @@ class EgoFleet:
 
     def advance(self, steering: np.ndarray) -> None:
         """Move the egos still driving with steering `(B,)`: dynamics, moveToXY, SUMO step, read back."""
-        cont = np.flatnonzero(self.active)
+        cont = self.active.nonzero()[0]
         if len(cont) == 0:
             return
         b = self.batch
@@ -412,27 +470,35 @@ class EgoFleet:
         speeds = None
         if profiled or not b.dynamics.is_kinematic:
             speeds = np.array([self.tasks[i].speed_at(b.progress_m[i]) for i in cont])
-        b.advance(np.asarray(steering)[cont], cont, speeds)
-        cont_ids = [self.ids[i] for i in cont]
+        if len(cont) == b.n_egos:   # every row drives: no row selection (the same values)
+            b.advance(np.asarray(steering, dtype=float).reshape(-1), None, speeds)
+            cont_ids = self.ids
+        else:
+            b.advance(np.asarray(steering)[cont], cont, speeds)
+            cont_ids = [self.ids[i] for i in cont]
         t_o = self.clock()
         moved = self.session.move_egos(cont_ids, b.states[cont, :2], b.states[cont, YAW])
         t_s = self.clock()
         self.timings.override_s += t_s - t_o
         self.session.step()
         self.timings.sumo_step_s += self.clock() - t_s
-        present = self._read_back(cont)
+        present = self._read_back(cont, ids=cont_ids)
         self.tally.dropped[cont] = ~present | ~moved
         self.timings.n_ego_steps += len(cont)
         self.timings.n_steps += 1
         self.step_index += 1
 
-    def _read_back(self, rows: np.ndarray, at_start: bool = False) -> np.ndarray:
+    def _read_back(self, rows: np.ndarray, at_start: bool = False, ids: list[str] | None = None) -> np.ndarray:
+        """SUMO's read-back of `rows` (ids: theirs, if the caller has them) into the tally; returns present."""
         t = self.tally
-        rb = self.session.read_egos([self.ids[i] for i in rows])
+        rb = self.session.read_egos([self.ids[i] for i in rows] if ids is None else ids)
         t.z_m[rows] = np.where(rb.present, rb.xyz_m[:, 2], np.nan) if at_start else rb.xyz_m[:, 2]
         t.lane_offset_m[rows] = rb.lane_offset_m
-        for k, i in enumerate(rows):
-            t.lane_ids[i] = rb.lane_ids[k]
+        if ids is self.ids:   # every row, in order
+            t.lane_ids[:] = rb.lane_ids
+        else:
+            for k, i in enumerate(np.asarray(rows).tolist()):
+                t.lane_ids[i] = rb.lane_ids[k]
         t.collided[rows] = rb.collided
         return rb.present
 

@@ -5,7 +5,9 @@ Both environments step egos through `pml_sumo.driving.stepper.EgoFleet` (the sam
 (projection, outcome rules), `observation` (masks), `restart` (a new episode in a finished row).
 This module adds what a learner needs on top: episodes drawn from a generator, the reward, the
 per-row step output and perturbations (steering and mask noise). SUMO runs with
-`--insertion-checks none`, so an ego starts even where another one drives.
+`--insertion-checks none`, so an ego starts even where another one drives; a new episode's ego
+gets no SUMO step of its own (`GymFleet.INSERT_AT_ONCE`): SUMO inserts it at the next step, where
+its first `moveToXY` places it, so the other egos and the traffic are not stepped for a restart.
 
 Egos of one session never collide with each other (`SessionConfig(ego_collisions=False)`), so rows
 are independent episodes; SUMO background traffic (single environment only) does collide.
@@ -39,23 +41,28 @@ _holder: LaneKeepingCore | None = None  # the core whose SUMO session is open in
 
 
 class GymFleet(EgoFleet):
-    """An `EgoFleet` that restarts several finished rows at once."""
+    """An `EgoFleet` that restarts several finished rows at once and inserts new egos without a SUMO
+    step of their own (SUMO inserts them at the next step, where their first move places them)."""
+
+    INSERT_AT_ONCE = False
 
     def restart_rows(self, rows: np.ndarray, tasks: list[Any]) -> None:
-        """`EgoFleet.restart` for many rows: one tracker rebuild and one SUMO insertion step
-        instead of one each (autoreset of a 64-ego batch ends several rows in most steps)."""
+        """`EgoFleet.restart` for many rows: one tracker update instead of one each (autoreset of a
+        64-ego batch ends several rows in most steps)."""
         rows = np.asarray(rows, dtype=np.intp)
         if len(rows) == 1:
             self.restart(int(rows[0]), tasks[0])
             return
-        for row, task in zip(rows, tasks):
+        tracks = list(self.tracks)
+        for row, task in zip(rows.tolist(), tasks):
             if self.active[row]:
                 raise ConfigError(f"row {row} (ego {self.ids[row]!r}) is still driving; only a finished row restarts")
             self.tasks[row] = task
             self.ids[row] = task.ego_id
             self.end_xy_m[row] = task.path.end_xy_m
             self.tally.clear(row)
-        self.tracks = tuple(_track_info(t) for t in self.tasks)
+            tracks[row] = _track_info(task)
+        self.tracks = tuple(tracks)
         self.batch.respawn(rows, [t.path for t in tasks], np.zeros((len(rows), 4)), np.zeros(len(rows)))
         self.lengths_m = self.batch.tracker.lengths_m
         self.tally.start_step[rows] = self.step_index
@@ -151,17 +158,25 @@ class LaneKeepingCore:
             for ego, active in zip(self.fleet.ids, self.fleet.active):
                 if active:
                     self.session.remove_ego(ego)
+        old = self.fleet
         self._open(town, episodes[0], rng)
+        # the previous fleet's tracker has this sampler's paths packed already
+        tracker = old.batch.tracker if old is not None else None
         self.fleet = GymFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
-                              rules=self.config.rules, renderer=self.view().render)
+                              rules=self.config.rules, renderer=self.view().render, tracker=tracker)
         self.episodes = list(episodes)
         self._episode_info = None
         self.fleet.sense()
-        obs = self.fleet.observation(masks=True)
-        self.deviation_m = np.nan_to_num(obs.deviation_m)
+        live, ending = self.fleet.sensed
+        live = live[~ending]
+        h, w = self.masks.shape[1:]
+        masks = np.zeros((self.n, h, w), dtype=np.uint8)
+        if len(live):
+            masks[live] = self.fleet.masks_of(live)
+        self.deviation_m = np.nan_to_num(self.fleet.deviation_m)
         self.step_progress_m[:] = 0.0
         self.last_steering[:] = 0.0
-        self.masks = self._perturbed(obs.masks, rng)
+        self.masks = self._perturbed(masks, rng)
         return self.masks
 
     def restart(self, rows: np.ndarray, rng: np.random.Generator) -> None:
@@ -196,39 +211,50 @@ class LaneKeepingCore:
         return np.stack([corrupt_mask(m, p, rng) for m in masks])
 
     # -- one step ---------------------------------------------------------------------------------
-    def step(self, steering: np.ndarray, rng: np.random.Generator) -> StepOutput:
-        """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left."""
+    def step(self, steering: np.ndarray, rng: np.random.Generator, *, checked: bool = False) -> StepOutput:
+        """Move every active row with `steering` `(B,)` in [-1, 1]; rows already finished are left.
+        checked: `steering` comes from `steering_from` already (not checked again)."""
         fleet = self._fleet()
-        steering = steering_from(steering, self.n)
+        if not checked:
+            steering = steering_from(steering, self.n)
         was_active = fleet.active.copy()
+        every = bool(was_active.all())
         p = self.config.perturbation
-        applied = steering.copy()
+        applied = steering
         if p.steer_noise_std > 0.0:
             applied = np.clip(applied + rng.normal(0.0, p.steer_noise_std, self.n), -1.0, 1.0)
         before_m = fleet.batch.progress_m.copy()
         fleet.advance(applied)
         ended = fleet.sense()
-        obs = fleet.observation(masks=True)
-        live = np.flatnonzero(obs.active)
-        if len(live):
-            self.masks[live] = self._perturbed(obs.masks[live], rng)
-        if len(ended):
-            self.masks[ended] = self._perturbed(self.view().render(fleet.batch.states[ended]), rng)
-        moved = np.flatnonzero(was_active)
+        moved, ending = fleet.sensed   # the rows that were driving (all sensed), and which of them ended
+        if len(moved):   # one render call for the rows driving on and those that ended
+            rendered = fleet.masks_of(moved)
+            if p.has_mask_noise:   # noise drawn for the rows driving on first, then for those that ended
+                self.masks[moved[~ending]] = self._perturbed(rendered[~ending], rng)
+                self.masks[ended] = self._perturbed(rendered[ending], rng)
+            else:
+                self.masks[moved] = rendered
         self.step_progress_m[:] = 0.0
         self.step_progress_m[moved] = fleet.batch.progress_m[moved] - before_m[moved]
-        self.deviation_m[moved] = obs.deviation_m[moved]
-        outcome = np.where(was_active, fleet.tally.outcome, Outcome.ONGOING)
-        change = np.where(was_active, np.abs(steering - self.last_steering), 0.0)
-        self.last_steering = np.where(was_active, steering, self.last_steering)
+        self.deviation_m[moved] = fleet.deviation_m[moved]
+        if every:
+            outcome = fleet.tally.outcome
+            change = np.abs(steering - self.last_steering)
+            self.last_steering = steering
+        else:
+            outcome = np.where(was_active, fleet.tally.outcome, Outcome.ONGOING)
+            change = np.where(was_active, np.abs(steering - self.last_steering), 0.0)
+            self.last_steering = np.where(was_active, steering, self.last_steering)
         reward = step_reward(self.step_progress_m, self.deviation_m, change, outcome,
                              speed_m_s=self.config.speed_m_s, dt_s=self.config.step_length_s,
                              max_deviation_m=self.config.rules.max_deviation_m, config=self.config.reward)
-        reward[~was_active] = 0.0
-        ended_mask = np.zeros(self.n, dtype=bool)
-        ended_mask[ended] = True
-        terminated = ended_mask & np.fromiter((o in TERMINAL for o in outcome), bool, self.n)
-        truncated = ended_mask & ~terminated
+        if not every:
+            reward[~was_active] = 0.0
+        terminated = np.zeros(self.n, dtype=bool)
+        truncated = np.zeros(self.n, dtype=bool)
+        for row in ended.tolist():
+            terminated[row] = outcome[row] in TERMINAL
+            truncated[row] = not terminated[row]
         fleet.finish_ended()
         return StepOutput(masks=self.masks, reward=reward, terminated=terminated, truncated=truncated,
                           ended=ended)

@@ -38,6 +38,7 @@ EGO_TYPE_ID = "pml_ego"
 BACKGROUND_TYPE_ID = "pml_background"
 COLLISION_ACTIONS = ("warn", "none", "teleport", "remove")
 _MAX_START_OFFSET_M = 3.0  # an ego's front bumper must start this close to its start lane
+_MAX_STARTS_KEPT = 4096    # start poses whose lane check is kept
 
 _open_session: SumoSession | None = None
 
@@ -146,17 +147,22 @@ class Readback:
     """What SUMO reports for a batch of egos after a step; rows follow the requested ids.
 
     present: `(B,)` SUMO still has the vehicle. xyz_m: `(B, 3)` front bumper (NaN if absent).
-    yaw_rad: `(B,)` from SUMO's angle. lane_ids: SUMO lane ("" if off every lane or absent).
-    lane_offset_m: `(B,)` lateral position in that lane, positive left (NaN if none).
+    angle_deg: `(B,)` SUMO's angle; `yaw_rad` from it. lane_ids: SUMO lane ("" if off every lane or
+    absent). lane_offset_m: `(B,)` lateral position in that lane, positive left (NaN if none).
     collided: `(B,)` involved in a collision this step.
     """
 
     present: np.ndarray
     xyz_m: np.ndarray
-    yaw_rad: np.ndarray
+    angle_deg: np.ndarray
     lane_ids: list[str]
     lane_offset_m: np.ndarray
     collided: np.ndarray
+
+    @property
+    def yaw_rad(self) -> np.ndarray:
+        """`(B,)` heading from SUMO's angle (NaN if absent)."""
+        return sumo_angle_deg_to_yaw(self.angle_deg)
 
 
 class SumoSession:
@@ -169,6 +175,8 @@ class SumoSession:
         self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self._egos: set[str] = set()
         self._lanes: dict[str, tuple[str, np.ndarray, float]] = {}
+        self._starts: dict[tuple[str, float, float, float], tuple[float, float]] = {}
+        self._unseen: set[str] = set()   # egos added without a step that no read-back has seen yet
         self._collisions: set[str] = set()
         self._route_count = 0
 
@@ -220,6 +228,7 @@ class SumoSession:
                 self._ls = None
                 _open_session = None
                 self._egos.clear()
+                self._unseen.clear()
         if self._tmp is not None:
             self._tmp.cleanup()
             self._tmp = None
@@ -273,11 +282,15 @@ class SumoSession:
         return tuple(self._require_open().vehicle.getIDList())
 
     # -- egos ------------------------------------------------------------------------------------
-    def add_egos(self, starts: Sequence[EgoStart]) -> None:
-        """Insert egos at their start poses (one SUMO step); SimulationError if any is refused."""
+    def add_egos(self, starts: Sequence[EgoStart], insert_now: bool = True) -> None:
+        """Insert egos at their start poses (one SUMO step); SimulationError if any is refused.
+
+        insert_now False: no SUMO step here; SUMO inserts the egos at the next `step`, where the
+        `move_egos` sent before it places them (libsumo takes moves, modes and subscriptions of
+        vehicles still waiting to depart). Nothing is read back until then, and an ego SUMO does
+        not insert reads back absent (and is taken out of SUMO's queue) instead of raising."""
         ls = self._require_open()
 
-        body = self.config.body
         in_use = set(ls.vehicle.getIDList())
         for st in starts:
             if st.ego_id in self._egos or st.ego_id in in_use:
@@ -294,18 +307,20 @@ class SumoSession:
             if lane_edge != st.route_edges[0]:
                 raise ConfigError(f"ego {st.ego_id!r}: start lane {st.lane_id!r} is not on the "
                                   f"first route edge {st.route_edges[0]!r}")
-            front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
-                                         body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
-            dist, s, _ = project_to_polyline(front[None, :], shape)
-            if dist[0] > _MAX_START_OFFSET_M:
-                raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist[0]:.2f} m from "
+            dist, s = self._start_on_lane(st, shape)
+            if dist > _MAX_START_OFFSET_M:
+                raise ConfigError(f"ego {st.ego_id!r}: its front bumper starts {dist:.2f} m from "
                                   f"lane {st.lane_id!r} (at most {_MAX_START_OFFSET_M} m)")
             route_id = f"pml_route_{self._route_count}"
             self._route_count += 1
             ls.route.add(route_id, list(st.route_edges))
             ls.vehicle.add(st.ego_id, route_id, typeID=EGO_TYPE_ID, depart="now",
                            departLane=st.lane_id.rsplit("_", 1)[1],
-                           departPos=f"{min(max(s[0], 0.0), lane_len):.3f}", departSpeed="0")
+                           departPos=f"{min(max(s, 0.0), lane_len):.3f}", departSpeed="0")
+        if not insert_now:
+            self._configure(starts)
+            self._unseen.update(st.ego_id for st in starts)
+            return
         self.step()
         present = set(ls.vehicle.getIDList())
         missing = [st.ego_id for st in starts if st.ego_id not in present]
@@ -316,12 +331,31 @@ class SumoSession:
             raise SimulationError(
                 f"SUMO did not insert ego(s) {missing}: their start is blocked (another vehicle "
                 "there, or two egos on the same lane within a car length)")
+        self._configure(starts)
+
+    def _configure(self, starts: Sequence[EgoStart]) -> None:
+        """Remote control (no speed or lane-change model of SUMO's) and read-back subscriptions."""
+        ls = self._ls
         for st in starts:
             ls.vehicle.setSpeedMode(st.ego_id, 0)
             ls.vehicle.setLaneChangeMode(st.ego_id, 0)
             ls.vehicle.subscribe(st.ego_id, [tc.VAR_POSITION3D, tc.VAR_ANGLE, tc.VAR_LANE_ID,
                                              tc.VAR_LANEPOSITION_LAT])
             self._egos.add(st.ego_id)
+
+    def _start_on_lane(self, st: EgoStart, shape: np.ndarray) -> tuple[float, float]:
+        """Distance of the start's front bumper from its lane `shape` and its arc length along it
+        (kept per start pose: environments start many episodes at the same few poses)."""
+        key = (st.lane_id, st.x_m, st.y_m, st.yaw_rad)
+        if key not in self._starts:
+            if len(self._starts) >= _MAX_STARTS_KEPT:
+                self._starts.clear()
+            body = self.config.body
+            front = offset_along_heading(np.array([st.x_m, st.y_m]), np.array(st.yaw_rad),
+                                         body.rear_axle_to_front_m - body.rear_axle_to_centre_m)
+            dist, s, _ = project_to_polyline(front[None, :], shape)
+            self._starts[key] = (float(dist[0]), float(s[0]))
+        return self._starts[key]
 
     def _lane(self, lane_id: str) -> tuple[str, np.ndarray, float]:
         """A lane's edge, shape `(N, 2)` and length, read from SUMO once per session."""
@@ -349,8 +383,7 @@ class SumoSession:
         angle = yaw_to_sumo_angle_deg(yaw)
         ok = np.ones(len(ego_ids), dtype=bool)
         move, thr = ls.vehicle.moveToXY, self.config.match_threshold_m
-        for i, (ego, x, y, a) in enumerate(zip(ego_ids, front[:, 0].tolist(),
-                                                front[:, 1].tolist(), angle.tolist())):
+        for i, (ego, (x, y), a) in enumerate(zip(ego_ids, front.tolist(), angle.tolist())):
             try:
                 move(ego, "", -1, x, y, a, 2, thr)
             except ls.TraCIException:
@@ -370,45 +403,50 @@ class SumoSession:
         rows = [results.get(e) for e in ego_ids]
         # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
         present = np.fromiter((r is not None and r[angle_key] > invalid for r in rows), bool, n)
-        xyz = np.full((n, 3), np.nan)
-        angle = np.full(n, np.nan)
-        lat = np.full(n, np.nan)
-        lanes = [""] * n
-        if present.all():
-            if n:
-                xyz[:] = [r[pos_key] for r in rows]
-                angle[:] = [r[angle_key] for r in rows]
-                lat[:] = [r[lat_key] for r in rows]
-                lanes = [r[lane_key] for r in rows]
+        if n and present.all():
+            values = np.array([(*r[pos_key], r[angle_key], r[lat_key]) for r in rows], dtype=float)   # (B, 5)
+            xyz, angle, lat = values[:, :3], values[:, 3], values[:, 4].copy()
+            lanes = [r[lane_key] for r in rows]
         else:
+            xyz = np.full((n, 3), np.nan)
+            angle = np.full(n, np.nan)
+            lat = np.full(n, np.nan)
+            lanes = [""] * n
             for i in np.flatnonzero(present):
                 r = rows[i]
                 xyz[i], angle[i], lat[i], lanes[i] = r[pos_key], r[angle_key], r[lat_key], r[lane_key]
             for i in np.flatnonzero(~present):
                 if ego_ids[i] in self._egos:
                     self._forget(ego_ids[i])
+        if self._unseen:
+            self._unseen.difference_update(ego_ids)
         lat[lat <= invalid] = np.nan
         collided = (np.fromiter((e in self._collisions for e in ego_ids), bool, n)
                     if self._collisions else np.zeros(n, dtype=bool))
-        return Readback(present=present, xyz_m=xyz, yaw_rad=sumo_angle_deg_to_yaw(angle),
-                        lane_ids=lanes, lane_offset_m=lat, collided=collided)
+        return Readback(present=present, xyz_m=xyz, angle_deg=angle, lane_ids=lanes, lane_offset_m=lat,
+                        collided=collided)
 
     def _forget(self, ego_id: str) -> None:
-        """Stop tracking an ego SUMO has dropped."""
+        """Stop tracking an ego SUMO has dropped (or, added without a step, not inserted)."""
         self._egos.discard(ego_id)
         try:
             self._ls.vehicle.unsubscribe(ego_id)
+            if ego_id in self._unseen:   # still waiting to depart: it must not enter later, unsteered
+                self._ls.vehicle.remove(ego_id)
         except self._ls.TraCIException:
             pass  # already unknown to SUMO: nothing left to unsubscribe
 
     def remove_ego(self, ego_id: str) -> None:
         """Take an ego out of the simulation (no-op if SUMO already dropped it)."""
         ls = self._require_open()
-        if ego_id in self._egos:
+        if ego_id in self._egos:   # on the road or waiting to depart (a dropped one is forgotten at read-back)
             self._egos.discard(ego_id)
-            if ego_id in ls.vehicle.getIDList():
+            self._unseen.discard(ego_id)
+            try:
                 ls.vehicle.unsubscribe(ego_id)
                 ls.vehicle.remove(ego_id)
+            except ls.TraCIException:
+                pass  # SUMO let it go since the last read-back
 
     @property
     def ego_ids(self) -> tuple[str, ...]:
