@@ -25,7 +25,8 @@ def bench_scenarios(town_name: str, n_egos: int, n_sessions: int, agent: str,
     """`n_egos` scenarios: `n_sessions` copies (seeds) of `n_egos / n_sessions` distinct starts."""
     from pml_sumo.eval.plan import MIN_START_GAP_M
     from pml_sumo.eval.scenario import Scenario
-    from pml_sumo.eval.towns import get_town
+
+    from pml_sumo.scenario.town_cache import get_town
 
     town = get_town(town_name)
     per_session = n_egos // n_sessions

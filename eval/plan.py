@@ -12,8 +12,9 @@ from typing import Any, Sequence
 
 import numpy as np
 from pml_sumo.eval.scenario import Scenario
-from pml_sumo.eval.towns import get_town
 from pml_sumo.eval.worker import Batch, session_key
+
+from pml_sumo.scenario.town_cache import get_town
 
 MIN_START_GAP_M = 8.0   # > car length 4.6 m + SUMO's minGap 2.5 m
 

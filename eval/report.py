@@ -37,10 +37,10 @@ from pml_sumo.eval.tables import (
     speed_table,
     with_ci_text,
 )
-from pml_sumo.eval.towns import get_town
 from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.scenario.town_cache import get_town
 
 PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
               "the reference lane centre (m). Success: goal reached within 5 m before the "

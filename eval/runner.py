@@ -24,12 +24,12 @@ from pml_sumo.eval.plan import plan_batches
 from pml_sumo.eval.results import ResultsStore, check_results_folder, final_rows, read_known_perturbations
 from pml_sumo.eval.scenario import DEFAULT_AGENTS, Matrix, Scenario
 from pml_sumo.eval.timeouts import batch_limit_s, check_episode_timeout
-from pml_sumo.eval.towns import get_town, tracks_files
 from pml_sumo.eval.track_record import check_resume, fingerprints, write_record
 from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.scenario.town_cache import get_town, tracks_files
 from pml_sumo.utils.run_lock import RunLock
 
 RowHook = Callable[[dict[str, Any]], None]

@@ -20,7 +20,11 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
-from pml_sumo.eval.perturbations import (  # noqa: F401  (re-exported: the matrix's perturbations)
+from pml_sumo.driving.motion import DYNAMICS
+from pml_sumo.driving.speed_profile import SPEED_PROFILES
+from pml_sumo.driving.starts import START_MODES, start_errors
+from pml_sumo.errors import ConfigError, UnknownTownError
+from pml_sumo.scenario.perturbations import (  # noqa: F401  (re-exported: the matrix's perturbations)
     PRESET_PERTURBATIONS,
     ROBUSTNESS_FAMILIES,
     ROBUSTNESS_SEEDS,
@@ -32,12 +36,7 @@ from pml_sumo.eval.perturbations import (  # noqa: F401  (re-exported: the matri
     perturbation_from,
     robustness_perturbations,
 )
-from pml_sumo.eval.towns import can_change_lane_width, get_town
-
-from pml_sumo.driving.motion import DYNAMICS
-from pml_sumo.driving.speed_profile import SPEED_PROFILES
-from pml_sumo.driving.starts import START_MODES, start_errors
-from pml_sumo.errors import ConfigError, UnknownTownError
+from pml_sumo.scenario.town_cache import can_change_lane_width, get_town
 from pml_sumo.towns.town import Town
 from pml_sumo.utils.data_yaml import load_yaml_data
 

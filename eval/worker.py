@@ -23,21 +23,21 @@ import cv2
 import torch
 from pml_sumo.eval.agents import build_agent, camera_moved_renderer, import_agent_modules
 from pml_sumo.eval.metrics import trace_metrics
-from pml_sumo.eval.perturb import PerturbedAgent
 from pml_sumo.eval.scenario import CORL_GOAL_RADIUS_M, Scenario
-from pml_sumo.eval.towns import get_town, lane_width_of
 
 from pml_sumo.driving.dynamics import BicycleConfig
 from pml_sumo.driving.episode import OutcomeRules, run_egos, tasks_from_variants, with_speed_profile
 from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.speed_profile import SpeedProfileConfig
 from pml_sumo.errors import ConfigError, TrackFileError
-from pml_sumo.sim.session import FlowSpec, SessionConfig, SumoSession
+from pml_sumo.scenario.perturb import PerturbedAgent
+from pml_sumo.scenario.town_cache import get_town, lane_width_of
+from pml_sumo.scenario.traffic import traffic_flows
+from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
 from pml_sumo.towns.tracks import trim_start
 from pml_sumo.utils.allocator import keep_freed_memory
 
-TRAFFIC_BEGIN_S = 3.0   # background flows start after the egos are inserted
 TRACE_FLOAT_FORMAT = "%.7g"
 
 
@@ -108,14 +108,6 @@ def make_task(town: Town, sc: Scenario, ego_id: str) -> Any:
     lateral_m, heading_rad = sc.start_errors()
     task = replace(task, ego_id=ego_id, start_lateral_offset_m=lateral_m, start_heading_error_rad=heading_rad)
     return with_speed_profile(task, SpeedProfileConfig(sc.speed_profile))
-
-
-def traffic_flows(variant: Any, vehicles_per_hour: float) -> tuple[Any, ...]:
-    if vehicles_per_hour <= 0:
-        return ()
-    edges = tuple(variant.edges)
-    return (FlowSpec(from_edge=edges[0], to_edge=edges[-1], vehicles_per_hour=vehicles_per_hour,
-                     begin_s=TRAFFIC_BEGIN_S, via_edges=edges[1:-1]),)
 
 
 def scenario_columns(sc: Scenario, track_kind: str, lane_width_m: float) -> dict[str, Any]:

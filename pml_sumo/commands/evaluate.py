@@ -24,7 +24,7 @@ from pml_sumo.eval.scenario import (
     suite_defaults,
 )
 from pml_sumo.eval.timeouts import check_episode_timeout
-from pml_sumo.eval.towns import use_tracks_files
+from pml_sumo.scenario.town_cache import use_tracks_files
 from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "evaluate"

@@ -24,12 +24,12 @@ from pml_sumo.driving.interface import Observation, command_index, navigator_com
 from pml_sumo.driving.outcomes import Outcome
 from pml_sumo.driving.stepper import EgoFleet, _track_info
 from pml_sumo.errors import ConfigError, SimulationError
-from pml_sumo.eval.perturb import corrupt_mask
-from pml_sumo.eval.worker import traffic_flows
 from pml_sumo.gym.config import LaneKeepingConfig
 from pml_sumo.gym.reward import step_reward
 from pml_sumo.gym.spaces import steering_from
 from pml_sumo.gym.tasks import Episode, TaskSampler
+from pml_sumo.scenario.perturb import corrupt_mask
+from pml_sumo.scenario.traffic import traffic_flows
 from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.views.ego_view import EgoView
 

@@ -12,8 +12,8 @@ import numpy as np
 
 from pml_sumo.driving.episode import tasks_from_variants
 from pml_sumo.errors import ConfigError, TrackFileError
-from pml_sumo.eval.towns import get_town
 from pml_sumo.gym.config import LaneKeepingConfig
+from pml_sumo.scenario.town_cache import get_town
 from pml_sumo.sim.pose import VehicleBody, offset_along_heading
 from pml_sumo.towns.tracks import lane_starts_m, trim_start
 from pml_sumo.utils.geometry import project_to_polyline

@@ -39,6 +39,7 @@ LAYERS = (
     ("pml_sumo.sim", "pml_sumo.models", "pml_sumo.towns"),
     ("pml_sumo.views",),
     ("pml_sumo.driving",),
+    ("pml_sumo.scenario",),
     ("pml_sumo.plots", "pml_sumo.data"),
     ("pml_sumo.agents", "pml_sumo.agents.pml"),
     ("pml_sumo.training", "pml_sumo.eval"),
@@ -67,4 +68,4 @@ def test_every_package_imports_only_lower_layers():
 
 def test_the_layer_check_sees_an_upward_import_and_an_unplaced_package():
     assert layer_violations({"pml_sumo.sim": {"pml_sumo.gym"}, "pml_sumo.gym": set(), "pml_sumo.new": set()}) == [
-        "pml_sumo.new is in no layer: add it to LAYERS", "pml_sumo.sim (layer 2) imports pml_sumo.gym (layer 8)"]
+        "pml_sumo.new is in no layer: add it to LAYERS", "pml_sumo.sim (layer 2) imports pml_sumo.gym (layer 9)"]

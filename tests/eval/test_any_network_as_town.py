@@ -73,9 +73,8 @@ def test_drive_prints_the_route_of_a_junction_track(capsys):
 
 
 def test_evaluate_tracks_option_reaches_get_town(readonly_net, tmp_path, monkeypatch):
-    from pml_sumo.eval.towns import TRACKS_FILES_ENV, get_town, use_tracks_files
-
     from pml_sumo.commands.evaluate import _tracks_files
+    from pml_sumo.scenario.town_cache import TRACKS_FILES_ENV, get_town, use_tracks_files
 
     monkeypatch.delenv(TRACKS_FILES_ENV, raising=False)
     tracks = tmp_path / "t.yaml"

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from pml_sumo.eval.perturb import PerturbedAgent, corrupt_mask, noise_generators
 from pml_sumo.eval.plan import MIN_START_GAP_M, plan_batches, start_xy
 from pml_sumo.eval.scenario import (
     PRESET_PERTURBATIONS,
@@ -14,11 +13,12 @@ from pml_sumo.eval.scenario import (
     matrix_from_dict,
     perturbation_from,
 )
-from pml_sumo.eval.towns import get_town
 from support.paths import REPO_ROOT
 
 from pml_sumo.driving.interface import AgentBase
 from pml_sumo.errors import ConfigError, PmlSumoError
+from pml_sumo.scenario.perturb import PerturbedAgent, corrupt_mask, noise_generators
+from pml_sumo.scenario.town_cache import get_town
 
 
 def test_config_file_expands_and_rejects_unknown_keys(tmp_path):
@@ -150,7 +150,8 @@ def test_batches_respect_start_gap_traffic_and_session_keys():
 
 def test_default_agents_skip_the_unavailable_explicit_ones_fail():
     from pml_sumo.eval.agents import available_agents
-    from pml_sumo.eval.towns import get_town
+
+    from pml_sumo.scenario.town_cache import get_town
 
     town = get_town("village")
     with pytest.warns(UserWarning, match="'no-such-agent' is not registered"):
@@ -181,8 +182,7 @@ def test_the_example_config_parses():
 
 
 def test_lane_width_copy_is_a_town_with_narrower_lanes(tmp_path):
-    from pml_sumo.eval.towns import build_lane_width_copy, lane_width_of
-
+    from pml_sumo.scenario.town_cache import build_lane_width_copy, lane_width_of
     from pml_sumo.towns.town import load_town
 
     village = load_town("village")

@@ -9,7 +9,6 @@ import pandas as pd
 import pytest
 from pml_sumo.eval.agents import camera_moved_renderer, mask_renderer_for
 from pml_sumo.eval.intervals import bootstrap_group_mean_interval, bootstrap_mean_interval, wilson_interval
-from pml_sumo.eval.perturb import PerturbedAgent, corrupt_mask, noise_generators
 from pml_sumo.eval.results import COLUMNS
 from pml_sumo.eval.scenario import (
     ROBUSTNESS_FAMILIES,
@@ -21,12 +20,13 @@ from pml_sumo.eval.scenario import (
     suite_defaults,
 )
 from pml_sumo.eval.tables import robustness_curves, robustness_summary
-from pml_sumo.eval.worker import traffic_flows
 
 from pml_sumo.agents.base import make_agent
 from pml_sumo.driving.dynamics import BicycleConfig, make_state
 from pml_sumo.driving.interface import Observation
 from pml_sumo.errors import ConfigError
+from pml_sumo.scenario.perturb import PerturbedAgent, corrupt_mask, noise_generators
+from pml_sumo.scenario.traffic import traffic_flows
 
 PERTS = robustness_perturbations()
 

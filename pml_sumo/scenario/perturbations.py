@@ -1,7 +1,7 @@
 """Perturbations: the robustness conditions an episode runs under (`Perturbation`), the named
 presets (`PRESET_PERTURBATIONS`), the graded robustness suite (`ROBUSTNESS_FAMILIES`, five
 severities each; `robustness_perturbations`) and `perturbation_from` for specs on the command line
-or in a matrix file (applied by `pml_sumo.eval.perturb` and the worker; `pml_sumo.eval.scenario`
+or in a matrix file (applied by `pml_sumo.scenario.perturb` and the worker; `pml_sumo.eval.scenario`
 re-exports them)."""
 from __future__ import annotations
 
