@@ -12,9 +12,7 @@ like any matrix. The report names, per network, how many found track variants `m
 """
 from __future__ import annotations
 
-import argparse
 import re
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -120,36 +118,46 @@ def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
     return lines
 
 
-def run_generalisation(args: argparse.Namespace, matrix_options: dict[str, Any] | None = None,
-                       adjust: Callable[[Matrix], Matrix] | None = None) -> int:
-    """`pml-sumo evaluate --suite validation|test`: build the networks, run the matrix, report.
-    `matrix_options`: the command's other matrix keys (agent options and modules, perturbations,
-    dynamics, ...); `adjust`: a last change to the matrix (the command's `--device`)."""
-    suite = suite_name(args.suite)
-    agents = list(args.agents or (TEST_AGENTS if suite == "test" else [REFERENCE_AGENT, "pml"]))
+def suite_agents(suite: str, agents: list[str] | None = None) -> list[str]:
+    """The agents a suite runs: `agents`, or its defaults; the reference `mp` must be among them."""
+    suite = suite_name(suite)
+    agents = list(agents or (TEST_AGENTS if suite == "test" else [REFERENCE_AGENT, "pml"]))
     if REFERENCE_AGENT not in agents:
         raise ConfigError(f"the {suite} suite needs agent {REFERENCE_AGENT!r} (it decides which "
                           f"tracks are feasible); got {agents}")
-    if args.towns:
-        raise ConfigError(f"--suite {args.suite} brings its own networks; drop --town")
+    return agents
+
+
+def suite_matrix(suite: str, agents: list[str] | None = None, config: str | None = None,
+                 tracks: list[str] | None = None, **matrix_options: Any) -> Matrix:
+    """The matrix of network suite `suite` ('validation' or 'test'): its networks (built once into
+    the cache), its tracks (`SUITE_TRACKS` unless `tracks`), its agents (`suite_agents`) and any
+    other matrix keys (`lanes`, `seeds`, `max_egos_per_session`, agent options, perturbations, ...)."""
     nets = suite_networks(suite=suite)
-    matrix = build_matrix(args.config, towns=[str(p) for p in nets], tracks=args.tracks or list(SUITE_TRACKS),
-                          lanes=args.lanes, agents=agents, seeds=args.seeds, max_egos_per_session=args.max_egos,
-                          **(matrix_options or {}))
-    if adjust is not None:
-        matrix = adjust(matrix)
-    df = run_matrix(matrix, args.out, backend=args.backend, workers=args.workers, address=args.address,
-                    progress=not args.no_progress, episode_timeout_s=getattr(args, "episode_timeout_s", None))
+    return build_matrix(config, towns=[str(p) for p in nets], tracks=tracks or list(SUITE_TRACKS),
+                        agents=suite_agents(suite, agents), **matrix_options)
+
+
+def suite_report(df: Any, suite: str, matrix: Matrix) -> tuple[list[str], str]:
+    """The report of a suite run's rows `df`: its lines (per network, family and overall, then
+    each agent's inputs) and the markdown text of `OUT/<suite>.md`."""
+    suite = suite_name(suite)
     lines = generalisation_lines(df)
-    inputs = agent_input_lines(agents)
+    inputs = agent_input_lines(list(matrix.agents))
     label = ("blind test suite (run once; a rerun for another reason is labelled so)" if suite == "test"
              else "validation suite (settings are chosen on it: validation figures)")
     if matrix.max_episodes is not None:
         lines.append(limited_note(matrix.max_episodes))
     text = (f"# {suite.capitalize()} networks: {label}\n\n" + "\n".join(f"- {line}" for line in lines)
             + "\n\nInputs:\n" + "\n".join(f"- {line}" for line in inputs) + "\n")
-    report = Path(args.out) / f"{suite}.md"
+    return lines + inputs, text
+
+
+def run_suite(matrix: Matrix, suite: str, out_dir: str | Path, **run_options: Any) -> tuple[Any, list[str], Path]:
+    """Run a suite's `matrix` (`suite_matrix`) into `out_dir` (`run_matrix`'s `run_options`: backend,
+    workers, progress, ...): its rows, its report lines, and the report file `out_dir/<suite>.md`."""
+    df = run_matrix(matrix, out_dir, **run_options)
+    lines, text = suite_report(df, suite, matrix)
+    report = Path(out_dir) / f"{suite_name(suite)}.md"
     report.write_text(text)
-    print("\n".join(lines + inputs))
-    print(f"report -> {report}")
-    return 0 if int((df["outcome"] == "error").sum()) == 0 else 1
+    return df, lines, report

@@ -5,6 +5,7 @@ import argparse
 import sys
 import warnings
 from pathlib import Path
+from typing import Any
 
 from pml_sumo.commands import arg_types
 from pml_sumo.driving.motion import DYNAMICS
@@ -12,7 +13,7 @@ from pml_sumo.driving.speed_profile import SPEED_PROFILES
 from pml_sumo.driving.starts import START_MODES
 from pml_sumo.errors import ConfigError
 from pml_sumo.eval.api import build_matrix
-from pml_sumo.eval.generalisation import run_generalisation
+from pml_sumo.eval.generalisation import run_suite, suite_matrix
 from pml_sumo.eval.report import limited_note, write_report
 from pml_sumo.eval.runner import profile_lines, run_matrix
 from pml_sumo.eval.scenario import (
@@ -190,9 +191,7 @@ def _run(args: argparse.Namespace) -> int:
         extra = dict(agent_options=options or None, agent_modules=args.agent_modules,
                      perturbations=perts or None, dynamics=args.dynamics, speed_profile=args.speed_profile,
                      start=args.start, max_episodes=args.max_episodes)
-        with_device = (None if args.device == "cpu" else
-                       lambda m: build_matrix(m, agent_options=_with_device(m, options, args.device)))
-        return run_generalisation(args, extra, with_device)
+        return _run_network_suite(args, extra, options)
     given = dict(towns=args.towns, tracks=args.tracks, lanes=args.lanes,
                  agents=args.agents, seeds=args.seeds, perturbations=perts or None,
                  corl2017=True if args.corl else None,
@@ -229,3 +228,19 @@ def _run(args: argparse.Namespace) -> int:
         index = write_report(args.out, args.report, plots=not args.no_plots, progress=progress)
         print(f"report -> {index}")
     return 0 if n_err == 0 else 1
+
+
+def _run_network_suite(args: argparse.Namespace, matrix_options: dict[str, Any], options: dict[str, dict[str, object]]) -> int:
+    """`--suite validation|test`: the suite's matrix with the command's options, run, reported."""
+    if args.towns:
+        raise ConfigError(f"--suite {args.suite} brings its own networks; drop --town")
+    matrix = suite_matrix(args.suite, agents=args.agents, config=args.config, tracks=args.tracks, lanes=args.lanes,
+                          seeds=args.seeds, max_egos_per_session=args.max_egos, **matrix_options)
+    if args.device != "cpu":
+        matrix = build_matrix(matrix, agent_options=_with_device(matrix, options, args.device))
+    df, lines, report = run_suite(matrix, args.suite, args.out, backend=args.backend, workers=args.workers,
+                                  address=args.address, progress=not args.no_progress,
+                                  episode_timeout_s=getattr(args, "episode_timeout_s", None))
+    print("\n".join(lines))
+    print(f"report -> {report}")
+    return 0 if int((df["outcome"] == "error").sum()) == 0 else 1

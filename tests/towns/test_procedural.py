@@ -101,3 +101,28 @@ def test_the_generalisation_suite_passes_agent_options_and_episode_options_on(mo
     m = seen["matrix"]
     assert m.agent_options == (("bc", (("model_dir", "somewhere"),)),)
     assert m.start == "ideal" and m.tracks == ("A",)
+
+
+def test_a_suite_is_a_matrix_and_its_run_returns_rows_and_a_report(monkeypatch, tmp_path):
+    """`suite_matrix` builds the suite's matrix (its networks, tracks and agents; `mp` required),
+    `run_suite` runs it and returns the rows, the report lines and the report file."""
+    import pml_sumo.eval.generalisation as gen
+    from pml_sumo.errors import ConfigError
+
+    nets = [tmp_path / "grid00_s0.net.xml", tmp_path / "ramps00_s0.net.xml"]
+    monkeypatch.setattr(gen, "suite_networks", lambda **_: nets)
+    m = gen.suite_matrix("test", tracks=["A"], seeds=[4])
+    assert m.towns == tuple(str(p) for p in nets) and m.agents == gen.TEST_AGENTS and m.seeds == (4,)
+    with pytest.raises(ConfigError, match="needs agent 'mp'"):
+        gen.suite_matrix("validation", agents=["pml"])
+
+    def fake_run_matrix(matrix, out, **kwargs):
+        Path(out).mkdir(parents=True, exist_ok=True)
+        rows = [(t, "A", 0, a, a == "mp", 0.1) for t in matrix.towns for a in matrix.agents]
+        return pd.DataFrame(rows, columns=["town", "track", "lane", "agent", "success", "mean_deviation_m"]).assign(outcome="done")
+
+    monkeypatch.setattr(gen, "run_matrix", fake_run_matrix)
+    df, lines, report = gen.run_suite(m, "test", tmp_path / "out", workers=1)
+    assert len(df) == 2 * len(gen.TEST_AGENTS)
+    assert report == tmp_path / "out" / "test.md" and report.read_text().startswith("# Test networks: blind test suite")
+    assert any("mp completes 2 of 2" in line for line in lines)
