@@ -49,8 +49,9 @@ QNETS = "pml-sumo make-networks --family grid --count 1 --seed 0 --out {out}/net
 QCOLLECT = "--preset tiny --pairs 80 --shard-size 40 --image-size 64 --egos 8 --workers 1"
 VAL_TRACKS = "--track A --track B --track C --track JB --track JC --lane 0 --lane 1"
 TOWNS4 = ("highway", "mountain", "bridges", "village")
-MATRIX_AGENTS = ("mp pml pml-map pml-road pml-straight pml-paper oracle-pml oracle-pml-map oracle-pml-road "
-                 "bc bc-paper")
+# today's comparison: the agents of equal inputs (mask + speed + command), the paper's rule, and the
+# privileged references (map); the oracles (the exact simulator imagining) are left out for time
+MATRIX_AGENTS = "pml bc ppo pml-straight mp pml-map"
 
 
 def agents(names: str) -> str:
@@ -90,8 +91,8 @@ TARGETS: tuple[Target, ...] = (
               f"pml-sumo evaluate --agent mp --agent pml --agent bc --agent ppo --town village --out {{out}}/eval_ppo "
               f"--report {{out}}/eval_ppo_report --no-plots {Q}"),)),
     # ---- docs/results.md
-    Target("default-matrix", "the default matrix (4 towns x A, B, C x every lane), every built-in rule",
-           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",),
+    Target("default-matrix", "the default matrix (4 towns x A, B, C x every lane), today's agents and references",
+           ("docs/results.md#default-matrix",),
            (C(f"pml-sumo evaluate {agents(MATRIX_AGENTS)} --out runs/eval --report runs/eval_report --workers 2",
               f"pml-sumo evaluate --town village {agents(MATRIX_AGENTS)} --out {{out}}/eval --report {{out}}/eval_report "
               f"--no-plots {Q}"),)),
