@@ -97,10 +97,9 @@ TARGETS: tuple[Target, ...] = (
               f"pml-sumo evaluate --town village {agents(MATRIX_AGENTS)} --out {{out}}/eval --report {{out}}/eval_report "
               f"--no-plots {Q}"),)),
     Target("speed-dynamics", "success and deviation against speed, kinematic and single-track dynamics",
-           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",
-            "docs/evaluation.md#measured-on-small-runs-2-shared-cores-under-load"),
-           (C("pml-sumo evaluate --town highway --track A --lane 0 --lane 1 --agent mp --agent pml-straight "
-              "--agent bc --perturbation none --perturbation speed-50:speed_kmh=50 --perturbation "
+           ("docs/results.md#speed-and-dynamics",),
+           (C("pml-sumo evaluate --town highway --track A --lane 0 --lane 1 --agent pml --agent bc --agent ppo "
+              "--agent mp --agent pml-map --perturbation none --perturbation speed-50:speed_kmh=50 --perturbation "
               "speed-70:speed_kmh=70 --perturbation speed-90:speed_kmh=90 --dynamics kinematic --dynamics "
               "single-track --out runs/speed --report runs/speed_report --workers 2",
               "pml-sumo evaluate --town village --track A --lane 0 --agent mp --perturbation none "
@@ -108,71 +107,17 @@ TARGETS: tuple[Target, ...] = (
               "--out {out}/speed --report {out}/speed_report --no-plots --max-episodes 2 --workers 1 "
               "--no-progress"),)),
     Target("robustness-suite", "graded robustness: 12 families x 5 severities (tables, curves, docs/report_robustness)",
-           ("docs/results.md#default-matrix-robustness-and-speed-imperfect-starts-both-model-families",
-            "docs/report_robustness/index.md"),
-           (C("pml-sumo evaluate --suite robustness --agent mp --agent pml-straight --agent bc --out runs/rob "
-              "--report docs/report_robustness --workers 2",
+           ("docs/results.md#robustness", "docs/report_robustness/index.md"),
+           (C("pml-sumo evaluate --suite robustness --agent pml --agent bc --agent ppo --agent mp --out runs/rob --report docs/report_robustness --workers 2",
               "pml-sumo evaluate --suite robustness --agent mp --family mask-flip --town village --seed 0 "
               "--out {out}/rob --report {out}/report_robustness --max-episodes 2 --workers 1 --no-progress"),)),
-    Target("paper-table1", "the paper's Table 1 on the highway-only models, ideal starts (docs/report)",
-           ("docs/results.md#lane-keeping-paper-table-1", "docs/report/index.md"),
-           (C("pml-sumo evaluate --start ideal --agent mp --agent pml-paper --agent oracle-pml --agent pml-map "
-              "--agent oracle-pml-map --agent bc-paper --agent-option pml-map:model_dir=forward-highway "
-              "--out runs/eval_full4 --report docs/report --workers 2",
-              "pml-sumo evaluate --town village --start ideal --agent mp --agent pml-map --agent-option "
-              f"pml-map:model_dir=forward-highway --out {{out}}/eval_full4 --report {{out}}/report {Q2}"),)),
-    Target("planner-ablation", "each planner option alone on the B/C lane variants (studies/planner_ablation)",
-           ("docs/results.md#planner-options-one-at-a-time",),
-           (*(C(f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --out runs/eval_{c} --workers 2",
-                f"pml-sumo evaluate --config studies/planner_ablation/{c}.yaml --town village --out {{out}}/eval_{c} {Q}")
-              for c in ("lane_im", "lane_im_fine", "lane_im_fine_crop")),
-            C("python studies/summarise_runs.py runs/eval_full4 runs/eval_lane_im runs/eval_lane_im_fine "
-              "runs/eval_lane_im_fine_crop --tracks B C",
-              "python studies/summarise_runs.py {out}/eval_lane_im {out}/eval_lane_im_fine "
-              "{out}/eval_lane_im_fine_crop"),
-            C("pml-sumo evaluate --agent pml-tuned --agent oracle-pml-tuned --out runs/eval_tuned --workers 2",
-              f"pml-sumo evaluate --town village --agent pml-tuned --agent oracle-pml-tuned --out {{out}}/eval_tuned {Q}"))),
     Target("corl2017", "the CoRL2017-style benchmark on the small towns (docs/report_corl)",
            ("docs/results.md#corl2017-style-benchmark", "docs/report_corl/index.md"),
-           (C("pml-sumo evaluate --town village --town bridges --start ideal --agent mp --agent pml-paper "
-              "--agent oracle-pml --agent bc-paper --corl --no-lane-suite --workers 2 --out runs/eval_corl3 "
+           (C("pml-sumo evaluate --town village --town bridges --start ideal --agent pml --agent bc --agent ppo "
+              "--agent pml-straight --agent mp --agent pml-map --corl --no-lane-suite --workers 2 --out runs/eval_corl "
               "--report docs/report_corl",
               "pml-sumo evaluate --town village --start ideal --agent mp --corl --no-lane-suite "
               f"--out {{out}}/eval_corl --report {{out}}/report_corl --no-plots {Q}"),)),
-    Target("junction-tracks", "every J variant of every town, per route-command mode",
-           ("docs/results.md#junction-tracks-j",),
-           (C("python studies/junction_tracks.py", "python studies/junction_tracks.py --towns village --modes none"),)),
-    Target("curve-bias", "mountain two turns per lane and planner setting; the marking rows",
-           ("docs/results.md#curves-where-the-deviation-comes-from",),
-           (C("python studies/curve_bias.py",
-              "python studies/curve_bias.py --town village --track C --agents oracle-pml --settings default"),
-            C("pml-sumo collect --preset cpu --markings --out runs/data_highway_64_markings",
-              f"pml-sumo collect {QCOLLECT} --markings --out {{out}}/data_markings"),
-            C("pml-sumo train-forward --data runs/data_highway_64_markings --out runs/fwd_markings --epochs 6 --lr 1e-3",
-              "pml-sumo train-forward --data {out}/data_markings --out {out}/fwd_markings --epochs 1 --lr 1e-3"),
-            C('python studies/curve_bias.py --model-dir runs/fwd_markings/best --agents pml --settings default '
-              '"crop 0.45"',
-              "python studies/curve_bias.py --town village --track C --model-dir {out}/fwd_markings/best "
-              "--agents pml --settings default"))),
-    Target("loss-comparison", "forward models trained with bce, bce+ssim and mse, each driving the B/C episodes",
-           ("docs/results.md#forward-model-loss-and-data-coverage",),
-           (C("pml-sumo collect --preset cpu --out runs/data_highway_64 --workers 2",
-              f"pml-sumo collect {QCOLLECT} --out {{out}}/data_highway"),
-            *(C(f"pml-sumo train-forward --data runs/data_highway_64 --out runs/fwd_{n} --epochs 6 --lr 1e-3 --loss {loss}",
-                f"pml-sumo train-forward --data {{out}}/data_highway --out {{out}}/fwd_{n} --epochs 1 --lr 1e-3 --loss {loss}")
-              for n, loss in (("mse", "mse"), ("bce_ssim", "bce+ssim"))),
-            C("pml-sumo evaluate --town village --town bridges --town mountain --track B --track C --agent pml-paper "
-              "--workers 2 --out runs/eval_loss_bce",
-              f"pml-sumo evaluate --town village --track B --agent pml-paper --out {{out}}/eval_loss_bce {Q}"),
-            *(C(f"pml-sumo evaluate --town village --town bridges --town mountain --track B --track C --agent "
-                f"pml-paper --agent-option pml-paper:model_dir=runs/fwd_{n}/best --workers 2 --out runs/eval_loss_{n}",
-                f"pml-sumo evaluate --town village --track B --agent pml-paper --agent-option "
-                f"pml-paper:model_dir={{out}}/fwd_{n}/best --out {{out}}/eval_loss_{n} {Q}")
-              for n in ("mse", "bce_ssim")),
-            C("python studies/compare_losses.py runs/eval_loss_bce/results.csv runs/eval_loss_bce_ssim/results.csv "
-              "runs/eval_loss_mse/results.csv",
-              "python studies/compare_losses.py {out}/eval_loss_bce/results.csv {out}/eval_loss_bce_ssim/results.csv "
-              "{out}/eval_loss_mse/results.csv"))),
     # ---- docs/evaluation.md
     Target("mp-dynamics-starts", "the privileged mp from imperfect starts under both dynamics",
            ("docs/evaluation.md#dynamics-kinematic-default-or-single-track",),
