@@ -246,7 +246,7 @@ TARGETS: tuple[Target, ...] = (
     # ---- benchmarks/README.md
     Target("bench-decision", "one ego's decision (whole act()) and the planner's parts (benchmarks tables)",
            ("benchmarks/README.md",),
-           (C("python benchmarks/bench_planner.py --warmup --agents-only --threads 1 --repeats 20 --agent pml "
+           (C("python benchmarks/bench_planner.py --agents-only --threads 1 --repeats 20 --agent pml "
               "--agent pml-fast --precision fp32",
               "python benchmarks/bench_planner.py --agents-only --threads 1 --repeats 2 --agent pml --precision fp32"),
             C("python benchmarks/bench_planner.py", None, "all models at 64 and 160 px: the row above runs the script"),
