@@ -107,6 +107,7 @@ def test_a_suite_is_a_matrix_and_its_run_returns_rows_and_a_report(monkeypatch, 
     """`suite_matrix` builds the suite's matrix (its networks, tracks and agents; `mp` required),
     `run_suite` runs it and returns the rows, the report lines and the report file."""
     import pml_sumo.eval.generalisation as gen
+
     from pml_sumo.errors import ConfigError
 
     nets = [tmp_path / "grid00_s0.net.xml", tmp_path / "ramps00_s0.net.xml"]
