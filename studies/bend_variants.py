@@ -30,7 +30,7 @@ for _name, _edges in (("w5", (0.0, 5.0, 10.0, 20.0)), ("w3", (0.0, 3.0, 6.0, 10.
                    contract_kwargs=lambda: {"town": "village"})
 
 # `pml-road`'s rule (ROAD_PLANNER) with the SSIM on the near field, or bends seen less far ahead;
-# compared on the validation networks of seeds 2 and 3 (docs/generalisation.md)
+# compared on the validation networks of seeds 2 and 3 (`git show 836f29d:docs/generalisation.md`)
 for _name, _extra in (("near30", {"crop_top_frac": 0.3}), ("near45", {"crop_top_frac": 0.45}),
                       ("w15", {"bend_windows_m": (0.0, 3.0, 6.0, 10.0, 15.0)})):
     register_agent(f"pml-road-{_name}", planner_variant(make_pml, {**ROAD_PLANNER, **_extra}),

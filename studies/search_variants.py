@@ -4,7 +4,7 @@
 stride S (`pml_sumo.agents.candidate_search`) instead of all 21 (`pml-ladder-4` is `pml-map` with
 `pml-fast`'s search); `oracle-pml-ladder-<S>`: the exact imaginer with it; `-inner`: the first rung
 without the end candidates (+-1; the setting of `pml` and `oracle-pml-ladder` at commit 772bf1f,
-docs/generalisation.md).
+`git show 836f29d:docs/generalisation.md`).
 Chosen on the validation networks (seeds 2 and 3), never on the suite's.
 """
 from __future__ import annotations

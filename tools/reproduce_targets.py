@@ -47,7 +47,6 @@ Q2 = "--max-episodes 2 --workers 1 --no-progress"
 # procedural networks for quick runs: one small grid
 QNETS = "pml-sumo make-networks --family grid --count 1 --seed 0 --out {out}/nets"
 QCOLLECT = "--preset tiny --pairs 80 --shard-size 40 --image-size 64 --egos 8 --workers 1"
-VAL_TRACKS = "--track A --track B --track C --track JB --track JC --lane 0 --lane 1"
 TOWNS4 = ("highway", "mountain", "bridges", "village")
 # today's comparison: the agents of equal inputs (mask + speed + command), the paper's rule, and the
 # privileged references (map); the oracles (the exact simulator imagining) are left out for time
@@ -143,58 +142,6 @@ TARGETS: tuple[Target, ...] = (
               "--agent-option pml:search_window=4 --out runs/val_window --workers 1",
               f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option pml:search=window "
               f"--agent-option pml:search_window=4 --out {{out}}/val_window {Q2}"))),
-    Target("suite-models", "generalist and highway-only models on the validation suite, lanes 0 and 1",
-           ("docs/generalisation.md#generalist-and-highway-only-models",),
-           (C("pml-sumo evaluate --suite validation --agent mp --agent pml-straight --agent pml-paper --agent bc "
-              "--agent bc-paper --lane 0 --lane 1 --out runs/gen_models --workers 2",
-              f"pml-sumo evaluate --town village --track A --agent mp --agent pml-straight --lane 0 "
-              f"--out {{out}}/gen_models {Q2}"),)),
-    Target("bend-variants", "bent-preference variants on the seed-2 validation networks",
-           ("docs/generalisation.md#preferences-that-bend-with-the-road-pml-road-pml-at-commit-40860ea",),
-           (*make_networks(2, "nets/val"),
-            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {VAL_TRACKS} --agent mp --agent pml-bend-w5 "
-              "--agent pml-fine-bend-w5 --agent pml-bend-w3 --agent pml-fine-bend-w3 --agent-module "
-              "studies.bend_variants --out runs/val_bend5 --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-bend-w5 "
-              f"--agent-module studies.bend_variants --out {{out}}/val_bend5 {Q2}"),
-            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {VAL_TRACKS} --agent mp --agent pml-straight "
-              "--agent pml-bend-10 --agent pml-fine-bend-10 --agent-module studies.bend_variants "
-              "--out runs/val_bend4 --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-bend-10 "
-              f"--agent-module studies.bend_variants --out {{out}}/val_bend4 {Q2}"))),
-    Target("road-vs-map", "pml-road against the route's own view (pml-map) on validation seeds 2 and 3",
-           ("docs/generalisation.md#the-roads-own-view-as-the-default",),
-           (*make_networks(2, "nets/val"), *make_networks(3, "nets/val3"),
-            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent mp "
-              "--agent pml-road --agent pml-map --agent pml-road-near30 --agent-module studies.bend_variants "
-              "--out runs/val_s7 --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-road-near30 "
-              f"--agent-module studies.bend_variants --out {{out}}/val_s7 {Q2}"))),
-    Target("ladder-search", "every candidate against the ladder search on validation seeds 2 and 3",
-           ("docs/generalisation.md#a-forward-model-from-more-networks-and-a-ladder-of-candidates",),
-           (*make_networks(2, "nets/val"), *make_networks(3, "nets/val3"),
-            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent mp "
-              "--agent pml-map --agent pml-ladder-4 --agent pml-ladder-4-inner --agent-module studies.search_variants "
-              "--out runs/val_s8b_new --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent mp --agent pml-ladder-4-inner "
-              f"--agent-module studies.search_variants --out {{out}}/val_s8b_new {Q2}"),
-            C(f"PYTHONPATH=. pml-sumo evaluate {{towns:nets/val}} {{towns:nets/val3}} {VAL_TRACKS} --agent "
-              "oracle-pml-map --agent oracle-pml-ladder-4 --agent oracle-pml-ladder-4-inner --agent-module "
-              "studies.search_variants --out runs/val_s8_oracle --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate {towns:{out}/nets} --track A --agent oracle-pml-ladder-4 "
-              f"--agent-module studies.search_variants --out {{out}}/val_s8_oracle {Q}"),
-            )),
-    Target("suite-forward-agents", "every forward-model agent on the validation suite, lanes 0 and 1",
-           ("docs/generalisation.md#on-the-suite-held-out-never-trained-tuned-or-validated-on",),
-           (C("PYTHONPATH=. pml-sumo evaluate --suite validation --agent mp --agent pml-map --agent pml-road "
-              "--agent pml-straight --agent pml-paper --agent oracle-pml-map --agent bc --agent bc-paper "
-              "--agent pml-ladder-4-inner --agent oracle-pml-ladder-4-inner --agent-module studies.search_variants "
-              "--lane 0 --lane 1 --out runs/gen_s10 --workers 2",
-              "PYTHONPATH=. pml-sumo evaluate --town village --track A --agent mp --agent pml-ladder-4-inner "
-              f"--agent-module studies.search_variants --lane 0 --out {{out}}/gen_s10 {Q2}"),
-            C("pml-sumo evaluate --suite validation --agent mp --agent pml-road --agent pml-straight --agent pml-paper "
-              "--agent bc --agent bc-paper --lane 0 --lane 1 --out runs/gen_bend --workers 2",
-              f"pml-sumo evaluate --town village --track A --agent mp --agent pml-road --lane 0 --out {{out}}/gen_bend {Q2}"))),
     # ---- docs/models.md
     Target("forward-validation", "the shipped forward models' identifiability on the validation suite's networks",
            ("docs/models.md#the-default-pmls-model-forward-small-distilled-from-forward",),
@@ -215,8 +162,8 @@ TARGETS: tuple[Target, ...] = (
             C("pml-sumo eval-forward --model forward --model forward-highway --data corpus/test5_pairs_64 --max-pairs 400",
               "pml-sumo eval-forward --model forward --model forward-highway --data {out}/test5_pairs --max-pairs 40 "
               "--no-ceiling --grid {out}/test5_grid.png"))),
-    Target("forward-test", "both families' forward models on the seed-3 test networks and the unseen built-in towns",
-           ("docs/models.md#with-the-ramps-family-too-commit-af19027-trained-not-shipped",),
+    Target("forward-test", "both shipped families' forward models on the seed-3 networks and the unseen built-in towns",
+           ("docs/models.md#the-shipped-forward-model-forward-more-networks-a-cosine-schedule",),
            (*make_networks(3, "nets/test", ("grid", "spider", "random")),
             C("pml-sumo collect --town mountain --town bridges --town village --town-set nets/test --pairs 7200 "
               "--out corpus/test_pairs_64",
