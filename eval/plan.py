@@ -33,7 +33,7 @@ def expected_sim_s(sc: Scenario) -> float:
 
 def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int,
                  n_workers: int | None = 1, agent_modules: Sequence[str] = (),
-                 prefix: str = "b") -> list[Batch]:
+                 prefix: str = "b", tracks_files: Sequence[tuple[str, str]] = ()) -> list[Batch]:
     """Batches for `(scenario, attempt)` pairs, at most `max_egos` egos each.
 
     n_workers: balance the load over this many workers: at least two batches per worker where
@@ -71,4 +71,4 @@ def plan_batches(work: Sequence[tuple[Scenario, int]], max_egos: int,
             batches.append((sum(expected_sim_s(s) for s, _a in members), members))
     batches.sort(key=lambda b: (-b[0], b[1][0][0].episode_id))
     return [Batch(f"{prefix}{i}", tuple(s for s, _ in members), tuple(a for _, a in members),
-                  tuple(agent_modules)) for i, (_, members) in enumerate(batches)]
+                  tuple(agent_modules), tuple(tracks_files)) for i, (_, members) in enumerate(batches)]

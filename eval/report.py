@@ -40,7 +40,7 @@ from pml_sumo.eval.tables import (
 from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.scenario.town_cache import get_town
+from pml_sumo.scenario.town_cache import get_town, use_tracks_files
 
 PAPER_NOTE = ("Average deviation: mean over a task's episodes of each episode's mean distance to "
               "the reference lane centre (m). Success: goal reached within 5 m before the "
@@ -57,17 +57,29 @@ def limited_note(max_episodes: int) -> str:
             f"{max_episodes}); not the full matrix's figures.")
 
 
-def matrix_max_episodes(results_dir: Path) -> int | None:
-    """The `max_episodes` of the latest run into `results_dir` (its matrix.yaml), None if unlimited."""
+def _matrix_record(results_dir: Path) -> dict:
+    """The latest run's matrix.yaml in `results_dir` as a mapping ({} where absent or unreadable)."""
     path = results_dir / "matrix.yaml"
     if not path.is_file():
-        return None
+        return {}
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError:
-        return None
-    value = data.get("max_episodes") if isinstance(data, dict) else None
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def matrix_max_episodes(results_dir: Path) -> int | None:
+    """The `max_episodes` of the latest run into `results_dir` (its matrix.yaml), None if unlimited."""
+    value = _matrix_record(results_dir).get("max_episodes")
     return value if isinstance(value, int) and not isinstance(value, bool) else None
+
+
+def _use_run_tracks_files(results_dir: Path) -> None:
+    """Load towns with the tracks files the run used (its matrix.yaml's `tracks_files`), where they still exist."""
+    files = _matrix_record(results_dir).get("tracks_files") or {}
+    if isinstance(files, dict):
+        use_tracks_files({str(t): str(f) for t, f in files.items() if isinstance(f, str) and Path(f).is_file()})
 
 
 def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathLike[str], *,
@@ -81,6 +93,7 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
     if not len(rows):
         raise ConfigError(f"{results_dir / 'results.csv'} holds no episodes yet; nothing to report")
     check_results_folder(results_dir)   # before the report folder is made
+    _use_run_tracks_files(results_dir)
     final = final_rows(rows)
     report_dir.mkdir(parents=True, exist_ok=True)
     limit = matrix_max_episodes(results_dir)

@@ -29,7 +29,7 @@ from pml_sumo.eval.worker import Batch, error_row
 from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
-from pml_sumo.scenario.town_cache import get_town, tracks_files
+from pml_sumo.scenario.town_cache import get_town, use_tracks_files
 from pml_sumo.utils.run_lock import RunLock
 
 RowHook = Callable[[dict[str, Any]], None]
@@ -38,6 +38,7 @@ RowHook = Callable[[dict[str, Any]], None]
 def resolve_agents(matrix: Matrix) -> list[str]:
     """The matrix's agents; the default set drops (with a warning) those not available yet."""
     import_agent_modules(matrix.agent_modules)
+    use_tracks_files(dict(matrix.tracks_files))
     explicit = bool(matrix.agents)
     requested = matrix.agents or DEFAULT_AGENTS
     town = get_town((matrix.towns if matrix.lane_suite else matrix.corl_towns)[0])
@@ -82,7 +83,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                           "see the lines above); choose towns and tracks that exist")
     out = Path(out_dir)
     check_results_folder(out)          # a foreign or damaged folder is refused before the lock is taken
-    tracks_files()                     # a bad $PML_SUMO_TRACKS_FILES is refused here, not in every worker
+    use_tracks_files(dict(matrix.tracks_files))   # a missing tracks file is refused here, not in every worker
     lock = RunLock(out).acquire()      # one run per results folder
     try:
         store = ResultsStore(out).open()
@@ -115,8 +116,8 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
         profile: dict[str, float] = {}
         t_run = time.perf_counter()
         try:
-            queue = deque(plan_batches(todo, matrix.max_egos_per_session,
-                                       be.slots if balance else None, matrix.agent_modules))
+            queue = deque(plan_batches(todo, matrix.max_egos_per_session, be.slots if balance else None,
+                                       matrix.agent_modules, tracks_files=matrix.tracks_files))
             n_retry = 0
             while queue or be.in_flight:
                 while queue and be.in_flight < be.slots:
@@ -151,7 +152,7 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                         if attempt == retry_from[sc.episode_id] and not (done.timed_out and size == 1):
                             n_retry += 1
                             queue.append(Batch(f"retry{n_retry}", (sc,), (attempt + 1,),
-                                               tuple(matrix.agent_modules)))
+                                               tuple(matrix.agent_modules), matrix.tracks_files))
                         else:
                             n_err += 1
                             bar.update(1)

@@ -36,7 +36,7 @@ from pml_sumo.scenario.perturbations import (  # noqa: F401  (re-exported: the m
     perturbation_from,
     robustness_perturbations,
 )
-from pml_sumo.scenario.town_cache import can_change_lane_width, get_town
+from pml_sumo.scenario.town_cache import can_change_lane_width, get_town, use_tracks_files
 from pml_sumo.towns.town import Town
 from pml_sumo.utils.data_yaml import load_yaml_data
 
@@ -173,6 +173,9 @@ class Matrix:
     # None: every episode; N: only the first N of `scenarios()`'s stable order (a cut-down run for
     # smoke tests and `tools/reproduce.py --quick`; recorded in matrix.yaml and the report)
     max_episodes: int | None = None
+    # town -> tracks file to drive it with in place of its own (`pml-sumo evaluate --tracks`); the
+    # file paths travel with the matrix to every worker (`Batch.tracks_files`)
+    tracks_files: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self) -> None:
         for name in ("towns", "tracks", "seeds", "perturbations", "agents", "corl_towns",
@@ -217,6 +220,7 @@ class Matrix:
         `agents` overrides the matrix's agent list."""
         agents = tuple(agents if agents is not None else (self.agents or DEFAULT_AGENTS))
         out: list[Scenario] = []
+        use_tracks_files(dict(self.tracks_files))
         towns = {t: get_town(t) for t in dict.fromkeys(
             (self.towns if self.lane_suite else ()) + (self.corl_towns if self.corl2017 else ()))}
         if self.lane_suite:
@@ -287,6 +291,7 @@ class Matrix:
             "max_egos_per_session": self.max_egos_per_session,
             "dynamics": list(self.dynamics), "speed_profile": self.speed_profile, "start": self.start,
             "max_episodes": self.max_episodes,
+            "tracks_files": dict(self.tracks_files),
         }
 
 
@@ -329,6 +334,10 @@ def matrix_from_dict(data: Mapping[str, Any], source: str = "matrix config") -> 
             kw[key] = _as_number(value, key, source)
         elif key in ("speed_profile", "start"):
             kw[key] = str(value)
+        elif key == "tracks_files":
+            if not isinstance(value, Mapping) or not all(isinstance(v, str) for v in value.values()):
+                raise ConfigError(f"{source}: tracks_files maps town names to tracks files, got {value!r}")
+            kw[key] = tuple((str(t), str(f)) for t, f in value.items())
     return Matrix(**kw)
 
 

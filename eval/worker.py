@@ -31,7 +31,7 @@ from pml_sumo.driving.motion import DynamicsConfig
 from pml_sumo.driving.speed_profile import SpeedProfileConfig
 from pml_sumo.errors import ConfigError, TrackFileError
 from pml_sumo.scenario.perturb import PerturbedAgent
-from pml_sumo.scenario.town_cache import get_town, lane_width_of
+from pml_sumo.scenario.town_cache import get_town, lane_width_of, use_tracks_files
 from pml_sumo.scenario.traffic import traffic_flows
 from pml_sumo.sim.session import SessionConfig, SumoSession
 from pml_sumo.towns.town import Town
@@ -49,6 +49,7 @@ class Batch:
     scenarios: tuple[Scenario, ...]
     attempts: tuple[int, ...]
     agent_modules: tuple[str, ...] = ()
+    tracks_files: tuple[tuple[str, str], ...] = ()   # the matrix's (town, tracks file) pairs
 
     def __post_init__(self) -> None:
         if not self.scenarios or len(self.scenarios) != len(self.attempts):
@@ -152,6 +153,7 @@ def run_batch(batch: Batch, worker: str | None = None,
     on_started: called once the setup (town, agent, SUMO) is done, as the episodes begin."""
     _prepare_worker_process()
     import_agent_modules(batch.agent_modules)
+    use_tracks_files(dict(batch.tracks_files))
     t0 = time.perf_counter()
     first = batch.scenarios[0]
     pert = first.perturbation

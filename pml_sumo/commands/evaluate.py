@@ -25,7 +25,6 @@ from pml_sumo.eval.scenario import (
     suite_defaults,
 )
 from pml_sumo.eval.timeouts import check_episode_timeout
-from pml_sumo.scenario.town_cache import use_tracks_files
 from pml_sumo.utils.output_paths import check_output_dir
 
 NAME = "evaluate"
@@ -179,8 +178,8 @@ def _run(args: argparse.Namespace) -> int:
         index = write_report(args.out, args.report, plots=not args.no_plots, progress=progress)
         print(f"report -> {index}")
         return 0
-    if args.tracks_files:
-        use_tracks_files(_tracks_files(args.tracks_files, args.towns or []))
+    tracks_files = ({t: str(Path(f).resolve()) for t, f in _tracks_files(args.tracks_files, args.towns or []).items()}
+                    if args.tracks_files else None)
     perts = list(args.perturbations or [])
     if args.robustness:
         perts = list(dict.fromkeys(["none", *perts, *PRESET_PERTURBATIONS]))
@@ -190,7 +189,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.suite in ("validation", "test", "generalisation"):  # own networks and tracks; agent and episode options apply
         extra = dict(agent_options=options or None, agent_modules=args.agent_modules,
                      perturbations=perts or None, dynamics=args.dynamics, speed_profile=args.speed_profile,
-                     start=args.start, max_episodes=args.max_episodes)
+                     start=args.start, max_episodes=args.max_episodes, tracks_files=tracks_files)
         return _run_network_suite(args, extra, options)
     given = dict(towns=args.towns, tracks=args.tracks, lanes=args.lanes,
                  agents=args.agents, seeds=args.seeds, perturbations=perts or None,
@@ -198,7 +197,8 @@ def _run(args: argparse.Namespace) -> int:
                  lane_suite=False if args.no_lane_suite else None,
                  agent_options=options or None, agent_modules=args.agent_modules,
                  max_egos_per_session=args.max_egos, dynamics=args.dynamics,
-                 speed_profile=args.speed_profile, start=args.start, max_episodes=args.max_episodes)
+                 speed_profile=args.speed_profile, start=args.start, max_episodes=args.max_episodes,
+                 tracks_files=tracks_files)
     if args.families and args.suite != "robustness":
         raise ConfigError("--family needs --suite robustness")
     defaults = suite_defaults(args.suite) if args.suite else {}

@@ -5,12 +5,12 @@ edge's `width` replaced, its tracks and polygons copied; it lives in a cache fol
 (`$PML_SUMO_CACHE/lane_width_towns`, default `~/.cache/pml_sumo/lane_width_towns`) and is built
 once per machine (atomically, so parallel workers may race safely).
 
-Tracks files given for a town (`pml-sumo evaluate --tracks`) travel to the worker processes in
-the environment variable `PML_SUMO_TRACKS_FILES` (JSON: town -> file), set by `use_tracks_files`.
+Tracks files given for a town (`pml-sumo evaluate --tracks`) travel in the matrix
+(`Matrix.tracks_files`) and its batches; each process registers them with `use_tracks_files`
+before it loads a town.
 """
 from __future__ import annotations
 
-import json
 import os
 import re
 import shutil
@@ -32,31 +32,25 @@ def cache_dir() -> Path:
     return cache_root() / "lane_width_towns"
 
 
-TRACKS_FILES_ENV = "PML_SUMO_TRACKS_FILES"
+_TRACKS_FILES: dict[str, str] = {}   # town -> tracks file, for this process
 
 
 def use_tracks_files(files: dict[str, str]) -> None:
-    """Evaluate town `t` with tracks file `files[t]` (here and in worker processes started later)."""
+    """Load town `t` with tracks file `files[t]` in this process from now on (towns already
+    loaded with other tracks are loaded again)."""
     for town, path in files.items():
         if not Path(path).is_file():
             raise ConfigError(f"tracks file {path} for town {town!r} does not exist")
-    merged = {**tracks_files(), **{t: str(Path(p).resolve()) for t, p in files.items()}}
-    os.environ[TRACKS_FILES_ENV] = json.dumps(merged)
-    for key in [k for k in _TOWNS if k[0] in files]:
+    changed = {t: str(Path(p).resolve()) for t, p in files.items()}
+    changed = {t: p for t, p in changed.items() if _TRACKS_FILES.get(t) != p}
+    _TRACKS_FILES.update(changed)
+    for key in [k for k in _TOWNS if k[0] in changed]:
         del _TOWNS[key]
 
 
 def tracks_files() -> dict[str, str]:
-    """Town -> tracks file from $PML_SUMO_TRACKS_FILES (a JSON object of strings)."""
-    text = os.environ.get(TRACKS_FILES_ENV, "")
-    try:
-        files = json.loads(text) if text else {}
-    except ValueError:
-        files = None
-    if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
-        raise ConfigError(f"{TRACKS_FILES_ENV}={text!r} is not a JSON object of town -> tracks file "
-                          '(e.g. {"village": "/path/village.tracks.yaml"}); unset it or fix it')
-    return files
+    """Town -> tracks file registered in this process (`use_tracks_files`)."""
+    return dict(_TRACKS_FILES)
 
 
 def can_change_lane_width(town: Any) -> bool:

@@ -72,11 +72,16 @@ def test_drive_prints_the_route_of_a_junction_track(capsys):
     assert "route: " in out and ("left at junction" in out or "right at junction" in out), out
 
 
-def test_evaluate_tracks_option_reaches_get_town(readonly_net, tmp_path, monkeypatch):
-    from pml_sumo.commands.evaluate import _tracks_files
-    from pml_sumo.scenario.town_cache import TRACKS_FILES_ENV, get_town, use_tracks_files
+def test_evaluate_tracks_option_reaches_get_town(readonly_net, tmp_path):
+    """`--tracks` goes into the matrix (`Matrix.tracks_files`, kept in matrix.yaml) and from there into
+    every batch; a process that registers the matrix's files loads the town with them."""
+    from pml_sumo.eval.api import build_matrix
+    from pml_sumo.eval.plan import plan_batches
+    from pml_sumo.eval.scenario import matrix_from_dict
 
-    monkeypatch.delenv(TRACKS_FILES_ENV, raising=False)
+    from pml_sumo.commands.evaluate import _tracks_files
+    from pml_sumo.scenario import town_cache
+
     tracks = tmp_path / "t.yaml"
     tracks.write_text("tracks:\n  A:\n    kind: straight\n    variants:\n"
                       "      - {edges: [e], start: [20, -1.6], end: [380, -1.6]}\n")
@@ -84,6 +89,16 @@ def test_evaluate_tracks_option_reaches_get_town(readonly_net, tmp_path, monkeyp
     assert files == {str(readonly_net): str(tracks)}
     with pytest.raises(ConfigError, match="name the town"):
         _tracks_files([str(tracks)], ["village", str(readonly_net)])
-    use_tracks_files(files)
-    assert get_town(str(readonly_net)).tracks_path == tracks.resolve()
-    monkeypatch.delenv(TRACKS_FILES_ENV)
+    matrix = build_matrix(towns=[str(readonly_net)], tracks=["A"], agents=["mp"], tracks_files=files)
+    assert matrix.tracks_files == ((str(readonly_net), str(tracks)),)
+    assert matrix_from_dict(matrix.to_dict()) == matrix            # as matrix.yaml keeps it
+    saved = dict(town_cache._TRACKS_FILES)
+    try:
+        scenarios = matrix.scenarios()                               # registers the files in this process
+        assert town_cache.get_town(str(readonly_net)).tracks_path == tracks.resolve()
+        (batch,) = plan_batches([(sc, 1) for sc in scenarios], 16, tracks_files=matrix.tracks_files)
+        assert batch.tracks_files == matrix.tracks_files             # what a worker registers
+    finally:
+        town_cache._TRACKS_FILES.clear()
+        town_cache._TRACKS_FILES.update(saved)
+        town_cache._TOWNS.clear()

@@ -107,10 +107,11 @@ def test_environment_folder_that_is_a_file(var, tmp_path, monkeypatch):
     assert snapshot(tmp_path) == before
 
 
-def test_bad_tracks_files_variable(monkeypatch, tmp_path):
-    monkeypatch.setenv("PML_SUMO_TRACKS_FILES", "{not json")
-    assert_one_line_error(run_cli("evaluate", "--town", "village", "--out", tmp_path / "ev", *EV), "evaluate",
-                          "PML_SUMO_TRACKS_FILES", "JSON object")
+def test_a_matrix_naming_a_missing_tracks_file_is_refused_before_anything_is_written(tmp_path):
+    matrix = tmp_path / "m.yaml"
+    matrix.write_text(f"towns: [village]\ntracks: [A]\ntracks_files: {{village: {tmp_path / 'gone.yaml'}}}\n")
+    assert_one_line_error(run_cli("evaluate", "--config", matrix, "--out", tmp_path / "ev", *EV), "evaluate",
+                          "gone.yaml", "does not exist")
     assert not (tmp_path / "ev").exists()
 
 
