@@ -123,8 +123,8 @@ def write_report(results_dir: str | os.PathLike[str], report_dir: str | os.PathL
         legend = "".join(f"- `{k}`: {v}\n" for k, v in desc.items()
                          if k in set(robust["perturbation"]))
         sections.append(f"## Robustness per perturbation\n\nChanges are against `{BASELINE}`. "
-                        "Mask noise reaches only agents that read their masks (pml, bc): mp "
-                        "steers on the reference and oracle-pml imagines from the exact state."
+                        "Mask noise reaches only agents that read their masks (input `mask`): `mp` "
+                        "steers on the map and the oracles imagine from the exact state."
                         f"\n\n{legend}\n{markdown(with_ci_text(robust), PCT_FLOATS)}\n"
                         "[Markdown](robustness.md) · [CSV](robustness.csv)\n")
     widths = lane_width_table(rows)
