@@ -83,7 +83,6 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                           "see the lines above); choose towns and tracks that exist")
     out = Path(out_dir)
     check_results_folder(out)          # a foreign or damaged folder is refused before the lock is taken
-    use_tracks_files(dict(matrix.tracks_files))   # a missing tracks file is refused here, not in every worker
     lock = RunLock(out).acquire()      # one run per results folder
     try:
         store = ResultsStore(out).open()

@@ -21,6 +21,11 @@ from pml_sumo.errors import ConfigError
 X, Y, YAW, SPEED = 0, 1, 2, 3
 STATE_DIM = 4
 
+def saturated_steering(steering: np.ndarray) -> np.ndarray:
+    """Steering commands saturated to [-1, 1]: `np.clip`'s values with less call overhead (hot path)."""
+    return np.minimum(np.maximum(steering, -1.0), 1.0)
+
+
 @dataclass(frozen=True)
 class BicycleConfig:
     """Kinematic bicycle parameters; defaults describe a mid-size sedan.
@@ -59,7 +64,7 @@ class BicycleConfig:
 
     def steering_to_angle_rad(self, steering: np.ndarray) -> np.ndarray:
         """Road-wheel angle (counter-clockwise positive) for commands in [-1, 1] (saturated)."""
-        return -np.minimum(np.maximum(steering, -1.0), 1.0) * self.max_steer_rad   # np.clip, faster
+        return -saturated_steering(steering) * self.max_steer_rad
 
     def angle_to_steering(self, angle_rad: np.ndarray) -> np.ndarray:
         """Inverse of `steering_to_angle_rad`, saturated to [-1, 1]."""
@@ -86,7 +91,7 @@ class ActuatorState:
         a = np.broadcast_to(np.asarray(steering, dtype=float), (n,)).copy()
         d = config.delay_steps(dt_s)
         pending = np.empty((n, d))
-        pending[:] = np.minimum(np.maximum(a, -1.0), 1.0)[:, None]   # np.clip, repeated along the delay line
+        pending[:] = saturated_steering(a)[:, None]   # repeated along the delay line
         return cls(angle_rad=config.steering_to_angle_rad(a), pending=pending)
 
     def select(self, rows: np.ndarray) -> ActuatorState:
@@ -130,7 +135,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
             f"memory holds angle {memory.angle_rad.shape} and pending {memory.pending.shape}; "
             f"expected ({n},) and ({n}, {d}) for this batch and delay")
 
-    command = np.minimum(np.maximum(steering, -1.0), 1.0)   # np.clip's values, with less overhead
+    command = saturated_steering(steering)
     if d:
         line = np.concatenate([memory.pending, command[:, None]], axis=1)  # (B, D + 1)
         applied, pending = line[:, 0], line[:, 1:]

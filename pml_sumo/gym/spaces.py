@@ -8,6 +8,7 @@ import numpy as np
 from gymnasium import spaces
 
 from pml_sumo.agents.policy import MAX_SPEED_M_S, ObservationFormat
+from pml_sumo.driving.dynamics import saturated_steering
 from pml_sumo.driving.interface import COMMANDS
 from pml_sumo.errors import ConfigError
 
@@ -45,7 +46,7 @@ def steering_from(action: Any, n: int) -> np.ndarray:
     steering = raw.astype(float).reshape(n)
     if not np.isfinite(steering).all():
         raise ConfigError(f"action {action!r} is not finite (NaN or inf); {expect}")
-    return np.minimum(np.maximum(steering, -1.0), 1.0)   # np.clip's values, less overhead
+    return saturated_steering(steering)
 
 
 def check_reset_options(options: Any) -> None:

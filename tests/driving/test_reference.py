@@ -122,6 +122,20 @@ def test_track_centrelines_never_turn_back():
         assert turn.max() < 0.5, (v.name, turn.max())
 
 
+def _assert_projects_as_a_fresh_tracker(tracker, rows, rng, part: int) -> ProgressTracker:
+    """`tracker` projects points near `1/part` along each row's path (and reads points back) exactly
+    as a tracker built afresh for `rows`; returns that fresh tracker."""
+    fresh = ProgressTracker(rows)
+    xy = np.stack([p.xyz_m[len(p.s_m) // part, :2] for p in rows]) + rng.normal(0, 0.7, (len(rows), 2))
+    hint = np.array([p.s_m[len(p.s_m) // part] for p in rows])
+    got, want = tracker.project(xy, hint), fresh.project(xy, hint)
+    np.testing.assert_array_equal(got.s_m, want.s_m)
+    np.testing.assert_array_equal(got.offset_m, want.offset_m)
+    np.testing.assert_array_equal(got.deviation_m, want.deviation_m)
+    np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
+    return fresh
+
+
 def test_reassigned_tracker_projects_as_a_fresh_one():
     rng = np.random.default_rng(4)
     pool = [ReferencePath.from_polyline(_figure_eight(15.0 + 4 * k)) for k in range(4)]
@@ -132,14 +146,8 @@ def test_reassigned_tracker_projects_as_a_fresh_one():
         row = int(rng.integers(len(rows)))
         rows[row] = pool[int(rng.integers(len(pool)))]
         tracker = tracker.reassigned([row], [rows[row]])
-        fresh = ProgressTracker(rows)
-        xy = np.stack([p.xyz_m[len(p.s_m) // 3, :2] for p in rows]) + rng.normal(0, 0.7, (len(rows), 2))
-        hint = np.array([p.s_m[len(p.s_m) // 3] for p in rows])
-        got, want = tracker.project(xy, hint), fresh.project(xy, hint)
-        np.testing.assert_array_equal(got.s_m, want.s_m)
-        np.testing.assert_array_equal(got.deviation_m, want.deviation_m)
+        fresh = _assert_projects_as_a_fresh_tracker(tracker, rows, rng, 3)
         np.testing.assert_array_equal(tracker.lengths_m, fresh.lengths_m)
-        np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
     # a tracker that has seen every pool path re-points rows in place
     seen = ProgressTracker(rows, pool=pool)
     assert seen.reassigned([0], [pool[3]]) is seen
@@ -163,14 +171,8 @@ def test_tracker_keeps_packed_paths_and_starts_again_past_its_budget(monkeypatch
         restarts += tracker._n_vertices < before
         assert tracker._n_vertices <= max(reference.POOL_MAX_VERTICES, 4 * sum(len(p.s_m) for p in rows)) + \
             max(len(p.s_m) for p in pool)
-        fresh = ProgressTracker(rows)
-        xy = np.stack([p.xyz_m[len(p.s_m) // 2, :2] for p in rows]) + rng.normal(0, 0.7, (len(rows), 2))
-        hint = np.array([p.s_m[len(p.s_m) // 2] for p in rows])
-        got, want = tracker.project(xy, hint), fresh.project(xy, hint)
-        np.testing.assert_array_equal(got.s_m, want.s_m)
-        np.testing.assert_array_equal(got.offset_m, want.offset_m)
+        fresh = _assert_projects_as_a_fresh_tracker(tracker, rows, rng, 2)
         np.testing.assert_array_equal(tracker._offsets, fresh._offsets)   # the same search window
-        np.testing.assert_array_equal(tracker.point_at(hint), fresh.point_at(hint))
     assert restarts > 0   # the packing started again at least once
 
 
