@@ -23,6 +23,7 @@ from pml_sumo.eval.timeouts import SETUP_LIMIT_S
 from pml_sumo.eval.worker import Batch, Completion, run_batch, worker_name
 
 from pml_sumo.errors import ConfigError
+from pml_sumo.utils.deferred_signals import signals_deferred
 from pml_sumo.utils.temp_dirs import clean_stale_temp_dirs, make_temp_dir
 from pml_sumo.utils.worker_processes import die_with_parent, enable_fault_log, fault_log_tail, main_module_hidden
 
@@ -217,20 +218,22 @@ class LocalBackend:
         self.replaced += 1
 
     def close(self) -> None:
-        for w in self._workers:
-            try:
-                if w.batch is None:
-                    w.conn.send(None)
-                else:
-                    w.process.terminate()
-            except (OSError, BrokenPipeError):
-                pass
-        for w in self._workers:
-            w.process.join(timeout=5.0)
-            if w.process.is_alive():
-                w.process.kill()
+        """Stop the workers and remove their folder (a Ctrl-C or SIGTERM meanwhile waits until it is done)."""
+        with signals_deferred():
+            for w in self._workers:
+                try:
+                    if w.batch is None:
+                        w.conn.send(None)
+                    else:
+                        w.process.terminate()
+                except (OSError, BrokenPipeError):
+                    pass
+            for w in self._workers:
                 w.process.join(timeout=5.0)
-            w.conn.close()
-        self._workers = []
-        shutil.rmtree(self._log_dir, ignore_errors=True)
-        clean_stale_temp_dirs()   # what the workers killed here left behind
+                if w.process.is_alive():
+                    w.process.kill()
+                    w.process.join(timeout=5.0)
+                w.conn.close()
+            self._workers = []
+            shutil.rmtree(self._log_dir, ignore_errors=True)
+            clean_stale_temp_dirs()   # what the workers killed here left behind

@@ -30,6 +30,7 @@ from tqdm.auto import tqdm
 
 from pml_sumo.errors import ConfigError
 from pml_sumo.scenario.town_cache import get_town, use_tracks_files
+from pml_sumo.utils.deferred_signals import signals_deferred
 from pml_sumo.utils.run_lock import RunLock
 
 RowHook = Callable[[dict[str, Any]], None]
@@ -157,16 +158,18 @@ def run_matrix(matrix: Matrix, out_dir: str | os.PathLike[str], *, backend: str 
                             bar.update(1)
                 bar.set_postfix(ok=n_ok, errors=n_err, running=be.in_flight, refresh=False)
         finally:
-            be.close()
-            bar.close()
-            if profile:
-                write_profile(out, profile, time.perf_counter() - t_run, be.slots, backend)
+            with signals_deferred():   # a Ctrl-C or SIGTERM now waits until the workers are stopped
+                be.close()
+                bar.close()
+                if profile:
+                    write_profile(out, profile, time.perf_counter() - t_run, be.slots, backend)
         if n_err:
             warnings.warn(f"{n_err} episode(s) failed twice; see {out / 'errors'}", stacklevel=2)
         return _final(final_rows, store, scenarios)
     finally:
-        store.close()
-        lock.release()
+        with signals_deferred():
+            store.close()
+            lock.release()
 
 
 PROFILE_FILE = "profile.json"

@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
 from pml_sumo.errors import ConfigError, WorkerError
+from pml_sumo.utils.deferred_signals import signals_deferred
 from pml_sumo.utils.temp_dirs import clean_stale_temp_dirs, make_temp_dir
 
 
@@ -268,19 +269,20 @@ def run_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], workers: int, *,
                 slots[k].task, slots[k].busy = s.task, True  # hand the task to `failed` through the new slot
                 failed(slots[k], reason)
     finally:
-        for s in slots:
-            try:
-                if s.busy:
-                    s.process.terminate()
-                else:
-                    s.conn.send(None)
-            except (OSError, BrokenPipeError):
-                pass
-        for s in slots:
-            s.process.join(timeout=5.0)
-            if s.process.is_alive():
-                s.process.kill()
+        with signals_deferred():   # a Ctrl-C now waits until the workers and their folder are gone
+            for s in slots:
+                try:
+                    if s.busy:
+                        s.process.terminate()
+                    else:
+                        s.conn.send(None)
+                except (OSError, BrokenPipeError):
+                    pass
+            for s in slots:
                 s.process.join(timeout=5.0)
-            s.conn.close()
-        shutil.rmtree(log_dir, ignore_errors=True)
-        clean_stale_temp_dirs()   # what the workers killed here left behind
+                if s.process.is_alive():
+                    s.process.kill()
+                    s.process.join(timeout=5.0)
+                s.conn.close()
+            shutil.rmtree(log_dir, ignore_errors=True)
+            clean_stale_temp_dirs()   # what the workers killed here left behind

@@ -70,3 +70,34 @@ def test_sigterm_mid_run_is_an_interrupt(tmp_path):
     assert list(tmpdir.iterdir()) == []                # the worker's SUMO folder and the logs are gone
     lock = RunLock(out).acquire()                      # released: a new run takes it at once
     lock.release()
+
+
+def test_a_signal_during_clean_up_waits_until_it_is_done():
+    """Ctrl-C (or SIGTERM) inside `signals_deferred` lets the block finish, then reaches its handler once;
+    without the block it cuts the clean-up short (what left a worker folder behind)."""
+    import pytest
+
+    from pml_sumo.utils.deferred_signals import signals_deferred
+
+    steps: list[str] = []
+    with pytest.raises(KeyboardInterrupt):
+        with signals_deferred():
+            signal.raise_signal(signal.SIGINT)
+            signal.raise_signal(signal.SIGINT)      # twice: delivered once
+            steps.append("removed")
+    assert steps == ["removed"]
+    with pytest.raises(KeyboardInterrupt):
+        signal.raise_signal(signal.SIGINT)
+        steps.append("not reached")
+    assert steps == ["removed"]
+
+    seen: list[int] = []
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
+    try:
+        with signals_deferred():
+            signal.raise_signal(signal.SIGTERM)
+            assert seen == []                         # held inside the block
+        assert seen == [signal.SIGTERM]
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # handlers restored
+    finally:
+        signal.signal(signal.SIGTERM, previous)
