@@ -10,7 +10,9 @@ all of them alike; the best round is printed, as wall time and as this process's
 fairer figure when other jobs share the cores). A vector env step counts `num_envs` environment
 steps. highway-env is skipped if not installed; it renders offscreen with SDL's `dummy` video
 driver (set here unless SDL_VIDEODRIVER is set already: without it pygame looks for a display,
-and highway-env runs about 6x slower on a machine that has none). `--profile N` then profiles one
+and highway-env runs about 6x slower on a machine that has none). `--sumo-share` then times the libsumo calls inside the
+vector env (its C time per ego-step): the ceiling SUMO alone sets on an environment that moves every
+ego through it each step. `--profile N` then profiles one
 more round of each pml_sumo environment (cProfile) and prints its N functions of most own time.
 """
 from __future__ import annotations
@@ -60,6 +62,41 @@ def _time_vector(env: Any, steps: int, seed: int, policy: str) -> tuple[float, f
     return steps * n / (time.perf_counter() - t), steps * n / (time.process_time() - c)
 
 
+def _sumo_share(vector: Any, steps: int, seed: int, policy: str) -> tuple[float, float]:
+    """The vector env's ego-steps/s and the seconds per ego-step spent inside SUMO's own calls
+    (every libsumo function of `vehicle`, `route`, `simulation` and `simulationStep`, timed around
+    the call), with restarts as in training: the C time no faster Python or renderer can remove."""
+    import libsumo
+
+    spent = [0.0]
+    patched: list[tuple[Any, str, Any]] = []
+
+    def timed(fn: Callable[..., Any]) -> Callable[..., Any]:
+        def call(*a: Any, **k: Any) -> Any:
+            t0 = time.perf_counter()
+            try:
+                return fn(*a, **k)
+            finally:
+                spent[0] += time.perf_counter() - t0
+        return call
+
+    for owner in (libsumo.vehicle, libsumo.route, libsumo.simulation):
+        for name, fn in list(vars(owner).items()):
+            if not name.startswith("_") and callable(fn):
+                patched.append((owner, name, fn))
+                setattr(owner, name, staticmethod(timed(fn)) if isinstance(owner, type) else timed(fn))
+    patched.append((libsumo, "simulationStep", libsumo.simulationStep))
+    libsumo.simulationStep = timed(libsumo.simulationStep)
+    try:
+        _time_vector(vector, steps // 2, seed, policy)   # warm-up with the wrappers in place
+        spent[0] = 0.0
+        rate, _ = _time_vector(vector, steps, seed + 1, policy)
+        return rate, spent[0] / (steps * vector.num_envs)
+    finally:
+        for owner, name, fn in patched:
+            setattr(owner, name, fn)
+
+
 def _highway(size: int) -> Any | None:
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     try:
@@ -81,6 +118,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--town", default="village")
     ap.add_argument("--track", default=None, help="one track of the town (default: all)")
     ap.add_argument("--policy", choices=["random", "zero"], default="random", help="steering of every step")
+    ap.add_argument("--sumo-share", action="store_true",
+                    help="then time SUMO's own calls inside the vector env (the ceiling they set)")
     ap.add_argument("--profile", type=int, default=0, metavar="N",
                     help="profile one more round of each pml_sumo env and print its N top functions (own time)")
     args = ap.parse_args(argv)
@@ -104,6 +143,7 @@ def main(argv: list[str] | None = None) -> int:
         print("highway-env is not installed: benchmarking pml_sumo alone")
     best: dict[str, tuple[float, float]] = {k: (0.0, 0.0) for k in runs}
     profiles: dict[str, pstats.Stats] = {}
+    share: tuple[float, float] | None = None
     try:
         for r in range(args.rounds):
             for name, run in runs.items():
@@ -114,6 +154,8 @@ def main(argv: list[str] | None = None) -> int:
                 prof = cProfile.Profile()
                 prof.runcall(run, args.rounds)
                 profiles[name] = pstats.Stats(prof)
+        if args.sumo_share:
+            share = _sumo_share(vector, args.vector_steps, 10_000, args.policy)
     finally:
         single.close()
         vector.close()
@@ -124,6 +166,12 @@ def main(argv: list[str] | None = None) -> int:
     for name, (wall, cpu) in best.items():
         rel = f"  {cpu / ref[1]:.1f}x" if ref else ""
         print(f"{name:<58} {wall:>15,.0f} {cpu:>14,.0f}{rel}")
+    if share is not None:
+        rate, sumo_s = share
+        ceiling = 1.0 / sumo_s
+        print(f"\nvector env, {args.egos} egos: {rate:,.0f} steps/s, of which SUMO's own calls take "
+              f"{sumo_s * 1e6:.1f} us per ego-step ({sumo_s * rate:.0%} of the time); with nothing but them "
+              f"it would reach {ceiling:,.0f} steps/s" + (f" = {ceiling / ref[1]:.1f}x highway-env" if ref else ""))
     for name, stats in profiles.items():
         print(f"\n-- {name}: cProfile of one round (it slows Python code, not C), {args.profile} functions of most own time")
         stats.sort_stats("tottime").print_stats(args.profile)

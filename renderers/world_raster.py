@@ -187,6 +187,7 @@ class WorldRaster:
         self.config = config or WorldRasterConfig()
         self.scene = scene
         self._ground: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None   # (points, x, y float32) last rendered
+        self._tables: tuple | None = None   # the kernel's raster arguments (`render`)
         k = _kernels()
         c = self.config
         n = c.tile_cells
@@ -280,8 +281,6 @@ class WorldRaster:
 
         poses `(B, 3)` world x, y (m), yaw (rad); ground_points_m `(K, 2)` ego frame; pixel_index (K,).
         """
-        k = _kernels()
-        n = self.config.tile_cells
         cached = self._ground
         if cached is not None and cached[0] is ground_points_m:   # a camera's points, converted once
             gx, gy = cached[1], cached[2]
@@ -289,14 +288,15 @@ class WorldRaster:
             gx = np.ascontiguousarray(ground_points_m[:, 0], dtype=np.float32)
             gy = np.ascontiguousarray(ground_points_m[:, 1], dtype=np.float32)
             self._ground = (ground_points_m, gx, gy)
-        use_marks = bool(markings and self.has_markings)
-        sc = self.scene
-        k.render(np.ascontiguousarray(poses, dtype=np.float64), gx, gy, pixel_index,
-                    self.x0, self.y0, 1.0 / self.res_m, self.res_m, int(math.log2(n)), n - 1,
-                    self.road_dir, self.road_tiles, self.mark_dir, self.mark_cells,
-                    int(math.log2(self._cell_cells)), n // self._cell_cells, self.mark_start, self.mark_items,
-                    self.mark_seg, self.mark_dashed, sc.marking_width_m / 2.0, sc.dash_length_m,
-                    sc.dash_period_m, use_marks, np.uint8(road_level), np.uint8(marking_level), out)
+        if self._tables is None:   # the raster's own arguments of the kernel, gathered once
+            n, sc = self.config.tile_cells, self.scene
+            self._tables = (self.x0, self.y0, 1.0 / self.res_m, self.res_m, int(math.log2(n)), n - 1,
+                            self.road_dir, self.road_tiles, self.mark_dir, self.mark_cells,
+                            int(math.log2(self._cell_cells)), n // self._cell_cells, self.mark_start,
+                            self.mark_items, self.mark_seg, self.mark_dashed, sc.marking_width_m / 2.0,
+                            sc.dash_length_m, sc.dash_period_m)
+        _kernels().render(np.ascontiguousarray(poses, dtype=np.float64), gx, gy, pixel_index, *self._tables,
+                          bool(markings and self.has_markings), np.uint8(road_level), np.uint8(marking_level), out)
 
     def road_at(self, points_m: np.ndarray) -> np.ndarray:
         """Road test of world points `(N, 2)` -> bool `(N,)` (the same rule as the renderer)."""

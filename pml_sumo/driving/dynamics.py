@@ -141,7 +141,7 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
         applied, pending = line[:, 0], line[:, 1:]
     else:
         applied, pending = command, memory.pending
-    target_rad = config.steering_to_angle_rad(applied)
+    target_rad = -applied * config.max_steer_rad   # steering_to_angle_rad of commands saturated already
     if config.max_steer_rate_rad_s is None:
         angle_rad = target_rad
     else:
@@ -152,12 +152,18 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
     return next_state, ActuatorState(angle_rad=angle_rad, pending=pending)
 
 
+_integrate_kernel = None
+
+
 def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                dt_s: float) -> np.ndarray:
     """Exact rear-axle motion with the wheel angle held over `dt_s` (`_step_kernels.integrate`)."""
-    from pml_sumo.driving._step_kernels import integrate
+    global _integrate_kernel
+    if _integrate_kernel is None:   # imported on first use (numba is slow to load)
+        from pml_sumo.driving._step_kernels import integrate
 
-    return integrate(np.ascontiguousarray(state, dtype=float),
+        _integrate_kernel = integrate
+    return _integrate_kernel(np.ascontiguousarray(state, dtype=float),
                      np.ascontiguousarray(np.tan(angle_rad), dtype=float).reshape(-1), float(wheelbase_m), float(dt_s))
 
 

@@ -160,10 +160,14 @@ class LaneKeepingCore:
                     self.session.remove_ego(ego)
         old = self.fleet
         self._open(town, episodes[0], rng)
-        # the previous fleet's tracker has this sampler's paths packed already
-        tracker = old.batch.tracker if old is not None else None
-        self.fleet = GymFleet(self.session, [e.task for e in episodes], bicycle=self.bicycle,
-                              rules=self.config.rules, renderer=self.view().render, tracker=tracker)
+        tasks = [e.task for e in episodes]
+        if old is not None and self.fleet is old:   # the same session: its fleet starts every row anew
+            old.active[:] = False
+            old.restart_rows(np.arange(self.n), tasks)
+        else:   # the previous fleet's tracker has this sampler's paths packed already
+            tracker = old.batch.tracker if old is not None else None
+            self.fleet = GymFleet(self.session, tasks, bicycle=self.bicycle, rules=self.config.rules,
+                                  renderer=self.view().render, tracker=tracker)
         self.episodes = list(episodes)
         self._episode_info = None
         self.fleet.sense()

@@ -4,9 +4,11 @@ from __future__ import annotations
 import numpy as np
 
 from pml_sumo.driving.outcomes import Outcome
+from pml_sumo.errors import ConfigError
 from pml_sumo.gym.config import RewardConfig
 
 FAILURES = (Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPPED)
+_NO_ROWS = np.zeros(0, dtype=bool)
 
 
 def step_reward(progress_m: np.ndarray, deviation_m: np.ndarray, steering_change: np.ndarray,
@@ -18,18 +20,22 @@ def step_reward(progress_m: np.ndarray, deviation_m: np.ndarray, steering_change
     centre from the centreline after the step (NaN counts as the limit); steering_change:
     |a_t - a_{t-1}|; outcome: `(B,)` object array of `Outcome` (ONGOING while driving).
     """
-    progress = np.asarray(progress_m, dtype=float)
-    dev = np.asarray(deviation_m, dtype=float)
-    if not np.isfinite(progress + dev).all():   # nan_to_num only where needed: it is slow on small arrays
-        progress = np.nan_to_num(progress)
-        dev = np.nan_to_num(dev, nan=max_deviation_m)
-    ratio = np.minimum(dev / max_deviation_m, 1.0)
-    r = (config.progress_weight * progress / (speed_m_s * dt_s)
-         - config.centring_weight * ratio ** 2
-         - config.steering_change_weight * np.abs(np.asarray(steering_change, dtype=float)))
+    shape = np.shape(progress_m)
+    progress = np.ascontiguousarray(progress_m, dtype=float).reshape(-1)
+    dev = np.ascontiguousarray(deviation_m, dtype=float).reshape(-1)
+    change = np.ascontiguousarray(steering_change, dtype=float).reshape(-1)
+    if not (dev.shape == change.shape == progress.shape):
+        raise ConfigError(f"progress_m, deviation_m and steering_change must have one shape, got {shape}, "
+                          f"{np.shape(deviation_m)} and {np.shape(steering_change)}")
     out = np.asarray(outcome, dtype=object).ravel()
-    if not any(out):   # every row ongoing (ONGOING is ""): the terms below add + 0.0 - 0.0
-        return r + 0.0
-    success = np.fromiter((o == Outcome.SUCCESS for o in out), bool, out.size).reshape(np.shape(outcome))
-    failed = np.fromiter((o in FAILURES for o in out), bool, out.size).reshape(np.shape(outcome))
-    return r + config.success_reward * success - config.failure_penalty * failed
+    has_outcomes = any(out)   # some row not ongoing (ONGOING is "")
+    if has_outcomes:
+        success = np.fromiter((o == Outcome.SUCCESS for o in out), bool, out.size)
+        failed = np.fromiter((o in FAILURES for o in out), bool, out.size)
+    else:
+        success = failed = _NO_ROWS
+    from pml_sumo.gym._reward_kernel import rewards
+
+    return rewards(progress, dev, change, success, failed, has_outcomes, float(config.progress_weight),
+                   float(config.centring_weight), float(config.steering_change_weight), float(config.success_reward),
+                   float(config.failure_penalty), float(speed_m_s * dt_s), float(max_deviation_m)).reshape(shape)

@@ -73,6 +73,7 @@ def test_step_reward_is_its_formula_with_and_without_outcomes():
     change = rng.uniform(0.0, 2.0, n)
     progress[:3], dev[3:6] = np.nan, np.nan
     progress[6], dev[6] = 0.0, 0.0   # a zero reward term
+    progress[7], dev[8] = np.inf, -np.inf   # infinities count as the largest finite numbers, as nan_to_num has them
     for outcomes in ([Outcome.ONGOING] * n, [Outcome.SUCCESS, Outcome.OFF_TRACK, Outcome.TIMEOUT, Outcome.DROPPED] * 16):
         out = outcome_array((n,))
         out[:] = outcomes
@@ -80,5 +81,6 @@ def test_step_reward_is_its_formula_with_and_without_outcomes():
         p, d = np.nan_to_num(progress), np.nan_to_num(dev, nan=2.0)
         success = np.array([o is Outcome.SUCCESS for o in outcomes])
         failed = np.array([o in (Outcome.OFF_TRACK, Outcome.COLLISION, Outcome.DROPPED) for o in outcomes])
-        want = (p / 0.8 - np.minimum(d / 2.0, 1.0) ** 2 - 0.3 * change) + 10.0 * success - 10.0 * failed
+        with np.errstate(over="ignore"):
+            want = (p / 0.8 - np.minimum(d / 2.0, 1.0) ** 2 - 0.3 * change) + 10.0 * success - 10.0 * failed
         np.testing.assert_array_equal(got, want)
