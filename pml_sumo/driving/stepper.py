@@ -302,6 +302,7 @@ class EgoFleet:
         self.batch = EgoBatch(paths, np.zeros((n, 4)), bicycle=self.bicycle, dt_s=session.step_length_s,
                               body=self.body, actuator=True, dynamics=dynamics, tracker=tracker)
         self.tracks = tuple(_track_info(t) for t in tasks)
+        self._speed_profiles: bool | None = None   # any task with a speed profile (None: not known yet)
         self.lengths_m = self.batch.tracker.lengths_m
         self.end_xy_m = np.stack([p.end_xy_m for p in paths])  # (B, 2)
         self.tally = EgoTally.empty(n)
@@ -343,6 +344,7 @@ class EgoFleet:
         if task.ego_id in self.session.ego_ids or task.ego_id == self.ids[row]:
             raise ConfigError(f"ego id {task.ego_id!r} is in use; give the new episode a fresh id")
         self.tasks[row] = task
+        self._speed_profiles = None
         self.ids[row] = task.ego_id
         self.batch.respawn([row], [task.path], np.zeros((1, 4)), [0.0])
         self.lengths_m = self.batch.tracker.lengths_m
@@ -466,18 +468,22 @@ class EgoFleet:
         if len(cont) == 0:
             return
         b = self.batch
-        profiled = [i for i in cont if self.tasks[i].speed_limits_m_s is not None]
+        if self._speed_profiles is None:   # whether any row's task has a speed profile (tasks changed)
+            self._speed_profiles = any(t.speed_limits_m_s is not None for t in self.tasks)
         speeds = None
-        if profiled or not b.dynamics.is_kinematic:
+        if (self._speed_profiles and any(self.tasks[i].speed_limits_m_s is not None for i in cont)) \
+                or not b.dynamics.is_kinematic:
             speeds = np.array([self.tasks[i].speed_at(b.progress_m[i]) for i in cont])
-        if len(cont) == b.n_egos:   # every row drives: no row selection (the same values)
+        every = len(cont) == b.n_egos
+        if every:   # every row drives: no row selection (the same values)
             b.advance(np.asarray(steering, dtype=float).reshape(-1), None, speeds)
             cont_ids = self.ids
         else:
             b.advance(np.asarray(steering)[cont], cont, speeds)
             cont_ids = [self.ids[i] for i in cont]
         t_o = self.clock()
-        moved = self.session.move_egos(cont_ids, b.states[cont, :2], b.states[cont, YAW])
+        moved = self.session.move_egos(cont_ids, b.states[:, :2] if every else b.states[cont, :2],
+                                       b.states[:, YAW] if every else b.states[cont, YAW])
         t_s = self.clock()
         self.timings.override_s += t_s - t_o
         self.session.step()

@@ -63,6 +63,7 @@ class GymFleet(EgoFleet):
             self.tally.clear(row)
             tracks[row] = _track_info(task)
         self.tracks = tuple(tracks)
+        self._speed_profiles = None
         self.batch.respawn(rows, [t.path for t in tasks], np.zeros((len(rows), 4)), np.zeros(len(rows)))
         self.lengths_m = self.batch.tracker.lengths_m
         self.tally.start_step[rows] = self.step_index
@@ -236,11 +237,17 @@ class LaneKeepingCore:
             if p.has_mask_noise:   # noise drawn for the rows driving on first, then for those that ended
                 self.masks[moved[~ending]] = self._perturbed(rendered[~ending], rng)
                 self.masks[ended] = self._perturbed(rendered[ending], rng)
+            elif every:
+                self.masks[:] = rendered
             else:
                 self.masks[moved] = rendered
-        self.step_progress_m[:] = 0.0
-        self.step_progress_m[moved] = fleet.batch.progress_m[moved] - before_m[moved]
-        self.deviation_m[moved] = fleet.deviation_m[moved]
+        if every:   # every row moved: whole arrays, no row selections (the same values)
+            np.subtract(fleet.batch.progress_m, before_m, out=self.step_progress_m)
+            self.deviation_m[:] = fleet.deviation_m
+        else:
+            self.step_progress_m[:] = 0.0
+            self.step_progress_m[moved] = fleet.batch.progress_m[moved] - before_m[moved]
+            self.deviation_m[moved] = fleet.deviation_m[moved]
         if every:
             outcome = fleet.tally.outcome
             change = np.abs(steering - self.last_steering)

@@ -402,8 +402,10 @@ class SumoSession:
                                                  tc.VAR_LANEPOSITION_LAT)
         rows = [results.get(e) for e in ego_ids]
         # SUMO drops an arrived vehicle's results but keeps invalid ones for a vanished one
-        present = np.fromiter((r is not None and r[angle_key] > invalid for r in rows), bool, n)
-        if n and present.all():
+        flags = [r is not None and r[angle_key] > invalid for r in rows]
+        every = n > 0 and all(flags)
+        present = np.ones(n, dtype=bool) if every else np.array(flags, dtype=bool).reshape(n)
+        if every:
             values = np.array([(*r[pos_key], r[angle_key], r[lat_key]) for r in rows], dtype=float)   # (B, 5)
             xyz, angle, lat = values[:, :3], values[:, 3], values[:, 4].copy()
             lanes = [r[lane_key] for r in rows]
