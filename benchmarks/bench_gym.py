@@ -90,8 +90,12 @@ def _sumo_share(vector: Any, steps: int, seed: int, policy: str) -> tuple[float,
     try:
         _time_vector(vector, steps // 2, seed, policy)   # warm-up with the wrappers in place
         spent[0] = 0.0
-        rate, _ = _time_vector(vector, steps, seed + 1, policy)
-        return rate, spent[0] / (steps * vector.num_envs)
+        t = time.perf_counter()
+        for _ in range(steps):
+            vector.step(_action(vector, policy))   # autoreset restarts finished rows
+        wall = time.perf_counter() - t
+        n = steps * vector.num_envs
+        return n / wall, spent[0] / n
     finally:
         for owner, name, fn in patched:
             setattr(owner, name, fn)

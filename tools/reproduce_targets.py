@@ -186,8 +186,8 @@ TARGETS: tuple[Target, ...] = (
     # ---- docs/gym.md
     Target("gym-speed", "Gymnasium env steps/s beside highway-env (random and zero steering)",
            ("docs/gym.md#benchmark",),
-           (C("python benchmarks/bench_gym.py --rounds 3 --policy random",
-              "python benchmarks/bench_gym.py --steps 40 --vector-steps 4 --egos 4 --rounds 1"),
+           (C("python benchmarks/bench_gym.py --rounds 3 --policy random --sumo-share",
+              "python benchmarks/bench_gym.py --steps 40 --vector-steps 4 --egos 4 --rounds 1 --sumo-share"),
             C("python benchmarks/bench_gym.py --rounds 3 --policy zero --track B",
               "python benchmarks/bench_gym.py --steps 40 --vector-steps 4 --egos 4 --rounds 1 --policy zero --track B"))),
     # ---- benchmarks/README.md
