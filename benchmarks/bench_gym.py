@@ -62,40 +62,40 @@ def _time_vector(env: Any, steps: int, seed: int, policy: str) -> tuple[float, f
     return steps * n / (time.perf_counter() - t), steps * n / (time.process_time() - c)
 
 
-def _sumo_share(vector: Any, steps: int, seed: int, policy: str) -> tuple[float, float]:
-    """The vector env's ego-steps/s and the seconds per ego-step spent inside SUMO's own calls
-    (every libsumo function of `vehicle`, `route`, `simulation` and `simulationStep`, timed around
-    the call), with restarts as in training: the C time no faster Python or renderer can remove."""
+def _sumo_share(vector: Any, steps: int, seed: int, policy: str) -> tuple[float, dict[str, float]]:
+    """The vector env's ego-steps/s and the seconds per ego-step spent inside each of SUMO's own
+    calls (every libsumo function of `vehicle`, `route`, `simulation` and `simulationStep`, timed
+    around the call), with restarts as in training: the C time no faster Python or renderer removes."""
     import libsumo
 
-    spent = [0.0]
+    spent: dict[str, float] = {}
     patched: list[tuple[Any, str, Any]] = []
 
-    def timed(fn: Callable[..., Any]) -> Callable[..., Any]:
+    def timed(name: str, fn: Callable[..., Any]) -> Callable[..., Any]:
         def call(*a: Any, **k: Any) -> Any:
             t0 = time.perf_counter()
             try:
                 return fn(*a, **k)
             finally:
-                spent[0] += time.perf_counter() - t0
+                spent[name] = spent.get(name, 0.0) + time.perf_counter() - t0
         return call
 
     for owner in (libsumo.vehicle, libsumo.route, libsumo.simulation):
         for name, fn in list(vars(owner).items()):
             if not name.startswith("_") and callable(fn):
                 patched.append((owner, name, fn))
-                setattr(owner, name, staticmethod(timed(fn)) if isinstance(owner, type) else timed(fn))
+                setattr(owner, name, staticmethod(timed(f"{owner.__name__}.{name}", fn)))
     patched.append((libsumo, "simulationStep", libsumo.simulationStep))
-    libsumo.simulationStep = timed(libsumo.simulationStep)
+    libsumo.simulationStep = timed("simulationStep", libsumo.simulationStep)
     try:
         _time_vector(vector, steps // 2, seed, policy)   # warm-up with the wrappers in place
-        spent[0] = 0.0
+        spent.clear()
         t = time.perf_counter()
         for _ in range(steps):
             vector.step(_action(vector, policy))   # autoreset restarts finished rows
         wall = time.perf_counter() - t
         n = steps * vector.num_envs
-        return n / wall, spent[0] / n
+        return n / wall, {k: v / n for k, v in spent.items()}
     finally:
         for owner, name, fn in patched:
             setattr(owner, name, fn)
@@ -171,11 +171,14 @@ def main(argv: list[str] | None = None) -> int:
         rel = f"  {cpu / ref[1]:.1f}x" if ref else ""
         print(f"{name:<58} {wall:>15,.0f} {cpu:>14,.0f}{rel}")
     if share is not None:
-        rate, sumo_s = share
+        rate, per_call = share
+        sumo_s = sum(per_call.values())
         ceiling = 1.0 / sumo_s
         print(f"\nvector env, {args.egos} egos: {rate:,.0f} steps/s, of which SUMO's own calls take "
               f"{sumo_s * 1e6:.1f} us per ego-step ({sumo_s * rate:.0%} of the time); with nothing but them "
               f"it would reach {ceiling:,.0f} steps/s" + (f" = {ceiling / ref[1]:.1f}x highway-env" if ref else ""))
+        top = sorted(per_call.items(), key=lambda kv: -kv[1])[:6]
+        print("  " + ", ".join(f"{name} {s * 1e6:.2f} us ({s / sumo_s:.0%})" for name, s in top))
     for name, stats in profiles.items():
         print(f"\n-- {name}: cProfile of one round (it slows Python code, not C), {args.profile} functions of most own time")
         stats.sort_stats("tottime").print_stats(args.profile)
