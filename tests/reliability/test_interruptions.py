@@ -80,24 +80,26 @@ def test_a_signal_during_clean_up_waits_until_it_is_done():
     from pml_sumo.utils.deferred_signals import signals_deferred
 
     steps: list[str] = []
-    with pytest.raises(KeyboardInterrupt):
-        with signals_deferred():
-            signal.raise_signal(signal.SIGINT)
-            signal.raise_signal(signal.SIGINT)      # twice: delivered once
-            steps.append("removed")
-    assert steps == ["removed"]
-    with pytest.raises(KeyboardInterrupt):
-        signal.raise_signal(signal.SIGINT)
-        steps.append("not reached")
-    assert steps == ["removed"]
-
     seen: list[int] = []
-    previous = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
+    previous_int = signal.signal(signal.SIGINT, signal.default_int_handler)   # Python's Ctrl-C, whatever ran before
+    previous_term = signal.signal(signal.SIGTERM, lambda signum, frame: seen.append(signum))
     try:
+        with pytest.raises(KeyboardInterrupt):
+            with signals_deferred():
+                signal.raise_signal(signal.SIGINT)
+                signal.raise_signal(signal.SIGINT)      # twice: delivered once
+                steps.append("removed")
+        assert steps == ["removed"]
+        with pytest.raises(KeyboardInterrupt):
+            signal.raise_signal(signal.SIGINT)
+            steps.append("not reached")
+        assert steps == ["removed"]
+
         with signals_deferred():
             signal.raise_signal(signal.SIGTERM)
             assert seen == []                         # held inside the block
         assert seen == [signal.SIGTERM]
         assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # handlers restored
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGINT, previous_int)
+        signal.signal(signal.SIGTERM, previous_term)
