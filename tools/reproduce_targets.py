@@ -122,6 +122,14 @@ TARGETS: tuple[Target, ...] = (
            ("docs/evaluation.md#dynamics-kinematic-default-or-single-track",),
            (C("python studies/mp_dynamics_starts.py", "python studies/mp_dynamics_starts.py"),)),
     # ---- docs/generalisation.md
+    Target("validation-lane-centre", "the default pml's lane centre (where the edge was seen, or the lane's centre)",
+           ("docs/generalisation.md#the-default-pmls-lane-centre-on-the-validation-suite",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option "
+              "pml:camera_lane_centre=where_seen --out runs/val_where_seen --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --agent-option "
+              f"pml:camera_lane_centre=where_seen --out {{out}}/val_where_seen {Q2}"),
+            C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val_lane_centre --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/val_lane_centre {Q2}"))),
     Target("validation-models", "the default pml on the validation suite with forward-small and forward",
            ("docs/generalisation.md#the-default-pmls-distilled-model-on-the-validation-suite",),
            (C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option pml:search=all "

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pml_sumo.driving.interface import CAMERA_INPUTS, COMMAND_ISSUE_M, Observation, restricted
+from pml_sumo.errors import ConfigError
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.mask_road import MaskRoadConfig, MaskRoadEstimator, RoadEstimate
 from pml_sumo.views.preferences import as_bends, cross_section_view, quantise_curvature_1pm
@@ -33,6 +34,7 @@ EDGE_JUMP_M = 1.0            # the kept edge seen this much off where the lane k
 # before anything was seen: the right lane of a two-lane street of 3.5 m lanes
 DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, 1), (0.0, 0.0), 0)
 
+LANE_CENTRE_RULES = ("where_seen", "lane_centre")
 PreferenceKey = tuple   # (CrossSection, Bends): a synthetic road; ("turn", curvature_1pm): a commanded turn
 
 
@@ -47,6 +49,29 @@ def section_from_edge(side: str, edge_m: float, width_m: float = float("nan")) -
     n = k + 1 + others
     ego = k if side == "right" else others
     return CrossSection(tuple([round(lane, 3)] * n), tuple([1] * n), tuple([0.0] * n), ego)
+
+
+def lane_centre_section(side: str, edge_m: float, width_m: float = float("nan")) -> tuple[CrossSection, float]:
+    """The cross-section of the lane the ego is in, `edge_m` from the `side` edge, and the distance
+    of that lane's centre from the edge: equal lanes of the road's `width_m` split into lanes of about
+    `LANE_GUESS_M` (`LANE_GUESS_M` where the width is not known), so that the preference is the view
+    from the lane's centre, not from where the ego happens to be (`section_from_edge`). Only for the
+    lane next to the edge: further in, the ego's own position is kept (`section_from_edge`), since an
+    error in the lane width would add up lane by lane."""
+    d = max(float(edge_m), 0.0)
+    if math.isfinite(width_m):
+        n_road = max(1, int(round(width_m / LANE_GUESS_M)))
+        lane = float(np.clip(width_m / n_road, 2.4, 5.5))
+    else:
+        n_road, lane = 0, LANE_GUESS_M
+    k = min(int(d // lane), n_road - 1) if n_road else int(d // lane)   # lanes between the edge and the ego's
+    if k > 0:   # further in, an error in the lane width adds up lane by lane: keep where the ego is
+        return section_from_edge(side, edge_m, width_m), d
+    others = max(0, n_road - (k + 1)) if n_road else UNSEEN_LANES
+    n = k + 1 + others
+    ego = k if side == "right" else others
+    section = CrossSection(tuple([round(lane, 3)] * n), tuple([1] * n), tuple([0.0] * n), ego)
+    return section, (k + 0.5) * lane
 
 
 @dataclass
@@ -64,7 +89,10 @@ class CameraPreferences:
 
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
                  turn_lead_m: float = 0.0, road: MaskRoadConfig | None = None,
-                 right_turn_curvature_1pm: float | None = None) -> None:
+                 right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen") -> None:
+        if lane_centre not in LANE_CENTRE_RULES:
+            raise ConfigError(f"lane_centre {lane_centre!r} is not one of {LANE_CENTRE_RULES}")
+        self.lane_centre = lane_centre
         self.view = view
         camera = view.renderer.camera if getattr(view, "renderer", None) is not None else None
         if camera is None:
@@ -122,7 +150,11 @@ class CameraPreferences:
             mem.width_m = round(est.width_m * 2.0) / 2.0
         k = est.curvature_1pm if abs(est.curvature_1pm) >= STRAIGHT_BELOW_1PM else 0.0
         bends = as_bends(quantise_curvature_1pm(k)) if self.bends else ()
-        mem.key = (section_from_edge(mem.side, mem.edge_m, mem.width_m), bends)
+        if self.lane_centre == "lane_centre":   # the lane's centre, from the road's width
+            section, mem.edge_m = lane_centre_section(mem.side, mem.edge_m, mem.width_m)
+        else:   # where the ego first saw the edge
+            section = section_from_edge(mem.side, mem.edge_m, mem.width_m)
+        mem.key = (section, bends)
 
     def _key(self, mem: _EgoMemory) -> PreferenceKey:
         """The preference: the lane kept; through a commanded turn (from `turn_lead_m` before the

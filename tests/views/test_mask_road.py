@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from pml_sumo.renderers.camera import Camera
 
-from pml_sumo.agents.camera_preferences import section_from_edge
+from pml_sumo.agents.camera_preferences import lane_centre_section, section_from_edge
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.ego_view import EgoView
 from pml_sumo.views.mask_road import MaskRoadEstimator
@@ -47,6 +47,25 @@ def test_a_lane_kept_from_its_edge_puts_the_ego_that_far_from_it():
     assert len(section_from_edge("right", 1.75, width_m=7.0).widths_m) == 2
 
 
+def test_the_lane_centre_rule_puts_the_preference_on_the_centre_of_the_lane_the_ego_is_in():
+    """Off its lane's centre in the lane next to the kept edge, the ego's preference is still the view
+    from that centre: lanes of the road's width split into lanes of about 3.3 m (3.3 m where the
+    width is unknown). Further in, where the ego is (`section_from_edge`)."""
+    for side, edge, width, lane, centre, n in (("right", 1.25, 7.0, 3.5, 1.75, 2),   # 0.5 m right of centre
+                                               ("right", 2.3, 7.0, 3.5, 1.75, 2),    # 0.55 m left of it
+                                               ("left", 1.0, 10.5, 3.5, 1.75, 3),
+                                               ("right", 1.0, float("nan"), 3.3, 1.65, 5),
+                                               ("right", 4.0, 7.0, 4.0 * 2 / 3, 4.0, 3)):   # the second lane: as seen
+        section, centre_m = lane_centre_section(side, edge, width)
+        assert centre_m == pytest.approx(centre) and len(section.widths_m) == n
+        centres, widths = section.centre_offsets_m(), np.asarray(section.widths_m)
+        assert widths == pytest.approx(lane, abs=1e-3)
+        edge_y = centres[0] - widths[0] / 2.0 if side == "right" else centres[-1] + widths[-1] / 2.0
+        assert abs(edge_y - centres[section.ego]) == pytest.approx(centre, abs=1e-3)
+        if edge > lane:
+            assert section == section_from_edge(side, edge, width)
+
+
 def _edges_row_by_row(est: MaskRoadEstimator, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The edges read one row at a time: the runs of road of each row, the one holding the axis
     column or else the nearest (the left one on a tie), its outer pixel boundaries."""
@@ -80,3 +99,11 @@ def test_edges_of_masks_with_gaps_islands_and_empty_rows_are_those_read_row_by_r
             got, want = est._edges(mask), _edges_row_by_row(est, mask)
             for g, w in zip(got, want):
                 np.testing.assert_array_equal(g, w)
+
+
+def test_an_unknown_lane_centre_rule_is_refused_with_the_valid_ones():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="'middle'.*where_seen.*lane_centre"):
+        CameraPreferences(VIEW, lane_centre="middle")

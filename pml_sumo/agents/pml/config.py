@@ -88,6 +88,9 @@ class PlannerConfig:
     turn_curvature_1pm: float = 1.0 / 12.0
     right_turn_curvature_1pm: float = 1.0 / 12.0
     turn_lead_m: float = 0.0
+    # where the camera preference puts the lane centre: 'where_seen' (where the ego first saw the
+    # kept edge) or 'lane_centre' (the centre of the lane it is in, lanes from the road's width)
+    camera_lane_centre: str = "where_seen"
 
     def __post_init__(self) -> None:
         if isinstance(self.candidates, str):

@@ -132,7 +132,8 @@ def _camera_planner(imaginer: Imaginer, view: EgoView, horizon_s: float, planner
     """The planner with preferences from the camera (`CameraPreferences`) over `imaginer`."""
     config = config_from_kwargs(PlannerConfig, {"preference": "camera", **planner_kwargs})
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
-                              turn_lead_m=config.turn_lead_m, right_turn_curvature_1pm=config.right_turn_curvature_1pm)
+                              turn_lead_m=config.turn_lead_m, right_turn_curvature_1pm=config.right_turn_curvature_1pm,
+                              lane_centre=config.camera_lane_centre)
     return CovertActionPlanner(imaginer, config=config, ego_view=view, horizon_s=horizon_s, camera_prefs=prefs)
 
 
@@ -166,8 +167,10 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
 
 
 # `pml` (the default; mask + speed + command): the camera's preferences, imagined by the model,
-# fine candidates (settings chosen on the validation networks: docs/generalisation.md)
-CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine")
+# fine candidates, the preference on the centre of the lane next to the kept edge (settings chosen
+# on the validation networks: 31 of 99 against 28 from where the edge was first seen;
+# docs/generalisation.md)
+CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine", camera_lane_centre="lane_centre")
 # the default `pml`'s forward model: the generalist distilled into a quarter of the decoder's
 # multiply-adds (docs/models.md); `model_dir="forward"` gives the full one
 CAMERA_MODEL = {"model_dir": "forward-small"}
