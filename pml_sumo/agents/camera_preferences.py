@@ -2,8 +2,10 @@
 
 The paper's rule is one preference image: the view from the centre of the ego's lane. Without a
 map the agent keeps the lane it is in: when it first sees a road edge (at the start, and again
-after a turn) it takes its distance to that edge as the lane centre's; from then on its preference
-is the view on a synthetic road (`cross_section_view`) whose edge lies that far from the camera,
+after a turn) it takes its distance to that edge as the lane centre's (`lane_centre="where_seen"`),
+or, in the lane next to that edge, that lane's centre from the road's width (`"lane_centre"`,
+`lane_centre_section`); from then on its preference is the view on a synthetic road
+(`cross_section_view`) whose edge lies that far from the camera,
 bent as the mask's edges bend (`pml_sumo.views.mask_road`) and as wide as the mask shows it (lanes
 of about `LANE_GUESS_M`; the road fills the view where its far edge is not seen). Where the mask
 shows no edge (a junction's open area) the last preference holds. Through a turn
