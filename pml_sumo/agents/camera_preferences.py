@@ -66,14 +66,13 @@ def lane_centre_section(side: str, edge_m: float, width_m: float = float("nan"))
         lane = float(np.clip(width_m / n_road, 2.4, 5.5))
     else:
         n_road, lane = 0, LANE_GUESS_M
-    k = min(int(d // lane), n_road - 1) if n_road else int(d // lane)   # lanes between the edge and the ego's
-    if k > 0:   # further in, an error in the lane width adds up lane by lane: keep where the ego is
+    if d >= lane and n_road != 1:   # further in, an error in the lane width adds up lane by lane: as seen
         return section_from_edge(side, edge_m, width_m), d
-    others = max(0, n_road - (k + 1)) if n_road else UNSEEN_LANES
-    n = k + 1 + others
-    ego = k if side == "right" else others
-    section = CrossSection(tuple([round(lane, 3)] * n), tuple([1] * n), tuple([0.0] * n), ego)
-    return section, (k + 0.5) * lane
+    others = n_road - 1 if n_road else UNSEEN_LANES   # lanes beyond the ego's
+    n = 1 + others
+    section = CrossSection(tuple([round(lane, 3)] * n), tuple([1] * n), tuple([0.0] * n),
+                           0 if side == "right" else others)
+    return section, 0.5 * lane
 
 
 @dataclass
