@@ -11,25 +11,17 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 
 from pml_sumo.plots.town_plot import draw_town
 from pml_sumo.towns.town import Town
 
 AGENT_COLOURS = {"mp": "tab:gray", "pml": "tab:blue", "oracle-pml": "tab:green", "pml-road": "tab:purple",
-                 "oracle-pml-road": "tab:olive", "pml-route": "tab:brown", "oracle-pml-route": "tab:olive",
-                 "pml-tuned": "tab:cyan", "oracle-pml-tuned": "tab:pink",
-                 "bc": "tab:red"}
-
-
-def _plt() -> Any:
-
-    return plt
+                 "oracle-pml-road": "tab:olive", "pml-map": "tab:brown", "oracle-pml-map": "gold",
+                 "pml-tuned": "teal", "oracle-pml-tuned": "tab:pink", "pml-straight": "tab:cyan",
+                 "bc": "tab:red", "ppo": "tab:orange"}
 
 
 def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
@@ -44,8 +36,8 @@ def load_trace(results_dir: Path, row: Any):  # -> pandas.DataFrame | None
 def trajectory_figure(town: Town, track_id: str, agent: str, rows: Any, results_dir: Path,
                       path: Path, dpi: int = 90) -> Path:
     """Trajectories of `agent` over every lane variant in `rows` (one town and track)."""
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(7.5, 6.0))
+    fig = Figure(figsize=(7.5, 6.0))
+    ax = fig.subplots()
     draw_town(ax, town, tracks=())
     pts = []
     sc = None
@@ -83,10 +75,9 @@ def trajectory_figure(town: Town, track_id: str, agent: str, rows: Any, results_
 def deviation_figure(town_name: str, track_id: str, rows: Any, results_dir: Path, path: Path,
                      max_deviation_m: float = 2.0, dpi: int = 90) -> Path:
     """Deviation over progress, one panel per lane variant, one line per agent."""
-    plt = _plt()
     lanes = sorted(int(v) for v in rows["lane"].unique())
-    fig, axes = plt.subplots(len(lanes), 1, figsize=(8.0, 1.9 * len(lanes) + 0.6), sharex=True,
-                             squeeze=False)
+    fig = Figure(figsize=(8.0, 1.9 * len(lanes) + 0.6))
+    axes = fig.subplots(len(lanes), 1, sharex=True, squeeze=False)
     for ax, lane in zip(axes[:, 0], lanes):
         for row in rows[rows["lane"] == lane].sort_values("agent").itertuples():
             trace = load_trace(results_dir, row)
@@ -106,8 +97,8 @@ def deviation_figure(town_name: str, track_id: str, rows: Any, results_dir: Path
 def robustness_curve_figure(curves: Any, family: str, path: Path, title: str = "", dpi: int = 90) -> Path:
     """Success and average deviation against severity for one family (rows of
     `eval.tables.robustness_curves` of one dynamics), one line per agent, 95 % intervals shaded."""
-    plt = _plt()
-    fig, (ax_s, ax_d) = plt.subplots(1, 2, figsize=(9.0, 3.4))
+    fig = Figure(figsize=(9.0, 3.4))
+    (ax_s, ax_d) = fig.subplots(1, 2)
     g = curves[curves["family"] == family]
     for agent, ga in g.groupby("agent", sort=False):
         ga = ga.sort_values("severity")
@@ -130,10 +121,8 @@ def robustness_curve_figure(curves: Any, family: str, path: Path, title: str = "
 
 
 def _save(fig: Any, path: Path, dpi: int) -> Path:
-    plt = _plt()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
-    plt.close(fig)
     return path

@@ -4,12 +4,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 
 from pml_sumo.data.corpus import is_corpus, member_dirs, read_dataset_manifest, read_dataset_meta
 from pml_sumo.data.shards import finished_shards, verify_arrays
@@ -83,7 +80,8 @@ def road_shares(lane_ids: Any) -> dict[str, float]:
 def save_histogram_png(stats: dict[str, Any], path: Path) -> Path:
 
     edges = np.array(stats["bin_edges"])
-    fig, ax = plt.subplots(figsize=(6, 3))
+    fig = Figure(figsize=(6, 3))
+    ax = fig.subplots()
     ax.bar(edges[:-1] + 0.05, 100 * np.array(stats["bin_shares"]), width=0.09)
     ax.axhline(3.0, color="tab:red", ls="--", lw=1, label="3 % floor")
     ax.set_xlabel("steering a (negative = left)")
@@ -93,5 +91,4 @@ def save_histogram_png(stats: dict[str, Any], path: Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     fig.savefig(path, dpi=120)
-    plt.close(fig)
     return path

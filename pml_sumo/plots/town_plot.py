@@ -4,11 +4,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Iterable
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 from matplotlib.patches import Polygon as MplPolygon
 from shapely.geometry import LineString, Polygon
 
@@ -90,7 +87,8 @@ def save_town_png(town: Town, path: str | Path, tracks: Iterable[str] | None = N
 
     xmin, ymin, xmax, ymax = town.bounds_xy()
     aspect = (ymax - ymin) / max(xmax - xmin, 1.0)
-    fig, ax = plt.subplots(figsize=(8, max(3.0, min(8 * aspect, 10))))
+    fig = Figure(figsize=(8, max(3.0, min(8 * aspect, 10))))
+    ax = fig.subplots()
     draw_town(ax, town, tracks)
     ax.set_title(f"{town.name}: {len(town.tracks)} tracks "
                  f"({', '.join(f'{t}={len(tr.variants)}' for t, tr in town.tracks.items())})")
@@ -98,5 +96,4 @@ def save_town_png(town: Town, path: str | Path, tracks: Iterable[str] | None = N
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=dpi)
-    plt.close(fig)
     return path

@@ -4,10 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 
 
 def _two_panels(history: list[dict[str, Any]], path: Path, dpi: int,
@@ -15,11 +12,11 @@ def _two_panels(history: list[dict[str, Any]], path: Path, dpi: int,
     if not history:
         return
     ep = [h["epoch"] for h in history]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.2))
+    fig = Figure(figsize=(9, 3.2))
+    (a1, a2) = fig.subplots(1, 2)
     draw(a1, a2, ep)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
-    plt.close(fig)
 
 
 def plot_forward_history(history: list[dict[str, Any]], path: Path) -> None:

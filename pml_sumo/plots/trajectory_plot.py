@@ -4,11 +4,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 
 from pml_sumo.plots.town_plot import draw_town
 from pml_sumo.towns.town import Town
@@ -23,8 +20,8 @@ def save_trajectory_png(town: Town, centreline_xyz: np.ndarray, records: Any, ti
     ref = np.asarray(centreline_xyz, dtype=float)
     x, y = records["x_m"].to_numpy(), records["y_m"].to_numpy()
     dev = records["deviation_m"].to_numpy()
-    fig, (ax_map, ax_dev) = plt.subplots(1, 2, figsize=(12, 5.5),
-                                         gridspec_kw={"width_ratios": [1.3, 1.0]})
+    fig = Figure(figsize=(12, 5.5))
+    (ax_map, ax_dev) = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.3, 1.0]})
     draw_town(ax_map, town, tracks=())
     ax_map.plot(ref[:, 0], ref[:, 1], "--", color="tab:orange", lw=0.8, zorder=8, label="reference")
     sc = ax_map.scatter(x, y, c=dev, cmap="viridis", s=4, zorder=7,
@@ -47,5 +44,4 @@ def save_trajectory_png(town: Town, centreline_xyz: np.ndarray, records: Any, ti
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=dpi)
-    plt.close(fig)
     return path

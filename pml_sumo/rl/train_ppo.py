@@ -214,13 +214,12 @@ def read_curve(out: Path) -> list[dict[str, str]]:
 
 def plot_curve(out: Path, window: int = 20) -> Path:
     """OUT/curve.png: episode return and success rate against training steps (moving means)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 
     rows = [r for r in read_curve(out) if r["episodes"] not in ("", "0")]
     steps = np.array([int(r["timesteps"]) for r in rows])
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+    fig = Figure(figsize=(10, 3.6))
+    axes = fig.subplots(1, 2)
     for ax, key, label in ((axes[0], "mean_return", "episode return"), (axes[1], "success_rate", "success rate")):
         y = np.array([float(r[key]) for r in rows])
         ax.plot(steps, y, lw=0.6, alpha=0.35, color="C0")
@@ -235,7 +234,6 @@ def plot_curve(out: Path, window: int = 20) -> Path:
     fig.tight_layout()
     path = Path(out) / "curve.png"
     fig.savefig(path, dpi=110)
-    plt.close(fig)
     return path
 
 

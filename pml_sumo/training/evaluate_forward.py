@@ -6,13 +6,10 @@ import time
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")  # files only, never a window
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np
 import pandas as pd
 import torch
+from matplotlib.figure import Figure  # not pyplot: no global registry to leak figures into
 from tqdm import tqdm
 
 from pml_sumo.data.corpus import is_corpus, member_dirs
@@ -173,7 +170,8 @@ def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_r
     arrays = load_arrays(data_dir, ("obs", "future", "steering"))
     idx = np.random.default_rng(seed).choice(len(arrays["steering"]), size=n_rows, replace=False)
     cols = 2 + len(steerings)
-    fig, axes = plt.subplots(n_rows, cols, figsize=(1.6 * cols, 1.7 * n_rows))
+    fig = Figure(figsize=(1.6 * cols, 1.7 * n_rows))
+    axes = fig.subplots(n_rows, cols)
     with torch.no_grad():
         for r, i in enumerate(idx):
             o = torch.from_numpy(arrays["obs"][i:i + 1].astype(np.float32) / 255.0)[:, None]
@@ -188,5 +186,4 @@ def save_prediction_grid(model: torch.nn.Module, data_dir: Path, path: Path, n_r
                     ax.set_title(title, fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)
     return Path(path)

@@ -251,3 +251,21 @@ def test_trim_start_moves_lanes_edges_and_commands_with_the_start(towns):
     assert trim_start(net, j0, 0.0) is j0
     with pytest.raises(TrackFileError, match="outside track"):
         trim_start(net, j0, j0.length_m)
+
+
+def test_town_png_leaves_no_figure_open_even_when_drawing_fails(towns, tmp_path):
+    """A long script that draws many towns, some of them bad, must not accumulate figures (matplotlib
+    keeps every pyplot figure until closed; a failed draw used to skip the close)."""
+    import matplotlib.pyplot as plt
+
+    from pml_sumo.errors import PmlSumoError
+    from pml_sumo.plots.town_plot import save_town_png
+
+    town = load_town("village")
+    before = plt.get_fignums()
+    out = save_town_png(town, tmp_path / "village.png", tracks=["A"])
+    assert out.stat().st_size > 10_000
+    for _ in range(3):
+        with pytest.raises(PmlSumoError, match="has no track .nope."):
+            save_town_png(town, tmp_path / "bad.png", tracks=["nope"])
+    assert plt.get_fignums() == before and not (tmp_path / "bad.png").exists()
