@@ -1,8 +1,10 @@
 """Compare two evaluation results files episode by episode (behaviour-unchanged checks).
 
-    python tools/compare_results.py OLD/results.csv NEW/results.csv [--tolerance 0]
+    python tools/compare_results.py OLD/results.csv NEW/results.csv [--tolerance 0] [--ignore-options]
 
-Rows are matched by `episode_id`; the columns that describe the run rather than the episode
+Rows are matched by `episode_id` (`--ignore-options`: by its readable prefix, without the hash of
+every field, so that a run whose `--agent-option`s restore an older behaviour is matched with the
+older run's episodes); the columns that describe the run rather than the episode
 (wall time, worker, timestamps, attempt, trace path) are left out. Prints every difference and
 exits 1 if there is one (or if either file has episodes the other lacks).
 """
@@ -39,13 +41,27 @@ def compare(old: pd.DataFrame, new: pd.DataFrame, tolerance: float = 0.0) -> lis
     return out
 
 
+def without_hash(results: pd.DataFrame, path: str) -> pd.DataFrame:
+    """The results with each `episode_id` cut to its readable prefix (an error if two then clash)."""
+    out = results.assign(episode_id=results.episode_id.str.replace(r"-[0-9a-f]{10}$", "", regex=True))
+    clash = out.episode_id[out.episode_id.duplicated()]
+    if len(clash):
+        raise SystemExit(f"{path}: episodes {sorted(set(clash))[:3]} differ only in their hash; "
+                         "compare them without --ignore-options")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("old")
     parser.add_argument("new")
     parser.add_argument("--tolerance", type=float, default=0.0, help="absolute tolerance for numbers (default 0: exact)")
+    parser.add_argument("--ignore-options", action="store_true",
+                        help="match episodes by their id without its hash (runs with other agent options)")
     args = parser.parse_args(argv)
     old, new = pd.read_csv(args.old), pd.read_csv(args.new)
+    if args.ignore_options:
+        old, new = without_hash(old, args.old), without_hash(new, args.new)
     diffs = compare(old, new, args.tolerance)
     for line in diffs:
         print(line)
