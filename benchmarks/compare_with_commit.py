@@ -10,6 +10,13 @@ from one run on one machine. Lines containing any `--grep` word are shown (defau
     python benchmarks/compare_with_commit.py 62378a5 pml_sumo/cli.py evaluate --out cmp_eval --workers 2 \\
         --grep "success,"
 
+An argument's `{side}` becomes `old` or `new` (one output folder per side); `--new-args="..."`
+adds arguments to the working tree's side only (an agent option that restores the older
+behaviour, for a behaviour-unchanged check with `tools/compare_results.py --ignore-options`):
+
+    python benchmarks/compare_with_commit.py e77b6c5 pml_sumo/cli.py evaluate --agent pml \\
+        --out /tmp/cmp/{side} --new-args="--agent-option pml:camera_lane_centre=where_seen"
+
 `--this-script` runs this checkout's copy of the script on both sides (a benchmark written after
 the commit, using only what the older package has). Each run's wall time is printed after its lines. `--warmup` first runs the script once on each
 side, output discarded: a fresh worktree has no numba cache yet (`cache=True` kernels compile
@@ -21,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -75,6 +83,7 @@ def main() -> None:
     ap.add_argument("--grep", nargs="*", default=[])
     ap.add_argument("--warmup", action="store_true", help="run each side once first, output discarded")
     ap.add_argument("--runs", type=int, default=1, help="timed runs per side, alternating (default 1)")
+    ap.add_argument("--new-args", default="", help="arguments for the working tree's side only (one string)")
     ap.add_argument("--this-script", action="store_true",
                     help="run this checkout's copy of the script on both sides (a benchmark newer than the commit; "
                          "it must use only what the older package has)")
@@ -88,15 +97,17 @@ def main() -> None:
         link_mapped_subpackages(old)
         script = str((REPO / args.script).resolve()) if args.this_script else args.script
         try:
-            sides = [(f"commit {args.commit}", old), ("working tree", REPO)]
+            old_args = [a.replace("{side}", "old") for a in rest]
+            new_args = [a.replace("{side}", "new") for a in rest] + shlex.split(args.new_args)
+            sides = [(f"commit {args.commit}", old, old_args), ("working tree", REPO, new_args)]
             if args.warmup:
-                for name, root in sides:
+                for name, root, side_args in sides:
                     print(f"{name}:")
-                    run(root, script, rest, args.grep, quiet=True)
+                    run(root, script, side_args, args.grep, quiet=True)
             for k in range(args.runs):
-                for name, root in sides:
+                for name, root, side_args in sides:
                     print(f"{name}" + (f" (run {k + 1} of {args.runs})" if args.runs > 1 else "") + ":")
-                    run(root, script, rest, args.grep)
+                    run(root, script, side_args, args.grep)
         finally:
             subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", str(old)], check=False)
 
