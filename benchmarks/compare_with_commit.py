@@ -15,7 +15,7 @@ adds arguments to the working tree's side only (an agent option that restores th
 behaviour, for a behaviour-unchanged check with `tools/compare_results.py --ignore-options`):
 
     python benchmarks/compare_with_commit.py e77b6c5 pml_sumo/cli.py evaluate --agent pml \\
-        --out /tmp/cmp/{side} --new-args="--agent-option pml:camera_lane_centre=where_seen"
+        --out "$PWD/runs/cmp/{side}" --new-args="--agent-option pml:camera_lane_centre=where_seen"
 
 `--this-script` runs this checkout's copy of the script on both sides (a benchmark written after
 the commit, using only what the older package has). Each run's wall time is printed after its lines. `--warmup` first runs the script once on each

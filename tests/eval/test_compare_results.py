@@ -5,7 +5,6 @@ import subprocess
 import sys
 
 import pandas as pd
-
 from support.paths import REPO_ROOT
 
 SCRIPT = REPO_ROOT / "tools" / "compare_results.py"
