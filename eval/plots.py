@@ -98,7 +98,7 @@ def robustness_curve_figure(curves: Any, family: str, path: Path, title: str = "
     """Success and average deviation against severity for one family (rows of
     `eval.tables.robustness_curves` of one dynamics), one line per agent, 95 % intervals shaded."""
     fig = Figure(figsize=(9.0, 3.4))
-    (ax_s, ax_d) = fig.subplots(1, 2)
+    ax_s, ax_d = fig.subplots(1, 2)
     g = curves[curves["family"] == family]
     for agent, ga in g.groupby("agent", sort=False):
         ga = ga.sort_values("severity")

@@ -13,7 +13,7 @@ def _two_panels(history: list[dict[str, Any]], path: Path, dpi: int,
         return
     ep = [h["epoch"] for h in history]
     fig = Figure(figsize=(9, 3.2))
-    (a1, a2) = fig.subplots(1, 2)
+    a1, a2 = fig.subplots(1, 2)
     draw(a1, a2, ep)
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)

@@ -21,7 +21,7 @@ def save_trajectory_png(town: Town, centreline_xyz: np.ndarray, records: Any, ti
     x, y = records["x_m"].to_numpy(), records["y_m"].to_numpy()
     dev = records["deviation_m"].to_numpy()
     fig = Figure(figsize=(12, 5.5))
-    (ax_map, ax_dev) = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.3, 1.0]})
+    ax_map, ax_dev = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.3, 1.0]})
     draw_town(ax_map, town, tracks=())
     ax_map.plot(ref[:, 0], ref[:, 1], "--", color="tab:orange", lw=0.8, zorder=8, label="reference")
     sc = ax_map.scatter(x, y, c=dev, cmap="viridis", s=4, zorder=7,
