@@ -163,7 +163,13 @@ TARGETS: tuple[Target, ...] = (
             C("pml-sumo eval-forward --model forward --model forward-small --data corpus/valsuite_pairs_64 "
               "--max-pairs 400 --no-ceiling",
               "pml-sumo eval-forward --model forward --model forward-small --data {out}/valsuite_pairs "
-              "--max-pairs 40 --no-ceiling --grid {out}/valsuite_grid.png"))),
+              "--max-pairs 40 --no-ceiling --grid {out}/valsuite_grid.png"),
+            C("pml-sumo collect --town-set nets/valsuite --pairs 11200 --seed 12 --out corpus/valsuite_pairs_64_s12",
+              f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --seed 12 --out {{out}}/valsuite_pairs_s12"),
+            C("pml-sumo eval-forward --model forward --model forward-small --data corpus/valsuite_pairs_64_s12 "
+              "--max-pairs 1600 --no-ceiling",
+              "pml-sumo eval-forward --model forward --model forward-small --data {out}/valsuite_pairs_s12 "
+              "--max-pairs 40 --no-ceiling --grid {out}/valsuite_grid_s12.png"))),
     Target("forward-test5", "both shipped families' forward models on the seed-5 test networks",
            ("docs/models.md#the-shipped-forward-model-forward-more-networks-a-cosine-schedule",),
            (*make_networks(5, "nets/test5"),
