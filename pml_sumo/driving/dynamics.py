@@ -11,6 +11,7 @@ and returns; nothing is kept in globals or mutated in place.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -152,19 +153,20 @@ def step(state: np.ndarray, steering: np.ndarray, config: BicycleConfig, dt_s: f
     return next_state, ActuatorState(angle_rad=angle_rad, pending=pending)
 
 
-_integrate_kernel = None
+@functools.cache
+def _integrate_kernel():
+    """`_step_kernels.integrate`, imported on first use (numba is slow to load)."""
+    from pml_sumo.driving._step_kernels import integrate
+
+    return integrate
 
 
 def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                dt_s: float) -> np.ndarray:
     """Exact rear-axle motion with the wheel angle held over `dt_s` (`_step_kernels.integrate`)."""
-    global _integrate_kernel
-    if _integrate_kernel is None:   # imported on first use (numba is slow to load)
-        from pml_sumo.driving._step_kernels import integrate
-
-        _integrate_kernel = integrate
-    return _integrate_kernel(np.ascontiguousarray(state, dtype=float),
-                     np.ascontiguousarray(np.tan(angle_rad), dtype=float).reshape(-1), float(wheelbase_m), float(dt_s))
+    return _integrate_kernel()(np.ascontiguousarray(state, dtype=float),
+                               np.ascontiguousarray(np.tan(angle_rad), dtype=float).reshape(-1),
+                               float(wheelbase_m), float(dt_s))
 
 
 def _integrate_numpy(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,

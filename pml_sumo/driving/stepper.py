@@ -337,14 +337,18 @@ class EgoFleet:
         self.tally.collided[rows] = False
         self.tally.dropped[rows] = False
 
+    def _assign_task(self, row: int, task: EgoTask) -> None:
+        """Put `task` in `row`; the next step tests again whether any task has a speed profile."""
+        self.tasks[row] = task
+        self._speed_profiles = None
+
     def restart(self, row: int, task: EgoTask) -> None:
         """Start a new episode for `task` in the finished row `row` (a new ego id, same session)."""
         if self.active[row]:
             raise ConfigError(f"row {row} (ego {self.ids[row]!r}) is still driving; only a finished row restarts")
         if task.ego_id in self.session.ego_ids or task.ego_id == self.ids[row]:
             raise ConfigError(f"ego id {task.ego_id!r} is in use; give the new episode a fresh id")
-        self.tasks[row] = task
-        self._speed_profiles = None
+        self._assign_task(row, task)
         self.ids[row] = task.ego_id
         self.batch.respawn([row], [task.path], np.zeros((1, 4)), [0.0])
         self.lengths_m = self.batch.tracker.lengths_m

@@ -57,13 +57,12 @@ class GymFleet(EgoFleet):
         for row, task in zip(rows.tolist(), tasks):
             if self.active[row]:
                 raise ConfigError(f"row {row} (ego {self.ids[row]!r}) is still driving; only a finished row restarts")
-            self.tasks[row] = task
+            self._assign_task(row, task)
             self.ids[row] = task.ego_id
             self.end_xy_m[row] = task.path.end_xy_m
             self.tally.clear(row)
             tracks[row] = _track_info(task)
         self.tracks = tuple(tracks)
-        self._speed_profiles = None
         self.batch.respawn(rows, [t.path for t in tasks], np.zeros((len(rows), 4)), np.zeros(len(rows)))
         self.lengths_m = self.batch.tracker.lengths_m
         self.tally.start_step[rows] = self.step_index

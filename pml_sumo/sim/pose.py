@@ -7,6 +7,7 @@ axis at fixed distances given by `VehicleBody`. SUMO's vehicle angle is navigati
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -65,20 +66,20 @@ def sumo_angle_deg_to_yaw(angle_deg: np.ndarray | float) -> np.ndarray:
     return (yaw + np.pi) % (2.0 * np.pi) - np.pi
 
 
-_offset_kernel = None   # `_pose_kernel.offset`, imported on first use (numba is slow to load)
+@functools.cache
+def _offset_kernel():
+    """`_pose_kernel.offset`, imported on first use (numba is slow to load)."""
+    from pml_sumo.sim._pose_kernel import offset
+
+    return offset
 
 
 def offset_along_heading(xy_m: np.ndarray, yaw_rad: np.ndarray, distance_m: float) -> np.ndarray:
     """Points `distance_m` ahead (negative: behind) of `xy_m (B, 2)` along `yaw_rad (B,)`."""
-    global _offset_kernel
     xy_m = np.asarray(xy_m, dtype=float)
     yaw_rad = np.asarray(yaw_rad, dtype=float)
     if xy_m.ndim == 2 and xy_m.shape[1] == 2 and yaw_rad.shape == xy_m.shape[:1]:   # (B, 2) and (B,): one kernel
-        if _offset_kernel is None:
-            from pml_sumo.sim._pose_kernel import offset
-
-            _offset_kernel = offset
-        return _offset_kernel(xy_m, yaw_rad, float(distance_m))
+        return _offset_kernel()(xy_m, yaw_rad, float(distance_m))
     return xy_m + distance_m * np.stack([np.cos(yaw_rad), np.sin(yaw_rad)], axis=-1)
 
 
