@@ -170,6 +170,40 @@ TARGETS: tuple[Target, ...] = (
               "--max-pairs 1600 --no-ceiling",
               "pml-sumo eval-forward --model forward --model forward-small --data {out}/valsuite_pairs_s12 "
               "--max-pairs 40 --no-ceiling --grid {out}/valsuite_grid_s12.png"))),
+    Target("forward-distill-candidates", "forward-small trained further on the teacher's futures at more steering "
+           "values (validation identifiability and driving; not adopted)",
+           ("docs/models.md#distilling-the-teachers-response-to-steering-not-adopted",),
+           (*make_networks(1, "nets/train12", count=12, families=("grid", "spider", "random")),
+            C("pml-sumo make-networks --family ramps --count 6 --seed 1 --out nets/train12", None,
+              "one quick network serves every family"),
+            *make_networks(2, "nets/val")[1:],
+            C("pml-sumo make-networks --family grid --count 2 --seed 2 --out nets/val", None,
+              "one quick network serves every family"),
+            C("pml-sumo collect --town highway --town-set nets/train12 --val-town-set nets/val --town-weight highway=4 "
+              "--pairs 80000 --out corpus/pairs_64_div --workers 2",
+              f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --out {{out}}/distill_pairs"),
+            C("pml-sumo train-forward --data corpus/pairs_64_div --out corpus/fwd_small_k4 --up-filters 128,64,32,16 "
+              "--init-from forward-small --distill-from forward --distill-candidates 4 --epochs 2 --lr 3e-4 "
+              "--lr-schedule cosine --threads 2",
+              "pml-sumo train-forward --data {out}/distill_pairs --out {out}/fwd_small_k4 --up-filters 128,64,32,16 "
+              "--init-from forward-small --distill-from forward --distill-candidates 4 --epochs 1 --lr 3e-4 "
+              "--threads 1"),
+            C("pml-sumo train-forward --data corpus/pairs_64_div --out corpus/fwd_small_k6n --up-filters 128,64,32,16 "
+              "--init-from corpus/fwd_small_k4/best --distill-from forward --distill-weight 0.6 "
+              "--distill-candidates 6 --distill-near 0.5 --epochs 2 --lr 2e-4 --lr-schedule cosine --threads 2",
+              "pml-sumo train-forward --data {out}/distill_pairs --out {out}/fwd_small_k6n --up-filters 128,64,32,16 "
+              "--init-from {out}/fwd_small_k4/best --distill-from forward --distill-weight 0.6 "
+              "--distill-candidates 6 --distill-near 0.5 --epochs 1 --lr 2e-4 --threads 1"),
+            C("pml-sumo eval-forward --model forward --model forward-small --model corpus/fwd_small_k4/best "
+              "--model corpus/fwd_small_k6n/best --data corpus/valsuite_pairs_64_s12 --max-pairs 1600 --no-ceiling",
+              "pml-sumo eval-forward --model forward-small --model {out}/fwd_small_k6n/best --data {out}/distill_pairs "
+              "--max-pairs 20 --no-ceiling --grid {out}/distill_grid.png"),
+            *(C(f"pml-sumo evaluate --suite validation --seed {seed} --agent mp --agent pml "
+                f"--agent-option pml:model_dir=corpus/fwd_small_{m}/best --out runs/val_{m}_s{seed} --workers 2",
+                f"pml-sumo evaluate --town village --track A --agent mp --agent pml "
+                f"--agent-option pml:model_dir={{out}}/fwd_small_{m}/best --out {{out}}/val_{m} {Q2}"
+                if seed == 0 else None, "" if seed == 0 else "the seed-0 quick run stands for both seeds")
+              for m in ("k4", "k6n") for seed in (0, 1)))),
     Target("forward-test5", "both shipped families' forward models on the seed-5 test networks",
            ("docs/models.md#the-shipped-forward-model-forward-more-networks-a-cosine-schedule",),
            (*make_networks(5, "nets/test5"),

@@ -30,6 +30,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "whose predictions the loss also matches (distillation)")
     parser.add_argument("--distill-weight", type=float, default=None,
                         help="weight of the teacher's predictions in the loss (default 0.5 with --distill-from)")
+    parser.add_argument("--distill-candidates", type=int, default=0, metavar="K",
+                        help="also match the teacher's futures at K more steering values per pair, drawn "
+                             "uniformly from [-1, 1] (default 0: only at the demonstrated steering)")
+    parser.add_argument("--distill-near", type=float, default=0.0, metavar="SHARE",
+                        help="the share of --distill-candidates drawn within 0.2 of the pair's demonstrated "
+                             "steering instead (default 0)")
     parser.add_argument("--init-from", default="", metavar="MODEL",
                         help="start from this model's tensors wherever name and shape agree (e.g. the encoder)")
     parser.add_argument("--epochs", type=int, default=10)
@@ -72,7 +78,8 @@ def run(args: argparse.Namespace) -> int:
     cfg = TrainConfig(epochs=args.epochs, batch_size=args.batch_size, lr=args.lr, loss=args.loss,
                       seed=args.seed, threads=args.threads,
                       precision=args.precision, lr_schedule=args.lr_schedule, distill_from=args.distill_from,
-                      distill_weight=distill_weight, init_from=args.init_from)
+                      distill_weight=distill_weight, init_from=args.init_from,
+                      distill_candidates=args.distill_candidates, distill_near=args.distill_near)
     result = train_forward(args.data, args.out, model_cfg, cfg, command="pml-sumo " + " ".join(sys.argv[1:]),
                           force_resume=args.force_resume)
     last = result["history"][-1]

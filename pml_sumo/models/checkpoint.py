@@ -253,7 +253,8 @@ def resume_or_start(last_dir: Path, build: Callable[[], nn.Module],
 
 # training options added after cards were first written: left out of a run's inputs at these
 # values, so that runs from before them still resume
-LATER_OPTION_DEFAULTS = {"lr_schedule": "constant", "distill_from": "", "distill_weight": 0.0, "init_from": ""}
+LATER_OPTION_DEFAULTS = {"lr_schedule": "constant", "distill_from": "", "distill_weight": 0.0, "init_from": "",
+                         "distill_candidates": 0, "distill_near": 0.0}
 
 
 def resume_inputs(fingerprint: str, cfg: Any) -> dict[str, Any]:

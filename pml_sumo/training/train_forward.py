@@ -30,6 +30,8 @@ from pml_sumo.utils.ssim import ssim_batch
 LOSSES = ("bce", "mse", "bce+ssim")
 LR_SCHEDULES = ("constant", "cosine")
 COSINE_FLOOR = 0.05  # the cosine schedule ends at this fraction of `lr`
+MAX_DISTILL_CANDIDATES = 21
+NEAR_STEERING = 0.2   # `distill_near`'s extra steering values lie this close to the demonstrated one
 
 
 def scheduled_lr(cfg: TrainConfig, step: int, total_steps: int) -> float:
@@ -58,10 +60,15 @@ class TrainConfig:
     lr_schedule: str = "constant"  # or "cosine" over `epochs` (see `scheduled_lr`)
     # distillation: the loss is (1 - w) * loss(pred, true future) + w * loss(pred, teacher's future),
     # the teacher a trained forward model (a shipped name or a checkpoint folder); init_from: start
-    # from a trained model's tensors wherever name and shape agree (the encoder of a smaller decoder)
+    # from a trained model's tensors wherever name and shape agree (the encoder of a smaller decoder);
+    # distill_candidates: the teacher's futures are also matched at this many more steering values per
+    # pair (the teacher's response to steering, not only at the demonstrated value: what a planner
+    # ranks), a share `distill_near` of them near the demonstrated value, the rest uniform in [-1, 1]
     distill_from: str = ""
     distill_weight: float = 0.0
     init_from: str = ""
+    distill_candidates: int = 0
+    distill_near: float = 0.0
 
     def __post_init__(self) -> None:
         check_seed(self.seed)
@@ -70,6 +77,12 @@ class TrainConfig:
         if not 0.0 <= self.distill_weight <= 1.0 or (self.distill_weight > 0) != bool(self.distill_from):
             raise ConfigError(f"distill_weight={self.distill_weight!r} must lie in [0, 1], above 0 exactly when "
                               f"distill_from names a teacher (distill_from={self.distill_from!r})")
+        if not 0 <= self.distill_candidates <= MAX_DISTILL_CANDIDATES or (self.distill_candidates and not self.distill_from):
+            raise ConfigError(f"distill_candidates={self.distill_candidates!r} must be an int in "
+                              f"[0, {MAX_DISTILL_CANDIDATES}], and above 0 only with a teacher (distill_from)")
+        if not 0.0 <= self.distill_near <= 1.0:
+            raise ConfigError(f"distill_near={self.distill_near!r} must lie in [0, 1] (the share of "
+                              "distill_candidates drawn near the demonstrated steering)")
         if self.lr_schedule not in LR_SCHEDULES:
             raise ConfigError(f"lr_schedule {self.lr_schedule!r} is not one of {list(LR_SCHEDULES)}")
         check_precision_name(self.precision)
@@ -116,6 +129,45 @@ def _initialised(model: ForwardModel, cfg: TrainConfig) -> ForwardModel:
         raise ConfigError(f"init_from {cfg.init_from!r} shares no tensor of equal name and shape with this model")
     model.load_state_dict({**ours, **shared})
     return model
+
+
+def _extra_steering(rng: np.random.Generator, steering: torch.Tensor, cfg: TrainConfig) -> torch.Tensor | None:
+    """Each pair's `distill_candidates` extra steering values `(B, K)` (None for K = 0): a share
+    `distill_near` of them within `NEAR_STEERING` of the pair's demonstrated steering (where the
+    futures of neighbouring candidates must still differ), drawn for each pair; the rest uniform
+    in [-1, 1], the same for the whole batch."""
+    k = cfg.distill_candidates
+    if not k:
+        return None
+    n_near = int(round(cfg.distill_near * k))
+    b = len(steering)
+    shared = np.broadcast_to(rng.uniform(-1.0, 1.0, k - n_near), (b, k - n_near))
+    near = steering.numpy()[:, None] + rng.uniform(-NEAR_STEERING, NEAR_STEERING, (b, n_near))
+    values = np.concatenate([shared, np.clip(near, -1.0, 1.0)], axis=1)
+    return torch.from_numpy(values.astype(np.float32))
+
+
+def _decode_each(model: Any, features: torch.Tensor, steering: torch.Tensor | None) -> torch.Tensor | None:
+    """The futures `(B * K, 1, H, W)` of every mask's features at its own K steering values
+    `(B, K)` (ego-major), or None."""
+    if steering is None:
+        return None
+    return model.decode(features.repeat_interleave(steering.shape[1], dim=0), steering.reshape(-1))
+
+
+def _distill_loss(teacher: Any, obs: torch.Tensor, steering: torch.Tensor, pred: torch.Tensor,
+                  extra: torch.Tensor | None, pred_extra: torch.Tensor | None, cfg: TrainConfig) -> torch.Tensor:
+    """The loss against the teacher's futures: at the demonstrated steering, and averaged with
+    those at the extra steering values `(B, K)` when there are any."""
+    with torch.inference_mode():
+        features = teacher.encode(obs)
+        taught = teacher.decode(features, steering)
+        taught_extra = _decode_each(teacher, features, extra)
+    loss = loss_fn(pred, taught.clone(), cfg)
+    if extra is None:
+        return loss
+    k = extra.shape[1]
+    return (loss + k * loss_fn(pred_extra.float(), taught_extra.clone(), cfg)) / (k + 1)
 
 
 def loss_fn(pred: torch.Tensor, target: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
@@ -172,6 +224,7 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
         print(f"resuming {out_dir} after epoch {start_epoch} of {cfg.epochs}", flush=True)
     resumed_with = resumed_inputs_log(previous, inputs, start_epoch)
     rng = np.random.default_rng(cfg.seed)
+    steer_rng = np.random.default_rng([cfg.seed, start_epoch])   # the extra distillation steering values
     for _ in range(start_epoch):  # keep the batch order of an uninterrupted run
         rng.permutation(len(train))
     n_val = min(len(val), cfg.val_pairs_max)
@@ -190,14 +243,16 @@ def _train_forward_locked(data_dir: Path, out_dir: Path, model_cfg: ForwardModel
                 group["lr"] = scheduled_lr(cfg, epoch * n_batches + j, cfg.epochs * n_batches)
             o, a, f = train.batch(order[i:i + cfg.batch_size])
             o = o.contiguous(memory_format=torch.channels_last)
+            extra = _extra_steering(steer_rng, a, cfg)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.precision == "bf16"):
-                pred = model(o, a)
+                features = model.encode(o)
+                pred = model.decode(features, a)
+                pred_extra = _decode_each(model, features, extra)
             pred = pred.float()
             loss = loss_fn(pred, f, cfg)
             if teacher is not None:
-                with torch.inference_mode():
-                    taught = teacher(o, a)
-                loss = (1.0 - cfg.distill_weight) * loss + cfg.distill_weight * loss_fn(pred, taught.clone(), cfg)
+                loss = (1.0 - cfg.distill_weight) * loss + cfg.distill_weight * _distill_loss(
+                    teacher, o, a, pred, extra, pred_extra, cfg)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
