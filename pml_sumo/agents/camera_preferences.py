@@ -14,7 +14,10 @@ command ('left' / 'right'), from `turn_lead_m` before the junction for a quarter
 steering that follows that curvature (the paper's rule with an imagined preference, as `pml-map`
 imagines its route views); the junction's distance is dead-reckoned from the command's onset (the
 navigator issues it `COMMAND_ISSUE_M` before the junction) with the speedometer; after the turn the
-lane is taken anew. 'straight' and 'follow' keep the lane. No map, pose or progress is read.
+lane is taken anew. 'straight' and 'follow' keep the lane. Within `junction_hold_m` before a
+commanded junction (its mouth in view, where the edge kept opens into the crossing road) the
+preference is the model's future under zero steering: the heading is held, not the lane seen.
+No map, pose or progress is read.
 """
 from __future__ import annotations
 
@@ -90,7 +93,8 @@ class CameraPreferences:
 
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
                  turn_lead_m: float = 0.0, road: MaskRoadConfig | None = None,
-                 right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen") -> None:
+                 right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen",
+                 junction_hold_m: float = 0.0) -> None:
         if lane_centre not in LANE_CENTRE_RULES:
             raise ConfigError(f"lane_centre {lane_centre!r} is not one of {LANE_CENTRE_RULES}")
         self.lane_centre = lane_centre
@@ -105,6 +109,10 @@ class CameraPreferences:
         self.turn_curvature_1pm = float(turn_curvature_1pm)       # left turns (across the oncoming lanes)
         self.right_turn_curvature_1pm = float(right_turn_curvature_1pm or turn_curvature_1pm)
         self.turn_lead_m = float(turn_lead_m)
+        if not 0.0 <= junction_hold_m <= COMMAND_ISSUE_M:
+            raise ConfigError(f"junction_hold_m={junction_hold_m!r} must lie in [0, {COMMAND_ISSUE_M}] "
+                              "(the navigator's command comes that far before the junction)")
+        self.junction_hold_m = float(junction_hold_m)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
@@ -162,12 +170,14 @@ class CameraPreferences:
         junction, its distance dead-reckoned, for a quarter circle of the turn's curvature)
         `("turn", curvature)`: the model's future of the current view under the steering that
         follows that curvature (`CovertActionPlanner._camera_preference`)."""
+        to_junction_m = COMMAND_ISSUE_M - mem.since_onset_m
         if mem.command in ("left", "right"):
-            to_junction_m = COMMAND_ISSUE_M - mem.since_onset_m
             k = self.turn_curvature_1pm if mem.command == "left" else self.right_turn_curvature_1pm
             quarter_m = 0.5 * math.pi / k
             if -quarter_m <= to_junction_m <= self.turn_lead_m:
                 return ("turn", k if mem.command == "left" else -k)
             if to_junction_m < -quarter_m:
                 mem.side = ""        # the turn is done: take the lane of the new road
+        if mem.command in ("left", "right", "straight") and 0.0 < to_junction_m <= self.junction_hold_m:
+            return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
         return mem.key

@@ -107,3 +107,55 @@ def test_an_unknown_lane_centre_rule_is_refused_with_the_valid_ones():
 
     with pytest.raises(ConfigError, match="'middle'.*where_seen.*lane_centre"):
         CameraPreferences(VIEW, lane_centre="middle")
+
+
+def _keys_along(prefs, commands: list[str], speed_m_s: float = 10.0, dt_s: float = 0.1) -> list:
+    """The preference key of one ego driving a straight two-lane road at `speed_m_s`, one step per
+    command."""
+    from pml_sumo.driving.dynamics import BicycleConfig
+    from pml_sumo.driving.interface import Observation
+
+    mask = cross_section_view(VIEW, TWO_LANES, 0.0)
+    prefs.reset(1)
+    keys = []
+    for i, command in enumerate(commands):
+        obs = Observation(time_s=i * dt_s, dt_s=dt_s, states=np.zeros((1, 4)), z_m=np.zeros(1),
+                          progress_m=np.zeros(1), deviation_m=np.zeros(1), active=np.ones(1, bool), tracks=(),
+                          bicycle=BicycleConfig(), masks=mask[None], speed_m_s=np.array([speed_m_s]),
+                          commands=(command,))
+        keys.append(prefs.keys(obs, np.array([0]))[0])
+    return keys
+
+
+def test_before_a_commanded_junction_the_heading_is_held_then_the_turn_follows():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.driving.interface import COMMAND_ISSUE_M
+
+    prefs = CameraPreferences(VIEW, turn_curvature_1pm=1 / 16, right_turn_curvature_1pm=1 / 7, junction_hold_m=20.0)
+    # 1 m a step; the command comes COMMAND_ISSUE_M (25 m) before the junction
+    keys = _keys_along(prefs, ["follow"] * 3 + ["right"] * 40)
+    kinds = [k[0] if isinstance(k[0], str) else "lane" for k in keys]
+    onset = 3
+    to_junction = [COMMAND_ISSUE_M - (i - onset) for i in range(len(keys))]
+    for i, k in enumerate(keys):
+        if i < onset or to_junction[i] > 20.0:
+            assert kinds[i] == "lane", (i, k)
+        elif to_junction[i] > 0.0:
+            assert k == ("turn", 0.0), (i, k)              # the junction's mouth in view: hold the heading
+        elif to_junction[i] >= -0.5 * np.pi * 7:
+            assert k == ("turn", -1 / 7), (i, k)           # the right turn's quarter circle
+    assert kinds[-1] == "lane"                               # past the turn: the lane of the new road
+    # off (the paper's rule and before): the lane is kept right up to the turn
+    plain = _keys_along(CameraPreferences(VIEW, junction_hold_m=0.0), ["follow"] * 3 + ["left"] * 26)
+    assert all(not isinstance(k[0], str) for k in plain[:onset + 25])
+    # straight on: held up to the junction, then the lane again
+    straight = _keys_along(prefs, ["follow"] * 3 + ["straight"] * 30)
+    assert straight[onset + 10] == ("turn", 0.0) and not isinstance(straight[onset + 27][0], str)
+
+
+def test_a_junction_hold_longer_than_the_commands_lead_is_refused():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"junction_hold_m=30.0 must lie in \[0, 25.0\]"):
+        CameraPreferences(VIEW, junction_hold_m=30.0)
