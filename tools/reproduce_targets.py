@@ -61,9 +61,11 @@ def agents(names: str) -> str:
 
 
 def make_networks(seed: int, out: str, families: tuple[str, ...] = ("grid", "spider", "random", "ramps"),
-                  count: int = 2) -> list[Command]:
+                  count: int = 2, quick: bool = True) -> list[Command]:
+    """`make-networks` per family; the first makes the quick run's one network (`quick`), unless an
+    earlier command of the target made it."""
     return [C(f"pml-sumo make-networks --family {f} --count {count} --seed {seed} --out {out}",
-              QNETS if i == 0 else None, "one quick network serves every family" if i else "")
+              QNETS if quick and i == 0 else None, "" if quick and i == 0 else "one quick network serves every family")
             for i, f in enumerate(families)]
 
 
@@ -189,12 +191,9 @@ TARGETS: tuple[Target, ...] = (
     Target("forward-distill-candidates", "forward-small trained further on the teacher's futures at more steering "
            "values (validation identifiability and driving; not adopted)",
            ("docs/models.md#distilling-the-teachers-response-to-steering-not-adopted",),
-           (*make_networks(1, "nets/train12", count=12, families=("grid", "spider", "random")),
-            C("pml-sumo make-networks --family ramps --count 6 --seed 1 --out nets/train12", None,
-              "one quick network serves every family"),
-            *make_networks(2, "nets/val")[1:],
-            C("pml-sumo make-networks --family grid --count 2 --seed 2 --out nets/val", None,
-              "one quick network serves every family"),
+           (*make_networks(1, "nets/train12", ("grid", "spider", "random"), count=12),
+            *make_networks(1, "nets/train12", ("ramps",), count=6, quick=False),
+            *make_networks(2, "nets/val", ("grid", "spider", "random", "ramps"), quick=False),
             C("pml-sumo collect --town highway --town-set nets/train12 --val-town-set nets/val --town-weight highway=4 "
               "--pairs 80000 --out corpus/pairs_64_div --workers 2",
               f"pml-sumo collect --town-set {{out}}/nets {QCOLLECT} --out {{out}}/distill_pairs"),
