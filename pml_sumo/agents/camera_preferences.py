@@ -16,8 +16,9 @@ imagines its route views); the junction's distance is dead-reckoned from the com
 navigator issues it `COMMAND_ISSUE_M` before the junction) with the speedometer; after the turn the
 lane is taken anew. 'straight' and 'follow' keep the lane. Within `junction_hold_m` before a
 commanded junction (its mouth in view, where the edge kept opens into the crossing road) the
-preference is the model's future under zero steering: the heading is held, not the lane seen.
-No map, pose or progress is read.
+preference is the model's future under zero steering: the heading is held, not the lane seen;
+on 'straight' also for `straight_through_m` past the junction's start (across it the mask shows the
+crossing road, whose edges are no lane to keep). No map, pose or progress is read.
 """
 from __future__ import annotations
 
@@ -26,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pml_sumo.driving.interface import CAMERA_INPUTS, COMMAND_ISSUE_M, Observation, restricted
+from pml_sumo.driving.interface import CAMERA_INPUTS, COMMAND_HOLD_M, COMMAND_ISSUE_M, Observation, restricted
 from pml_sumo.errors import ConfigError
 from pml_sumo.views.cross_section import CrossSection
 from pml_sumo.views.mask_road import MaskRoadConfig, MaskRoadEstimator, RoadEstimate
@@ -94,7 +95,7 @@ class CameraPreferences:
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
                  turn_lead_m: float = 0.0, road: MaskRoadConfig | None = None,
                  right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen",
-                 junction_hold_m: float = 0.0) -> None:
+                 junction_hold_m: float = 0.0, straight_through_m: float = 0.0) -> None:
         if lane_centre not in LANE_CENTRE_RULES:
             raise ConfigError(f"lane_centre {lane_centre!r} is not one of {LANE_CENTRE_RULES}")
         self.lane_centre = lane_centre
@@ -113,6 +114,10 @@ class CameraPreferences:
             raise ConfigError(f"junction_hold_m={junction_hold_m!r} must lie in [0, {COMMAND_ISSUE_M}] "
                               "(the navigator's command comes that far before the junction)")
         self.junction_hold_m = float(junction_hold_m)
+        if not 0.0 <= straight_through_m <= COMMAND_HOLD_M:
+            raise ConfigError(f"straight_through_m={straight_through_m!r} must lie in [0, {COMMAND_HOLD_M}] "
+                              "(the navigator holds its command that far past the junction's start)")
+        self.straight_through_m = float(straight_through_m)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
@@ -180,4 +185,6 @@ class CameraPreferences:
                 mem.side = ""        # the turn is done: take the lane of the new road
         if mem.command in ("left", "right", "straight") and 0.0 < to_junction_m <= self.junction_hold_m:
             return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
+        if mem.command == "straight" and -self.straight_through_m <= to_junction_m <= 0.0:
+            return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
         return mem.key

@@ -159,3 +159,24 @@ def test_a_junction_hold_longer_than_the_commands_lead_is_refused():
 
     with pytest.raises(ConfigError, match=r"junction_hold_m=30.0 must lie in \[0, 25.0\]"):
         CameraPreferences(VIEW, junction_hold_m=30.0)
+
+
+def test_straight_on_the_heading_is_held_across_the_junction_then_the_lane_again():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.driving.interface import COMMAND_ISSUE_M
+    from pml_sumo.errors import ConfigError
+
+    prefs = CameraPreferences(VIEW, junction_hold_m=20.0, straight_through_m=10.0)
+    keys = _keys_along(prefs, ["follow"] * 3 + ["straight"] * 45)   # 1 m a step
+    onset = 3
+    for i, k in enumerate(keys):
+        to_junction = COMMAND_ISSUE_M - (i - onset)
+        held = i >= onset and -10.0 <= to_junction <= 20.0
+        assert (k == ("turn", 0.0)) == held, (i, to_junction, k)
+    assert not isinstance(keys[onset + 36][0], str)          # 11 m past the junction's start: the lane
+    # turns are not held past the junction's start: their quarter circle begins there
+    right = _keys_along(CameraPreferences(VIEW, right_turn_curvature_1pm=1 / 7, junction_hold_m=20.0,
+                                          straight_through_m=10.0), ["follow"] * 3 + ["right"] * 30)
+    assert right[onset + 26] == ("turn", -1 / 7)
+    with pytest.raises(ConfigError, match=r"straight_through_m=30.0 must lie in \[0, 25.0\]"):
+        CameraPreferences(VIEW, straight_through_m=30.0)

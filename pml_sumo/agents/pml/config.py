@@ -91,6 +91,8 @@ class PlannerConfig:
     # within this distance before a commanded junction (dead-reckoned), hold the heading (the
     # model's future under zero steering) instead of keeping the lane the mask shows; 0: off
     junction_hold_m: float = 0.0
+    # on 'straight', hold the heading also this far past the junction's start (across it); 0: off
+    straight_through_m: float = 0.0
     # where the camera preference puts the lane centre: 'where_seen' (where the ego first saw the
     # kept edge) or 'lane_centre' (the centre of the lane it is in, lanes from the road's width)
     camera_lane_centre: str = "where_seen"
