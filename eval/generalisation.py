@@ -76,7 +76,7 @@ def _on_feasible(g: Any, reference: str, place: tuple[str, ...]) -> tuple[int, i
 
 def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]:
     """Per network: variants, how many `reference` completes, and each agent on those; then per
-    family; then over all networks (each agent's mean deviation over all the feasible variants)."""
+    family; then per track kind (straight, one turn, junction, ...); then over all networks (each agent's mean deviation over all the feasible variants)."""
     ok = df[df["outcome"] != "error"]
     lines = []
     for town, g in ok.groupby("town", sort=True):
@@ -87,6 +87,7 @@ def generalisation_lines(df: Any, reference: str = REFERENCE_AGENT) -> list[str]
             parts.append(f"{a} {n_ok}/{n} on those, mean deviation {dev:.3f} m")
         lines.append("; ".join(parts))
     lines += family_lines(ok, reference)
+    lines += kind_lines(ok, reference)
     n_ref, n_feasible, agents = _on_feasible(ok, reference, ("town", "track", "lane"))
     lines.append(f"all networks: {reference} completes {n_feasible} of {n_ref} track variants; "
                  + "; ".join(f"{a} {n_ok}/{n} of the feasible ones ({dev:.3f} m)" for a, (n_ok, n, dev) in agents.items()))
@@ -114,6 +115,19 @@ def family_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
     for family in sorted(families.unique()):
         n_ref, n_feasible, agents = _on_feasible(ok[families == family], reference, ("town", "track", "lane"))
         lines.append(f"family {family}: {reference} completes {n_feasible} of {n_ref}; "
+                     + ", ".join(f"{a} {n_ok}/{n} ({dev:.3f} m)" for a, (n_ok, n, dev) in agents.items()))
+    return lines
+
+
+def kind_lines(ok: Any, reference: str = REFERENCE_AGENT) -> list[str]:
+    """Per track kind (column `track_kind`: straight, one_turn, two_turns, junction): each agent's
+    success on the variants `reference` completes, and its mean deviation; none without the column."""
+    if "track_kind" not in ok.columns:
+        return []
+    lines = []
+    for kind in sorted(ok["track_kind"].dropna().unique()):
+        n_ref, n_feasible, agents = _on_feasible(ok[ok["track_kind"] == kind], reference, ("town", "track", "lane"))
+        lines.append(f"kind {kind}: {reference} completes {n_feasible} of {n_ref}; "
                      + ", ".join(f"{a} {n_ok}/{n} ({dev:.3f} m)" for a, (n_ok, n, dev) in agents.items()))
     return lines
 

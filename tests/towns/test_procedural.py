@@ -127,3 +127,16 @@ def test_a_suite_is_a_matrix_and_its_run_returns_rows_and_a_report(monkeypatch, 
     assert len(df) == 2 * len(gen.TEST_AGENTS)
     assert report == tmp_path / "out" / "test.md" and report.read_text().startswith("# Test networks: blind test suite")
     assert any("mp completes 2 of 2" in line for line in lines)
+
+
+def test_generalisation_report_counts_each_track_kind_on_the_tracks_mp_completes():
+    from pml_sumo.eval.generalisation import kind_lines
+
+    rows = [("a.net.xml", "A", 0, "straight", "mp", True, 0.0), ("a.net.xml", "JB", 0, "junction", "mp", True, 0.0),
+            ("a.net.xml", "JB", 1, "junction", "mp", False, 0.0), ("a.net.xml", "A", 0, "straight", "pml", True, 0.1),
+            ("a.net.xml", "JB", 0, "junction", "pml", False, 0.7), ("a.net.xml", "JB", 1, "junction", "pml", True, 0.3)]
+    df = pd.DataFrame(rows, columns=["town", "track", "lane", "track_kind", "agent", "success", "mean_deviation_m"])
+    # the junction variant mp fails is not counted, though pml completes it
+    assert kind_lines(df) == ["kind junction: mp completes 1 of 2; pml 0/1 (0.700 m)",
+                              "kind straight: mp completes 1 of 1; pml 1/1 (0.100 m)"]
+    assert kind_lines(df.drop(columns="track_kind")) == []
