@@ -48,8 +48,11 @@ Q2 = "--max-episodes 2 --workers 1 --no-progress"
 QNETS = "pml-sumo make-networks --family grid --count 1 --seed 0 --out {out}/nets"
 QCOLLECT = "--preset tiny --pairs 80 --shard-size 40 --image-size 64 --egos 8 --workers 1"
 # the default `pml`'s junction rule before the heading hold (docs/generalisation.md)
-# the default pml before the heading held across a 'straight' junction, and before its junction rules
-PML_STRAIGHT_BEFORE = "--agent-option pml:straight_through_m=0"
+# the default pml before it followed the kerb, before the heading held across a 'straight' junction,
+# and before its junction rules
+PML_KERB_BEFORE = ("--agent-option pml:kerb_lookahead_m=0 --agent-option pml:kerb_bends_above_1pm=0 "
+                   "--agent-option pml:left_turn_lookahead_m=0")
+PML_STRAIGHT_BEFORE = f"{PML_KERB_BEFORE} --agent-option pml:straight_through_m=0"
 PML_TURNS_BEFORE = (f"{PML_STRAIGHT_BEFORE} --agent-option pml:junction_hold_m=0 "
                     "--agent-option pml:turn_curvature_1pm=0.08333333333333333 "
                     "--agent-option pml:right_turn_curvature_1pm=0.08333333333333333")
@@ -150,10 +153,19 @@ TARGETS: tuple[Target, ...] = (
     Target("validation-straight-through", "the default pml holding its heading across a 'straight' junction, "
            "on the validation suite, two seeds",
            ("docs/generalisation.md#the-default-pml-straight-across-a-junction-on-the-validation-suite",),
-           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val_straight_through --workers 2",
-              f"pml-sumo evaluate --town village --track B --agent mp --agent pml --out {{out}}/val_straight {Q2}"),
-            C("pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml "
+           (C(f"pml-sumo evaluate --suite validation --agent mp --agent pml {PML_KERB_BEFORE} "
+              "--out runs/val_straight_through --workers 2",
+              f"pml-sumo evaluate --town village --track B --agent mp --agent pml {PML_KERB_BEFORE} "
+              f"--out {{out}}/val_straight {Q2}"),
+            C(f"pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml {PML_KERB_BEFORE} "
               "--out runs/val_straight_through_s1 --workers 2", None, "the seed-0 quick run stands for both seeds"))),
+    Target("validation-kerb", "the default pml along the kerb it sees through turns and sharp bends, "
+           "on the validation suite, two seeds",
+           ("docs/generalisation.md#the-default-pml-along-the-kerb-on-the-validation-suite",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val_kerb --workers 2",
+              f"pml-sumo evaluate --town village --track B --agent mp --agent pml --out {{out}}/val_kerb {Q2}"),
+            C("pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml "
+              "--out runs/val_kerb_s1 --workers 2", None, "the seed-0 quick run stands for both seeds"))),
     Target("validation-lane-centre", "the default pml's lane centre (where the edge was seen, or the lane's centre)",
            ("docs/generalisation.md#the-default-pmls-lane-centre-on-the-validation-suite",),
            (C("pml-sumo evaluate --suite validation --agent mp --agent pml --agent-option "

@@ -36,6 +36,10 @@ from pml_sumo.views.preferences import as_bends, cross_section_view, quantise_cu
 LANE_GUESS_M = 3.3           # lanes this wide are assumed between the edge and the ego's lane
 UNSEEN_LANES = 4             # lanes added beyond the ego where the far edge is not seen
 STRAIGHT_BELOW_1PM = 0.003   # estimated bends below this are straight (pixel quantisation bias)
+KERB_ROWS_BEYOND_M = 2.0     # the kerb is fitted over the rows up to this far beyond the pursuit point
+KERB_MAX_CURVATURE_1PM = 0.25
+KERB_LOOKAHEAD_RANGE_M = (3.0, 15.0)
+LEFT_TURN_LOOKAHEAD_RANGE_M = (3.0, 30.0)
 EDGE_JUMP_M = 1.0            # the kept edge seen this much off where the lane keeps it: not that edge
 # before anything was seen: the right lane of a two-lane street of 3.5 m lanes
 DEFAULT_SECTION = CrossSection((3.5, 3.5), (1, 1), (0.0, 0.0), 0)
@@ -87,6 +91,7 @@ class _EgoMemory:
     key: PreferenceKey = (DEFAULT_SECTION, ())
     command: str = "follow"
     since_onset_m: float = 0.0
+    curvature_1pm: float = 0.0          # the bend last seen
 
 
 class CameraPreferences:
@@ -95,7 +100,9 @@ class CameraPreferences:
     def __init__(self, view: object, bends: bool = True, turn_curvature_1pm: float = 1.0 / 15.0,
                  turn_lead_m: float = 0.0, road: MaskRoadConfig | None = None,
                  right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen",
-                 junction_hold_m: float = 0.0, straight_through_m: float = 0.0) -> None:
+                 junction_hold_m: float = 0.0, straight_through_m: float = 0.0,
+                 kerb_lookahead_m: float = 0.0, kerb_bends_above_1pm: float = 0.0,
+                 left_turn_lookahead_m: float = 0.0) -> None:
         if lane_centre not in LANE_CENTRE_RULES:
             raise ConfigError(f"lane_centre {lane_centre!r} is not one of {LANE_CENTRE_RULES}")
         self.lane_centre = lane_centre
@@ -106,6 +113,7 @@ class CameraPreferences:
 
             camera = Camera(view.camera_config)
         self.estimator = MaskRoadEstimator(camera, road)
+        self.camera = camera
         self.bends = bends
         self.turn_curvature_1pm = float(turn_curvature_1pm)       # left turns (across the oncoming lanes)
         self.right_turn_curvature_1pm = float(right_turn_curvature_1pm or turn_curvature_1pm)
@@ -118,6 +126,18 @@ class CameraPreferences:
             raise ConfigError(f"straight_through_m={straight_through_m!r} must lie in [0, {COMMAND_HOLD_M}] "
                               "(the navigator holds its command that far past the junction's start)")
         self.straight_through_m = float(straight_through_m)
+        if kerb_lookahead_m != 0.0 and not KERB_LOOKAHEAD_RANGE_M[0] <= kerb_lookahead_m <= KERB_LOOKAHEAD_RANGE_M[1]:
+            raise ConfigError(f"kerb_lookahead_m={kerb_lookahead_m!r} must be 0 (off) or lie in "
+                              f"[{KERB_LOOKAHEAD_RANGE_M[0]}, {KERB_LOOKAHEAD_RANGE_M[1]}] (the near rows that see the kerb)")
+        if not 0.0 <= kerb_bends_above_1pm <= KERB_MAX_CURVATURE_1PM or (kerb_bends_above_1pm and not kerb_lookahead_m):
+            raise ConfigError(f"kerb_bends_above_1pm={kerb_bends_above_1pm!r} must be 0 (off) or lie in "
+                              f"(0, {KERB_MAX_CURVATURE_1PM}] with kerb_lookahead_m > 0")
+        self.kerb_lookahead_m = float(kerb_lookahead_m)
+        self.kerb_bends_above_1pm = float(kerb_bends_above_1pm)
+        if left_turn_lookahead_m != 0.0 and not LEFT_TURN_LOOKAHEAD_RANGE_M[0] <= left_turn_lookahead_m <= LEFT_TURN_LOOKAHEAD_RANGE_M[1]:
+            raise ConfigError(f"left_turn_lookahead_m={left_turn_lookahead_m!r} must be 0 (off) or lie in "
+                              f"[{LEFT_TURN_LOOKAHEAD_RANGE_M[0]}, {LEFT_TURN_LOOKAHEAD_RANGE_M[1]}]")
+        self.left_turn_lookahead_m = float(left_turn_lookahead_m)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
@@ -145,7 +165,7 @@ class CameraPreferences:
             else:
                 mem.since_onset_m += speed[i] * obs.dt_s
             self._follow(mem, self.estimator.estimate(obs.masks[i]))
-            out.append(self._key(mem))
+            out.append(self._key(mem, obs.masks[i]))
         return out
 
     def _follow(self, mem: _EgoMemory, est: RoadEstimate) -> None:
@@ -169,8 +189,60 @@ class CameraPreferences:
         else:   # where the ego first saw the edge
             section = section_from_edge(mem.side, mem.edge_m, mem.width_m)
         mem.key = (section, bends)
+        mem.curvature_1pm = k
 
-    def _key(self, mem: _EgoMemory) -> PreferenceKey:
+    def _kerb_curvature(self, mem: _EgoMemory, mask: np.ndarray) -> float:
+        """The curvature (1/m, left positive) that pure pursuit gives toward the point
+        `kerb_lookahead_m` ahead lying as far left of the right edge (the kerb, a quadratic fitted
+        over the rows up to 2 m beyond that point) as the lane kept it; nan where the lane is not
+        kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road)."""
+        look = self.kerb_lookahead_m
+        right, _ = self.estimator._edges(mask)
+        near = np.isfinite(right) & (self.estimator.x_m <= look + KERB_ROWS_BEYOND_M)
+        if mem.side != "right" or near.sum() < 4:
+            return float("nan")
+        coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right[near], 2)
+        target_m = float(np.polynomial.polynomial.polyval(look, coef)) + mem.edge_m
+        return float(np.clip(2.0 * target_m / look ** 2, -KERB_MAX_CURVATURE_1PM, KERB_MAX_CURVATURE_1PM))
+
+    def _far_edge_curvature(self, mem: _EgoMemory, mask: np.ndarray) -> float:
+        """In a left turn, the curvature (1/m) of pure pursuit toward the point
+        `left_turn_lookahead_m` away on the line as far inside the far edge of the road ahead-left
+        as the lane was kept from its kerb (the far edge: where each column's run of road from the
+        image bottom ends, left of the ego; a line fitted through those ground points): the far
+        side of the crossing road is the right kerb of the road turned into. nan where fewer than 4
+        columns see it or the line lies beyond the look-ahead."""
+        road = np.asarray(mask) > 0
+        h, w = road.shape
+        if not road[-1].any():
+            return float("nan")
+        # per column the top of the run of road from the bottom row: the first non-road row above it
+        above = np.where(~road, np.arange(h)[:, None], -1)
+        top = above.max(axis=0) + 1                        # the run's first row (h where the bottom is not road)
+        cols = np.flatnonzero(road[-1] & (top > 0))
+        if len(cols) < 4:
+            return float("nan")
+        ground = self.camera.image_to_ground_points(np.column_stack([cols + 0.5, top[cols].astype(float)]))
+        ok = np.all(np.isfinite(ground), axis=1) & (ground[:, 0] > 0.0) & (ground[:, 0] < 60.0) & (ground[:, 1] > 1.0)
+        pts = ground[ok]
+        if len(pts) < 4:
+            return float("nan")
+        centre = pts.mean(axis=0)
+        direction = np.linalg.svd(pts - centre)[2][0]
+        normal = np.array([-direction[1], direction[0]])
+        if normal @ centre < 0.0:
+            normal = -normal                                # away from the ego
+        on = centre - normal * mem.edge_m                   # the target lane's line
+        look = self.left_turn_lookahead_m
+        b = on @ direction
+        disc = b * b - (on @ on - look ** 2)
+        if disc < 0.0:
+            return float("nan")
+        points = [on + (-b + sgn * math.sqrt(disc)) * direction for sgn in (1.0, -1.0)]
+        target = max(points, key=lambda q: q[1])
+        return float(np.clip(2.0 * target[1] / look ** 2, 0.0, KERB_MAX_CURVATURE_1PM))
+
+    def _key(self, mem: _EgoMemory, mask: np.ndarray | None = None) -> PreferenceKey:
         """The preference: the lane kept; through a commanded turn (from `turn_lead_m` before the
         junction, its distance dead-reckoned, for a quarter circle of the turn's curvature)
         `("turn", curvature)`: the model's future of the current view under the steering that
@@ -180,6 +252,14 @@ class CameraPreferences:
             k = self.turn_curvature_1pm if mem.command == "left" else self.right_turn_curvature_1pm
             quarter_m = 0.5 * math.pi / k
             if -quarter_m <= to_junction_m <= self.turn_lead_m:
+                if mem.command == "right" and self.kerb_lookahead_m > 0.0 and mask is not None:
+                    kerb = self._kerb_curvature(mem, mask)
+                    if math.isfinite(kerb):
+                        return ("turn", kerb)   # along the kerb
+                if mem.command == "left" and self.left_turn_lookahead_m > 0.0 and mask is not None:
+                    far = self._far_edge_curvature(mem, mask)
+                    if math.isfinite(far):
+                        return ("turn", max(far, k))   # toward the far side, never wider than the arc
                 return ("turn", k if mem.command == "left" else -k)
             if to_junction_m < -quarter_m:
                 mem.side = ""        # the turn is done: take the lane of the new road
@@ -187,4 +267,9 @@ class CameraPreferences:
             return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
         if mem.command == "straight" and -self.straight_through_m <= to_junction_m <= 0.0:
             return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
+        if (self.kerb_bends_above_1pm > 0.0 and mask is not None and mem.command == "follow"
+                and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm):
+            kerb = self._kerb_curvature(mem, mask)
+            if math.isfinite(kerb):
+                return ("turn", kerb)      # a sharp bend: along the kerb
         return mem.key

@@ -109,9 +109,10 @@ def test_an_unknown_lane_centre_rule_is_refused_with_the_valid_ones():
         CameraPreferences(VIEW, lane_centre="middle")
 
 
-def _keys_along(prefs, commands: list[str], speed_m_s: float = 10.0, dt_s: float = 0.1) -> list:
+def _keys_along(prefs, commands: list[str], speed_m_s: float = 10.0, dt_s: float = 0.1,
+                masks: dict[int, np.ndarray] | None = None) -> list:
     """The preference key of one ego driving a straight two-lane road at `speed_m_s`, one step per
-    command."""
+    command (from step i on, the mask `masks[i]` where given)."""
     from pml_sumo.driving.dynamics import BicycleConfig
     from pml_sumo.driving.interface import Observation
 
@@ -119,6 +120,7 @@ def _keys_along(prefs, commands: list[str], speed_m_s: float = 10.0, dt_s: float
     prefs.reset(1)
     keys = []
     for i, command in enumerate(commands):
+        mask = (masks or {}).get(i, mask)
         obs = Observation(time_s=i * dt_s, dt_s=dt_s, states=np.zeros((1, 4)), z_m=np.zeros(1),
                           progress_m=np.zeros(1), deviation_m=np.zeros(1), active=np.ones(1, bool), tracks=(),
                           bicycle=BicycleConfig(), masks=mask[None], speed_m_s=np.array([speed_m_s]),
@@ -180,3 +182,99 @@ def test_straight_on_the_heading_is_held_across_the_junction_then_the_lane_again
     assert right[onset + 26] == ("turn", -1 / 7)
     with pytest.raises(ConfigError, match=r"straight_through_m=30.0 must lie in \[0, 25.0\]"):
         CameraPreferences(VIEW, straight_through_m=30.0)
+
+
+def test_through_a_right_turn_the_kerb_seen_near_sets_the_curvature():
+    """Pure pursuit toward the point `kerb_lookahead_m` ahead that lies as far left of the
+    right kerb as the lane kept it: straight where the kerb runs straight, the kerb's bend where it
+    bends, back toward the lane where the ego is off it, the fixed curvature where no kerb is seen."""
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.driving.interface import COMMAND_ISSUE_M
+    from pml_sumo.views.preferences import cross_section_scene
+
+    def prefs() -> CameraPreferences:
+        return CameraPreferences(VIEW, right_turn_curvature_1pm=1 / 7, kerb_lookahead_m=4.5)
+
+    onset = 3
+    at_junction = onset + int(COMMAND_ISSUE_M) + 1              # 1 m a step: 1 m past the junction's start
+    commands = ["follow"] * onset + ["right"] * (at_junction + 2 - onset)
+    bent = cross_section_view(VIEW, TWO_LANES, -1 / 10)
+    left_of_lane = VIEW.render_scene(cross_section_scene(TWO_LANES), np.array([[0.0, 0.5, 0.0]]))[0]
+    straight_k = _keys_along(prefs(), commands)[at_junction]
+    bent_k = _keys_along(prefs(), commands, masks={at_junction: bent})[at_junction]
+    off_k = _keys_along(prefs(), commands, masks={at_junction: left_of_lane})[at_junction]
+    unseen_k = _keys_along(prefs(), commands, masks={at_junction: np.zeros_like(bent)})[at_junction]
+    assert straight_k[0] == "turn" and abs(straight_k[1]) < 0.01
+    assert bent_k[1] == pytest.approx(-1 / 10, rel=0.4)
+    assert -0.08 < off_k[1] < -0.02                               # 0.5 m left of the lane: back right
+    assert unseen_k == ("turn", -1 / 7)
+    # without the rule the turn's fixed curvature; left turns keep theirs (the right kerb opens there)
+    plain = CameraPreferences(VIEW, right_turn_curvature_1pm=1 / 7)
+    assert _keys_along(plain, commands, masks={at_junction: bent})[at_junction] == ("turn", -1 / 7)
+    lefts = ["follow"] * onset + ["left"] * (at_junction + 2 - onset)
+    left_bent = cross_section_view(VIEW, TWO_LANES, 1 / 10)
+    assert _keys_along(prefs(), lefts, masks={at_junction: left_bent})[at_junction] == ("turn", 1 / 15)
+
+
+def test_a_sharp_bend_without_command_is_driven_along_the_kerb_a_gentle_one_by_the_synthetic_view():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.errors import ConfigError
+
+    prefs = CameraPreferences(VIEW, kerb_lookahead_m=4.5, kerb_bends_above_1pm=0.04)
+    for curvature_1pm in (-1 / 15, 1 / 15):                     # sharp, either side: the right kerb's bend
+        key = _keys_along(prefs, ["follow"] * 4, masks={2: cross_section_view(VIEW, TWO_LANES, curvature_1pm)})
+        assert not isinstance(key[1][0], str)                    # on the straight: the synthetic view
+        assert key[3][0] == "turn" and key[3][1] == pytest.approx(curvature_1pm, rel=0.4)
+    gentle = _keys_along(prefs, ["follow"] * 3, masks={1: cross_section_view(VIEW, TWO_LANES, -1 / 60)})
+    assert not isinstance(gentle[2][0], str) and gentle[2][1]   # a bent synthetic view
+    with pytest.raises(ConfigError, match=r"kerb_lookahead_m=1.0 must be 0 \(off\) or lie in \[3.0, 15.0\]"):
+        CameraPreferences(VIEW, kerb_lookahead_m=1.0)
+    with pytest.raises(ConfigError, match=r"kerb_bends_above_1pm=0.04 .* with kerb_lookahead_m > 0"):
+        CameraPreferences(VIEW, kerb_bends_above_1pm=0.04)
+
+
+def _junction_mask(mouth_m: float, crossing_width_m: float) -> np.ndarray:
+    """The mask of an ego on the right lane (centre 1.75 m from the kerb) of a 7 m two-way street
+    that meets, `mouth_m` ahead, a crossing road `crossing_width_m` wide running across the view."""
+    from pml_sumo.renderers.camera import Camera
+
+    camera = Camera(VIEW.camera_config)
+    h, w = camera.shape
+    u, v = np.meshgrid(np.arange(w) + 0.5, np.arange(h) + 0.5)
+    ground = camera.image_to_ground_points(np.column_stack([u.ravel(), v.ravel()])).reshape(h, w, 2)
+    x, y = ground[..., 0], ground[..., 1]
+    with np.errstate(invalid="ignore"):
+        street = (x > 0) & (x < mouth_m) & (y > -1.75) & (y < 5.25)
+        crossing = (x >= mouth_m) & (x <= mouth_m + crossing_width_m)
+    return np.where(street | crossing, 255, 0).astype(np.uint8)
+
+
+@pytest.mark.parametrize("mouth_m, crossing_width_m", [(3.0, 6.0), (4.0, 6.5), (5.0, 7.0)])
+def test_a_left_turn_heads_for_the_lane_inside_the_far_side_of_the_crossing_road(mouth_m, crossing_width_m):
+    """Pure pursuit `left_turn_lookahead_m` away toward the line as far inside the crossing road's
+    far edge as the lane was kept from its kerb: a nearer, narrower crossing turns tighter."""
+    import math
+
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.driving.interface import COMMAND_ISSUE_M
+
+    look_m = 12.0
+    prefs = CameraPreferences(VIEW, turn_curvature_1pm=0.0625, left_turn_lookahead_m=look_m)
+    onset = 3
+    at_junction = onset + int(COMMAND_ISSUE_M) + 1
+    commands = ["follow"] * onset + ["left"] * (at_junction + 2 - onset)
+    key = _keys_along(prefs, commands, masks={at_junction: _junction_mask(mouth_m, crossing_width_m)})[at_junction]
+    target_x_m = mouth_m + crossing_width_m - 1.75               # the lane's line, ahead
+    expected_1pm = 2.0 * math.sqrt(look_m ** 2 - target_x_m ** 2) / look_m ** 2
+    assert key[0] == "turn" and key[1] == pytest.approx(expected_1pm, rel=0.2)
+    # no crossing road in view (the street runs on): the fixed arc
+    plain = _keys_along(prefs, commands)[at_junction]
+    assert plain == ("turn", 0.0625)
+
+
+def test_the_left_turn_look_ahead_is_checked():
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match=r"left_turn_lookahead_m=40.0 must be 0 \(off\) or lie in \[3.0, 30.0\]"):
+        CameraPreferences(VIEW, left_turn_lookahead_m=40.0)

@@ -93,6 +93,14 @@ class PlannerConfig:
     junction_hold_m: float = 0.0
     # on 'straight', hold the heading also this far past the junction's start (across it); 0: off
     straight_through_m: float = 0.0
+    # through right turns, and in bends sharper than kerb_bends_above_1pm (1/m) on 'follow', the
+    # curvature of pure pursuit toward the point this far ahead on the kept line from the right kerb;
+    # 0: off (turns on fixed arcs, bends by the synthetic view)
+    kerb_lookahead_m: float = 0.0
+    kerb_bends_above_1pm: float = 0.0
+    # through left turns, pure pursuit this far toward the line inside the far edge of the road
+    # ahead-left (never wider than the fixed arc); 0: off (the fixed arc)
+    left_turn_lookahead_m: float = 0.0
     # where the camera preference puts the lane centre: 'where_seen' (where the ego first saw the
     # kept edge) or 'lane_centre' (the centre of the lane it is in, lanes from the road's width)
     camera_lane_centre: str = "where_seen"

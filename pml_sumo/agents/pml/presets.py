@@ -134,7 +134,10 @@ def _camera_planner(imaginer: Imaginer, view: EgoView, horizon_s: float, planner
     prefs = CameraPreferences(view, bends=config.camera_bends, turn_curvature_1pm=config.turn_curvature_1pm,
                               turn_lead_m=config.turn_lead_m, right_turn_curvature_1pm=config.right_turn_curvature_1pm,
                               lane_centre=config.camera_lane_centre, junction_hold_m=config.junction_hold_m,
-                              straight_through_m=config.straight_through_m)
+                              straight_through_m=config.straight_through_m,
+                              kerb_lookahead_m=config.kerb_lookahead_m,
+                              kerb_bends_above_1pm=config.kerb_bends_above_1pm,
+                              left_turn_lookahead_m=config.left_turn_lookahead_m)
     return CovertActionPlanner(imaginer, config=config, ego_view=view, horizon_s=horizon_s, camera_prefs=prefs)
 
 
@@ -173,10 +176,13 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
 # docs/generalisation.md); the heading held for the last 20 m before a commanded junction and its
 # turns on quarter circles of 16 m (left) and 7 m (right) radius (chosen there too: 44 of 99
 # against 31, seed 1: 46 against 28); on 'straight' the heading held 10 m on across the junction
-# (49 of 99 against 44, seed 1: 49 against 46)
+# (49 of 99 against 44, seed 1: 49 against 46); right turns, and bends sharper than 50 m radius,
+# along the right kerb seen near (pure pursuit 4.5 m ahead), left turns toward the far side of the
+# road ahead-left (12 m): 61 of 99 against 49, seed 1: 63 against 49
 CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine", camera_lane_centre="lane_centre",
                       junction_hold_m=20.0, straight_through_m=10.0, turn_curvature_1pm=0.0625,
-                      right_turn_curvature_1pm=0.143)
+                      right_turn_curvature_1pm=0.143, kerb_lookahead_m=4.5, kerb_bends_above_1pm=0.02,
+                      left_turn_lookahead_m=12.0)
 # the default `pml`'s forward model: the generalist distilled into a quarter of the decoder's
 # multiply-adds (docs/models.md); `model_dir="forward"` gives the full one
 CAMERA_MODEL = {"model_dir": "forward-small"}
