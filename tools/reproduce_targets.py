@@ -89,7 +89,10 @@ TARGETS: tuple[Target, ...] = (
             C("pml-sumo evaluate --suite test --agent mp --agent ppo --out runs/test_ppo --workers 2",
               f"pml-sumo evaluate --town village --track A --agent mp --agent ppo --out {{out}}/test_ppo {Q2}"),
             C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_second --workers 2",
-              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_second {Q2}"))),
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_second {Q2}"),
+            # the third run (commit 141662b: the kerb rules), to report today's pml; nothing chosen on it
+            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_third --workers 2", None,
+              "the quick run of the second stands for it"))),
     Target("validation-suite", "the validation suite with today's pml and ppo (README's results, gym.md's ppo table)",
            ("README.md#results", "docs/gym.md#the-ppo-baseline-ppo"),
            (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val --workers 2",
