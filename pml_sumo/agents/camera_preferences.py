@@ -113,7 +113,6 @@ class CameraPreferences:
 
             camera = Camera(view.camera_config)
         self.estimator = MaskRoadEstimator(camera, road)
-        self.camera = camera
         self.bends = bends
         self.turn_curvature_1pm = float(turn_curvature_1pm)       # left turns (across the oncoming lanes)
         self.right_turn_curvature_1pm = float(right_turn_curvature_1pm or turn_curvature_1pm)
@@ -197,7 +196,7 @@ class CameraPreferences:
         over the rows up to 2 m beyond that point) as the lane kept it; nan where the lane is not
         kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road)."""
         look = self.kerb_lookahead_m
-        right, _ = self.estimator._edges(mask)
+        right, _ = self.estimator.edges_m(mask)
         near = np.isfinite(right) & (self.estimator.x_m <= look + KERB_ROWS_BEYOND_M)
         if mem.side != "right" or near.sum() < 4:
             return float("nan")
@@ -212,19 +211,7 @@ class CameraPreferences:
         image bottom ends, left of the ego; a line fitted through those ground points): the far
         side of the crossing road is the right kerb of the road turned into. nan where fewer than 4
         columns see it or the line lies beyond the look-ahead."""
-        road = np.asarray(mask) > 0
-        h, w = road.shape
-        if not road[-1].any():
-            return float("nan")
-        # per column the top of the run of road from the bottom row: the first non-road row above it
-        above = np.where(~road, np.arange(h)[:, None], -1)
-        top = above.max(axis=0) + 1                        # the run's first row (h where the bottom is not road)
-        cols = np.flatnonzero(road[-1] & (top > 0))
-        if len(cols) < 4:
-            return float("nan")
-        ground = self.camera.image_to_ground_points(np.column_stack([cols + 0.5, top[cols].astype(float)]))
-        ok = np.all(np.isfinite(ground), axis=1) & (ground[:, 0] > 0.0) & (ground[:, 0] < 60.0) & (ground[:, 1] > 1.0)
-        pts = ground[ok]
+        pts = self.estimator.far_edge_points_m(mask)
         if len(pts) < 4:
             return float("nan")
         centre = pts.mean(axis=0)

@@ -67,6 +67,7 @@ class MaskRoadEstimator:
         self.config = config or MaskRoadConfig()
         h, w = camera.shape
         self.width_px = w
+        self.camera = camera
         # per row: forward distance of the row's ground line, and the lateral position (left +) of
         # every pixel boundary u = 0 .. W (boundary j lies between pixels j - 1 and j)
         rows, xs, lateral = [], [], []
@@ -89,7 +90,7 @@ class MaskRoadEstimator:
         self.lateral_m = np.asarray(lateral)            # (R, W + 1)
         self.centre_u = int(np.argmin(np.abs(self.lateral_m[-1])))   # the column under the camera axis
 
-    def _edges(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def edges_m(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per read row: right and left edge (m, nan where the run reaches the image border) of the
         run of road holding (or nearest to) the camera axis (on a tie, the run on the left)."""
         road = np.asarray(mask)[self.rows] > 0                    # (R, W)
@@ -108,10 +109,26 @@ class MaskRoadEstimator:
         right = np.where(seen & (end < w - 1), self.lateral_m[rows, np.minimum(end + 1, w)], np.nan)
         return right, left
 
+    def far_edge_points_m(self, mask: np.ndarray, min_left_m: float = 1.0) -> np.ndarray:
+        """Ground points `(N, 2)` (ego frame, metres) where each image column's run of road from
+        the bottom row ends (the far edge of the road ahead), of the columns whose bottom pixel is
+        road and whose point lies between 0 and `far_m` ahead and more than `min_left_m` to the left."""
+        road = np.asarray(mask) > 0
+        h, _ = road.shape
+        top = np.where(~road, np.arange(h)[:, None], -1).max(axis=0) + 1   # the run's first row
+        cols = np.flatnonzero(road[-1] & (top > 0))
+        if not len(cols):
+            return np.zeros((0, 2))
+        ground = self.camera.image_to_ground_points(np.column_stack([cols + 0.5, top[cols].astype(float)]))
+        with np.errstate(invalid="ignore"):
+            ok = (np.all(np.isfinite(ground), axis=1) & (ground[:, 0] > 0.0) & (ground[:, 0] < self.config.far_m)
+                  & (ground[:, 1] > min_left_m))
+        return ground[ok]
+
     def estimate(self, mask: np.ndarray) -> RoadEstimate:
         """Edges, width and bend of the road in `mask` `(H, W)` (road > 0)."""
         cfg = self.config
-        right, left = self._edges(mask)
+        right, left = self.edges_m(mask)
         x = self.x_m
         fits, curvatures = {}, []
         for side, edge in (("right", right), ("left", left)):

@@ -96,7 +96,7 @@ def test_edges_of_masks_with_gaps_islands_and_empty_rows_are_those_read_row_by_r
         for _ in range(40):
             mask = (rng.random((64, 64)) < density).astype(np.uint8) * 255
             mask[rng.integers(0, 64, 5)] = 0      # empty rows
-            got, want = est._edges(mask), _edges_row_by_row(est, mask)
+            got, want = est.edges_m(mask), _edges_row_by_row(est, mask)
             for g, w in zip(got, want):
                 np.testing.assert_array_equal(g, w)
 
