@@ -163,8 +163,9 @@ class CameraPreferences:
                 mem.command, mem.since_onset_m = command, 0.0
             else:
                 mem.since_onset_m += speed[i] * obs.dt_s
-            self._follow(mem, self.estimator.estimate(obs.masks[i]))
-            out.append(self._key(mem, obs.masks[i]))
+            edges = self.estimator.edges_m(obs.masks[i])
+            self._follow(mem, self.estimator.estimate(obs.masks[i], edges))
+            out.append(self._key(mem, obs.masks[i], edges[0]))
         return out
 
     def _follow(self, mem: _EgoMemory, est: RoadEstimate) -> None:
@@ -190,17 +191,17 @@ class CameraPreferences:
         mem.key = (section, bends)
         mem.curvature_1pm = k
 
-    def _kerb_curvature(self, mem: _EgoMemory, mask: np.ndarray) -> float:
+    def _kerb_curvature(self, mem: _EgoMemory, right_m: np.ndarray) -> float:
         """The curvature (1/m, left positive) that pure pursuit gives toward the point
         `kerb_lookahead_m` ahead lying as far left of the right edge (the kerb, a quadratic fitted
         over the rows up to 2 m beyond that point) as the lane kept it; nan where the lane is not
-        kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road)."""
+        kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road).
+        `right_m`: the mask's right edge per read row (`MaskRoadEstimator.edges_m`)."""
         look = self.kerb_lookahead_m
-        right, _ = self.estimator.edges_m(mask)
-        near = np.isfinite(right) & (self.estimator.x_m <= look + KERB_ROWS_BEYOND_M)
+        near = np.isfinite(right_m) & (self.estimator.x_m <= look + KERB_ROWS_BEYOND_M)
         if mem.side != "right" or near.sum() < 4:
             return float("nan")
-        coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right[near], 2)
+        coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right_m[near], 2)
         target_m = float(np.polynomial.polynomial.polyval(look, coef)) + mem.edge_m
         return float(np.clip(2.0 * target_m / look ** 2, -KERB_MAX_CURVATURE_1PM, KERB_MAX_CURVATURE_1PM))
 
@@ -229,7 +230,8 @@ class CameraPreferences:
         target = max(points, key=lambda q: q[1])
         return float(np.clip(2.0 * target[1] / look ** 2, 0.0, KERB_MAX_CURVATURE_1PM))
 
-    def _key(self, mem: _EgoMemory, mask: np.ndarray | None = None) -> PreferenceKey:
+    def _key(self, mem: _EgoMemory, mask: np.ndarray | None = None,
+             right_m: np.ndarray | None = None) -> PreferenceKey:
         """The preference: the lane kept; through a commanded turn (from `turn_lead_m` before the
         junction, its distance dead-reckoned, for a quarter circle of the turn's curvature)
         `("turn", curvature)`: the model's future of the current view under the steering that
@@ -239,8 +241,8 @@ class CameraPreferences:
             k = self.turn_curvature_1pm if mem.command == "left" else self.right_turn_curvature_1pm
             quarter_m = 0.5 * math.pi / k
             if -quarter_m <= to_junction_m <= self.turn_lead_m:
-                if mem.command == "right" and self.kerb_lookahead_m > 0.0 and mask is not None:
-                    kerb = self._kerb_curvature(mem, mask)
+                if mem.command == "right" and self.kerb_lookahead_m > 0.0 and right_m is not None:
+                    kerb = self._kerb_curvature(mem, right_m)
                     if math.isfinite(kerb):
                         return ("turn", kerb)   # along the kerb
                 if mem.command == "left" and self.left_turn_lookahead_m > 0.0 and mask is not None:
@@ -254,9 +256,9 @@ class CameraPreferences:
             return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
         if mem.command == "straight" and -self.straight_through_m <= to_junction_m <= 0.0:
             return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
-        if (self.kerb_bends_above_1pm > 0.0 and mask is not None and mem.command == "follow"
+        if (self.kerb_bends_above_1pm > 0.0 and right_m is not None and mem.command == "follow"
                 and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm):
-            kerb = self._kerb_curvature(mem, mask)
+            kerb = self._kerb_curvature(mem, right_m)
             if math.isfinite(kerb):
                 return ("turn", kerb)      # a sharp bend: along the kerb
         return mem.key

@@ -125,10 +125,11 @@ class MaskRoadEstimator:
                   & (ground[:, 1] > min_left_m))
         return ground[ok]
 
-    def estimate(self, mask: np.ndarray) -> RoadEstimate:
-        """Edges, width and bend of the road in `mask` `(H, W)` (road > 0)."""
+    def estimate(self, mask: np.ndarray, edges_m: tuple[np.ndarray, np.ndarray] | None = None) -> RoadEstimate:
+        """Edges, width and bend of the road in `mask` `(H, W)` (road > 0); `edges_m`: its
+        `edges_m(mask)` where already read."""
         cfg = self.config
-        right, left = self.edges_m(mask)
+        right, left = self.edges_m(mask) if edges_m is None else edges_m
         x = self.x_m
         fits, curvatures = {}, []
         for side, edge in (("right", right), ("left", left)):
