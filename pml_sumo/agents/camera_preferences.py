@@ -83,6 +83,19 @@ def lane_centre_section(side: str, edge_m: float, width_m: float = float("nan"))
     return section, 0.5 * lane
 
 
+def _off_or_within(name: str, value: float, bounds_m: tuple[float, float], why: str = "") -> float:
+    """`value` as a float where it is 0 (the rule off) or within `bounds_m`; a ConfigError naming both otherwise."""
+    if value != 0.0 and not bounds_m[0] <= value <= bounds_m[1]:
+        raise ConfigError(f"{name}={value!r} must be 0 (off) or lie in [{bounds_m[0]}, {bounds_m[1]}]{why}")
+    return float(value)
+
+
+def _pursuit_curvature_1pm(lateral_m: float, look_m: float, low_1pm: float) -> float:
+    """Pure pursuit's curvature (1/m, left positive) toward a point `lateral_m` to the side at
+    about `look_m` away, clipped to [`low_1pm`, `KERB_MAX_CURVATURE_1PM`]."""
+    return float(np.clip(2.0 * lateral_m / look_m ** 2, low_1pm, KERB_MAX_CURVATURE_1PM))
+
+
 @dataclass
 class _EgoMemory:
     side: str = ""                      # the edge the lane is kept from ('' : not taken yet)
@@ -125,18 +138,16 @@ class CameraPreferences:
             raise ConfigError(f"straight_through_m={straight_through_m!r} must lie in [0, {COMMAND_HOLD_M}] "
                               "(the navigator holds its command that far past the junction's start)")
         self.straight_through_m = float(straight_through_m)
-        if kerb_lookahead_m != 0.0 and not KERB_LOOKAHEAD_RANGE_M[0] <= kerb_lookahead_m <= KERB_LOOKAHEAD_RANGE_M[1]:
-            raise ConfigError(f"kerb_lookahead_m={kerb_lookahead_m!r} must be 0 (off) or lie in "
-                              f"[{KERB_LOOKAHEAD_RANGE_M[0]}, {KERB_LOOKAHEAD_RANGE_M[1]}] (the near rows that see the kerb)")
+        self.kerb_lookahead_m = _off_or_within("kerb_lookahead_m", kerb_lookahead_m, KERB_LOOKAHEAD_RANGE_M,
+                                               " (the near rows that see the kerb)")
         if not 0.0 <= kerb_bends_above_1pm <= KERB_MAX_CURVATURE_1PM or (kerb_bends_above_1pm and not kerb_lookahead_m):
             raise ConfigError(f"kerb_bends_above_1pm={kerb_bends_above_1pm!r} must be 0 (off) or lie in "
                               f"(0, {KERB_MAX_CURVATURE_1PM}] with kerb_lookahead_m > 0")
-        self.kerb_lookahead_m = float(kerb_lookahead_m)
         self.kerb_bends_above_1pm = float(kerb_bends_above_1pm)
-        if left_turn_lookahead_m != 0.0 and not LEFT_TURN_LOOKAHEAD_RANGE_M[0] <= left_turn_lookahead_m <= LEFT_TURN_LOOKAHEAD_RANGE_M[1]:
-            raise ConfigError(f"left_turn_lookahead_m={left_turn_lookahead_m!r} must be 0 (off) or lie in "
-                              f"[{LEFT_TURN_LOOKAHEAD_RANGE_M[0]}, {LEFT_TURN_LOOKAHEAD_RANGE_M[1]}]")
-        self.left_turn_lookahead_m = float(left_turn_lookahead_m)
+        # the mask rows the kerb is fitted over: up to KERB_ROWS_BEYOND_M beyond the pursuit point
+        self._kerb_rows = self.estimator.x_m <= self.kerb_lookahead_m + KERB_ROWS_BEYOND_M
+        self.left_turn_lookahead_m = _off_or_within("left_turn_lookahead_m", left_turn_lookahead_m,
+                                                    LEFT_TURN_LOOKAHEAD_RANGE_M)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
@@ -197,13 +208,12 @@ class CameraPreferences:
         over the rows up to 2 m beyond that point) as the lane kept it; nan where the lane is not
         kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road).
         `right_m`: the mask's right edge per read row (`MaskRoadEstimator.edges_m`)."""
-        look = self.kerb_lookahead_m
-        near = np.isfinite(right_m) & (self.estimator.x_m <= look + KERB_ROWS_BEYOND_M)
+        near = np.isfinite(right_m) & self._kerb_rows
         if mem.side != "right" or near.sum() < 4:
             return float("nan")
         coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right_m[near], 2)
-        target_m = float(np.polynomial.polynomial.polyval(look, coef)) + mem.edge_m
-        return float(np.clip(2.0 * target_m / look ** 2, -KERB_MAX_CURVATURE_1PM, KERB_MAX_CURVATURE_1PM))
+        target_m = float(np.polynomial.polynomial.polyval(self.kerb_lookahead_m, coef)) + mem.edge_m
+        return _pursuit_curvature_1pm(target_m, self.kerb_lookahead_m, -KERB_MAX_CURVATURE_1PM)
 
     def _far_edge_curvature(self, mem: _EgoMemory, mask: np.ndarray) -> float:
         """In a left turn, the curvature (1/m) of pure pursuit toward the point
@@ -228,7 +238,22 @@ class CameraPreferences:
             return float("nan")
         points = [on + (-b + sgn * math.sqrt(disc)) * direction for sgn in (1.0, -1.0)]
         target = max(points, key=lambda q: q[1])
-        return float(np.clip(2.0 * target[1] / look ** 2, 0.0, KERB_MAX_CURVATURE_1PM))
+        return _pursuit_curvature_1pm(float(target[1]), look, 0.0)
+
+    def _turn_curvature(self, mem: _EgoMemory, arc_1pm: float, mask: np.ndarray | None,
+                        right_m: np.ndarray | None) -> float:
+        """Through a commanded turn: a right turn along the kerb, a left one toward the far side of
+        the road ahead-left (never wider than the arc), where the mask shows them and the rule is
+        on; else the fixed arc of curvature `arc_1pm` (signed by the turn)."""
+        if mem.command == "right" and self.kerb_lookahead_m > 0.0 and right_m is not None:
+            kerb = self._kerb_curvature(mem, right_m)
+            if math.isfinite(kerb):
+                return kerb
+        if mem.command == "left" and self.left_turn_lookahead_m > 0.0 and mask is not None:
+            far = self._far_edge_curvature(mem, mask)
+            if math.isfinite(far):
+                return max(far, arc_1pm)
+        return arc_1pm if mem.command == "left" else -arc_1pm
 
     def _key(self, mem: _EgoMemory, mask: np.ndarray | None = None,
              right_m: np.ndarray | None = None) -> PreferenceKey:
@@ -241,15 +266,7 @@ class CameraPreferences:
             k = self.turn_curvature_1pm if mem.command == "left" else self.right_turn_curvature_1pm
             quarter_m = 0.5 * math.pi / k
             if -quarter_m <= to_junction_m <= self.turn_lead_m:
-                if mem.command == "right" and self.kerb_lookahead_m > 0.0 and right_m is not None:
-                    kerb = self._kerb_curvature(mem, right_m)
-                    if math.isfinite(kerb):
-                        return ("turn", kerb)   # along the kerb
-                if mem.command == "left" and self.left_turn_lookahead_m > 0.0 and mask is not None:
-                    far = self._far_edge_curvature(mem, mask)
-                    if math.isfinite(far):
-                        return ("turn", max(far, k))   # toward the far side, never wider than the arc
-                return ("turn", k if mem.command == "left" else -k)
+                return ("turn", self._turn_curvature(mem, k, mask, right_m))
             if to_junction_m < -quarter_m:
                 mem.side = ""        # the turn is done: take the lane of the new road
         if mem.command in ("left", "right", "straight") and 0.0 < to_junction_m <= self.junction_hold_m:
