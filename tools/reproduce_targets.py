@@ -50,7 +50,9 @@ QCOLLECT = "--preset tiny --pairs 80 --shard-size 40 --image-size 64 --egos 8 --
 # the default `pml`'s junction rule before the heading hold (docs/generalisation.md)
 # the default pml before it followed the kerb, before the heading held across a 'straight' junction,
 # and before its junction rules
-PML_KERB_BEFORE = ("--agent-option pml:kerb_lookahead_m=0 --agent-option pml:kerb_bends_above_1pm=0 "
+# the default pml before it remembered the kerb and kept its lane along it
+PML_MEMORY_BEFORE = "--agent-option pml:kerb_memory_s=0 --agent-option pml:kerb_lane_keeping=false"
+PML_KERB_BEFORE = (f"{PML_MEMORY_BEFORE} --agent-option pml:kerb_lookahead_m=0 --agent-option pml:kerb_bends_above_1pm=0 "
                    "--agent-option pml:left_turn_lookahead_m=0")
 PML_STRAIGHT_BEFORE = f"{PML_KERB_BEFORE} --agent-option pml:straight_through_m=0"
 PML_TURNS_BEFORE = (f"{PML_STRAIGHT_BEFORE} --agent-option pml:junction_hold_m=0 "
@@ -88,11 +90,16 @@ TARGETS: tuple[Target, ...] = (
               f"pml-sumo evaluate --suite test --out {{out}}/test_blind {Q2}"),
             C("pml-sumo evaluate --suite test --agent mp --agent ppo --out runs/test_ppo --workers 2",
               f"pml-sumo evaluate --town village --track A --agent mp --agent ppo --out {{out}}/test_ppo {Q2}"),
-            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_second --workers 2",
-              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_second {Q2}"),
+            # the second run (commit 735ca9a), its pml pinned by the options of the rules since
+            C(f"pml-sumo evaluate --suite test --agent mp --agent pml {PML_TURNS_BEFORE} --out runs/test_second --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml {PML_TURNS_BEFORE} "
+              f"--out {{out}}/test_second {Q2}"),
             # the third run (commit 141662b: the kerb rules), to report today's pml; nothing chosen on it
-            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_third --workers 2", None,
-              "the quick run of the second stands for it"))),
+            C(f"pml-sumo evaluate --suite test --agent mp --agent pml {PML_MEMORY_BEFORE} --out runs/test_third "
+              "--workers 2", None, "the quick run of the second stands for it"),
+            # the fourth run (the kerb memory), to report today's pml; nothing chosen on it
+            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_fourth --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_fourth {Q2}"))),
     Target("validation-suite", "the validation suite with today's pml and ppo (README's results, gym.md's ppo table)",
            ("README.md#results", "docs/gym.md#the-ppo-baseline-ppo"),
            (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val --workers 2",
@@ -162,12 +169,30 @@ TARGETS: tuple[Target, ...] = (
               f"--out {{out}}/val_straight {Q2}"),
             C(f"pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml {PML_KERB_BEFORE} "
               "--out runs/val_straight_through_s1 --workers 2", None, "the seed-0 quick run stands for both seeds"))),
+    Target("validation-kerb-memory", "the default pml keeping its lane along the kerb it remembers, "
+           "on the validation suite, two seeds, and the settings tried",
+           ("docs/generalisation.md#the-default-pml-along-the-kerb-it-remembers-on-the-validation-suite",),
+           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val_memory --workers 2",
+              f"pml-sumo evaluate --town village --track B --agent mp --agent pml --out {{out}}/val_memory {Q2}"),
+            C("pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml "
+              "--out runs/val_memory_s1 --workers 2", None, "the seed-0 quick run stands for both seeds"),
+            *(C(f"pml-sumo evaluate --suite validation --seed {seed} --agent mp --agent pml {options} "
+                f"--out runs/val_memory_{name}{'_s1' if seed else ''} --workers 2", None,
+                "the seed-0 quick run of the default stands for the variants")
+              for name, options, seeds in (
+                  ("lookahead6", "--agent-option pml:kerb_lookahead_m=6", (0, 1)),
+                  ("4s", "--agent-option pml:kerb_memory_s=4", (0,)),
+                  ("1s", "--agent-option pml:kerb_memory_s=1", (0,)),
+                  ("bends_only", "--agent-option pml:kerb_lane_keeping=false", (0, 1)))
+              for seed in seeds))),
     Target("validation-kerb", "the default pml along the kerb it sees through turns and sharp bends, "
            "on the validation suite, two seeds",
            ("docs/generalisation.md#the-default-pml-along-the-kerb-on-the-validation-suite",),
-           (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val_kerb --workers 2",
-              f"pml-sumo evaluate --town village --track B --agent mp --agent pml --out {{out}}/val_kerb {Q2}"),
-            C("pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml "
+           (C(f"pml-sumo evaluate --suite validation --agent mp --agent pml {PML_MEMORY_BEFORE} --out runs/val_kerb "
+              "--workers 2",
+              f"pml-sumo evaluate --town village --track B --agent mp --agent pml {PML_MEMORY_BEFORE} "
+              f"--out {{out}}/val_kerb {Q2}"),
+            C(f"pml-sumo evaluate --suite validation --seed 1 --agent mp --agent pml {PML_MEMORY_BEFORE} "
               "--out runs/val_kerb_s1 --workers 2", None, "the seed-0 quick run stands for both seeds"))),
     Target("validation-lane-centre", "the default pml's lane centre (where the edge was seen, or the lane's centre)",
            ("docs/generalisation.md#the-default-pmls-lane-centre-on-the-validation-suite",),

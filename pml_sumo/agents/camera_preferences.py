@@ -18,7 +18,13 @@ lane is taken anew. 'straight' and 'follow' keep the lane. Within `junction_hold
 commanded junction (its mouth in view, where the edge kept opens into the crossing road) the
 preference is the model's future under zero steering: the heading is held, not the lane seen;
 on 'straight' also for `straight_through_m` past the junction's start (across it the mask shows the
-crossing road, whose edges are no lane to keep). No map, pose or progress is read.
+crossing road, whose edges are no lane to keep). With `kerb_lookahead_m` right turns (and,
+above `kerb_bends_above_1pm`, sharp bends) follow pure pursuit toward the lane's line off the right
+kerb; with `kerb_memory_s` that kerb is the one the masks showed over the last seconds, carried
+along by dead reckoning (`pml_sumo.agents.kerb_memory`), and the pursuit heads for its parallel
+curve; with `kerb_lane_keeping` that pursuit keeps the lane wherever the kerb is known (the
+synthetic view only where it is not), and a right turn whose kerb is lost in an open junction
+turns on as the kerb last bent. No map, pose or progress is read.
 """
 from __future__ import annotations
 
@@ -27,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pml_sumo.agents.kerb_memory import KerbMemory, parallel_point_m
 from pml_sumo.driving.interface import CAMERA_INPUTS, COMMAND_HOLD_M, COMMAND_ISSUE_M, Observation, restricted
 from pml_sumo.errors import ConfigError
 from pml_sumo.views.cross_section import CrossSection
@@ -39,6 +46,9 @@ STRAIGHT_BELOW_1PM = 0.003   # estimated bends below this are straight (pixel qu
 KERB_ROWS_BEYOND_M = 2.0     # the kerb is fitted over the rows up to this far beyond the pursuit point
 KERB_MAX_CURVATURE_1PM = 0.25
 KERB_LOOKAHEAD_RANGE_M = (3.0, 15.0)
+KERB_MEMORY_RANGE_S = (0.5, 10.0)
+KERB_SEEN_UP_TO_M = 25.0     # the kerb memory takes the mask's rows up to this far ahead (beyond: two rows of 15 m)
+KERB_BEHIND_M = 3.0          # remembered kerb points are kept until this far behind the rear axle
 LEFT_TURN_LOOKAHEAD_RANGE_M = (3.0, 30.0)
 EDGE_JUMP_M = 1.0            # the kept edge seen this much off where the lane keeps it: not that edge
 # before anything was seen: the right lane of a two-lane street of 3.5 m lanes
@@ -105,6 +115,8 @@ class _EgoMemory:
     command: str = "follow"
     since_onset_m: float = 0.0
     curvature_1pm: float = 0.0          # the bend last seen
+    kerb: KerbMemory | None = None      # the right kerb's remembered points (kerb_memory_s > 0)
+    turn_1pm: float = float("nan")      # the last curvature the kerb gave in this right turn
 
 
 class CameraPreferences:
@@ -115,7 +127,7 @@ class CameraPreferences:
                  right_turn_curvature_1pm: float | None = None, lane_centre: str = "where_seen",
                  junction_hold_m: float = 0.0, straight_through_m: float = 0.0,
                  kerb_lookahead_m: float = 0.0, kerb_bends_above_1pm: float = 0.0,
-                 left_turn_lookahead_m: float = 0.0) -> None:
+                 left_turn_lookahead_m: float = 0.0, kerb_memory_s: float = 0.0, kerb_lane_keeping: bool = False) -> None:
         if lane_centre not in LANE_CENTRE_RULES:
             raise ConfigError(f"lane_centre {lane_centre!r} is not one of {LANE_CENTRE_RULES}")
         self.lane_centre = lane_centre
@@ -148,6 +160,12 @@ class CameraPreferences:
         self._kerb_rows = self.estimator.x_m <= self.kerb_lookahead_m + KERB_ROWS_BEYOND_M
         self.left_turn_lookahead_m = _off_or_within("left_turn_lookahead_m", left_turn_lookahead_m,
                                                     LEFT_TURN_LOOKAHEAD_RANGE_M)
+        self.kerb_memory_s = _off_or_within("kerb_memory_s", kerb_memory_s, KERB_MEMORY_RANGE_S)
+        if kerb_memory_s and not kerb_lookahead_m:
+            raise ConfigError(f"kerb_memory_s={kerb_memory_s!r} needs kerb_lookahead_m > 0 (the pursuit it serves)")
+        if kerb_lane_keeping and not (kerb_lookahead_m and kerb_bends_above_1pm):
+            raise ConfigError("kerb_lane_keeping needs kerb_lookahead_m > 0 and kerb_bends_above_1pm > 0")
+        self.kerb_lane_keeping = bool(kerb_lane_keeping)
         self._memory: list[_EgoMemory] = []
 
     def reset(self, n_egos: int) -> None:
@@ -158,8 +176,10 @@ class CameraPreferences:
         section, bends = key
         return cross_section_view(self.view, section, bends)
 
-    def keys(self, obs: Observation, rows: np.ndarray) -> list[PreferenceKey]:
-        """The preference key of each ego of `obs`; `rows`: their indices in the whole batch (memory)."""
+    def keys(self, obs: Observation, rows: np.ndarray, steering: np.ndarray | None = None) -> list[PreferenceKey]:
+        """The preference key of each ego of `obs`; `rows`: their indices in the whole batch (memory);
+        `steering`: what each applied since its last observation (dead reckoning of the kerb memory;
+        None: straight)."""
         n_total = int(rows.max()) + 1 if len(rows) else 0
         if len(self._memory) < n_total:
             self._memory += [_EgoMemory() for _ in range(n_total - len(self._memory))]
@@ -171,10 +191,13 @@ class CameraPreferences:
             mem = self._memory[int(b)]
             command = obs.commands[i]
             if command != mem.command:
-                mem.command, mem.since_onset_m = command, 0.0
+                mem.command, mem.since_onset_m, mem.turn_1pm = command, 0.0, float("nan")
             else:
                 mem.since_onset_m += speed[i] * obs.dt_s
             edges = self.estimator.edges_m(obs.masks[i])
+            if self.kerb_memory_s > 0.0:
+                self._remember_kerb(mem, obs, float(speed[i]) * obs.dt_s,
+                                    0.0 if steering is None else float(steering[i]), obs.masks[i], edges[0])
             self._follow(mem, self.estimator.estimate(obs.masks[i], edges))
             out.append(self._key(mem, obs.masks[i], edges[0]))
         return out
@@ -202,14 +225,39 @@ class CameraPreferences:
         mem.key = (section, bends)
         mem.curvature_1pm = k
 
+    def _remember_kerb(self, mem: _EgoMemory, obs: Observation, distance_m: float, steering: float,
+                       mask: np.ndarray, right_m: np.ndarray) -> None:
+        """Carry the ego's remembered kerb along the arc its `steering` drove over `distance_m`
+        (its own bicycle), then add the right edge its mask shows now on the rows up to
+        `KERB_SEEN_UP_TO_M` ahead whose road holds the camera axis (the ego's own road) or whose
+        edge lies right of it (turning, the axis may point off the road)."""
+        if mem.kerb is None:
+            mem.kerb = KerbMemory(max(1, int(round(self.kerb_memory_s / obs.dt_s))), KERB_BEHIND_M)
+        else:
+            angle = float(obs.bicycle.steering_to_angle_rad(np.array([steering]))[0])
+            mem.kerb.move(distance_m, math.tan(angle) / obs.bicycle.wheelbase_m)
+        with np.errstate(invalid="ignore"):
+            own = (((np.asarray(mask)[self.estimator.rows, self.estimator.centre_u] > 0) | (right_m < 0.0))
+                   & (self.estimator.x_m <= KERB_SEEN_UP_TO_M))
+        mem.kerb.add(self.estimator.x_m[own], right_m[own])
+
     def _kerb_curvature(self, mem: _EgoMemory, right_m: np.ndarray) -> float:
         """The curvature (1/m, left positive) that pure pursuit gives toward the point
         `kerb_lookahead_m` ahead lying as far left of the right edge (the kerb, a quadratic fitted
         over the rows up to 2 m beyond that point) as the lane kept it; nan where the lane is not
         kept from the right edge or fewer than 4 of those rows see it (an inner lane of a wide road).
-        `right_m`: the mask's right edge per read row (`MaskRoadEstimator.edges_m`)."""
+        With the kerb memory, toward the point that far away on the remembered kerb's parallel
+        curve at the lane's distance (`parallel_point_m`); nan where the kerb is not known beside
+        the ego. `right_m`: the mask's right edge per read row (`MaskRoadEstimator.edges_m`)."""
+        if mem.side != "right":
+            return float("nan")
+        if mem.kerb is not None:   # the kerb remembered: toward its parallel curve
+            target = parallel_point_m(mem.kerb.points_m, mem.edge_m, self.kerb_lookahead_m)
+            if target is None:
+                return float("nan")
+            return _pursuit_curvature_1pm(float(target[1]), self.kerb_lookahead_m, -KERB_MAX_CURVATURE_1PM)
         near = np.isfinite(right_m) & self._kerb_rows
-        if mem.side != "right" or near.sum() < 4:
+        if near.sum() < 4:
             return float("nan")
         coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right_m[near], 2)
         target_m = float(np.polynomial.polynomial.polyval(self.kerb_lookahead_m, coef)) + mem.edge_m
@@ -248,6 +296,7 @@ class CameraPreferences:
         if mem.command == "right" and self.kerb_lookahead_m > 0.0 and right_m is not None:
             kerb = self._kerb_curvature(mem, right_m)
             if math.isfinite(kerb):
+                mem.turn_1pm = kerb
                 return kerb
         if mem.command == "left" and self.left_turn_lookahead_m > 0.0 and mask is not None:
             far = self._far_edge_curvature(mem, mask)
@@ -267,15 +316,21 @@ class CameraPreferences:
             quarter_m = 0.5 * math.pi / k
             if -quarter_m <= to_junction_m <= self.turn_lead_m:
                 return ("turn", self._turn_curvature(mem, k, mask, right_m))
-            if to_junction_m < -quarter_m:
-                mem.side = ""        # the turn is done: take the lane of the new road
+            if to_junction_m < -quarter_m and not (mem.command == "right" and mem.kerb is not None and self.kerb_lane_keeping):
+                mem.side = ""        # the turn is done: take the lane of the new road (a remembered right kerb runs on)
         if mem.command in ("left", "right", "straight") and 0.0 < to_junction_m <= self.junction_hold_m:
             return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
         if mem.command == "straight" and -self.straight_through_m <= to_junction_m <= 0.0:
             return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
-        if (self.kerb_bends_above_1pm > 0.0 and right_m is not None and mem.command == "follow"
-                and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm):
+        if self.kerb_bends_above_1pm > 0.0 and right_m is not None and (
+                self.kerb_lane_keeping or (mem.command == "follow" and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm)):
             kerb = self._kerb_curvature(mem, right_m)
+            if mem.command == "straight" and to_junction_m <= 0.0 and not kerb >= -self.kerb_bends_above_1pm:
+                return ("turn", 0.0)       # past the junction's start: no kerb, or one bending off into the crossing road
             if math.isfinite(kerb):
+                if mem.command == "right" and to_junction_m < 0.0:
+                    mem.turn_1pm = kerb
                 return ("turn", kerb)      # a sharp bend: along the kerb
+            if self.kerb_lane_keeping and mem.command == "right" and to_junction_m < 0.0 and math.isfinite(mem.turn_1pm):
+                return ("turn", mem.turn_1pm)   # the kerb lost in the turn's open junction: turn on as it last bent
         return mem.key

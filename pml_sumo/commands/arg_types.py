@@ -31,10 +31,13 @@ learning_rate = _checked(float, check_lr, "lr")
 
 
 def agent_option(text: str) -> tuple[str, object]:
-    """KEY=VALUE for `--agent-option`, the value an int or float where it reads as one."""
+    """KEY=VALUE for `--agent-option`, the value an int or float where it reads as one, a bool
+    where it is `true` or `false` (any case)."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    if value.lower() in ("true", "false"):
+        return key, value.lower() == "true"
     for cast in (int, float):
         try:
             return key, cast(value)

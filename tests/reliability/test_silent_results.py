@@ -239,3 +239,14 @@ def test_osm_file_with_a_repeated_node_id(tmp_path, monkeypatch):
     assert_one_line_error(run_cli("import-osm", tmp_path / "dup.osm", "--name", "dup"), "import-osm",
                           f"node id '{node_id}' appears twice")
     assert not (tmp_path / "towns" / "dup").exists()
+
+
+def test_an_agent_option_of_false_is_false_not_a_non_empty_string():
+    """`--agent-option camera_bends=false` used to pass the string 'false', which is true."""
+    from pml_sumo.commands.arg_types import agent_option
+
+    assert agent_option("camera_bends=false") == ("camera_bends", False)
+    assert agent_option("kerb_lane_keeping=True") == ("kerb_lane_keeping", True)
+    assert agent_option("search_window=6") == ("search_window", 6)
+    assert agent_option("kerb_memory_s=2.5") == ("kerb_memory_s", 2.5)
+    assert agent_option("model_dir=runs/falsehood") == ("model_dir", "runs/falsehood")

@@ -278,3 +278,69 @@ def test_the_left_turn_look_ahead_is_checked():
 
     with pytest.raises(ConfigError, match=r"left_turn_lookahead_m=40.0 must be 0 \(off\) or lie in \[3.0, 30.0\]"):
         CameraPreferences(VIEW, left_turn_lookahead_m=40.0)
+
+
+def test_on_an_inner_lane_the_remembered_kerb_keeps_the_lane_where_the_near_rows_see_no_kerb():
+    """Third lane of six (the kerb 8.75 m right): the near rows never see the kerb, so the kerb rule
+    alone falls back to the synthetic view; with the kerb memory the sightings 9-25 m ahead,
+    carried along, give the kerb beside the ego and the lane is kept by pursuit: straight on the
+    lane's centre, back right from 0.5 m left of it."""
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+    from pml_sumo.errors import ConfigError
+    from pml_sumo.views.preferences import cross_section_scene
+
+    wide = CrossSection((3.5,) * 6, (1, 1, 1, -1, -1, -1), (0.0,) * 6, 2)
+    on_lane = cross_section_view(VIEW, wide, 0.0)
+    left_of_lane = VIEW.render_scene(cross_section_scene(wide), np.array([[0.0, 0.5, 0.0]]))[0]
+
+    def prefs(memory_s: float) -> CameraPreferences:
+        return CameraPreferences(VIEW, kerb_lookahead_m=6.0, kerb_bends_above_1pm=0.02, kerb_memory_s=memory_s,
+                                 kerb_lane_keeping=True)
+
+    steps = 30                                                  # 1 m a step: the sightings reach the ego
+    without = _keys_along(prefs(0.0), ["follow"] * steps, masks={0: on_lane})
+    assert not any(isinstance(k[0], str) for k in without)      # the synthetic view throughout
+    kept = _keys_along(prefs(3.0), ["follow"] * steps, masks={0: on_lane})
+    assert not isinstance(kept[0][0], str)                      # nothing remembered near yet
+    assert kept[-1][0] == "turn" and abs(kept[-1][1]) < 0.01
+    # the lane taken on its centre, then the ego 0.5 m left of it: once what it remembers near was
+    # seen from there, the pursuit steers back right
+    back = _keys_along(prefs(3.0), ["follow"] * steps, masks={0: on_lane, 2: left_of_lane})
+    assert back[-1][0] == "turn" and -0.06 < back[-1][1] < -0.01
+    with pytest.raises(ConfigError, match=r"kerb_memory_s=20.0 must be 0 \(off\) or lie in \[0.5, 10.0\]"):
+        CameraPreferences(VIEW, kerb_lookahead_m=6.0, kerb_memory_s=20.0)
+
+
+def _memory_at(command: str, past_junction_m: float, kerb_m: np.ndarray, turn_1pm: float = float("nan")):
+    """An ego's preference memory `past_junction_m` past a commanded junction's start, its lane
+    kept 1.75 m from a remembered right kerb `kerb_m` `(N, 2)`."""
+    from pml_sumo.agents.camera_preferences import _EgoMemory
+    from pml_sumo.agents.kerb_memory import KerbMemory
+    from pml_sumo.driving.interface import COMMAND_ISSUE_M
+
+    kerb = KerbMemory(20)
+    kerb.add(kerb_m[:, 0], kerb_m[:, 1])
+    return _EgoMemory(side="right", edge_m=1.75, command=command, since_onset_m=COMMAND_ISSUE_M + past_junction_m,
+                      kerb=kerb, turn_1pm=turn_1pm)
+
+
+def test_past_a_straight_junction_a_kerb_bending_off_is_not_followed_and_a_lost_kerb_turns_on():
+    """Lane keeping by the remembered kerb: on 'straight' past the junction's start the kerb that
+    rounds into the crossing road is not the lane (the heading is held); on 'follow' the same kerb
+    is a bend and is followed; in a right turn whose kerb is lost in an open junction the turn goes
+    on at the kerb's last curvature."""
+    from pml_sumo.agents.camera_preferences import CameraPreferences
+
+    prefs = CameraPreferences(VIEW, kerb_lookahead_m=4.5, kerb_bends_above_1pm=0.02, kerb_memory_s=2.0,
+                              kerb_lane_keeping=True, junction_hold_m=20.0, straight_through_m=10.0,
+                              right_turn_curvature_1pm=1 / 7)
+    t = np.linspace(0.0, np.pi / 2, 30)                          # the kerb rounds right on 5 m from 1 m ahead
+    corner = np.column_stack([1.0 + 5.0 * np.sin(t), -1.75 - 5.0 + 5.0 * np.cos(t)])
+    kerb_m = np.concatenate([np.column_stack([np.linspace(-3.0, 1.0, 9), np.full(9, -1.75)]), corner])
+    no_rows = np.full(len(prefs.estimator.x_m), np.nan)
+    follow = prefs._key(_memory_at("follow", 12.0, kerb_m), None, no_rows)
+    assert follow[0] == "turn" and follow[1] < -0.05                          # a bend: along the kerb
+    assert prefs._key(_memory_at("straight", 12.0, kerb_m), None, no_rows) == ("turn", 0.0)
+    assert prefs._key(_memory_at("straight", 12.0, np.zeros((0, 2))), None, no_rows) == ("turn", 0.0)
+    lost = _memory_at("right", 15.0, np.zeros((0, 2)), turn_1pm=-0.12)         # past the 11 m quarter circle
+    assert prefs._key(lost, None, no_rows) == ("turn", -0.12)

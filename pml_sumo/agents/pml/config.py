@@ -101,6 +101,12 @@ class PlannerConfig:
     # through left turns, pure pursuit this far toward the line inside the far edge of the road
     # ahead-left (never wider than the fixed arc); 0: off (the fixed arc)
     left_turn_lookahead_m: float = 0.0
+    # the kerb rule fits the right kerb its masks showed over this many seconds, carried along by
+    # dead reckoning (speedometer, its own steering and bicycle), instead of the current mask's rows; 0: off
+    kerb_memory_s: float = 0.0
+    # keep the lane by that pursuit wherever the kerb is seen (every command, outside the junction
+    # holds and turns), not only in sharp bends: the synthetic view only where no kerb is seen
+    kerb_lane_keeping: bool = False
     # where the camera preference puts the lane centre: 'where_seen' (where the ego first saw the
     # kept edge) or 'lane_centre' (the centre of the lane it is in, lanes from the road's width)
     camera_lane_centre: str = "where_seen"

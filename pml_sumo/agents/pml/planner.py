@@ -96,6 +96,7 @@ class CovertActionPlanner(AgentBase):
         self.candidates = np.asarray(self.config.candidates, dtype=np.float32)
         self.last: Decision | None = None
         self._previous_best: np.ndarray | None = None   # (n_egos,) index of each ego's last choice (search="window")
+        self._last_steering: np.ndarray | None = None   # (n_egos,) each ego's last decision (the camera's dead reckoning)
         # wall seconds by part, summed over decisions: preferences (rendered, and imagined where
         # configured; a learned imaginer's route preferences are imagined with the candidates, so
         # in encode and imagine), encoding the egos' masks, imagining their candidates, scoring (SSIM)
@@ -117,6 +118,7 @@ class CovertActionPlanner(AgentBase):
     def reset(self, n_egos: int) -> None:
         self.last = None
         self._previous_best = None
+        self._last_steering = None
         if self.camera_prefs is not None:
             self.camera_prefs.reset(n_egos)
 
@@ -168,7 +170,9 @@ class CovertActionPlanner(AgentBase):
         """Preferences `(B, H, W)` float chosen from each ego's mask, speed and command
         (`CameraPreferences`), imagined by the model under zero steering where configured."""
         rows = self._rows if len(self._rows) == obs.n_egos else np.arange(obs.n_egos)
-        keys = self.camera_prefs.keys(obs, rows)
+        last = self._last_steering
+        keys = self.camera_prefs.keys(obs, rows, None if last is None or len(last) <= int(rows.max(initial=-1))
+                                      else last[rows])
         turning = [i for i, k in enumerate(keys) if k[0] == "turn"]
         self._add_sections([k for k in keys if k[0] != "turn"], self.camera_prefs.image)
         prefs = np.empty((len(keys), *self.camera_prefs.view.shape), np.float32)
@@ -389,6 +393,10 @@ class CovertActionPlanner(AgentBase):
         chosen = self.candidates[best].astype(float)
         if self.config.refine:
             chosen = refine_minimum(self.candidates.astype(float), scores, best)
+        whole = n_egos if n_egos is not None else len(chosen)
+        if self._last_steering is None or len(self._last_steering) != whole:
+            self._last_steering = np.zeros(whole)
+        self._last_steering[np.arange(len(chosen)) if rows is None else rows] = chosen
         self.last = Decision(self.candidates, scores, chosen, chunks, prefs, rows, n_egos)
         return chosen
 

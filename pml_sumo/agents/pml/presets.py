@@ -137,7 +137,8 @@ def _camera_planner(imaginer: Imaginer, view: EgoView, horizon_s: float, planner
                               straight_through_m=config.straight_through_m,
                               kerb_lookahead_m=config.kerb_lookahead_m,
                               kerb_bends_above_1pm=config.kerb_bends_above_1pm,
-                              left_turn_lookahead_m=config.left_turn_lookahead_m)
+                              left_turn_lookahead_m=config.left_turn_lookahead_m,
+                              kerb_memory_s=config.kerb_memory_s, kerb_lane_keeping=config.kerb_lane_keeping)
     return CovertActionPlanner(imaginer, config=config, ego_view=view, horizon_s=horizon_s, camera_prefs=prefs)
 
 
@@ -178,11 +179,12 @@ def make_oracle(town: Town | str | None = None, image_size_px: int | None = None
 # against 31, seed 1: 46 against 28); on 'straight' the heading held 10 m on across the junction
 # (49 of 99 against 44, seed 1: 49 against 46); right turns, and bends sharper than 50 m radius,
 # along the right kerb seen near (pure pursuit 4.5 m ahead), left turns toward the far side of the
-# road ahead-left (12 m): 61 of 99 against 49, seed 1: 63 against 49
+# road ahead-left (12 m): 61 of 99 against 49, seed 1: 63 against 49; the kerb remembered for 2 s
+# (dead reckoning) and the lane kept along it wherever it is known: 81 against 61, seed 1: 79 against 63
 CAMERA_PLANNER = dict(imagined_preference=True, candidates="fine", camera_lane_centre="lane_centre",
                       junction_hold_m=20.0, straight_through_m=10.0, turn_curvature_1pm=0.0625,
                       right_turn_curvature_1pm=0.143, kerb_lookahead_m=4.5, kerb_bends_above_1pm=0.02,
-                      left_turn_lookahead_m=12.0)
+                      left_turn_lookahead_m=12.0, kerb_memory_s=2.0, kerb_lane_keeping=True)
 # the default `pml`'s forward model: the generalist distilled into a quarter of the decoder's
 # multiply-adds (docs/models.md); `model_dir="forward"` gives the full one
 CAMERA_MODEL = {"model_dir": "forward-small"}
