@@ -148,12 +148,14 @@ def village_b_observation(town: object, view: EgoView | None) -> Observation:
 
 
 def agent_option(text: str) -> tuple[str, object]:
-    """KEY=VALUE, the value an int or float where it reads as one (as `pml-sumo drive --agent-option`;
+    """KEY=VALUE, the value an int, float or bool (`true` / `false`) where it reads as one (as `pml-sumo drive --agent-option`;
     a copy of `pml_sumo.commands.arg_types.agent_option`, so that `compare_with_commit.py
     --this-script` can run this script against packages older than that function)."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
+    if value.lower() in ("true", "false"):
+        return key, value.lower() == "true"
     for cast in (int, float):
         try:
             return key, cast(value)

@@ -30,20 +30,25 @@ threads = _checked(int, check_threads, "threads")
 learning_rate = _checked(float, check_lr, "lr")
 
 
+def option_value(text: str) -> object:
+    """An option's VALUE as given on the command line: an int or float where it reads as one, a
+    bool where it is `true` or `false` (any case; a non-empty string would count as true), else the text."""
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return text
+
+
 def agent_option(text: str) -> tuple[str, object]:
-    """KEY=VALUE for `--agent-option`, the value an int or float where it reads as one, a bool
-    where it is `true` or `false` (any case)."""
+    """KEY=VALUE for `--agent-option` (the value read by `option_value`)."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"agent options are KEY=VALUE, got {text!r}")
-    if value.lower() in ("true", "false"):
-        return key, value.lower() == "true"
-    for cast in (int, float):
-        try:
-            return key, cast(value)
-        except ValueError:
-            pass
-    return key, value
+    return key, option_value(value)
 
 
 def command_line(args: argparse.Namespace, name: str) -> str:

@@ -37,12 +37,7 @@ def _option(text: str) -> tuple[str, str, object]:
     key, eq, value = rest.partition("=")
     if not sep or not eq or not agent or not key:
         raise argparse.ArgumentTypeError(f"agent options are AGENT:KEY=VALUE, got {text!r}")
-    for cast in (int, float):
-        try:
-            return agent, key, cast(value)
-        except ValueError:
-            pass
-    return agent, key, value
+    return agent, key, arg_types.option_value(value)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

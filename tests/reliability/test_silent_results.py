@@ -250,3 +250,6 @@ def test_an_agent_option_of_false_is_false_not_a_non_empty_string():
     assert agent_option("search_window=6") == ("search_window", 6)
     assert agent_option("kerb_memory_s=2.5") == ("kerb_memory_s", 2.5)
     assert agent_option("model_dir=runs/falsehood") == ("model_dir", "runs/falsehood")
+    from pml_sumo.commands.evaluate import _option
+
+    assert _option("pml:kerb_lane_keeping=false") == ("pml", "kerb_lane_keeping", False)
