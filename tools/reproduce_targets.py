@@ -183,7 +183,7 @@ TARGETS: tuple[Target, ...] = (
                   ("lookahead6", "--agent-option pml:kerb_lookahead_m=6", (0, 1)),
                   ("4s", "--agent-option pml:kerb_memory_s=4", (0,)),
                   ("1s", "--agent-option pml:kerb_memory_s=1", (0,)),
-                  ("bends_only", "--agent-option pml:kerb_lane_keeping=false", (0, 1)))
+                  ("bends_only", "--agent-option pml:kerb_lane_keeping=false", (0,)))
               for seed in seeds))),
     Target("validation-kerb", "the default pml along the kerb it sees through turns and sharp bends, "
            "on the validation suite, two seeds",
