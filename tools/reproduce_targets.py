@@ -97,9 +97,11 @@ TARGETS: tuple[Target, ...] = (
             # the third run (commit 141662b: the kerb rules), to report today's pml; nothing chosen on it
             C(f"pml-sumo evaluate --suite test --agent mp --agent pml {PML_MEMORY_BEFORE} --out runs/test_third "
               "--workers 2", None, "the quick run of the second stands for it"),
-            # the fourth run (the kerb memory), to report today's pml; nothing chosen on it
-            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_fourth --workers 2",
-              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_fourth {Q2}"))),
+            # the fourth run (commit 32b659f, the kerb memory kept the lane everywhere: `git checkout
+            # 32b659f` reruns it) and the fifth (the synthetic view kept next to the kerb), each to
+            # report the pml of its commit; nothing chosen on either
+            C("pml-sumo evaluate --suite test --agent mp --agent pml --out runs/test_fifth --workers 2",
+              f"pml-sumo evaluate --town village --track A --agent mp --agent pml --out {{out}}/test_fifth {Q2}"))),
     Target("validation-suite", "the validation suite with today's pml and ppo (README's results, gym.md's ppo table)",
            ("README.md#results", "docs/gym.md#the-ppo-baseline-ppo"),
            (C("pml-sumo evaluate --suite validation --agent mp --agent pml --out runs/val --workers 2",
@@ -180,7 +182,7 @@ TARGETS: tuple[Target, ...] = (
                 f"--out runs/val_memory_{name}{'_s1' if seed else ''} --workers 2", None,
                 "the seed-0 quick run of the default stands for the variants")
               for name, options, seeds in (
-                  ("lookahead6", "--agent-option pml:kerb_lookahead_m=6", (0, 1)),
+                  ("lookahead6", "--agent-option pml:kerb_lookahead_m=6", (0,)),
                   ("4s", "--agent-option pml:kerb_memory_s=4", (0,)),
                   ("1s", "--agent-option pml:kerb_memory_s=1", (0,)),
                   ("bends_only", "--agent-option pml:kerb_lane_keeping=false", (0,)))

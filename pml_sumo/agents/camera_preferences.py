@@ -22,9 +22,10 @@ crossing road, whose edges are no lane to keep). With `kerb_lookahead_m` right t
 above `kerb_bends_above_1pm`, sharp bends) follow pure pursuit toward the lane's line off the right
 kerb; with `kerb_memory_s` that kerb is the one the masks showed over the last seconds, carried
 along by dead reckoning (`pml_sumo.agents.kerb_memory`), and the pursuit heads for its parallel
-curve; with `kerb_lane_keeping` that pursuit keeps the lane wherever the kerb is known (the
-synthetic view only where it is not), and a right turn whose kerb is lost in an open junction
-turns on as the kerb last bent. No map, pose or progress is read.
+curve; with `kerb_lane_keeping` that pursuit keeps the lane where the near rows miss the kerb
+(inner lanes of wide roads) and on every command but 'follow' (the synthetic view, nearer the
+lane's centre on straight roads, where the near rows see it), and a right turn whose kerb is lost
+in an open junction turns on as the kerb last bent. No map, pose or progress is read.
 """
 from __future__ import annotations
 
@@ -322,8 +323,12 @@ class CameraPreferences:
             return ("turn", 0.0)     # the junction's mouth in view: hold the heading, not the lane seen
         if mem.command == "straight" and -self.straight_through_m <= to_junction_m <= 0.0:
             return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
+        # lane keeping along the kerb: where the near rows miss it (inner lanes), on every command
+        # but 'follow' (junction approaches and exits), and in sharp bends; else the synthetic view
+        unseen_near = right_m is not None and (np.isfinite(right_m) & self._kerb_rows).sum() < 4
         if self.kerb_bends_above_1pm > 0.0 and right_m is not None and (
-                self.kerb_lane_keeping or (mem.command == "follow" and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm)):
+                (self.kerb_lane_keeping and (unseen_near or mem.command != "follow"))
+                or (mem.command == "follow" and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm)):
             kerb = self._kerb_curvature(mem, right_m)
             if mem.command == "straight" and to_junction_m <= 0.0 and not kerb >= -self.kerb_bends_above_1pm:
                 return ("turn", 0.0)       # past the junction's start: no kerb, or one bending off into the crossing road

@@ -284,7 +284,7 @@ def test_on_an_inner_lane_the_remembered_kerb_keeps_the_lane_where_the_near_rows
     """Third lane of six (the kerb 8.75 m right): the near rows never see the kerb, so the kerb rule
     alone falls back to the synthetic view; with the kerb memory the sightings 9-25 m ahead,
     carried along, give the kerb beside the ego and the lane is kept by pursuit: straight on the
-    lane's centre, back right from 0.5 m left of it."""
+    lane's centre, back right from 0.5 m left of it. Next to the kerb the synthetic view stays."""
     from pml_sumo.agents.camera_preferences import CameraPreferences
     from pml_sumo.errors import ConfigError
     from pml_sumo.views.preferences import cross_section_scene
@@ -307,6 +307,9 @@ def test_on_an_inner_lane_the_remembered_kerb_keeps_the_lane_where_the_near_rows
     # seen from there, the pursuit steers back right
     back = _keys_along(prefs(3.0), ["follow"] * steps, masks={0: on_lane, 2: left_of_lane})
     assert back[-1][0] == "turn" and -0.06 < back[-1][1] < -0.01
+    # the lane next to the kerb, whose near rows see it: the synthetic view (the paper's rule)
+    outer = _keys_along(prefs(3.0), ["follow"] * steps)
+    assert not any(isinstance(k[0], str) for k in outer)
     with pytest.raises(ConfigError, match=r"kerb_memory_s=20.0 must be 0 \(off\) or lie in \[0.5, 10.0\]"):
         CameraPreferences(VIEW, kerb_lookahead_m=6.0, kerb_memory_s=20.0)
 

@@ -104,8 +104,8 @@ class PlannerConfig:
     # the kerb rule fits the right kerb its masks showed over this many seconds, carried along by
     # dead reckoning (speedometer, its own steering and bicycle), instead of the current mask's rows; 0: off
     kerb_memory_s: float = 0.0
-    # keep the lane by that pursuit wherever the kerb is seen (every command, outside the junction
-    # holds and turns), not only in sharp bends: the synthetic view only where no kerb is seen
+    # keep the lane by that pursuit, not only in sharp bends, where the near rows miss the kerb
+    # (inner lanes) and on every command but 'follow' (outside the junction holds and turns)
     kerb_lane_keeping: bool = False
     # where the camera preference puts the lane centre: 'where_seen' (where the ego first saw the
     # kept edge) or 'lane_centre' (the centre of the lane it is in, lanes from the road's width)
