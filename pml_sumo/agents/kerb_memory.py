@@ -2,7 +2,7 @@
 dead reckoning (the speedometer, the steering it applied and its own bicycle's geometry).
 
 The near rows of a 64 px camera see only a few metres to each side: from the second or third lane
-of a wide road the kerb is in view only some 8-12 m ahead, and out of view again before the ego
+of a wide road the kerb is in view only some 8-25 m ahead, and out of view again before the ego
 gets there. Remembered for a few seconds and moved with the ego (odometry: the exact rear-axle arc
 of the steering it applied, as `pml_sumo.driving.dynamics` drives it), those sightings give the
 kerb beside and just ahead of the ego. No map, pose or progress is read.
