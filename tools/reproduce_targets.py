@@ -320,6 +320,14 @@ TARGETS: tuple[Target, ...] = (
             C("python benchmarks/bench_planner_batch.py --egos 48", "python benchmarks/bench_planner_batch.py --egos 2 --repeats 1"),
             C("python benchmarks/bench_ssim.py", None, "takes no budget options and runs about 25 s"),
             C("python benchmarks/bench_onednn_time.py", None, "oneDNN verbose timing of a whole decision; no tiny budget"))),
+    Target("bench-kerb-memory", "the default pml's kerb memory at scale, on and off, two alternating runs "
+           "(benchmarks/README.md)",
+           ("benchmarks/README.md#avx2-machine-amd-epyc-2-cores-no-avx-512-no-bf16-the-portable-fp32-path",),
+           tuple(C(f"python benchmarks/bench_eval.py --agent pml --egos 64 --backend local --town highway --profile{off}",
+                   f"python benchmarks/bench_eval.py --agent pml --egos 2 --workers 1 --backend local --town village "
+                   f"--profile{off}" if run == 1 else None, "" if run == 1 else "the first run's quick runs stand for it")
+                 for run in (1, 2)
+                 for off in ("", " --agent-option kerb_memory_s=0 --agent-option kerb_lane_keeping=false"))),
     Target("bench-scale", "agents at scale and the evaluation pool (ego-decisions/s; benchmarks tables)",
            ("benchmarks/README.md",),
            (C("pml-sumo evaluate --town village --track A --track B --track C --seed 0 --seed 1 --seed 2 --seed 3 "
