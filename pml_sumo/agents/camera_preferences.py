@@ -235,12 +235,17 @@ class CameraPreferences:
         if mem.kerb is None:
             mem.kerb = KerbMemory(max(1, int(round(self.kerb_memory_s / obs.dt_s))), KERB_BEHIND_M)
         else:
-            angle = float(obs.bicycle.steering_to_angle_rad(np.array([steering]))[0])
-            mem.kerb.move(distance_m, math.tan(angle) / obs.bicycle.wheelbase_m)
+            mem.kerb.move(distance_m, float(obs.bicycle.steering_to_curvature_1pm(np.array([steering]))[0]))
         with np.errstate(invalid="ignore"):
             own = (((np.asarray(mask)[self.estimator.rows, self.estimator.centre_u] > 0) | (right_m < 0.0))
                    & (self.estimator.x_m <= KERB_SEEN_UP_TO_M))
         mem.kerb.add(self.estimator.x_m[own], right_m[own])
+
+    def _kerb_seen_near(self, right_m: np.ndarray) -> np.ndarray | None:
+        """The near rows (up to 2 m beyond the pursuit point) that see the right edge, or None
+        where fewer than 4 do (an inner lane of a wide road)."""
+        near = np.isfinite(right_m) & self._kerb_rows
+        return near if near.sum() >= 4 else None
 
     def _kerb_curvature(self, mem: _EgoMemory, right_m: np.ndarray) -> float:
         """The curvature (1/m, left positive) that pure pursuit gives toward the point
@@ -257,8 +262,8 @@ class CameraPreferences:
             if target is None:
                 return float("nan")
             return _pursuit_curvature_1pm(float(target[1]), self.kerb_lookahead_m, -KERB_MAX_CURVATURE_1PM)
-        near = np.isfinite(right_m) & self._kerb_rows
-        if near.sum() < 4:
+        near = self._kerb_seen_near(right_m)
+        if near is None:
             return float("nan")
         coef = np.polynomial.polynomial.polyfit(self.estimator.x_m[near], right_m[near], 2)
         target_m = float(np.polynomial.polynomial.polyval(self.kerb_lookahead_m, coef)) + mem.edge_m
@@ -325,7 +330,7 @@ class CameraPreferences:
             return ("turn", 0.0)     # across the junction: the crossing road is in view, hold the heading
         # lane keeping along the kerb: where the near rows miss it (inner lanes), on every command
         # but 'follow' (junction approaches and exits), and in sharp bends; else the synthetic view
-        unseen_near = right_m is not None and (np.isfinite(right_m) & self._kerb_rows).sum() < 4
+        unseen_near = right_m is not None and self._kerb_seen_near(right_m) is None
         if self.kerb_bends_above_1pm > 0.0 and right_m is not None and (
                 (self.kerb_lane_keeping and (unseen_near or mem.command != "follow"))
                 or (mem.command == "follow" and abs(mem.curvature_1pm) >= self.kerb_bends_above_1pm)):

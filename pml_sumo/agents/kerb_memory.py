@@ -4,7 +4,7 @@ dead reckoning (the speedometer, the steering it applied and its own bicycle's g
 The near rows of a 64 px camera see only a few metres to each side: from the second or third lane
 of a wide road the kerb is in view only some 8-25 m ahead, and out of view again before the ego
 gets there. Remembered for a few seconds and moved with the ego (odometry: the exact rear-axle arc
-of the steering it applied, as `pml_sumo.driving.dynamics` drives it), those sightings give the
+of the steering it applied, `pml_sumo.driving.dynamics.arc_motion`), those sightings give the
 kerb beside and just ahead of the ego. No map, pose or progress is read.
 """
 from __future__ import annotations
@@ -13,15 +13,9 @@ import math
 
 import numpy as np
 
+from pml_sumo.driving.dynamics import arc_motion
+
 MAX_POINTS = 4000   # per ego: the newest are kept
-
-
-def arc_motion(distance_m: float, curvature_1pm: float) -> tuple[float, float, float]:
-    """The rear axle's displacement (forward m, left m) and heading change (rad, left positive)
-    over an arc of `distance_m` at `curvature_1pm` (left positive), in the frame it started in."""
-    dyaw = curvature_1pm * distance_m
-    chord = distance_m * float(np.sinc(dyaw / (2.0 * math.pi)))
-    return chord * math.cos(0.5 * dyaw), chord * math.sin(0.5 * dyaw), dyaw
 
 
 class KerbMemory:

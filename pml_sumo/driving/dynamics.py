@@ -71,6 +71,11 @@ class BicycleConfig:
         """Inverse of `steering_to_angle_rad`, saturated to [-1, 1]."""
         return np.clip(-np.asarray(angle_rad, dtype=float) / self.max_steer_rad, -1.0, 1.0)
 
+    def steering_to_curvature_1pm(self, steering: np.ndarray) -> np.ndarray:
+        """Path curvature (1/m, counter-clockwise positive) the rear axle follows under steering
+        commands in [-1, 1] (saturated), the wheels at their target angle."""
+        return np.tan(self.steering_to_angle_rad(steering)) / self.wheelbase_m
+
 
 @dataclass(frozen=True)
 class ActuatorState:
@@ -169,6 +174,21 @@ def _integrate(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                                float(wheelbase_m), float(dt_s))
 
 
+def _arc_chord_m(distance_m: np.ndarray | float, dyaw_rad: np.ndarray | float) -> np.ndarray | float:
+    """Length of the chord of an arc `distance_m` long turning `dyaw_rad`: distance * sinc(dyaw / 2)
+    (exact, stable at 0); the chord points along the heading at the arc's middle."""
+    return distance_m * np.sinc(dyaw_rad / (2.0 * np.pi))
+
+
+def arc_motion(distance_m: float, curvature_1pm: float) -> tuple[float, float, float]:
+    """The rear axle's displacement (forward m, left m) and heading change (rad, left positive)
+    over an arc of `distance_m` at `curvature_1pm` (left positive), in the frame it started in:
+    one step of `step` seen from the vehicle (dead reckoning from its own speed and steering)."""
+    dyaw = curvature_1pm * distance_m
+    chord = float(_arc_chord_m(distance_m, dyaw))
+    return chord * math.cos(0.5 * dyaw), chord * math.sin(0.5 * dyaw), dyaw
+
+
 def _integrate_numpy(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: float,
                      dt_s: float) -> np.ndarray:
     """`_integrate` as numpy array operations (the reference the kernel is tested against)."""
@@ -176,8 +196,7 @@ def _integrate_numpy(state: np.ndarray, angle_rad: np.ndarray, wheelbase_m: floa
     curvature = np.tan(angle_rad) / wheelbase_m  # (B,) 1/m, counter-clockwise positive
     dist = v * dt_s
     dyaw = curvature * dist
-    # chord of the arc: length dist * sinc(dyaw / 2), direction yaw + dyaw / 2 (exact, stable at 0)
-    chord = dist * np.sinc(dyaw / (2.0 * np.pi))
+    chord = _arc_chord_m(dist, dyaw)
     mid_yaw = yaw + 0.5 * dyaw
     dx, dy = chord * np.cos(mid_yaw), chord * np.sin(mid_yaw)
     new_yaw = yaw + dyaw

@@ -7,15 +7,15 @@ import math
 import numpy as np
 import pytest
 
-from pml_sumo.agents.kerb_memory import KerbMemory, arc_motion, parallel_point_m
-from pml_sumo.driving.dynamics import _integrate_numpy
+from pml_sumo.agents.kerb_memory import KerbMemory, parallel_point_m
+from pml_sumo.driving.dynamics import _integrate, arc_motion
 
 
 @pytest.mark.parametrize("curvature_1pm", [0.0, 0.05, -0.2])
 def test_the_odometry_arc_is_the_bicycles_own_motion(curvature_1pm):
     dx, dy, dyaw = arc_motion(0.83, curvature_1pm)
     angle = math.atan(curvature_1pm * 2.8)
-    moved = _integrate_numpy(np.array([[0.0, 0.0, 0.0, 8.3]]), np.array([angle]), 2.8, 0.1)[0]
+    moved = _integrate(np.array([[0.0, 0.0, 0.0, 8.3]]), np.array([angle]), 2.8, 0.1)[0]   # the numba kernel
     assert (dx, dy, dyaw) == pytest.approx((moved[0], moved[1], moved[2]), abs=1e-9)
 
 

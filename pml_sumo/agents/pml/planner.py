@@ -170,9 +170,7 @@ class CovertActionPlanner(AgentBase):
         """Preferences `(B, H, W)` float chosen from each ego's mask, speed and command
         (`CameraPreferences`), imagined by the model under zero steering where configured."""
         rows = self._rows if len(self._rows) == obs.n_egos else np.arange(obs.n_egos)
-        last = self._last_steering
-        keys = self.camera_prefs.keys(obs, rows, None if last is None or len(last) <= int(rows.max(initial=-1))
-                                      else last[rows])
+        keys = self.camera_prefs.keys(obs, rows, self._last_steering_of(rows))
         turning = [i for i, k in enumerate(keys) if k[0] == "turn"]
         self._add_sections([k for k in keys if k[0] != "turn"], self.camera_prefs.image)
         prefs = np.empty((len(keys), *self.camera_prefs.view.shape), np.float32)
@@ -354,6 +352,11 @@ class CovertActionPlanner(AgentBase):
         self.timings["imagine_s"] += t2 - t1 - t_encode - t_score
         self.timings["score_s"] += t_score
         return self._choose(scores, chunks, prefs, rows, n_egos)
+
+    def _last_steering_of(self, rows: np.ndarray) -> np.ndarray | None:
+        """The steering these egos (batch `rows`) were given at the last decision; None in a new batch."""
+        last = self._last_steering
+        return last[rows] if last is not None and len(last) > int(rows.max(initial=-1)) else None
 
     def _previous_choices(self, rows: np.ndarray | None, whole_batch: int) -> np.ndarray:
         """The candidate index each of these egos chose last (`search='window'`); in a new batch,
